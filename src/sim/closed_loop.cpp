@@ -96,15 +96,14 @@ RunResult run(const Plant& plant, const ControllerSpec& spec, const SensorNoise&
     filter.update(latest.accel_angle_deg, latest.gyro_rate_dps, Tc);
     const double command = controller.step(
         ControllerInput{filter.angle(), filter.rate(), x[kWheelSpeed], x[kCurrent]});
-    const DriveInput previous = drive;
     drive.voltage = drive.enabled ? applied_voltage(command, p.driver) : 0.0;
     ++intervals;
     if (std::abs(command) >= std::min(spec.clamp_voltage, p.driver.supply_voltage) - 1e-12) ++saturated;
-    // Zero-order hold: restart CVODE only where the drive changes; otherwise just move the stop time on.
-    if (k == 0 || drive.voltage != previous.voltage || drive.enabled != previous.enabled) {
+    // Zero-order hold: CVODE stops at every control instant and goes on with the new drive (integrator.hpp).
+    if (k == 0) {
       integrator.restart(t0, x, drive, t1);
     } else {
-      integrator.extend(t1);
+      integrator.hold(drive, t1);
     }
     for (;;) {
       const double ts = sensor_index * Ts;

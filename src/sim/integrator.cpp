@@ -11,6 +11,7 @@
 #include <string>
 
 #include "imutk/core/error.hpp"
+#include "imutk/sim/drive_response.hpp"
 
 namespace imutk::sim {
 namespace {
@@ -41,11 +42,6 @@ SolverOptions closed_loop_solver_options() {
   o.wheel_speed_tolerance = 1e-3;
   o.current_tolerance = 1e-2;
   o.initial_step_fraction = 0.05;
-  // The drive changes at ~45 % of the 1 kHz control instants (each a restart at order 1), so orders 4-5 only add
-  // bookkeeping: BDF3 at most takes 56.1k instead of 57.7k steps per 10 s LQR run, ~5 % faster, with the run's RMS
-  // current and angle as close to a 1e-9 tight-tolerance run as with order 5 (BDF2: ~12 % faster, but 3x the RMS
-  // current error).
-  o.max_order = 3;
   return o;
 }
 
@@ -75,10 +71,38 @@ struct PlantIntegrator::Impl {
   State x;
   double t = 0.0;
   bool initialised = false;
+  double t_stop = 0.0;
+  bool at_stop = false;  // the last advance ended at the stop time (or nothing was integrated since a restart)
+  DriveResponse response;
+  // d(state')/d(current) off the current's own row: how the current drives the mechanical states (constant: the
+  // motor torque is linear in the current).
+  double current_coupling[kMaxStates] = {};
   SolverStatistics finished;  // counters of restarts already closed
   std::string last_error;     // CVODE's own message for the exception text
 
-  Impl(const Plant& p, SolverOptions o) : plant(p), options(o) {}
+  Impl(const Plant& p, SolverOptions o)
+      : plant(p),
+        options(o),
+        response(p.parameters().motor.resistance / p.parameters().motor.inductance,
+                 o.drive_lag_factor * p.parameters().motor.inductance / p.parameters().motor.resistance) {
+    const Jacobian j = plant.jacobian(plant.initial_state(0.0), DriveInput{});
+    for (int r = 0; r < plant.size(); ++r) current_coupling[r] = r == kCurrent ? 0.0 : j(r, kCurrent);
+  }
+
+  // The bridge open applies no voltage (Plant::derivatives: the current decays through R and L alone).
+  double target_current(const DriveInput& drive) const {
+    return drive.enabled ? drive.voltage / plant.parameters().motor.resistance : 0.0;
+  }
+
+  // x = y + d(t): the current gets s, each mechanical state b T g.
+  void physical(const DriveResponse::Value& d, const double* solver_state, double* out) const {
+    for (int r = 0; r < plant.size(); ++r) out[r] = solver_state[r] + current_coupling[r] * response.lag() * d.lagged;
+    out[kCurrent] += d.current;
+  }
+
+  void physical(double time, const double* solver_state, double* out) const {
+    physical(response.at(time), solver_state, out);
+  }
 
   ~Impl() {
     if (solver) SUNLinSolFree(solver);
@@ -89,23 +113,35 @@ struct PlantIntegrator::Impl {
     if (context) SUNContext_Free(&context);
   }
 
-  static int rhs(sunrealtype, N_Vector yv, N_Vector ydot, void* user) {
+  // y' = f(y + d(t)) - d'(t).
+  static int rhs(sunrealtype time, N_Vector yv, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
-    self->plant.derivatives(N_VGetArrayPointer(yv), self->input, N_VGetArrayPointer(ydot));
+    const DriveResponse::Value d = self->response.at(time);
+    double x_now[kMaxStates];
+    self->physical(d, N_VGetArrayPointer(yv), x_now);
+    double* dx = N_VGetArrayPointer(ydot);
+    self->plant.derivatives(x_now, self->input, dx);
+    for (int r = 0; r < self->plant.size(); ++r) dx[r] -= self->current_coupling[r] * self->response.lag() * d.lagged_rate;
+    dx[kCurrent] -= d.current_rate;
     return 0;
   }
 
-  static int jacobian(sunrealtype, N_Vector yv, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
+  // d(t) does not depend on the state, so dy'/dy is the plant's Jacobian at the physical state.
+  static int jacobian(sunrealtype time, N_Vector yv, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector,
+                      N_Vector) {
     auto* self = static_cast<Impl*>(user);
-    self->plant.jacobian(N_VGetArrayPointer(yv), self->input, SUNDenseMatrix_Data(J),
+    double x_now[kMaxStates];
+    self->physical(time, N_VGetArrayPointer(yv), x_now);
+    self->plant.jacobian(x_now, self->input, SUNDenseMatrix_Data(J),
                          static_cast<int>(SUNDenseMatrix_LData(J) / SUNDenseMatrix_Columns(J)));
     return 0;
   }
 
   // g0: reaching +lie-down angle, g1: reaching -lie-down angle, g2: |i| reaching the shutdown current.
-  static int roots(sunrealtype, N_Vector yv, sunrealtype* g, void* user) {
+  static int roots(sunrealtype time, N_Vector yv, sunrealtype* g, void* user) {
     auto* self = static_cast<Impl*>(user);
-    const double* s = N_VGetArrayPointer(yv);
+    double s[kMaxStates];
+    self->physical(time, N_VGetArrayPointer(yv), s);
     const PlantParameters& p = self->plant.parameters();
     const double lie = p.body.lie_down_angle;
     g[0] = p.ground_contact ? s[kAngle] - lie : -1.0;
@@ -121,11 +157,20 @@ struct PlantIntegrator::Impl {
                        (message ? message : "");
   }
 
+  // CVODE's state y = x - d(t) for the physical state x at time t.
+  void load(double time, const State& x0) {
+    const DriveResponse::Value d = response.at(time);
+    double* out = N_VGetArrayPointer(y);
+    for (int r = 0; r < plant.size(); ++r) out[r] = x0[r] - current_coupling[r] * response.lag() * d.lagged;
+    out[kCurrent] -= d.current;
+  }
+
   void create(const State& x0, double t0) {
     const int n = plant.size();
     check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
     y = check_pointer(N_VNew_Serial(n, context), "N_VNew_Serial");
     abstol = check_pointer(N_VNew_Serial(n, context), "N_VNew_Serial");
+    load(t0, x0);
     double* tol = N_VGetArrayPointer(abstol);
     const double s = options.absolute_tolerance_scale;
     tol[kAngle] = s * options.angle_tolerance;
@@ -136,7 +181,6 @@ struct PlantIntegrator::Impl {
       tol[kRotorSpeed] = s * options.wheel_speed_tolerance;
       tol[kGearGap] = s * options.angle_tolerance;
     }
-    std::copy(x0.data(), x0.data() + n, N_VGetArrayPointer(y));
     cvode = check_pointer(CVodeCreate(CV_BDF, context), "CVodeCreate");
     check(CVodeSetErrHandlerFn(cvode, &Impl::error_handler, this), "CVodeSetErrHandlerFn");
     check(CVodeInit(cvode, &Impl::rhs, t0, y), "CVodeInit");
@@ -189,26 +233,35 @@ PlantIntegrator::~PlantIntegrator() = default;
 void PlantIntegrator::restart(double t, const State& x, const DriveInput& input, double t_stop) {
   Impl& m = *impl_;
   if (x.size() != m.plant.size()) throw UsageError("PlantIntegrator::restart: state has the wrong size");
-  m.input = input;
   m.x = x;
   m.t = t;
+  m.input = input;
+  m.response.restart(t, x[kCurrent], m.target_current(input));  // the response carries the whole current
   if (!m.initialised) {
     m.create(x, t);
   } else {
     m.finished += m.current();
-    std::copy(x.data(), x.data() + x.size(), N_VGetArrayPointer(m.y));
+    m.load(t, x);
     check(CVodeReInit(m.cvode, t, m.y), "CVodeReInit", m.last_error);
   }
   ++m.finished.restarts;
+  m.at_stop = true;
+  m.t_stop = t_stop;
   if (m.options.initial_step_fraction > 0.0 && t_stop > t) {
     check(CVodeSetInitStep(m.cvode, m.options.initial_step_fraction * (t_stop - t)), "CVodeSetInitStep");
   }
   check(CVodeSetStopTime(m.cvode, t_stop), "CVodeSetStopTime", m.last_error);
 }
 
-void PlantIntegrator::extend(double t_stop) {
+void PlantIntegrator::hold(const DriveInput& input, double t_stop) {
   Impl& m = *impl_;
-  if (!m.initialised) throw UsageError("PlantIntegrator::extend before restart");
+  if (!m.initialised) throw UsageError("PlantIntegrator::hold before restart");
+  // CVODE may have stepped past an output time short of the stop time; a new drive from there would rewrite
+  // what it already integrated.
+  if (!m.at_stop) throw UsageError("PlantIntegrator::hold away from the stop time");
+  m.input = input;
+  m.response.hold(m.t, m.target_current(input));  // d(t) continuous, so CVODE's y is untouched
+  m.t_stop = t_stop;
   check(CVodeSetStopTime(m.cvode, t_stop), "CVodeSetStopTime", m.last_error);
 }
 
@@ -224,8 +277,8 @@ AdvanceResult PlantIntegrator::advance(double t_out) {
   const int flag = CVode(m.cvode, t_out, m.y, &reached, CV_NORMAL);
   check(flag, "CVode", m.last_error);
   m.t = reached;
-  const double* y = N_VGetArrayPointer(m.y);
-  std::copy(y, y + m.plant.size(), m.x.data());
+  m.at_stop = flag == CV_TSTOP_RETURN || reached >= m.t_stop;
+  m.physical(reached, N_VGetArrayPointer(m.y), m.x.data());
   result.time = reached;
   if (flag == CV_ROOT_RETURN) {
     int found[3] = {0, 0, 0};
