@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <random>
+#include <vector>
 
 #include "imutk/core/error.hpp"
 #include "imutk/sim/integrator.hpp"
@@ -175,32 +176,94 @@ State rk4(const Plant& plant, State x, const DriveInput& in, double duration, in
   return x;
 }
 
+// CVODE through a sequence of held voltages, each interval either held on (the closed loop's path: stop, new
+// drive, no re-initialisation) or restarted (CVodeReInit at each change), against fixed-step RK4.
+struct HeldSequence {
+  State x_cvode, x_rk4;
+  SolverStatistics statistics;
+};
+
+HeldSequence integrate_held_sequence(const Plant& plant, const SolverOptions& options, State x0,
+                                     const std::vector<double>& voltages, double period, bool restart_each,
+                                     int rk4_steps_per_interval) {
+  PlantIntegrator integrator(plant, options);
+  HeldSequence out{x0, x0, {}};
+  for (std::size_t k = 0; k < voltages.size(); ++k) {
+    const DriveInput in{voltages[k], true};
+    const double t0 = static_cast<double>(k) * period, t1 = static_cast<double>(k + 1) * period;
+    if (k == 0 || restart_each) {
+      integrator.restart(t0, out.x_cvode, in, t1);
+    } else {
+      integrator.hold(in, t1);
+    }
+    const AdvanceResult r = integrator.advance(t1);
+    EXPECT_EQ(r.event, PlantEvent::none);
+    EXPECT_NEAR(r.time, t1, 1e-12);
+    out.x_cvode = integrator.state();
+    out.x_rk4 = rk4(plant, out.x_rk4, in, period, rk4_steps_per_interval);
+  }
+  out.statistics = integrator.statistics();
+  return out;
+}
+
 TEST(Plant, CvodeAgreesWithFineStepRungeKutta) {
   // A driven, frictional, zero-order-hold trajectory: 20 control intervals of 5 ms with changing voltage.
   const Plant plant{PlantParameters{}};
   SolverOptions tight;
   tight.relative_tolerance = 1e-11;
   tight.absolute_tolerance_scale = 1e-4;
-  PlantIntegrator integrator(plant, tight);
-  State x_cvode = plant.initial_state(0.05, -0.1);
-  State x_rk4 = x_cvode;
-  const double period = 0.005;
-  for (int k = 0; k < 20; ++k) {
-    const DriveInput in{3.0 * std::sin(0.7 * k), true};
-    integrator.restart(k * period, x_cvode, in, (k + 1) * period);
-    const AdvanceResult r = integrator.advance((k + 1) * period);
-    ASSERT_EQ(r.event, PlantEvent::none);
-    x_cvode = integrator.state();
-    x_rk4 = rk4(plant, x_rk4, in, period, 500);
-  }
+  std::vector<double> voltages;
+  for (int k = 0; k < 20; ++k) voltages.push_back(3.0 * std::sin(0.7 * k));
   const double scale[4] = {1.0, 1.0, 100.0, 1.0};  // rad, rad/s, rad/s (wheel spins fast), A
-  for (int i = 0; i < 4; ++i) {
-    EXPECT_NEAR(x_cvode[i] / scale[i], x_rk4[i] / scale[i], 1e-6) << "state " << i;
+  for (const bool restart_each : {false, true}) {
+    SCOPED_TRACE(restart_each ? "restart at every interval" : "held on across intervals");
+    const HeldSequence s =
+        integrate_held_sequence(plant, tight, plant.initial_state(0.05, -0.1), voltages, 0.005, restart_each, 500);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(s.x_cvode[i] / scale[i], s.x_rk4[i] / scale[i], 1e-6) << "state " << i;
+    }
+    EXPECT_GT(std::abs(s.x_cvode[kWheelSpeed]), 0.1);  // the motor did something
+    EXPECT_EQ(s.statistics.restarts, restart_each ? 20 : 1);
+    EXPECT_GT(s.statistics.jacobian_evaluations, 0);
   }
-  EXPECT_GT(std::abs(x_cvode[kWheelSpeed]), 0.1);  // the motor did something
-  const SolverStatistics stats = integrator.statistics();
-  EXPECT_EQ(stats.restarts, 20);
-  EXPECT_GT(stats.jacobian_evaluations, 0);
+}
+
+TEST(Plant, ClosedLoopOptionsTrackRungeKuttaWithFewerStepsThanRestarts) {
+  // 100 intervals of 1 ms with PWM-quantised voltages jumping by up to +-2.4 V (harsher than the 1 kHz LQR's
+  // drive, which mostly moves by one 0.24 V quantum).
+  const Plant plant{PlantParameters{}};
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int> quanta(-10, 10);
+  std::vector<double> voltages;
+  for (int k = 0; k < 100; ++k) voltages.push_back(0.24 * quanta(rng));
+  const SolverOptions loose = closed_loop_solver_options();
+  long steps[2] = {0, 0};
+  for (const bool restart_each : {false, true}) {
+    SCOPED_TRACE(restart_each ? "restart at every interval" : "held on across intervals");
+    const HeldSequence s =
+        integrate_held_sequence(plant, loose, plant.initial_state(0.02, 0.0), voltages, 0.001, restart_each, 200);
+    // Within a few local tolerances (closed_loop_solver_options: angle 1e-6 rad, rates 1e-5 and 1e-3 rad/s,
+    // current 1e-2 A, relative 1e-3) after 100 intervals of an open-loop unstable plant.
+    EXPECT_NEAR(s.x_cvode[kAngle], s.x_rk4[kAngle], 1e-3 * std::abs(s.x_rk4[kAngle]) + 1e-5);
+    EXPECT_NEAR(s.x_cvode[kRate], s.x_rk4[kRate], 1e-3 * std::abs(s.x_rk4[kRate]) + 1e-4);
+    EXPECT_NEAR(s.x_cvode[kWheelSpeed], s.x_rk4[kWheelSpeed], 1e-3 * std::abs(s.x_rk4[kWheelSpeed]) + 1e-2);
+    EXPECT_NEAR(s.x_cvode[kCurrent], s.x_rk4[kCurrent], 1e-2);
+    steps[restart_each ? 1 : 0] = s.statistics.steps;
+  }
+  // Holding on relative to the drive response leaves no transient to re-resolve after each jump (measured:
+  // 309 against 750 steps, and 5-20x smaller errors in angle, rate and current, 3x larger in wheel speed).
+  EXPECT_LT(steps[0], steps[1] / 2);
+}
+
+TEST(Plant, HoldOnlyWhereCvodeStopped) {
+  const Plant plant{PlantParameters{}};
+  PlantIntegrator integrator(plant);
+  EXPECT_THROW(integrator.hold(DriveInput{1.0, true}, 0.01), UsageError);
+  integrator.restart(0.0, plant.initial_state(0.01), DriveInput{1.0, true}, 0.01);
+  integrator.advance(0.004);  // an output short of the stop time: CVODE may already be past it
+  EXPECT_THROW(integrator.hold(DriveInput{2.0, true}, 0.02), UsageError);
+  integrator.advance(0.01);
+  EXPECT_NO_THROW(integrator.hold(DriveInput{2.0, true}, 0.02));
 }
 
 TEST(Plant, RootFindingStopsAtTheLieDownAngle) {
