@@ -36,7 +36,9 @@ T* check_pointer(T* pointer, const char* call) {
 
 SolverOptions closed_loop_solver_options() {
   SolverOptions o;
-  o.relative_tolerance = 1e-3;
+  // 1e-4 costs no more steps than 1e-3 here (one per control interval either way) and takes the bias of a run's
+  // RMS current against a 1e-9 run from +0.23 % to +0.10 % (16 seeds, 1 kHz LQR).
+  o.relative_tolerance = 1e-4;
   o.angle_tolerance = 1e-6;
   o.rate_tolerance = 1e-5;
   o.wheel_speed_tolerance = 1e-3;

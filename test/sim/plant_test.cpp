@@ -242,16 +242,17 @@ TEST(Plant, ClosedLoopOptionsTrackRungeKuttaWithFewerStepsThanRestarts) {
     SCOPED_TRACE(restart_each ? "restart at every interval" : "held on across intervals");
     const HeldSequence s =
         integrate_held_sequence(plant, loose, plant.initial_state(0.02, 0.0), voltages, 0.001, restart_each, 200);
-    // Within a few local tolerances (closed_loop_solver_options: angle 1e-6 rad, rates 1e-5 and 1e-3 rad/s,
-    // current 1e-2 A, relative 1e-3) after 100 intervals of an open-loop unstable plant.
+    // After 100 intervals of an open-loop unstable plant (e-folding in 97 ms), within 1e-3 relative plus ten
+    // absolute tolerances of closed_loop_solver_options (angle 1e-6 rad, rates 1e-5 and 1e-3 rad/s), one for
+    // the current (1e-2 A). Measured, held on / restarted: angle 1.0e-5 / 5.8e-6 rad, rate 1.2e-5 / 3.2e-5 rad/s,
+    // wheel 1.2e-3 / 3.0e-4 rad/s, current 9.6e-4 / 4.1e-3 A.
     EXPECT_NEAR(s.x_cvode[kAngle], s.x_rk4[kAngle], 1e-3 * std::abs(s.x_rk4[kAngle]) + 1e-5);
     EXPECT_NEAR(s.x_cvode[kRate], s.x_rk4[kRate], 1e-3 * std::abs(s.x_rk4[kRate]) + 1e-4);
     EXPECT_NEAR(s.x_cvode[kWheelSpeed], s.x_rk4[kWheelSpeed], 1e-3 * std::abs(s.x_rk4[kWheelSpeed]) + 1e-2);
     EXPECT_NEAR(s.x_cvode[kCurrent], s.x_rk4[kCurrent], 1e-2);
     steps[restart_each ? 1 : 0] = s.statistics.steps;
   }
-  // Holding on relative to the drive response leaves no transient to re-resolve after each jump (measured:
-  // 309 against 750 steps, and 5-20x smaller errors in angle, rate and current, 3x larger in wheel speed).
+  // Holding on relative to the drive response leaves no transient to re-resolve after each jump.
   EXPECT_LT(steps[0], steps[1] / 2);
 }
 

@@ -41,7 +41,8 @@ struct SolverOptions {
   double initial_step_fraction = 0.0;
 };
 
-// Looser tolerances for Monte Carlo closed loops (still far below the sensor noise: 1e-6 rad of angle).
+// Looser tolerances for Monte Carlo closed loops (still far below the sensor noise: 1e-6 rad of angle, 1e-5 rad/s
+// of rate against a gyro noise of ~1e-2 rad/s per 1 kHz sample).
 SolverOptions closed_loop_solver_options();
 
 // Counters summed over every restart (CVODE resets its own at CVodeReInit).
