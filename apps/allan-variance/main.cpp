@@ -43,6 +43,7 @@ struct Options {
   std::vector<std::string> deviations{"oadev"};
   std::string taus = "octave";
   double confidence = 0.683;
+  std::string noise_id = "monotone";
   std::string format = "table";
   std::string output = "-";
   bool quiet = false;
@@ -69,6 +70,11 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--taus", options.taus, "octave, decade, all, log:N, or taus in seconds t1,t2,...")
       ->capture_default_str();
   app.add_option("--confidence", options.confidence, "two-sided confidence level of the bounds, in (0, 1)")
+      ->capture_default_str();
+  app.add_option("--noise-id", options.noise_id,
+                 "noise identification: monotone (alpha never rises with tau) or stable32 (Stable32's own "
+                 "rule, for comparison with it)")
+      ->check(CLI::IsMember({"monotone", "stable32"}))
       ->capture_default_str();
   app.add_option("--format", options.format, "table, json or csv")
       ->check(CLI::IsMember({"table", "json", "csv"}))
@@ -161,6 +167,7 @@ Request make_request(const Options& options) {
     throw UsageError("--confidence must be strictly between 0 and 1 (e.g. 0.683, 0.95), got " +
                      shortest(options.confidence));
   request.deviation.confidence = options.confidence;
+  request.deviation.noise_id = allan::parse_noise_id_rule(options.noise_id);
   request.noise = imutk::cli::noise_fit::make_request(options.noise, request.deviations);
   return request;
 }
@@ -240,21 +247,22 @@ nlohmann::ordered_json point_json(const allan::AllanPoint& point) {
           {"lo", point.lo},   {"hi", point.hi}, {"alpha", point.alpha}, {"edf", point.edf}};
 }
 
-nlohmann::ordered_json result_json(const allan::AllanCurve& curve, double confidence) {
+nlohmann::ordered_json result_json(const allan::AllanCurve& curve, const Options& options) {
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
   for (const auto& point : curve.points) points.push_back(point_json(point));
   return {{"channel", curve.channel},
           {"units", curve.units},
           {"deviation", allan::to_string(curve.deviation)},
           {"data_type", allan::to_string(curve.data_type)},
-          {"confidence", confidence},
+          {"confidence", options.confidence},
+          {"noise_id", options.noise_id},
           {"points", points}};
 }
 
 std::string format_json(const Options& options, const Analysis& analysis) {
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < analysis.curves.size(); ++i) {
-    results.push_back(result_json(analysis.curves[i], options.confidence));
+    results.push_back(result_json(analysis.curves[i], options));
     imutk::cli::noise_fit::add_json(results.back(), analysis.noise, i);
   }
   const nlohmann::ordered_json document{{"input", input_json(options, analysis)}, {"results", results}};
@@ -277,9 +285,9 @@ std::string format_table(const Options& options, const Analysis& analysis) {
   const auto& log = analysis.log;
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "# %s: %zu samples at %.6g Hz (%.6g s), %zu gaps; confidence %.4g\n",
+  std::snprintf(line, sizeof line, "# %s: %zu samples at %.6g Hz (%.6g s), %zu gaps; confidence %.4g, %s noise id\n",
                 options.log.c_str(), log.samples(), log.rate_hz, log.duration_s(), log.timing.gaps,
-                options.confidence);
+                options.confidence, options.noise_id.c_str());
   out += line;
   for (const auto& curve : analysis.curves) {
     std::string upper = allan::to_string(curve.deviation);

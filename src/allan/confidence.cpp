@@ -450,10 +450,11 @@ NoiseIdentification lag1_noise_id(std::span<const double> phase, long m, DataTyp
   return lag1_series(Series<false>{phase.data(), stride}, count, d_max);
 }
 
-NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long terms, int min_alpha) {
+NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long terms, int min_alpha, int max_alpha) {
   const std::size_t stride = static_cast<std::size_t>(m);
   const std::size_t count = (phase.size() - 1) / stride;
   if (count < 2 || terms < 2) throw InputError("B1 noise identification needs at least two averages");
+  if (max_alpha < min_alpha || max_alpha > 2) throw UsageError("B1 noise identification: bad alpha range");
   // Both variances are of the phase differences over m samples; the common 1/tau^2 cancels in the ratio.
   double mean = 0.0;
   for (std::size_t k = 0; k < count; ++k) mean += phase[(k + 1) * stride] - phase[k * stride];
@@ -485,12 +486,12 @@ NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long term
   // mu by alpha: +2, +1 -> -2; 0 -> -1; -1 -> 0; -2 -> 1; -3 -> 2; -4 -> 3. Nearest expectation, boundaries at the
   // geometric mean of neighbours.
   auto mu_of = [](int alpha) { return alpha >= 1 ? -2 : -alpha - 1; };
-  int best = 1;  // stands for the phase-noise pair, mu = -2
-  for (int alpha = 0; alpha >= min_alpha; --alpha) {
+  int best = std::min(max_alpha, 1);  // 1 stands for the phase-noise pair, mu = -2
+  for (int alpha = best - 1; alpha >= min_alpha; --alpha) {
     if (b1 > std::sqrt(expected(mu_of(alpha)) * expected(mu_of(alpha + 1)))) best = alpha;
     else break;
   }
-  if (best == 1) {
+  if (best == 1 && max_alpha == 2) {
     // R(n) = Mod var / Allan var: expected 1/m for white PM and, with f_h = 1/(2 tau0), for flicker PM
     // [3 ln(256/27) / (8 pi^2)] / [(1.038 + 3 ln(pi m)) / (4 pi^2)] (SP 1065, section 5.2.4).
     const double md = static_cast<double>(m);
@@ -507,17 +508,24 @@ NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long term
 }
 
 NoiseIdentification identify_noise(std::span<const double> phase, DataType type, Deviation deviation, long m,
-                                   long terms, std::optional<int> previous_alpha) {
+                                   long terms, std::optional<int> previous_alpha, NoiseIdRule rule) {
   const EstimatorShape shape = estimator_shape(deviation);
   const long averages = static_cast<long>((phase.size() - 1) / static_cast<std::size_t>(m));
   const long b1_minimum = shape.overlapping ? b1_min_averages : b1_min_averages_non_overlapping;
+  const int min_alpha = 2 - 2 * shape.d;
   NoiseIdentification id;
   if (averages >= lag1_min_averages)
     id = lag1_noise_id(phase, m, type, shape.d);
+  else if (averages >= b1_minimum && rule == NoiseIdRule::stable32)
+    id = b1_noise_id(phase, m, terms, min_alpha);
   else if (averages >= b1_minimum)
-    id = b1_noise_id(phase, m, terms, 2 - 2 * shape.d);
+    id = b1_noise_id(phase, m, averages, min_alpha,
+                     previous_alpha ? std::clamp(*previous_alpha, min_alpha, 2) : 2);
   else if (previous_alpha)
     id = {*previous_alpha, NoiseMethod::carried, static_cast<double>(*previous_alpha)};
+  if (rule == NoiseIdRule::monotone && averages < monotone_below_averages && previous_alpha &&
+      id.alpha > *previous_alpha)
+    id.alpha = *previous_alpha;
   // The edf exists for alpha + 2d > 1 only; the lag-1 estimate can overshoot at the ends of the range.
   id.alpha = std::clamp(id.alpha, 2 - 2 * shape.d, 2);
   return id;

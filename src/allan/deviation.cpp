@@ -58,7 +58,7 @@ AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, Dat
     point.n = estimate_m.n;
     point.dev = std::sqrt(estimate_m.variance);
     if (options.bounds) {
-      point.alpha = identify_noise(phase, type, deviation, m, point.n, previous_alpha).alpha;
+      point.alpha = identify_noise(phase, type, deviation, m, point.n, previous_alpha, options.noise_id).alpha;
       point.edf = equivalent_dof(deviation, point.alpha, m, phase.size());
       const Bounds bounds = chi_squared_bounds(point.dev, point.edf, options.confidence);
       point.lo = bounds.lo;
@@ -103,6 +103,14 @@ DataType parse_data_type(const std::string& name) {
   if (name == "rate") return DataType::rate;
   if (name == "angle") return DataType::angle;
   throw UsageError("unknown data type '" + name + "'; expected rate or angle");
+}
+
+std::string to_string(NoiseIdRule rule) { return rule == NoiseIdRule::stable32 ? "stable32" : "monotone"; }
+
+NoiseIdRule parse_noise_id_rule(const std::string& name) {
+  if (name == "stable32") return NoiseIdRule::stable32;
+  if (name == "monotone") return NoiseIdRule::monotone;
+  throw UsageError("unknown noise identification rule '" + name + "'; expected stable32 or monotone");
 }
 
 }  // namespace imutk::allan

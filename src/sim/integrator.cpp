@@ -123,7 +123,8 @@ struct PlantIntegrator::Impl {
     self->physical(d, N_VGetArrayPointer(yv), x_now);
     double* dx = N_VGetArrayPointer(ydot);
     self->plant.derivatives(x_now, self->input, dx);
-    for (int r = 0; r < self->plant.size(); ++r) dx[r] -= self->current_coupling[r] * self->response.lag() * d.lagged_rate;
+    const double lag_rate = self->response.lag() * d.lagged_rate;
+    for (int r = 0; r < self->plant.size(); ++r) dx[r] -= self->current_coupling[r] * lag_rate;
     dx[kCurrent] -= d.current_rate;
     return 0;
   }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -43,7 +45,8 @@ TEST(Confidence, ReproducesStable32AlphaAndBoundsOnPhaseDat) {
     const auto rows = test::read_stable32_table(folder / table.file);
     std::vector<long> factors;
     for (const auto& row : rows) factors.push_back(row.m);
-    const AllanCurve curve = compute(x, 1.0, DataType::angle, table.deviation, factors, {0.683, true});
+    const AllanCurve curve =
+        compute(x, 1.0, DataType::angle, table.deviation, factors, {0.683, true, NoiseIdRule::stable32});
     ASSERT_EQ(curve.points.size(), rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto& row = rows[i];
@@ -148,19 +151,109 @@ TEST(Confidence, B1IdentifiesWhiteFmRandomWalkFmAndWhitePm) {
 
 TEST(Confidence, SwitchOverFollowsTheNumberOfAverages) {
   const auto phase = rate_to_phase(white(1000, 23), 1.0);
-  EXPECT_EQ(identify_noise(phase, DataType::angle, Deviation::oadev, 33, 934, {}).method,
-            NoiseMethod::lag1_autocorrelation);  // 30 averages
-  EXPECT_EQ(identify_noise(phase, DataType::angle, Deviation::oadev, 34, 932, {}).method, NoiseMethod::b1_ratio);
-  EXPECT_EQ(identify_noise(phase, DataType::angle, Deviation::oadev, 125, 751, {}).method,
-            NoiseMethod::b1_ratio);  // 8 averages
-  const auto carried = identify_noise(phase, DataType::angle, Deviation::oadev, 126, 749, -1);
-  EXPECT_EQ(carried.method, NoiseMethod::carried);
-  EXPECT_EQ(carried.alpha, -1);
-  EXPECT_EQ(identify_noise(phase, DataType::angle, Deviation::oadev, 126, 749, {}).method,
-            NoiseMethod::white_fm_default);
-  // The non-overlapping estimators need 10 averages for B1.
-  EXPECT_EQ(identify_noise(phase, DataType::angle, Deviation::adev, 100, 9, {}).method, NoiseMethod::b1_ratio);
-  EXPECT_EQ(identify_noise(phase, DataType::angle, Deviation::adev, 101, 8, 1).method, NoiseMethod::carried);
+  for (const NoiseIdRule rule : {NoiseIdRule::stable32, NoiseIdRule::monotone}) {
+    SCOPED_TRACE(to_string(rule));
+    auto method = [&](Deviation deviation, long m, long terms, std::optional<int> previous) {
+      return identify_noise(phase, DataType::angle, deviation, m, terms, previous, rule).method;
+    };
+    EXPECT_EQ(method(Deviation::oadev, 33, 934, {}), NoiseMethod::lag1_autocorrelation);  // 30 averages
+    EXPECT_EQ(method(Deviation::oadev, 34, 932, {}), NoiseMethod::b1_ratio);
+    EXPECT_EQ(method(Deviation::oadev, 125, 751, {}), NoiseMethod::b1_ratio);  // 8 averages
+    const auto carried = identify_noise(phase, DataType::angle, Deviation::oadev, 126, 749, -1, rule);
+    EXPECT_EQ(carried.method, NoiseMethod::carried);
+    EXPECT_EQ(carried.alpha, -1);
+    EXPECT_EQ(method(Deviation::oadev, 126, 749, {}), NoiseMethod::white_fm_default);
+    // The non-overlapping estimators need 10 averages for B1.
+    EXPECT_EQ(method(Deviation::adev, 100, 9, {}), NoiseMethod::b1_ratio);
+    EXPECT_EQ(method(Deviation::adev, 101, 8, 1), NoiseMethod::carried);
+  }
+}
+
+// Rate data y = white + random walk, N = 2^16, OADEV at octave factors and at 10 averages.
+struct CoverageCase {
+  const char* name;
+  double white, walk;  // per-sample sigma of the white part and of the walk's steps
+};
+
+std::vector<double> white_plus_walk(const CoverageCase& c, std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<double> y(n);
+  double walk = 0.0;
+  for (auto& v : y) {
+    walk += c.walk * g(rng);
+    v = c.white * g(rng) + walk;
+  }
+  return y;
+}
+
+// Exact OADEV expectation of that sampled process: white sigma^2 / m; a walk of unit steps (2 m^2 + 1) / (6 m).
+double true_oadev(const CoverageCase& c, double m) {
+  return std::sqrt(c.white * c.white / m + c.walk * c.walk * (2.0 * m * m + 1.0) / (6.0 * m));
+}
+
+// Calibration of the bounds where they are least reliable, 31, 15 and 10 averages (lag-1 at its minimum and
+// the B1 range): over 150 seeds the 68.3 % interval must hold the true deviation 68.3 % of the time, within three
+// binomial standard errors (3.8 % each). Stable32's rule is recorded beside it: at these averages it reads white FM
+// as phase noise and random walk as flicker or white FM.
+TEST(Confidence, MonotoneRuleBoundsCoverTheTrueDeviation) {
+  const CoverageCase cases[] = {{"white FM", 1.0, 0.0},
+                                {"random-walk FM", 0.0, 1.0},
+                                {"white to random walk at m = 2^11", 1.0, std::sqrt(3.0) / 2048.0}};
+  const std::size_t n = std::size_t{1} << 16;
+  std::vector<long> factors;
+  for (long m = 1; m <= 4096; m *= 2) factors.push_back(m);
+  factors.push_back(6553);  // 10 averages
+  const std::size_t checked[] = {11, 12, 13};  // m = 2048, 4096, 6553: 31, 15, 10 averages
+  const int seeds = 150;
+  const double nominal = 0.683, band = 3.0 * std::sqrt(nominal * (1.0 - nominal) / seeds);
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    for (const NoiseIdRule rule : {NoiseIdRule::monotone, NoiseIdRule::stable32}) {
+      int covered[3] = {0, 0, 0};
+      for (int seed = 0; seed < seeds; ++seed) {
+        const auto y = white_plus_walk(c, n, 5000 + static_cast<std::uint64_t>(seed));
+        const AllanCurve curve = compute(y, 1.0, DataType::rate, Deviation::oadev, factors, {nominal, true, rule});
+        ASSERT_EQ(curve.points.size(), factors.size());
+        for (int k = 0; k < 3; ++k) {
+          const AllanPoint& p = curve.points[checked[k]];
+          const double truth = true_oadev(c, static_cast<double>(p.m));
+          covered[k] += p.lo <= truth && truth <= p.hi;
+        }
+        if (rule == NoiseIdRule::monotone) {
+          for (std::size_t i = 1; i < curve.points.size(); ++i) {
+            if (static_cast<long>(n) / curve.points[i].m >= monotone_below_averages) continue;
+            ASSERT_LE(curve.points[i].alpha, curve.points[i - 1].alpha) << "m = " << curve.points[i].m;
+          }
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        const double coverage = static_cast<double>(covered[k]) / seeds;
+        RecordProperty(std::string(c.name) + " " + to_string(rule) + " m=" + std::to_string(factors[checked[k]]),
+                       std::to_string(coverage));
+        if (rule == NoiseIdRule::monotone) {
+          EXPECT_NEAR(coverage, nominal, band) << "m = " << factors[checked[k]];
+        }
+      }
+    }
+  }
+}
+
+// A sensor's low-pass filter correlates neighbouring samples: white rate noise through a 4-sample moving average
+// reads as random walk at the first taus, then as white FM. With many averages left the monotone rule lets alpha
+// rise back, as Stable32's does.
+TEST(Confidence, MonotoneRuleLetsAlphaRiseWhereManyAveragesRemain) {
+  const auto w = white(1 << 16, 24);
+  std::vector<double> filtered(w.size() - 3);
+  for (std::size_t k = 0; k < filtered.size(); ++k) filtered[k] = (w[k] + w[k + 1] + w[k + 2] + w[k + 3]) / 4.0;
+  const std::vector<long> factors{1, 2, 4, 8, 16, 32, 64, 128};
+  for (const NoiseIdRule rule : {NoiseIdRule::monotone, NoiseIdRule::stable32}) {
+    SCOPED_TRACE(to_string(rule));
+    const AllanCurve curve = compute(filtered, 1.0, DataType::rate, Deviation::oadev, factors, {0.683, true, rule});
+    EXPECT_LT(curve.points.front().alpha, 0);
+    EXPECT_EQ(curve.points[6].alpha, 0);  // m = 64: 1024 averages of white FM
+    EXPECT_EQ(curve.points[7].alpha, 0);
+  }
 }
 
 }  // namespace

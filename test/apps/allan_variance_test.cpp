@@ -71,7 +71,7 @@ TEST(AllanVarianceCommand, MatchesEveryStable32OctaveTableOfPhaseDat) {
   test::TempDir dir;
   const auto r = test::run_command(allan_variance() + " " + quote(folder / "PHASE.DAT") +
                                    " --rate 1 --data-type angle --deviation adev,oadev,mdev,hdev,ohdev,tdev,totdev"
-                                   " --taus octave --format json -o " + quote(dir / "out.json"));
+                                   " --taus octave --noise-id stable32 --format json -o " + quote(dir / "out.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json document = json::parse(imutk::read_file(dir / "out.json"));
   EXPECT_EQ(document["input"]["samples"], 1001);
@@ -113,7 +113,7 @@ TEST(AllanVarianceCommand, MatchesEveryStable32OctaveTableOfPhaseDat) {
 TEST(AllanVarianceCommand, MatchesStable32AllTauTablesThroughCsv) {
   IMUTK_REQUIRE_SHARED(folder, "reference/stable32/phasedat");
   const auto r = test::run_command(allan_variance() + " " + quote(folder / "PHASE.DAT") +
-                                   " --rate 1 --data-type angle --deviation adev,oadev,mdev --taus all --format csv");
+                                   " --rate 1 --data-type angle --deviation adev,oadev,mdev --taus all --noise-id stable32 --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream lines(r.out);
   std::string line;

@@ -1,5 +1,6 @@
 #pragma once
-// Confidence intervals of the Allan family, as Stable32 computes them:
+// Confidence intervals of the Allan family, as Stable32 computes them (NoiseIdRule::stable32) or with alpha kept
+// from rising with tau (NoiseIdRule::monotone, deviation.hpp):
 //  - power-law noise identification at each tau: lag-1 autocorrelation (W. J. Riley and C. A. Greenhall,
 //    "Power law noise identification using the lag 1 autocorrelation", 18th EFTF, 2004) where enough averages
 //    remain, the B1 bias ratio (Barnes 1969; D. A. Howe 2000) with the R(n) = Mod var / Allan var ratio for the
@@ -65,6 +66,11 @@ struct NoiseIdentification {
 inline constexpr long lag1_min_averages = 30;
 inline constexpr long b1_min_averages_non_overlapping = 10;
 inline constexpr long b1_min_averages = 8;
+// NoiseIdRule::monotone keeps alpha from rising with tau below this many averages. The lag-1 estimate r1 has a
+// standard error of about 1/sqrt(averages); a misread needs an error of about 0.25 in delta = r1 / (1 + r1), which
+// at 100 averages is a 2.5 sigma event (~1 %), at 31 about 1 sigma. Above it the data speak: a sensor's low-pass
+// filter makes alpha rise legitimately at short taus (correlated samples read as random walk, then white FM).
+inline constexpr long monotone_below_averages = 100;
 
 // Lag-1 autocorrelation identification (Riley and Greenhall 2004) on the series at factor m (phase data: every
 // m-th phase sample, quadratic fit removed; rate data: non-overlapping m-averages, linear fit removed),
@@ -73,16 +79,21 @@ inline constexpr long b1_min_averages = 8;
 [[nodiscard]] NoiseIdentification lag1_noise_id(std::span<const double> phase, long m, DataType type, int d_max);
 
 // B1-ratio identification at factor m: B1 = sample variance / non-overlapping Allan variance of the averages
-// y_k = (x[(k+1)m] - x[km]) / tau, compared with its expectation B1(n, mu) at n = `terms`, the estimator's term
-// count (as Stable32 does: for the overlapping estimators n is far above the number of averages). When B1 points at
-// phase noise, R(n) = Mod var / Allan var (overlapping, computed here) separates white (+2) from flicker (+1) PM.
-// Candidates alpha from +2 down to min_alpha.
-[[nodiscard]] NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long terms, int min_alpha);
+// y_k = (x[(k+1)m] - x[km]) / tau, compared with its expectation B1(n, mu) at n = `n` (Stable32 takes the
+// estimator's term count, far above the number of averages for the overlapping estimators; Barnes' statistic is
+// at the number of averages). When B1 points at phase noise, R(n) = Mod var / Allan var (overlapping, computed
+// here) separates white (+2) from flicker (+1) PM. Candidates alpha from max_alpha down to min_alpha.
+[[nodiscard]] NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long n, int min_alpha,
+                                              int max_alpha = 2);
+
 
 // The noise type identified for `deviation` at averaging factor m on N phase samples (`type`: the original data's
 // type), with the switch-over above; `terms` is the estimator's n at m and previous_alpha the alpha identified at the
 // previous tau of the same curve (none at the first). alpha is clamped to the range where the edf exists.
+// NoiseIdRule::monotone: B1 at the number of averages, and below monotone_below_averages no result (lag-1 or B1)
+// above previous_alpha.
 [[nodiscard]] NoiseIdentification identify_noise(std::span<const double> phase, DataType type, Deviation deviation,
-                                                 long m, long terms, std::optional<int> previous_alpha);
+                                                 long m, long terms, std::optional<int> previous_alpha,
+                                                 NoiseIdRule rule);
 
 }  // namespace imutk::allan

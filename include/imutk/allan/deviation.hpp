@@ -35,9 +35,27 @@ struct AllanCurve {
   std::vector<AllanPoint> points;  // ascending tau; averaging factors with too few terms are left out
 };
 
+// The noise identification rule (confidence.hpp).
+enum class NoiseIdRule {
+  // Stable32's: lag-1 from 30 averages, below that B1 at the estimator's term count, any alpha the estimator
+  // allows. Reproduces Stable32's tables, but at so few averages it cannot tell rate random walk in the overlapping
+  // deviations, and it can read phase noise (alpha +1) on white- or flicker-FM rate data, whose edf is many times
+  // too large: bounds too narrow.
+  stable32,
+  // B1 at the number of averages it is computed from, and where fewer than 100 averages remain no alpha (lag-1 or
+  // B1) above the previous tau's. The Allan variance of independent power-law noises is a sum of powers of tau,
+  // whose log-log slope can only grow with tau (a sum of exponentials is log-convex), so alpha can only fall as
+  // tau grows. This also stops the lag-1 method's misreads of white FM as phase noise at 30-60 averages (edf
+  // 10-50x too large).
+  monotone,
+};
+[[nodiscard]] std::string to_string(NoiseIdRule rule);
+[[nodiscard]] NoiseIdRule parse_noise_id_rule(const std::string& name);  // UsageError for an unknown name
+
 struct DeviationOptions {
   double confidence = 0.683;  // two-sided confidence level of [lo, hi]
   bool bounds = true;         // identify noise and compute edf and bounds (false: dev and n only)
+  NoiseIdRule noise_id = NoiseIdRule::monotone;
 };
 
 // Computes one deviation at the given averaging factors (see taus.hpp to build them).
