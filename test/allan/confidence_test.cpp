@@ -13,6 +13,7 @@
 #include "imutk/allan/estimators.hpp"
 #include "imutk/allan/phase.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/synth/flicker.hpp"
 #include "reference_data.hpp"
 #include "shared_data.hpp"
 
@@ -236,6 +237,50 @@ TEST(Confidence, MonotoneRuleBoundsCoverTheTrueDeviation) {
         }
       }
     }
+  }
+}
+
+// Flicker FM (bias instability), whose exact Allan variance the sum-of-Markov generator does not give: the truth
+// is the mean Allan variance of 300 other logs (standard error about 1 % in deviation). The lag-1 method reads
+// flicker FM between -1 and -2 at these averages, and the monotone rule keeps the lower reading, so its bounds err
+// wide (measured: 0.83, 0.72, 0.69 at 31, 15, 10 averages; Stable32's rule 0.77, 0.64, 0.60). Asserted: not too
+// narrow, and not so wide that they say nothing (below 0.95).
+TEST(Confidence, MonotoneRuleBoundsOnFlickerFmAreNotTooNarrow) {
+  const std::size_t n = std::size_t{1} << 16;
+  std::vector<long> factors;
+  for (long m = 1; m <= 4096; m *= 2) factors.push_back(m);
+  factors.push_back(6553);
+  const synth::FlickerBand band = synth::default_flicker_band(1.0, n);
+  auto flicker_log = [&](std::uint64_t seed) {
+    std::vector<double> y(n, 0.0);
+    synth::add_flicker(y, 1.0, 1.0, seed, band);
+    return y;
+  };
+  std::vector<double> truth(factors.size(), 0.0);
+  const int truth_logs = 300;
+  for (int s = 0; s < truth_logs; ++s) {
+    const AllanCurve c = compute(flicker_log(100000 + static_cast<std::uint64_t>(s)), 1.0, DataType::rate,
+                                 Deviation::oadev, factors, {0.683, false, NoiseIdRule::monotone});
+    for (std::size_t i = 0; i < factors.size(); ++i) truth[i] += c.points[i].dev * c.points[i].dev / truth_logs;
+  }
+  const std::size_t checked[] = {11, 12, 13};  // 31, 15, 10 averages
+  const int seeds = 150;
+  const double nominal = 0.683, band_width = 3.0 * std::sqrt(nominal * (1.0 - nominal) / seeds);
+  int covered[3] = {0, 0, 0};
+  for (int seed = 0; seed < seeds; ++seed) {
+    const AllanCurve curve = compute(flicker_log(5000 + static_cast<std::uint64_t>(seed)), 1.0, DataType::rate,
+                                     Deviation::oadev, factors, {nominal, true, NoiseIdRule::monotone});
+    for (int k = 0; k < 3; ++k) {
+      const AllanPoint& p = curve.points[checked[k]];
+      const double t = std::sqrt(truth[checked[k]]);
+      covered[k] += p.lo <= t && t <= p.hi;
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    const double coverage = static_cast<double>(covered[k]) / seeds;
+    RecordProperty("flicker FM monotone m=" + std::to_string(factors[checked[k]]), std::to_string(coverage));
+    EXPECT_GE(coverage, nominal - band_width) << "m = " << factors[checked[k]];
+    EXPECT_LT(coverage, 0.95) << "m = " << factors[checked[k]];
   }
 }
 
