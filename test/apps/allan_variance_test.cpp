@@ -219,6 +219,7 @@ TEST(AllanVarianceCommand, BadInputsGiveOneLineErrorsExitCodesAndNoOutputFile) {
       {"LOG --deviation oadev,foo", 2, "unknown deviation 'foo'"},
       {"LOG --data-type phase", 2, "phase"},
       {"LOG --format xml", 2, "xml"},
+      {"LOG --noise-id stable33", 2, "stable33"},
       {"LOG --time-unit hours", 2, "hours"},
       {"LOG --scale abc", 2, "abc"},
       {"LOG --scale gx=0", 2, "gx=0"},
