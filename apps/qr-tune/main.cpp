@@ -22,6 +22,7 @@
 #include "imutk/io/writer.hpp"
 #include "imutk/kalman/consistency.hpp"
 #include "imutk/kalman/replay.hpp"
+#include "imutk/kalman/replay_figure.hpp"
 #include "imutk/kalman/search.hpp"
 #include "imutk/kalman/tilt.hpp"
 #include "imutk/kalman/tuning_io.hpp"
@@ -212,54 +213,6 @@ json error_json(const kalman::AngleError& e) {
   return {{"rms", e.rms}, {"mean", e.mean}, {"std", e.std}, {"max_abs", e.max_abs}, {"samples", e.samples}};
 }
 
-// Every stride-th sample, so that a long replay gives a figure of a few thousand points per series.
-std::vector<double> thin(const std::vector<double>& values, std::size_t stride) {
-  std::vector<double> out;
-  out.reserve(values.size() / stride + 1);
-  for (std::size_t i = 0; i < values.size(); i += stride) out.push_back(values[i]);
-  return out;
-}
-
-void save_plot(const std::string& path, const std::vector<double>& full_time, const kalman::ReplayResult& full,
-               const std::vector<double>* full_truth) {
-  constexpr std::size_t max_points = 4000;
-  const std::size_t stride = (full_time.size() + max_points - 1) / max_points;
-  const std::vector<double> time = thin(full_time, stride);
-  kalman::ReplayResult run;
-  run.filtered = thin(full.filtered, stride);
-  run.accel_only = thin(full.accel_only, stride);
-  run.gyro_only = thin(full.gyro_only, stride);
-  run.bias = thin(full.bias, stride);
-  std::vector<double> truth_points;
-  if (full_truth) truth_points = thin(*full_truth, stride);
-  const std::vector<double>* truth = full_truth ? &truth_points : nullptr;
-  imutk::figure::Panel angles;
-  angles.title = "Tilt angle: accelerometer only, gyro only and Kalman filter";
-  angles.x_label = "time [s]";
-  angles.y_label = "angle [deg]";
-  angles.series.push_back({"accelerometer", time, run.accel_only, {}, {}, imutk::figure::Style::dotted, -1});
-  angles.series.push_back({"gyro (integrated)", time, run.gyro_only, {}, {}, imutk::figure::Style::dashed, -1});
-  angles.series.push_back({"Kalman", time, run.filtered, {}, {}, imutk::figure::Style::line, -1});
-  imutk::figure::Figure figure;
-  if (truth) angles.series.push_back({"truth", time, *truth, {}, {}, imutk::figure::Style::line, -1});
-  figure.panels.push_back(angles);
-  imutk::figure::Panel lower;
-  lower.x_label = "time [s]";
-  if (truth) {
-    lower.title = "Kalman angle error";
-    lower.y_label = "error [deg]";
-    std::vector<double> error(time.size());
-    for (std::size_t i = 0; i < time.size(); ++i) error[i] = run.filtered[i] - (*truth)[i];
-    lower.series.push_back({"Kalman - truth", time, error, {}, {}, imutk::figure::Style::line, -1});
-  } else {
-    lower.title = "Gyro bias estimate";
-    lower.y_label = "bias [deg/s]";
-    lower.series.push_back({"bias", time, run.bias, {}, {}, imutk::figure::Style::line, -1});
-  }
-  figure.panels.push_back(lower);
-  imutk::figure::save(figure, path);
-}
-
 void run_replay(const Options& o) {
   if (o.gyro_column.empty()) throw imutk::UsageError("--replay needs --gyro COL");
   if (o.accel_columns.empty() == o.angle_column.empty())
@@ -384,7 +337,7 @@ void run_replay(const Options& o) {
     table << "wrote " << csv << "\n";
   }
   if (plot != "none") {
-    save_plot(plot, out.time_s, run, truth);
+    imutk::figure::save(kalman::replay_figure(out.time_s, run, truth), plot);
     document["plot"] = plot;
     table << "wrote " << plot << "\n";
   }
