@@ -67,7 +67,8 @@ void append_block(std::string& out, const Block& block, const ProgressCallback& 
   } else if (const auto* block_figure = std::get_if<FigureBlock>(&block)) {
     report_progress(progress, static_cast<double>(figure) / static_cast<double>(figures),
                     "figure " + block_figure->file_stem);
-    put(out, "<figure id=\"", html_escape(block_figure->file_stem), "\">\n");
+    // "figure-": a section may be named like its figure (both "balance-prediction"); ids must stay unique.
+    put(out, "<figure id=\"figure-", html_escape(block_figure->file_stem), "\">\n");
     out += inline_svg(figure::render(block_figure->figure, figure::Format::svg), "fig-" + block_figure->file_stem);
     put(out, "\n<figcaption>", html_escape(block_figure->caption), "</figcaption>\n</figure>\n");
     ++figure;

@@ -1,9 +1,9 @@
 imutk_add_test(report_test SOURCES report_test.cpp DEPENDS imutk::report)
 
-# The HTML report in a real browser: generate the demo report, then check it in headless Chromium
-# (scripts/check_report_browser.sh exits 77, a skip, when Chromium is absent outside CI).
+# The HTML report in a real browser: generate the demo report with its balance prediction, then check it in
+# headless Chromium (scripts/check_report_browser.sh exits 77, a skip, when Chromium is absent outside CI).
 add_test(NAME report_browser_generate
-         COMMAND placement-compare --demo -q -o ${PROJECT_BINARY_DIR}/report-browser-check
+         COMMAND placement-compare --demo --simulate -q -o ${PROJECT_BINARY_DIR}/report-browser-check
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_browser_generate PROPERTIES FIXTURES_SETUP report_browser)
 add_test(NAME report_browser_check

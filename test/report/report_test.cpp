@@ -39,6 +39,22 @@ TEST(Document, SectionsInsertBeforeProvenanceByDefault) {
   EXPECT_EQ(d.find("nope"), nullptr);
 }
 
+// placement-compare --simulate names its section and its figure alike; the HTML ids must not collide.
+TEST(Html, SectionAndFigureOfTheSameNameKeepUniqueIds) {
+  Document d = small_document();
+  figure::Panel panel;
+  panel.series.push_back({"s", {0.0, 1.0}, {1.0, 2.0}, {}, {}, figure::Style::line, -1});
+  figure::Figure f;
+  f.panels.push_back(panel);
+  d.insert_section({"prediction", "Prediction", {FigureBlock{"prediction", "caption", f}}});
+  const std::string html = render_html(d);
+  std::size_t count = 0;
+  for (auto at = html.find("id=\"prediction\""); at != std::string::npos; at = html.find("id=\"prediction\"", at + 1))
+    ++count;
+  EXPECT_EQ(count, 1u);
+  EXPECT_NE(html.find("<figure id=\"figure-prediction\">"), std::string::npos);
+}
+
 TEST(Html, EscapesTextAndMarksMismatches) {
   const std::string html = render_html(small_document());
   EXPECT_NE(html.find("<title>T &lt;1&gt;</title>"), std::string::npos);

@@ -35,7 +35,7 @@ struct Table {
 };
 
 struct FigureBlock {
-  std::string file_stem;  // Markdown writes figures/<file_stem>.svg; also the HTML element id
+  std::string file_stem;  // Markdown writes figures/<file_stem>.svg; the HTML element id is figure-<file_stem>
   std::string caption;
   figure::Figure figure;
 };
