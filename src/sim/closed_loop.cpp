@@ -108,7 +108,10 @@ RunResult run(const Plant& plant, const ControllerSpec& spec, const SensorNoise&
     for (;;) {
       const double ts = sensor_index * Ts;
       const bool sample_due = ts <= t1 + 1e-12 * t1;
-      const double target = sample_due ? std::min(ts, t1) : t1;
+      // A sample within rounding of the control instant (3 kHz sensors, 1 kHz loop) is taken at the instant
+      // itself, so that the interval always ends at CVODE's stop time.
+      const bool at_instant = ts >= t1 - 1e-12 * t1;
+      const double target = sample_due && !at_instant ? ts : t1;
       const AdvanceResult r = integrator.advance(target);
       x = integrator.state();
       if (r.event == PlantEvent::lie_down) {
@@ -128,7 +131,7 @@ RunResult run(const Plant& plant, const ControllerSpec& spec, const SensorNoise&
       if (sample_due) {
         take_sample(x, ts);
         ++sensor_index;
-        if (ts >= t1 - 1e-12 * t1) break;
+        if (at_instant) break;
       } else {
         break;
       }

@@ -262,6 +262,12 @@ void PlantIntegrator::hold(const DriveInput& input, double t_stop) {
   // CVODE may have stepped past an output time short of the stop time; a new drive from there would rewrite
   // what it already integrated.
   if (!m.at_stop) throw UsageError("PlantIntegrator::hold away from the stop time");
+  // Opening or closing the bridge changes the winding equation itself (the back-emf term), which the drive
+  // response does not absorb: a jump in u' that needs a restart.
+  if (input.enabled != m.input.enabled) {
+    restart(m.t, m.x, input, t_stop);
+    return;
+  }
   m.input = input;
   m.response.hold(m.t, m.target_current(input));  // d(t) continuous, so CVODE's y is untouched
   m.t_stop = t_stop;

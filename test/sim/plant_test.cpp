@@ -184,12 +184,12 @@ struct HeldSequence {
 };
 
 HeldSequence integrate_held_sequence(const Plant& plant, const SolverOptions& options, State x0,
-                                     const std::vector<double>& voltages, double period, bool restart_each,
+                                     const std::vector<DriveInput>& drives, double period, bool restart_each,
                                      int rk4_steps_per_interval) {
   PlantIntegrator integrator(plant, options);
   HeldSequence out{x0, x0, {}};
-  for (std::size_t k = 0; k < voltages.size(); ++k) {
-    const DriveInput in{voltages[k], true};
+  for (std::size_t k = 0; k < drives.size(); ++k) {
+    const DriveInput& in = drives[k];
     const double t0 = static_cast<double>(k) * period, t1 = static_cast<double>(k + 1) * period;
     if (k == 0 || restart_each) {
       integrator.restart(t0, out.x_cvode, in, t1);
@@ -212,8 +212,8 @@ TEST(Plant, CvodeAgreesWithFineStepRungeKutta) {
   SolverOptions tight;
   tight.relative_tolerance = 1e-11;
   tight.absolute_tolerance_scale = 1e-4;
-  std::vector<double> voltages;
-  for (int k = 0; k < 20; ++k) voltages.push_back(3.0 * std::sin(0.7 * k));
+  std::vector<DriveInput> voltages;
+  for (int k = 0; k < 20; ++k) voltages.push_back({3.0 * std::sin(0.7 * k), true});
   const double scale[4] = {1.0, 1.0, 100.0, 1.0};  // rad, rad/s, rad/s (wheel spins fast), A
   for (const bool restart_each : {false, true}) {
     SCOPED_TRACE(restart_each ? "restart at every interval" : "held on across intervals");
@@ -228,14 +228,41 @@ TEST(Plant, CvodeAgreesWithFineStepRungeKutta) {
   }
 }
 
+TEST(Plant, HeldPathThroughTheBridgeOpeningAndClosingMatchesRungeKutta) {
+  // The driver cuts the bridge and re-enables it: the winding equation loses and regains its back-emf term, which
+  // hold() handles by a restart. Rigid gear and with backlash (rotor and wheel apart), tight tolerances.
+  PlantParameters rigid;
+  rigid.driver.shutdown_current = 0.0;  // the cuts are scripted here, not tripped
+  PlantParameters backlash = rigid;
+  backlash.gear.backlash = 0.02;
+  SolverOptions tight;
+  tight.relative_tolerance = 1e-11;
+  tight.absolute_tolerance_scale = 1e-4;
+  tight.max_steps = 1000000;
+  std::vector<DriveInput> drives;
+  for (int k = 0; k < 30; ++k) drives.push_back({4.0 * std::sin(0.9 * k), !(k >= 8 && k < 14) && k != 21});
+  for (const PlantParameters& p : {rigid, backlash}) {
+    const Plant plant(p);
+    SCOPED_TRACE(plant.has_backlash() ? "backlash" : "rigid");
+    State x0 = plant.initial_state(0.03, 0.1);
+    x0[kWheelSpeed] = 20.0;
+    if (plant.has_backlash()) x0[kRotorSpeed] = 20.0 * p.gear.ratio;
+    const HeldSequence s = integrate_held_sequence(plant, tight, x0, drives, 0.002, false, 400);
+    for (int i = 0; i < plant.size(); ++i) {
+      EXPECT_NEAR(s.x_cvode[i], s.x_rk4[i], 1e-6 * (1.0 + std::abs(s.x_rk4[i]))) << "state " << i;
+    }
+    EXPECT_EQ(s.statistics.restarts, 5);  // the start and four changes of the bridge
+  }
+}
+
 TEST(Plant, ClosedLoopOptionsTrackRungeKuttaWithFewerStepsThanRestarts) {
   // 100 intervals of 1 ms with PWM-quantised voltages jumping by up to +-2.4 V (harsher than the 1 kHz LQR's
   // drive, which mostly moves by one 0.24 V quantum).
   const Plant plant{PlantParameters{}};
   std::mt19937_64 rng(3);
   std::uniform_int_distribution<int> quanta(-10, 10);
-  std::vector<double> voltages;
-  for (int k = 0; k < 100; ++k) voltages.push_back(0.24 * quanta(rng));
+  std::vector<DriveInput> voltages;
+  for (int k = 0; k < 100; ++k) voltages.push_back({0.24 * quanta(rng), true});
   const SolverOptions loose = closed_loop_solver_options();
   long steps[2] = {0, 0};
   for (const bool restart_each : {false, true}) {

@@ -12,10 +12,11 @@
 // the mechanical rows. Then
 //   y' = f(y + d(t)) - d'(t):  u' = (-R u - ke w) / L has no v;  the accelerations see b (u + g) instead of b i,
 // so the voltage jumps are absorbed exactly, and what is left of the transient in the right-hand side is smaller
-// by L / (R T). The right-hand side stays continuous across control instants: CVODE is only stopped there (stop
-// time) and goes on with the new drive, about one step per interval. The change of variables is exact for any
-// plant; the state handed in and out is always the physical one. A restart (CVodeReInit) is left for jumps of
-// the state itself (the first start, the driver cutting the current).
+// by L / (R T). The right-hand side stays continuous across a voltage change: CVODE is only stopped at control
+// instants (stop time) and goes on with the new drive, about one step per interval. The change of variables is
+// exact for any plant; the state handed in and out is always the physical one. A restart (CVodeReInit) is left
+// for jumps of the state itself (the first start, the driver cutting the current) and for the bridge opening or
+// closing, which changes the winding equation (its back-emf term) rather than the voltage.
 #include <memory>
 #include <string>
 
@@ -34,8 +35,8 @@ struct SolverOptions {
   long max_steps = 100000;  // per advance() call
   int max_order = 5;  // highest BDF order (CVODE allows 1..5)
   // The lag T of the drive response subtracted from the mechanical states, in winding time constants L / R
-  // (50: 14 ms for the thesis motor). Steps of a 10 s, 1 kHz LQR run: 23.3 k at 10, 11.9 k at 20, 10.0 k at 50 and
-  // above, one per control interval, the floor the stops set.
+  // (50: 14 ms for the thesis motor). Steps of a 10 s, 1 kHz LQR run with closed_loop_solver_options: 25.6 k at
+  // 10, 15.4 k at 20, 10.0 k at 50 and above, one per control interval, the floor the stops set.
   double drive_lag_factor = 50.0;
   // First step after a restart as a fraction of the interval to the stop time; 0: CVODE estimates it.
   double initial_step_fraction = 0.0;
@@ -75,7 +76,8 @@ class PlantIntegrator {
 
   // (Re)starts at time t from state x with `input` held; CVODE will not step past t_stop.
   void restart(double t, const State& x, const DriveInput& input, double t_stop);
-  // Holds `input` from the current time (a stop time just reached) on, until t_stop; no re-initialisation.
+  // Holds `input` from the current time (a stop time just reached) on, until t_stop; no re-initialisation unless
+  // input.enabled changes.
   void hold(const DriveInput& input, double t_stop);
   // Integrates to t_out (<= t_stop), or to an earlier lie-down / over-current event (located by root finding).
   AdvanceResult advance(double t_out);

@@ -32,7 +32,7 @@ using Jacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxSt
 // What the driver does to the motor terminals during an interval.
 struct DriveInput {
   double voltage = 0.0;   // applied terminal voltage, V (already saturated and quantised)
-  bool enabled = true;    // false: bridge off, the winding is open and the current is held at zero
+  bool enabled = true;    // false: bridge off; the winding current decays through R and L (no drive, no back-emf)
 };
 
 // Linear model at upright with zero wheel speed and current: x' = A x + B v (rigid 4-state layout).

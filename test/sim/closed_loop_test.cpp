@@ -1,0 +1,59 @@
+// One closed-loop run: sensor rates that are not whole multiples of the loop rate, and the driver re-enabling
+// after an over-current trip, both through the held-on CVODE path.
+#include "imutk/sim/closed_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include "imutk/sim/loop_analysis.hpp"
+#include "imutk/sim/monte_carlo.hpp"
+
+namespace imutk::sim {
+namespace {
+
+TEST(ClosedLoop, SensorRatesThatDoNotDivideTheLoopPeriodExactly) {
+  // 1/3000 s steps land a few ulps short of the 1 ms control instants; the interval must still end at CVODE's
+  // stop time.
+  const Plant plant{PlantParameters{}};
+  struct Case {
+    double loop_hz, sensor_hz;
+  };
+  for (const Case c : {Case{1000.0, 3000.0}, Case{1000.0, 1500.0}, Case{50.0, 3000.0}, Case{250.0, 750.0},
+                       Case{1000.0, 333.0}}) {
+    SCOPED_TRACE(std::to_string(c.loop_hz) + " Hz loop, " + std::to_string(c.sensor_hz) + " Hz sensors");
+    const ControllerSpec controller = c.loop_hz >= 250.0 ? lqr_controller(plant, c.loop_hz) : thesis_controller();
+    SensorNoise sensors = thesis_table_4_1_scenarios()[4].sensors;
+    sensors.rate_hz = c.sensor_hz;
+    RunOptions o;
+    o.duration = 1.0;
+    o.initial_angle = 0.01;
+    RunResult r;
+    ASSERT_NO_THROW(r = simulate_run(plant, controller, sensors, o));
+    EXPECT_GT(r.time_to_fall, 0.5);
+    EXPECT_EQ(r.solver.restarts, 1);
+  }
+}
+
+TEST(ClosedLoop, DriverReEnablesAfterATripThroughARestart) {
+  // A PD law that trips the 5 A shutdown, with the bridge re-enabled 20 ms later: opening and closing the bridge
+  // changes the winding equation, so each is a CVODE restart; at tight tolerances a held-on path fails there.
+  PlantParameters p;
+  p.driver.shutdown_recovery = 0.02;
+  const Plant plant(p);
+  const ControllerSpec pid = tune_pid(plant, 1000.0, kalman::FilterConstants<double>{});
+  SolverOptions tight;
+  tight.max_steps = 1000000;
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    RunOptions o;
+    o.duration = 2.0;
+    o.initial_angle = 0.02;
+    o.seed = seed;
+    o.solver = tight;
+    RunResult r;
+    ASSERT_NO_THROW(r = simulate_run(plant, pid, thesis_table_4_1_scenarios()[4].sensors, o)) << "seed " << seed;
+    EXPECT_TRUE(r.shutdown) << "seed " << seed;
+    EXPECT_GE(r.solver.restarts, 3) << "seed " << seed;  // start, trip, re-enable
+  }
+}
+
+}  // namespace
+}  // namespace imutk::sim
