@@ -450,11 +450,10 @@ NoiseIdentification lag1_noise_id(std::span<const double> phase, long m, DataTyp
   return lag1_series(Series<false>{phase.data(), stride}, count, d_max);
 }
 
-NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long terms, int min_alpha, int max_alpha) {
+NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long n, int min_alpha) {
   const std::size_t stride = static_cast<std::size_t>(m);
   const std::size_t count = (phase.size() - 1) / stride;
-  if (count < 2 || terms < 2) throw InputError("B1 noise identification needs at least two averages");
-  if (max_alpha < min_alpha || max_alpha > 2) throw UsageError("B1 noise identification: bad alpha range");
+  if (count < 2 || n < 2) throw InputError("B1 noise identification needs at least two averages");
   // Both variances are of the phase differences over m samples; the common 1/tau^2 cancels in the ratio.
   double mean = 0.0;
   for (std::size_t k = 0; k < count; ++k) mean += phase[(k + 1) * stride] - phase[k * stride];
@@ -472,26 +471,26 @@ NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long term
   const double b1 = (squares / (c - 1.0)) / (allan / (2.0 * (c - 1.0)));
 
   // Expected B1(n, mu) = n (1 - n^mu) / (2 (n - 1) (1 - 2^mu)) for the Allan-variance tau exponent mu (Barnes).
-  const double n = static_cast<double>(terms);
-  auto expected = [n](int mu) {
+  const double nd = static_cast<double>(n);
+  auto expected = [nd](int mu) {
     switch (mu) {
       case -1: return 1.0;
-      case 0: return n * std::log(n) / (2.0 * (n - 1.0) * std::log(2.0));
-      case 1: return n / 2.0;
-      case 2: return n * (n + 1.0) / 6.0;
+      case 0: return nd * std::log(nd) / (2.0 * (nd - 1.0) * std::log(2.0));
+      case 1: return nd / 2.0;
+      case 2: return nd * (nd + 1.0) / 6.0;
       default: break;
     }
-    return n * (1.0 - std::pow(n, mu)) / (2.0 * (n - 1.0) * (1.0 - std::pow(2.0, mu)));
+    return nd * (1.0 - std::pow(nd, mu)) / (2.0 * (nd - 1.0) * (1.0 - std::pow(2.0, mu)));
   };
   // mu by alpha: +2, +1 -> -2; 0 -> -1; -1 -> 0; -2 -> 1; -3 -> 2; -4 -> 3. Nearest expectation, boundaries at the
   // geometric mean of neighbours.
   auto mu_of = [](int alpha) { return alpha >= 1 ? -2 : -alpha - 1; };
-  int best = std::min(max_alpha, 1);  // 1 stands for the phase-noise pair, mu = -2
-  for (int alpha = best - 1; alpha >= min_alpha; --alpha) {
+  int best = 1;  // stands for the phase-noise pair, mu = -2
+  for (int alpha = 0; alpha >= min_alpha; --alpha) {
     if (b1 > std::sqrt(expected(mu_of(alpha)) * expected(mu_of(alpha + 1)))) best = alpha;
     else break;
   }
-  if (best == 1 && max_alpha == 2) {
+  if (best == 1) {
     // R(n) = Mod var / Allan var: expected 1/m for white PM and, with f_h = 1/(2 tau0), for flicker PM
     // [3 ln(256/27) / (8 pi^2)] / [(1.038 + 3 ln(pi m)) / (4 pi^2)] (SP 1065, section 5.2.4).
     const double md = static_cast<double>(m);
@@ -508,7 +507,8 @@ NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long term
 }
 
 NoiseIdentification identify_noise(std::span<const double> phase, DataType type, Deviation deviation, long m,
-                                   long terms, std::optional<int> previous_alpha, NoiseIdRule rule) {
+                                   long terms, std::optional<int> previous_alpha, NoiseIdRule rule,
+                                   std::optional<int> reliable_alpha) {
   const EstimatorShape shape = estimator_shape(deviation);
   const long averages = static_cast<long>((phase.size() - 1) / static_cast<std::size_t>(m));
   const long b1_minimum = shape.overlapping ? b1_min_averages : b1_min_averages_non_overlapping;
@@ -516,18 +516,15 @@ NoiseIdentification identify_noise(std::span<const double> phase, DataType type,
   NoiseIdentification id;
   if (averages >= lag1_min_averages)
     id = lag1_noise_id(phase, m, type, shape.d);
-  else if (averages >= b1_minimum && rule == NoiseIdRule::stable32)
-    id = b1_noise_id(phase, m, terms, min_alpha);
   else if (averages >= b1_minimum)
-    id = b1_noise_id(phase, m, averages, min_alpha,
-                     previous_alpha ? std::clamp(*previous_alpha, min_alpha, 2) : 2);
+    id = b1_noise_id(phase, m, rule == NoiseIdRule::stable32 ? terms : averages, min_alpha);
   else if (previous_alpha)
     id = {*previous_alpha, NoiseMethod::carried, static_cast<double>(*previous_alpha)};
-  if (rule == NoiseIdRule::monotone && averages < monotone_below_averages && previous_alpha &&
-      id.alpha > *previous_alpha)
-    id.alpha = *previous_alpha;
+  if (rule == NoiseIdRule::monotone && averages < monotone_below_averages && reliable_alpha &&
+      id.alpha > *reliable_alpha)
+    id = {*reliable_alpha, NoiseMethod::carried, static_cast<double>(*reliable_alpha)};
   // The edf exists for alpha + 2d > 1 only; the lag-1 estimate can overshoot at the ends of the range.
-  id.alpha = std::clamp(id.alpha, 2 - 2 * shape.d, 2);
+  id.alpha = std::clamp(id.alpha, min_alpha, 2);
   return id;
 }
 

@@ -47,6 +47,7 @@ AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, Dat
     if (m < 1) throw UsageError("averaging factor must be at least 1, got " + std::to_string(m));
   const std::vector<Estimate> estimates = estimate(deviation, phase, averaging_factors, tau0);
   std::optional<int> previous_alpha;
+  std::optional<int> reliable_alpha;  // at the last factor with monotone_below_averages or more averages
   std::size_t done = 0;
   for (std::size_t j = 0; j < averaging_factors.size(); ++j) {
     const long m = averaging_factors[j];
@@ -58,14 +59,19 @@ AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, Dat
     point.n = estimate_m.n;
     point.dev = std::sqrt(estimate_m.variance);
     if (options.bounds) {
-      point.alpha = identify_noise(phase, type, deviation, m, point.n, previous_alpha, options.noise_id).alpha;
+      point.alpha =
+          identify_noise(phase, type, deviation, m, point.n, previous_alpha, options.noise_id, reliable_alpha).alpha;
       point.edf = equivalent_dof(deviation, point.alpha, m, phase.size());
       const Bounds bounds = chi_squared_bounds(point.dev, point.edf, options.confidence);
       point.lo = bounds.lo;
       point.hi = bounds.hi;
     }
     curve.points.push_back(point);
-    if (options.bounds) previous_alpha = point.alpha;
+    if (options.bounds) {
+      previous_alpha = point.alpha;
+      if (static_cast<long>((phase.size() - 1) / static_cast<std::size_t>(m)) >= monotone_below_averages)
+        reliable_alpha = point.alpha;
+    }
     report_progress(progress, static_cast<double>(++done) / static_cast<double>(averaging_factors.size()),
                     to_string(deviation));
   }

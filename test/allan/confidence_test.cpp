@@ -155,12 +155,12 @@ TEST(Confidence, SwitchOverFollowsTheNumberOfAverages) {
   for (const NoiseIdRule rule : {NoiseIdRule::stable32, NoiseIdRule::monotone}) {
     SCOPED_TRACE(to_string(rule));
     auto method = [&](Deviation deviation, long m, long terms, std::optional<int> previous) {
-      return identify_noise(phase, DataType::angle, deviation, m, terms, previous, rule).method;
+      return identify_noise(phase, DataType::angle, deviation, m, terms, previous, rule, {}).method;
     };
     EXPECT_EQ(method(Deviation::oadev, 33, 934, {}), NoiseMethod::lag1_autocorrelation);  // 30 averages
     EXPECT_EQ(method(Deviation::oadev, 34, 932, {}), NoiseMethod::b1_ratio);
     EXPECT_EQ(method(Deviation::oadev, 125, 751, {}), NoiseMethod::b1_ratio);  // 8 averages
-    const auto carried = identify_noise(phase, DataType::angle, Deviation::oadev, 126, 749, -1, rule);
+    const auto carried = identify_noise(phase, DataType::angle, Deviation::oadev, 126, 749, -1, rule, {});
     EXPECT_EQ(carried.method, NoiseMethod::carried);
     EXPECT_EQ(carried.alpha, -1);
     EXPECT_EQ(method(Deviation::oadev, 126, 749, {}), NoiseMethod::white_fm_default);
@@ -193,7 +193,7 @@ double true_oadev(const CoverageCase& c, double m) {
   return std::sqrt(c.white * c.white / m + c.walk * c.walk * (2.0 * m * m + 1.0) / (6.0 * m));
 }
 
-// Calibration of the bounds where they are least reliable, 31, 15 and 10 averages (lag-1 at its minimum and
+// Calibration of the bounds where they are least reliable, 32, 16 and 10 averages (lag-1 at its minimum and
 // the B1 range): over 150 seeds the 68.3 % interval must hold the true deviation 68.3 % of the time, within three
 // binomial standard errors (3.8 % each). Stable32's rule is recorded beside it: at these averages it reads white FM
 // as phase noise and random walk as flicker or white FM.
@@ -205,7 +205,7 @@ TEST(Confidence, MonotoneRuleBoundsCoverTheTrueDeviation) {
   std::vector<long> factors;
   for (long m = 1; m <= 4096; m *= 2) factors.push_back(m);
   factors.push_back(6553);  // 10 averages
-  const std::size_t checked[] = {11, 12, 13};  // m = 2048, 4096, 6553: 31, 15, 10 averages
+  const std::size_t checked[] = {11, 12, 13};  // m = 2048, 4096, 6553: 32, 16, 10 averages
   const int seeds = 150;
   const double nominal = 0.683, band = 3.0 * std::sqrt(nominal * (1.0 - nominal) / seeds);
   for (const auto& c : cases) {
@@ -222,9 +222,14 @@ TEST(Confidence, MonotoneRuleBoundsCoverTheTrueDeviation) {
           covered[k] += p.lo <= truth && truth <= p.hi;
         }
         if (rule == NoiseIdRule::monotone) {
-          for (std::size_t i = 1; i < curve.points.size(); ++i) {
-            if (static_cast<long>(n) / curve.points[i].m >= monotone_below_averages) continue;
-            ASSERT_LE(curve.points[i].alpha, curve.points[i - 1].alpha) << "m = " << curve.points[i].m;
+          std::optional<int> reliable;  // the alpha at the last tau with 100 or more averages
+          for (const AllanPoint& p : curve.points) {
+            if (static_cast<long>(n) / p.m >= monotone_below_averages) {
+              reliable = p.alpha;
+            } else {
+              ASSERT_TRUE(reliable.has_value());
+              ASSERT_LE(p.alpha, *reliable) << "m = " << p.m;
+            }
           }
         }
       }
@@ -242,9 +247,9 @@ TEST(Confidence, MonotoneRuleBoundsCoverTheTrueDeviation) {
 
 // Flicker FM (bias instability), whose exact Allan variance the sum-of-Markov generator does not give: the truth
 // is the mean Allan variance of 300 other logs (standard error about 1 % in deviation). The lag-1 method reads
-// flicker FM between -1 and -2 at these averages, and the monotone rule keeps the lower reading, so its bounds err
-// wide (measured: 0.83, 0.72, 0.69 at 31, 15, 10 averages; Stable32's rule 0.77, 0.64, 0.60). Asserted: not too
-// narrow, and not so wide that they say nothing (below 0.95).
+// flicker FM between -1 and -2 at these averages, and the monotone rule caps at the last reliable reading, so its
+// bounds err wide at 32 averages (measured: 0.83, 0.70, 0.69 at 32, 16, 10 averages; Stable32's rule 0.77, 0.64,
+// 0.60, recorded beside). Asserted for the monotone rule: not too narrow, and not so wide that they say nothing.
 TEST(Confidence, MonotoneRuleBoundsOnFlickerFmAreNotTooNarrow) {
   const std::size_t n = std::size_t{1} << 16;
   std::vector<long> factors;
@@ -263,25 +268,53 @@ TEST(Confidence, MonotoneRuleBoundsOnFlickerFmAreNotTooNarrow) {
                                  Deviation::oadev, factors, {0.683, false, NoiseIdRule::monotone});
     for (std::size_t i = 0; i < factors.size(); ++i) truth[i] += c.points[i].dev * c.points[i].dev / truth_logs;
   }
-  const std::size_t checked[] = {11, 12, 13};  // 31, 15, 10 averages
+  const std::size_t checked[] = {11, 12, 13};  // 32, 16, 10 averages
   const int seeds = 150;
   const double nominal = 0.683, band_width = 3.0 * std::sqrt(nominal * (1.0 - nominal) / seeds);
-  int covered[3] = {0, 0, 0};
-  for (int seed = 0; seed < seeds; ++seed) {
-    const AllanCurve curve = compute(flicker_log(5000 + static_cast<std::uint64_t>(seed)), 1.0, DataType::rate,
-                                     Deviation::oadev, factors, {nominal, true, NoiseIdRule::monotone});
+  for (const NoiseIdRule rule : {NoiseIdRule::monotone, NoiseIdRule::stable32}) {
+    int covered[3] = {0, 0, 0};
+    for (int seed = 0; seed < seeds; ++seed) {
+      const AllanCurve curve = compute(flicker_log(5000 + static_cast<std::uint64_t>(seed)), 1.0, DataType::rate,
+                                       Deviation::oadev, factors, {nominal, true, rule});
+      for (int k = 0; k < 3; ++k) {
+        const AllanPoint& p = curve.points[checked[k]];
+        const double t = std::sqrt(truth[checked[k]]);
+        covered[k] += p.lo <= t && t <= p.hi;
+      }
+    }
     for (int k = 0; k < 3; ++k) {
-      const AllanPoint& p = curve.points[checked[k]];
-      const double t = std::sqrt(truth[checked[k]]);
-      covered[k] += p.lo <= t && t <= p.hi;
+      const double coverage = static_cast<double>(covered[k]) / seeds;
+      RecordProperty("flicker FM " + to_string(rule) + " m=" + std::to_string(factors[checked[k]]),
+                     std::to_string(coverage));
+      if (rule == NoiseIdRule::monotone) {
+        EXPECT_GE(coverage, nominal - band_width) << "m = " << factors[checked[k]];
+        EXPECT_LT(coverage, 0.95) << "m = " << factors[checked[k]];
+      }
     }
   }
-  for (int k = 0; k < 3; ++k) {
-    const double coverage = static_cast<double>(covered[k]) / seeds;
-    RecordProperty("flicker FM monotone m=" + std::to_string(factors[checked[k]]), std::to_string(coverage));
-    EXPECT_GE(coverage, nominal - band_width) << "m = " << factors[checked[k]];
-    EXPECT_LT(coverage, 0.95) << "m = " << factors[checked[k]];
+}
+
+// Barnes' B1 statistic has its expectation at the number of averages it is computed from. Stable32 compares it at
+// the estimator's term count, far larger for OADEV, where random walk then always reads as a whiter noise. With no
+// earlier reading to lean on (no ceiling), B1 alone on pure random-walk FM at 16 averages:
+TEST(Confidence, B1AtTheNumberOfAveragesFindsRandomWalkThatTheTermCountMisses) {
+  const CoverageCase walk{"random-walk FM", 0.0, 1.0};
+  const std::size_t n = std::size_t{1} << 14;
+  const long m = 1024;  // 16 averages
+  int found[2] = {0, 0};
+  const int seeds = 60;
+  for (int seed = 0; seed < seeds; ++seed) {
+    const auto phase = rate_to_phase(white_plus_walk(walk, n, 9000 + static_cast<std::uint64_t>(seed)), 1.0);
+    const long terms = static_cast<long>(phase.size()) - 2 * m;  // OADEV's n at m
+    for (const NoiseIdRule rule : {NoiseIdRule::monotone, NoiseIdRule::stable32}) {
+      const NoiseIdentification id = identify_noise(phase, DataType::rate, Deviation::oadev, m, terms, {}, rule, {});
+      EXPECT_EQ(id.method, NoiseMethod::b1_ratio);
+      found[rule == NoiseIdRule::monotone ? 0 : 1] += id.alpha == -2;
+    }
   }
+  RecordProperty("random walk found, averages / term count", std::to_string(found[0]) + " / " + std::to_string(found[1]));
+  EXPECT_GE(found[0], seeds / 4);
+  EXPECT_LE(found[1], seeds / 20);
 }
 
 // A sensor's low-pass filter correlates neighbouring samples: white rate noise through a 4-sample moving average

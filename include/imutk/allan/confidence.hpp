@@ -49,7 +49,8 @@ struct Bounds {
 enum class NoiseMethod {
   lag1_autocorrelation,  // enough averages for the lag-1 method
   b1_ratio,              // B1 ratio (with R(n) between white and flicker PM)
-  carried,               // too few averages for either: the alpha of the previous (shorter) tau is kept
+  carried,               // too few averages for either: the alpha of the previous (shorter) tau is kept; or, under
+                         // NoiseIdRule::monotone, the last reliable alpha where a reading rose above it
   white_fm_default,      // too few averages at the first tau: white FM
 };
 
@@ -66,10 +67,13 @@ struct NoiseIdentification {
 inline constexpr long lag1_min_averages = 30;
 inline constexpr long b1_min_averages_non_overlapping = 10;
 inline constexpr long b1_min_averages = 8;
-// NoiseIdRule::monotone keeps alpha from rising with tau below this many averages. The lag-1 estimate r1 has a
-// standard error of about 1/sqrt(averages); a misread needs an error of about 0.25 in delta = r1 / (1 + r1), which
-// at 100 averages is a 2.5 sigma event (~1 %), at 31 about 1 sigma. Above it the data speak: a sensor's low-pass
-// filter makes alpha rise legitimately at short taus (correlated samples read as random walk, then white FM).
+// Below this many averages NoiseIdRule::monotone keeps alpha from rising above the alpha of the last tau with at
+// least this many (the last reliable reading; not the previous tau's, so that a dense tau grid does not ratchet
+// alpha down through a chain of noisy readings). The lag-1 estimate r1 has a standard error of about
+// 1/sqrt(averages); a misread needs an error of about 0.25 in delta = r1 / (1 + r1): a 2.5 sigma event at 100
+// averages (measured: white FM read as phase noise 3 % of the time there, 7.5 % at 64, 20 % at 32). Above it the
+// data speak: a sensor's low-pass filter makes alpha rise legitimately at short taus (correlated samples read as
+// random walk, then white FM).
 inline constexpr long monotone_below_averages = 100;
 
 // Lag-1 autocorrelation identification (Riley and Greenhall 2004) on the series at factor m (phase data: every
@@ -82,18 +86,18 @@ inline constexpr long monotone_below_averages = 100;
 // y_k = (x[(k+1)m] - x[km]) / tau, compared with its expectation B1(n, mu) at n = `n` (Stable32 takes the
 // estimator's term count, far above the number of averages for the overlapping estimators; Barnes' statistic is
 // at the number of averages). When B1 points at phase noise, R(n) = Mod var / Allan var (overlapping, computed
-// here) separates white (+2) from flicker (+1) PM. Candidates alpha from max_alpha down to min_alpha.
-[[nodiscard]] NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long n, int min_alpha,
-                                              int max_alpha = 2);
+// here) separates white (+2) from flicker (+1) PM. Candidates alpha from +2 down to min_alpha.
+[[nodiscard]] NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long n, int min_alpha);
 
 
 // The noise type identified for `deviation` at averaging factor m on N phase samples (`type`: the original data's
 // type), with the switch-over above; `terms` is the estimator's n at m and previous_alpha the alpha identified at the
 // previous tau of the same curve (none at the first). alpha is clamped to the range where the edf exists.
-// NoiseIdRule::monotone: B1 at the number of averages, and below monotone_below_averages no result (lag-1 or B1)
-// above previous_alpha.
+// NoiseIdRule::monotone: B1 at the number of averages, and below monotone_below_averages no result (lag-1, B1 or
+// carried) above reliable_alpha, the alpha identified at the last tau with at least that many averages (none: no
+// ceiling). NoiseIdRule::stable32 ignores reliable_alpha.
 [[nodiscard]] NoiseIdentification identify_noise(std::span<const double> phase, DataType type, Deviation deviation,
                                                  long m, long terms, std::optional<int> previous_alpha,
-                                                 NoiseIdRule rule);
+                                                 NoiseIdRule rule, std::optional<int> reliable_alpha);
 
 }  // namespace imutk::allan

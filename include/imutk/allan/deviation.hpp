@@ -42,11 +42,14 @@ enum class NoiseIdRule {
   // deviations, and it can read phase noise (alpha +1) on white- or flicker-FM rate data, whose edf is many times
   // too large: bounds too narrow.
   stable32,
-  // B1 at the number of averages it is computed from, and where fewer than 100 averages remain no alpha (lag-1 or
-  // B1) above the previous tau's. The Allan variance of independent power-law noises is a sum of powers of tau,
-  // whose log-log slope can only grow with tau (a sum of exponentials is log-convex), so alpha can only fall as
-  // tau grows. This also stops the lag-1 method's misreads of white FM as phase noise at 30-60 averages (edf
-  // 10-50x too large).
+  // B1 at the number of averages it is computed from, and where fewer than 100 averages remain no alpha above the
+  // last reliable one (identified with 100 or more averages; confidence.hpp). The Allan variance of independent
+  // power-law noises is a sum of powers of tau, whose log-log slope can only grow with tau (a sum of exponentials is
+  // log-convex), so for them alpha can only fall as tau grows; with few averages a rise is then a misread, such as
+  // the lag-1 method's white FM read as phase noise at 30-60 averages (OADEV edf about 10x too large). A
+  // Gauss-Markov bias or a periodic disturbance does make alpha rise at long taus; there the rule reads it lower,
+  // which for the overlapping, modified and total deviations means wider bounds (ADEV and HDEV edf depend little on
+  // alpha).
   monotone,
 };
 [[nodiscard]] std::string to_string(NoiseIdRule rule);
@@ -66,7 +69,7 @@ AllanCurve compute(std::span<const double> data, double rate_hz, DataType type, 
 // The same on phase samples already formed (x in data units * s, e.g. by rate_to_phase in phase.hpp); `type` is the
 // type of the original data, which decides the series the noise identification looks at. Reports the fraction of
 // averaging factors done. The averaging factors should ascend: with too few averages for noise identification a
-// point keeps the alpha of the previous factor (confidence.hpp).
+// point keeps the alpha of the previous factor, and the monotone rule compares with earlier factors (confidence.hpp).
 AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, DataType type, Deviation deviation,
                               std::span<const long> averaging_factors, const DeviationOptions& options = {},
                               const ProgressCallback& progress = {});
