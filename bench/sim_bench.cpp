@@ -1,4 +1,4 @@
-// Balance simulation: one 10 s closed-loop run at 1 kHz control (LQR, CVODE with a restart at every drive change),
+// Balance simulation: one 10 s closed-loop run at 1 kHz control (LQR, CVODE held on across control instants),
 // and the Monte Carlo of 6 placements x 200 runs that balance-sim does by default (thesis controller at 50 Hz,
 // and the LQR at 1 kHz), on all cores.
 #include <benchmark/benchmark.h>

@@ -280,6 +280,7 @@ TEST(Plant, ClosedLoopOptionsTrackRungeKuttaWithFewerStepsThanRestarts) {
     steps[restart_each ? 1 : 0] = s.statistics.steps;
   }
   // Holding on relative to the drive response leaves no transient to re-resolve after each jump.
+  RecordProperty("steps held on / restarted", std::to_string(steps[0]) + " / " + std::to_string(steps[1]));
   EXPECT_LT(steps[0], steps[1] / 2);
 }
 
