@@ -72,8 +72,8 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--confidence", options.confidence, "two-sided confidence level of the bounds, in (0, 1)")
       ->capture_default_str();
   app.add_option("--noise-id", options.noise_id,
-                 "noise identification: monotone (alpha never rises with tau) or stable32 (Stable32's own "
-                 "rule, for comparison with it)")
+                 "noise identification: monotone (below 100 averages alpha may not rise above the last reading "
+                 "made with more) or stable32 (Stable32's own rule, for comparison with it)")
       ->check(CLI::IsMember({"monotone", "stable32"}))
       ->capture_default_str();
   app.add_option("--format", options.format, "table, json or csv")
@@ -285,10 +285,11 @@ std::string format_table(const Options& options, const Analysis& analysis) {
   const auto& log = analysis.log;
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "# %s: %zu samples at %.6g Hz (%.6g s), %zu gaps; confidence %.4g, %s noise id\n",
-                options.log.c_str(), log.samples(), log.rate_hz, log.duration_s(), log.timing.gaps,
-                options.confidence, options.noise_id.c_str());
-  out += line;
+  // The path goes in separately: a fixed buffer would cut a long one.
+  std::snprintf(line, sizeof line, ": %zu samples at %.6g Hz (%.6g s), %zu gaps; confidence %.4g, %s noise id\n",
+                log.samples(), log.rate_hz, log.duration_s(), log.timing.gaps, options.confidence,
+                options.noise_id.c_str());
+  out += "# " + options.log + line;
   for (const auto& curve : analysis.curves) {
     std::string upper = allan::to_string(curve.deviation);
     std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return std::toupper(c); });
@@ -315,7 +316,7 @@ std::string format_output(const Options& options, const Analysis& analysis) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Allan-family deviations (NIST SP 1065) with Stable32-style confidence bounds for each channel of "
+  CLI::App app{"Allan-family deviations (NIST SP 1065) with Greenhall-Riley confidence bounds for each channel of "
                "an IMU log.\nExample: allan-variance log.csv --columns gx,gy,gz --deviation oadev,mdev --format json "
                "-o allan.json",
                "allan-variance"};

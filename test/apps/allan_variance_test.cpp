@@ -86,6 +86,7 @@ TEST(AllanVarianceCommand, MatchesEveryStable32OctaveTableOfPhaseDat) {
     ASSERT_NE(result, nullptr) << deviation;
     EXPECT_EQ((*result)["channel"], "c1");
     EXPECT_EQ((*result)["data_type"], "angle");
+    EXPECT_EQ((*result)["noise_id"], "stable32");
     for (const auto& row : table) {
       const json* point = find_point(*result, row.m);
       ASSERT_NE(point, nullptr) << deviation << " m=" << row.m;
