@@ -7,10 +7,10 @@
 
 // Placement A, motor enabled: outer corner of the front face, next to the reaction wheel (pooled angle std 0.9153 deg)
 // Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0584561 deg, bias std 0.0083028 deg/s, gain [0.00407839, -0.000401832], accelerometer-path bandwidth 0.0468192 Hz.
+// Predicted steady state: angle std 0.0585125 deg, bias std 0.0083275 deg/s, gain [0.00408626, -0.000403444], accelerometer-path bandwidth 0.0469115 Hz.
 // The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.167192 deg on this sensor.
-#define KALMAN_A_Q_ANGLE 2.49329445e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_A_Q_BIAS 6.79212183e-06f    // (deg/s)^2/s: gyro bias drift
+#define KALMAN_A_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_A_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_A_R_MEASURE 0.837860041f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_A_APPLY(kalmanX);
 #define KALMAN_A_APPLY(filter)             \
@@ -22,10 +22,10 @@
 
 // Placement B, motor enabled: inner corner (pooled angle std 0.9264 deg)
 // Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0589792 deg, bias std 0.00832689 deg/s, gain [0.00405315, -0.000397039], accelerometer-path bandwidth 0.0465346 Hz.
+// Predicted steady state: angle std 0.0590361 deg, bias std 0.00835166 deg/s, gain [0.00406098, -0.000398632], accelerometer-path bandwidth 0.0466264 Hz.
 // The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.169212 deg on this sensor.
-#define KALMAN_B_Q_ANGLE 2.49329445e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_B_Q_BIAS 6.79212183e-06f    // (deg/s)^2/s: gyro bias drift
+#define KALMAN_B_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_B_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_B_R_MEASURE 0.858232576f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_B_APPLY(kalmanX);
 #define KALMAN_B_APPLY(filter)             \
@@ -37,10 +37,10 @@
 
 // Placement C, motor enabled: middle of the wall, inside (pooled angle std 0.6051 deg)
 // Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0430374 deg, bias std 0.00752044 deg/s, gain [0.00505945, -0.000607606], accelerometer-path bandwidth 0.0578145 Hz.
+// Predicted steady state: angle std 0.0430781 deg, bias std 0.00754268 deg/s, gain [0.00506903, -0.000610043], accelerometer-path bandwidth 0.0579275 Hz.
 // The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.110529 deg on this sensor.
-#define KALMAN_C_Q_ANGLE 2.49329445e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_C_Q_BIAS 6.79212183e-06f    // (deg/s)^2/s: gyro bias drift
+#define KALMAN_C_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_C_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_C_R_MEASURE 0.366090547f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_C_APPLY(kalmanX);
 #define KALMAN_C_APPLY(filter)             \
@@ -52,10 +52,10 @@
 
 // Placement D, motor enabled: centre of the middle wall, inside (pooled angle std 0.5399 deg)
 // Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0395714 deg, bias std 0.00732084 deg/s, gain [0.00537237, -0.000680846], accelerometer-path bandwidth 0.0612909 Hz.
+// Predicted steady state: angle std 0.0396087 deg, bias std 0.00734245 deg/s, gain [0.00538248, -0.000683576], accelerometer-path bandwidth 0.0614103 Hz.
 // The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0986294 deg on this sensor.
-#define KALMAN_D_Q_ANGLE 2.49329445e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_D_Q_BIAS 6.79212183e-06f    // (deg/s)^2/s: gyro bias drift
+#define KALMAN_D_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_D_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_D_R_MEASURE 0.291472979f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_D_APPLY(kalmanX);
 #define KALMAN_D_APPLY(filter)             \
@@ -67,10 +67,10 @@
 
 // Placement E, motor enabled: near the motor, inside (pooled angle std 0.4068 deg)
 // Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.03215 deg, bias std 0.00685344 deg/s, gain [0.00624562, -0.000903159], accelerometer-path bandwidth 0.0709095 Hz.
-// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0743347 deg on this sensor.
-#define KALMAN_E_Q_ANGLE 2.49329445e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_E_Q_BIAS 6.79212183e-06f    // (deg/s)^2/s: gyro bias drift
+// Predicted steady state: angle std 0.0321797 deg, bias std 0.00687354 deg/s, gain [0.00625715, -0.00090678], accelerometer-path bandwidth 0.0710464 Hz.
+// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0743348 deg on this sensor.
+#define KALMAN_E_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_E_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_E_R_MEASURE 0.165495643f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_E_APPLY(kalmanX);
 #define KALMAN_E_APPLY(filter)             \
@@ -82,10 +82,10 @@
 
 // Placement E, motor disabled: near the motor, inside, motor off (pooled angle std 0.1099 deg)
 // Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0126037 deg, bias std 0.00517902 deg/s, gain [0.0131602, -0.00333252], accelerometer-path bandwidth 0.142776 Hz.
-// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0201991 deg on this sensor.
-#define KALMAN_E_MOTOR_OFF_Q_ANGLE 2.49329445e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_E_MOTOR_OFF_Q_BIAS 6.79212183e-06f    // (deg/s)^2/s: gyro bias drift
+// Predicted steady state: angle std 0.0126133 deg, bias std 0.00519338 deg/s, gain [0.0131802, -0.00334587], accelerometer-path bandwidth 0.143026 Hz.
+// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0201993 deg on this sensor.
+#define KALMAN_E_MOTOR_OFF_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_E_MOTOR_OFF_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_E_MOTOR_OFF_R_MEASURE 0.0120708035f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_E_MOTOR_OFF_APPLY(kalmanX);
 #define KALMAN_E_MOTOR_OFF_APPLY(filter)             \
