@@ -48,8 +48,8 @@ enum class NoiseIdRule {
   // log-convex), so for them alpha can only fall as tau grows; with few averages a rise is then a misread, such as
   // the lag-1 method's white FM read as phase noise at 30-60 averages (OADEV edf about 10x too large). A
   // Gauss-Markov bias or a periodic disturbance does make alpha rise at long taus; there the rule reads it lower,
-  // which for the overlapping, modified and total deviations means wider bounds (ADEV and HDEV edf depend little on
-  // alpha).
+  // which for the overlapping, modified and total deviations means wider bounds (ADEV and HDEV, whose edf rises a
+  // little as alpha falls: slightly narrower ones).
   monotone,
 };
 [[nodiscard]] std::string to_string(NoiseIdRule rule);
