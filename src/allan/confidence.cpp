@@ -510,7 +510,7 @@ NoiseIdentification identify_noise(std::span<const double> phase, DataType type,
                                    long terms, std::optional<int> previous_alpha, NoiseIdRule rule,
                                    std::optional<int> reliable_alpha) {
   const EstimatorShape shape = estimator_shape(deviation);
-  const long averages = static_cast<long>((phase.size() - 1) / static_cast<std::size_t>(m));
+  const long averages = non_overlapping_averages(phase.size(), m);
   const long b1_minimum = shape.overlapping ? b1_min_averages : b1_min_averages_non_overlapping;
   const int min_alpha = 2 - 2 * shape.d;
   NoiseIdentification id;

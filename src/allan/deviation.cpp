@@ -69,7 +69,7 @@ AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, Dat
     curve.points.push_back(point);
     if (options.bounds) {
       previous_alpha = point.alpha;
-      if (static_cast<long>((phase.size() - 1) / static_cast<std::size_t>(m)) >= monotone_below_averages)
+      if (non_overlapping_averages(phase.size(), m) >= monotone_below_averages)
         reliable_alpha = point.alpha;
     }
     report_progress(progress, static_cast<double>(++done) / static_cast<double>(averaging_factors.size()),

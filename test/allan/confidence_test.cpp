@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
@@ -193,6 +195,52 @@ double true_oadev(const CoverageCase& c, double m) {
   return std::sqrt(c.white * c.white / m + c.walk * c.walk * (2.0 * m * m + 1.0) / (6.0 * m));
 }
 
+// The coverage studies: rate logs of 2^16 samples, OADEV at octave factors up to 4096 and at 6553 (10 averages),
+// coverage read at m = 2048, 4096, 6553 (32, 16, 10 averages) over 150 seeds from 5000.
+constexpr std::size_t kCoverageSamples = std::size_t{1} << 16;
+constexpr int kCoverageSeeds = 150;
+constexpr double kNominal = 0.683;
+constexpr std::size_t kChecked[3] = {11, 12, 13};
+const double kCoverageBand = 3.0 * std::sqrt(kNominal * (1.0 - kNominal) / kCoverageSeeds);
+
+std::vector<long> coverage_factors() {
+  std::vector<long> factors;
+  for (long m = 1; m <= 4096; m *= 2) factors.push_back(m);
+  factors.push_back(6553);
+  return factors;
+}
+
+// For each checked factor, the fraction of logs whose interval holds truth(point index); check_curve sees every
+// curve first (a fatal failure there ends the study).
+std::array<double, 3> coverage(const std::function<std::vector<double>(std::uint64_t)>& make_log,
+                               const std::function<double(std::size_t)>& truth, NoiseIdRule rule,
+                               const std::function<void(const AllanCurve&)>& check_curve) {
+  const std::vector<long> factors = coverage_factors();
+  int covered[3] = {0, 0, 0};
+  for (int seed = 0; seed < kCoverageSeeds; ++seed) {
+    const AllanCurve curve = compute(make_log(5000 + static_cast<std::uint64_t>(seed)), 1.0, DataType::rate,
+                                     Deviation::oadev, factors, {kNominal, true, rule});
+    check_curve(curve);
+    if (::testing::Test::HasFatalFailure()) return {};
+    for (int k = 0; k < 3; ++k) {
+      const AllanPoint& p = curve.points[kChecked[k]];
+      const double t = truth(kChecked[k]);
+      covered[k] += p.lo <= t && t <= p.hi;
+    }
+  }
+  std::array<double, 3> fractions{};
+  for (int k = 0; k < 3; ++k) fractions[k] = static_cast<double>(covered[k]) / kCoverageSeeds;
+  return fractions;
+}
+
+void record_coverage(const std::string& name, NoiseIdRule rule, const std::array<double, 3>& fractions) {
+  const std::vector<long> factors = coverage_factors();
+  for (int k = 0; k < 3; ++k) {
+    ::testing::Test::RecordProperty(name + " " + to_string(rule) + " m=" + std::to_string(factors[kChecked[k]]),
+                                    std::to_string(fractions[k]));
+  }
+}
+
 // Calibration of the bounds where they are least reliable, 32, 16 and 10 averages (lag-1 at its minimum and
 // the B1 range): over 150 seeds the 68.3 % interval must hold the true deviation 68.3 % of the time, within three
 // binomial standard errors (3.8 % each). Stable32's rule is recorded beside it: at these averages it reads white FM
@@ -201,46 +249,30 @@ TEST(Confidence, MonotoneRuleBoundsCoverTheTrueDeviation) {
   const CoverageCase cases[] = {{"white FM", 1.0, 0.0},
                                 {"random-walk FM", 0.0, 1.0},
                                 {"white to random walk at m = 2^11", 1.0, std::sqrt(3.0) / 2048.0}};
-  const std::size_t n = std::size_t{1} << 16;
-  std::vector<long> factors;
-  for (long m = 1; m <= 4096; m *= 2) factors.push_back(m);
-  factors.push_back(6553);  // 10 averages
-  const std::size_t checked[] = {11, 12, 13};  // m = 2048, 4096, 6553: 32, 16, 10 averages
-  const int seeds = 150;
-  const double nominal = 0.683, band = 3.0 * std::sqrt(nominal * (1.0 - nominal) / seeds);
+  const std::vector<long> factors = coverage_factors();
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
+    const auto make_log = [&](std::uint64_t seed) { return white_plus_walk(c, kCoverageSamples, seed); };
+    const auto truth = [&](std::size_t i) { return true_oadev(c, static_cast<double>(factors[i])); };
     for (const NoiseIdRule rule : {NoiseIdRule::monotone, NoiseIdRule::stable32}) {
-      int covered[3] = {0, 0, 0};
-      for (int seed = 0; seed < seeds; ++seed) {
-        const auto y = white_plus_walk(c, n, 5000 + static_cast<std::uint64_t>(seed));
-        const AllanCurve curve = compute(y, 1.0, DataType::rate, Deviation::oadev, factors, {nominal, true, rule});
+      const auto check_curve = [&](const AllanCurve& curve) {
         ASSERT_EQ(curve.points.size(), factors.size());
-        for (int k = 0; k < 3; ++k) {
-          const AllanPoint& p = curve.points[checked[k]];
-          const double truth = true_oadev(c, static_cast<double>(p.m));
-          covered[k] += p.lo <= truth && truth <= p.hi;
-        }
-        if (rule == NoiseIdRule::monotone) {
-          std::optional<int> reliable;  // the alpha at the last tau with 100 or more averages
-          for (const AllanPoint& p : curve.points) {
-            if (static_cast<long>(n) / p.m >= monotone_below_averages) {
-              reliable = p.alpha;
-            } else {
-              ASSERT_TRUE(reliable.has_value());
-              ASSERT_LE(p.alpha, *reliable) << "m = " << p.m;
-            }
+        if (rule != NoiseIdRule::monotone) return;
+        std::optional<int> reliable;  // the alpha at the last tau with 100 or more averages
+        for (const AllanPoint& p : curve.points) {
+          if (static_cast<long>(kCoverageSamples) / p.m >= monotone_below_averages) {
+            reliable = p.alpha;
+          } else {
+            ASSERT_TRUE(reliable.has_value());
+            ASSERT_LE(p.alpha, *reliable) << "m = " << p.m;
           }
         }
-      }
-      for (int k = 0; k < 3; ++k) {
-        const double coverage = static_cast<double>(covered[k]) / seeds;
-        RecordProperty(std::string(c.name) + " " + to_string(rule) + " m=" + std::to_string(factors[checked[k]]),
-                       std::to_string(coverage));
-        if (rule == NoiseIdRule::monotone) {
-          EXPECT_NEAR(coverage, nominal, band) << "m = " << factors[checked[k]];
-        }
-      }
+      };
+      const std::array<double, 3> fractions = coverage(make_log, truth, rule, check_curve);
+      if (HasFatalFailure()) return;
+      record_coverage(c.name, rule, fractions);
+      if (rule != NoiseIdRule::monotone) continue;
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(fractions[k], kNominal, kCoverageBand) << "m = " << factors[kChecked[k]];
     }
   }
 }
@@ -251,13 +283,10 @@ TEST(Confidence, MonotoneRuleBoundsCoverTheTrueDeviation) {
 // bounds err wide at 32 averages (measured: 0.83, 0.70, 0.69 at 32, 16, 10 averages; Stable32's rule 0.77, 0.64,
 // 0.60, recorded beside). Asserted for the monotone rule: not too narrow, and not so wide that they say nothing.
 TEST(Confidence, MonotoneRuleBoundsOnFlickerFmAreNotTooNarrow) {
-  const std::size_t n = std::size_t{1} << 16;
-  std::vector<long> factors;
-  for (long m = 1; m <= 4096; m *= 2) factors.push_back(m);
-  factors.push_back(6553);
-  const synth::FlickerBand band = synth::default_flicker_band(1.0, n);
+  const std::vector<long> factors = coverage_factors();
+  const synth::FlickerBand band = synth::default_flicker_band(1.0, kCoverageSamples);
   auto flicker_log = [&](std::uint64_t seed) {
-    std::vector<double> y(n, 0.0);
+    std::vector<double> y(kCoverageSamples, 0.0);
     synth::add_flicker(y, 1.0, 1.0, seed, band);
     return y;
   };
@@ -268,28 +297,14 @@ TEST(Confidence, MonotoneRuleBoundsOnFlickerFmAreNotTooNarrow) {
                                  Deviation::oadev, factors, {0.683, false, NoiseIdRule::monotone});
     for (std::size_t i = 0; i < factors.size(); ++i) truth[i] += c.points[i].dev * c.points[i].dev / truth_logs;
   }
-  const std::size_t checked[] = {11, 12, 13};  // 32, 16, 10 averages
-  const int seeds = 150;
-  const double nominal = 0.683, band_width = 3.0 * std::sqrt(nominal * (1.0 - nominal) / seeds);
+  const auto true_deviation = [&](std::size_t i) { return std::sqrt(truth[i]); };
   for (const NoiseIdRule rule : {NoiseIdRule::monotone, NoiseIdRule::stable32}) {
-    int covered[3] = {0, 0, 0};
-    for (int seed = 0; seed < seeds; ++seed) {
-      const AllanCurve curve = compute(flicker_log(5000 + static_cast<std::uint64_t>(seed)), 1.0, DataType::rate,
-                                       Deviation::oadev, factors, {nominal, true, rule});
-      for (int k = 0; k < 3; ++k) {
-        const AllanPoint& p = curve.points[checked[k]];
-        const double t = std::sqrt(truth[checked[k]]);
-        covered[k] += p.lo <= t && t <= p.hi;
-      }
-    }
+    const std::array<double, 3> fractions = coverage(flicker_log, true_deviation, rule, [](const AllanCurve&) {});
+    record_coverage("flicker FM", rule, fractions);
+    if (rule != NoiseIdRule::monotone) continue;
     for (int k = 0; k < 3; ++k) {
-      const double coverage = static_cast<double>(covered[k]) / seeds;
-      RecordProperty("flicker FM " + to_string(rule) + " m=" + std::to_string(factors[checked[k]]),
-                     std::to_string(coverage));
-      if (rule == NoiseIdRule::monotone) {
-        EXPECT_GE(coverage, nominal - band_width) << "m = " << factors[checked[k]];
-        EXPECT_LT(coverage, 0.95) << "m = " << factors[checked[k]];
-      }
+      EXPECT_GE(fractions[k], kNominal - kCoverageBand) << "m = " << factors[kChecked[k]];
+      EXPECT_LT(fractions[k], 0.95) << "m = " << factors[kChecked[k]];
     }
   }
 }

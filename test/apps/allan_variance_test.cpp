@@ -21,12 +21,6 @@ namespace test = imutk::test;
 
 std::string allan_variance() { return (test::binary_dir() / "allan-variance").string(); }
 std::string imu_synth() { return (test::binary_dir() / "imu-synth").string(); }
-std::string quote(const std::filesystem::path& path) {
-  std::string quoted = path.string();
-  quoted.insert(quoted.begin(), '\'');
-  quoted.push_back('\'');
-  return quoted;
-}
 
 struct Stable32Row {
   long m = 0;
@@ -69,9 +63,9 @@ const json* find_point(const json& result, long m) {
 TEST(AllanVarianceCommand, MatchesEveryStable32OctaveTableOfPhaseDat) {
   IMUTK_REQUIRE_SHARED(folder, "reference/stable32/phasedat");
   test::TempDir dir;
-  const auto r = test::run_command(allan_variance() + " " + quote(folder / "PHASE.DAT") +
+  const auto r = test::run_command(allan_variance() + " " + test::shell_quote(folder / "PHASE.DAT") +
                                    " --rate 1 --data-type angle --deviation adev,oadev,mdev,hdev,ohdev,tdev,totdev"
-                                   " --taus octave --noise-id stable32 --format json -o " + quote(dir / "out.json"));
+                                   " --taus octave --noise-id stable32 --format json -o " + test::shell_quote(dir / "out.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json document = json::parse(imutk::read_file(dir / "out.json"));
   EXPECT_EQ(document["input"]["samples"], 1001);
@@ -113,7 +107,7 @@ TEST(AllanVarianceCommand, MatchesEveryStable32OctaveTableOfPhaseDat) {
 // The "all tau" tables (deviations only; Stable32 prints no bounds there) with --taus all and csv output.
 TEST(AllanVarianceCommand, MatchesStable32AllTauTablesThroughCsv) {
   IMUTK_REQUIRE_SHARED(folder, "reference/stable32/phasedat");
-  const auto r = test::run_command(allan_variance() + " " + quote(folder / "PHASE.DAT") +
+  const auto r = test::run_command(allan_variance() + " " + test::shell_quote(folder / "PHASE.DAT") +
                                    " --rate 1 --data-type angle --deviation adev,oadev,mdev --taus all --noise-id stable32 --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream lines(r.out);
@@ -143,15 +137,15 @@ TEST(AllanVarianceCommand, MatchesStable32AllTauTablesThroughCsv) {
 TEST(AllanVarianceCommand, TableAndStdinAndUnitsAndScale) {
   test::TempDir dir;
   ASSERT_EQ(test::run_command(imu_synth() + " --rate 100 --duration 100s --seed 3 --channel gx:white=0.005 "
-                              "--channel gy:white=0.01 -q -o " + quote(dir / "log.csv")).exit_code, 0);
-  const auto table = test::run_command("cat " + quote(dir / "log.csv") + " | " + allan_variance() + " - --quiet");
+                              "--channel gy:white=0.01 -q -o " + test::shell_quote(dir / "log.csv")).exit_code, 0);
+  const auto table = test::run_command("cat " + test::shell_quote(dir / "log.csv") + " | " + allan_variance() + " - --quiet");
   ASSERT_EQ(table.exit_code, 0) << table.err;
   EXPECT_NE(table.out.find("gx [deg/s]  OADEV  (rate data)"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("gy [deg/s]  OADEV"), std::string::npos);
   EXPECT_NE(table.out.find("10000 samples at 100 Hz"), std::string::npos);
   // --scale 1/2 halves every deviation; --units replaces the unit; --columns selects and orders.
-  const auto plain = test::run_command(allan_variance() + " " + quote(dir / "log.csv") + " --format json");
-  const auto scaled = test::run_command(allan_variance() + " " + quote(dir / "log.csv") +
+  const auto plain = test::run_command(allan_variance() + " " + test::shell_quote(dir / "log.csv") + " --format json");
+  const auto scaled = test::run_command(allan_variance() + " " + test::shell_quote(dir / "log.csv") +
                                         " --columns gy --scale gy=1/2 --units rad/s --format json");
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   ASSERT_EQ(scaled.exit_code, 0) << scaled.err;
@@ -178,11 +172,11 @@ TEST(AllanVarianceCommand, GapsAreErrorsUnlessAccepted) {
   for (int i = 0; i < 400; ++i)
     if (i < 100 || i >= 110) csv << i * 0.01 << "," << std::sin(i * 1.7) << "\n";
   csv.close();
-  const auto refused = test::run_command(allan_variance() + " " + quote(dir / "gap.csv"));
+  const auto refused = test::run_command(allan_variance() + " " + test::shell_quote(dir / "gap.csv"));
   EXPECT_EQ(refused.exit_code, 3);
   EXPECT_NE(refused.err.find("gap.csv"), std::string::npos) << refused.err;
   const auto accepted =
-      test::run_command(allan_variance() + " " + quote(dir / "gap.csv") + " --accept-gaps --format json");
+      test::run_command(allan_variance() + " " + test::shell_quote(dir / "gap.csv") + " --accept-gaps --format json");
   ASSERT_EQ(accepted.exit_code, 0) << accepted.err;
   const json document = json::parse(accepted.out);
   EXPECT_EQ(document["input"]["gaps"], 1);
@@ -199,7 +193,7 @@ struct BadInput {
 TEST(AllanVarianceCommand, BadInputsGiveOneLineErrorsExitCodesAndNoOutputFile) {
   test::TempDir dir;
   ASSERT_EQ(test::run_command(imu_synth() + " --rate 100 --duration 20s --channel gx:white=0.005 -q -o " +
-                              quote(dir / "log.csv")).exit_code, 0);
+                              test::shell_quote(dir / "log.csv")).exit_code, 0);
   { std::ofstream(dir / "empty.csv"); }
   std::ofstream(dir / "text.csv") << "t,gx\n0,1\n0.01,abc\n0.02,3\n";
   std::ofstream(dir / "nan.csv") << "t,gx\n0,1\n0.01,nan\n0.02,3\n";
@@ -236,11 +230,11 @@ TEST(AllanVarianceCommand, BadInputsGiveOneLineErrorsExitCodesAndNoOutputFile) {
   for (const auto& bad : cases) {
     std::string arguments = bad.arguments;
     for (auto at = arguments.find("LOG"); at != std::string::npos; at = arguments.find("LOG"))
-      arguments.replace(at, 3, quote(dir / "log.csv"));
+      arguments.replace(at, 3, test::shell_quote(dir / "log.csv"));
     for (auto at = arguments.find("DIR"); at != std::string::npos; at = arguments.find("DIR"))
       arguments.replace(at, 3, dir.path().string());
     const auto out = dir / "out.json";
-    const auto r = test::run_command(allan_variance() + " " + arguments + " --format json -o " + quote(out));
+    const auto r = test::run_command(allan_variance() + " " + arguments + " --format json -o " + test::shell_quote(out));
     EXPECT_EQ(r.exit_code, bad.exit_code) << bad.arguments << ": " << r.err;
     EXPECT_NE(r.err.find("allan-variance: error: "), std::string::npos) << bad.arguments << ": " << r.err;
     EXPECT_NE(r.err.find(bad.message), std::string::npos) << bad.arguments << ": " << r.err;
@@ -248,12 +242,12 @@ TEST(AllanVarianceCommand, BadInputsGiveOneLineErrorsExitCodesAndNoOutputFile) {
     EXPECT_FALSE(std::filesystem::exists(out)) << bad.arguments;
   }
   // Output into a missing folder or onto a folder: I/O error before any work, nothing created.
-  const auto missing = test::run_command(allan_variance() + " " + quote(dir / "log.csv") + " -o " +
-                                         quote(dir / "no" / "such" / "out.json"));
+  const auto missing = test::run_command(allan_variance() + " " + test::shell_quote(dir / "log.csv") + " -o " +
+                                         test::shell_quote(dir / "no" / "such" / "out.json"));
   EXPECT_EQ(missing.exit_code, 4);
   EXPECT_NE(missing.err.find("does not exist"), std::string::npos) << missing.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "no"));
-  const auto onto_folder = test::run_command(allan_variance() + " " + quote(dir / "log.csv") + " -o " + quote(dir.path()));
+  const auto onto_folder = test::run_command(allan_variance() + " " + test::shell_quote(dir / "log.csv") + " -o " + test::shell_quote(dir.path()));
   EXPECT_EQ(onto_folder.exit_code, 4);
   // No temporary file is left behind by any of the failures.
   for (const auto& entry : std::filesystem::directory_iterator(dir.path()))

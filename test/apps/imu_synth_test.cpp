@@ -19,20 +19,14 @@ namespace {
 namespace test = imutk::test;
 
 std::string imu_synth() { return (test::binary_dir() / "imu-synth").string(); }
-std::string quote(const std::filesystem::path& path) {
-  std::string quoted = path.string();
-  quoted.insert(quoted.begin(), '\'');
-  quoted.push_back('\'');
-  return quoted;
-}
 
 TEST(ImuSynthCommand, WritesTheGeneratorsLogExactlyAndDeterministically) {
   test::TempDir dir;
   const std::string arguments =
       " --rate 50 --duration 30s --seed 9 --channel gx:white=0.005,flicker=0.002,rw=1e-4,bias=0.1,units=deg/s"
       " --channel az:white=0.004,bias=9.81,units=m/s^2,lsb=0.0006 -q -o ";
-  ASSERT_EQ(test::run_command(imu_synth() + arguments + quote(dir / "a.csv")).exit_code, 0);
-  ASSERT_EQ(test::run_command(imu_synth() + arguments + quote(dir / "b.csv")).exit_code, 0);
+  ASSERT_EQ(test::run_command(imu_synth() + arguments + test::shell_quote(dir / "a.csv")).exit_code, 0);
+  ASSERT_EQ(test::run_command(imu_synth() + arguments + test::shell_quote(dir / "b.csv")).exit_code, 0);
   const std::string text = imutk::read_file(dir / "a.csv");
   EXPECT_EQ(text, imutk::read_file(dir / "b.csv"));
   EXPECT_EQ(text.substr(0, text.find('\n')), "time [s],gx [deg/s],az [m/s^2]");
@@ -54,7 +48,7 @@ TEST(ImuSynthCommand, WritesTheGeneratorsLogExactlyAndDeterministically) {
   EXPECT_EQ(read.channels[1].samples, expected.channels[1].samples);
 
   ASSERT_EQ(test::run_command(imu_synth() + " --rate 50 --duration 30s --seed 10 --channel gx:white=0.005 -q -o " +
-                              quote(dir / "c.csv")).exit_code, 0);
+                              test::shell_quote(dir / "c.csv")).exit_code, 0);
   EXPECT_NE(imutk::read_file(dir / "c.csv"), text);
 }
 
@@ -108,12 +102,12 @@ TEST(ImuSynthCommand, BadOptionsGiveUsageOrIoErrorsAndNoFile) {
       {"--channel gx:white=1 --decimals 20", 2},
   };
   for (const auto& [arguments, code] : cases) {
-    const auto r = test::run_command(imu_synth() + " " + arguments + " -o " + quote(out));
+    const auto r = test::run_command(imu_synth() + " " + arguments + " -o " + test::shell_quote(out));
     EXPECT_EQ(r.exit_code, code) << arguments << ": " << r.err;
     EXPECT_NE(r.err.find("imu-synth: error: "), std::string::npos) << arguments << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << arguments;
   }
-  const auto missing = test::run_command(imu_synth() + " --channel gx:white=1 -o " + quote(dir / "no" / "x.csv"));
+  const auto missing = test::run_command(imu_synth() + " --channel gx:white=1 -o " + test::shell_quote(dir / "no" / "x.csv"));
   EXPECT_EQ(missing.exit_code, 4) << missing.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "no"));
   EXPECT_EQ(test::run_command(imu_synth() + " --channel gx:white=1").exit_code, 2);  // -o is required

@@ -47,6 +47,12 @@ CommandResult run_command(const std::string& command_line) {
   return {code, slurp(out), slurp(err)};
 }
 
+std::string shell_quote(const std::filesystem::path& path) {
+  std::string quoted = "'";
+  for (const char ch : path.string()) quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return quoted + "'";
+}
+
 TempDir::TempDir() {
   std::random_device seed;
   const auto base = std::filesystem::temp_directory_path();

@@ -29,6 +29,9 @@ struct CommandResult {
 };
 CommandResult run_command(const std::string& command_line);
 
+// `path` as one single-quoted shell word for run_command (embedded single quotes escaped).
+std::string shell_quote(const std::filesystem::path& path);
+
 // A fresh temporary folder removed at destruction.
 class TempDir {
  public:

@@ -60,6 +60,12 @@ struct NoiseIdentification {
   double p = 0.0;  // lag-1: the non-integer estimate -2(delta + d) (+2 for phase data); otherwise = alpha
 };
 
+// The number of non-overlapping averages floor((N-1)/m) at factor m on N phase samples, which the switch-over
+// between the methods and the monotone rule's ceiling go by.
+[[nodiscard]] inline long non_overlapping_averages(std::size_t phase_samples, long m) noexcept {
+  return static_cast<long>((phase_samples - 1) / static_cast<std::size_t>(m));
+}
+
 // The switch-over between the methods, by the number of non-overlapping averages floor((N-1)/m). These are
 // Stable32 1.60's, established on its PHASE.DAT tables (every Alpha of the 10 reference tables is reproduced):
 // the lag-1 method from 30 averages; B1 from 10 averages for the non-overlapping ADEV and HDEV and from 8 for the
