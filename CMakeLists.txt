@@ -12,6 +12,7 @@ endif()
 option(IMUTK_WERROR "Treat compiler warnings as errors (CI sets this)" OFF)
 option(IMUTK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(IMUTK_BUILD_BENCHMARKS "Build the Google Benchmark kernels" ON)
+option(IMUTK_FUZZ "Also build the libFuzzer targets in test/fuzz (clang; compile everything with -fsanitize=fuzzer-no-link)" OFF)
 
 include(cmake/Dependencies.cmake)
 include(cmake/ImutkModule.cmake)

@@ -8,6 +8,7 @@ packages=(
   nlohmann-json3-dev libmatio-dev libcli11-dev libfast-float-dev libyaml-cpp-dev libboost-dev
   libplplot-dev plplot-driver-cairo
   chromium time python3 bc
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

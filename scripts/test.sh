@@ -1,6 +1,29 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the whole test suite (CI runs exactly this).
+# Installs what is missing, builds, and runs the whole test suite (CI runs exactly this: .ci/run). Then the same
+# library and tests built once more with clang under AddressSanitizer + UndefinedBehaviorSanitizer (any report
+# fails: -fno-sanitize-recover=undefined, halt_on_error) and libFuzzer coverage (-fsanitize=fuzzer-no-link), so
+# that one build serves both the sanitizer suite and the fuzz targets, each of which then runs for FUZZ_SECONDS.
+# SANITIZE=0 skips the second half (a quick local run); FUZZ_SECONDS=0 skips the fuzzing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+start=$(date +%s)
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+echo "test: release build and suite done in $(($(date +%s) - start)) s"
+[[ ${SANITIZE:-1} == 1 ]] || exit 0
+
+sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DIMUTK_WERROR=ON \
+  -DIMUTK_BUILD_BENCHMARKS=OFF -DIMUTK_FUZZ=ON -DCMAKE_CXX_FLAGS="$sanitizers -fsanitize=fuzzer-no-link" \
+  -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fno-omit-frame-pointer" >/dev/null
+cmake --build build-sanitize -j "$(nproc)"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
+export LSAN_OPTIONS=suppressions=$PWD/test/sanitizer/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# The suite itself, every test; the statistical studies (label "slow") run too but are not what bounds the time.
+ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" --timeout 900
+echo "test: sanitizer build and suite done in $(($(date +%s) - start)) s"
+if [[ ${FUZZ_SECONDS:-45} != 0 ]]; then
+  bash scripts/fuzz.sh build-sanitize "${FUZZ_SECONDS:-45}"
+fi
+echo "test: all done in $(($(date +%s) - start)) s"

@@ -266,13 +266,25 @@ std::string format_json(const Options& options, const Analysis& analysis) {
     imutk::cli::noise_fit::add_json(results.back(), analysis.noise, i);
   }
   const nlohmann::ordered_json document{{"input", input_json(options, analysis)}, {"results", results}};
-  return document.dump(2) + "\n";
+  return document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+// RFC 4180 quoting for names from the log, and a leading apostrophe where a spreadsheet would read the name as a
+// formula (=, +, -, @; OWASP's CSV-injection advice).
+std::string csv_field(const std::string& text) {
+  std::string field = !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string_view::npos
+                          ? "'" + text
+                          : text;
+  if (field.find_first_of(",\"\r\n") == std::string::npos) return field;
+  std::string quoted = "\"";
+  for (const char c : field) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
 }
 
 std::string format_csv(const Analysis& analysis) {
   std::string out = "channel,units,deviation,data_type,tau,m,n,dev,lo,hi,alpha,edf\n";
   for (const auto& curve : analysis.curves) {
-    const std::string prefix = curve.channel + "," + curve.units + "," + allan::to_string(curve.deviation) + "," +
+    const std::string prefix = csv_field(curve.channel) + "," + csv_field(curve.units) + "," + allan::to_string(curve.deviation) + "," +
                                allan::to_string(curve.data_type) + ",";
     for (const auto& p : curve.points)
       out += prefix + shortest(p.tau) + "," + std::to_string(p.m) + "," + std::to_string(p.n) + "," + shortest(p.dev) +

@@ -83,6 +83,17 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no progress bar");
 
   return cli::run(app, argc, argv, [&]() {
+    // CLI11's number checks let NaN and infinity through.
+    for (const auto& [name, value] : {std::pair{"--rate", rate}, {"--duration", duration}, {"--max-initial-angle", max_angle},
+                                      {"--sensor-rate", sensor_rate}, {"--vibration-coupling", coupling}})
+      if (!std::isfinite(value)) throw UsageError(std::string(name) + " must be a finite number");
+    for (const auto& [name, value] : {std::pair{"--kp", kp}, {"--ki", ki}, {"--kd", kd}, {"--q-angle", q_angle},
+                                      {"--q-bias", q_bias}, {"--r-measure", r_measure}})
+      if (value && !std::isfinite(*value)) throw UsageError(std::string(name) + " must be a finite number");
+    for (const auto& [name, value] : {std::pair{"--q-angle", q_angle}, {"--q-bias", q_bias}, {"--r-measure", r_measure}})
+      if (value && !(*value > 0.0)) throw UsageError(std::string(name) + " must be positive");
+    cli::require_output_folder(output);
+    cli::require_output_folder(plot_path);
     const sim::Plant plant(sim::load_plant(plant_path));
 
     sim::SensorNoise sensors;
@@ -133,7 +144,7 @@ int main(int argc, char** argv) {
         sim::predict_balance(plant, controller, placements, options, cli::progress_bar(quiet));
 
     if (!plot_path.empty()) figure::save(sim::prediction_figure(prediction), plot_path);
-    cli::write_output(output, format == "json" ? sim::to_json(prediction).dump(2) + "\n"
+    cli::write_output(output, format == "json" ? sim::to_json(prediction).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"
                                                : sim::format_table(prediction));
   });
 }

@@ -95,7 +95,7 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
                                                sim::prediction_figure(p)});
   section.blocks.push_back(report::Bullets{p.analysis.findings});
   document.insert_section(section);
-  document.results["balance_prediction"] = nlohmann::ordered_json::parse(sim::to_json(p).dump());
+  document.results["balance_prediction"] = nlohmann::ordered_json::parse(sim::to_json(p).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 }  // namespace
@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
   return imutk::cli::run(app, argc, argv, [&] {
     if (demo == !manifest_path.empty())
       throw imutk::UsageError(demo ? "give either a MANIFEST or --demo, not both" : "a MANIFEST (or --demo) is required");
+    if (!(confidence > 0.0 && confidence < 1.0)) throw imutk::UsageError("--confidence must be in (0, 1)");
     const imutk::report::OutputFormats output = imutk::report::parse_formats(formats);
     const imutk::ProgressCallback progress = imutk::cli::progress_bar(quiet);
     if (demo) {

@@ -3,9 +3,9 @@
 // replay of the filter over a log.
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <optional>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -122,7 +122,7 @@ void write_header_file(const Options& o, const std::vector<kalman::HeaderEntry>&
 
 void emit(const Options& o, const json& document, const std::string& table) {
   if (o.format == "json")
-    imutk::cli::write_output(o.output, document.dump(2) + "\n");
+    imutk::cli::write_output(o.output, document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   else
     imutk::cli::write_output(o.output, table);
 }
@@ -389,6 +389,14 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.output, "output file (default: standard output)");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar");
   return imutk::cli::run(app, argc, argv, [&] {
+    // CLI11 converts "nan" and "inf" without complaint; no option of this command means anything with them.
+    for (const auto& [name, value] : {std::pair{"--angle-std", o.angle_std}, {"--q-angle", o.q_angle},
+                                      {"--q-bias", o.q_bias}, {"--r-measure", o.r_measure}, {"--rate", o.rate_hz},
+                                      {"--bias-correlation-time", o.bias_correlation_time_s},
+                                      {"--skip", std::optional(o.skip_s)},
+                                      {"--accel-bandwidth", std::optional(o.accel_bandwidth_hz)},
+                                      {"--tilt", std::optional(o.tilt_deg)}})
+      if (value && !std::isfinite(*value)) throw imutk::UsageError(std::string(name) + " must be a finite number");
     if (!o.noise.empty()) return run_noise(o);
     if (!o.placements.empty()) return run_placements(o);
     if (!o.replay.empty()) return run_replay(o);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "imutk/allan/estimators.hpp"
@@ -37,6 +38,12 @@ std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, c
     const ChannelInput& channel = channels[c];
     if (!(channel.rate_hz > 0.0) || !std::isfinite(channel.rate_hz))
       throw UsageError("channel " + channel.name + ": sample rate must be positive and finite");
+    // Squares of differences of larger values overflow: every deviation would be inf, printed as null.
+    for (std::size_t i = 0; i < channel.samples.size(); ++i)
+      if (!(std::abs(channel.samples[i]) <= max_abs_value))
+        throw InputError("channel " + channel.name + ": sample " + std::to_string(i + 1) + " (" +
+                         (std::ostringstream() << channel.samples[i]).str() +
+                         ") is beyond the +-1e100 the deviations can square; rescale it (--scale)");
     for (const Deviation deviation : options.deviations) {
       const long max_m = max_averaging_factor(deviation, phase_length(channel));
       if (max_m < 1)

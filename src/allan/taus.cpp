@@ -100,8 +100,7 @@ std::vector<long> TauGrid::factors(double rate_hz, long max_factor, std::size_t 
           throw UsageError("tau " + number(tau) + " s is not a positive multiple of the sample interval " +
                            number(1.0 / rate_hz) + " s (rate " + number(rate_hz) + " Hz)");
         if (rounded > static_cast<double>(max_factor))
-          throw UsageError("tau " + number(tau) + " s needs averaging factor " +
-                           std::to_string(static_cast<long>(rounded)) + ", above the largest computable, " +
+          throw UsageError("tau " + number(tau) + " s needs averaging factor " + number(rounded) + ", above the largest computable, " +
                            std::to_string(max_factor) + " (tau " + number(static_cast<double>(max_factor) / rate_hz) +
                            " s)");
         result.push_back(static_cast<long>(rounded));

@@ -1,5 +1,7 @@
 #include "imutk/core/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,6 +12,38 @@
 #include "imutk/core/error.hpp"
 
 namespace imutk {
+namespace {
+
+// Removes "<name>.tmp.<pid>" files beside `path` left by a run of the same output that was killed: those whose
+// process no longer exists (a live one may be writing it now).
+void remove_stale_temporaries(const std::filesystem::path& path) {
+  const std::string prefix = path.filename().string() + ".tmp.";
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!name.starts_with(prefix) || name.size() == prefix.size() || name.size() > prefix.size() + 10) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(digits);
+    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+      std::error_code ignored;
+      std::filesystem::remove(it->path(), ignored);
+    }
+  }
+}
+
+// fsync of a file or folder by name; `what` names it in the error.
+void sync(const std::filesystem::path& path, int flags, const std::string& what) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0) throw IoError("cannot open " + what + " to flush it: " + std::strerror(errno));
+  const bool ok = ::fsync(fd) == 0 || errno == EINVAL;  // EINVAL: a file system without fsync (e.g. a pipe)
+  const int saved = errno;
+  ::close(fd);
+  if (!ok) throw IoError("cannot flush " + what + " to disk: " + std::strerror(saved));
+}
+
+}  // namespace
 
 AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
   if (path_.has_parent_path()) {
@@ -17,6 +51,7 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
     std::filesystem::create_directories(path_.parent_path(), ec);
     if (ec) throw IoError("cannot create folder " + path_.parent_path().string() + ": " + ec.message());
   }
+  remove_stale_temporaries(path_);
   temporary_ = path_;
   temporary_ += ".tmp." + std::to_string(::getpid());
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
@@ -35,10 +70,14 @@ void AtomicFile::commit() {
   out_.flush();
   if (!out_) throw IoError("cannot write " + path_.string() + " (disk full or file closed?)");
   out_.close();
+  // Data on disk before the rename, and the rename itself after it: a crash leaves the old file or the new one.
+  sync(temporary_, O_RDONLY, temporary_.string());
   std::error_code ec;
   std::filesystem::rename(temporary_, path_, ec);
   if (ec) throw IoError("cannot rename " + temporary_.string() + " to " + path_.string() + ": " + ec.message());
   committed_ = true;
+  const std::filesystem::path folder = path_.has_parent_path() ? path_.parent_path() : std::filesystem::path(".");
+  sync(folder, O_RDONLY | O_DIRECTORY, "folder " + folder.string());
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
@@ -48,6 +87,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 }
 
 std::string read_file(const std::filesystem::path& path) {
+  if (std::filesystem::is_directory(path)) throw IoError("cannot read " + path.string() + ": it is a folder");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot open " + path.string() + ": " + std::strerror(errno));
   std::ostringstream content;

@@ -42,8 +42,9 @@ void check_rate(const std::string& source, double derived_hz, double given_hz, d
     problem = std::string(step == 0.0 ? "duplicate timestamp" : "time goes backwards") + ": " + number(after) +
               " s after " + number(before) + " s";
   } else {
+    // As a double: a step of 1e300 s is about 1e303 missing samples, beyond every integer type.
     problem = "gap in the time column: step of " + number(step) + " s (about " +
-              std::to_string(std::llround(step / timing.median_step_s) - 1) + " missing samples at the median step " +
+              number(std::round(step / timing.median_step_s) - 1.0) + " missing samples at the median step " +
               number(timing.median_step_s) + " s)";
   }
   problem += "; the log has " + std::to_string(timing.gaps) + " gap(s) and " + std::to_string(timing.non_increasing) +
@@ -66,11 +67,21 @@ void keep_segment(DecodedLog& log, std::size_t first, std::size_t count) {
   }
 }
 
+// Beyond these rates the deviations' taus (1 / rate and its multiples) overflow or underflow when squared, and
+// every result would be printed as null.
+void check_rate_range(const DecodedLog& log, double rate_hz) {
+  if (rate_hz != 0.0 && !(rate_hz >= min_rate_hz && rate_hz <= max_rate_hz))
+    throw InputError(log.source, 0, 0,
+                     "sample rate " + number(rate_hz) + " Hz is outside the supported " + number(min_rate_hz) +
+                         " .. " + number(max_rate_hz) + " Hz; give the time unit (or --rate) that the log uses");
+}
+
 }  // namespace
 
 void validate_options(const ReadOptions& options) {
-  if (options.rate_hz && !(std::isfinite(*options.rate_hz) && *options.rate_hz > 0))
-    throw UsageError("the rate must be a positive number of Hz, not " + number(*options.rate_hz));
+  if (options.rate_hz && !(*options.rate_hz >= min_rate_hz && *options.rate_hz <= max_rate_hz))
+    throw UsageError("the rate must be a number of Hz from " + number(min_rate_hz) + " to " + number(max_rate_hz) +
+                     ", not " + number(*options.rate_hz));
   const auto check_scale = [](double scale, const std::string& what) {
     if (!std::isfinite(scale) || scale == 0.0) throw UsageError("the scale" + what + " must be finite and non-zero");
   };
@@ -118,6 +129,7 @@ ImuLog finish_log(DecodedLog decoded, const ReadOptions& options, const SampleLi
                      (cut ? "the longest continuous segment has only " : "only ") + std::to_string(kept) +
                          " samples; at least " + std::to_string(needed) + " are needed");
 
+  check_rate_range(decoded, log.rate_hz);
   if (!options.keep_time) std::vector<double>().swap(decoded.time_s);
   log.time_s = std::move(decoded.time_s);
   log.channels = std::move(decoded.channels);

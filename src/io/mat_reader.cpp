@@ -15,6 +15,7 @@
 
 #include "column_names.hpp"
 #include "finish.hpp"
+#include "mat_header.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/io/reader.hpp"
 
@@ -130,6 +131,7 @@ class MatReader {
   void open() {
     if (!std::ifstream(path_, std::ios::binary)) throw IoError("cannot open " + source_ + ": " + std::strerror(errno));
     if (std::filesystem::is_directory(path_)) throw IoError("cannot read " + source_ + ": it is a folder");
+    detail::check_mat_header(path_, source_);
     matio_message.clear();
     mat_.reset(Mat_Open(source_.c_str(), MAT_ACC_RDONLY));
     if (!mat_) fail("not a MATLAB .mat file (or its header is damaged)" + matio_detail());

@@ -3,6 +3,7 @@
 // small per-thread buffer and parsed while it is in the CPU cache, straight into its rows of the final columns.
 #include <fast_float/fast_float.h>
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,6 +15,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <unordered_map>
 
 #include "column_names.hpp"
 #include "finish.hpp"
@@ -28,6 +30,10 @@ using detail::join_names;
 
 constexpr std::size_t chunk_bytes = std::size_t{1} << 20;
 constexpr std::size_t preamble_bytes = std::size_t{64} << 10;
+// The preamble (header and first row) may span at most this much; its lines are read whole.
+constexpr std::size_t max_preamble_bytes = std::size_t{64} << 20;
+// More columns than any logger writes; the limit keeps a runaway header from costing minutes.
+constexpr std::size_t max_columns = 100000;
 constexpr std::size_t no_column = std::numeric_limits<std::size_t>::max();
 constexpr char whitespace = ' ';  // the delimiter value meaning "runs of spaces or tabs"
 
@@ -299,6 +305,26 @@ std::size_t count_newlines(const char* p, std::size_t n) {
   return count;
 }
 
+// Lines of [p, p + n) (which starts at a line start) that begin with '\n' or '\r': blank lines, never data rows.
+// Counted 16 bytes at a time like count_newlines, so that a file of blank lines reserves no rows for them.
+std::size_t count_empty_lines(const char* p, std::size_t n) {
+  if (n == 0) return 0;
+  using Bytes = unsigned char __attribute__((vector_size(16)));
+  std::size_t count = p[0] == '\n' || p[0] == '\r' ? 1 : 0, i = 0;
+  while (n - i >= 17) {
+    Bytes sums{};
+    for (int block = 0; block < 255 && n - i >= 17; ++block, i += 16) {
+      Bytes here, next;
+      std::memcpy(&here, p + i, 16);
+      std::memcpy(&next, p + i + 1, 16);
+      sums -= reinterpret_cast<Bytes>((here == '\n') & ((next == '\n') | (next == '\r')));
+    }
+    for (int lane = 0; lane < 16; ++lane) count += sums[lane];
+  }
+  for (; i + 1 < n; ++i) count += p[i] == '\n' && (p[i + 1] == '\n' || p[i + 1] == '\r');
+  return count;
+}
+
 std::size_t workers_for(std::size_t items) {
   return std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(items, 1));
 }
@@ -394,7 +420,12 @@ class TextParser {
     std::vector<Line> lines;
     std::vector<const char*> line_starts;
     for (std::size_t length = preamble_bytes;; length *= 2) {
+      if (length > max_preamble_bytes)
+        fail(0, 0, "the first " + std::to_string(max_preamble_bytes >> 20) + " MB hold no header and data row (a " +
+                       "line longer than that limit); not a delimited text log?");
       prefix = text_.read(0, length, preamble_);
+      if (const auto nul = prefix.find('\0'); nul != std::string_view::npos)
+        fail(0, 0, "byte " + std::to_string(nul + 1) + " is NUL: a binary file, not a delimited text log");
       const bool whole = prefix.size() == text_.size();
       if (scan_preamble(prefix, whole, hash_header, lines, line_starts) || whole) break;
     }
@@ -408,6 +439,9 @@ class TextParser {
     const auto first = split_fields(lines[0].text, layout_.delimiter);
     const bool header_line = !std::all_of(first.begin(), first.end(), is_number);
 
+    if (first.size() > max_columns)
+      fail(lines[0].number, 0, std::to_string(first.size()) + " columns, more than the " + std::to_string(max_columns) +
+                                   " the reader accepts; keep the columns you need (e.g. cut -d, -f1-10)");
     std::vector<std::string_view> header;
     if (header_line) {
       if (lines.size() == 1) fail(lines[0].number, 0, "header only: no data rows");
@@ -433,25 +467,26 @@ class TextParser {
       for (std::size_t i = 0; i < header.size(); ++i) {
         auto column = detail::split_column_name(header[i]);
         if (column.name.empty()) column.name = default_name(i);
-        for (std::size_t j = 0; j < names_.size(); ++j)
-          if (names_[j] == column.name)
-            fail(header_line_, i + 1,
-                 "duplicate column name '" + column.name + "' (also column " + std::to_string(j + 1) + ")");
+        if (const auto [at, added] = column_index_.emplace(column.name, i); !added)
+          fail(header_line_, i + 1,
+               "duplicate column name '" + column.name + "' (also column " + std::to_string(at->second + 1) + ")");
         names_.push_back(column.name);
         units_.push_back(column.units);
       }
     } else {
       layout_.width_source = "the first row";
-      for (std::size_t i = 0; i < first.size(); ++i) names_.push_back(default_name(i));
+      for (std::size_t i = 0; i < first.size(); ++i) {
+        names_.push_back(default_name(i));
+        column_index_.emplace(names_.back(), i);
+      }
       units_.assign(first.size(), "");
     }
     layout_.columns = names_.size();
   }
 
   std::size_t find_column(const std::string& name) const {
-    for (std::size_t i = 0; i < names_.size(); ++i)
-      if (names_[i] == name) return i;
-    return no_column;
+    const auto found = column_index_.find(name);
+    return found == column_index_.end() ? no_column : found->second;
   }
 
   [[noreturn]] void fail_unknown(const std::string& what, const std::string& name) const {
@@ -546,12 +581,25 @@ class TextParser {
       chunk.end = begin + piece.size();
       chunk.lines = count_newlines(piece.data(), piece.size()) + (piece.back() != '\n' ? 1 : 0);
       chunk.first_line = line;
-      chunk.first_row = line - data_first_line_;
+      chunk.first_row = reserved_rows_;
       line += chunk.lines;
+      reserved_rows_ += chunk.lines - count_empty_lines(piece.data(), piece.size());
       begin = chunk.end;
       chunks_.push_back(chunk);
     }
-    reserved_rows_ = line - data_first_line_;
+    check_memory();
+  }
+
+  // Refuses up front a log whose columns would not fit in this machine's memory (instead of failing part-way).
+  void check_memory() const {
+    const double columns = static_cast<double>(selected_.size() + (time_ != no_column ? 1 : 0));
+    const double needed = static_cast<double>(reserved_rows_) * columns * sizeof(double);
+    const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+    if (available > 0 && needed > available)
+      fail(0, 0, "up to " + std::to_string(reserved_rows_) + " rows of " + std::to_string(static_cast<long>(columns)) +
+                     " columns need " + std::to_string(static_cast<long>(needed / 1e9)) + " GB, more than this " +
+                     "machine's " + std::to_string(static_cast<long>(available / 1e9)) +
+                     " GB of memory; select fewer columns with --columns or split the file");
   }
 
   void allocate() {
@@ -677,6 +725,7 @@ class TextParser {
 
   RowLayout layout_;
   std::vector<std::string> names_, units_;
+  std::unordered_map<std::string, std::size_t> column_index_;  // name -> column
   std::size_t header_line_ = 0;
   std::size_t data_begin_ = 0, data_first_line_ = 0;
   std::string_view first_row_;

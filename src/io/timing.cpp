@@ -89,7 +89,9 @@ TimingReport analyse_timing(std::span<const double> time_s) {
       broken = true;
       if (step > longest_gap_step) {
         longest_gap_step = step;
-        report.longest_gap_samples = static_cast<std::size_t>(std::llround(step / median)) - 1;
+        // Saturated: a step of 1e300 median steps does not fit any integer.
+        const double missing = std::round(step / median) - 1.0;
+        report.longest_gap_samples = missing < 1e18 ? static_cast<std::size_t>(missing) : std::size_t{1000000000000000000};
         report.longest_gap_s = step - median;
       }
     } else {

@@ -1,5 +1,7 @@
 #include "imutk/report/markdown.hpp"
 
+#include <string_view>
+
 namespace imutk::report {
 namespace {
 
@@ -10,12 +12,21 @@ void put(std::string& out, const Parts&... parts) {
 }
 
 
-// Pipes and line breaks would break a table row.
-std::string cell_text(const std::string& text) {
+// The document's text is plain text (names and labels come from the user's manifest): every character Markdown
+// would read as markup is backslash-escaped (CommonMark 2.4), <, > and & become entities so that no raw HTML
+// survives, and line breaks, which would end a table row or start a heading or list, become spaces.
+std::string plain(const std::string& text) {
   std::string out;
+  out.reserve(text.size());
   for (const char c : text) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
+    if (c == '\n' || c == '\r') {
+      out += ' ';
+      continue;
+    }
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (std::string_view("\\`*_[]|~#!").find(c) != std::string_view::npos) out.append(1, '\\').append(1, c);
     else out += c;
   }
   return out;
@@ -25,35 +36,35 @@ std::string cell_text(const std::string& text) {
 
 std::string render_markdown(const Document& document, const std::string& figure_dir) {
   std::string out;
-  put(out, "# ", document.title, "\n\n");
-  if (!document.subtitle.empty()) put(out, "_", document.subtitle, "_\n\n");
+  put(out, "# ", plain(document.title), "\n\n");
+  if (!document.subtitle.empty()) put(out, "_", plain(document.subtitle), "_\n\n");
   for (const auto& section : document.sections) {
-    put(out, "## ", section.title, "\n\n");
+    put(out, "## ", plain(section.title), "\n\n");
     for (const auto& block : section.blocks) {
       if (const auto* paragraph = std::get_if<Paragraph>(&block)) {
-        put(out, paragraph->text, "\n\n");
+        put(out, plain(paragraph->text), "\n\n");
       } else if (const auto* bullets = std::get_if<Bullets>(&block)) {
-        for (const auto& item : bullets->items) put(out, "- ", item, "\n");
+        for (const auto& item : bullets->items) put(out, "- ", plain(item), "\n");
         out += "\n";
       } else if (const auto* table = std::get_if<Table>(&block)) {
-        if (!table->caption.empty()) put(out, "**", table->caption, "**\n\n");
+        if (!table->caption.empty()) put(out, "**", plain(table->caption), "**\n\n");
         out += "|";
-        for (const auto& heading : table->header) put(out, " ", cell_text(heading), " |");
+        for (const auto& heading : table->header) put(out, " ", plain(heading), " |");
         out += "\n|";
         for (std::size_t i = 0; i < table->header.size(); ++i) out += i == 0 ? " --- |" : " ---: |";
         out += "\n";
         for (const auto& row : table->rows) {
           out += "|";
           for (const auto& cell : row)
-            if (cell.flagged) put(out, " **", cell_text(cell.text), " \u2717** |");
-            else put(out, " ", cell_text(cell.text), " |");
+            if (cell.flagged) put(out, " **", plain(cell.text), " \u2717** |");
+            else put(out, " ", plain(cell.text), " |");
           out += "\n";
         }
         out += "\n";
-        if (!table->note.empty()) put(out, "_", table->note, "_\n\n");
+        if (!table->note.empty()) put(out, "_", plain(table->note), "_\n\n");
       } else if (const auto* figure = std::get_if<FigureBlock>(&block)) {
-        put(out, "![", cell_text(figure->caption), "](", figure_dir, "/", figure->file_stem, ".svg)\n\n");
-        put(out, "_", figure->caption, "_\n\n");
+        put(out, "![", plain(figure->caption), "](", figure_dir, "/", figure->file_stem, ".svg)\n\n");
+        put(out, "_", plain(figure->caption), "_\n\n");
       }
     }
   }

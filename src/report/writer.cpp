@@ -37,7 +37,7 @@ WriteSummary write_report(const Document& document, const std::filesystem::path&
   const auto part_progress = [&](double fraction, std::string_view stage) {
     report_progress(progress, parts > 0 ? (done + fraction) / parts : 1.0, stage);
   };
-  if (formats.json) write(folder / "results.json", document.results.dump(2) + "\n");
+  if (formats.json) write(folder / "results.json", document.results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   if (formats.html) {
     write(folder / "report.html", render_html(document, part_progress));
     done += 1.0;

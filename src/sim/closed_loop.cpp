@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "imutk/core/error.hpp"
 
@@ -19,6 +20,35 @@ double applied_voltage(double command, const DriverParameters& d) {
   return v;
 }
 
+std::string shortest(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+}  // namespace
+
+void check_run_limits(const ControllerSpec& controller, const SensorNoise& sensors, const RunOptions& o) {
+  const auto rate = [](double hz, const char* what) {
+    if (!(hz > 0.0 && hz <= max_simulated_rate_hz))
+      throw UsageError(std::string(what) + " " + shortest(hz) + " Hz is outside (0, " +
+                       shortest(max_simulated_rate_hz) + "] Hz, the rates the simulation supports");
+  };
+  rate(controller.rate_hz, "the control loop rate");
+  rate(sensors.rate_hz, "the sensor rate");
+  rate(o.record_rate_hz, "the trajectory recording rate");
+  if (!(o.duration > 0.0)) throw UsageError("run duration must be positive, not " + shortest(o.duration) + " s");
+  if (!(o.hold_time >= 0.0)) throw UsageError("the hold time must be zero or positive");
+  const double steps = (o.duration + o.hold_time) * std::max(controller.rate_hz, sensors.rate_hz);
+  if (!(steps <= max_steps_per_run))
+    throw UsageError("a run of " + shortest(o.duration) + " s at " +
+                     shortest(std::max(controller.rate_hz, sensors.rate_hz)) + " Hz needs " + shortest(steps) +
+                     " steps, more than the " + shortest(max_steps_per_run) +
+                     " one run simulates; shorten the duration or lower the rates");
+}
+
+namespace {
+
 template <typename Real>
 struct FilterRunner {
   kalman::AngleFilter<Real> filter;
@@ -32,7 +62,7 @@ struct FilterRunner {
 
 template <typename Real>
 RunResult run(const Plant& plant, const ControllerSpec& spec, const SensorNoise& noise, const RunOptions& o) {
-  if (!(o.duration > 0.0)) throw UsageError("run duration must be positive");
+  check_run_limits(spec, noise, o);
   const PlantParameters& p = plant.parameters();
   const double Tc = 1.0 / spec.rate_hz;
   const double Ts = 1.0 / noise.rate_hz;

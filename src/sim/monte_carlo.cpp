@@ -171,6 +171,11 @@ BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& cont
   if (o.runs < 1) throw UsageError("predict_balance: runs must be >= 1");
   if (!(o.duration > 0.0)) throw UsageError("predict_balance: duration must be positive");
   if (!(o.confidence > 0.0 && o.confidence < 1.0)) throw UsageError("predict_balance: confidence must be in (0, 1)");
+  if (!(std::abs(o.max_initial_angle_deg) <= 90.0))
+    throw UsageError("the initial tilt must be within +-90 deg, not " + std::to_string(o.max_initial_angle_deg));
+  RunOptions limits;
+  limits.duration = o.duration;
+  for (const PlacementScenario& placement : placements) check_run_limits(controller, placement.sensors, limits);
   const auto start = std::chrono::steady_clock::now();
   BalancePrediction out;
   out.plant = plant.parameters();

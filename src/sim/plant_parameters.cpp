@@ -1,5 +1,7 @@
 #include "imutk/sim/plant_parameters.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <nlohmann/json.hpp>
@@ -37,6 +39,15 @@ const json& section_or_empty(const json& document, const char* key, const std::s
 
 PlantParameters plant_from_json(const json& document, const std::string& file) {
   if (!document.is_object()) throw InputError(file, 0, 0, "a plant file must hold a JSON object");
+  // Every section is optional (defaults: the thesis cube), so a file that is not a plant file at all (a results.json
+  // given by mistake) would otherwise simulate the defaults and report success.
+  static constexpr std::array<std::string_view, 8> sections = {"name",  "description", "body",   "motor",
+                                                               "gear",  "wheel",       "driver", "ground_contact"};
+  for (const auto& item : document.items())
+    if (std::find(sections.begin(), sections.end(), item.key()) == sections.end())
+      throw InputError(file, 0, 0, "unknown key '" + item.key() +
+                                       "' (a plant file has name, description, body, motor, gear, wheel, driver, "
+                                       "ground_contact)");
   PlantParameters p;
   if (document.contains("name") && document.at("name").is_string()) p.name = document.at("name").get<std::string>();
   if (document.contains("description") && document.at("description").is_string()) {

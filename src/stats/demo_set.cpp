@@ -97,7 +97,7 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
     manifest["groups"].push_back(entry);
   }
   const std::filesystem::path path = dir / "placements.json";
-  write_file_atomically(path, manifest.dump(2) + "\n");
+  write_file_atomically(path, manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   report_progress(progress, 1.0, "generating demo data");
   return path;
 }

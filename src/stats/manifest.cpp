@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <map>
 #include <set>
 
@@ -13,7 +14,12 @@
 namespace imutk::stats {
 namespace {
 
-using Json = nlohmann::ordered_json;
+// std::map objects: key look-ups and the duplicate check stay logarithmic for objects with 100k keys.
+using Json = nlohmann::json;
+
+// A manifest nests four levels (groups, recordings, published); deeper documents are refused before their path
+// strings (one per level) could grow with the square of the depth.
+constexpr std::size_t max_depth = 32;
 
 // Builds the document from SAX events so that (a) duplicate keys are errors instead of silently overwritten and
 // (b) every floating-point number keeps its text, from which a published figure's printed decimals are known.
@@ -89,6 +95,11 @@ class StrictBuilder {
     return true;
   }
   bool open(Json container) {
+    if (stack_.size() >= max_depth) {
+      error = path_of_next() + ": nested deeper than " + std::to_string(max_depth) +
+              " levels (a manifest needs 4; the limit is fixed)";
+      return false;
+    }
     std::string path = path_of_next();
     Json* node = insert(std::move(container));
     stack_.push_back({node, std::move(path), {}});
@@ -100,14 +111,30 @@ class StrictBuilder {
   }
 };
 
-// Decimals as printed: "44.00" -> 2, "0.9" -> 1, "4.4e1" -> 0, "44" -> 0.
-int printed_decimals(const std::string& text) {
+// Bounds the exponent so that the decimal count cannot overflow (JSON has no limit on it).
+constexpr long long max_exponent = 1'000'000'000;
+
+// The most decimals a published figure may be printed with and still be checked: a double holds ~16 digits.
+constexpr long long max_published_decimals = 16;
+
+// Decimals as printed: "44.00" -> 2, "0.9" -> 1, "4.4e1" -> 0, "44" -> 0. The exponent may be any size
+// ("0.5e-2147483648"): it saturates instead of overflowing, and the caller refuses what no double can hold.
+long long printed_decimals(const std::string& text) {
   const auto exponent_at = text.find_first_of("eE");
   const std::string mantissa = text.substr(0, exponent_at);
   const auto dot = mantissa.find('.');
-  int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
-  if (exponent_at != std::string::npos) decimals -= std::stoi(text.substr(exponent_at + 1));
-  return std::max(decimals, 0);
+  long long decimals = dot == std::string::npos ? 0 : static_cast<long long>(mantissa.size() - dot - 1);
+  if (exponent_at != std::string::npos) {
+    const char* first = text.data() + exponent_at + 1;
+    const char* last = text.data() + text.size();
+    if (first != last && *first == '+') ++first;
+    long long exponent = 0;
+    const auto [end, error] = std::from_chars(first, last, exponent);
+    if (error == std::errc::result_out_of_range) exponent = *first == '-' ? -max_exponent : max_exponent;
+    else if (error != std::errc() || end != last) return 0;  // the JSON parser accepted it, so not reached
+    decimals -= std::clamp(exponent, -max_exponent, max_exponent);
+  }
+  return std::max(decimals, 0LL);
 }
 
 // Reads one JSON object strictly: every key must be consumed, so an unknown (misspelt) key is an error.
@@ -253,7 +280,12 @@ std::optional<Published> parse_published(Entry entry, const std::map<std::string
     const auto value = entry.number(key);
     if (!value) continue;
     const auto text = float_text.find(entry.at(key));
-    const PublishedFigure figure{*value, text == float_text.end() ? 0 : printed_decimals(text->second)};
+    const long long decimals = text == float_text.end() ? 0 : printed_decimals(text->second);
+    if (decimals > max_published_decimals)
+      entry.fail(entry.at(key), "printed with " + std::to_string(decimals) + " decimals; a published figure can be " +
+                                    "checked to at most " + std::to_string(max_published_decimals) +
+                                    " (what a double holds)");
+    const PublishedFigure figure{*value, static_cast<int>(decimals)};
     (std::string(key) == "std" ? published.std : published.mean) = figure;
   }
   entry.finish();

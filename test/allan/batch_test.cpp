@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <mutex>
 #include <random>
 #include <vector>
@@ -93,4 +94,23 @@ TEST(Batch, ErrorsInsideJobsReachTheCaller) {
 }
 
 }  // namespace
+// Finding 18 of issue 13: values of +-1e308 gave inf deviations, printed as "dev": null with exit 0.
+TEST(Batch, ValuesWhoseSquaresOverflowAreRefused) {
+  std::vector<double> samples(100, 1.0);
+  samples[41] = -1e308;
+  BatchOptions options;
+  options.deviations = {Deviation::oadev};
+  try {
+    (void)compute_all({{"gx", "deg/s", samples, 100.0, DataType::rate}}, options, {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("channel gx: sample 42 (-1e+308) is beyond the +-1e100"),
+              std::string::npos)
+        << error.what();
+  }
+  samples[41] = 1e100;  // the limit itself computes
+  const auto curves = compute_all({{"gx", "deg/s", samples, 100.0, DataType::rate}}, options, {});
+  EXPECT_TRUE(std::isfinite(curves[0].points[0].dev));
+}
+
 }  // namespace imutk::allan

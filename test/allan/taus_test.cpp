@@ -61,5 +61,18 @@ TEST(Taus, BadSpecificationsAreUsageErrors) {
   EXPECT_THROW((void)averaging_factors("octave", 0.0, 1000, 10000), UsageError);
 }
 
+
+// Finding 5 of issue 13: --taus 1e300 converted 1e302 to long ("averaging factor -9223372036854775808").
+TEST(Taus, HugeTauIsRefusedWithItsFactorAsANumber) {
+  try {
+    (void)averaging_factors("1e300", 100.0, 1000, 10000);
+    ADD_FAILURE() << "no error";
+  } catch (const UsageError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("needs averaging factor 1e+302, above the largest computable, 1000"), std::string::npos)
+        << message;
+  }
+}
+
 }  // namespace
 }  // namespace imutk::allan

@@ -11,3 +11,15 @@ add_dependencies(balance_sim_test balance-sim)
 imutk_add_test(allan_variance_fit_test SOURCES allan_variance_fit_test.cpp DEPENDS imutk::synth imutk::core nlohmann_json::nlohmann_json)
 add_dependencies(allan_variance_fit_test allan-variance)
 add_dependencies(balance_sim_test placement-compare)
+
+# Hostile files and option values against every command (issue 13): time, exit code, standard error, no output on
+# failure, no user text in generated headers. Several times slower under the sanitizers, hence a longer limit there.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME hostile.commands
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/test/hostile/hostile_commands.py ${PROJECT_BINARY_DIR}/bin)
+set(hostile_timeout 10)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(hostile_timeout 120)
+endif()
+set_tests_properties(hostile.commands PROPERTIES LABELS hostile TIMEOUT 1800
+                     ENVIRONMENT "IMUTK_HOSTILE_TIMEOUT=${hostile_timeout}")

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <numeric>
 
@@ -298,6 +299,68 @@ TEST(MatReader, ThesisGyroReadings) {
   EXPECT_FALSE(scaled.timing.has_time);
   EXPECT_NEAR(std::accumulate(scaled.channels[0].samples.begin(), scaled.channels[0].samples.end(), 0.0) / 17100.0,
               -27.599 * 0.00875, 5e-6);
+}
+
+
+// Finding 10 of issue 13: the MAT header is checked before matio sees the file. A 186-byte v4-like file claiming a
+// 10^4 x 10^4 matrix took 5.8 s and 1.6 GB inside matio; it is now refused from its 20-byte header.
+void write_bytes(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::string v4_header(std::int32_t type, std::int32_t rows, std::int32_t cols, std::int32_t imaginary,
+                      std::int32_t name_length) {
+  std::string bytes(20, '\0');
+  const std::int32_t words[] = {type, rows, cols, imaginary, name_length};
+  std::memcpy(bytes.data(), words, sizeof words);  // little endian, as on the test machines
+  return bytes;
+}
+
+TEST(MatHeader, V4MatrixLargerThanTheFileIsRefusedBeforeMatio) {
+  test::TempDir dir;
+  std::string bytes = v4_header(0, 10000, 10000, 0, 9) + std::string("GyroData\0", 9);
+  bytes.resize(186, '\0');
+  write_bytes(dir / "huge.mat", bytes);
+  const std::string message = mat_error(dir / "huge.mat").what();
+  EXPECT_NE(message.find("matrix 1 (10000x10000) needs more bytes than the file holds"), std::string::npos) << message;
+}
+
+TEST(MatHeader, ImplausibleHeadersNameWhatIsWrong) {
+  test::TempDir dir;
+  const auto problem = [&](const std::string& bytes) {
+    write_bytes(dir / "f.mat", bytes);
+    return std::string(mat_error(dir / "f.mat").what());
+  };
+  EXPECT_NE(problem(v4_header(0, -1, 1, 0, 2) + std::string("x\0", 2)).find("negative size"), std::string::npos);
+  EXPECT_NE(problem(v4_header(0, 1, 1, 0, 0x7fffffff) + "x").find("has a name of"), std::string::npos);
+  EXPECT_NE(problem(v4_header(0, 1, 1, 5, 2)).find("imaginary flag of 5"), std::string::npos);
+  EXPECT_NE(problem(v4_header(7777, 1, 1, 0, 2)).find("no valid type word"), std::string::npos);
+  EXPECT_NE(problem("short").find("header cut short"), std::string::npos);
+  EXPECT_NE(problem("").find("empty file"), std::string::npos);
+  std::string v5(128, ' ');
+  v5.replace(124, 4, std::string("\x00\x03IM", 4));
+  EXPECT_NE(problem(v5).find("unknown version 0x0300"), std::string::npos);
+  v5.replace(124, 4, std::string("\x00\x02IM", 4));
+  EXPECT_NE(problem(v5 + std::string(600, '\0')).find("v7.3 header without the HDF5 file"), std::string::npos);
+}
+
+TEST(MatHeader, WellFormedV4FileStillReads) {
+  test::TempDir dir;
+  const std::vector<double> data = time_value_rows(50);
+  std::string bytes = v4_header(0, 2, 50, 0, 2) + std::string("v\0", 2);
+  bytes.append(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(double));
+  write_bytes(dir / "v4.mat", bytes);
+  ReadOptions options = small();
+  options.channel_names = {"time", "value"};
+  options.mat_layout = MatLayout::rows;
+  options.time_column = "time";
+  const ImuLog log = read_mat(dir / "v4.mat", options);
+  ASSERT_EQ(log.channels.size(), 1u);
+  EXPECT_EQ(log.channels[0].samples.size(), 50u);
+  EXPECT_NEAR(log.rate_hz, 100.0, 1e-9);
+  // The same file with one byte more is refused: a v4 file ends with its last matrix.
+  write_bytes(dir / "v4.mat", bytes + "x");
+  EXPECT_NE(std::string(mat_error(dir / "v4.mat").what()).find("matrix 2"), std::string::npos);
 }
 
 }  // namespace

@@ -401,5 +401,77 @@ TEST(TextReader, StablePhaseDat) {
   EXPECT_EQ(log.channels[0].samples[1000], 9.908740494779522e-14);
 }
 
+
+// Issue 13's findings in the text reader and the finishing step, each from its reproducer.
+// Finding 1: a gap of 1e300 s after 20 rows 1 ms apart overflowed llround ("about 9223372036854775807 missing").
+TEST(TextReaderHardening, HugeGapIsReportedWithoutOverflow) {
+  std::string text = "time,gx\n";
+  for (int i = 0; i < 20; ++i) text += std::to_string(i * 0.001) + "," + std::to_string(i) + "\n";
+  text += "1e300,1\n";
+  const std::string message = input_error(text).what();
+  EXPECT_NE(message.find("about 1e+303 missing samples"), std::string::npos) << message;
+  EXPECT_EQ(message.find("9223372036854775807"), std::string::npos) << message;
+}
+
+// Finding 18: time steps of 1e-300 or 1e300 s gave "dev": null with exit 0 (values of +-1e308: allan batch_test).
+TEST(TextReaderHardening, RatesBeyondWhatTheDeviationsComputeAreRefused) {
+  std::string fast = "time,gx\n", slow = "time,gx\n";
+  for (int i = 0; i < 10; ++i) {
+    fast += std::to_string(i) + "e-300," + std::to_string(i % 3) + "\n";
+    slow += std::to_string(i) + "e300," + std::to_string(i % 3) + "\n";
+  }
+  EXPECT_NE(std::string(input_error(fast).what()).find("sample rate 1e+300 Hz is outside the supported"),
+            std::string::npos)
+      << input_error(fast).what();
+  EXPECT_NE(std::string(input_error(slow).what()).find("sample rate 1e-300 Hz is outside"), std::string::npos);
+  ReadOptions rate = small();
+  rate.rate_hz = 1e300;
+  EXPECT_THROW((void)parse_text(csv_rows(10, "gx,gy,gz\n"), "f.csv", rate), UsageError);
+}
+
+// Finding 8: duplicate column names were compared pairwise (100k columns: 16.6 s); a hash set finds the first
+// duplicate among 100k columns at once, and names the columns involved.
+TEST(TextReaderHardening, WideHeaderDuplicatesFoundInLinearTime) {
+  std::string header;
+  for (int i = 0; i < 99999; ++i) header.append("c").append(std::to_string(i)).append(",");
+  header += "c5\n";
+  std::string row;
+  for (int i = 0; i < 100000; ++i) row += i == 0 ? "1" : ",1";
+  const InputError duplicate = input_error(header + row + "\n" + row + "\n");
+  EXPECT_NE(std::string(duplicate.what()).find("duplicate column name 'c5' (also column 6)"), std::string::npos);
+  EXPECT_EQ(duplicate.column(), 100000u);
+  // Beyond 100000 columns the reader refuses, naming the limit.
+  std::string many = "1";
+  for (int i = 0; i < 100000; ++i) many += ",1";
+  const std::string message = input_error(many + "\n" + many + "\n").what();
+  EXPECT_NE(message.find("100001 columns, more than the 100000 the reader accepts"), std::string::npos) << message;
+}
+
+// Finding 12: a file of NULs grew the preamble to the whole file (2 GB: 3.1 GB of memory); a file of blank
+// lines reserved a row per line. NULs are refused from the first block; blank lines reserve nothing.
+TEST(TextReaderHardening, BinaryAndBlankFilesCostNoMemory) {
+  const std::string message = input_error(std::string(1 << 20, '\0')).what();
+  EXPECT_NE(message.find("byte 1 is NUL: a binary file"), std::string::npos) << message;
+  const std::string nul_in_name = input_error(std::string("time,g\0x\n0,1\n0.01,2\n", 20)).what();
+  EXPECT_NE(nul_in_name.find("byte 7 is NUL"), std::string::npos) << nul_in_name;
+  const ImuLog log = parse_text("t,gx\n0,1\n" + std::string(1 << 20, '\n') + "\r\n\r\n0.01,2\n0.02,3\n", "f.csv", small());
+  EXPECT_EQ(log.samples(), 3u);
+  EXPECT_EQ(log.channels[0].samples.capacity(), 3u);  // one row per data line, none for the 2^20 blank ones
+}
+
+// NUL bytes and line breaks in user text (a column name) show as \xNN: one line, not cut short.
+TEST(TextReaderHardening, ControlCharactersInMessagesAreEscaped) {
+  ReadOptions options = small();
+  options.columns = {std::string("g\nx\0y", 5)};
+  try {
+    (void)parse_text(csv_rows(5), "f.csv", options);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("'g\\x0ax\\x00y' not found"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace imutk::io

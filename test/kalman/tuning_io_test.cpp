@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "imutk/core/error.hpp"
 
 namespace imutk::kalman {
@@ -96,6 +98,51 @@ TEST(TuningIo, JsonAndFirmwareHeader) {
   for (const char* text : {"setQangle(KALMAN_Q_ANGLE)", "setQbias(KALMAN_Q_BIAS)", "setRmeasure(KALMAN_R_MEASURE)",
                            "2026-12-13", "fit.json channel gx", "deg^2/s", "(deg/s)^2/s", "deg^2", "#define KALMAN_Q_ANGLE 2.5e-05f"})
     EXPECT_NE(header.find(text), std::string::npos) << text << "\n" << header;
+}
+
+
+// Finding 16 of issue 13: a channel name with "*/ #error /*", a line break or a trailing backslash (a line
+// continuation) must stay inside the header's comments.
+TEST(TuningIo, UserTextInTheHeaderStaysInComments) {
+  const auto models = parse_noise_fit(fit_json, "fit.json");
+  AngleMeasurement m;
+  m.angle_std_deg = 0.42;
+  const KalmanTuning t = tune(find_channel(models, "gx", "fit.json"), m);
+  const std::string hostile = "gx */ #error one /*\n#error two \\";
+  const std::string header = firmware_header({{"KALMAN", hostile, t}}, {hostile + "\r\n#error three", "2026", "KALMAN"});
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("#error") != std::string::npos) {
+      EXPECT_TRUE(line.starts_with("// ")) << line;
+    }
+    const bool in_macro = line.starts_with("#define KALMAN_APPLY") || line.starts_with("  ");
+    if (!in_macro) {
+      EXPECT_FALSE(line.ends_with("\\")) << "a line continuation outside the macro: " << line;
+    }
+  }
+  EXPECT_EQ(header.find("*/"), std::string::npos);
+  EXPECT_EQ(header.find("/*"), std::string::npos);
+  EXPECT_NE(header.find("// gx *_ #error one /__#error two _"), std::string::npos) << header;
+  EXPECT_THROW((void)firmware_header({{"KALMAN A", "", t}}, {"", "", "KALMAN"}), UsageError);
+}
+
+// Finding 18: a negative pooled_std and a reversed interval were accepted ("acc sd -1.00").
+TEST(TuningIo, PlacementResultsWithImpossibleStdsAreInputErrors) {
+  const auto problem = [](const std::string& group) -> std::string {
+    try {
+      (void)parse_placement_results(R"({"groups": [)" + group + "]}", "results.json");
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.file(), "results.json");
+      return error.what();
+    }
+    return "";
+  };
+  EXPECT_NE(problem(R"({"position": "A", "pooled_std": -1})").find("groups[0].pooled_std' must be a positive"),
+            std::string::npos);
+  EXPECT_NE(problem(R"({"position": "A", "pooled_std": 0})").find("must be a positive"), std::string::npos);
+  EXPECT_NE(problem(R"({"position": "A", "pooled_std": 1.5, "pooled_std_ci": [2, 1]})").find("pooled_std_ci' must be"),
+            std::string::npos);
+  EXPECT_EQ(problem(R"({"position": "A", "pooled_std": 1.5, "pooled_std_ci": [1, 2]})"), "");
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST(Html, InlineSvgDropsThePrologAndPrefixesIds) {
 
 TEST(Markdown, TablesEscapePipesAndBoldMismatches) {
   const std::string md = render_markdown(small_document());
-  EXPECT_NE(md.find("# T <1>\n"), std::string::npos);
+  EXPECT_NE(md.find("# T &lt;1&gt;\n"), std::string::npos) << md;  // escaped since issue 13 (#16)
   EXPECT_NE(md.find("| group | published |\n| --- | ---: |\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| A | **44.44 \u2717** |"), std::string::npos) << md;
   EXPECT_NE(md.find("| B \\| C | 0.92 |"), std::string::npos) << md;
@@ -111,6 +111,32 @@ TEST(Writer, FormatsAndFiles) {
   EXPECT_EQ(parsed.at("answer"), 42);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report.html"));
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "report.md"));
+}
+
+
+// Finding 3 of issue 13: "%.*f" with a precision of INT_MAX formatted for 207 s into 10 GB; precision is capped
+// and the text is as long as it needs (1e300 in full, not cut at a fixed buffer).
+TEST(Format, HugePrecisionAndMagnitudeAreBounded) {
+  EXPECT_EQ(fixed(0.5, 2147483647).size(), 42u);  // "0." and 40 digits
+  EXPECT_EQ(fixed(1e300, 2).size(), 304u);
+  EXPECT_EQ(significant(1.0 / 3.0, 2147483647).size(), 42u);
+}
+
+// Finding 16: user text (group names, labels) in the Markdown report is text, never markup or raw HTML.
+TEST(Markdown, UserTextCannotBecomeMarkupOrHtml) {
+  Document document;
+  document.title = "Study <script>alert(1)</script>";
+  Section section;
+  section.id = "s";
+  section.title = "Group [x](javascript:alert(1))\n# injected";
+  section.blocks.push_back(Paragraph{"*bold* _em_ `code` <img src=x onerror=alert(1)> & |"});
+  document.sections.push_back(section);
+  const std::string md = render_markdown(document);
+  EXPECT_EQ(md.find("<script"), std::string::npos) << md;
+  EXPECT_EQ(md.find("<img"), std::string::npos) << md;
+  EXPECT_EQ(md.find("\n# injected"), std::string::npos) << md;
+  EXPECT_NE(md.find("\\[x\\](javascript:alert(1))"), std::string::npos) << md;
+  EXPECT_NE(md.find("\\*bold\\* \\_em\\_ \\`code\\` &lt;img src=x onerror=alert(1)&gt; &amp; \\|"), std::string::npos) << md;
 }
 
 }  // namespace

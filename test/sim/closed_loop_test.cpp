@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include "imutk/core/error.hpp"
 #include "imutk/sim/loop_analysis.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 
@@ -53,6 +56,39 @@ TEST(ClosedLoop, DriverReEnablesAfterATripThroughARestart) {
     EXPECT_TRUE(r.shutdown) << "seed " << seed;
     EXPECT_GE(r.solver.restarts, 3) << "seed " << seed;  // start, trip, re-enable
   }
+}
+
+
+// Findings 4 and 11 of issue 13: --duration 1e300 converted to zero control steps ("100 % success"), and
+// --sensor-rate 1e12 ran for ever; both are refused naming the limit.
+TEST(ClosedLoop, RunsBeyondTheLimitsAreRefusedNamingThem) {
+  const Plant plant{PlantParameters{}};
+  const ControllerSpec controller = thesis_controller();
+  SensorNoise sensors;
+  RunOptions o;
+  const auto problem = [&]() -> std::string {
+    try {
+      (void)simulate_run(plant, controller, sensors, o);
+    } catch (const UsageError& error) {
+      return error.what();
+    }
+    return "";
+  };
+  o.duration = 1e300;
+  EXPECT_NE(problem().find("more than the 1e+08 one run simulates"), std::string::npos) << problem();
+  o.duration = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(problem().find("run duration must be positive"), std::string::npos) << problem();
+  o.duration = 1.0;
+  sensors.rate_hz = 1e12;
+  EXPECT_NE(problem().find("the sensor rate 1e+12 Hz is outside (0, 100000] Hz"), std::string::npos) << problem();
+  sensors.rate_hz = std::numeric_limits<double>::infinity();
+  EXPECT_NE(problem().find("the sensor rate inf Hz"), std::string::npos) << problem();
+  // The Monte Carlo refuses before starting any run.
+  sensors.rate_hz = 1e12;
+  MonteCarloOptions mc;
+  mc.runs = 1;
+  EXPECT_THROW((void)predict_balance(plant, controller, {PlacementScenario{"A", "enabled", "", sensors, {}}}, mc),
+               UsageError);
 }
 
 }  // namespace

@@ -223,5 +223,47 @@ TEST(PlacementSet, ReadsMatRowsAndTextColumns) {
   EXPECT_EQ(r[1].values[1], 1.5);
 }
 
+
+// Findings 2, 3 and 14 of issue 13: exponents beyond int (signed overflow in the decimal count, std::stoi throwing
+// "stoi", and a precision of INT_MAX later handed to "%.*f") are refused as input errors naming the entry.
+TEST(ManifestHardening, HugeExponentsInPublishedFiguresAreInputErrors) {
+  for (const std::string number : {"0.5e-2147483648", "0e-2147483647", "1.5e-99999999999999999999", "1e-17"}) {
+    const std::string message = parse_error(two_groups("", R"(, "published": {"std": )" + number + "}"));
+    EXPECT_NE(message.find("groups[0].published.std: printed with"), std::string::npos) << number << ": " << message;
+    EXPECT_NE(message.find("at most 16"), std::string::npos) << message;
+  }
+  // A positive exponent beyond a double is a number overflow (refused by the JSON parser); large ones that fit
+  // mean no decimals, as before.
+  EXPECT_NE(parse_error(two_groups("", R"(, "published": {"std": 0.5e2147483648})")).find("number overflow"),
+            std::string::npos);
+  const auto decimals = [](const std::string& number) {
+    return parse_manifest(two_groups("", R"(, "published": {"std": )" + number + "}"), kPath)
+        .groups[0].published->std->decimals;
+  };
+  EXPECT_EQ(decimals("0.5e300"), 0);
+  EXPECT_EQ(decimals("1.25e-14"), 16);
+}
+
+// Finding 7: a manifest nested 100k levels cost memory in the square of its depth; now refused at 32 levels.
+TEST(ManifestHardening, DeepNestingIsRefusedNamingTheLimit) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::string message = parse_error(deep);
+  EXPECT_NE(message.find("nested deeper than 32 levels"), std::string::npos) << message;
+  const std::string objects = R"({"name": )" + std::string(50, '[') + std::string(50, ']') + "}";
+  EXPECT_NE(parse_error(objects).find("name[0][0]"), std::string::npos) << parse_error(objects);
+}
+
+// Finding 9: an object with 300k keys took minutes (a linear key search per key); with logarithmic look-ups it
+// takes about a second (not timed here: the suite's run time shows a regression).
+TEST(ManifestHardening, ObjectWithManyKeys) {
+  std::string text = R"({"name": "x")";
+  for (int i = 0; i < 300000; ++i) text += ",\"k" + std::to_string(i) + "\":" + std::to_string(i);
+  text += "}";
+  const std::string message = parse_error(text);
+  EXPECT_NE(message.find("groups: missing"), std::string::npos) << message.substr(0, 200);
+  // A duplicate among many keys is still found.
+  EXPECT_NE(parse_error(R"({"k1": 1, "k2": 2, "k1": 3})").find("k1: duplicate key"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace imutk::stats

@@ -20,6 +20,9 @@ struct ChannelInput {
   DataType type = DataType::rate;
 };
 
+// The largest sample magnitude compute_all accepts: squares of differences of larger values overflow.
+inline constexpr double max_abs_value = 1e100;
+
 struct BatchOptions {
   std::vector<Deviation> deviations{Deviation::oadev};
   std::string taus = "octave";  // a TauGrid specification (taus.hpp), resolved per channel and deviation

@@ -16,9 +16,13 @@ enum class ExitCode : int {
   io = 4,          // a file could not be opened, read or written
 };
 
+// The message with control characters (NUL, newlines, escapes) shown as \xNN, so user text quoted in an error can
+// neither cut it short nor spread it over several lines or drive the terminal.
+[[nodiscard]] std::string printable(const std::string& text);
+
 class Error : public std::runtime_error {
  public:
-  explicit Error(const std::string& message) : std::runtime_error(message) {}
+  explicit Error(const std::string& message) : std::runtime_error(printable(message)) {}
   [[nodiscard]] virtual ExitCode exit_code() const noexcept { return ExitCode::failure; }
 };
 

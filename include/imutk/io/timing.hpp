@@ -11,6 +11,10 @@ namespace imutk::io {
 // A gap is a step longer than this many median steps.
 inline constexpr double gap_threshold_steps = 1.5;
 
+// The sample rates the deviations compute with without overflow or underflow; readers refuse others.
+inline constexpr double min_rate_hz = 1e-9;
+inline constexpr double max_rate_hz = 1e12;
+
 // Analyses times in seconds (any origin). Fewer than two samples give has_time = true and zero steps.
 // segment_first_sample/segment_samples are set to the longest run free of gaps and non-increasing steps.
 [[nodiscard]] TimingReport analyse_timing(std::span<const double> time_s);

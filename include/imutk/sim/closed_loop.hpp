@@ -13,6 +13,11 @@
 
 namespace imutk::sim {
 
+// What one run can simulate: rates up to 100 kHz (IMUs sample at up to 32 kHz) and up to 1e8 sensor samples or
+// control steps (a day at 1 kHz); beyond them a run would not finish in reasonable time or its step counts overflow.
+inline constexpr double max_simulated_rate_hz = 1e5;
+inline constexpr double max_steps_per_run = 1e8;
+
 struct RunOptions {
   double duration = 10.0;       // s
   double initial_angle = 0.0;   // rad
@@ -45,6 +50,9 @@ struct RunResult {
   SolverStatistics solver;
   Trajectory trajectory;          // when requested
 };
+
+// Throws UsageError naming the limit when the rates, duration or hold time fall outside what a run can simulate.
+void check_run_limits(const ControllerSpec& controller, const SensorNoise& sensors, const RunOptions& options);
 
 RunResult simulate_run(const Plant& plant, const ControllerSpec& controller, const SensorNoise& sensors,
                        const RunOptions& options);

@@ -1,0 +1,119 @@
+#include "mat_header.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+
+#include "imutk/core/error.hpp"
+
+namespace imutk::io::detail {
+namespace {
+
+// Reads pieces of the file at given offsets (headers only: the data is never loaded).
+class Bytes {
+ public:
+  Bytes(const std::filesystem::path& path, std::string source) : in_(path, std::ios::binary), source_(std::move(source)) {
+    std::error_code error;
+    size_ = std::filesystem::file_size(path, error);
+    if (!in_ || error) throw IoError("cannot read " + source_);
+  }
+  [[nodiscard]] std::uint64_t size() const { return size_; }
+  // `length` bytes at `offset`, which the caller has checked lie inside the file.
+  std::string at(std::uint64_t offset, std::size_t length) {
+    std::string bytes(length, '\0');
+    in_.seekg(static_cast<std::streamoff>(offset));
+    if (!in_.read(bytes.data(), static_cast<std::streamsize>(length))) throw IoError("cannot read " + source_);
+    return bytes;
+  }
+
+ private:
+  std::ifstream in_;
+  std::string source_;
+  std::uint64_t size_ = 0;
+};
+
+std::uint32_t word(const std::string& bytes, std::size_t at, bool big_endian) {
+  std::uint32_t value = 0;
+  for (std::size_t i = 0; i < 4; ++i)
+    value = value << 8 | static_cast<unsigned char>(bytes[at + (big_endian ? i : 3 - i)]);
+  return value;
+}
+
+// Bytes per element of v4 precision P (MAT-File Format, "Level 4 MAT-Files": double, single, int32, int16,
+// uint16, uint8).
+constexpr std::uint64_t element_bytes[] = {8, 4, 4, 2, 2, 1};
+
+// The v4 type word MOPT read in the given byte order, when it is valid: M 0 (little endian) or 1 (big endian)
+// matching that order, O 0, P 0-5, T 0-2 (full, text, sparse).
+bool valid_v4_type(std::uint32_t type, bool big_endian, unsigned& precision) {
+  if (type > 9999) return false;
+  const unsigned m = type / 1000, o = type / 100 % 10, p = type / 10 % 10, t = type % 10;
+  precision = p;
+  return m == (big_endian ? 1u : 0u) && o == 0 && p <= 5 && t <= 2;
+}
+
+void check_v4(Bytes& file, const std::string& source) {
+  const auto fail = [&](std::size_t matrix, const std::string& problem) {
+    throw InputError(source, 0, 0,
+                     std::string("not a MATLAB .mat file: as a v4 file, matrix ")
+                         .append(std::to_string(matrix + 1))
+                         .append(" ")
+                         .append(problem));
+  };
+  std::uint64_t offset = 0;
+  for (std::size_t matrix = 0; offset < file.size(); ++matrix) {
+    if (file.size() - offset < 20) fail(matrix, "has a header cut short");
+    const std::string header = file.at(offset, 20);
+    unsigned precision = 0;
+    bool big_endian = false;
+    if (!valid_v4_type(word(header, 0, false), false, precision)) {
+      big_endian = true;
+      if (!valid_v4_type(word(header, 0, true), true, precision)) fail(matrix, "has no valid type word");
+    }
+    const std::uint64_t rows = word(header, 4, big_endian), cols = word(header, 8, big_endian);
+    const std::uint32_t imaginary = word(header, 12, big_endian);
+    const std::uint64_t name_length = word(header, 16, big_endian);
+    if (imaginary > 1) fail(matrix, std::string("has an imaginary flag of ").append(std::to_string(imaginary)));
+    if (name_length < 1 || name_length > 4096) fail(matrix, std::string("has a name of ").append(std::to_string(name_length)).append(" bytes"));
+    if (rows > 0xFFFFFFFFull / 2 || cols > 0xFFFFFFFFull / 2) fail(matrix, "has a negative size");
+    // Up to 2^31 x 2^31 x 8 x 2 bytes: beyond 64 bits, so compared in long double.
+    const long double data = static_cast<long double>(rows) * static_cast<long double>(cols) *
+                             static_cast<long double>(element_bytes[precision]) * (imaginary + 1);
+    const std::uint64_t remaining = file.size() - offset - 20;
+    if (name_length > remaining || data > static_cast<long double>(remaining - name_length))
+      fail(matrix, std::string("(")
+                       .append(std::to_string(rows))
+                       .append("x")
+                       .append(std::to_string(cols))
+                       .append(") needs more bytes than the file holds"));
+    if (file.at(offset + 20 + name_length - 1, 1).front() != '\0') fail(matrix, "has a name that does not end in NUL");
+    offset += 20 + name_length + static_cast<std::uint64_t>(data);
+  }
+}
+
+}  // namespace
+
+void check_mat_header(const std::filesystem::path& path, const std::string& source) {
+  Bytes file(path, source);
+  if (file.size() == 0) throw InputError(source, 0, 0, "empty file (not a MATLAB .mat file)");
+  if (file.size() >= 128) {
+    const std::string header = file.at(0, 128);
+    const std::string_view endian(header.data() + 126, 2);
+    if (endian == "IM" || endian == "MI") {
+      const bool big_endian = endian == "MI";
+      const unsigned version = static_cast<unsigned char>(header[big_endian ? 124 : 125]) << 8 |
+                               static_cast<unsigned char>(header[big_endian ? 125 : 124]);
+      if (version == 0x0100) return;
+      if (version == 0x0200) {
+        if (file.size() >= 520 && file.at(512, 8) == std::string("\x89HDF\r\n\x1a\n", 8)) return;
+        throw InputError(source, 0, 0, "not a MATLAB .mat file: a v7.3 header without the HDF5 file behind it");
+      }
+      char text[80];
+      std::snprintf(text, sizeof text, "not a MATLAB .mat file: unknown version 0x%04x in its header", version);
+      throw InputError(source, 0, 0, text);
+    }
+  }
+  check_v4(file, source);
+}
+
+}  // namespace imutk::io::detail

@@ -1,0 +1,223 @@
+#!/usr/bin/env python3
+"""Hostile files and option values against every command (issue 13's acceptance rule, run by ctest).
+
+Each case must end within 10 s with exit 0-4 (no signal), print at most three lines on standard error, leave no
+output file (nor temporary) when it fails, fail when the request is impossible, and any C header it writes must
+compile with no user text turned into code (gcc -fsyntax-only, and #error / injected text only inside comments).
+Usage: hostile_commands.py BIN_DIR   (the folder with allan-variance, balance-sim, imu-synth, placement-compare,
+qr-tune). Prints one line per failed case and a summary; exit 1 when any case failed.
+"""
+import json, os, shutil, subprocess, sys, tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BIN = os.path.abspath(sys.argv[1])
+work = tempfile.mkdtemp(prefix="imutk-hostile-")
+failures, cases = [], 0
+# 10 s as the issue asks; a sanitizer build (several times slower) sets IMUTK_HOSTILE_TIMEOUT.
+TIMEOUT = float(os.environ.get("IMUTK_HOSTILE_TIMEOUT", "10"))
+INJECT = "gx */ #error injected /*\n#error injected \\"
+
+
+def path(name):
+    return os.path.join(work, name)
+
+
+def write(name, data):
+    with open(path(name), "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode("utf-8", "surrogateescape"))
+    return path(name)
+
+
+def rows(n, step=0.01, value=lambda i: "%.6f" % ((i * 7919 % 1000) / 1000.0 - 0.5)):
+    return "".join("%r,%s\n" % (i * step, value(i)) for i in range(n))
+
+
+def run(name, argv, outputs=(), must_fail=False, header=None):
+    """Runs one case; outputs: files that must not exist when it fails."""
+    global cases
+    cases += 1
+    out_dir = os.path.join(work, "out-%d" % cases)
+    os.makedirs(out_dir)
+    argv = [a.replace("@OUT", out_dir) for a in argv]
+    outputs = [o.replace("@OUT", out_dir) for o in outputs]
+    header = header.replace("@OUT", out_dir) if header else None
+    try:
+        p = subprocess.run([os.path.join(BIN, argv[0])] + argv[1:], capture_output=True, timeout=TIMEOUT, cwd=work)
+    except subprocess.TimeoutExpired:
+        failures.append("%s: did not end within %g s" % (name, TIMEOUT))
+        return
+    err = p.stderr.decode("utf-8", "replace")
+    lines = [l for l in err.split("\n") if l.strip()]
+    problems = []
+    if p.returncode < 0 or p.returncode > 4:
+        problems.append("exit %d (%s)" % (p.returncode, "signal" if p.returncode < 0 else "not 0-4"))
+    if len(lines) > 3:
+        problems.append("%d lines on standard error" % len(lines))
+    if must_fail and p.returncode == 0:
+        problems.append("reported success for an impossible request")
+    if p.returncode != 0:
+        left = [o for o in outputs if os.path.exists(o)]
+        left += [os.path.join(out_dir, f) for f in os.listdir(out_dir) if ".tmp." in f]
+        if left:
+            problems.append("left output behind: %s" % ", ".join(os.path.basename(o) for o in left))
+    if header and os.path.exists(header):
+        text = open(header, encoding="utf-8", errors="replace").read()
+        for line in text.split("\n"):
+            code = line.split("//")[0]
+            directive = code.lstrip().startswith("#")
+            if "#error" in code or "injected" in code or (
+                    directive and not code.startswith(("#ifndef ", "#define ", "#endif"))):
+                problems.append("user text in code: %r" % line[:80])
+        compiled = subprocess.run(["gcc", "-fsyntax-only", "-x", "c", header], capture_output=True)
+        if compiled.returncode != 0:
+            problems.append("header does not compile: %s" % compiled.stderr.decode()[:200])
+    if problems:
+        failures.append("%s: %s [stderr: %s]" % (name, "; ".join(problems), " | ".join(lines[:4])[:300]))
+
+
+# ---- hostile files ------------------------------------------------------------------------------------------
+good = write("good.csv", "time,gx,gy\n" + "".join("%r,%f,%f\n" % (i * 0.01, (i * 37 % 101) / 100.0, (i * 53 % 97) / 97.0)
+                                                 for i in range(3000)))
+texts = {
+    "gap-1e300.csv": "time,gx\n" + rows(20, 0.001) + "1e300,1\n",
+    "values-1e308.csv": "time,gx\n" + rows(200, 0.01, lambda i: "1e308" if i % 2 else "-1e308"),
+    "step-1e-300.csv": "time,gx\n" + "".join("%de-300,%d\n" % (i, i % 7) for i in range(200)),
+    "step-1e300.csv": "time,gx\n" + "".join("%de300,%d\n" % (i, i % 7) for i in range(200)),
+    "nul.csv": b"\0" * 100000,
+    "nul-name.csv": b"time,g\0x\n" + rows(100).encode(),
+    "utf8.csv": b"time,g\xffx\n" + rows(300).encode(),
+    "newline-name.csv": "time,\"gx\n#error\"\n" + rows(50),
+    "blank.csv": "\n" * 2000000,
+    "empty.csv": "",
+    "header-only.csv": "time,gx\n",
+    "wide.csv": ",".join("c%d" % (i % 50000) for i in range(100000)) + "\n" + ",".join(["1"] * 100000) + "\n",
+    "ragged.csv": "time,gx\n0,1\n0.01\n",
+    "injection.csv": "time,=HYPERLINK(\"x\"),*/ #error x /*\n" + rows(300, 0.01, lambda i: "%d,%d" % (i % 5, i % 3)),
+    "nan.csv": "time,gx\n" + rows(100, 0.01, lambda i: "nan"),
+    "dup-time.csv": "time,gx\n" + "0,1\n" * 100,
+}
+for name, data in texts.items():
+    f = write(name, data)
+    run("allan-variance " + name, ["allan-variance", f, "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"],
+        must_fail=name not in ("injection.csv", "utf8.csv", "newline-name.csv"))
+    run("allan-variance --format json " + name, ["allan-variance", f, "--format", "json", "--quiet", "-o", "@OUT/a.json"],
+        ["@OUT/a.json"], must_fail=name not in ("injection.csv", "utf8.csv", "newline-name.csv"))
+run("allan-variance csv injection", ["allan-variance", path("injection.csv"), "--format", "csv", "-o", "@OUT/a.csv"])
+
+mats = {}
+import struct
+mats["v4-huge.mat"] = (struct.pack("<5i", 0, 10000, 10000, 0, 9) + b"GyroData\0").ljust(186, b"\0")
+mats["v4-neg.mat"] = struct.pack("<5i", 0, -5, 3, 0, 2) + b"x\0"
+v5 = b"MATLAB 5.0 MAT-file".ljust(116, b" ") + b"\0" * 8 + b"\x00\x01IM"
+mats["v5-huge-element.mat"] = v5 + struct.pack("<II", 14, 0xFFFFFFF0) + b"\0" * 64
+mats["v5-only-header.mat"] = v5
+mats["v73-fake.mat"] = v5[:124] + b"\x00\x02IM" + b"\0" * 1000
+mats["text.mat"] = b"time,gx\n0,1\n"
+for name, data in mats.items():
+    run("allan-variance " + name, ["allan-variance", write(name, data), "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"],
+        must_fail=True)
+
+# ---- option values ------------------------------------------------------------------------------------------
+for opts in (["--taus", "1e300"], ["--taus", "log:0"], ["--taus", "nan"], ["--rate", "nan"], ["--rate", "1e300"],
+             ["--rate", "-1"], ["--scale", "inf"], ["--scale", "0"], ["--confidence", "2"], ["--confidence", "nan"],
+             ["--deviation", "bogus"], ["--fit", "--fit-range", "5:1"], ["--fit", "--fit-range", "nan:1"],
+             ["--columns", "nope"], ["--time-unit", "parsec"], ["--taus", "1e-300"]):
+    run("allan-variance " + " ".join(opts), ["allan-variance", good, "--quiet", "-o", "@OUT/a.txt"] + opts,
+        ["@OUT/a.txt"], must_fail=True)
+run("allan-variance missing folder", ["allan-variance", good, "-o", "@OUT/missing/a.txt"], must_fail=True)
+run("allan-variance output is a folder", ["allan-variance", good, "-o", "@OUT"], must_fail=True)
+
+for opts, impossible in ((["--duration", "1e300"], True), (["--rate", "1e12"], True), (["--rate", "nan"], True),
+                         (["--duration", "nan"], True), (["--duration", "-5"], True), (["--decimals", "2147483647"], True),
+                         (["--duration", "1e-300"], True), (["--preset", "nope"], True), (["--seed", "-1"], False)):
+    run("imu-synth " + " ".join(opts), ["imu-synth", "--preset", "mpu6050-6axis", "--duration", "2", "--quiet",
+                                        "-o", "@OUT/s.csv"] + opts, ["@OUT/s.csv"], must_fail=impossible)
+
+# ---- JSON files between commands -----------------------------------------------------------------------------
+fit = {"results": [{"channel": INJECT, "units": "deg/s", "noise": {"units": "deg/s", "fit": {
+    "N": {"value": 0.01, "sigma": 0.001, "units": "deg/s/sqrt(Hz)"}, "K": {"value": 0.0001, "units": "deg/s/sqrt(s)"}}}}]}
+inject_fit = write("inject-fit.json", json.dumps(fit))
+run("qr-tune injected channel", ["qr-tune", "--noise", inject_fit, "--angle-std", "0.3", "--rate", "50",
+                                 "--header", "@OUT/k.h", "-o", "@OUT/t.txt"], header="@OUT/k.h")
+groups = {"confidence": 0.95, "groups": [{"position": "A */ #error x /*\n#error y", "motor": "enabled\n#error z",
+                                          "label": "*/ #error w", "pooled_std": 0.3, "pooled_std_ci": [0.2, 0.4]}]}
+inject_groups = write("inject-results.json", json.dumps(groups))
+run("qr-tune injected placements", ["qr-tune", "--placements", inject_groups, "--gyro-noise", inject_fit,
+                                    "--gyro-channel", INJECT, "--rate", "50", "--header", "@OUT/k.h"], header="@OUT/k.h")
+bad_json = {
+    "huge-number.json": '{"results":[{"channel":"gx","units":"deg/s","noise":{"fit":{"N":{"value":1e400}}}}]}',
+    "not-json.json": "{\"results\": [",
+    "nul.json": b"\0\0\0",
+    "deep.json": "[" * 200000 + "]" * 200000,
+    "negative-std.json": json.dumps({"groups": [{"position": "A", "pooled_std": -1}]}),
+    "reversed-ci.json": json.dumps({"groups": [{"position": "A", "pooled_std": 1, "pooled_std_ci": [2, 1]}]}),
+    "nan-fit.json": '{"results":[{"channel":"gx","units":"deg/s","noise":{"fit":{"N":{"value":-1}}}}]}',
+    "wrong-types.json": '{"results":[{"channel":5,"units":[],"noise":{"fit":{"N":{"value":"x"}}}}]}',
+    "utf8.json": b'{"results":[{"channel":"g\xff","units":"deg/s"}]}',
+}
+for name, data in bad_json.items():
+    f = write(name, data)
+    run("qr-tune --noise " + name, ["qr-tune", "--noise", f, "--angle-std", "0.3", "--rate", "50", "--header",
+                                    "@OUT/k.h", "-o", "@OUT/t.txt"], ["@OUT/k.h", "@OUT/t.txt"], must_fail=True)
+    run("qr-tune --placements " + name, ["qr-tune", "--placements", f, "--gyro-noise", inject_fit, "--rate", "50",
+                                         "--header", "@OUT/k.h"], ["@OUT/k.h"], must_fail=True)
+    run("balance-sim --noise " + name, ["balance-sim", "--plant", os.path.join(ROOT, "data/plants/thesis-text.json"),
+                                        "--noise", f, "--runs", "2", "--duration", "0.5", "-o", "@OUT/b.txt"],
+        ["@OUT/b.txt"], must_fail=True)
+    run("balance-sim --placements " + name, ["balance-sim", "--plant", os.path.join(ROOT, "data/plants/thesis-text.json"),
+                                             "--placements", f, "--runs", "2", "--duration", "0.5", "-o", "@OUT/b.txt"],
+        ["@OUT/b.txt"], must_fail=True)
+    run("balance-sim --plant " + name, ["balance-sim", "--plant", f, "--runs", "2", "--duration", "0.5", "-o",
+                                        "@OUT/b.txt"], ["@OUT/b.txt"], must_fail=True)
+    run("placement-compare " + name, ["placement-compare", f, "-o", "@OUT/r", "--quiet"], ["@OUT/r"], must_fail=True)
+run("qr-tune --noise FOLDER", ["qr-tune", "--noise", work, "--angle-std", "0.3", "--rate", "50"], must_fail=True)
+for opts in (["--rate", "nan"], ["--rate", "1e300"], ["--rate", "-1"], ["--angle-std", "nan"], ["--angle-std", "-1"],
+             ["--angle-std", "1e308"], ["--accel-bandwidth", "nan"], ["--tilt", "inf"]):
+    base = ["qr-tune", "--noise", inject_fit, "--angle-std", "0.3", "--rate", "50", "--header", "@OUT/k.h"]
+    run("qr-tune " + " ".join(opts), base + opts, ["@OUT/k.h"], must_fail=True)
+
+plant = json.load(open(os.path.join(ROOT, "data/plants/thesis-text.json")))
+def scaled(x, v):
+    if isinstance(x, dict):
+        return {k: (v if k == "value" and isinstance(val, (int, float)) and not isinstance(val, bool) else scaled(val, v))
+                for k, val in x.items()}
+    return x
+for name, v in (("plant-huge.json", 1e300), ("plant-negative.json", -1), ("plant-zero.json", 0)):
+    f = write(name, json.dumps(scaled(plant, v)))
+    run("balance-sim --plant " + name, ["balance-sim", "--plant", f, "--runs", "2", "--duration", "0.5", "-o",
+                                        "@OUT/b.txt"], ["@OUT/b.txt"], must_fail=True)
+thesis = os.path.join(ROOT, "data/plants/thesis-text.json")
+for opts in (["--sensor-rate", "1e12"], ["--duration", "1e300"], ["--rate", "1e9"], ["--rate", "nan"],
+             ["--max-initial-angle", "nan"], ["--max-initial-angle", "1e300"], ["--kp", "inf"], ["--kp", "nan"],
+             ["--vibration-coupling", "nan"], ["--q-angle", "-1"], ["--r-measure", "nan"], ["--runs", "0"],
+             ["--duration", "nan"], ["--confidence", "nan"], ["-o", "@OUT/missing/b.txt"], ["--plot", "@OUT/missing/p.svg"],
+             ["--sensor-rate", "inf"], ["--delay", "-1"]):
+    run("balance-sim " + " ".join(opts), ["balance-sim", "--plant", thesis, "--runs", "2", "--duration", "0.5",
+                                          "-o", "@OUT/b.txt"] + opts, ["@OUT/b.txt", "@OUT/missing"], must_fail=True)
+
+manifest = {"name": "x", "groups": [{"position": "A", "motor": "enabled", "recordings": [
+    {"file": "good.csv", "value_column": "gx"}, {"file": "good.csv", "value_column": "gy"}],
+    "published": {"std": 0.5}}]}
+for name, text in (("m-exp-min.json", json.dumps(manifest).replace('"std": 0.5', '"std": 0.5e-2147483648')),
+                   ("m-exp-prec.json", json.dumps(manifest).replace('"std": 0.5', '"std": 0e-2147483647')),
+                   ("m-stoi.json", json.dumps(manifest).replace('"std": 0.5', '"std": 1e99999999999999999999')),
+                   ("m-deep.json", '{"name": ' + "[" * 100000 + "]" * 100000 + "}"),
+                   ("m-keys.json", "{" + ",".join('"k%d":1' % i for i in range(300000)) + "}"),
+                   ("m-dup.json", '{"name":"a","name":"b"}'),
+                   ("m-values.json", json.dumps(manifest).replace("good.csv", "values-1e308.csv")),
+                   ("m-html.json", json.dumps(manifest).replace('"x"', '"<script>alert(1)</script> */ #error"'))):
+    f = write(name, text)
+    run("placement-compare " + name, ["placement-compare", f, "-o", "@OUT/r", "--quiet"], ["@OUT/r"],
+        must_fail=name not in ("m-html.json",))
+run("placement-compare --confidence nan", ["placement-compare", "--demo", "-o", "@OUT/r", "--confidence", "nan"],
+    ["@OUT/r"], must_fail=True)
+report = os.path.join(work, "out-%d" % (cases - 1), "r")
+for name in ("report.html", "report.md"):
+    if os.path.exists(os.path.join(report, name)) and "<script>" in open(os.path.join(report, name)).read():
+        failures.append("placement-compare m-html.json: raw <script> from the manifest in " + name)
+
+shutil.rmtree(work, ignore_errors=True)
+for failure in failures:
+    print("FAIL " + failure)
+print("hostile_commands: %d cases, %d failed" % (cases, len(failures)))
+sys.exit(1 if failures else 0)
