@@ -18,6 +18,7 @@
 
 #include "cli.hpp"
 #include "noise_fit.hpp"
+#include "recording_options.hpp"
 #include "imutk/allan/deviation.hpp"
 #include "imutk/allan/batch.hpp"
 #include "imutk/allan/taus.hpp"
@@ -48,11 +49,14 @@ struct Options {
   std::string output = "-";
   bool quiet = false;
   bool accept_gaps = false;
+  imutk::cli::RecordingFlags recording;  // --topic, --message, --time-source
   imutk::cli::noise_fit::Options noise;  // --fit, --fit-range, --terms, --plot, --kalibr (issue 3)
 };
 
 void add_options(CLI::App& app, Options& options) {
-  app.add_option("LOG", options.log, "log file: .csv/.txt/.dat (delimited text), .mat, or - for standard input")
+  app.add_option("LOG", options.log,
+                 "log file: .csv/.txt/.dat (delimited text, also .gz/.zst), .mat, ROS 1 .bag, ROS 2 .db3/.mcap or bag "
+                 "folder, PX4 .ulg, or - for standard input")
       ->required();
   app.add_option("--columns", options.columns, "channels a,b,c (default: every numeric column except time)")
       ->delimiter(',');
@@ -83,6 +87,7 @@ void add_options(CLI::App& app, Options& options) {
   app.add_flag("-q,--quiet", options.quiet, "no progress display");
   app.add_flag("--accept-gaps", options.accept_gaps,
                "analyse the longest continuous segment instead of failing on gaps or backwards time steps");
+  imutk::cli::add_recording_options(app, options.recording);
   imutk::cli::noise_fit::add_options(app, options.noise);
 }
 
@@ -154,6 +159,7 @@ Request make_request(const Options& options) {
   parse_scale(options.scale, request.read);
   request.read.units = options.units;
   request.read.accept_gaps = options.accept_gaps;
+  imutk::cli::apply_recording_options(options.recording, request.read);
   request.read.keep_time = false;  // timing is analysed while reading; the column itself is not needed after
   request.data_type = allan::parse_data_type(options.data_type);
   for (const auto& name : options.deviations) {
@@ -195,6 +201,7 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   };
   analysis.log = io::read_log(options.log, read);  // "-" reads standard input
   analysis.read_s = seconds_since(start);
+  imutk::cli::print_recording_note(analysis.log, "allan-variance");
   if (!(analysis.log.rate_hz > 0.0))
     throw UsageError("'" + options.log + "' has no time column to derive the sample rate from: give --rate HZ");
 
@@ -215,6 +222,16 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
 }
 
 // ---- output ----
+
+// Where a ROS / MCAP / ULog log's samples came from; null for text and MAT files.
+nlohmann::ordered_json recording_json(const io::ImuLog& log) {
+  if (!log.recording) return nullptr;
+  const auto& recording = *log.recording;
+  return {{"format", recording.format},           {"topic", recording.topic},
+          {"message_type", recording.message_type}, {"messages", recording.messages},
+          {"time_source", recording.time_source},   {"rate_hz", log.rate_hz},
+          {"note", recording.note}};
+}
 
 nlohmann::ordered_json input_json(const Options& options, const Analysis& analysis) {
   const auto& log = analysis.log;
@@ -238,6 +255,7 @@ nlohmann::ordered_json input_json(const Options& options, const Analysis& analys
           {"segment_samples", timing.segment_samples},
           {"channels", channels},
           {"skipped_columns", log.skipped_columns},
+          {"recording", recording_json(log)},
           {"read_s", analysis.read_s},
           {"compute_s", analysis.compute_s}};
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "recording_options.hpp"
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/figure/figure.hpp"
@@ -33,6 +34,7 @@ using nlohmann::json;
 namespace kalman = imutk::kalman;
 
 struct Options {
+  imutk::cli::RecordingFlags recording;  // --topic, --message, --time-source of the replayed log
   // noise mode
   std::string noise, gyro_channel;
   std::optional<double> angle_std;
@@ -228,7 +230,9 @@ void run_replay(const Options& o) {
   if (!o.truth_column.empty()) read.columns.push_back(o.truth_column);
   read.rate_hz = o.rate_hz;  // checked against the time column by the reader (1 %)
   read.progress = imutk::cli::progress_bar(o.quiet);
+  imutk::cli::apply_recording_options(o.recording, read);
   const imutk::io::ImuLog log = imutk::io::read_log(o.replay, read);
+  imutk::cli::print_recording_note(log, "qr-tune");
   if (log.rate_hz <= 0.0) throw imutk::UsageError("'" + o.replay + "' has no time column: give --rate");
   const auto column = [&](const std::string& name) -> const imutk::io::Channel& {
     const auto* channel = log.find(name);
@@ -356,7 +360,8 @@ int main(int argc, char** argv) {
   Options o;
   auto* noise = app.add_option("--noise", o.noise, "allan-variance JSON with the gyro (and accelerometer) noise fit");
   auto* placements = app.add_option("--placements", o.placements, "placement-compare results.json: one set per group");
-  auto* replay = app.add_option("--replay", o.replay, "log to run the filter over (CSV or MAT)");
+  auto* replay = app.add_option("--replay", o.replay,
+                                "log to run the filter over (CSV, .csv.gz/.zst, MAT, ROS bag, MCAP, ULog)");
   noise->excludes(placements)->excludes(replay);
   placements->excludes(replay);
   app.add_option("--gyro-channel", o.gyro_channel, "gyro channel in the noise fit (needed when it holds several)");
@@ -388,6 +393,7 @@ int main(int argc, char** argv) {
   app.add_option("--format", o.format, "table or json")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
   app.add_option("-o,--output", o.output, "output file (default: standard output)");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar");
+  imutk::cli::add_recording_options(app, o.recording);
   return imutk::cli::run(app, argc, argv, [&] {
     if (!o.noise.empty()) return run_noise(o);
     if (!o.placements.empty()) return run_placements(o);

@@ -1,15 +1,77 @@
 #include "imutk/io/reader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <cstdio>
+#include <memory>
+#include <string_view>
+
+#include "imutk/core/error.hpp"
 
 namespace imutk::io {
+namespace {
 
-ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options) {
+enum class Format { text, mat, ros1_bag, mcap, ros2_sqlite, ulog, compressed_text };
+
+std::string lower_extension(const std::filesystem::path& path) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return std::tolower(c); });
-  return extension == ".mat" ? read_mat(path, options) : read_text(path, options);
+  return extension;
+}
+
+// The format from the first bytes (the way GDAL drivers and FFmpeg demuxers probe), else from the extension.
+Format probe(const std::filesystem::path& path) {
+  if (path == "-") return Format::text;
+  if (std::filesystem::is_directory(path) && std::filesystem::exists(path / "metadata.yaml"))
+    return Format::ros2_sqlite;
+  std::array<char, 16> head{};
+  std::size_t got = 0;
+  if (const std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+      file)
+    got = std::fread(head.data(), 1, head.size(), file.get());
+  const std::string_view bytes(head.data(), got);
+  const auto starts = [&](std::string_view magic) { return bytes.substr(0, magic.size()) == magic; };
+  if (starts("#ROSBAG V2.0")) return Format::ros1_bag;
+  if (starts({"\x89MCAP0\r\n", 8})) return Format::mcap;
+  if (starts({"SQLite format 3\0", 16})) return Format::ros2_sqlite;
+  if (starts({"ULog\x01\x12\x35", 7})) return Format::ulog;
+  if (starts("\x1f\x8b") || starts("\x28\xb5\x2f\xfd")) return Format::compressed_text;
+  if (starts("MATLAB")) return Format::mat;  // v5 and v7.3 headers begin with their text description
+  const std::string extension = lower_extension(path);
+  if (extension == ".bag") return Format::ros1_bag;
+  if (extension == ".mcap") return Format::mcap;
+  if (extension == ".db3") return Format::ros2_sqlite;
+  if (extension == ".ulg") return Format::ulog;
+  if (extension == ".gz" || extension == ".zst") return Format::compressed_text;
+  if (extension == ".mat") return Format::mat;
+  return Format::text;
+}
+
+}  // namespace
+
+ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options) {
+  const Format format = probe(path);
+  if (format != Format::text && format != Format::ros2_sqlite && !std::filesystem::is_regular_file(path))
+    throw IoError("cannot open '" + path.string() + "': " +
+                  (std::filesystem::is_directory(path) ? "it is a folder" : "no such file"));
+  switch (format) {
+    case Format::mat: return read_mat(path, options);
+    case Format::ros1_bag: return read_ros1_bag(path, options);
+    case Format::mcap: return read_mcap(path, options);
+    case Format::ros2_sqlite: return read_ros2_sqlite(path, options);
+    case Format::ulog: return read_ulog(path, options);
+    case Format::compressed_text: return read_compressed_text(path, options);
+    case Format::text: break;
+  }
+  return read_text(path, options);
+}
+
+TimeSource parse_time_source(const std::string& text) {
+  if (text == "header") return TimeSource::header;
+  if (text == "receive") return TimeSource::receive;
+  throw UsageError("time source '" + text + "': expected header or receive");
 }
 
 }  // namespace imutk::io

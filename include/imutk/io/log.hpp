@@ -31,6 +31,16 @@ struct TimingReport {
   std::size_t segment_samples = 0;
 };
 
+// Where the samples of a recorded-message log (ROS bag, MCAP, ULog) came from; empty for text and MAT files.
+struct RecordingSource {
+  std::string format;        // "ros1-bag", "ros2-sqlite3", "mcap", "ulog"
+  std::string topic;         // ROS topic, or ULog "message:instance"
+  std::string message_type;  // e.g. sensor_msgs/msg/Imu, sensor_combined
+  std::size_t messages = 0;  // messages read from the topic
+  std::string time_source;   // "header" or "receive"
+  std::string note;          // e.g. why the receive time was used although header was asked for
+};
+
 struct ImuLog {
   std::string source;            // path as given, or "-" for standard input
   double rate_hz = 0.0;          // from --rate or 1 / median time step
@@ -38,6 +48,7 @@ struct ImuLog {
   std::vector<Channel> channels;
   TimingReport timing;
   std::vector<std::string> skipped_columns;  // text columns left out by default (non-numeric in the first row)
+  std::optional<RecordingSource> recording;  // set by the readers of recorded messages
 
   [[nodiscard]] std::size_t samples() const noexcept { return channels.empty() ? 0 : channels.front().samples.size(); }
   [[nodiscard]] double duration_s() const noexcept { return rate_hz > 0 ? static_cast<double>(samples()) / rate_hz : 0.0; }

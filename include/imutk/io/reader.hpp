@@ -1,5 +1,6 @@
 #pragma once
-// Readers for delimited text logs and MATLAB files, returning a validated ImuLog.
+// Readers for delimited text (plain, gzip or zstd), MATLAB files, ROS 1 bags, ROS 2 bags (sqlite3, MCAP) and PX4
+// ULog files, returning a validated ImuLog.
 #include <cstddef>
 #include <filesystem>
 #include <map>
@@ -14,6 +15,10 @@
 namespace imutk::io {
 
 enum class TimeUnit { s, ms, us, ns };
+
+// Recorded messages (ROS, ULog): the time each sample was taken (the message header stamp, ULog timestamp_sample)
+// or the time the logger received it (bag record time, MCAP log_time, ULog timestamp).
+enum class TimeSource { header, receive };
 
 // How a MAT matrix holds its channels: one per row, one per column, or detected (the longer side is samples).
 enum class MatLayout { detect, rows, cols };
@@ -34,19 +39,32 @@ struct ReadOptions {
   bool accept_gaps = false;                // gaps/backwards steps: false = InputError naming the line,
                                            // true = keep the longest continuous segment and report the rest
   std::size_t min_samples = 16;            // fewer valid samples is an InputError
+  std::string topic;                       // ROS bags: the sensor_msgs/Imu topic (empty: the only one there is)
+  std::string message;                     // ULog: "name[:instance]", e.g. sensor_combined, sensor_gyro:1
+  TimeSource time_source = TimeSource::header;  // recorded messages; all-zero header stamps fall back to receive
   bool keep_time = true;                   // false: ImuLog::time_s is freed once timing has been analysed
   ProgressCallback progress;
 };
 
 // Errors: InputError (file, line, column = 1-based field number) for malformed data, IoError when the file cannot
 // be opened or read, UsageError for invalid options (non-positive rate or scale).
-// Reads by extension: .mat through matio; anything else (.csv, .txt, .dat, .tsv, or "-" for stdin) as text.
+// Recorded messages: UsageError when no topic is given and the file has several IMU topics, or the topic given is
+// absent (both list the IMU topics present); InputError when the topic has another message type or no messages.
+// read_log picks the reader from the file's first bytes (#ROSBAG V2.0, \x89MCAP0\r\n, SQLite, ULog, gzip, zstd,
+// MAT), then from its extension (.bag .mcap .db3 .ulg .gz .zst .mat; a folder holding metadata.yaml is a ROS 2
+// bag), else as text (.csv, .txt, .dat, .tsv, or "-" for stdin).
 ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options = {});
+ImuLog read_ros1_bag(const std::filesystem::path& path, const ReadOptions& options = {});
+ImuLog read_ros2_sqlite(const std::filesystem::path& path, const ReadOptions& options = {});  // .db3 or bag folder
+ImuLog read_mcap(const std::filesystem::path& path, const ReadOptions& options = {});
+ImuLog read_ulog(const std::filesystem::path& path, const ReadOptions& options = {});
+ImuLog read_compressed_text(const std::filesystem::path& path, const ReadOptions& options = {});  // .gz, .zst
 ImuLog read_text(const std::filesystem::path& path, const ReadOptions& options = {});
 ImuLog read_mat(const std::filesystem::path& path, const ReadOptions& options = {});
 // Parses text already in memory; `source` names it in errors.
 ImuLog parse_text(std::string_view text, const std::string& source, const ReadOptions& options = {});
 
 [[nodiscard]] TimeUnit parse_time_unit(const std::string& text);  // throws UsageError
+[[nodiscard]] TimeSource parse_time_source(const std::string& text);  // header or receive; throws UsageError
 
 }  // namespace imutk::io

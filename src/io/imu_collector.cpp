@@ -1,0 +1,137 @@
+#include "imu_collector.hpp"
+
+#include <algorithm>
+
+#include "finish.hpp"
+#include "imutk/core/error.hpp"
+
+namespace imutk::io::detail {
+namespace {
+
+bool carries(ImuChannels carried, int channel) {
+  return carried == ImuChannels::all || (carried == ImuChannels::gyro ? channel < 3 : channel >= 3);
+}
+
+std::string carried_names(ImuChannels carried) {
+  std::string names;
+  for (int c = 0; c < 6; ++c)
+    if (carries(carried, c)) names += std::string(names.empty() ? "" : ", ") + imu_channel_names[c];
+  return names;
+}
+
+// Nanoseconds from the first sample, in seconds; the difference is taken in integers so that no precision is
+// lost to the large epoch values of ROS stamps.
+std::vector<double> seconds_from_first(const std::vector<std::int64_t>& ns) {
+  std::vector<double> seconds(ns.size());
+  for (std::size_t i = 0; i < ns.size(); ++i) seconds[i] = static_cast<double>(ns[i] - ns.front()) * 1e-9;
+  return seconds;
+}
+
+}  // namespace
+
+ImuSeries::ImuSeries(const ReadOptions& options, ImuChannels carried) : carried_(carried) {
+  if (options.columns.empty()) {
+    for (int c = 0; c < 6; ++c)
+      if (carries(carried, c)) kept_.push_back(c);
+  } else {
+    for (const auto& column : options.columns) {
+      const auto found = std::find(imu_channel_names.begin(), imu_channel_names.end(), column);
+      const int c = static_cast<int>(found - imu_channel_names.begin());
+      if (found == imu_channel_names.end() || !carries(carried, c)) {
+        if (missing_column.empty()) missing_column = column;
+        continue;
+      }
+      kept_.push_back(c);
+    }
+  }
+  values_.resize(kept_.size());
+}
+
+void ImuSeries::add(std::int64_t header_ns, std::int64_t receive_ns, const std::array<double, 6>& values) {
+  header_ns_.push_back(header_ns);
+  receive_ns_.push_back(receive_ns);
+  for (std::size_t k = 0; k < kept_.size(); ++k) values_[k].push_back(values[static_cast<std::size_t>(kept_[k])]);
+}
+
+ImuCollector::ImuCollector(const ReadOptions& options, std::string source, std::string format, std::string flag)
+    : options_(options),
+      wanted_(flag == "--topic" ? options.topic : options.message),
+      source_(std::move(source)),
+      format_(std::move(format)),
+      flag_(std::move(flag)) {
+  validate_options(options);
+}
+
+ImuSeries* ImuCollector::topic(const std::string& name, const std::string& type, bool is_imu, ImuChannels carried) {
+  auto [entry, added] = topics_.try_emplace(name);
+  Topic& topic = entry->second;
+  if (added) {
+    topic.type = type;
+    topic.is_imu = is_imu;
+    if (is_imu && (wanted_.empty() || wanted_ == name)) topic.series = std::make_unique<ImuSeries>(options_, carried);
+  }
+  return topic.series.get();
+}
+
+std::string ImuCollector::imu_topic_list() const {
+  std::string list;
+  for (const auto& [name, topic] : topics_)
+    if (topic.is_imu) list += std::string(list.empty() ? "" : ", ") + name + " (" + topic.type + ")";
+  return list.empty() ? "none" : list;
+}
+
+ImuLog ImuCollector::finish() {
+  const std::string present = "IMU topics present: " + imu_topic_list();
+  std::string chosen = wanted_;
+  if (chosen.empty()) {
+    std::vector<std::string> imu;
+    for (const auto& [name, topic] : topics_)
+      if (topic.is_imu) imu.push_back(name);
+    if (imu.empty()) {
+      std::string all;
+      for (const auto& [name, topic] : topics_) all += std::string(all.empty() ? "" : ", ") + name + " (" + topic.type + ")";
+      throw InputError(source_, 0, 0, "no IMU topic; topics present: " + (all.empty() ? "none" : all));
+    }
+    if (imu.size() > 1) throw UsageError(source_ + ": several IMU topics; choose one with " + flag_ + ": " + present);
+    chosen = imu.front();
+  }
+  const auto found = topics_.find(chosen);
+  if (found == topics_.end()) throw UsageError(source_ + ": no topic '" + chosen + "'; " + present);
+  Topic& topic = found->second;
+  if (!topic.is_imu)
+    throw InputError(source_, 0, 0,
+                     "topic " + chosen + " is " + topic.type + ", not an IMU message type; " + present);
+  ImuSeries& series = *topic.series;
+  if (!series.missing_column.empty())
+    throw InputError(source_, 0, 0,
+                     "topic " + chosen + ": no channel '" + series.missing_column + "' (it has " +
+                         carried_names(series.carried_) + ")");
+  if (series.size() == 0) throw InputError(source_, 0, 0, "topic " + chosen + " has no messages");
+
+  RecordingSource recording{format_, chosen, topic.type, series.size(), "header", ""};
+  const bool stamps_zero = std::all_of(series.header_ns_.begin(), series.header_ns_.end(),
+                                       [](std::int64_t t) { return t == 0; });
+  const bool use_receive = options_.time_source == TimeSource::receive || stamps_zero;
+  if (use_receive) recording.time_source = "receive";
+  if (stamps_zero && options_.time_source == TimeSource::header)
+    recording.note = "header stamps are all zero; the receive (log) time is used";
+
+  DecodedLog decoded;
+  decoded.source = source_;
+  decoded.time_s = seconds_from_first(use_receive ? series.receive_ns_ : series.header_ns_);
+  std::vector<std::int64_t>().swap(series.header_ns_);
+  std::vector<std::int64_t>().swap(series.receive_ns_);
+  for (std::size_t k = 0; k < series.kept_.size(); ++k) {
+    const auto c = static_cast<std::size_t>(series.kept_[k]);
+    Channel channel{imu_channel_names[c], imu_channel_units[c], std::move(series.values_[k])};
+    if (const double scale = scale_for(options_, channel.name); scale != 1.0)
+      for (auto& v : channel.samples) v *= scale;
+    if (!options_.units.empty()) channel.units = options_.units;
+    decoded.channels.push_back(std::move(channel));
+  }
+  ImuLog log = finish_log(std::move(decoded), options_, {});
+  log.recording = std::move(recording);
+  return log;
+}
+
+}  // namespace imutk::io::detail

@@ -1,0 +1,55 @@
+#include "ros2_imu.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace imutk::io::detail {
+namespace {
+
+constexpr std::size_t encapsulation_size = 4;
+
+// CDR aligns each primitive to its own size, counted from the start of the serialised data.
+void align(ByteCursor& cursor, std::size_t size) {
+  const std::size_t misaligned = (cursor.offset() - encapsulation_size) % size;
+  if (misaligned != 0) cursor.skip(size - misaligned, "alignment padding");
+}
+
+template <typename T>
+T read(ByteCursor& cursor, bool big_endian, const char* what) {
+  align(cursor, sizeof(T));
+  T value = cursor.number<T>(what);
+  if (big_endian) {
+    std::array<unsigned char, sizeof(T)> bytes;
+    std::memcpy(bytes.data(), &value, sizeof(T));
+    std::reverse(bytes.begin(), bytes.end());
+    std::memcpy(&value, bytes.data(), sizeof(T));
+  }
+  return value;
+}
+
+}  // namespace
+
+ImuMessage decode_ros2_imu(ByteCursor& cursor) {
+  const std::string_view header = cursor.take(encapsulation_size, "CDR encapsulation header");
+  // Representation identifier: 0x0000 CDR big-endian, 0x0001 CDR little-endian; parameter lists are not used
+  // by ROS 2 for plain messages.
+  if (header[0] != 0 || (header[1] != 0 && header[1] != 1))
+    cursor.fail("not plain CDR (encapsulation " + std::to_string(static_cast<unsigned char>(header[0])) + "," +
+                std::to_string(static_cast<unsigned char>(header[1])) + ")");
+  const bool big_endian = header[1] == 0;
+  ImuMessage message;
+  const auto sec = read<std::int32_t>(cursor, big_endian, "header.stamp.sec");
+  const auto nanosec = read<std::uint32_t>(cursor, big_endian, "header.stamp.nanosec");
+  message.stamp_ns = static_cast<std::int64_t>(sec) * 1'000'000'000 + nanosec;
+  const auto frame_id_length = read<std::uint32_t>(cursor, big_endian, "header.frame_id length");
+  cursor.skip(frame_id_length, "header.frame_id");
+  double fields[37];  // orientation (4), its covariance (9), angular velocity (3), its covariance (9), acceleration
+  for (double& field : fields) field = read<double>(cursor, big_endian, "Imu field");
+  for (int i = 0; i < 3; ++i) {
+    message.values[static_cast<std::size_t>(i)] = fields[13 + i];
+    message.values[static_cast<std::size_t>(3 + i)] = fields[25 + i];
+  }
+  return message;
+}
+
+}  // namespace imutk::io::detail
