@@ -8,6 +8,8 @@ packages=(
   nlohmann-json3-dev libmatio-dev libcli11-dev libfast-float-dev libyaml-cpp-dev libboost-dev
   libplplot-dev plplot-driver-cairo
   chromium time python3 bc
+  librosbag-storage-dev libsensor-msgs-dev pluginlib-dev librcpputils-dev libsqlite3-dev libzstd-dev liblz4-dev
+  zlib1g-dev zstd python3-rosbag python3-sensor-msgs nodejs npm
 )
 
 missing=()

@@ -1,6 +1,7 @@
-// MCAP (https://mcap.dev/spec, major version 0) with ROS 2 CDR messages: the data section is read record by record
-// from the start, chunks one at a time (decompressed with zstd or lz4 frames and their CRC checked), so the file
-// need not be indexed and memory holds at most one chunk.
+// MCAP (https://mcap.dev/spec, major version 0) with ROS 2 CDR messages: the file is read record by record from
+// the start, chunks one at a time (decompressed with zstd or lz4 frames and their CRC checked), so it need not be
+// indexed and memory holds at most one chunk. The summary section is read too: it may define channels that have
+// no messages.
 #include <lz4frame.h>
 #include <zlib.h>
 #include <zstd.h>
@@ -26,7 +27,7 @@ using detail::ByteCursor;
 constexpr std::string_view magic{"\x89MCAP0\r\n", 8};
 constexpr std::size_t record_header_size = 9;  // opcode u8, content length u64
 
-enum Opcode : std::uint8_t { header = 1, footer = 2, schema = 3, channel = 4, message = 5, chunk = 6, data_end = 0x0f };
+enum Opcode : std::uint8_t { header = 1, footer = 2, schema = 3, channel = 4, message = 5, chunk = 6 };
 
 std::string record_name(std::uint8_t opcode) {
   switch (opcode) {
@@ -58,8 +59,7 @@ class McapReader {
     while (!ended) {
       if (size - offset < record_header_size)
         throw InputError(source_, 0, 0,
-                         "truncated at byte " + std::to_string(offset) + ": the data section ends without a Data End "
-                         "record");
+                         "truncated at byte " + std::to_string(offset) + ": the file ends without a Footer record");
       ByteCursor head(file_.view(offset, record_header_size), source_, "record", offset);
       const auto opcode = head.number<std::uint8_t>("opcode");
       const auto length = head.number<std::uint64_t>("record length");
@@ -68,7 +68,7 @@ class McapReader {
                          record_name(opcode) + " at byte " + std::to_string(offset) + " claims " + std::to_string(length) + " bytes but only " +
                              std::to_string(size - offset - record_header_size) + " remain (truncated file?)");
       const std::uint64_t content = offset + record_header_size;
-      if (opcode == data_end || opcode == footer) {
+      if (opcode == footer) {
         ended = true;
       } else if (opcode == chunk || opcode == schema || opcode == channel || opcode == message) {
         const std::string where = record_name(opcode) + " at byte " + std::to_string(offset);

@@ -3,3 +3,15 @@ imutk_add_test(io_test
           mat_reader_test.cpp reader_test.cpp writer_test.cpp
   DEPENDS imutk::io PkgConfig::MATIO)
 target_include_directories(io_test PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
+
+# Recorded-message logs (ROS bags, MCAP, ULog, compressed CSV), written by the real writers before the tests run.
+set(IMUTK_RECORDED_DIR ${PROJECT_BINARY_DIR}/test-data/recorded)
+add_test(NAME io_recorded_logs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/recorded/make_logs.sh ${IMUTK_RECORDED_DIR}
+                 ${PROJECT_BINARY_DIR}/test-data-tools ${PROJECT_SOURCE_DIR}/../shared/real/epfl_gyro_100hz.csv)
+set_tests_properties(io_recorded_logs PROPERTIES FIXTURES_SETUP recorded_logs TIMEOUT 600)
+add_executable(io_recorded_test recorded_reader_test.cpp)
+target_link_libraries(io_recorded_test PRIVATE imutk::io imutk::allan imutk_test_support GTest::gtest_main
+                                               imutk_warnings)
+gtest_discover_tests(io_recorded_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "IMUTK_BUILD_DIR=${PROJECT_BINARY_DIR}" FIXTURES_REQUIRED recorded_logs)

@@ -179,6 +179,7 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--samples", type=int, default=2000)
     parser.add_argument("--from-csv", help="use the gyro columns of this CSV (time,gx[,gy,gz]) as the data")
+    parser.add_argument("--max-rows", type=int, default=0, help="with --from-csv: at most this many rows")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     out = lambda name: os.path.join(args.out, name)
@@ -188,6 +189,8 @@ def main():
         with open(args.from_csv) as f:
             next(f)
             for line in f:
+                if args.max_rows and len(rows) == args.max_rows:
+                    break
                 fields = [float(x) for x in line.split(",")[1:]]
                 rows.append((fields + [0.0, 0.0, 0.0, 0.0, 0.0, 0.0])[:3] + [0.0, 0.0, 9.81])
         step_ns = 10_000_000
