@@ -239,6 +239,8 @@ RecordingEntry parse_recording(Entry entry, const std::filesystem::path& base) {
       if (entry.present(key)) entry.fail(entry.at(key), "applies to .mat recordings; a text recording names columns");
     recording.time_column = entry.string("time_column", false);
     recording.value_column = entry.string("value_column", false);
+    recording.topic = entry.string("topic", false);
+    recording.message = entry.string("message", false);
   }
   if (!recording.has_value() && recording.gyro.empty() && recording.accel.empty())
     entry.fail(entry.where(), recording.is_mat ? "the layout names no \"value\" row or column and no gyro/accel"

@@ -89,6 +89,8 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
   } else {
     value_name = entry.value_column;
     options.time_column = entry.time_column;
+    options.topic = entry.topic;
+    options.message = entry.message;
     options.columns = {value_name};
     recording.source = entry.file + ":" + value_name;
   }

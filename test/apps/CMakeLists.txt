@@ -11,3 +11,9 @@ add_dependencies(balance_sim_test balance-sim)
 imutk_add_test(allan_variance_fit_test SOURCES allan_variance_fit_test.cpp DEPENDS imutk::synth imutk::core nlohmann_json::nlohmann_json)
 add_dependencies(allan_variance_fit_test allan-variance)
 add_dependencies(balance_sim_test placement-compare)
+add_executable(recorded_inputs_test recorded_inputs_test.cpp)
+target_link_libraries(recorded_inputs_test PRIVATE imutk::core nlohmann_json::nlohmann_json imutk_test_support
+                                                   GTest::gtest_main imutk_warnings)
+gtest_discover_tests(recorded_inputs_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "IMUTK_BUILD_DIR=${PROJECT_BINARY_DIR}" FIXTURES_REQUIRED recorded_logs)
+add_dependencies(recorded_inputs_test allan-variance qr-tune placement-compare)

@@ -41,6 +41,9 @@ struct RecordingEntry {
   // Text: the columns.
   std::string time_column;
   std::string value_column;
+  // Recorded-message logs (ROS bags, MCAP, ULog): which topic or ULog message; empty: the only IMU one.
+  std::string topic;
+  std::string message;
   // Optional IMU channels, so one manifest can also drive the Allan and Kalman analyses.
   std::vector<std::string> gyro;
   std::vector<std::string> accel;
