@@ -6,3 +6,5 @@ foreach(source ${bench_sources})
   target_link_libraries(${name} PRIVATE imutk::imutk benchmark::benchmark_main imutk_warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
+# The recorded-log benchmark writes its own MCAP and sqlite3 files.
+target_link_libraries(recorded_bench PRIVATE PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::ZLIB)

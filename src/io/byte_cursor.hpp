@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 #include "imutk/core/error.hpp"
 
@@ -14,10 +15,14 @@ namespace imutk::io::detail {
 
 class ByteCursor {
  public:
-  // `where` describes the bytes for errors (e.g. "chunk at offset 4096"); `base` is the file offset of byte 0,
-  // or 0 when the bytes were decompressed.
-  ByteCursor(std::string_view bytes, const std::string& file, std::string where, std::uint64_t base = 0)
-      : bytes_(bytes), file_(file), where_(std::move(where)), base_(base) {}
+  // `where` describes the bytes for errors (e.g. "chunk at byte 4096"); `base` is the file offset of byte 0,
+  // or 0 when the bytes were decompressed. Per-message cursors name themselves as where + number + suffix
+  // ("message " 12 " of /imu"), formatted only on failure so that decoding allocates nothing.
+  ByteCursor(std::string_view bytes, const std::string& file, std::string_view where, std::uint64_t base = 0)
+      : bytes_(bytes), file_(file), where_(where), base_(base) {}
+  ByteCursor(std::string_view bytes, const std::string& file, std::string_view where, std::uint64_t number,
+             std::string_view suffix)
+      : bytes_(bytes), file_(file), where_(where), suffix_(suffix), number_(number), numbered_(true) {}
 
   [[nodiscard]] std::size_t offset() const noexcept { return position_; }
   [[nodiscard]] std::size_t remaining() const noexcept { return bytes_.size() - position_; }
@@ -46,8 +51,10 @@ class ByteCursor {
   void skip(std::uint64_t length, const char* what) { (void)take(length, what); }
 
   [[noreturn]] void fail(const std::string& problem) const {
+    const std::string where =
+        std::string(where_) + (numbered_ ? std::to_string(number_) : "") + std::string(suffix_);
     throw InputError(file_, 0, 0,
-                     where_ + (base_ > 0 ? ", file byte " + std::to_string(base_ + position_)
+                     where + (base_ > 0 ? ", file byte " + std::to_string(base_ + position_)
                                          : ", its byte " + std::to_string(position_)) +
                          ": " + problem);
   }
@@ -55,8 +62,11 @@ class ByteCursor {
  private:
   std::string_view bytes_;
   const std::string& file_;
-  std::string where_;
-  std::uint64_t base_;
+  std::string_view where_;
+  std::string_view suffix_;
+  std::uint64_t number_ = 0;
+  bool numbered_ = false;
+  std::uint64_t base_ = 0;
   std::size_t position_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "imu_collector.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "finish.hpp"
 #include "imutk/core/error.hpp"
@@ -47,6 +48,12 @@ ImuSeries::ImuSeries(const ReadOptions& options, ImuChannels carried) : carried_
   values_.resize(kept_.size());
 }
 
+void ImuSeries::reserve(std::size_t messages) {
+  header_ns_.reserve(messages);
+  receive_ns_.reserve(messages);
+  for (auto& values : values_) values.reserve(messages);
+}
+
 void ImuSeries::add(std::int64_t header_ns, std::int64_t receive_ns, const std::array<double, 6>& values) {
   header_ns_.push_back(header_ns);
   receive_ns_.push_back(receive_ns);
@@ -68,7 +75,10 @@ ImuSeries* ImuCollector::topic(const std::string& name, const std::string& type,
   if (added) {
     topic.type = type;
     topic.is_imu = is_imu;
-    if (is_imu && (wanted_.empty() || wanted_ == name)) topic.series = std::make_unique<ImuSeries>(options_, carried);
+    if (is_imu && (wanted_.empty() || wanted_ == name)) {
+      topic.series = std::make_unique<ImuSeries>(options_, carried);
+      topic.series->reserve(std::exchange(expected_, 0));
+    }
   }
   return topic.series.get();
 }

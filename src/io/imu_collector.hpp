@@ -28,6 +28,8 @@ class ImuSeries {
   // One message: header (sample) time and receive (log) time in ns, and the six values (absent ones ignored).
   void add(std::int64_t header_ns, std::int64_t receive_ns, const std::array<double, 6>& values);
   [[nodiscard]] std::size_t size() const noexcept { return header_ns_.size(); }
+  // Room for about this many messages, so that long logs are not copied as their vectors grow.
+  void reserve(std::size_t messages);
 
  private:
   friend class ImuCollector;
@@ -47,6 +49,9 @@ class ImuCollector {
   // or nullptr when they are not wanted (not an IMU type, or another topic was asked for).
   ImuSeries* topic(const std::string& name, const std::string& type, bool is_imu, ImuChannels carried);
 
+  // What the reader expects the first IMU topic to hold (e.g. from the file size); reserved when it is created.
+  void expect_messages(std::size_t messages) noexcept { expected_ = messages; }
+
   // The topic named by the user; empty when the only IMU topic is to be used.
   [[nodiscard]] const std::string& wanted() const noexcept { return wanted_; }
 
@@ -63,6 +68,7 @@ class ImuCollector {
   std::string wanted_;
   std::string source_, format_, flag_;
   std::map<std::string, Topic> topics_;
+  std::size_t expected_ = 0;
 
   [[nodiscard]] std::string imu_topic_list() const;
 };

@@ -39,8 +39,19 @@ std::string record_name(std::uint8_t opcode) {
   }
 }
 
+// For per-record cursors, without allocating: "<name> at byte " followed by the record's offset.
+std::string_view record_at(std::uint8_t opcode) {
+  switch (opcode) {
+    case schema: return "schema record at byte ";
+    case channel: return "channel record at byte ";
+    case message: return "message record at byte ";
+    default: return "chunk at byte ";
+  }
+}
+
 struct ChannelInfo {
   std::string topic;
+  std::string of_topic;                 // " of <topic>", for errors
   detail::ImuSeries* series = nullptr;  // null: not read
   bool cdr = false;
 };
@@ -48,7 +59,11 @@ struct ChannelInfo {
 class McapReader {
  public:
   McapReader(const std::filesystem::path& path, const ReadOptions& options)
-      : source_(path.string()), file_(path), collector_(options, source_, "mcap", "--topic"), options_(options) {}
+      : source_(path.string()), file_(path), collector_(options, source_, "mcap", "--topic"), options_(options) {
+    // An uncompressed sensor_msgs/Imu message record takes about 350 bytes; compressed files get less, which
+    // only means the vectors grow.
+    collector_.expect_messages(static_cast<std::size_t>(file_.size() / 350));
+  }
 
   ImuLog read() {
     const std::uint64_t size = file_.size();
@@ -71,10 +86,10 @@ class McapReader {
       if (opcode == footer) {
         ended = true;
       } else if (opcode == chunk || opcode == schema || opcode == channel || opcode == message) {
-        const std::string where = record_name(opcode) + " at byte " + std::to_string(offset);
-        ByteCursor record(file_.view(content, static_cast<std::size_t>(length)), source_, where);
+        ByteCursor record(file_.view(content, static_cast<std::size_t>(length)), source_, record_at(opcode), offset,
+                          "");
         if (opcode == chunk)
-          read_chunk(record, where);
+          read_chunk(record, "chunk at byte " + std::to_string(offset));
         else
           read_record(opcode, record);
       }
@@ -109,7 +124,7 @@ class McapReader {
       if (channels_.contains(id)) return;  // channels may be repeated (in chunks and the summary)
       const auto found = schemas_.find(schema_id);
       const std::string type = found == schemas_.end() ? "(schema " + std::to_string(schema_id) + ")" : found->second;
-      ChannelInfo info{topic, nullptr, encoding == "cdr"};
+      ChannelInfo info{topic, " of " + topic, nullptr, encoding == "cdr"};
       const bool imu = type == detail::ros2_imu_type && info.cdr;
       info.series = collector_.topic(topic, imu || type != detail::ros2_imu_type ? type : type + " in " + encoding, imu,
                                      detail::ImuChannels::all);
@@ -122,8 +137,8 @@ class McapReader {
       record.skip(4, "message sequence");
       const auto log_time = record.number<std::uint64_t>("message log time");
       record.skip(8, "message publish time");
-      ByteCursor data(record.take(record.remaining(), "message data"), source_,
-                      "message " + std::to_string(found->second.series->size() + 1) + " of " + found->second.topic);
+      ByteCursor data(record.take(record.remaining(), "message data"), source_, "message ",
+                      found->second.series->size() + 1, found->second.of_topic);
       const detail::ImuMessage imu = detail::decode_ros2_imu(data);
       found->second.series->add(imu.stamp_ns, static_cast<std::int64_t>(log_time), imu.values);
     }
@@ -164,12 +179,14 @@ class McapReader {
           crc32_z(0, reinterpret_cast<const Bytef*>(records.data()), records.size()));
       if (crc != uncompressed_crc) record.fail("chunk CRC mismatch (corrupt chunk)");
     }
-    ByteCursor inner(records, source_, where + ", inside the chunk");
+    const std::string inside = where + ", inside the chunk";
+    const std::string record_at = where + ", record at chunk byte ";
+    ByteCursor inner(records, source_, inside);
     while (!inner.done()) {
+      const std::size_t start = inner.offset();
       const auto opcode = inner.number<std::uint8_t>("opcode");
       const auto length = inner.number<std::uint64_t>("record length");
-      ByteCursor content(inner.take(length, "record"), source_,
-                         where + ", record at chunk byte " + std::to_string(inner.offset() - length - 9));
+      ByteCursor content(inner.take(length, "record"), source_, record_at, start, "");
       read_record(opcode, content);
     }
   }

@@ -35,6 +35,7 @@ ImuLog read_ros1_bag(const std::filesystem::path& path, const ReadOptions& optio
     const std::string imu_md5 = ros::message_traits::MD5Sum<sensor_msgs::Imu>::value();
     {
       rosbag::View everything(bag);
+      collector.expect_messages(everything.size());  // the first IMU topic holds at most all of them
       for (const rosbag::ConnectionInfo* connection : everything.getConnections()) {
         const bool imu = connection->datatype == ros1_imu_type && connection->md5sum == imu_md5;
         const std::string type = connection->datatype == ros1_imu_type && !imu

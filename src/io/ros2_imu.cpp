@@ -43,8 +43,16 @@ ImuMessage decode_ros2_imu(ByteCursor& cursor) {
   message.stamp_ns = static_cast<std::int64_t>(sec) * 1'000'000'000 + nanosec;
   const auto frame_id_length = read<std::uint32_t>(cursor, big_endian, "header.frame_id length");
   cursor.skip(frame_id_length, "header.frame_id");
-  double fields[37];  // orientation (4), its covariance (9), angular velocity (3), its covariance (9), acceleration
-  for (double& field : fields) field = read<double>(cursor, big_endian, "Imu field");
+  // orientation (4), its covariance (9), angular velocity (3), its covariance (9), acceleration (3), covariance (9):
+  // 37 float64 in a row, so one alignment and one copy.
+  double fields[37];
+  align(cursor, 8);
+  std::memcpy(fields, cursor.take(sizeof fields, "Imu fields").data(), sizeof fields);
+  if (big_endian)
+    for (double& field : fields) {
+      auto* bytes = reinterpret_cast<unsigned char*>(&field);
+      std::reverse(bytes, bytes + sizeof field);
+    }
   for (int i = 0; i < 3; ++i) {
     message.values[static_cast<std::size_t>(i)] = fields[13 + i];
     message.values[static_cast<std::size_t>(3 + i)] = fields[25 + i];

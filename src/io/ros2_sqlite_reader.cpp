@@ -66,14 +66,14 @@ class SqliteBag {
     }
     Statement messages = prepare("SELECT id, timestamp, data FROM messages WHERE topic_id = ? ORDER BY id");
     for (const auto& topic : wanted) {
+      const std::string where = "topic " + topic.name + ", message id ";
       sqlite3_reset(messages.get());
       sqlite3_bind_int64(messages.get(), 1, topic.id);
       while (step(messages.get())) {
         const auto* data = static_cast<const char*>(sqlite3_column_blob(messages.get(), 2));
         const auto bytes = static_cast<std::size_t>(sqlite3_column_bytes(messages.get(), 2));
-        detail::ByteCursor cursor(std::string_view(data ? data : "", bytes), path_,
-                                  "topic " + topic.name + ", message id " +
-                                      std::to_string(sqlite3_column_int64(messages.get(), 0)));
+        detail::ByteCursor cursor(std::string_view(data ? data : "", bytes), path_, where,
+                                  static_cast<std::uint64_t>(sqlite3_column_int64(messages.get(), 0)), "");
         const detail::ImuMessage imu = detail::decode_ros2_imu(cursor);
         topic.series->add(imu.stamp_ns, sqlite3_column_int64(messages.get(), 1), imu.values);
       }
@@ -136,6 +136,7 @@ ImuLog read_ros2_sqlite(const std::filesystem::path& path, const ReadOptions& op
   detail::ImuCollector collector(options, path.string(), "ros2-sqlite3", "--topic");
   for (const auto& file : bag.files) {
     if (!std::filesystem::is_regular_file(file)) throw IoError("cannot read '" + file.string() + "': no such file");
+    collector.expect_messages(static_cast<std::size_t>(std::filesystem::file_size(file) / 400));  // ~ page use
     SqliteBag(file, collector).read();
   }
   return collector.finish();

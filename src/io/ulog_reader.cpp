@@ -80,9 +80,7 @@ class UlogReader {
                              " claims " + std::to_string(length) + " bytes but only " + std::to_string(size - content) +
                              " remain (truncated file?)");
       if (type == 'F' || type == 'A' || type == 'D' || type == 'B') {
-        ByteCursor message(file_.view(content, length), source_,
-                           std::string("message '") + static_cast<char>(type) + "' at byte " + std::to_string(offset),
-                           content);
+        ByteCursor message(file_.view(content, length), source_, "message at byte ", offset, "");
         if (type == 'F') read_format(message);
         if (type == 'A') read_subscription(message);
         if (type == 'D') read_data(message);
