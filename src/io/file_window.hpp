@@ -25,6 +25,10 @@ class FileWindow {
     }
     return std::string_view(bytes_).substr(static_cast<std::size_t>(offset - start_), length);
   }
+  // Bytes [offset, offset + length) read straight into `buffer` (no copy through the window).
+  [[nodiscard]] std::string_view read_into(std::uint64_t offset, std::size_t length, std::vector<char>& buffer) const {
+    return file_.read(static_cast<std::size_t>(offset), length, buffer);
+  }
 
  private:
   static constexpr std::size_t window_size = std::size_t{4} << 20;
