@@ -52,9 +52,6 @@ class ImuCollector {
   // What the reader expects the first IMU topic to hold (e.g. from the file size); reserved when it is created.
   void expect_messages(std::size_t messages) noexcept { expected_ = messages; }
 
-  // The topic named by the user; empty when the only IMU topic is to be used.
-  [[nodiscard]] const std::string& wanted() const noexcept { return wanted_; }
-
   // Picks the topic (throwing UsageError/InputError as documented in reader.hpp) and builds the log.
   [[nodiscard]] ImuLog finish();
 

@@ -59,7 +59,7 @@ struct Subscription {
 class UlogReader {
  public:
   UlogReader(const std::filesystem::path& path, const ReadOptions& options)
-      : source_(path.string()), file_(path), options_(options),
+      : source_(path.string()), file_(path),
         collector_(with_instance(options), source_, "ulog", "--message") {}
 
   ImuLog read() {
@@ -94,7 +94,6 @@ class UlogReader {
  private:
   std::string source_;
   detail::FileWindow file_;
-  const ReadOptions& options_;
   ReadOptions with_instance_;  // the options with --message completed to name:instance
   detail::ImuCollector collector_;
   std::map<std::string, std::vector<Field>> formats_;
