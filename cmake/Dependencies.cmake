@@ -10,11 +10,12 @@ find_package(Boost 1.74 REQUIRED)          # header-only Boost.Math (chi-squared
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
-# Recorded-message logs: ROS 2 sqlite3 bags, MCAP chunks (zstd, lz4 frames, CRC32 from zlib), compressed text.
+# Recorded-message logs: ROS 2 sqlite3 bags, MCAP chunks (zstd, lz4 frames), compressed text.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # fast CRC-32 of MCAP chunks
 # ROS 1 bags through Debian's rosbag_storage. Its pkg-config file requires a ROS 1 pluginlib that Debian ships as
 # the ROS 2 one (no pluginlib.pc, headers one folder deeper), so the include folders and libraries are named here.
 find_library(ROSBAG_STORAGE_LIBRARY rosbag_storage REQUIRED)

@@ -9,7 +9,7 @@ packages=(
   libplplot-dev plplot-driver-cairo
   chromium time python3 bc
   librosbag-storage-dev libsensor-msgs-dev pluginlib-dev librcpputils-dev libsqlite3-dev libzstd-dev liblz4-dev
-  zlib1g-dev zstd python3-rosbag python3-sensor-msgs nodejs npm
+  zlib1g-dev libdeflate-dev zstd python3-rosbag python3-sensor-msgs nodejs npm
 )
 
 missing=()

@@ -4,6 +4,6 @@ imutk_add_module(io
           ros1_bag_reader.cpp reader.cpp writer.cpp
   DEPENDS imutk::core
   PRIVATE_DEPENDS imutk_fast_float PkgConfig::MATIO Threads::Threads PkgConfig::SQLITE3 PkgConfig::ZSTD
-                  PkgConfig::LZ4 PkgConfig::ZLIB yaml-cpp imutk_ros1)
+                  PkgConfig::LZ4 PkgConfig::ZLIB PkgConfig::LIBDEFLATE yaml-cpp imutk_ros1)
 # The generated ROS 1 message headers use std::allocator<void>::rebind, removed in C++20.
 set_source_files_properties(ros1_bag_reader.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")

@@ -4,8 +4,8 @@
 // against the bytes that remain, and decompresses and CRC-checks each chunk (zstd, lz4 frames); the other decodes
 // the messages. Between them at most a few blocks of records (a chunk, or about 1 MiB of top-level records) are in
 // memory.
+#include <libdeflate.h>
 #include <lz4frame.h>
-#include <zlib.h>
 #include <zstd.h>
 
 #include <condition_variable>
@@ -226,9 +226,8 @@ class BlockReader {
     } else if (!compression.empty()) {
       record.fail("unsupported chunk compression '" + compression + "'");
     }
-    if (uncompressed_crc != 0 &&
-        static_cast<std::uint32_t>(crc32_z(0, reinterpret_cast<const Bytef*>(records.data()), records.size())) !=
-            uncompressed_crc)
+    // CRC-32 (the zlib/IEEE polynomial) through libdeflate, whose carry-less-multiply version is about 3x zlib's.
+    if (uncompressed_crc != 0 && libdeflate_crc32(0, records.data(), records.size()) != uncompressed_crc)
       record.fail("chunk CRC mismatch (corrupt chunk)");
     return records;
   }
