@@ -23,3 +23,10 @@ if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
 endif()
 set_tests_properties(hostile.commands PROPERTIES LABELS hostile TIMEOUT 1800
                      ENVIRONMENT "IMUTK_HOSTILE_TIMEOUT=${hostile_timeout}")
+
+add_executable(recorded_inputs_test recorded_inputs_test.cpp)
+target_link_libraries(recorded_inputs_test PRIVATE imutk::core nlohmann_json::nlohmann_json imutk_test_support
+                                                   GTest::gtest_main imutk_warnings)
+gtest_discover_tests(recorded_inputs_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "IMUTK_BUILD_DIR=${PROJECT_BINARY_DIR}" FIXTURES_REQUIRED recorded_logs)
+add_dependencies(recorded_inputs_test allan-variance qr-tune placement-compare)
