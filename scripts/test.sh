@@ -13,9 +13,14 @@ echo "test: release build and suite done in $(($(date +%s) - start)) s"
 [[ ${SANITIZE:-1} == 1 ]] || exit 0
 
 sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+launcher=()
+if command -v ccache >/dev/null 2>&1; then
+  export CCACHE_BASEDIR=$PWD
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DIMUTK_WERROR=ON \
   -DIMUTK_BUILD_BENCHMARKS=OFF -DIMUTK_FUZZ=ON -DCMAKE_CXX_FLAGS="$sanitizers -fsanitize=fuzzer-no-link" \
-  -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fno-omit-frame-pointer" >/dev/null
+  -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fno-omit-frame-pointer" "${launcher[@]}" >/dev/null
 cmake --build build-sanitize -j "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS=suppressions=$PWD/test/sanitizer/lsan.supp:print_suppressions=0
