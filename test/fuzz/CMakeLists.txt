@@ -33,3 +33,9 @@ imutk_add_fuzz_target(placement_results SOURCE placement_results_fuzz.cpp DEPEND
                       DICTIONARY json.dict)
 imutk_add_fuzz_target(plant SOURCE plant_fuzz.cpp DEPENDS imutk::sim DICTIONARY json.dict)
 imutk_add_fuzz_target(kalman_tuning SOURCE kalman_tuning_fuzz.cpp DEPENDS imutk::kalman DICTIONARY json.dict)
+# Recorded-message logs and compressed text (issue 11).
+imutk_add_fuzz_target(mcap SOURCE mcap_fuzz.cpp DEPENDS imutk::io)
+imutk_add_fuzz_target(ulog SOURCE ulog_fuzz.cpp DEPENDS imutk::io)
+imutk_add_fuzz_target(ros2_sqlite SOURCE ros2_sqlite_fuzz.cpp DEPENDS imutk::io)
+imutk_add_fuzz_target(ros1_bag SOURCE ros1_bag_fuzz.cpp DEPENDS imutk::io)
+imutk_add_fuzz_target(compressed_text SOURCE compressed_text_fuzz.cpp DEPENDS imutk::io)

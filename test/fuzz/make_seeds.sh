@@ -4,7 +4,8 @@
 # text_log: slices of data/mpu6050_6axis_30s_200hz.csv in its delimiters and time units, an imu-synth log;
 # mat: small v4 and v5 files (written here by their format specs) holding a 3x40 matrix;
 # manifest, placement_results: placement-compare --demo's manifest and results.json;
-# noise_fit, kalman_tuning: allan-variance --fit JSON of a short imu-synth log; plant: data/plants/*.json.
+# noise_fit, kalman_tuning: allan-variance --fit JSON of a short imu-synth log; plant: data/plants/*.json;
+# mcap, ulog, ros2_sqlite, ros1_bag, compressed_text: 20-message logs from test/io/recorded/make_logs.py.
 set -euo pipefail
 build=${1:?usage: make_seeds.sh BUILD_DIR OUT_DIR}
 out=${2:?usage: make_seeds.sh BUILD_DIR OUT_DIR}
@@ -70,4 +71,21 @@ JSON
 "$bin/allan-variance" "$work/fit.csv" --columns gx,ax --fit --quiet --format json -o "$out/noise_fit/fit.json"
 cp "$out/noise_fit/fit.json" "$out/kalman_tuning/fit.json"
 cp "$root"/data/plants/*.json "$out/plant/"
+
+# Recorded-message logs (issue 11), 20 messages each, from the real writers (test/io/recorded/make_logs.py; MCAP
+# through @mcap/core when the test fixtures' npm packages are installed under BUILD_DIR/test-data-tools).
+mkdir -p "$out"/{mcap,ulog,ros2_sqlite,ros1_bag,compressed_text}
+/usr/bin/python3 "$root/test/io/recorded/make_logs.py" "$work/recorded" --samples 20
+cp "$work"/recorded/imu*.ulg "$out/ulog/"
+cp "$work"/recorded/imu*.db3 "$out/ros2_sqlite/"
+cp "$work"/recorded/imu*.bag "$out/ros1_bag/"
+cp "$work"/recorded/imu.csv.gz "$work"/recorded/imu.csv.zst "$out/compressed_text/"
+if [[ -d $build/test-data-tools/node_modules/@mcap/core ]]; then
+  for input in "$work"/recorded/*_mcap_input.bin; do
+    node "$root/test/io/recorded/write_mcap.cjs" "$build/test-data-tools/node_modules" "$input" "${input%_mcap_input.bin}"
+  done
+  cp "$work"/recorded/*.mcap "$out/mcap/"
+else
+  cp "$root"/test/fuzz/regressions/mcap/*.mcap "$out/mcap/"
+fi
 echo "make_seeds: $(find "$out" -type f | wc -l) seeds in $out"

@@ -3,7 +3,7 @@
 // Usage: node write_mcap.cjs NODE_MODULES_DIR INPUT.bin OUT_PREFIX
 const path = require("path");
 const fs = require("fs");
-const modules = process.argv[2];
+const modules = path.resolve(process.argv[2]);
 const { McapWriter } = require(path.join(modules, "@mcap/core"));
 const zstd = require(path.join(modules, "@foxglove/wasm-zstd"));
 const lz4 = require(path.join(modules, "lz4js"));
