@@ -3,6 +3,7 @@
 # library and tests built once more with clang under AddressSanitizer + UndefinedBehaviorSanitizer (any report
 # fails: -fno-sanitize-recover=undefined, halt_on_error) and libFuzzer coverage (-fsanitize=fuzzer-no-link), so
 # that one build serves both the sanitizer suite and the fuzz targets, each of which then runs for FUZZ_SECONDS.
+# (-Wno-pass-failed: instrumented loops cannot honour "omp simd"; clang says so, which -Werror would make fatal.)
 # SANITIZE=0 skips the second half (a quick local run); FUZZ_SECONDS=0 skips the fuzzing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,7 @@ echo "test: release build and suite done in $(($(date +%s) - start)) s"
 
 sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DIMUTK_WERROR=ON \
-  -DIMUTK_BUILD_BENCHMARKS=OFF -DIMUTK_FUZZ=ON -DCMAKE_CXX_FLAGS="$sanitizers -fsanitize=fuzzer-no-link" \
+  -DIMUTK_BUILD_BENCHMARKS=OFF -DIMUTK_FUZZ=ON -DCMAKE_CXX_FLAGS="$sanitizers -fsanitize=fuzzer-no-link -Wno-pass-failed" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fno-omit-frame-pointer" >/dev/null
 cmake --build build-sanitize -j "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
                "balance-sim"};
   std::string plant_path, controller_name = "thesis", noise_path, channel, placements_path, format = "table",
               output = "-", plot_path;
+  double max_steps = sim::MonteCarloOptions{}.max_total_steps;
   double rate = 50.0, duration = 10.0, max_angle = 1.0, sensor_rate = 1000.0, coupling = 0.0, confidence = 0.95;
   int runs = 200, threads = 0, delay = 1;
   std::uint64_t seed = 1;
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
   app.add_option("--confidence", confidence, "confidence level of the intervals")
       ->check(CLI::Range(0.5, 0.9999))->capture_default_str();
   app.add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--max-steps", max_steps, "refuse predictions of more control/sensor steps than this (all runs)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   app.add_flag("--double-filter", double_filter, "run the Kalman filter in double instead of the firmware's float");
   app.add_flag("-q,--quiet", quiet, "no progress bar");
 
@@ -140,6 +143,7 @@ int main(int argc, char** argv) {
     options.confidence = confidence;
     options.threads = threads;
     options.double_filter = double_filter;
+    options.max_total_steps = max_steps;
     const sim::BalancePrediction prediction =
         sim::predict_balance(plant, controller, placements, options, cli::progress_bar(quiet));
 

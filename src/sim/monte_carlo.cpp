@@ -176,6 +176,14 @@ BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& cont
   RunOptions limits;
   limits.duration = o.duration;
   for (const PlacementScenario& placement : placements) check_run_limits(controller, placement.sensors, limits);
+  double total_steps = 0.0;
+  for (const PlacementScenario& placement : placements)
+    total_steps += static_cast<double>(o.runs) * (limits.duration + limits.hold_time) *
+                   std::max(controller.rate_hz, placement.sensors.rate_hz);
+  if (!(total_steps <= o.max_total_steps))
+    throw UsageError("the prediction would simulate " + std::to_string(static_cast<long long>(total_steps)) +
+                     " steps, more than the limit of " + std::to_string(static_cast<long long>(o.max_total_steps)) +
+                     "; use fewer runs or a shorter duration, or raise the limit (balance-sim --max-steps)");
   const auto start = std::chrono::steady_clock::now();
   BalancePrediction out;
   out.plant = plant.parameters();

@@ -191,7 +191,8 @@ for opts in (["--sensor-rate", "1e12"], ["--duration", "1e300"], ["--rate", "1e9
              ["--max-initial-angle", "nan"], ["--max-initial-angle", "1e300"], ["--kp", "inf"], ["--kp", "nan"],
              ["--vibration-coupling", "nan"], ["--q-angle", "-1"], ["--r-measure", "nan"], ["--runs", "0"],
              ["--duration", "nan"], ["--confidence", "nan"], ["-o", "@OUT/missing/b.txt"], ["--plot", "@OUT/missing/p.svg"],
-             ["--sensor-rate", "inf"], ["--delay", "-1"]):
+             ["--sensor-rate", "inf"], ["--delay", "-1"], ["--runs", "2147483647"], ["--runs", "1e9"],
+             ["--max-steps", "nan"], ["--threads", "-1"]):
     run("balance-sim " + " ".join(opts), ["balance-sim", "--plant", thesis, "--runs", "2", "--duration", "0.5",
                                           "-o", "@OUT/b.txt"] + opts, ["@OUT/b.txt", "@OUT/missing"], must_fail=True)
 

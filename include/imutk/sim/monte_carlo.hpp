@@ -42,6 +42,9 @@ struct MonteCarloOptions {
   int sample_trajectories = 1;         // per placement, recorded for plots
   bool double_filter = false;          // false: the firmware's float filter
   SolverOptions solver = closed_loop_solver_options();
+  // Control and sensor steps over all runs and placements that a prediction may take (2e9: about half an hour on
+  // two cores at 1 kHz); larger requests are refused up front, naming this limit, instead of running for hours.
+  double max_total_steps = 2e9;
 };
 
 struct Interval {
