@@ -91,6 +91,79 @@ void check_v4(Bytes& file, const std::string& source) {
   }
 }
 
+// v5 data elements (MAT-File Format, "Data Element Format"): an 8-byte tag (type, byte count) and the data padded
+// to 8 bytes (miCOMPRESSED: not padded), or a small element with type and count in its first 4 bytes and up to 4
+// bytes of data. matio trusts every count: a 1 KB file naming a 1.2 GB sub-element costs it seconds and gigabytes.
+struct Element {
+  std::uint32_t type = 0;
+  std::uint64_t data = 0, end = 0;  // file offsets of the data and of the next element
+};
+
+class V5Walk {
+ public:
+  V5Walk(Bytes& file, bool big_endian, const std::string& source)
+      : file_(file), big_endian_(big_endian), source_(source) {}
+
+  void check() {
+    for (std::uint64_t offset = 128; offset < file_.size();) {
+      const Element element = at(offset, file_.size());
+      if (element.type == matrix_type) check_matrix(element, 1);
+      offset = element.end;
+    }
+  }
+
+ private:
+  static constexpr std::uint32_t matrix_type = 14, compressed_type = 15;
+  static constexpr std::uint32_t sparse_class = 5;
+  static constexpr int max_depth = 16;
+
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw InputError(source_, 0, 0, "the .mat file is truncated or damaged: " + problem);
+  }
+
+  Element at(std::uint64_t offset, std::uint64_t limit) {
+    if (limit - offset < 8) fail("a data element at byte " + std::to_string(offset) + " is cut short");
+    const std::string tag = file_.at(offset, 8);
+    const std::uint32_t first = word(tag, 0, big_endian_);
+    if ((first >> 16) != 0) {
+      if ((first >> 16) > 4) fail("a small data element at byte " + std::to_string(offset) + " holds over 4 bytes");
+      return {first & 0xFFFF, offset + 4, offset + 8};
+    }
+    const std::uint64_t bytes = word(tag, 4, big_endian_);
+    const std::uint64_t stored = first == compressed_type ? bytes : (bytes + 7) / 8 * 8;
+    if (stored > limit - offset - 8)
+      fail("a data element at byte " + std::to_string(offset) + " needs " + std::to_string(stored) +
+           " bytes, more than " + (limit == file_.size() ? "the file holds" : "the variable holding it"));
+    return {first, offset + 8, offset + 8 + stored};
+  }
+
+  // Array flags, dimensions, name, then the parts or children, each within the matrix; the dimensions' product
+  // bounded by the matrix's bytes (every element takes at least one; sparse matrices excepted).
+  void check_matrix(const Element& matrix, int depth) {
+    if (depth > max_depth) fail("variables nested deeper than " + std::to_string(max_depth) + " levels");
+    if (matrix.data == matrix.end) return;  // an empty matrix element
+    const Element flags = at(matrix.data, matrix.end);
+    const std::uint32_t array_class =
+        flags.end - flags.data >= 4 ? word(file_.at(flags.data, 4), 0, big_endian_) & 0xFF : 0;
+    const Element dims = at(flags.end, matrix.end);
+    long double elements = 1;
+    for (std::uint64_t d = dims.data; d + 4 <= dims.end && d < dims.data + 4 * 32; d += 4)
+      elements *= static_cast<std::int32_t>(word(file_.at(d, 4), 0, big_endian_));
+    if (elements < 0) fail("a variable has a negative dimension");
+    if (array_class != sparse_class && elements > static_cast<long double>(matrix.end - matrix.data))
+      fail("a variable's dimensions need more elements than its bytes can hold");
+    for (std::uint64_t offset = dims.end; offset < matrix.end;) {
+      const Element part = at(offset, matrix.end);
+      if (part.type == matrix_type) check_matrix(part, depth + 1);
+      offset = part.end;
+    }
+  }
+
+  Bytes& file_;
+  bool big_endian_;
+  const std::string& source_;
+};
+
 }  // namespace
 
 void check_mat_header(const std::filesystem::path& path, const std::string& source) {
@@ -103,7 +176,7 @@ void check_mat_header(const std::filesystem::path& path, const std::string& sour
       const bool big_endian = endian == "MI";
       const unsigned version = static_cast<unsigned char>(header[big_endian ? 124 : 125]) << 8 |
                                static_cast<unsigned char>(header[big_endian ? 125 : 124]);
-      if (version == 0x0100) return;
+      if (version == 0x0100) return V5Walk(file, big_endian, source).check();
       if (version == 0x0200) {
         if (file.size() >= 520 && file.at(512, 8) == std::string("\x89HDF\r\n\x1a\n", 8)) return;
         throw InputError(source, 0, 0, "not a MATLAB .mat file: a v7.3 header without the HDF5 file behind it");
