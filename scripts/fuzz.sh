@@ -2,7 +2,7 @@
 # Runs every libFuzzer target of a build configured with -DIMUTK_FUZZ=ON (scripts/test.sh makes one) for a fixed
 # time each, from the seeds test/fuzz/make_seeds.sh generates plus the regression corpus, with each format's
 # dictionary; prints per target the executions, coverage (cov: edges, ft: features) and corpus size.
-# Usage: scripts/fuzz.sh BUILD_DIR [SECONDS_PER_TARGET] [TARGET...]   (default 30 s, every target)
+# Usage: scripts/fuzz.sh BUILD_DIR [SECONDS_PER_TARGET] [TARGET...]   (default 30 s, every target built)
 # A crash, sanitizer report, leak, timeout (> 10 s for one input) or out-of-memory (> 2 GB) writes the input to
 # BUILD_DIR/fuzz/artifacts/ and fails the script; add it to test/fuzz/regressions/<target>/ once fixed.
 set -euo pipefail
@@ -11,10 +11,14 @@ build=${1:?usage: scripts/fuzz.sh BUILD_DIR [SECONDS] [TARGET...]}
 seconds=${2:-30}
 shift $(($# > 1 ? 2 : 1))
 targets=("$@")
-((${#targets[@]} > 0)) || targets=(text_log mat manifest noise_fit placement_results plant kalman_tuning)
+if ((${#targets[@]} == 0)); then  # every target the build has (imutk_add_fuzz_target in test/fuzz/CMakeLists.txt)
+  for fuzzer in "$build"/bin/fuzz/fuzz_*; do [[ -x $fuzzer ]] && targets+=("${fuzzer##*/fuzz_}"); done
+  ((${#targets[@]} > 0)) || { echo "fuzz: no fuzz targets in $build/bin/fuzz (configure with -DIMUTK_FUZZ=ON)" >&2; exit 2; }
+fi
 work=$build/fuzz
 mkdir -p "$work/artifacts"
 [[ -d $work/seeds ]] || bash test/fuzz/make_seeds.sh "$build" "$work/seeds" >/dev/null
+mkdir -p "${targets[@]/#/$work/seeds/}"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/test/sanitizer/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
