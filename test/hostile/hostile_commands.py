@@ -113,6 +113,13 @@ mats["v5-huge-element.mat"] = v5 + struct.pack("<II", 14, 0xFFFFFFF0) + b"\0" * 
 mats["v5-only-header.mat"] = v5
 mats["v73-fake.mat"] = v5[:124] + b"\x00\x02IM" + b"\0" * 1000
 mats["text.mat"] = b"time,gx\n0,1\n"
+# The recorded formats' magic bytes followed by garbage (read_log probes the magic before the extension).
+mats["bag.bag"] = b"#ROSBAG V2.0\n" + b"\xff" * 300
+mats["mcap.mcap"] = b"\x89MCAP0\r\n" + b"\x01" + b"\xff" * 300
+mats["sqlite.db3"] = b"SQLite format 3\0" + b"\x00\x10" + b"\xff" * 300
+mats["ulog.ulg"] = b"ULog\x01\x12\x35\x01" + b"\xff" * 300
+mats["gzip.csv.gz"] = b"\x1f\x8b\x08\x00" + b"\xff" * 300
+mats["zstd.csv.zst"] = b"\x28\xb5\x2f\xfd" + b"\xff" * 300
 for name, data in mats.items():
     run("allan-variance " + name, ["allan-variance", write(name, data), "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"],
         must_fail=True)
