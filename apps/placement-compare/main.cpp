@@ -12,6 +12,7 @@
 #include "imutk/stats/demo_set.hpp"
 #include "imutk/stats/manifest.hpp"
 #include "imutk/stats/placement.hpp"
+#include "imutk/stats/recommendation.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/prediction_report.hpp"
 
@@ -28,13 +29,14 @@ std::string quoted_command_line(int argc, char** argv) {
   return out;
 }
 
-// --simulate: the "Predicted balance performance" section (engineer sim): each group's pooled std as the
-// accelerometer-angle noise of a closed-loop Monte Carlo (imutk::sim::predict_balance).
+// --simulate: the "Predicted balance performance" section: each group's pooled std as the accelerometer-angle
+// noise of a closed-loop Monte Carlo (imutk::sim::predict_balance). The defaults are balance-sim's (controller,
+// rate, runs, duration, delay), and the report states the values used.
 struct SimulateOptions {
   bool enabled = false;
-  std::string plant = "data/plants/thesis-text.json", controller = "lqr";
-  double rate = 1000.0, duration = 10.0;
-  int runs = 50;
+  std::string plant = "data/plants/thesis-text.json", controller = "thesis";
+  double rate = 50.0, duration = 10.0;
+  int runs = 200, delay = 1;
 };
 
 void add_balance_prediction(imutk::report::Document& document, const imutk::stats::PlacementStats& stats,
@@ -45,16 +47,16 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   std::vector<sim::PlacementScenario> scenarios;
   for (const auto& g : stats.groups) {
     sim::PlacementScenario s;
-    s.position = g.position;
-    s.motor = g.motor;
-    s.label = g.label;
+    s.position = g.name;  // the group's full name; its conditions are part of it
+    s.label = g.description;
     s.sensors.accel.angle_std = g.pooled.value;
     scenarios.push_back(s);
   }
   const sim::ControllerKind kind = sim::controller_kind(o.controller);
   sim::ControllerSpec controller = sim::thesis_controller();
-  if (kind == sim::ControllerKind::lqr) controller = sim::lqr_controller(plant, o.rate);
-  if (kind == sim::ControllerKind::pid) controller = sim::tune_pid(plant, o.rate, {});
+  controller.delay_samples = o.delay;
+  if (kind == sim::ControllerKind::lqr) controller = sim::lqr_controller(plant, o.rate, {}, o.delay);
+  if (kind == sim::ControllerKind::pid) controller = sim::tune_pid(plant, o.rate, {}, o.delay);
   controller.rate_hz = o.rate;
   sim::MonteCarloOptions mc;
   mc.runs = o.runs;
@@ -65,13 +67,15 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   report::Section section{"balance-prediction", "Predicted balance performance", {}};
   section.blocks.push_back(report::Paragraph{
       "Closed-loop simulation (CVODE plant " + p.plant.name + ", the firmware's Kalman filter, " + o.controller +
-      " controller at " + report::fixed(o.rate, 0) + " Hz), " + std::to_string(o.runs) + " runs of " +
-      report::fixed(o.duration, 0) + " s per placement with each group's pooled std as the accelerometer-angle noise."});
+      " controller at " + report::fixed(o.rate, 0) + " Hz with a computation delay of " + std::to_string(o.delay) +
+      " sample(s)), " + std::to_string(o.runs) + " runs of " + report::fixed(o.duration, 0) +
+      " s per group with each group's pooled std as the accelerometer-angle noise. These are balance-sim's "
+      "defaults unless the command line (Provenance) changes them."});
   report::Table table;
   table.caption = "Predicted balance performance per placement";
-  table.header = {"placement", "acc std (deg)", "stayed up", "CI", "median fall (s)", "RMS tilt (deg)", "driver trips"};
+  table.header = {"group", "acc std (" + (stats.units.empty() ? std::string("units not given") : stats.units) + ")", "stayed up", "CI", "median fall (s)", "RMS tilt (deg)", "driver trips"};
   for (const auto& g : p.groups) {
-    table.rows.push_back({{g.scenario.position + (g.scenario.motor == "disabled" ? " (motor off)" : "")},
+    table.rows.push_back({{g.scenario.position},
                           {report::fixed(g.scenario.sensors.accel.angle_std, 3)},
                           {report::fixed(100 * g.success_rate, 1) + " %"},
                           {"[" + report::fixed(100 * g.success_ci.low, 1) + ", " +
@@ -113,7 +117,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.5, 0.9999));
   app.add_option("--format", formats, "comma-separated subset of html,md,json");
   app.add_flag("--demo", demo,
-               "generate a synthetic placement data set (6 groups x 6 recordings, like the thesis's) under "
+               "generate a synthetic placement data set (6 groups x 6 recordings, shaped like the founding study's) under "
                "OUTDIR/data and report on it");
   app.add_flag("-q,--quiet", quiet, "no progress bar, no summary");
   SimulateOptions simulate;
@@ -127,6 +131,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--sim-duration", simulate.duration, "seconds per run for --simulate")->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--sim-delay", simulate.delay, "computation delay for --simulate, samples")->check(CLI::Range(0, 10))
+      ->capture_default_str();
+  std::string criterion_text = "std";
+  app.add_option("--criterion", criterion_text,
+                 "what the recommendation ranks by: std (mean of the recordings' stds) or adev:TAU (Allan deviation "
+                 "at TAU seconds)")
+      ->capture_default_str();
+  std::vector<std::string> excluded;
+  app.add_option("--exclude", excluded,
+                 "leave a recording out: its entry (groups[1].recordings[0]) or source (file:variable, file:column), "
+                 "optionally =reason; repeatable");
   app.set_version_flag("--version", "placement-compare " IMUTK_VERSION);
 
   return imutk::cli::run(app, argc, argv, [&] {
@@ -138,7 +153,11 @@ int main(int argc, char** argv) {
       if (out_dir.empty()) out_dir = "reports/demo";
       manifest_path = imutk::stats::write_demo_set(std::filesystem::path(out_dir) / "data", {}, progress).string();
     }
-    const imutk::stats::Manifest manifest = imutk::stats::read_manifest(manifest_path);
+    const imutk::stats::Criterion criterion = imutk::stats::parse_criterion(criterion_text);
+    imutk::stats::Manifest manifest = imutk::stats::read_manifest(manifest_path);
+    imutk::stats::exclude_recordings(manifest, excluded);
+    if (!manifest.migration.empty())
+      std::cerr << "placement-compare: " << manifest_path << ": " << manifest.migration << "\n";
     if (out_dir.empty()) out_dir = "reports/" + imutk::stats::slug(manifest.name);
     const imutk::stats::PlacementSet set = imutk::stats::load_placement_set(manifest, progress);
     imutk::stats::AnalysisOptions options;
@@ -148,7 +167,9 @@ int main(int argc, char** argv) {
     provenance.manifest = manifest_path;
     provenance.tool_version = "placement-compare " IMUTK_VERSION;
     provenance.command_line = quoted_command_line(argc, argv);
-    imutk::report::Document document = imutk::report::placement_document(set, stats, provenance);
+    const auto recommendations = imutk::stats::recommend(stats, criterion, options.bootstrap);
+    imutk::report::Document document =
+        imutk::report::placement_document(set, stats, recommendations, provenance, options.quality);
     if (simulate.enabled) add_balance_prediction(document, stats, simulate, confidence, progress);
     const imutk::report::WriteSummary written = imutk::report::write_report(document, out_dir, output, progress);
     if (quiet) return;
@@ -165,6 +186,8 @@ int main(int argc, char** argv) {
                   fixed(g.pooled.value, 4).c_str(), published.c_str());
     }
     std::cout << "\n";
+    for (const auto& sentence : imutk::report::recommendation_sentences(recommendations, stats.units))
+      std::cout << "- " << sentence << "\n";
     for (const auto& sentence : imutk::report::placement_findings(stats)) std::cout << "- " << sentence << "\n";
     std::cout << "\nwrote";
     for (const auto& file : written.files) std::cout << " " << file.string();

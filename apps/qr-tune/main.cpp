@@ -188,10 +188,16 @@ void run_placements(const Options& o) {
     entry["label"] = group.label;
     entry["pooled_std"] = group.pooled_std;
     out_groups.push_back(entry);
-    std::string prefix = "KALMAN_" + group.position;
-    if (group.motor == "disabled") prefix += "_MOTOR_OFF";
-    for (auto& c : prefix)
-      if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    // The macro prefix from the group's name; a motor level other than the file's first is added as placement-compare
+    // names groups ("E (motor disabled)" -> KALMAN_E_MOTOR_DISABLED).
+    const bool other_level = !group.motor.empty() && group.motor != groups.front().motor;
+    std::string prefix;
+    for (const char c : "KALMAN_" + group.position + (other_level ? "_MOTOR_" + group.motor : "")) {
+      const bool keep = std::isalnum(static_cast<unsigned char>(c));
+      if (keep) prefix += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      else if (!prefix.empty() && prefix.back() != '_') prefix += '_';
+    }
+    while (!prefix.empty() && prefix.back() == '_') prefix.pop_back();
     entries.push_back({prefix, "Placement " + group.position + ", motor " + group.motor + ": " + group.label +
                                    " (pooled angle std " + fmt(group.pooled_std, 4) + " deg)",
                        tuning});

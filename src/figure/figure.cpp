@@ -34,6 +34,11 @@ constexpr std::array<std::array<int, 3>, 8> palette{{{0, 114, 178},
                                                      {120, 120, 120},
                                                      {240, 228, 66}}};
 constexpr int first_series_colour = 2;  // cmap0 index 0 is the background, 1 the axes
+constexpr int legend_box_colour = 14;
+// Marker shapes, distinguishable in print without colour (UTF-8 geometric shapes, which the SVG and cairo drivers
+// draw from the font).
+constexpr std::array<const char*, 8> markers{"\u25cf", "\u25a0", "\u25b2", "\u25c6", "\u25bc", "\u271a", "\u2716",
+                                             "\u2605"};
 
 const char* driver_for(Format format) {
   switch (format) {
@@ -134,12 +139,24 @@ PLINT line_style_for(Style style) {
 
 PLINT legend_placement(LegendPosition position) {
   switch (position) {
+    case LegendPosition::outside_right: return PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_OUTSIDE;
     case LegendPosition::top_left: return PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE;
     case LegendPosition::bottom_right: return PL_POSITION_BOTTOM | PL_POSITION_RIGHT | PL_POSITION_INSIDE;
     case LegendPosition::bottom_left: return PL_POSITION_BOTTOM | PL_POSITION_LEFT | PL_POSITION_INSIDE;
     case LegendPosition::top_right: break;
   }
   return PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE;
+}
+
+std::size_t utf8_length(const std::string& text) {
+  std::size_t n = 0;
+  for (const unsigned char c : text) n += (c & 0xC0) != 0x80;
+  return n;
+}
+
+const char* marker_for(const Series& series, int colour_index) {
+  const int index = series.marker >= 0 ? series.marker : colour_index;
+  return markers[static_cast<std::size_t>(index) % markers.size()];
 }
 
 bool draws_line(Style style) { return style != Style::points; }
@@ -153,7 +170,19 @@ void draw_panel(const Panel& panel) {
   const Range yr = panel.y_range ? given_range(*panel.y_range, panel.log_y) : data_range(mapped, false, panel.log_y);
 
   pladv(0);
-  plvpor(0.1, 0.95, 0.15, 0.9);
+  // Room for an outside legend: its longest label at the legend's character size (about 0.55 of the 2.8 mm
+  // character height per character at 90 dpi), plus the sample line.
+  std::size_t longest = 0, entries = 0;
+  for (const auto& series : panel.series)
+    if (!series.label.empty()) longest = std::max(longest, utf8_length(series.label)), ++entries;
+  double right = 0.95;
+  if (panel.legend && entries > 0 && panel.legend_position == LegendPosition::outside_right) {
+    PLFLT x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+    plgspa(&x_min, &x_max, &y_min, &y_max);  // subpage in mm
+    const double legend_mm = 0.7 * 2.8 * 0.62 * static_cast<double>(longest) + 14.0;
+    right = std::max(0.45, 0.98 - legend_mm / std::max(1.0, x_max - x_min));
+  }
+  plvpor(0.1, right, 0.15, 0.9);
   plwind(xr.min, xr.max, yr.min, yr.max);
   plcol0(1);
   plwidth(1.0);
@@ -176,6 +205,7 @@ void draw_panel(const Panel& panel) {
   std::vector<PLINT> legend_options, colours, styles, symbol_numbers;
   std::vector<PLFLT> widths, symbol_scales;
   std::vector<std::string> labels;
+  std::vector<const char*> symbols;
   int next_colour = 0;
   for (std::size_t s = 0; s < panel.series.size(); ++s) {
     const auto& series = panel.series[s];
@@ -194,7 +224,7 @@ void draw_panel(const Panel& panel) {
         pllsty(line_style_for(series.style));
         plline(n, data.x.data(), data.y.data());
       }
-      if (draws_points(series.style)) plstring(n, data.x.data(), data.y.data(), "#(728)");
+      if (draws_points(series.style)) plstring(n, data.x.data(), data.y.data(), marker_for(series, colour_index));
     }
     pllsty(1);
     if (panel.legend && !series.label.empty()) {
@@ -207,18 +237,19 @@ void draw_panel(const Panel& panel) {
       widths.push_back(1.5);
       symbol_scales.push_back(1.0);
       symbol_numbers.push_back(1);
+      symbols.push_back(marker_for(series, colour_index));
       labels.push_back(escape_text(series.label));
     }
   }
   if (!labels.empty()) {
-    std::vector<const char*> texts, symbols;
-    for (const auto& label : labels) texts.push_back(label.c_str()), symbols.push_back("#(728)");
+    std::vector<const char*> texts;
+    for (const auto& label : labels) texts.push_back(label.c_str());
     const auto count = static_cast<PLINT>(labels.size());
     std::vector<PLINT> text_colours(labels.size(), 1);
     PLFLT legend_width = 0, legend_height = 0;
     plschr(0.0, 0.7);
     pllegend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, legend_placement(panel.legend_position),
-             0.01, 0.01, 0.08, 0, 1, 1, 0, 0, count, legend_options.data(), 1.0, 0.8, 2.2, 0.0,
+             0.01, 0.01, 0.08, 0, legend_box_colour, 1, 0, 0, count, legend_options.data(), 1.0, 0.8, 2.2, 0.0,
              text_colours.data(), texts.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(),
              widths.data(), colours.data(), symbol_scales.data(), symbol_numbers.data(), symbols.data());
     plschr(0.0, 0.8);
@@ -243,14 +274,17 @@ std::string render_locked(const Figure& figure, Format format) {
   plsdev(driver_for(format));
   plsfnam(temporary);
   const auto panels = static_cast<PLINT>(figure.panels.size());
-  plspage(90.0, 90.0, figure.width_px, figure.height_px * panels, 0, 0);
+  const PLINT columns = std::max(1, std::min(figure.columns, static_cast<int>(panels)));
+  const PLINT rows = (panels + columns - 1) / columns;
+  plspage(90.0, 90.0, figure.width_px, figure.height_px * rows, 0, 0);
   plscolbg(255, 255, 255);
   plscol0a(1, 0, 0, 0, 1.0);
   plscol0a(15, 225, 225, 225, 1.0);
+  plscol0a(legend_box_colour, kLegendBoxRgb[0], kLegendBoxRgb[1], kLegendBoxRgb[2], 1.0);
   for (std::size_t i = 0; i < palette.size(); ++i)
     plscol0a(first_series_colour + static_cast<PLINT>(i), palette[i][0], palette[i][1], palette[i][2], 1.0);
   plsetopt("verbose", "0");
-  plssub(1, panels);
+  plssub(columns, rows);
   plinit();
   for (const auto& panel : figure.panels) draw_panel(panel);
   plend1();

@@ -135,7 +135,10 @@ std::vector<PlacementGroup> parse_placement_results(std::string_view text, const
     const std::string where = "groups[" + std::to_string(i) + "]";
     const json& group = groups[i];
     PlacementGroup g;
-    g.position = text_of(member(group, "position", where, source), where + ".position", source);
+    // A placement-compare group's "name" carries its placement and conditions ("E (motor disabled)"); files
+    // without it name the placement in "position".
+    g.position = group.contains("name") ? text_of(group["name"], where + ".name", source)
+                                        : text_of(member(group, "position", where, source), where + ".position", source);
     g.motor = group.contains("motor") ? text_of(group["motor"], where + ".motor", source) : "";
     g.label = group.contains("label") ? text_of(group["label"], where + ".label", source) : "";
     g.pooled_std = number(member(group, "pooled_std", where, source), where + ".pooled_std", source);

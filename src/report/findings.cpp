@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "imutk/report/format.hpp"
@@ -19,64 +20,74 @@ std::vector<std::string> placement_findings(const stats::PlacementStats& stats) 
   std::vector<std::string> out;
   const double alpha = 1.0 - stats.confidence;
   const std::string& u = stats.units;
-  const auto& across = stats.across_positions;
-  if (!across.groups.empty()) {
+  for (const auto& across : stats.across) {
+    const std::string at = at_conditions(across.at);
     const auto& f = across.log_std_anova;
     const bool differ = f.p < alpha;
-    std::string names;
-    for (const auto& name : across.groups) names += (names.empty() ? "" : ", ") + name;
-    out.push_back(std::string(differ ? "The noise level differs between the motor-enabled placements "
-                                     : "No difference in noise level between the motor-enabled placements "
-                                       "is detectable ") +
-                  "(" + names + "; one-way ANOVA on the log of each recording's std, recordings as replicates: F(" +
-                  fixed(f.df1, 0) + ", " + fixed(f.df2, 0) + ") = " + significant(f.statistic, 3) +
-                  ", " + p_phrase(f.p) + ").");
-  }
-  if (!stats.ranking.empty()) {
-    const auto& best = stats.ranking.front();
-    std::string sentence = best.group + " is the quietest motor-enabled placement (mean of the recordings' stds " +
-                           with_units(best.mean_of_stds, u) + ")";
-    if (best.not_distinguishable_from.empty())
-      sentence += ", significantly quieter than every other placement.";
-    else {
-      std::string others;
-      for (const auto& name : best.not_distinguishable_from) others += (others.empty() ? "" : ", ") + name;
-      sentence += "; it is not distinguishable at " + fixed(alpha * 100.0, 0) + " % from " + others + ".";
+    out.push_back(cat(differ ? "The noise level differs between the placements" : "No difference in noise level "
+                                                                                   "between the placements",
+                      at, differ ? " " : " is detectable ", "(", listing(across.groups),
+                      "; one-way ANOVA on the log of each recording's std, recordings as replicates: F(",
+                      fixed(f.df1, 0), ", ", fixed(f.df2, 0), ") = ", significant(f.statistic, 3), ", ", p_phrase(f.p),
+                      ")."));
+    if (!across.ranking.empty()) {
+      const auto& best = across.ranking.front();
+      std::string sentence = cat(best.group, " is the quietest placement", at, " (mean of the recordings' stds ",
+                                 with_units(best.mean_of_stds, u), ")");
+      if (best.not_distinguishable_from.empty())
+        sentence += ", significantly quieter than every other placement there.";
+      else
+        sentence += cat("; it is not distinguishable at ", fixed(alpha * 100.0, 0), " % from ",
+                        listing(best.not_distinguishable_from), ".");
+      out.push_back(sentence);
     }
-    out.push_back(sentence);
+    for (const auto& c : across.pairwise) {
+      const bool a_quieter = c.std_a < c.std_b;
+      const std::string& quiet = a_quieter ? c.a : c.b;
+      const std::string& loud = a_quieter ? c.b : c.a;
+      const double ratio = a_quieter ? c.ratio : 1.0 / c.ratio;
+      const double lo = a_quieter ? c.ratio_ci.lo : 1.0 / c.ratio_ci.hi;
+      const double hi = a_quieter ? c.ratio_ci.hi : 1.0 / c.ratio_ci.lo;
+      const std::string numbers =
+          cat("(", with_units(std::min(c.std_a, c.std_b), u), " vs ", with_units(std::max(c.std_a, c.std_b), u),
+              ", std ratio ", fixed(ratio, 2), ", ", percent(stats.confidence), " CI ", fixed(lo, 2), "\u2013",
+              fixed(hi, 2), "; Holm-adjusted ", p_phrase(c.p_holm), ")");
+      out.push_back(c.significant ? cat(quiet, " is quieter than ", loud, " ", numbers, ".")
+                                  : cat(quiet, " and ", loud, " are not distinguishable ", numbers, "."));
+    }
   }
-  for (const auto& c : stats.pairwise) {
-    const bool a_quieter = c.std_a < c.std_b;
-    const std::string& quiet = a_quieter ? c.a : c.b;
-    const std::string& loud = a_quieter ? c.b : c.a;
-    const double ratio = a_quieter ? c.ratio : 1.0 / c.ratio;
-    const double lo = a_quieter ? c.ratio_ci.lo : 1.0 / c.ratio_ci.hi;
-    const double hi = a_quieter ? c.ratio_ci.hi : 1.0 / c.ratio_ci.lo;
-    const std::string numbers =
-        cat("(", with_units(std::min(c.std_a, c.std_b), u), " vs ", with_units(std::max(c.std_a, c.std_b), u),
-            ", std ratio ", fixed(ratio, 2), ", ", percent(stats.confidence), " CI ", fixed(lo, 2), "\u2013",
-            fixed(hi, 2), "; Holm-adjusted ", p_phrase(c.p_holm), ")");
-    if (c.significant)
-      out.push_back(quiet + " is quieter than " + loud + " " + numbers + ".");
-    else
-      out.push_back(quiet + " and " + loud + " are not distinguishable " + numbers + ".");
-  }
-  for (const auto& m : stats.motor_effects) {
+  for (const auto& m : stats.paired) {
     const auto& c = m.std_effect;
-    out.push_back("At " + m.position + ", running the motor " + (c.significant ? "raises" : "does not detectably change") +
-                  " the std (" + with_units(c.std_b, u) + " off, " + with_units(c.std_a, u) + " on, ratio " +
-                  fixed(c.ratio, 2) + ", " + percent(stats.confidence) + " CI " + fixed(c.ratio_ci.lo, 2) + "\u2013" +
-                  fixed(c.ratio_ci.hi, 2) + ", Welch " + p_phrase(c.welch.p) + "); the mean angle shifts by " +
-                  with_units(m.mean_shift.difference, u) + " (" + p_phrase(m.mean_shift.p) + ").");
+    const std::string change = !c.significant ? "does not detectably change" : c.ratio > 1.0 ? "raises" : "lowers";
+    out.push_back(cat("At ", m.placement, m.others.empty() ? "" : " (" + conditions_text(m.others) + ")", ", ",
+                      m.factor, " ", m.level_a, " instead of ", m.level_b, " ", change, " the std (",
+                      with_units(c.std_b, u), " at ", m.level_b, ", ", with_units(c.std_a, u), " at ", m.level_a,
+                      ", ratio ", fixed(c.ratio, 2), ", ", percent(stats.confidence), " CI ", fixed(c.ratio_ci.lo, 2),
+                      "\u2013", fixed(c.ratio_ci.hi, 2), ", Welch ", p_phrase(c.welch.p),
+                      c.p_holm != c.welch.p ? ", Holm-adjusted " + p_phrase(c.p_holm) : std::string(),
+                      "); the mean ", stats.signal_name, " shifts by ", with_units(m.mean_shift.difference, u), " (",
+                      p_phrase(m.mean_shift.p), ")."));
   }
-  if (!across.groups.empty()) {
+  for (const auto& across : stats.across) {
     const auto& bf = across.sample_level_brown_forsythe;
-    out.push_back("For contrast, a Brown\u2013Forsythe test that counts every sample as independent gives F(" +
-                  fixed(bf.df1, 0) + ", " + fixed(bf.df2, 0) + ") = " + significant(bf.statistic, 3) + ", " +
-                  p_phrase(bf.p) +
-                  "; the samples within a recording are strongly autocorrelated, so that p-value overstates the "
-                  "evidence and is not used.");
+    out.push_back(cat("For contrast, a Brown\u2013Forsythe test", at_conditions(across.at),
+                      " that counts every sample as independent gives F(", fixed(bf.df1, 0), ", ", fixed(bf.df2, 0),
+                      ") = ", significant(bf.statistic, 3), ", ", p_phrase(bf.p),
+                      "; the samples within a recording are autocorrelated, so that p-value overstates the evidence "
+                      "and is not used."));
   }
+  std::size_t flagged = 0;
+  std::vector<std::string> where;
+  for (const auto& group : stats.groups)
+    for (const auto& flag : group.quality) {
+      ++flagged;
+      if (std::find(where.begin(), where.end(), flag.source) == where.end()) where.push_back(flag.source);
+    }
+  if (flagged > 0)
+    out.push_back(cat("Data quality: ", count_of(flagged, "flag", "flags"), " on ",
+                      count_of(where.size(), "recording", "recordings"), " (", listing(where),
+                      "); see Data quality for the sample indices. Flagged recordings are still analysed unless the "
+                      "manifest or --exclude leaves them out."));
   for (const auto& group : stats.groups) {
     for (const auto* check : {group.published_std ? &*group.published_std : nullptr,
                               group.published_mean ? &*group.published_mean : nullptr}) {

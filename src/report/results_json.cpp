@@ -31,14 +31,55 @@ Json oadev_points(const allan::AllanCurve& curve) {
   return points;
 }
 
+Json conditions(const std::vector<stats::Condition>& list) {
+  Json out = Json::object();
+  for (const auto& c : list) out[c.factor] = c.level;
+  return out;
+}
+
+Json f_tests(const stats::AcrossPlacements& across) {
+  return {{"primary", f_test(across.log_std_anova, "one-way ANOVA F",
+                             "log of each recording's std (recordings are the replicates)")},
+          {"brown_forsythe_on_log_stds",
+           f_test(across.brown_forsythe_on_log_stds, "Brown-Forsythe (Levene, median-centred)",
+                  "log of each recording's std: checks the primary ANOVA's equal-spread assumption")},
+          {"sample_level_brown_forsythe",
+           f_test(across.sample_level_brown_forsythe, "Brown-Forsythe (Levene, median-centred)",
+                  "every sample minus its recording's mean; pseudo-replicated (autocorrelated samples), contrast only")}};
+}
+
+Json ranking(const std::vector<stats::RankEntry>& entries) {
+  Json out = Json::array();
+  for (const auto& r : entries)
+    out.push_back({{"rank", r.rank}, {"group", r.group}, {"mean_of_stds", r.mean_of_stds},
+                   {"pooled_std", r.pooled_std}, {"significantly_quieter_than", r.significantly_quieter_than},
+                   {"not_distinguishable_from", r.not_distinguishable_from}});
+  return out;
+}
+
 }  // namespace
 
 nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const stats::PlacementStats& stats,
+                                         const std::vector<stats::Recommendation>& recommendations,
                                          const Provenance& provenance) {
   Json out;
   out["name"] = stats.name;
   out["signal"] = {{"name", stats.signal_name}, {"units", stats.units}};
+  Json factors = Json::array();
+  for (const auto& f : set.manifest.factors) factors.push_back({{"name", f.name}, {"levels", f.levels}});
+  out["design"] = {{"factors", factors}, {"paired", set.manifest.paired}};
   out["confidence"] = stats.confidence;
+  Json recommended = Json::array();
+  for (const auto& r : recommendations) {
+    Json candidates = Json::array();
+    for (const auto& c : r.candidates)
+      candidates.push_back({{"group", c.group}, {"value", c.value}, {"probability_best", c.probability_best}});
+    recommended.push_back({{"at", conditions(r.at)}, {"criterion", r.criterion},
+                           {"best", r.candidates.empty() ? "" : r.candidates.front().group},
+                           {"candidates", candidates}, {"indistinguishable_from_best", r.indistinguishable},
+                           {"indistinguishable_rule", r.indistinguishable_rule}, {"resamples", r.resamples}});
+  }
+  out["recommendation"] = recommended;
   Json groups = Json::array();
   for (std::size_t g = 0; g < stats.groups.size(); ++g) {
     const auto& group = stats.groups[g];
@@ -49,7 +90,23 @@ nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const s
                             {"rms_about_mean", r.rms_about_mean}, {"min", r.min}, {"max", r.max},
                             {"drift_slope_per_s", r.drift_slope}, {"drift_slope_stderr", r.drift_slope_stderr},
                             {"oadev", oadev_points(r.oadev)}});
-    Json entry{{"name", group.name}, {"position", group.position}, {"motor", group.motor}, {"label", group.label},
+    Json quality = Json::array();
+    for (const auto& q : group.quality)
+      quality.push_back({{"entry", q.where}, {"source", q.source}, {"issue", stats::to_string(q.kind)},
+                         {"samples", q.samples}, {"count", q.count}, {"detail", q.detail}});
+    Json excluded = Json::array();
+    if (set.groups.size() == stats.groups.size())
+      for (const auto& x : set.groups[g].excluded)
+        excluded.push_back({{"entry", x.where}, {"source", x.source}, {"reason", x.reason}});
+    Json position = group.position_m ? Json::array({(*group.position_m)[0], (*group.position_m)[1],
+                                                    (*group.position_m)[2]})
+                                     : Json(nullptr);
+    // "position" and "label" stay for readers of earlier files (qr-tune --placements): the placement's name and
+    // its description.
+    Json entry{{"name", group.name}, {"placement", group.placement}, {"position_m", position},
+               {"description", group.description}, {"conditions", conditions(group.conditions)},
+               {"position", group.placement}, {"label", group.description}, {"quality", quality},
+               {"excluded", excluded},
                {"recordings", recordings}, {"mean_of_means", group.mean_of_means},
                {"mean_of_stds", group.mean_of_stds}, {"pooled_std", group.pooled.value},
                {"pooled_std_dof", group.pooled.dof}, {"pooled_std_ci", interval(group.pooled.ci)},
@@ -71,46 +128,33 @@ nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const s
   }
   out["groups"] = groups;
 
-  Json tests = Json::object();
-  const auto& across = stats.across_positions;
-  if (!across.groups.empty()) {
-    tests["across_positions"] = {
-        {"groups", across.groups},
-        {"primary", f_test(across.log_std_anova, "one-way ANOVA F", "log of each recording's std (recordings are the replicates)")},
-        {"brown_forsythe_on_log_stds",
-         f_test(across.brown_forsythe_on_log_stds, "Brown-Forsythe (Levene, median-centred)",
-                "log of each recording's std: checks the primary ANOVA's equal-spread assumption")},
-        {"sample_level_brown_forsythe",
-         f_test(across.sample_level_brown_forsythe, "Brown-Forsythe (Levene, median-centred)",
-                "every sample minus its recording's mean; pseudo-replicated (autocorrelated samples), contrast only")}};
+  Json across = Json::array();
+  for (const auto& a : stats.across) {
+    Json pairwise = Json::array();
+    for (const auto& c : a.pairwise) pairwise.push_back(comparison(c));
+    Json entry{{"at", conditions(a.at)}, {"groups", a.groups}};
+    entry.update(f_tests(a));
+    entry["pairwise"] = {{"method", "Welch t test on log per-recording std, Holm-adjusted over these pairs"},
+                         {"alpha", 1.0 - stats.confidence}, {"comparisons", pairwise}};
+    entry["ranking"] = ranking(a.ranking);
+    across.push_back(entry);
   }
-  Json pairwise = Json::array();
-  for (const auto& c : stats.pairwise) pairwise.push_back(comparison(c));
-  tests["pairwise"] = {{"method", "Welch t test on log per-recording std, Holm-adjusted over all pairs"},
-                       {"alpha", 1.0 - stats.confidence}, {"comparisons", pairwise}};
-  Json motor = Json::array();
-  for (const auto& m : stats.motor_effects)
-    motor.push_back({{"position", m.position}, {"enabled", m.enabled}, {"disabled", m.disabled},
-                     {"std", comparison(m.std_effect)},
-                     {"mean_shift", {{"difference", m.mean_shift.difference},
-                                     {"ci", interval(m.mean_shift.ci)}, {"p", m.mean_shift.p}}}});
-  tests["motor_effect"] = motor;
-  out["tests"] = tests;
-
-  Json ranking = Json::array();
-  for (const auto& r : stats.ranking)
-    ranking.push_back({{"rank", r.rank}, {"group", r.group}, {"mean_of_stds", r.mean_of_stds},
-                       {"pooled_std", r.pooled_std}, {"significantly_quieter_than", r.significantly_quieter_than},
-                       {"not_distinguishable_from", r.not_distinguishable_from}});
-  out["ranking"] = ranking;
+  Json paired = Json::array();
+  for (const auto& m : stats.paired)
+    paired.push_back({{"factor", m.factor}, {"placement", m.placement}, {"others", conditions(m.others)},
+                      {"level_a", m.level_a}, {"level_b", m.level_b}, {"std", comparison(m.std_effect)},
+                      {"mean_shift", {{"difference", m.mean_shift.difference},
+                                      {"ci", interval(m.mean_shift.ci)}, {"p", m.mean_shift.p}}}});
+  out["tests"] = {{"across_placements", across}, {"paired", paired}};
   out["findings"] = placement_findings(stats);
 
   Json files = Json::array();
   for (const auto& group : set.manifest.groups)
     for (const auto& r : group.recordings)
       files.push_back({{"entry", r.where}, {"file", r.file},
-                       {"variable_or_column", r.is_mat ? r.variable : r.value_column}});
+                       {"variable_or_column", r.is_mat ? r.variable : r.value_column}, {"excluded", r.excluded}});
   out["provenance"] = {{"manifest", provenance.manifest}, {"source", set.manifest.source},
+                       {"migration", set.manifest.migration},
                        {"tool", provenance.tool_version}, {"command", provenance.command_line},
                        {"generated_utc", provenance.generated_utc.empty() ? utc_now() : provenance.generated_utc},
                        {"recordings", files}};

@@ -52,9 +52,12 @@ WriteSummary write_report(const Document& document, const std::filesystem::path&
       for (const auto& block : section.blocks)
         if (const auto* figure = std::get_if<FigureBlock>(&block)) {
           part_progress(static_cast<double>(figure_index++) / static_cast<double>(figures), "figure " + figure->file_stem);
-          const auto path = folder / "figures" / (figure->file_stem + ".svg");
-          figure::save(figure->figure, path);
-          summary.files.push_back(path);
+          // SVG for the report, PNG beside it for slides and reviewers' tools that do not take SVG.
+          for (const char* extension : {".svg", ".png"}) {
+            const auto path = folder / "figures" / (figure->file_stem + extension);
+            figure::save(figure->figure, path);
+            summary.files.push_back(path);
+          }
         }
     write(folder / "report.md", render_markdown(document, "figures"));
   }

@@ -8,7 +8,7 @@ namespace {
 using nlohmann::json;
 
 std::string group_name(const GroupPrediction& g) {
-  return g.scenario.position + (g.scenario.motor == "disabled" ? " (motor off)" : "");
+  return g.scenario.position + (g.scenario.motor.empty() ? "" : " (motor " + g.scenario.motor + ")");
 }
 
 }  // namespace

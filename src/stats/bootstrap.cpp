@@ -8,11 +8,7 @@
 #include "imutk/core/error.hpp"
 
 namespace imutk::stats {
-namespace {
-
-// Uniform integer in [0, n) by rejection: mt19937_64's output sequence is fixed by the standard, so this is
-// reproducible everywhere (std::uniform_int_distribution is not).
-std::size_t uniform_index(std::mt19937_64& engine, std::size_t n) {
+std::size_t resample_index(std::mt19937_64& engine, std::size_t n) {
   const std::uint64_t range = n;
   const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % range;
   std::uint64_t draw = 0;
@@ -21,15 +17,12 @@ std::size_t uniform_index(std::mt19937_64& engine, std::size_t n) {
   return static_cast<std::size_t>(draw % range);
 }
 
-// Type-7 quantile (linear between order statistics), as R's default.
 double quantile_sorted(const std::vector<double>& sorted, double q) {
   const double h = (static_cast<double>(sorted.size()) - 1.0) * q;
   const auto lo = static_cast<std::size_t>(std::floor(h));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
-
-}  // namespace
 
 Interval bootstrap_interval(std::size_t count,
                             const std::function<double(std::span<const std::size_t> indices)>& statistic,
@@ -42,7 +35,7 @@ Interval bootstrap_interval(std::size_t count,
   std::vector<double> values;
   values.reserve(options.resamples);
   for (std::size_t b = 0; b < options.resamples; ++b) {
-    for (auto& index : indices) index = uniform_index(engine, count);
+    for (auto& index : indices) index = resample_index(engine, count);
     values.push_back(statistic(indices));
   }
   std::sort(values.begin(), values.end());

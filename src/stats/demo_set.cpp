@@ -53,14 +53,14 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
   const double duration_s = static_cast<double>(options.samples) / options.rate_hz;
   int done = 0;
   for (const PublishedPlacement& group : thesis_table_4_1) {
-    const bool motor = std::string(group.motor) == "enabled";
-    // std^2 = sensor^2 + amplitude^2 / 2 for white noise plus a sinusoid.
+    // std^2 = sensor^2 + amplitude^2 / 2 for white noise plus a sinusoid; a group no noisier than the sensor (the
+    // motor-off one) gets no sinusoid.
     const double excess = group.std_deg * group.std_deg - options.sensor_noise_deg * options.sensor_noise_deg;
-    const double amplitude = motor && excess > 0.0 ? std::sqrt(2.0 * excess) : 0.0;
+    const double amplitude = excess > 0.0 ? std::sqrt(2.0 * excess) : 0.0;
     nlohmann::ordered_json entry;
-    entry["position"] = group.position;
-    entry["motor"] = group.motor;
-    entry["label"] = group.label;
+    entry["placement"] = group.position;
+    entry["description"] = group.label;
+    entry["conditions"] = {{"motor", group.motor}};
     entry["recordings"] = nlohmann::ordered_json::array();
     for (int k = 1; k <= kRecordingsPerGroup; ++k) {
       report_progress(progress, done / 36.0, "generating demo data");
@@ -88,7 +88,7 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
         std::snprintf(line, sizeof line, "%.6f,%.6f\n", t, angle[i]);
         csv += line;
       }
-      std::string name = std::string(group.position) + (motor ? "" : "_off") + "_" + std::to_string(k) + ".csv";
+      std::string name = std::string(group.position) + "_motor_" + group.motor + "_" + std::to_string(k) + ".csv";
       for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
       write_file_atomically(dir / name, csv);
       entry["recordings"].push_back({{"file", name}, {"time_column", "t"}, {"value_column", "angle"}});

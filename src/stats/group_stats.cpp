@@ -20,6 +20,8 @@ std::vector<GroupAllanPoint> pool_oadev(const std::vector<RecordingStats>& recor
       pooled.m = point.m;
       pooled.tau += point.tau;
       pooled.dev += point.dev * point.dev;
+      pooled.lo += point.lo * point.lo;
+      pooled.hi += point.hi * point.hi;
     }
   std::vector<GroupAllanPoint> out;
   for (auto& [m, entry] : by_factor) {
@@ -28,6 +30,8 @@ std::vector<GroupAllanPoint> pool_oadev(const std::vector<RecordingStats>& recor
     const auto n = static_cast<double>(count);
     pooled.tau /= n;
     pooled.dev = std::sqrt(pooled.dev / n);
+    pooled.lo = std::sqrt(pooled.lo / n);
+    pooled.hi = std::sqrt(pooled.hi / n);
     out.push_back(pooled);
   }
   return out;
@@ -45,13 +49,14 @@ std::vector<std::string> GroupStats::mismatches() const {
 GroupStats compute_group_stats(const Group& group, std::vector<RecordingStats> recordings,
                                const GroupOptions& options) {
   if (recordings.size() < 2)
-    throw InputError("group " + group.name() + " has " + std::to_string(recordings.size()) +
+    throw InputError("group " + group.name + " has " + std::to_string(recordings.size()) +
                      " recording(s); at least two are needed");
   GroupStats out;
-  out.name = group.name();
-  out.position = group.position;
-  out.motor = group.motor;
-  out.label = group.label;
+  out.name = group.name;
+  out.placement = group.placement;
+  out.position_m = group.position_m;
+  out.description = group.description;
+  out.conditions = group.conditions;
   std::vector<double> stds, means;
   std::vector<std::size_t> counts;
   for (const auto& recording : recordings) {

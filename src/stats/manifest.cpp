@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -123,6 +124,7 @@ class Entry {
   }
   [[nodiscard]] std::string at(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
   [[nodiscard]] const std::string& where() const { return where_; }
+  [[nodiscard]] const std::string& manifest() const { return manifest_; }
 
   [[nodiscard]] bool has(const std::string& key) {
     used_.insert(key);
@@ -228,6 +230,9 @@ RecordingEntry parse_recording(Entry entry, const std::filesystem::path& base) {
   recording.gyro = entry.names("gyro");
   recording.accel = entry.names("accel");
   recording.rate_hz = entry.number("rate_hz");
+  recording.excluded = entry.string("exclude", false);
+  if (entry.present("exclude") && recording.excluded.empty())
+    entry.fail(entry.at("exclude"), "give the reason the recording is left out");
   if (recording.rate_hz && !(*recording.rate_hz > 0.0)) entry.fail(entry.at("rate_hz"), "must be positive");
   if (recording.is_mat) {
     recording.variable = entry.string("variable", false);
@@ -260,7 +265,161 @@ std::optional<Published> parse_published(Entry entry, const std::map<std::string
   return published;
 }
 
+
+// The level's text: a string as written, a number as printed in the file, a boolean as true/false.
+std::string level_text(Entry& entry, const std::string& key, const Json& value,
+                       const std::map<std::string, std::string>& float_text) {
+  if (value.is_string()) {
+    if (value.get<std::string>().empty()) entry.fail(entry.at(key), "empty level");
+    return value.get<std::string>();
+  }
+  if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+  if (value.is_number_float()) {
+    const auto text = float_text.find(entry.at(key));
+    return text != float_text.end() ? text->second : value.dump();
+  }
+  if (value.is_number()) return value.dump();
+  entry.fail(entry.at(key), "expected a string, number or boolean level");
+}
+
+// The group's identity: placement, position, description and conditions, new keys or legacy ones (recorded in
+// `legacy` so the manifest can say what it migrated).
+GroupEntry parse_group(Entry& entry, const std::map<std::string, std::string>& float_text,
+                       std::set<std::string>& legacy) {
+  GroupEntry group;
+  group.where = entry.where();
+  group.placement = entry.string("placement", false);
+  if (entry.has("position")) {
+    const Json& position = entry.get("position");
+    if (position.is_string()) {
+      if (!group.placement.empty())
+        entry.fail(entry.at("position"), "a name, but the group already has a placement; give [x, y, z] in metres");
+      group.placement = position.get<std::string>();
+      legacy.insert("position (a name) -> placement");
+    } else {
+      if (!position.is_array() || position.size() != 3)
+        entry.fail(entry.at("position"), "expected [x, y, z] in metres (three numbers), got " +
+                                             (position.is_array() ? std::to_string(position.size()) + " values"
+                                                                  : std::string(position.type_name())));
+      std::array<double, 3> xyz{};
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (!position[i].is_number() || !std::isfinite(position[i].get<double>()))
+          entry.fail(entry.at("position") + "[" + std::to_string(i) + "]", "expected a finite number (metres)");
+        xyz[i] = position[i].get<double>();
+      }
+      group.position_m = xyz;
+    }
+  }
+  if (group.placement.empty()) entry.fail(entry.at("placement"), "missing (required): the placement's name");
+  group.description = entry.string("description", false);
+  if (entry.present("label")) {
+    if (!group.description.empty()) entry.fail(entry.at("label"), "give either description or label, not both");
+    group.description = entry.string("label", false);
+    legacy.insert("label -> description");
+  }
+  if (entry.has("conditions")) {
+    const Json& conditions = entry.get("conditions");
+    if (!conditions.is_object()) entry.fail(entry.at("conditions"), "expected an object of factor: level");
+    Entry levels(conditions, entry.at("conditions"), entry.manifest());
+    for (const auto& item : conditions.items()) {
+      const std::string& factor = item.key();
+      (void)levels.has(factor);
+      group.conditions.push_back({factor, level_text(levels, factor, item.value(), float_text)});
+    }
+  }
+  if (entry.present("motor")) {
+    const std::string level = entry.string("motor", false);
+    for (const auto& c : group.conditions)
+      if (c.factor == "motor") entry.fail(entry.at("motor"), "also given in conditions");
+    if (level.empty()) entry.fail(entry.at("motor"), "empty level");
+    group.conditions.push_back({"motor", level});
+    legacy.insert("motor -> conditions.motor");
+  }
+  return group;
+}
+
+void check_replicates(const Entry& entry, const GroupEntry& group) {
+  const std::size_t analysed = group.analysed_recordings();
+  const std::size_t excluded = group.recordings.size() - analysed;
+  if (analysed < 2)
+    entry.fail(entry.at("recordings"), "has " + std::to_string(analysed) + " recording(s)" +
+                                           (excluded ? " once " + std::to_string(excluded) + " excluded are left out" : "") +
+                                           "; a group needs at least two (recordings are the replicates its spread is "
+                                           "estimated from)");
+}
+
+// Factors and their levels across groups, the same factors in every group (sorted into one order), no two
+// groups alike, and the paired factors: named ones must have two levels at one placement.
+void settle_design(Manifest& manifest, Entry& top) {
+  const GroupEntry& first = manifest.groups.front();
+  for (const auto& c : first.conditions) manifest.factors.push_back({c.factor, {}});
+  for (auto& group : manifest.groups) {
+    std::vector<Condition> ordered;
+    for (const auto& factor : manifest.factors) {
+      const auto found = std::find_if(group.conditions.begin(), group.conditions.end(),
+                                      [&](const Condition& c) { return c.factor == factor.name; });
+      if (found == group.conditions.end())
+        top.fail(group.where + ".conditions", "does not name \"" + factor.name + "\", which " + first.where +
+                                                  " does (every group names the same conditions)");
+      ordered.push_back(*found);
+    }
+    if (ordered.size() != group.conditions.size())
+      for (const auto& c : group.conditions)
+        if (std::none_of(ordered.begin(), ordered.end(), [&](const Condition& o) { return o.factor == c.factor; }))
+          top.fail(group.where + ".conditions." + c.factor,
+                   "not named by " + first.where + " (every group names the same conditions)");
+    group.conditions = std::move(ordered);
+    for (std::size_t f = 0; f < manifest.factors.size(); ++f) {
+      auto& levels = manifest.factors[f].levels;
+      if (std::find(levels.begin(), levels.end(), group.conditions[f].level) == levels.end())
+        levels.push_back(group.conditions[f].level);
+    }
+  }
+  for (std::size_t g = 0; g < manifest.groups.size(); ++g)
+    for (std::size_t h = 0; h < g; ++h)
+      if (manifest.groups[g].placement == manifest.groups[h].placement &&
+          manifest.groups[g].conditions == manifest.groups[h].conditions)
+        top.fail(manifest.groups[g].where, "the same placement and conditions as " + manifest.groups[h].where +
+                                               " (merge their recordings into one group)");
+
+  // Whether some placement is measured at two levels of factor f with every other condition equal.
+  const auto pairable = [&](std::size_t f) {
+    for (const auto& a : manifest.groups)
+      for (const auto& b : manifest.groups) {
+        if (&a == &b || a.placement != b.placement || a.conditions[f].level == b.conditions[f].level) continue;
+        bool others_equal = true;
+        for (std::size_t k = 0; k < manifest.factors.size(); ++k)
+          others_equal = others_equal && (k == f || a.conditions[k] == b.conditions[k]);
+        if (others_equal) return true;
+      }
+    return false;
+  };
+  if (top.has("paired")) {
+    for (const auto& name : top.names("paired")) {
+      const std::string where = "paired";
+      const auto found = std::find_if(manifest.factors.begin(), manifest.factors.end(),
+                                      [&](const Factor& f) { return f.name == name; });
+      if (found == manifest.factors.end()) top.fail(where, "no group names the condition \"" + name + "\"");
+      if (found->levels.size() < 2)
+        top.fail(where, "the condition \"" + name + "\" has one level (\"" + found->levels.front() +
+                            "\"); a paired comparison needs two levels at the same placement");
+      if (!pairable(static_cast<std::size_t>(found - manifest.factors.begin())))
+        top.fail(where, "no placement is measured at two levels of \"" + name +
+                            "\" with the other conditions equal");
+      manifest.paired.push_back(name);
+    }
+  } else {
+    for (std::size_t f = 0; f < manifest.factors.size(); ++f)
+      if (pairable(f)) manifest.paired.push_back(manifest.factors[f].name);
+  }
+}
+
 }  // namespace
+
+std::size_t GroupEntry::analysed_recordings() const {
+  return static_cast<std::size_t>(
+      std::count_if(recordings.begin(), recordings.end(), [](const RecordingEntry& r) { return r.excluded.empty(); }));
+}
 
 bool RecordingEntry::has_value() const {
   if (is_mat) return std::find(layout_names.begin(), layout_names.end(), "value") != layout_names.end();
@@ -303,33 +462,26 @@ Manifest parse_manifest(std::string_view json_text, const std::filesystem::path&
   }
   const Json& groups = top.get("groups");
   if (!groups.is_array() || groups.empty()) top.fail("groups", "expected a non-empty array of groups");
-  std::set<std::pair<std::string, std::string>> seen;
+  std::set<std::string> legacy;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     Entry entry(groups[g], "groups[" + std::to_string(g) + "]", file);
-    GroupEntry group;
-    group.where = entry.where();
-    group.position = entry.string("position", true);
-    if (group.position.empty()) entry.fail(entry.at("position"), "empty position");
-    group.motor = entry.string("motor", true);
-    if (group.motor != "enabled" && group.motor != "disabled")
-      entry.fail(entry.at("motor"), "expected \"enabled\" or \"disabled\", got \"" + group.motor + "\"");
-    if (!seen.insert({group.position, group.motor}).second)
-      entry.fail(group.where, "a second group for position " + group.position + " with the motor " + group.motor);
-    group.label = entry.string("label", false);
+    GroupEntry group = parse_group(entry, builder.float_text, legacy);
     const Json& recordings = entry.get("recordings");
     if (!recordings.is_array()) entry.fail(entry.at("recordings"), "expected an array of recordings");
-    if (recordings.size() < 2)
-      entry.fail(entry.at("recordings"), "has " + std::to_string(recordings.size()) +
-                                             " recording(s); a group needs at least two (recordings are the "
-                                             "replicates its spread is estimated from)");
     for (std::size_t r = 0; r < recordings.size(); ++r)
       group.recordings.push_back(
           parse_recording(Entry(recordings[r], entry.at("recordings") + "[" + std::to_string(r) + "]", file), base));
+    check_replicates(entry, group);
     if (entry.has("published"))
       group.published = parse_published(Entry(entry.get("published"), entry.at("published"), file),
                                         builder.float_text);
     entry.finish();
     manifest.groups.push_back(std::move(group));
+  }
+  settle_design(manifest, top);
+  if (!legacy.empty()) {
+    for (const auto& key : legacy) manifest.migration += (manifest.migration.empty() ? "" : ", ") + key;
+    manifest.migration = "legacy keys read as " + manifest.migration;
   }
   top.finish();
   return manifest;
@@ -344,6 +496,29 @@ Manifest read_manifest(const std::filesystem::path& path) {
         throw InputError(path.string(), 0, 0,
                          recording.where + ".file: no such file " + recording.path.string());
   return manifest;
+}
+
+void exclude_recordings(Manifest& manifest, const std::vector<std::string>& items) {
+  for (const auto& item : items) {
+    const auto equals = item.find('=');
+    const std::string target = item.substr(0, equals);
+    const std::string reason = equals == std::string::npos ? "excluded with --exclude" : item.substr(equals + 1);
+    bool found = false;
+    for (auto& group : manifest.groups) {
+      for (auto& r : group.recordings) {
+        const std::string source = r.file + ":" + (r.is_mat ? r.variable : r.value_column);
+        if (target != r.where && target != source) continue;
+        r.excluded = reason.empty() ? "excluded with --exclude" : reason;
+        found = true;
+      }
+      if (group.analysed_recordings() < 2)
+        throw UsageError("--exclude " + item + ": leaves " + group.where + " (" + group.placement + ") with " +
+                         std::to_string(group.analysed_recordings()) + " recording(s); a group needs two");
+    }
+    if (!found)
+      throw UsageError("--exclude " + item + ": no recording is that entry (groups[g].recordings[r]) or source "
+                       "(file:variable or file:column)");
+  }
 }
 
 std::string slug(std::string_view name) {

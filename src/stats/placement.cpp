@@ -35,12 +35,62 @@ FTest sample_level_test(const std::vector<const GroupStats*>& groups, const Plac
   for (const GroupStats* group : groups) {
     std::vector<double> values;
     for (const auto& source : set.groups)
-      if (source.name() == group->name)
+      if (source.name == group->name)
         for (std::size_t r = 0; r < source.recordings.size(); ++r)
           for (const double x : source.recordings[r].values) values.push_back(x - group->recordings[r].mean);
     residuals.push_back(std::move(values));
   }
   return levene(residuals, LeveneCenter::median);
+}
+
+AcrossPlacements compare_placements(const std::vector<const GroupStats*>& groups, const PlacementSet& set,
+                                    double confidence) {
+  AcrossPlacements out;
+  out.at = groups.front()->conditions;
+  std::vector<std::vector<double>> logs;
+  for (const GroupStats* group : groups) {
+    out.groups.push_back(group->name);
+    logs.push_back(log_stds(*group));
+  }
+  out.log_std_anova = one_way_anova(logs);
+  out.brown_forsythe_on_log_stds = levene(logs, LeveneCenter::median);
+  out.sample_level_brown_forsythe = sample_level_test(groups, set);
+
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    for (std::size_t j = i + 1; j < groups.size(); ++j)
+      out.pairwise.push_back(compare_stds(*groups[i], *groups[j], confidence));
+  std::vector<double> p;
+  for (const auto& comparison : out.pairwise) p.push_back(comparison.welch.p);
+  const std::vector<double> adjusted = holm_adjust(p);
+  for (std::size_t k = 0; k < out.pairwise.size(); ++k) {
+    out.pairwise[k].p_holm = adjusted[k];
+    out.pairwise[k].significant = adjusted[k] < 1.0 - confidence;
+  }
+
+  std::vector<const GroupStats*> order = groups;
+  std::stable_sort(order.begin(), order.end(),
+                   [](const GroupStats* a, const GroupStats* b) { return a->mean_of_stds < b->mean_of_stds; });
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    RankEntry entry;
+    entry.rank = static_cast<int>(r + 1);
+    entry.group = order[r]->name;
+    entry.mean_of_stds = order[r]->mean_of_stds;
+    entry.pooled_std = order[r]->pooled.value;
+    for (const GroupStats* other : order) {
+      if (other == order[r]) continue;
+      for (const auto& comparison : out.pairwise) {
+        const bool involves = (comparison.a == entry.group && comparison.b == other->name) ||
+                              (comparison.b == entry.group && comparison.a == other->name);
+        if (!involves) continue;
+        if (comparison.significant && order[r]->mean_of_stds < other->mean_of_stds)
+          entry.significantly_quieter_than.push_back(other->name);
+        else if (!comparison.significant)
+          entry.not_distinguishable_from.push_back(other->name);
+      }
+    }
+    out.ranking.push_back(std::move(entry));
+  }
+  return out;
 }
 
 }  // namespace
@@ -61,78 +111,80 @@ PlacementStats analyse(const PlacementSet& set, const AnalysisOptions& options, 
   for (const auto& group : set.groups) {
     std::vector<RecordingStats> recordings;
     for (const auto& recording : group.recordings) {
-      report_progress(progress, static_cast<double>(done) / static_cast<double>(total), "statistics " + group.name());
+      report_progress(progress, static_cast<double>(done) / static_cast<double>(total), "statistics " + group.name);
       recordings.push_back(compute_recording_stats(recording, options.recording));
       ++done;
     }
     out.groups.push_back(compute_group_stats(group, std::move(recordings), group_options));
+    auto& quality = out.groups.back().quality;
+    for (const auto& recording : group.recordings)
+      for (auto& flag : recording_quality(recording, options.quality)) quality.push_back(std::move(flag));
+    for (auto& flag : group_outliers(out.groups.back().recordings, options.quality)) quality.push_back(std::move(flag));
   }
   report_progress(progress, 1.0, "statistics");
 
-  std::vector<const GroupStats*> enabled;
-  for (const auto& group : out.groups)
-    if (group.motor == "enabled") enabled.push_back(&group);
-
-  if (enabled.size() >= 2) {
-    std::vector<std::vector<double>> logs;
-    for (const GroupStats* group : enabled) {
-      out.across_positions.groups.push_back(group->name);
-      logs.push_back(log_stds(*group));
-    }
-    out.across_positions.log_std_anova = one_way_anova(logs);
-    out.across_positions.brown_forsythe_on_log_stds = levene(logs, LeveneCenter::median);
-    out.across_positions.sample_level_brown_forsythe = sample_level_test(enabled, set);
-
-    for (std::size_t i = 0; i < enabled.size(); ++i)
-      for (std::size_t j = i + 1; j < enabled.size(); ++j)
-        out.pairwise.push_back(compare_stds(*enabled[i], *enabled[j], options.confidence));
-    std::vector<double> p;
-    for (const auto& comparison : out.pairwise) p.push_back(comparison.welch.p);
-    const std::vector<double> adjusted = holm_adjust(p);
-    for (std::size_t k = 0; k < out.pairwise.size(); ++k) {
-      out.pairwise[k].p_holm = adjusted[k];
-      out.pairwise[k].significant = adjusted[k] < alpha;
-    }
-
-    std::vector<const GroupStats*> order = enabled;
-    std::stable_sort(order.begin(), order.end(),
-                     [](const GroupStats* a, const GroupStats* b) { return a->mean_of_stds < b->mean_of_stds; });
-    for (std::size_t r = 0; r < order.size(); ++r) {
-      RankEntry entry;
-      entry.rank = static_cast<int>(r + 1);
-      entry.group = order[r]->name;
-      entry.mean_of_stds = order[r]->mean_of_stds;
-      entry.pooled_std = order[r]->pooled.value;
-      for (const GroupStats* other : order) {
-        if (other == order[r]) continue;
-        for (const auto& comparison : out.pairwise) {
-          const bool involves = (comparison.a == entry.group && comparison.b == other->name) ||
-                                (comparison.b == entry.group && comparison.a == other->name);
-          if (!involves) continue;
-          if (comparison.significant && order[r]->mean_of_stds < other->mean_of_stds)
-            entry.significantly_quieter_than.push_back(other->name);
-          else if (!comparison.significant)
-            entry.not_distinguishable_from.push_back(other->name);
-        }
-      }
-      out.ranking.push_back(std::move(entry));
-    }
+  // The main comparison: groups sharing every condition level, in the order the levels first appear.
+  std::vector<std::vector<const GroupStats*>> cells;
+  for (const auto& group : out.groups) {
+    auto cell = std::find_if(cells.begin(), cells.end(),
+                             [&](const auto& c) { return c.front()->conditions == group.conditions; });
+    if (cell == cells.end()) cells.push_back({&group});
+    else cell->push_back(&group);
   }
+  for (const auto& cell : cells)
+    if (cell.size() >= 2) out.across.push_back(compare_placements(cell, set, options.confidence));
 
-  for (const auto& on : out.groups) {
-    if (on.motor != "enabled") continue;
-    for (const auto& off : out.groups) {
-      if (off.motor != "disabled" || off.position != on.position) continue;
-      MotorEffect effect;
-      effect.position = on.position;
-      effect.enabled = on.name;
-      effect.disabled = off.name;
-      effect.std_effect = compare_stds(on, off, options.confidence);
-      std::vector<double> means_on, means_off;
-      for (const auto& recording : on.recordings) means_on.push_back(recording.mean);
-      for (const auto& recording : off.recordings) means_off.push_back(recording.mean);
-      effect.mean_shift = welch_test(means_on, means_off, options.confidence);
-      out.motor_effects.push_back(std::move(effect));
+  for (const auto& factor : set.manifest.paired) {
+    const auto f = static_cast<std::size_t>(
+        std::find_if(set.manifest.factors.begin(), set.manifest.factors.end(),
+                     [&](const Factor& x) { return x.name == factor; }) - set.manifest.factors.begin());
+    if (f >= set.manifest.factors.size()) continue;
+    const auto& levels = set.manifest.factors[f].levels;
+    const auto level_rank = [&](const GroupStats* g) {
+      return std::find(levels.begin(), levels.end(), g->conditions[f].level) - levels.begin();
+    };
+    // Clusters: the same placement with every other condition equal.
+    std::vector<std::vector<const GroupStats*>> clusters;
+    for (const auto& group : out.groups) {
+      auto cluster = std::find_if(clusters.begin(), clusters.end(), [&](const auto& c) {
+        if (c.front()->placement != group.placement) return false;
+        for (std::size_t k = 0; k < group.conditions.size(); ++k)
+          if (k != f && !(c.front()->conditions[k] == group.conditions[k])) return false;
+        return true;
+      });
+      if (cluster == clusters.end()) clusters.push_back({&group});
+      else cluster->push_back(&group);
+    }
+    for (auto& cluster : clusters) {
+      if (cluster.size() < 2) continue;
+      std::stable_sort(cluster.begin(), cluster.end(),
+                       [&](const GroupStats* a, const GroupStats* b) { return level_rank(a) < level_rank(b); });
+      const std::size_t first = out.paired.size();
+      for (std::size_t i = 0; i < cluster.size(); ++i)
+        for (std::size_t j = i + 1; j < cluster.size(); ++j) {
+          const GroupStats& a = *cluster[i];
+          const GroupStats& b = *cluster[j];
+          PairedComparison effect;
+          effect.factor = factor;
+          effect.placement = a.placement;
+          for (std::size_t k = 0; k < a.conditions.size(); ++k)
+            if (k != f) effect.others.push_back(a.conditions[k]);
+          effect.level_a = a.conditions[f].level;
+          effect.level_b = b.conditions[f].level;
+          effect.std_effect = compare_stds(a, b, options.confidence);
+          std::vector<double> means_a, means_b;
+          for (const auto& recording : a.recordings) means_a.push_back(recording.mean);
+          for (const auto& recording : b.recordings) means_b.push_back(recording.mean);
+          effect.mean_shift = welch_test(means_a, means_b, options.confidence);
+          out.paired.push_back(std::move(effect));
+        }
+      std::vector<double> p;
+      for (std::size_t k = first; k < out.paired.size(); ++k) p.push_back(out.paired[k].std_effect.welch.p);
+      const std::vector<double> adjusted = holm_adjust(p);
+      for (std::size_t k = first; k < out.paired.size(); ++k) {
+        out.paired[k].std_effect.p_holm = adjusted[k - first];
+        out.paired[k].std_effect.significant = adjusted[k - first] < alpha;
+      }
     }
   }
   return out;

@@ -75,6 +75,7 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
   options.rate_hz = entry.rate_hz;
   Recording recording;
   recording.where = entry.where;
+  recording.source = recording_source(entry);
   std::string value_name = "value";
   if (entry.is_mat) {
     check_mat_variable(manifest, entry);
@@ -85,12 +86,10 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
         std::find(entry.layout_names.begin(), entry.layout_names.end(), "time") != entry.layout_names.end();
     options.time_column = has_time ? "time" : "none";
     options.columns = {value_name};
-    recording.source = entry.file + (entry.variable.empty() ? "" : ":" + entry.variable);
   } else {
     value_name = entry.value_column;
     options.time_column = entry.time_column;
     options.columns = {value_name};
-    recording.source = entry.file + ":" + value_name;
   }
   io::ImuLog log;
   try {
@@ -110,7 +109,18 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
 
 }  // namespace
 
-std::string Group::name() const { return motor == "enabled" ? position : position + " (motor " + motor + ")"; }
+std::string group_name(const Manifest& manifest, const GroupEntry& group) {
+  std::string conditions;
+  for (std::size_t f = 0; f < group.conditions.size() && f < manifest.factors.size(); ++f)
+    if (group.conditions[f].level != manifest.factors[f].levels.front())
+      conditions += (conditions.empty() ? "" : ", ") + group.conditions[f].factor + " " + group.conditions[f].level;
+  return conditions.empty() ? group.placement : group.placement + " (" + conditions + ")";
+}
+
+std::string recording_source(const RecordingEntry& entry) {
+  if (entry.is_mat) return entry.file + (entry.variable.empty() ? "" : ":" + entry.variable);
+  return entry.file + ":" + entry.value_column;
+}
 
 PlacementSet load_placement_set(const Manifest& manifest, const ProgressCallback& progress) {
   std::size_t total = 0, done = 0;
@@ -119,17 +129,24 @@ PlacementSet load_placement_set(const Manifest& manifest, const ProgressCallback
   set.manifest = manifest;
   for (const auto& entry : manifest.groups) {
     Group group;
-    group.position = entry.position;
-    group.motor = entry.motor;
-    group.label = entry.label;
+    group.name = group_name(manifest, entry);
+    group.placement = entry.placement;
+    group.position_m = entry.position_m;
+    group.description = entry.description;
+    group.conditions = entry.conditions;
     group.published = entry.published;
     for (const auto& recording : entry.recordings) {
+      if (!recording.excluded.empty()) {
+        group.excluded.push_back({recording.where, recording_source(recording), recording.excluded});
+        continue;
+      }
       report_progress(progress, static_cast<double>(done) / static_cast<double>(total), "reading " + recording.file);
       group.recordings.push_back(load(manifest, recording));
       ++done;
     }
     set.groups.push_back(std::move(group));
   }
+  if (set.groups.size() < 2) fail(manifest, "groups", "has one group; a comparison needs at least two");
   report_progress(progress, 1.0, "read");
   return set;
 }

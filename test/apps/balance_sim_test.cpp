@@ -62,7 +62,7 @@ TEST(BalanceSim, JsonPerPlacementWithPlantControllerAndPlot) {
 TEST(BalanceSim, TableExplainsWhyTheThesisLoopFalls) {
   const auto r = test::run_command(balance_sim() + " --plant " + plant() + " --runs 2 --duration 2 -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("E (motor off)"), std::string::npos);  // Table 4.1 groups by default
+  EXPECT_NE(r.out.find("E (motor disabled)"), std::string::npos);  // Table 4.1 groups by default
   EXPECT_NE(r.out.find("UNSTABLE"), std::string::npos);
   EXPECT_NE(r.out.find("shutdown current"), std::string::npos);
   EXPECT_NE(r.out.find("CVODE:"), std::string::npos);
@@ -102,7 +102,9 @@ TEST(PlacementCompareSimulate, AddsPredictedBalanceSection) {
   const json& groups = j.at("balance_prediction").at("groups");
   ASSERT_EQ(groups.size(), 6u);
   EXPECT_EQ(groups.at(0).at("runs"), 3);
-  EXPECT_EQ(j.at("balance_prediction").at("controller").at("kind"), "lqr");
+  // balance-sim's defaults: the thesis controller at 50 Hz.
+  EXPECT_EQ(j.at("balance_prediction").at("controller").at("kind"), "thesis");
+  EXPECT_NE(md.find("thesis controller at 50 Hz with a computation delay of 1 sample(s)"), std::string::npos);
 }
 
 }  // namespace

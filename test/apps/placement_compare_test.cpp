@@ -63,13 +63,22 @@ TEST(PlacementCompare, ThesisTable41RecomputedAndOnlyTheUnsupportedFigureFlagged
     EXPECT_GT(boot[1].get<double>() - boot[0].get<double>(), chi2[1].get<double>() - chi2[0].get<double>());
   }
   // The tests, in the ranking's words: E quietest, and quieter than A.
-  const auto& ranking = results.at("ranking");
+  const auto& across = results.at("tests").at("across_placements");
+  ASSERT_EQ(across.size(), 1u);  // the motor-enabled placements; E motor disabled has no other placement
+  EXPECT_EQ(across[0].at("at"), json({{"motor", "enabled"}}));
+  const auto& ranking = across[0].at("ranking");
   ASSERT_EQ(ranking.size(), 5u);
   EXPECT_EQ(ranking[0].at("group"), "E");
   const auto& beats = ranking[0].at("significantly_quieter_than");
   EXPECT_NE(std::find(beats.begin(), beats.end(), "A"), beats.end());
-  EXPECT_LT(results.at("tests").at("across_positions").at("primary").at("p").get<double>(), 0.05);
-  EXPECT_EQ(results.at("tests").at("motor_effect").size(), 1u);
+  EXPECT_LT(across[0].at("primary").at("p").get<double>(), 0.05);
+  EXPECT_EQ(results.at("tests").at("paired").size(), 1u);
+  EXPECT_EQ(results.at("tests").at("paired")[0].at("factor"), "motor");
+  // The recommendation opens the report: E, with its bootstrap probability of being best.
+  ASSERT_EQ(results.at("recommendation").size(), 1u);
+  EXPECT_EQ(results.at("recommendation")[0].at("best"), "E");
+  EXPECT_GT(results.at("recommendation")[0].at("candidates")[0].at("probability_best").get<double>(), 0.5);
+  EXPECT_NE(r.err.find("legacy keys read as"), std::string::npos) << r.err;
   const std::string html = imutk::read_file(dir / "out" / "report.html");
   EXPECT_NE(html.find("E is quieter than A"), std::string::npos);
   EXPECT_NE(html.find("class=\"mismatch\""), std::string::npos);

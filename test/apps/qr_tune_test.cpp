@@ -83,7 +83,7 @@ TEST(QrTune, PlacementsModeOneSetPerGroup) {
             j["groups"][1]["defaults_comparison"]["error_ratio"].get<double>());
   const std::string header = imutk::read_file(dir / "h.h");
   EXPECT_NE(header.find("KALMAN_A_APPLY(filter)"), std::string::npos);
-  EXPECT_NE(header.find("KALMAN_E_MOTOR_OFF_R_MEASURE"), std::string::npos);
+  EXPECT_NE(header.find("KALMAN_E_MOTOR_DISABLED_R_MEASURE"), std::string::npos);
   // Without --gyro-channel a multi-channel fit is ambiguous.
   EXPECT_EQ(test::run_command(qr_tune() + " --placements " + (dir / "results.json").string() + " --gyro-noise " +
                               (dir / "fit.json").string() + " --rate 50").exit_code, 2);

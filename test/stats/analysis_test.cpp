@@ -32,8 +32,9 @@ double sample_std_of_sinusoid(double amplitude) {
 
 Group group(const std::string& position, const std::string& motor, double amplitude, double mean) {
   Group g;
-  g.position = position;
-  g.motor = motor;
+  g.placement = position;
+  g.conditions = {{"motor", motor}};
+  g.name = position + (motor == "on" ? "" : " (motor " + motor + ")");
   // Six recordings with amplitudes scattered by +-10 % and means by +-0.2.
   const double scatter[6] = {-0.10, -0.06, -0.02, 0.02, 0.06, 0.10};
   for (int k = 0; k < 6; ++k)
@@ -46,8 +47,10 @@ PlacementSet constructed_set() {
   set.manifest.name = "constructed";
   set.manifest.signal_name = "angle";
   set.manifest.signal_units = "deg";
-  set.groups = {group("A", "enabled", 1.3, 44.2), group("B", "enabled", 1.25, 44.4), group("E", "enabled", 0.6, 44.1),
-                group("E", "disabled", 0.15, 44.4)};
+  set.manifest.factors = {{"motor", {"on", "off"}}};
+  set.manifest.paired = {"motor"};
+  set.groups = {group("A", "on", 1.3, 44.2), group("B", "on", 1.25, 44.4), group("E", "on", 0.6, 44.1),
+                group("E", "off", 0.15, 44.4)};
   set.groups[0].published = Published{PublishedFigure{0.93, 2}, PublishedFigure{44.20, 2}};
   set.groups[1].published = Published{PublishedFigure{0.88, 2}, PublishedFigure{44.45, 2}};
   return set;
@@ -58,7 +61,7 @@ TEST(Analysis, GroupFiguresAreTheRecordingsAveraged) {
   ASSERT_EQ(stats.groups.size(), 4u);
   const GroupStats& a = stats.groups[0];
   EXPECT_EQ(a.name, "A");
-  EXPECT_EQ(stats.groups[3].name, "E (motor disabled)");
+  EXPECT_EQ(stats.groups[3].name, "E (motor off)");
   // Scatter is symmetric, so the mean of the stds is the nominal amplitude's and the mean of means is nominal.
   EXPECT_NEAR(a.mean_of_stds, sample_std_of_sinusoid(1.3), 1e-9);
   EXPECT_NEAR(a.mean_of_means, 44.2, 1e-9);
@@ -92,25 +95,34 @@ TEST(Analysis, PublishedFiguresFlaggedOnlyWhenTheDataDisagree) {
 
 TEST(Analysis, TestsRankingAndMotorEffect) {
   const PlacementStats stats = analyse(constructed_set());
-  EXPECT_EQ(stats.across_positions.groups, (std::vector<std::string>{"A", "B", "E"}));
-  EXPECT_LT(stats.across_positions.log_std_anova.p, 1e-6);
-  EXPECT_EQ(stats.across_positions.log_std_anova.df1, 2.0);
-  EXPECT_EQ(stats.across_positions.log_std_anova.df2, 15.0);
-  ASSERT_EQ(stats.pairwise.size(), 3u);
+  // One main comparison (motor on: A, B, E); E at motor off has no other placement to be compared with.
+  ASSERT_EQ(stats.across.size(), 1u);
+  const AcrossPlacements& across = stats.across[0];
+  EXPECT_EQ(across.at, (std::vector<Condition>{{"motor", "on"}}));
+  EXPECT_EQ(across.groups, (std::vector<std::string>{"A", "B", "E"}));
+  EXPECT_LT(across.log_std_anova.p, 1e-6);
+  EXPECT_EQ(across.log_std_anova.df1, 2.0);
+  EXPECT_EQ(across.log_std_anova.df2, 15.0);
+  const auto& pairwise = across.pairwise;
+  const auto& ranking = across.ranking;
+  ASSERT_EQ(pairwise.size(), 3u);
   // A vs B (4 % apart, 10 % scatter): not significant; both vs E: significant.
-  EXPECT_FALSE(stats.pairwise[0].significant);
-  EXPECT_TRUE(stats.pairwise[1].significant);
-  EXPECT_TRUE(stats.pairwise[2].significant);
-  EXPECT_NEAR(stats.pairwise[1].ratio, 1.3 / 0.6, 0.01 * 1.3 / 0.6);
-  for (const auto& c : stats.pairwise) EXPECT_GE(c.p_holm, c.welch.p);
-  ASSERT_EQ(stats.ranking.size(), 3u);
-  EXPECT_EQ(stats.ranking[0].group, "E");
-  EXPECT_EQ(stats.ranking[0].significantly_quieter_than, (std::vector<std::string>{"B", "A"}));
-  EXPECT_EQ(stats.ranking[1].group, "B");
-  EXPECT_EQ(stats.ranking[1].not_distinguishable_from, (std::vector<std::string>{"A"}));
-  ASSERT_EQ(stats.motor_effects.size(), 1u);
-  const MotorEffect& motor = stats.motor_effects[0];
-  EXPECT_EQ(motor.position, "E");
+  EXPECT_FALSE(pairwise[0].significant);
+  EXPECT_TRUE(pairwise[1].significant);
+  EXPECT_TRUE(pairwise[2].significant);
+  EXPECT_NEAR(pairwise[1].ratio, 1.3 / 0.6, 0.01 * 1.3 / 0.6);
+  for (const auto& c : pairwise) EXPECT_GE(c.p_holm, c.welch.p);
+  ASSERT_EQ(ranking.size(), 3u);
+  EXPECT_EQ(ranking[0].group, "E");
+  EXPECT_EQ(ranking[0].significantly_quieter_than, (std::vector<std::string>{"B", "A"}));
+  EXPECT_EQ(ranking[1].group, "B");
+  EXPECT_EQ(ranking[1].not_distinguishable_from, (std::vector<std::string>{"A"}));
+  ASSERT_EQ(stats.paired.size(), 1u);
+  const PairedComparison& motor = stats.paired[0];
+  EXPECT_EQ(motor.placement, "E");
+  EXPECT_EQ(motor.factor, "motor");
+  EXPECT_EQ(motor.level_a, "on");
+  EXPECT_EQ(motor.level_b, "off");
   EXPECT_TRUE(motor.std_effect.significant);
   EXPECT_NEAR(motor.std_effect.ratio, 0.6 / 0.15, 0.01 * 4.0);
   EXPECT_NEAR(motor.mean_shift.difference, -0.3, 1e-9);

@@ -50,9 +50,12 @@ TEST(Manifest, ParsesMatAndTextRecordings) {
   EXPECT_EQ(m.signal_units, "deg");
   ASSERT_EQ(m.groups.size(), 2u);
   const auto& a = m.groups[0];
-  EXPECT_EQ(a.position, "A");
-  EXPECT_EQ(a.motor, "enabled");
-  EXPECT_EQ(a.label, "corner");
+  // The legacy keys migrate: position (a name) -> placement, motor -> a condition, label -> description.
+  EXPECT_EQ(a.placement, "A");
+  EXPECT_EQ(a.conditions, (std::vector<Condition>{{"motor", "enabled"}}));
+  EXPECT_EQ(a.description, "corner");
+  EXPECT_NE(m.migration.find("motor -> conditions.motor"), std::string::npos) << m.migration;
+  EXPECT_EQ(m.paired, (std::vector<std::string>{"motor"}));
   ASSERT_EQ(a.recordings.size(), 2u);
   EXPECT_TRUE(a.recordings[0].is_mat);
   EXPECT_EQ(a.recordings[0].path, std::filesystem::path("/data/study/d.mat"));
@@ -110,8 +113,8 @@ TEST(Manifest, WrongValuesNameTheirEntry) {
             std::string::npos);
   const std::string bad_layout = replaced(two_groups(), "cols:time,value", "diagonal:value");
   EXPECT_NE(parse_error(bad_layout).find("groups[0].recordings[1].layout: expected"), std::string::npos);
-  const std::string bad_motor = replaced(two_groups(), "disabled", "off");
-  EXPECT_NE(parse_error(bad_motor).find("groups[1].motor: expected \"enabled\" or \"disabled\""), std::string::npos);
+  // A condition's level is free text: "off" is as good as "disabled".
+  EXPECT_EQ(parse_error(replaced(two_groups(), "disabled", "off")), "");
   const std::string no_value =
       replaced(two_groups(), R"("value_column": "angle", "accel": "ax")", R"("time_column": "t")");
   EXPECT_NE(parse_error(no_value).find("groups[1].recordings[1]: names neither"), std::string::npos);
@@ -208,10 +211,12 @@ TEST(PlacementSet, ReadsMatRowsAndTextColumns) {
   {
     std::ofstream(dir / "m.json") << R"({"name": "x", "groups": [{"position": "A", "motor": "enabled", "recordings": [
       {"file": "d.mat", "variable": "v1", "layout": "rows:time,value"},
-      {"file": "a.csv", "time_column": "t", "value_column": "angle"}]}]})";
+      {"file": "a.csv", "time_column": "t", "value_column": "angle"}]},
+      {"placement": "B", "conditions": {"motor": "enabled"}, "recordings": [{"file": "a.csv", "value_column": "angle"},
+                                        {"file": "a.csv", "value_column": "angle"}]}]})";
   }
   const PlacementSet set = load_placement_set(read_manifest(dir / "m.json"));
-  ASSERT_EQ(set.groups.size(), 1u);
+  ASSERT_EQ(set.groups.size(), 2u);
   const auto& r = set.groups[0].recordings;
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r[0].values.size(), 300u);

@@ -16,6 +16,7 @@ struct Series {
   std::vector<double> y_lo, y_hi;  // optional vertical error bars (same size as y when present)
   Style style = Style::line;
   int color = -1;                // index into the palette; -1 picks the next one
+  int marker = -1;               // index into the marker shapes (circle, square, triangle, ...); -1: the colour's
 };
 
 struct Range {
@@ -23,7 +24,12 @@ struct Range {
   double max = 0.0;
 };
 
-enum class LegendPosition { top_right, top_left, bottom_right, bottom_left };
+// Where the legend goes. outside_right (the default) shrinks the plot area so the legend sits beside it and can
+// never cover data; the inside positions are for callers that have measured an empty corner.
+enum class LegendPosition { outside_right, top_right, top_left, bottom_right, bottom_left };
+
+// The colour of the legend's bounding box (#4D4D4D), used for nothing else, so tests and tools can find the box.
+inline constexpr int kLegendBoxRgb[3] = {77, 77, 77};
 
 struct Panel {
   std::string title;
@@ -32,16 +38,17 @@ struct Panel {
   std::optional<Range> x_range, y_range;  // default: from the data (with a margin)
   std::vector<Series> series;
   bool legend = true;
-  LegendPosition legend_position = LegendPosition::top_right;
+  LegendPosition legend_position = LegendPosition::outside_right;
   // When set, the x axis is categorical: label i is written at x = i instead of numeric tick labels.
   std::vector<std::string> x_categories;
 };
 
-// One or more panels stacked vertically (rows) on one page.
+// One or more panels on one page, in a grid of `columns` columns (filled row by row).
 struct Figure {
   std::vector<Panel> panels;
   int width_px = 900;
-  int height_px = 600;  // per panel
+  int height_px = 600;  // per row of panels
+  int columns = 1;
 };
 
 enum class Format { svg, png, pdf };

@@ -1,8 +1,10 @@
 #pragma once
-// The placement comparison's report: Table 4.1 reproduced with the extra columns and mismatch flags, time series per
-// group (as the thesis's Figure 4.2), std per group with confidence bars, the groups' Allan deviations, the tests in
-// plain words, per-recording figures and provenance. Sections, in order:
-//   summary, table-4-1, time-series, spread, allan, tests, recordings, provenance
+// The placement comparison's report, every sentence generated from the manifest and the results: the
+// recommendation (best placement on the chosen criterion, its bootstrap probability, the placements it cannot be
+// told apart from), the study design, findings, per-group statistics (with the published figures and mismatch
+// flags when the manifest has them), data quality per recording, time series, std per group, the groups' Allan
+// deviations, the tests, every recording and provenance. Sections, in order:
+//   recommendation, design, summary, groups, quality, time-series, spread, allan, tests, recordings, provenance
 // A later analysis (e.g. the balance simulation's "Predicted balance performance") inserts its own section with
 // Document::insert_section(section) — before "provenance" by default — and adds its numbers under its own key of
 // Document::results; nothing here needs to change.
@@ -11,6 +13,7 @@
 
 #include "imutk/report/document.hpp"
 #include "imutk/stats/placement.hpp"
+#include "imutk/stats/recommendation.hpp"
 
 namespace imutk::report {
 
@@ -21,15 +24,23 @@ struct Provenance {
   std::string generated_utc; // ISO 8601; empty: now
 };
 
-// The plain-language findings: the test across positions, each pairwise comparison, the motor effect and every
+// The plain-language findings: at each set of condition levels the test across placements and each pairwise
+// comparison, each paired comparison of one condition at the same placement, the data-quality flags and every
 // published figure the data does not support.
 std::vector<std::string> placement_findings(const stats::PlacementStats& stats);
 
-// results.json: {"name", "signal", "confidence", "groups": [...], "tests": {...}, "ranking": [...], "provenance"}.
+// results.json: {"name", "signal", "design", "confidence", "recommendation": [...], "groups": [...],
+//                "tests": {"across_placements": [...], "paired": [...]}, "findings", "provenance"}.
 nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const stats::PlacementStats& stats,
+                                         const std::vector<stats::Recommendation>& recommendations,
                                          const Provenance& provenance);
 
+// "Best placement at motor = enabled: E, on the ... It comes out best in 97.1 % of 4000 bootstrap resamples ..."
+std::vector<std::string> recommendation_sentences(const std::vector<stats::Recommendation>& recommendations,
+                                                  const std::string& units);
+
 Document placement_document(const stats::PlacementSet& set, const stats::PlacementStats& stats,
-                            const Provenance& provenance);
+                            const std::vector<stats::Recommendation>& recommendations, const Provenance& provenance,
+                            const stats::QualityOptions& quality = {});
 
 }  // namespace imutk::report

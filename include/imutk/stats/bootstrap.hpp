@@ -3,7 +3,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <span>
+#include <vector>
 
 #include "imutk/stats/pooled.hpp"
 
@@ -14,6 +16,13 @@ struct BootstrapOptions {
   std::uint64_t seed = 20150601;  // fixed, so a report is reproducible
   double confidence = 0.95;
 };
+
+// Uniform index in [0, n) by rejection sampling: mt19937_64's sequence is fixed by the standard, so resampling is
+// reproducible on every platform (std::uniform_int_distribution is not).
+std::size_t resample_index(std::mt19937_64& engine, std::size_t n);
+
+// Type-7 quantile (linear between order statistics, R's default) of sorted values; q in [0, 1].
+double quantile_sorted(const std::vector<double>& sorted, double q);
 
 // Percentile interval of `statistic` over resamples of the indices 0..count-1 drawn with replacement.
 // Deterministic for a seed on every platform (mt19937_64 with rejection sampling, not std distributions).

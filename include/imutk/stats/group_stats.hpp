@@ -1,5 +1,6 @@
 #pragma once
-// Per-group figures: the thesis's own (mean over recordings of each recording's std and mean) and better ones.
+// Per-group figures: the usual ones (mean over recordings of each recording's std and mean) and better ones.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "imutk/stats/bootstrap.hpp"
 #include "imutk/stats/pooled.hpp"
 #include "imutk/stats/published.hpp"
+#include "imutk/stats/quality.hpp"
 #include "imutk/stats/recording_stats.hpp"
 
 namespace imutk::stats {
@@ -16,21 +18,26 @@ struct GroupAllanPoint {
   long m = 0;
   double tau = 0.0;  // mean over recordings of m / rate
   double dev = 0.0;  // sqrt(mean of the recordings' dev^2)
+  // The recordings' own bounds pooled the same way: the bounds of a typical single recording, wider than those of
+  // the pooled estimate (which has more degrees of freedom), so they err on the cautious side.
+  double lo = 0.0, hi = 0.0;
 };
 
 struct GroupStats {
-  std::string name;      // "A", "E (motor disabled)"
-  std::string position;
-  std::string motor;
-  std::string label;
+  std::string name;      // "A", "E (motor disabled)": stats::group_name
+  std::string placement;
+  std::optional<std::array<double, 3>> position_m;
+  std::string description;
+  std::vector<Condition> conditions;
   std::vector<RecordingStats> recordings;
-  double mean_of_stds = 0.0;    // Table 4.1 "standard deviation"
-  double mean_of_means = 0.0;   // Table 4.1 "mean"
+  double mean_of_stds = 0.0;    // mean over recordings of each recording's std
+  double mean_of_means = 0.0;   // mean over recordings of each recording's mean
   PooledStd pooled;             // with the chi-squared interval on the pooled dof (samples treated as independent)
   Interval pooled_std_bootstrap;  // percentile bootstrap over recordings
   double between_recording_std_of_mean = 0.0;  // sample std of the recording means
   double mean_stderr = 0.0;     // between_recording_std_of_mean / sqrt(recordings)
   std::vector<GroupAllanPoint> oadev;
+  std::vector<QualityFlag> quality;  // per recording, and leave-one-out outliers among them
   std::optional<PublishedCheck> published_std;
   std::optional<PublishedCheck> published_mean;
   // Which published figures the data does not support: "std", "mean".

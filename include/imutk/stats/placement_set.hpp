@@ -16,15 +16,30 @@ struct Recording {
   std::vector<double> values;  // the signal
 };
 
-struct Group {
-  std::string position;
-  std::string motor;
-  std::string label;
-  std::vector<Recording> recordings;
-  std::optional<Published> published;
-  // "A" for a motor-enabled group, "E (motor disabled)" otherwise.
-  [[nodiscard]] std::string name() const;
+// A recording the manifest or --exclude leaves out, and why.
+struct ExcludedRecording {
+  std::string where;
+  std::string source;
+  std::string reason;
 };
+
+struct Group {
+  std::string name;  // see group_name
+  std::string placement;
+  std::optional<std::array<double, 3>> position_m;
+  std::string description;
+  std::vector<Condition> conditions;  // one per factor, in Manifest::factors order
+  std::vector<Recording> recordings;  // the analysed ones
+  std::vector<ExcludedRecording> excluded;
+  std::optional<Published> published;
+};
+
+// The placement, followed by every condition whose level is not its factor's first level in the manifest:
+// "A", "E (motor disabled)", "P (mount tape, temperature 40)". The first levels are named where groups are
+// compared, so a short name is never ambiguous in its context.
+[[nodiscard]] std::string group_name(const Manifest& manifest, const GroupEntry& group);
+// "file:variable" for MAT recordings, "file:column" for text.
+[[nodiscard]] std::string recording_source(const RecordingEntry& entry);
 
 struct PlacementSet {
   Manifest manifest;
@@ -32,7 +47,8 @@ struct PlacementSet {
 };
 
 // Reads every recording. A missing MAT variable, a matrix whose shape does not match the layout, a missing column
-// or too few samples is an InputError naming the entry ("groups[2].recordings[4].variable: ...").
+// or too few samples is an InputError naming the entry ("groups[2].recordings[4].variable: ..."); so is a manifest
+// with one group ("groups: ...").
 PlacementSet load_placement_set(const Manifest& manifest, const ProgressCallback& progress = {});
 
 }  // namespace imutk::stats
