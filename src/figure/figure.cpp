@@ -139,7 +139,7 @@ PLINT line_style_for(Style style) {
 
 PLINT legend_placement(LegendPosition position) {
   switch (position) {
-    case LegendPosition::outside_right: return PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_OUTSIDE;
+    case LegendPosition::outside_right: return PL_POSITION_RIGHT | PL_POSITION_OUTSIDE;  // centred beside the plot
     case LegendPosition::top_left: return PL_POSITION_TOP | PL_POSITION_LEFT | PL_POSITION_INSIDE;
     case LegendPosition::bottom_right: return PL_POSITION_BOTTOM | PL_POSITION_RIGHT | PL_POSITION_INSIDE;
     case LegendPosition::bottom_left: return PL_POSITION_BOTTOM | PL_POSITION_LEFT | PL_POSITION_INSIDE;
@@ -170,17 +170,26 @@ void draw_panel(const Panel& panel) {
   const Range yr = panel.y_range ? given_range(*panel.y_range, panel.log_y) : data_range(mapped, false, panel.log_y);
 
   pladv(0);
-  // Room for an outside legend: its longest label at the legend's character size (about 0.55 of the 2.8 mm
-  // character height per character at 90 dpi), plus the sample line.
-  std::size_t longest = 0, entries = 0;
-  for (const auto& series : panel.series)
-    if (!series.label.empty()) longest = std::max(longest, utf8_length(series.label)), ++entries;
+  // Room for an outside legend: the longest label at the legend's character size (this PLplot has no plstrl, so
+  // 0.8 of the character height per character, wider than the sans-serif average so the box always fits), the sample line (plot_width
+  // below, a fraction of the plot's width) and the text offset and box margins.
   double right = 0.95;
-  if (panel.legend && entries > 0 && panel.legend_position == LegendPosition::outside_right) {
-    PLFLT x_min = 0, x_max = 0, y_min = 0, y_max = 0;
-    plgspa(&x_min, &x_max, &y_min, &y_max);  // subpage in mm
-    const double legend_mm = 0.7 * 2.8 * 0.62 * static_cast<double>(longest) + 14.0;
-    right = std::max(0.45, 0.98 - legend_mm / std::max(1.0, x_max - x_min));
+  if (panel.legend && panel.legend_position == LegendPosition::outside_right) {
+    plschr(0.0, 0.7);
+    PLFLT default_height = 0.0, char_mm = 0.0;
+    plgchr(&default_height, &char_mm);
+    std::size_t longest = 0;
+    for (const auto& series : panel.series) longest = std::max(longest, utf8_length(series.label));
+    const double longest_mm = 0.8 * char_mm * static_cast<double>(longest);
+    plschr(0.0, 0.8);
+    if (longest_mm > 0.0) {
+      PLFLT x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+      plgspa(&x_min, &x_max, &y_min, &y_max);  // subpage in mm
+      const double width_mm = std::max(1.0, x_max - x_min);
+      const double fixed_mm = longest_mm + 5.0 * char_mm;
+      // right = 0.99 - (fixed + 0.04 (right - 0.1) width) / width, solved for right.
+      right = std::max(0.4, (0.99 - fixed_mm / width_mm + 0.004) / 1.04);
+    }
   }
   plvpor(0.1, right, 0.15, 0.9);
   plwind(xr.min, xr.max, yr.min, yr.max);
@@ -249,7 +258,7 @@ void draw_panel(const Panel& panel) {
     PLFLT legend_width = 0, legend_height = 0;
     plschr(0.0, 0.7);
     pllegend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, legend_placement(panel.legend_position),
-             0.01, 0.01, 0.08, 0, legend_box_colour, 1, 0, 0, count, legend_options.data(), 1.0, 0.8, 2.2, 0.0,
+             0.01, 0.0, 0.04, 0, legend_box_colour, 1, 0, 0, count, legend_options.data(), 1.0, 0.8, 2.2, 0.0,
              text_colours.data(), texts.data(), nullptr, nullptr, nullptr, nullptr, colours.data(), styles.data(),
              widths.data(), colours.data(), symbol_scales.data(), symbol_numbers.data(), symbols.data());
     plschr(0.0, 0.8);
