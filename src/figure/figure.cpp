@@ -171,16 +171,18 @@ void draw_panel(const Panel& panel) {
 
   pladv(0);
   // Room for an outside legend: the longest label at the legend's character size (this PLplot has no plstrl, so
-  // 0.8 of the character height per character, wider than the sans-serif average so the box always fits), the sample line (plot_width
+  // 0.72 of the character height per character, over the sans-serif average of the cairo and SVG fonts), the sample line (plot_width
   // below, a fraction of the plot's width) and the text offset and box margins.
   double right = 0.95;
-  if (panel.legend && panel.legend_position == LegendPosition::outside_right) {
+  if ((panel.legend && panel.legend_position == LegendPosition::outside_right) || !panel.notes.empty()) {
     plschr(0.0, 0.7);
     PLFLT default_height = 0.0, char_mm = 0.0;
     plgchr(&default_height, &char_mm);
     std::size_t longest = 0;
-    for (const auto& series : panel.series) longest = std::max(longest, utf8_length(series.label));
-    const double longest_mm = 0.8 * char_mm * static_cast<double>(longest);
+    for (const auto& series : panel.series)
+      if (panel.legend) longest = std::max(longest, utf8_length(series.label));
+    for (const auto& note : panel.notes) longest = std::max(longest, utf8_length(note));
+    const double longest_mm = 0.72 * char_mm * static_cast<double>(longest);
     plschr(0.0, 0.8);
     if (longest_mm > 0.0) {
       PLFLT x_min = 0, x_max = 0, y_min = 0, y_max = 0;
@@ -250,6 +252,14 @@ void draw_panel(const Panel& panel) {
       labels.push_back(escape_text(series.label));
     }
   }
+  // Notes in the right margin from the bottom of the plot area up, at the legend's size.
+  plschr(0.0, 0.7);
+  plcol0(1);
+  for (std::size_t k = 0; k < panel.notes.size(); ++k) {
+    const double from_bottom = 0.02 + 0.065 * static_cast<double>(panel.notes.size() - 1 - k);
+    plmtex("rv", 1.0, from_bottom, 0.0, escape_text(panel.notes[k]).c_str());
+  }
+  plschr(0.0, 0.8);
   if (!labels.empty()) {
     std::vector<const char*> texts;
     for (const auto& label : labels) texts.push_back(label.c_str());

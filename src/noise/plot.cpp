@@ -65,6 +65,20 @@ NoiseModel only(const NoiseModel& model, Term term) {
   return one;
 }
 
+const std::optional<Estimate>* only_estimate_slot(const NoiseModel& model, Term term) {
+  switch (term) {
+    case Term::Q: return &model.Q;
+    case Term::N: return &model.N;
+    case Term::B: return &model.B;
+    case Term::K: return &model.K;
+    case Term::R: return &model.R;
+    case Term::GM: break;
+  }
+  return nullptr;
+}
+
+const std::optional<Estimate>& only_estimate(const NoiseModel& model, Term term) { return *only_estimate_slot(model, term); }
+
 bool has(const NoiseModel& model, Term term) {
   switch (term) {
     case Term::Q: return model.Q.has_value();
@@ -97,7 +111,13 @@ std::string deviation_name(const allan::AllanCurve& curve) {
 
 std::string number(double value) {
   char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+std::string two_digits(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", value);
   return text;
 }
 
@@ -118,7 +138,7 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
       panel.title = options.one_panel_per_channel ? curve.channel + ": " + deviation_name(curve) + " and IEEE 952 fit"
                                                   : deviation_name(curve) + " and IEEE 952 fits";
       panel.x_label = "averaging time tau [s]";
-      panel.y_label = deviation_name(curve) + " [" + curve.units + "]";
+      panel.y_label = deviation_name(curve) + " [" + (curve.units.empty() ? "units not given" : curve.units) + "]";
       panel.log_x = panel.log_y = true;
       fig.panels.push_back(panel);
     }
@@ -130,10 +150,20 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
     const std::vector<double> taus = log_grid(first, std::max(first, last), std::max(2, options.curve_points));
     const std::string prefix = options.one_panel_per_channel ? "" : curve.channel + " ";
     panel.series.push_back(data_series(curve, prefix + deviation_name(curve) + " (68 % bounds)", base));
-    std::string fit_label = prefix + "fit";
-    if (noise.tau_min || noise.tau_max)
-      fit_label += " (" + (noise.tau_min ? number(*noise.tau_min) : std::string()) + " to " +
-                   (noise.tau_max ? number(*noise.tau_max) : std::string()) + " s)";
+    // The range the fit used: the limits given, else the curve's own ends.
+    const std::string fit_label = prefix + "fit (" + number(first) + " to " + number(std::max(first, last)) + " s)";
+    // The fitted values, written beside the plot.
+    for (Term term : all_terms) {
+      if (term == Term::GM || !has(noise.fit.model, term)) continue;
+      const Estimate& e = *only_estimate(noise.fit.model, term);
+      panel.notes.push_back(prefix + std::string(to_string(term)) + " = " + number(e.value) +
+                            (e.sigma > 0.0 ? " \u00b1 " + two_digits(e.sigma) : std::string()) + " " +
+                            (curve.units.empty() ? "(units not given)" : native_units(term, curve.units)));
+    }
+    if (noise.fit.model.gauss_markov)
+      panel.notes.push_back(prefix + "GM sigma = " + number(noise.fit.model.gauss_markov->sigma.value) + " " +
+                            curve.units + ", tau_c = " + number(noise.fit.model.gauss_markov->correlation_time.value) +
+                            " s");
     panel.series.push_back(model_series(noise.fit.model, taus, fit_label, figure::Style::line, base));
     if (options.one_panel_per_channel && options.asymptotes) {
       int color = 1;
@@ -167,6 +197,10 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
     }
   }
   if (fig.panels.empty()) throw UsageError("noise figure: the curves have no points");
+  // Several channels: a grid of two columns, not a tall stack; wide enough for the legend and the fitted values.
+  fig.columns = fig.panels.size() >= 3 ? 2 : 1;
+  fig.width_px = fig.columns == 1 ? 1100 : 1900;
+  fig.height_px = 560;
   return fig;
 }
 

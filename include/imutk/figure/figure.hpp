@@ -39,6 +39,9 @@ struct Panel {
   std::vector<Series> series;
   bool legend = true;
   LegendPosition legend_position = LegendPosition::outside_right;
+  // Lines of text written beside the plot (below the legend, right of the plot area), never over the data:
+  // e.g. the fitted noise values of an Allan deviation plot.
+  std::vector<std::string> notes;
   // When set, the x axis is categorical: label i is written at x = i instead of numeric tick labels.
   std::vector<std::string> x_categories;
 };
