@@ -1,4 +1,4 @@
-add_library(imutk_test_support STATIC support/shared_data.cpp)
+add_library(imutk_test_support STATIC support/shared_data.cpp support/svg_legend.cpp)
 target_include_directories(imutk_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(imutk_test_support PUBLIC GTest::gtest PRIVATE imutk_warnings)
 

@@ -188,7 +188,7 @@ void draw_panel(const Panel& panel) {
       PLFLT x_min = 0, x_max = 0, y_min = 0, y_max = 0;
       plgspa(&x_min, &x_max, &y_min, &y_max);  // subpage in mm
       const double width_mm = std::max(1.0, x_max - x_min);
-      const double fixed_mm = longest_mm + 5.0 * char_mm;
+      const double fixed_mm = longest_mm + 7.0 * char_mm;
       // right = 0.99 - (fixed + 0.04 (right - 0.1) width) / width, solved for right.
       right = std::max(0.4, (0.99 - fixed_mm / width_mm + 0.004) / 1.04);
     }

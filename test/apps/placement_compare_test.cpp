@@ -8,6 +8,7 @@
 
 #include "imutk/core/atomic_file.hpp"
 #include "shared_data.hpp"
+#include "svg_legend.hpp"
 
 namespace {
 
@@ -166,5 +167,270 @@ TEST(PlacementCompare, BadManifestsNameTheEntry) {
   EXPECT_EQ(test::run_command(placement_compare() + " m.json --demo").exit_code, 2);
   EXPECT_EQ(test::run_command(placement_compare() + " --demo --format pdf -o " + (dir / "x").string()).exit_code, 2);
 }
+
+namespace study {
+
+using imutk::test::TempDir;
+
+// A recording: a slow sinusoid of the given amplitude plus deterministic pseudo-noise, 400 samples at 100 Hz,
+// columns t,angle; an optional spike of `spike` added at sample `spike_at`.
+void write_recording(const std::filesystem::path& path, double amplitude, double mean, unsigned seed,
+                     double spike = 0.0, std::size_t spike_at = 0) {
+  std::ofstream out(path);
+  out << "t,angle\n";
+  std::uint64_t state = 0x9E3779B97F4A7C15ull * (seed + 1);
+  for (std::size_t i = 0; i < 400; ++i) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const double noise = (static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5) * 0.2 * amplitude;
+    const double t = 0.01 * static_cast<double>(i);
+    double value = mean + amplitude * std::sin(2.0 * 3.14159265358979 * 1.3 * t + seed) + noise;
+    if (spike != 0.0 && i == spike_at) value += spike;
+    out << t << "," << value << "\n";
+  }
+}
+
+std::string numbered(const char* stem, unsigned k) {
+  std::string name(stem);
+  name.append(std::to_string(k)).append(".csv");
+  return name;
+}
+
+std::string recordings_json(const std::vector<std::string>& files) {
+  std::string out;
+  for (const auto& f : files)
+    out += (out.empty() ? "" : ", ") + std::string(R"({"file": ")") + f + R"(", "time_column": "t", "value_column": "angle"})";
+  return "[" + out + "]";
+}
+
+imutk::test::CommandResult run(const TempDir& dir, const std::string& manifest, const std::string& extra = "") {
+  std::ofstream(dir / "m.json") << manifest;
+  return imutk::test::run_command(placement_compare() + " " + (dir / "m.json").string() + " -q -o " +
+                                  (dir / "out").string() + " " + extra);
+}
+
+std::string lower(std::string text) {
+  for (auto& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// Nothing in a report on another study may speak of the founding study, its tables or its motor.
+void expect_no_thesis_words(const std::string& text) {
+  const std::string l = lower(text);
+  for (const char* word : {"thesis", "table 4.1", "motor", "six recordings", "figure 4.2"})
+    EXPECT_EQ(l.find(word), std::string::npos) << word;
+}
+
+TEST(PlacementStudy, TwoPlacementsThreeRecordingsNoConditions) {
+  TempDir dir;
+  std::vector<std::string> left, right;
+  for (unsigned k = 0; k < 3; ++k) {
+    write_recording(dir / ("left" + std::to_string(k) + ".csv"), 1.0 + 0.05 * k, 2.0, k);
+    write_recording(dir / ("right" + std::to_string(k) + ".csv"), 0.4 + 0.02 * k, 2.1, 10 + k);
+    left.push_back("left" + std::to_string(k) + ".csv");
+    right.push_back("right" + std::to_string(k) + ".csv");
+  }
+  const auto r = run(dir, R"({"name": "Drone arm IMU", "signal": {"name": "rate", "units": "deg/s"}, "groups": [
+      {"placement": "arm", "position": [0.12, 0.0, 0.01], "description": "on the arm", "recordings": )" +
+                              recordings_json(left) + R"(},
+      {"placement": "hub", "position": [0.0, 0.0, 0.02], "recordings": )" + recordings_json(right) + "}]}");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // nothing to migrate
+  const json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
+  const auto& across = results.at("tests").at("across_placements");
+  ASSERT_EQ(across.size(), 1u);
+  EXPECT_TRUE(across[0].at("at").empty());
+  EXPECT_EQ(across[0].at("groups"), json::array({"arm", "hub"}));
+  EXPECT_LT(across[0].at("primary").at("p").get<double>(), 0.05);
+  EXPECT_TRUE(results.at("tests").at("paired").empty());
+  EXPECT_EQ(results.at("groups")[0].at("position_m"), json::array({0.12, 0.0, 0.01}));
+  EXPECT_TRUE(results.at("groups")[1].at("quality").empty());
+  const auto& recommendation = results.at("recommendation");
+  ASSERT_EQ(recommendation.size(), 1u);
+  EXPECT_EQ(recommendation[0].at("best"), "hub");
+  EXPECT_GT(recommendation[0].at("candidates")[0].at("probability_best").get<double>(), 0.9);
+  const std::string md = imutk::read_file(dir / "out" / "report.md");
+  // The report opens with the answer and counts what was there.
+  EXPECT_LT(md.find("## Recommendation"), md.find("## Study design"));
+  EXPECT_NE(md.find("Best placement: hub"), std::string::npos) << md.substr(0, 2000);
+  EXPECT_NE(md.find("6 recordings analysed (3 per group)"), std::string::npos);
+  EXPECT_NE(md.find("The manifest names no conditions"), std::string::npos);
+  EXPECT_EQ(md.find("published"), std::string::npos);  // no published figures, no published columns or captions
+  expect_no_thesis_words(md);
+  expect_no_thesis_words(imutk::read_file(dir / "out" / "report.html"));
+  for (const char* figure : {"time_series", "std_per_group", "oadev_per_group"})
+    for (const char* extension : {".svg", ".png"})
+      EXPECT_TRUE(std::filesystem::exists(dir / "out" / "figures" / (std::string(figure) + extension))) << figure;
+}
+
+TEST(PlacementStudy, ThreeLevelConditionComparedAtEachLevelAndPairedPerPlacement) {
+  TempDir dir;
+  std::string groups;
+  const char* mounts[] = {"foam", "tape", "screw"};
+  const double damping[] = {0.3, 0.6, 1.0};
+  unsigned seed = 0;
+  for (const char* placement : {"P", "Q"})
+    for (int m = 0; m < 3; ++m) {
+      std::vector<std::string> files;
+      for (int k = 0; k < 3; ++k) {
+        const std::string file = std::string(placement) + mounts[m] + std::to_string(k) + ".csv";
+        write_recording(dir / file, damping[m] * (placement[0] == 'P' ? 1.0 : 0.7) * (1.0 + 0.04 * k), 0.0, seed++);
+        files.push_back(file);
+      }
+      groups += std::string(groups.empty() ? "" : ", ") + R"({"placement": ")" + placement +
+                R"(", "conditions": {"mount": ")" + mounts[m] + R"(", "temperature": 25}, "recordings": )" +
+                recordings_json(files) + "}";
+    }
+  const auto r = run(dir, R"({"name": "Mount study", "groups": [)" + groups + "]}");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
+  const auto& across = results.at("tests").at("across_placements");
+  ASSERT_EQ(across.size(), 3u);  // P vs Q at each mount
+  EXPECT_EQ(across[1].at("at").at("mount"), "tape");
+  EXPECT_EQ(across[1].at("at").at("temperature"), "25");
+  EXPECT_EQ(across[1].at("groups"), json::array({"P (mount tape)", "Q (mount tape)"}));
+  // The three mounts pairwise at each placement (temperature has one level: nothing to pair); Holm within each.
+  const auto& paired = results.at("tests").at("paired");
+  ASSERT_EQ(paired.size(), 6u);
+  for (const auto& p : paired) {
+    EXPECT_EQ(p.at("factor"), "mount");
+    EXPECT_GE(p.at("std").at("p_holm").get<double>(), p.at("std").at("p").get<double>());
+  }
+  EXPECT_EQ(paired[0].at("level_a"), "foam");
+  EXPECT_EQ(paired[0].at("level_b"), "tape");
+  EXPECT_LT(paired[1].at("std").at("std_ratio").get<double>(), 0.5);  // foam vs screw: 0.3 / 1.0
+  EXPECT_EQ(results.at("design").at("factors")[0].at("levels"), json::array({"foam", "tape", "screw"}));
+  EXPECT_EQ(results.at("recommendation").size(), 3u);
+  EXPECT_EQ(results.at("recommendation")[0].at("best"), "Q");
+  expect_no_thesis_words(imutk::read_file(dir / "out" / "report.md"));
+}
+
+TEST(PlacementStudy, BadDesignsNameTheManifestEntry) {
+  TempDir dir;
+  for (unsigned k = 0; k < 4; ++k) write_recording(dir / numbered("r", k), 1.0, 0.0, k);
+  const std::string two = recordings_json({"r0.csv", "r1.csv"}), other = recordings_json({"r2.csv", "r3.csv"});
+  // A paired comparison named on a condition with one level.
+  auto r = run(dir, R"({"name": "x", "paired": ["mount"], "groups": [
+      {"placement": "A", "conditions": {"mount": "foam"}, "recordings": )" + two + R"(},
+      {"placement": "B", "conditions": {"mount": "foam"}, "recordings": )" + other + "}]}");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("paired: the condition \"mount\" has one level (\"foam\")"), std::string::npos) << r.err;
+  // A position that is not [x, y, z].
+  r = run(dir, R"({"name": "x", "groups": [{"placement": "A", "recordings": )" + two + R"(},
+      {"placement": "B", "position": [0.1, 0.2], "recordings": )" + other + "}]}");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("groups[1].position: expected [x, y, z] in metres (three numbers), got 2 values"),
+            std::string::npos) << r.err;
+  // A group of one recording.
+  r = run(dir, R"({"name": "x", "groups": [{"placement": "A", "recordings": )" + two + R"(},
+      {"placement": "B", "recordings": )" + recordings_json({"r2.csv"}) + "}]}");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("groups[1].recordings: has 1 recording(s)"), std::string::npos) << r.err;
+  // Groups naming different conditions, and one group only.
+  r = run(dir, R"({"name": "x", "groups": [{"placement": "A", "conditions": {"mount": "foam"}, "recordings": )" + two +
+                   R"(}, {"placement": "B", "recordings": )" + other + "}]}");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("groups[1].conditions: does not name \"mount\""), std::string::npos) << r.err;
+  r = run(dir, R"({"name": "x", "groups": [{"placement": "A", "recordings": )" + two + "}]}");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("groups: has one group"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "results.json"));
+}
+
+TEST(PlacementStudy, SpikeFlaggedWithItsSampleAndExcludedWithItsReason) {
+  TempDir dir;
+  for (unsigned k = 0; k < 6; ++k)
+    write_recording(dir / numbered("r", k), k < 3 ? 1.0 : 0.5, 0.0, k, k == 1 ? -17.0 : 0.0, 123);
+  const std::string manifest = R"({"name": "x", "groups": [{"placement": "A", "recordings": )" +
+                               recordings_json({"r0.csv", "r1.csv", "r2.csv"}) + R"(},
+      {"placement": "B", "recordings": )" + recordings_json({"r3.csv", "r4.csv", "r5.csv"}) + "}]}";
+  auto r = run(dir, manifest);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
+  const auto& quality = results.at("groups")[0].at("quality");
+  // The spike, at its sample; and, since it inflates that recording's std, the leave-one-out outlier flag.
+  ASSERT_EQ(quality.size(), 2u) << quality.dump();
+  EXPECT_EQ(quality[0].at("entry"), "groups[0].recordings[1]");
+  EXPECT_EQ(quality[0].at("issue"), "spike");
+  EXPECT_EQ(quality[0].at("samples"), json::array({123}));
+  EXPECT_EQ(quality[1].at("entry"), "groups[0].recordings[1]");
+  EXPECT_EQ(quality[1].at("issue"), "outlier recording");
+  EXPECT_TRUE(results.at("groups")[1].at("quality").empty());
+  r = run(dir, manifest, "--exclude 'groups[0].recordings[1]=spike of -17 at sample 123'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  results = json::parse(imutk::read_file(dir / "out" / "results.json"));
+  EXPECT_EQ(results.at("groups")[0].at("recordings").size(), 2u);
+  EXPECT_EQ(results.at("groups")[0].at("excluded")[0].at("reason"), "spike of -17 at sample 123");
+  EXPECT_NE(imutk::read_file(dir / "out" / "report.md").find("spike of -17 at sample 123"), std::string::npos);
+  r = run(dir, manifest, "--exclude groups[0].recordings[1] --exclude r0.csv:angle");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("leaves groups[0] (A) with 1 recording(s)"), std::string::npos) << r.err;
+}
+
+// Real recordings with no conditions at all: six 60 s cuts of the EPFL gyro log as two "placements".
+TEST(PlacementStudy, RealGyroLogCutsRunWithoutConditions) {
+  IMUTK_REQUIRE_SHARED(log, "real/epfl_gyro_100hz.csv");
+  TempDir dir;
+  std::ifstream in(log);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> files;
+  for (int cut = 0; cut < 6; ++cut) {
+    const std::string file = "cut" + std::to_string(cut) + ".csv";
+    std::ofstream out(dir / file);
+    out << header << "\n";
+    for (int i = 0; i < 6000 && std::getline(in, line); ++i) out << line << "\n";
+    files.push_back(file);
+  }
+  std::string recordings[2];
+  for (int g = 0; g < 2; ++g) {
+    std::string list;
+    for (int k = 0; k < 3; ++k)
+      list += std::string(list.empty() ? "" : ", ") + R"({"file": ")" + files[3 * g + k] +
+              R"(", "time_column": "time", "value_column": "gx"})";
+    recordings[g] = "[" + list + "]";
+  }
+  const auto r = run(dir, R"({"name": "Gyro log cuts", "signal": {"name": "gx", "units": "rad/s"}, "groups": [
+      {"placement": "first half", "recordings": )" + recordings[0] + R"(},
+      {"placement": "second half", "recordings": )" + recordings[1] + "}]}");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
+  EXPECT_EQ(results.at("tests").at("across_placements").size(), 1u);
+  EXPECT_EQ(results.at("recommendation").size(), 1u);
+  expect_no_thesis_words(imutk::read_file(dir / "out" / "report.md"));
+  expect_no_thesis_words(imutk::read_file(dir / "out" / "report.html"));
+}
+
+// Every figure of placement-compare, allan-variance and balance-sim: no legend box covers a data mark.
+TEST(Figures, LegendsCoverNoDataInAnyCommandsFigures) {
+  TempDir dir;
+  ASSERT_EQ(imutk::test::run_command(placement_compare() + " --demo -q --format md -o " + (dir / "demo").string() +
+                                     " --simulate --sim-runs 2 --sim-duration 1")
+                .exit_code,
+            0);
+  ASSERT_EQ(imutk::test::run_command((imutk::test::binary_dir() / "imu-synth").string() +
+                                     " --preset mpu6050-6axis --duration 10min --rate 50 -q -o " +
+                                     (dir / "six.csv").string())
+                .exit_code,
+            0);
+  const auto av = imutk::test::run_command((imutk::test::binary_dir() / "allan-variance").string() + " " +
+                                           (dir / "six.csv").string() + " --fit -q --plot " +
+                                           (dir / "six.svg").string());
+  ASSERT_EQ(av.exit_code, 0) << av.err;
+  int with_legends = 0;
+  for (const auto& path : {dir / "demo" / "figures" / "std_per_group.svg", dir / "demo" / "figures" / "oadev_per_group.svg",
+                           dir / "demo" / "figures" / "time_series.svg",
+                           dir / "demo" / "figures" / "balance-prediction.svg", dir / "six.svg"}) {
+    SCOPED_TRACE(path.string());
+    const auto check = imutk::test::check_legends(imutk::read_file(path));
+    with_legends += check.legends > 0;
+    EXPECT_TRUE(check.overlaps.empty()) << check.overlaps.front();
+    if (check.legends > 0) {
+      EXPECT_GT(check.data_elements, 0);
+    }
+  }
+  EXPECT_GE(with_legends, 3);
+}
+
+}  // namespace study
 
 }  // namespace

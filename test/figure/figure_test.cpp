@@ -8,6 +8,7 @@
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
 #include "shared_data.hpp"
+#include "svg_legend.hpp"
 
 namespace imutk::figure {
 namespace {
@@ -111,6 +112,48 @@ TEST(Figure, SaveChoosesTheFormatByExtension) {
   EXPECT_EQ(read_file(dir / "a.PNG").substr(1, 3), "PNG");
   EXPECT_THROW(save(allan_like_figure(), dir / "a.jpg"), UsageError);
   EXPECT_FALSE(std::filesystem::exists(dir / "a.jpg"));
+}
+
+}  // namespace
+}  // namespace imutk::figure
+
+namespace imutk::figure {
+namespace {
+
+// A panel whose points fill the whole plot area, so any legend inside it covers some.
+Figure filled_figure(LegendPosition position) {
+  Panel panel;
+  panel.title = "filled";
+  Series points{"every point", {}, {}, {}, {}, Style::points, 0, 0};
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j) points.x.push_back(i), points.y.push_back(j);
+  panel.series.push_back(points);
+  panel.series.push_back(Series{"a line across", {0, 20}, {10, 10}, {}, {}, Style::line, 1, -1});
+  panel.legend_position = position;
+  Figure figure;
+  figure.panels.push_back(panel);
+  return figure;
+}
+
+// The geometric legend check finds the box and the covered points when the legend is inside, and none when it is
+// beside the plot (the default).
+TEST(FigureLegend, InsideLegendCoversDataOutsideLegendDoesNot) {
+  const auto inside = test::check_legends(render(filled_figure(LegendPosition::top_right), Format::svg));
+  EXPECT_EQ(inside.legends, 1);
+  EXPECT_FALSE(inside.overlaps.empty());
+  const auto outside = test::check_legends(render(filled_figure(LegendPosition::outside_right), Format::svg));
+  EXPECT_EQ(outside.legends, 1);
+  EXPECT_GT(outside.data_elements, 400);
+  EXPECT_TRUE(outside.overlaps.empty()) << outside.overlaps.front();
+}
+
+TEST(FigureLegend, PanelsInAGridKeepThePageAsTallAsItsRows) {
+  Figure figure = filled_figure(LegendPosition::outside_right);
+  for (int i = 0; i < 3; ++i) figure.panels.push_back(figure.panels.front());
+  figure.columns = 2;
+  const std::string svg = render(figure, Format::svg);
+  EXPECT_NE(svg.find("height=\"1200pt\""), std::string::npos);  // two rows of 600, not four
+  EXPECT_EQ(test::check_legends(svg).legends, 4);
 }
 
 }  // namespace
