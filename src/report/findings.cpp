@@ -11,7 +11,7 @@ namespace {
 std::string percent(double confidence) { return significant(confidence * 100.0, 3) + " %"; }
 
 std::string with_units(double value, const std::string& units) {
-  return fixed(value, 2) + (units.empty() ? "" : " " + units);
+  return significant(value, 3) + (units.empty() ? "" : " " + units);
 }
 
 }  // namespace

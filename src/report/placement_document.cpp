@@ -410,6 +410,9 @@ Section recommendation_section(const stats::PlacementStats& stats,
                             {percent_text(c.probability_best), false, ""},
                             {i == 0 ? "(best)" : tied ? "no" : "yes", false, ""}});
     }
+    table.note = "The probability resamples the recordings there are; with few of them it can be near 100 % for a "
+                 "placement the test cannot separate from the next. Whether two placements can be told apart is the "
+                 "test's call (" + r.indistinguishable_rule + ").";
     section.blocks.emplace_back(std::move(table));
   }
   return section;

@@ -151,14 +151,14 @@ figure::Figure prediction_figure(const BalancePrediction& p) {
   rates.title = "Predicted balance success (" + to_string(p.controller.kind) + ", " +
                 std::to_string(static_cast<int>(p.controller.rate_hz)) + " Hz, " + p.plant.name + ")";
   rates.x_label = "placement";
-  rates.y_label = "runs that stayed up";
+  rates.y_label = "runs that stayed up [fraction of runs]";
   rates.y_range = figure::Range{-0.05, 1.05};
   rates.x_range = figure::Range{-0.5, p.groups.size() - 0.5};
   for (const GroupPrediction& g : p.groups) rates.x_categories.push_back(group_name(g));
   figure::Panel paths;
   paths.title = "Sample trajectory per placement";
-  paths.x_label = "time (s)";
-  paths.y_label = "tilt (deg)";
+  paths.x_label = "time [s]";
+  paths.y_label = "tilt [deg]";
   for (std::size_t k = 0; k < p.groups.size(); ++k) {
     const GroupPrediction& g = p.groups[k];
     figure::Series point;
