@@ -15,7 +15,7 @@ synth="$build/bin/imu-synth"
 # placement  x y z [m]          description                          white[foam] white[screw] gm[foam] gm[screw]
 placements=(
   "centre|0.0, 0.0, 0.015|on the centre plate, over the frame's centre|0.0040|0.0060|0.010|0.020"
-  "arm|0.11, 0.0, 0.005|on the front-left arm, 4 cm from the motor|0.0070|0.0160|0.030|0.080"
+  "arm|0.11, 0.0, 0.005|on the front-left arm, 4 cm from the rotor hub|0.0070|0.0160|0.030|0.080"
   "tray|-0.02, 0.0, -0.03|under the battery tray|0.0045|0.0080|0.012|0.030"
 )
 groups=""

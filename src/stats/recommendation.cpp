@@ -117,9 +117,9 @@ std::vector<Recommendation> recommend(const PlacementStats& stats, const Criteri
         std::sort(log_ratio[g].begin(), log_ratio[g].end());
         if (quantile_sorted(log_ratio[g], alpha / 2.0) <= 0.0) r.indistinguishable.push_back(groups[g]->name);
       }
-      r.indistinguishable_rule = "the bootstrap " +
+      r.indistinguishable_rule = "a placement is indistinguishable when the bootstrap " +
                                  std::to_string(static_cast<int>(std::lround(100.0 * stats.confidence))) +
-                                 " % interval of the ratio to the best includes 1";
+                                 " % interval of its ratio to the best includes 1";
     }
     out.push_back(std::move(r));
   }
