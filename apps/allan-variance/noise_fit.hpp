@@ -21,7 +21,8 @@ namespace imutk::cli::noise_fit {
 struct Options {
   bool fit = false;
   std::string fit_range;  // "tmin:tmax", either side may be empty
-  std::string terms = "Q,N,B,K,R";
+  std::string terms = "Q,N,B,K,R,GM,GM2,LP";
+  bool strict = false;    // a poor fit exits 1
   std::string plot;       // FILE.svg|png|pdf
   std::string kalibr;     // FILE.yaml
   std::string rostopic = "/imu0";
@@ -31,8 +32,11 @@ inline void add_options(CLI::App& app, Options& options) {
   app.add_flag("--fit", options.fit,
                "fit the IEEE 952 noise model (Q, N, B, K, R) to each adev/oadev result and read the slope method");
   app.add_option("--fit-range", options.fit_range, "fit only taus in tmin:tmax seconds (either may be empty)");
-  app.add_option("--terms", options.terms, "terms to try: any of Q,N,B,K,R,GM (GM: first-order Gauss-Markov)")
+  app.add_option("--terms", options.terms,
+                 "terms to try: any of Q,N,B,K,R,GM,GM2,LP (GM, GM2: first-order Gauss-Markov processes; LP: the "
+                 "sensor's first-order low-pass on N)")
       ->capture_default_str();
+  app.add_flag("--strict", options.strict, "with --fit: exit 1 when a fit is poor (it is always warned about)");
   app.add_option("--plot", options.plot, "with --fit: figure of the deviations, fits and terms (.svg, .png or .pdf)");
   app.add_option("--kalibr", options.kalibr, "with --fit: write a Kalibr-style imu.yaml of the noise densities");
   app.add_option("--rostopic", options.rostopic, "rostopic written to the --kalibr file")->capture_default_str();
@@ -60,12 +64,14 @@ inline std::optional<noise::AnalysisOptions> make_request(const Options& options
     return std::nullopt;
   }
   noise::AnalysisOptions request;
+  request.fit = noise::FitOptions::real_sensor();
   request.fit.terms = noise::parse_terms(options.terms);
   if (!options.fit_range.empty()) {
     const auto colon = options.fit_range.find(':');
     if (colon == std::string::npos) throw UsageError("--fit-range '" + options.fit_range + "': expected tmin:tmax");
     const std::string low = options.fit_range.substr(0, colon), high = options.fit_range.substr(colon + 1);
     if (!low.empty()) request.fit.tau_min = parse_seconds(low);
+    request.fit.raise_tau_min_when_poor = low.empty();  // a bound the user gives is kept
     if (!high.empty()) request.fit.tau_max = parse_seconds(high);
     if (request.fit.tau_min && request.fit.tau_max && *request.fit.tau_min >= *request.fit.tau_max)
       throw UsageError("--fit-range '" + options.fit_range + "': tmin must be below tmax");

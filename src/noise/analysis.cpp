@@ -27,6 +27,18 @@ std::string with_sigma(const Estimate& e) {
   return e.sigma > 0.0 ? number(e.value) + " +- " + number(e.sigma) : number(e.value);
 }
 
+// The datasheet's bias stability beside the IEEE 952 B it implies, labelled so that nobody confuses the two.
+std::string allan_minimum_line(const ChannelNoise& noise) {
+  if (!noise.allan_minimum) return "  Allan minimum: none (no tau with enough averages)\n";
+  const AllanMinimum& a = *noise.allan_minimum;
+  std::string text = "  Allan minimum (datasheet \"bias stability\") " + number(a.value) + " " + a.units + " [" +
+                     number(a.lo) + ", " + number(a.hi) + "] at tau " + number(a.tau) + " s";
+  for (const Estimate& e : convert(Term::B, Estimate{a.value, 0.0, a.units}, noise.kind))
+    text += ", " + number(e.value) + " " + e.units;
+  text += "; B = minimum/0.664 = " + number(a.value / flicker_floor_factor) + " " + a.units + "\n    (" + a.rule + ")\n";
+  return text;
+}
+
 }  // namespace
 
 ChannelNoise analyse(const allan::AllanCurve& curve, const AnalysisOptions& options) {
@@ -36,9 +48,25 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const AnalysisOptions& opti
   noise.kind = detect_kind(curve.units);
   noise.slope = slope_method(curve, options.slope);
   noise.fit = fit(curve, options.fit);
-  noise.tau_min = options.fit.tau_min;
+  noise.allan_minimum = allan_minimum(curve);
+  noise.tau_min = noise.fit.summary.tau_min ? noise.fit.summary.tau_min : options.fit.tau_min;
   noise.tau_max = options.fit.tau_max;
   return noise;
+}
+
+nlohmann::json to_json(const AllanMinimum& minimum, ChannelKind kind) {
+  nlohmann::json out = {{"value", minimum.value}, {"tau", minimum.tau},        {"lo", minimum.lo},
+                        {"hi", minimum.hi},       {"units", minimum.units},    {"averages", minimum.averages},
+                        {"rule", minimum.rule},   {"B_equivalent", minimum.value / flicker_floor_factor}};
+  nlohmann::json datasheet = nlohmann::json::object();
+  const Estimate as_estimate{minimum.value, 0.0, minimum.units};
+  const Estimate lo{minimum.lo, 0.0, minimum.units}, hi{minimum.hi, 0.0, minimum.units};
+  const std::vector<Estimate> values = convert(Term::B, as_estimate, kind), los = convert(Term::B, lo, kind),
+                              his = convert(Term::B, hi, kind);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    datasheet[values[i].units] = {{"value", values[i].value}, {"lo", los[i].value}, {"hi", his[i].value}};
+  out["datasheet"] = datasheet;
+  return out;
 }
 
 nlohmann::json to_json(const Estimate& e) { return {{"value", e.value}, {"sigma", e.sigma}, {"units", e.units}}; }
@@ -51,9 +79,14 @@ nlohmann::json to_json(const ChannelNoise& noise) {
     if (model.B) out["B"] = to_json(*model.B);
     if (model.K) out["K"] = to_json(*model.K);
     if (model.R) out["R"] = to_json(*model.R);
-    if (model.gauss_markov)
-      out["GM"] = {{"sigma", to_json(model.gauss_markov->sigma)},
-                   {"correlation_time", to_json(model.gauss_markov->correlation_time)}};
+    const auto gm = [](const GaussMarkov& g) {
+      return json{{"sigma", to_json(g.sigma)}, {"correlation_time", to_json(g.correlation_time)}};
+    };
+    if (model.gauss_markov) out["GM"] = gm(*model.gauss_markov);
+    if (model.gauss_markov2) out["GM2"] = gm(*model.gauss_markov2);
+    if (model.low_pass)
+      out["LP"] = {{"bandwidth", to_json(model.low_pass->bandwidth)},
+                   {"sample_interval", model.low_pass->sample_interval}};
   };
   const FitSummary& s = noise.fit.summary;
   json fit = json::object();
@@ -67,15 +100,17 @@ nlohmann::json to_json(const ChannelNoise& noise) {
   fit["solves"] = s.solves;
   fit["termination"] = s.termination;
   fit["covariance_scale"] = s.covariance_scale;
+  fit["quality"] = s.good ? "good" : "poor";
+  fit["p_value"] = s.p_value;
+  if (!s.tau_min_reason.empty()) fit["tau_min_reason"] = s.tau_min_reason;
   if (noise.tau_min) fit["tau_min"] = *noise.tau_min;
   if (noise.tau_max) fit["tau_max"] = *noise.tau_max;
-  TermSet tried = TermSet::all();
   json dropped = json::array();
-  for (const DroppedTerm& d : s.dropped) {
-    dropped.push_back({{"term", std::string(to_string(d.term))}, {"reason", d.reason}});
-    if (d.reason == "not requested") tried.erase(d.term);
-  }
-  fit["terms_tried"] = to_string(tried);
+  for (const DroppedTerm& d : s.dropped)
+    dropped.push_back({{"term", std::string(to_string(d.term))},
+                       {"why", d.why == DropReason::vanished ? "vanished" : "not_supported"},
+                       {"reason", d.reason}});
+  fit["terms_tried"] = to_string(s.terms_tried);
   fit["dropped"] = dropped;
   fit["warnings"] = s.warnings;
 
@@ -99,17 +134,20 @@ nlohmann::json to_json(const ChannelNoise& noise) {
       entry[e.units] = {{"value", e.value}, {"sigma", e.sigma}};
     if (!entry.empty()) converted[std::string(to_string(row.term))] = entry;
   }
-  if (m.gauss_markov && noise.kind != ChannelKind::unknown) {
+  const auto gm_converted = [&](const std::optional<GaussMarkov>& g, const char* key) {
+    if (!g || noise.kind == ChannelKind::unknown) return;
     json entry = json::object();
-    for (const Estimate& e : convert(Term::GM, m.gauss_markov->sigma, noise.kind))
+    for (const Estimate& e : convert(Term::GM, g->sigma, noise.kind))
       entry[e.units] = {{"value", e.value}, {"sigma", e.sigma}};
-    entry["correlation_time_s"] = {{"value", m.gauss_markov->correlation_time.value},
-                                   {"sigma", m.gauss_markov->correlation_time.sigma}};
-    converted["GM"] = entry;
-  }
+    entry["correlation_time_s"] = {{"value", g->correlation_time.value}, {"sigma", g->correlation_time.sigma}};
+    converted[key] = entry;
+  };
+  gm_converted(m.gauss_markov, "GM");
+  gm_converted(m.gauss_markov2, "GM2");
 
   json out = {{"units", noise.units}, {"kind", std::string(to_string(noise.kind))},
               {"fit", fit}, {"slope", slope}, {"converted", converted}};
+  if (noise.allan_minimum) out["allan_minimum"] = to_json(*noise.allan_minimum, noise.kind);
   if (noise.kind != ChannelKind::unknown) {
     const std::string prefix = is_gyro(noise.kind) ? "gyroscope" : "accelerometer";
     json kalibr = json::object();
@@ -125,8 +163,9 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
   for (const ChannelNoise& noise : channels) {
     const FitSummary& s = noise.fit.summary;
     out << "noise model " << noise.channel << " [" << noise.units << "]: fit of " << s.points << " points, "
-        << s.parameters << " parameters, reduced chi^2 " << number(s.reduced_chi2)
-        << (s.converged ? ", converged" : ", NOT converged") << "\n";
+        << s.parameters << " parameters, reduced chi^2 " << number(s.reduced_chi2) << " (p = " << number(s.p_value)
+        << "): " << (s.good ? "good fit" : "POOR FIT") << "\n";
+    if (!s.tau_min_reason.empty()) out << "  fit range: " << s.tau_min_reason << "\n";
     char line[256];
     std::snprintf(line, sizeof line, "  %-4s %-26s %-26s %-18s %s\n", "term", "fit (1 sigma)", "slope method",
                   "native units", "datasheet units (fit)");
@@ -149,8 +188,18 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
     }
     if (f.gauss_markov)
       out << "  GM correlation time " << with_sigma(f.gauss_markov->correlation_time) << " s\n";
-    for (const DroppedTerm& d : s.dropped)
-      if (d.reason != "not requested") out << "  dropped " << to_string(d.term) << ": " << d.reason << "\n";
+    if (f.gauss_markov2) {
+      std::string datasheet;
+      for (const Estimate& e : convert(Term::GM2, f.gauss_markov2->sigma, noise.kind))
+        datasheet += (datasheet.empty() ? "" : ", ") + number(e.value) + " " + e.units;
+      std::snprintf(line, sizeof line, "  %-4s %-26s %-26s %-18s %s\n", "GM2", with_sigma(f.gauss_markov2->sigma).c_str(),
+                    "-", noise.units.c_str(), datasheet.c_str());
+      out << line << "  GM2 correlation time " << with_sigma(f.gauss_markov2->correlation_time) << " s\n";
+    }
+    if (f.low_pass)
+      out << "  LP   sensor low-pass on N: bandwidth " << with_sigma(f.low_pass->bandwidth) << " Hz (first order)\n";
+    out << allan_minimum_line(noise);
+    for (const DroppedTerm& d : s.dropped) out << "  dropped " << to_string(d.term) << ": " << d.reason << "\n";
     for (const std::string& w : s.warnings) out << "  warning: " << w << "\n";
   }
   return out.str();

@@ -19,6 +19,8 @@ std::string_view to_string(Term term) {
     case Term::K: return "K";
     case Term::R: return "R";
     case Term::GM: return "GM";
+    case Term::GM2: return "GM2";
+    case Term::LP: return "LP";
   }
   return "?";
 }
@@ -38,9 +40,11 @@ TermSet parse_terms(std::string_view text) {
         terms.insert(term);
         known = true;
       }
-    if (!known) throw UsageError("unknown noise term '" + name + "' (expected a list of Q, N, B, K, R, GM)");
+    if (!known) throw UsageError("unknown noise term '" + name + "' (expected a list of Q, N, B, K, R, GM, GM2, LP)");
     start = end + 1;
   }
+  if (terms.contains(Term::LP) && !terms.contains(Term::N))
+    throw UsageError("noise term LP (the sensor's low-pass filter) shapes the white noise N: it needs N");
   return terms;
 }
 
@@ -61,7 +65,9 @@ std::string native_units(Term term, const std::string& u) {
     case Term::B: return u;
     case Term::K: return u + "/sqrt(s)";
     case Term::R: return u + "/s";
-    case Term::GM: return u;
+    case Term::GM:
+    case Term::GM2: return u;
+    case Term::LP: return "Hz";
   }
   return u;
 }
@@ -76,21 +82,31 @@ double term_variance(Term term, double value, double tau, double gm_tau) {
     case Term::K: return v2 * tau / 3.0;
     case Term::R: return v2 * tau * tau / 2.0;
     case Term::GM:
+    case Term::GM2:
       if (!(gm_tau > 0.0)) throw UsageError("Gauss-Markov correlation time must be positive");
       return v2 * gauss_markov_shape(tau / gm_tau);
+    case Term::LP: throw UsageError("the low-pass term LP has no variance of its own: it shapes N");
   }
   return 0.0;
 }
 
+double low_pass_time_constant(const LowPass& filter) { return 1.0 / (2.0 * std::numbers::pi * filter.bandwidth.value); }
+
 double allan_variance(const NoiseModel& model, double tau) {
   double sum = 0.0;
   if (model.Q) sum += term_variance(Term::Q, model.Q->value, tau);
-  if (model.N) sum += term_variance(Term::N, model.N->value, tau);
+  if (model.N && model.low_pass)
+    sum += filtered_white_variance(model.N->value, low_pass_time_constant(*model.low_pass), tau,
+                                   model.low_pass->sample_interval);
+  else if (model.N)
+    sum += term_variance(Term::N, model.N->value, tau);
   if (model.B) sum += term_variance(Term::B, model.B->value, tau);
   if (model.K) sum += term_variance(Term::K, model.K->value, tau);
   if (model.R) sum += term_variance(Term::R, model.R->value, tau);
   if (model.gauss_markov)
     sum += term_variance(Term::GM, model.gauss_markov->sigma.value, tau, model.gauss_markov->correlation_time.value);
+  if (model.gauss_markov2)
+    sum += term_variance(Term::GM2, model.gauss_markov2->sigma.value, tau, model.gauss_markov2->correlation_time.value);
   return sum;
 }
 

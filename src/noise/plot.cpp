@@ -56,11 +56,16 @@ NoiseModel only(const NoiseModel& model, Term term) {
   one.units = model.units;
   switch (term) {
     case Term::Q: one.Q = model.Q; break;
-    case Term::N: one.N = model.N; break;
+    case Term::N:
+      one.N = model.N;
+      one.low_pass = model.low_pass;
+      break;
     case Term::B: one.B = model.B; break;
     case Term::K: one.K = model.K; break;
     case Term::R: one.R = model.R; break;
     case Term::GM: one.gauss_markov = model.gauss_markov; break;
+    case Term::GM2: one.gauss_markov2 = model.gauss_markov2; break;
+    case Term::LP: break;  // drawn with N
   }
   return one;
 }
@@ -73,6 +78,8 @@ bool has(const NoiseModel& model, Term term) {
     case Term::K: return model.K.has_value();
     case Term::R: return model.R.has_value();
     case Term::GM: return model.gauss_markov.has_value();
+    case Term::GM2: return model.gauss_markov2.has_value();
+    case Term::LP: return false;  // drawn with N
   }
   return false;
 }
@@ -80,11 +87,13 @@ bool has(const NoiseModel& model, Term term) {
 std::string term_label(Term term) {
   switch (term) {
     case Term::Q: return "Q (quantization, -1)";
-    case Term::N: return "N (white, -1/2)";
+    case Term::N: return "N (white, -1/2; low-passed with LP)";
     case Term::B: return "B (bias instability, 0)";
     case Term::K: return "K (rate random walk, +1/2)";
     case Term::R: return "R (ramp, +1)";
     case Term::GM: return "Gauss-Markov";
+    case Term::GM2: return "Gauss-Markov 2";
+    case Term::LP: return "";
   }
   return "";
 }

@@ -66,7 +66,9 @@ SlopeResult slope_method(const allan::AllanCurve& curve, const SlopeOptions& opt
       case Term::B: result.model.B = estimate; break;
       case Term::K: result.model.K = estimate; break;
       case Term::R: result.model.R = estimate; break;
-      case Term::GM: break;
+      case Term::GM:
+      case Term::GM2:
+      case Term::LP: break;
     }
   };
 

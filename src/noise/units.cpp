@@ -87,6 +87,7 @@ std::vector<Estimate> convert(Term term, const Estimate& e, ChannelKind kind) {
                 scaled(e, s.secondary, "rad/s/sqrt(Hz)")};
       case Term::B:
       case Term::GM:
+      case Term::GM2:
         return {scaled(e, s.primary * seconds_per_hour, "deg/h"), scaled(e, s.primary, "deg/s"),
                 scaled(e, s.secondary, "rad/s")};
       case Term::K:
@@ -95,6 +96,7 @@ std::vector<Estimate> convert(Term term, const Estimate& e, ChannelKind kind) {
       case Term::R:
         return {scaled(e, s.primary * seconds_per_hour * seconds_per_hour, "deg/h^2"),
                 scaled(e, s.primary, "deg/s^2"), scaled(e, s.secondary, "rad/s^2")};
+      case Term::LP: return {};
     }
   }
   switch (term) {
@@ -103,11 +105,14 @@ std::vector<Estimate> convert(Term term, const Estimate& e, ChannelKind kind) {
       return {scaled(e, s.primary * sqrt_hour, "m/s/sqrt(h)"), scaled(e, s.primary, "m/s^2/sqrt(Hz)"),
               scaled(e, s.secondary, "ug/sqrt(Hz)")};
     case Term::B:
-    case Term::GM: return {scaled(e, s.secondary, "ug"), scaled(e, s.primary, "m/s^2")};
+    case Term::GM:
+    case Term::GM2:
+      return {scaled(e, s.secondary, "ug"), scaled(e, s.primary, "m/s^2"), scaled(e, s.secondary * 1e-3, "mg")};
     case Term::K:
       return {scaled(e, s.primary * hour_1_5, "m/s/h/sqrt(h)"), scaled(e, s.primary, "m/s^3/sqrt(Hz)"),
               scaled(e, s.secondary, "ug/sqrt(s)")};
     case Term::R: return {scaled(e, s.primary, "m/s^3"), scaled(e, s.secondary, "ug/s")};
+    case Term::LP: return {};
   }
   return {};
 }

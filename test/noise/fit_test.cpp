@@ -47,7 +47,7 @@ TEST(NoiseFit, PureWhiteKeepsOnlyN) {
   const FitResult result = fit(model_curve(gyro(std::nullopt, 0.01, std::nullopt, std::nullopt), 200.0, 43200.0, &rng));
   EXPECT_TRUE(result.model.N);
   EXPECT_FALSE(result.model.Q || result.model.B || result.model.K || result.model.R);
-  EXPECT_EQ(result.summary.dropped.size(), 5u);  // Q, B, K, R by the test, GM not requested
+  EXPECT_EQ(result.summary.dropped.size(), 4u);  // Q, B, K, R by the test (terms not tried are not "dropped")
 }
 
 TEST(NoiseFit, PureRandomWalkKeepsOnlyK) {

@@ -19,7 +19,9 @@ NoiseModel single(Term term, double value) {
     case Term::B: model.B = e; break;
     case Term::K: model.K = e; break;
     case Term::R: model.R = e; break;
-    case Term::GM: break;
+    case Term::GM:
+    case Term::GM2:
+    case Term::LP: break;
   }
   return model;
 }

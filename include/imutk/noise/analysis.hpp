@@ -9,11 +9,15 @@
 //     "fit": {
 //       "Q" | "N" | "B" | "K" | "R": {"value": v, "sigma": s, "units": "deg/s*sqrt(s)"},  (native units, model.hpp;
 //                                  a term the fit dropped or was not asked for is ABSENT, never zero)
-//       "GM": {"sigma": {"value", "sigma", "units"}, "correlation_time": {"value", "sigma", "units": "s"}},
+//       "GM", "GM2": {"sigma": {"value", "sigma", "units"}, "correlation_time": {"value", "sigma", "units": "s"}},
+//       "LP": {"bandwidth": {"value", "sigma", "units": "Hz"}, "sample_interval": s},
+//       "quality": "good" | "poor", "p_value": p, "tau_min_reason": "..." (when the lower bound was raised),
 //       "reduced_chi2": x, "chi2": x, "points": n, "parameters": p, "converged": bool, "iterations": i,
 //       "solves": j, "termination": "...", "covariance_scale": c, "tau_min": s, "tau_max": s,
-//       "terms_tried": "Q,N,B,K,R", "dropped": [{"term": "R", "reason": "..."}], "warnings": ["..."]
+//       "terms_tried": "Q,N,B,K,R", "dropped": [{"term": "R", "why": "not_supported" | "vanished",
+//       "reason": "..."}], "warnings": ["..."]
 //     },
+//     "allan_minimum": {...} (see to_json(AllanMinimum)),
 //     "slope": {
 //       "Q" | "N" | "B" | "K" | "R": {"value", "sigma", "units"}  (present only where that slope appears),
 //       "readings": [{"term", "tau", "dev", "local_slope", "read_tau", "read_dev"}], "notes": ["..."]
@@ -30,6 +34,7 @@
 #include <vector>
 
 #include "imutk/allan/deviation.hpp"
+#include "imutk/noise/allan_minimum.hpp"
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/slope.hpp"
 #include "imutk/noise/units.hpp"
@@ -47,6 +52,7 @@ struct ChannelNoise {
   ChannelKind kind = ChannelKind::unknown;
   FitResult fit;
   SlopeResult slope;
+  std::optional<AllanMinimum> allan_minimum;  // the datasheet's "bias stability"
   std::optional<double> tau_min, tau_max;  // the fit range used
 };
 
@@ -54,6 +60,9 @@ struct ChannelNoise {
 ChannelNoise analyse(const allan::AllanCurve& curve, const AnalysisOptions& options = {});
 
 [[nodiscard]] nlohmann::json to_json(const Estimate& estimate);
+// {"value", "tau", "lo", "hi", "units", "averages", "rule", "B_equivalent" (= value / 0.664),
+//  "datasheet": {"deg/h" | "ug" | ...: {"value", "lo", "hi"}}}
+[[nodiscard]] nlohmann::json to_json(const AllanMinimum& minimum, ChannelKind kind);
 [[nodiscard]] nlohmann::json to_json(const ChannelNoise& noise);
 
 // A readable table of every channel: fit and slope values with sigmas, datasheet units, dropped terms, warnings.

@@ -10,10 +10,16 @@
 //    every tau has vanished and is dropped even with eliminate = false (it would make the covariance singular).
 //  - Start values come from a non-negative linear least-squares solve (the model is linear in Q^2, N^2, ..., and in
 //    the Gauss-Markov sigma^2 for a fixed correlation time, which is scanned on a grid).
-//  - Term selection (backward elimination): while more than one term remains, the term whose removal raises chi^2
-//    least is dropped if that rise is below max(chi2_1 quantile at `keep_level`, ln n): a likelihood-ratio test at
-//    `keep_level` (3.84 at 95 %), never looser than BIC. The threshold is deliberately not rescaled by a poor fit's
-//    reduced chi^2: a model that misses the curve's shape would then shed every term.
+//  - Term selection (backward elimination over the candidate set): while more than one term remains, the term whose
+//    removal raises chi^2 least is dropped if that rise is below max(chi2_k quantile at `keep_level`, k ln n) for a
+//    term of k parameters (GM: 2, LP and power-law terms: 1; removing N removes its filter LP too): a
+//    likelihood-ratio test at `keep_level` (3.84 for k = 1 at 95 %), never looser than BIC. The threshold is
+//    deliberately not rescaled by a poor fit's reduced chi^2: a model that misses the curve's shape would then shed
+//    every term.
+//  - Real sensors (issue 10): LP (the sensor's low-pass on N), GM and GM2 describe the bent first taus and the
+//    correlated bias bumps that no power-law term does. When the final fit is still poor and
+//    `raise_tau_min_when_poor` is set, the lower fit bound is raised one point at a time (up to
+//    `max_automatic_tau_min`) until the fit is good; the bound and why are reported in the Summary.
 //  - Correlation between points: points of an overlapping Allan curve share data, so their estimates are
 //    correlated (for white FM the squared second differences at m and 2m correlate 1/2 pointwise: the 2m difference
 //    is (d1 + 2 d2 + d3)/2 of the m differences). The fit is a generalised least squares with the correlation model
@@ -42,11 +48,20 @@ struct FitOptions {
   bool scale_by_reduced_chi2 = true;        // covariance *= max(1, reduced chi^2)
   double octave_correlation = 0.5;          // correlation of the estimates at taus an octave apart (see above)
   int max_iterations = 200;                 // Ceres iterations per fit
+  bool raise_tau_min_when_poor = false;     // automatic lower fit bound (see above)
+  double max_automatic_tau_min = 1.0;       // [s]: never drop points beyond this
+  double poor_p_value = 1e-3;               // a fit whose chi^2 p-value is below this is "poor"
+
+  // What the command uses by default: every term real sensors need and the automatic lower bound.
+  static FitOptions real_sensor();
 };
+
+enum class DropReason { not_supported, vanished };
 
 struct DroppedTerm {
   Term term;
-  std::string reason;
+  DropReason why = DropReason::not_supported;
+  std::string reason;  // readable, with the numbers
 };
 
 struct FitSummary {
@@ -59,7 +74,12 @@ struct FitSummary {
   double chi2 = 0.0;               // sum of squared weighted residuals of the final model
   double reduced_chi2 = 0.0;       // chi2 / (points - parameters); 0 when there are no degrees of freedom
   double covariance_scale = 1.0;   // the factor applied to Ceres' covariance (see above)
-  std::vector<DroppedTerm> dropped;
+  double p_value = 1.0;            // of chi^2 on points - parameters degrees of freedom; 1 when there are none
+  bool good = true;                // p_value >= poor_p_value: the model describes the curve
+  TermSet terms_tried;             // the candidate set (FitOptions::terms)
+  std::optional<double> tau_min;   // the lower fit bound used, when the automatic rule raised it
+  std::string tau_min_reason;      // why (empty when it was not raised)
+  std::vector<DroppedTerm> dropped;  // terms of terms_tried that the final model lacks, and why
   std::vector<std::string> warnings;
 };
 

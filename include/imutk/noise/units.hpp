@@ -24,7 +24,7 @@ inline constexpr double standard_gravity = 9.80665;
 // datasheet units of that term, in a fixed order:
 //  gyro  Q: deg, rad | N: deg/sqrt(h), deg/s/sqrt(Hz), rad/s/sqrt(Hz) | B: deg/h, deg/s, rad/s |
 //        K: deg/h/sqrt(h), deg/s^2/sqrt(Hz), rad/s^2/sqrt(Hz) | R: deg/h^2, deg/s^2, rad/s^2 | GM sigma: as B
-//  accel Q: m/s | N (VRW): m/s/sqrt(h), m/s^2/sqrt(Hz), ug/sqrt(Hz) | B: ug, m/s^2 |
+//  accel Q: m/s | N (VRW): m/s/sqrt(h), m/s^2/sqrt(Hz), ug/sqrt(Hz) | B: ug, m/s^2, mg |
 //        K: m/s/h/sqrt(h), m/s^3/sqrt(Hz), ug/sqrt(s) | R: m/s^3, ug/s | GM sigma: as B
 // Empty for an unknown kind.
 [[nodiscard]] std::vector<Estimate> convert(Term term, const Estimate& native, ChannelKind kind);

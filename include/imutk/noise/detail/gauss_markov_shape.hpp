@@ -24,4 +24,42 @@ T gauss_markov_shape(const T& x) {
   return (2.0 * x - 3.0 + 4.0 * exp(-x) - exp(-2.0 * x)) / (x * x);
 }
 
+namespace detail {
+
+// h(x) = x - 1 + e^{-x}, by its Taylor series where the closed form cancels.
+template <typename T>
+T shifted_exponential(const T& x) {
+  using std::expm1;
+  if (x < 0.1) {
+    T sum(0.0);
+    T power = x * x;
+    double factorial = 2.0;
+    for (int n = 2; n <= 12; ++n) {
+      sum += ((n % 2 == 0) ? 1.0 : -1.0) * power / factorial;
+      power = power * x;
+      factorial *= n + 1;
+    }
+    return sum;
+  }
+  return x + expm1(-x);
+}
+
+}  // namespace detail
+
+template <typename T>
+T filtered_white_variance(const T& n, const T& time_constant, double tau, double tau0) {
+  using std::exp;
+  using std::expm1;
+  const double m = tau / tau0;
+  const T a = tau0 / time_constant;
+  const T phi = exp(-a);
+  const T u = -expm1(-a);  // 1 - phi
+  // sum_{k<m} (m - k) phi^k = phi [m (1 - phi) - (1 - phi^m)] / (1 - phi)^2 = phi [h(m a) - m h(a)] / u^2
+  const auto d = [&](double mm) {
+    return mm + 2.0 * phi * (detail::shifted_exponential(T(mm) * a) - mm * detail::shifted_exponential(a)) / (u * u);
+  };
+  const T s2 = n * n * u / (tau0 * (2.0 - u));
+  return s2 * (4.0 * d(m) - d(2.0 * m)) / (2.0 * m * m);
+}
+
 }  // namespace imutk::noise

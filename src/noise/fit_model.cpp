@@ -1,0 +1,211 @@
+#include "fit_model.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace imutk::noise::detail {
+namespace {
+
+constexpr double vanished_fraction = 1e-8;  // at the lower bound: at most this fraction of the curve anywhere
+constexpr double dominant_multiple = 1e6;   // at the upper bound: at least this multiple of the curve somewhere
+constexpr double gauss_markov_peak = 0.3820;  // max over x of gauss_markov_shape(x), at x = 1.89
+constexpr double fastest_filter = 1.0 / 20.0, slowest_filter = 50.0;  // time constant / tau0
+
+double min_avar(const std::vector<Point>& points) {
+  double v = std::numeric_limits<double>::infinity();
+  for (const Point& p : points) v = std::min(v, p.avar);
+  return v;
+}
+
+double max_avar(const std::vector<Point>& points) {
+  double v = 0.0;
+  for (const Point& p : points) v = std::max(v, p.avar);
+  return v;
+}
+
+// The Allan variance of one term with unit amplitude (and the given correlation or filter time; N is unfiltered for
+// time 0) at tau.
+double unit_variance(Term term, double tau, double time, double tau0) {
+  if (term == Term::N && time > 0.0) return filtered_white_variance(1.0, time, tau, tau0);
+  return term_variance(term, 1.0, tau, time);
+}
+
+// The largest ratio unit term / avar over the points: how strongly a unit term shows in the curve.
+double strongest_ratio(const std::vector<Point>& points, Term term, double time, double tau0) {
+  double ratio = 0.0;
+  for (const Point& p : points) ratio = std::max(ratio, unit_variance(term, p.tau, time, tau0) / p.avar);
+  return ratio;
+}
+
+// Lawson-Hanson non-negative least squares (Lawson & Hanson, Solving Least Squares Problems, 1974, ch. 23) on
+// column-normalised a.
+Eigen::VectorXd non_negative_least_squares(Eigen::MatrixXd a, const Eigen::VectorXd& b) {
+  const Eigen::Index n = a.cols();
+  Eigen::VectorXd norms = a.colwise().norm().transpose();
+  for (Eigen::Index j = 0; j < n; ++j) a.col(j) /= norms(j) > 0.0 ? norms(j) : 1.0;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  std::vector<bool> passive(static_cast<std::size_t>(n), false);
+  const auto solve_passive = [&] {
+    std::vector<Eigen::Index> columns;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (passive[static_cast<std::size_t>(j)]) columns.push_back(j);
+    Eigen::MatrixXd sub(a.rows(), static_cast<Eigen::Index>(columns.size()));
+    for (std::size_t c = 0; c < columns.size(); ++c) sub.col(static_cast<Eigen::Index>(c)) = a.col(columns[c]);
+    const Eigen::VectorXd s = sub.colPivHouseholderQr().solve(b);
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+    for (std::size_t c = 0; c < columns.size(); ++c) z(columns[c]) = s(static_cast<Eigen::Index>(c));
+    return z;
+  };
+  for (int outer = 0; outer < 3 * n; ++outer) {
+    const Eigen::VectorXd w = a.transpose() * (b - a * x);
+    Eigen::Index best = -1;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (!passive[static_cast<std::size_t>(j)] && w(j) > 1e-12 * b.norm() && (best < 0 || w(j) > w(best))) best = j;
+    if (best < 0) break;
+    passive[static_cast<std::size_t>(best)] = true;
+    for (int inner = 0; inner < 3 * n; ++inner) {
+      const Eigen::VectorXd z = solve_passive();
+      double alpha = 1.0;
+      bool feasible = true;
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (passive[static_cast<std::size_t>(j)] && z(j) <= 0.0) {
+          feasible = false;
+          alpha = std::min(alpha, x(j) / (x(j) - z(j)));
+        }
+      if (feasible) {
+        x = z;
+        break;
+      }
+      x += alpha * (z - x);
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (passive[static_cast<std::size_t>(j)] && x(j) <= 1e-15) passive[static_cast<std::size_t>(j)] = false, x(j) = 0.0;
+    }
+  }
+  for (Eigen::Index j = 0; j < n; ++j) x(j) /= norms(j) > 0.0 ? norms(j) : 1.0;
+  return x;
+}
+
+// The times each nonlinear parameter is scanned over: correlation times two per decade over the fitted taus (GM2
+// only above GM's), the filter from none to 16 tau0.
+struct Grid {
+  std::vector<double> filter{0.0}, correlation{1.0};
+};
+
+Grid make_grid(const std::vector<Point>& points, const Layout& layout) {
+  Grid grid;
+  if (layout.contains(Term::LP)) grid.filter = {fastest_filter, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
+  if (layout.contains(Term::GM) || layout.contains(Term::GM2)) {
+    grid.correlation.clear();
+    for (double t = points.front().tau; t <= points.back().tau * 1.0001; t *= std::sqrt(10.0)) grid.correlation.push_back(t);
+  }
+  return grid;
+}
+
+struct Candidate {
+  double filter = 0.0;  // time constant [s]
+  double gm = 1.0, gm2 = 1.0;
+  std::vector<double> squared;  // per term
+  double cost = std::numeric_limits<double>::infinity();
+};
+
+void solve_linear(const std::vector<Point>& points, const Layout& layout, Candidate& c) {
+  const Eigen::Index n = static_cast<Eigen::Index>(points.size());
+  const Eigen::Index t = static_cast<Eigen::Index>(layout.terms.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, t);
+  Eigen::VectorXd b(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Point& p = points[static_cast<std::size_t>(i)];
+    const double w = std::sqrt(p.edf / 2.0) / p.avar;
+    for (Eigen::Index j = 0; j < t; ++j) {
+      const Term term = layout.terms[static_cast<std::size_t>(j)];
+      if (term == Term::LP) continue;
+      const double time = term == Term::N ? c.filter : term == Term::GM2 ? c.gm2 : c.gm;
+      a(i, j) = w * unit_variance(term, p.tau, time, layout.tau0);
+    }
+    b(i) = w * p.avar;
+  }
+  const Eigen::VectorXd x = non_negative_least_squares(a, b);
+  c.cost = (a * x - b).squaredNorm();
+  c.squared.assign(x.data(), x.data() + x.size());
+}
+
+}  // namespace
+
+int Layout::parameters() const {
+  int count = 0;
+  for (Term term : terms) count += width(term);
+  return count;
+}
+
+int Layout::offset(Term term) const {
+  int k = 0;
+  for (Term t : terms) {
+    if (t == term) return k;
+    k += width(t);
+  }
+  return -1;
+}
+
+Bounds make_bounds(const std::vector<Point>& points, const Layout& layout) {
+  Bounds bounds;
+  const double first = points.front().tau, last = points.back().tau;
+  for (Term term : layout.terms) {
+    if (term == Term::GM || term == Term::GM2) {
+      const double weakest = std::min(gauss_markov_shape(first / (2.0 * last)), gauss_markov_shape(2.0 * last / first));
+      bounds.lower.push_back(0.5 * std::log(vanished_fraction * min_avar(points) / gauss_markov_peak));
+      bounds.upper.push_back(0.5 * std::log(dominant_multiple * max_avar(points) / weakest));
+      bounds.lower.push_back(std::log(first / 2.0));
+      bounds.upper.push_back(std::log(last * 2.0));
+    } else if (term == Term::LP) {
+      bounds.lower.push_back(std::log(fastest_filter * layout.tau0));
+      bounds.upper.push_back(std::log(slowest_filter * layout.tau0));
+    } else {
+      // N's strongest showing is unfiltered, so its bounds do not depend on the filter.
+      const double ratio = strongest_ratio(points, term, 0.0, layout.tau0);
+      bounds.lower.push_back(0.5 * std::log(vanished_fraction / ratio));
+      bounds.upper.push_back(0.5 * std::log(dominant_multiple / ratio));
+    }
+  }
+  return bounds;
+}
+
+bool vanished(const Layout& layout, const Bounds& bounds, const std::vector<double>& theta, Term term) {
+  const int k = layout.offset(term);
+  if (term == Term::LP) return theta[static_cast<std::size_t>(k)] < std::log(2.0 * fastest_filter * layout.tau0);
+  return theta[static_cast<std::size_t>(k)] < bounds.lower[static_cast<std::size_t>(k)] + 0.5 * std::log(1e4);
+}
+
+std::vector<double> start_values(const std::vector<Point>& points, const Layout& layout, const Bounds& bounds) {
+  const Grid grid = make_grid(points, layout);
+  Candidate best;
+  const bool two = layout.contains(Term::GM) && layout.contains(Term::GM2);
+  for (double filter : grid.filter)
+    for (std::size_t i = 0; i < grid.correlation.size(); ++i)
+      for (std::size_t j = two ? i + 1 : i; j < (two ? grid.correlation.size() : i + 1); ++j) {
+        Candidate c;
+        c.filter = filter * layout.tau0;
+        c.gm = grid.correlation[i];
+        c.gm2 = grid.correlation[j];
+        solve_linear(points, layout, c);
+        if (c.cost < best.cost) best = c;
+      }
+  // Terms the linear solve leaves at zero start where they contribute 1e-3 of the curve at most.
+  std::vector<double> theta;
+  for (std::size_t j = 0; j < layout.terms.size(); ++j) {
+    const Term term = layout.terms[j];
+    const std::size_t k = theta.size();
+    if (term == Term::LP) {
+      theta.push_back(std::clamp(std::log(best.filter), bounds.lower[k], bounds.upper[k]));
+      continue;
+    }
+    const double time = term == Term::N ? best.filter : term == Term::GM2 ? best.gm2 : best.gm;
+    const double ratio = strongest_ratio(points, term, time, layout.tau0);
+    const double squared = best.squared[j] > 0.0 ? best.squared[j] : 1e-3 / ratio;
+    theta.push_back(std::clamp(0.5 * std::log(squared), bounds.lower[k], bounds.upper[k]));
+    if (term == Term::GM || term == Term::GM2)
+      theta.push_back(std::clamp(std::log(time), bounds.lower[k + 1], bounds.upper[k + 1]));
+  }
+  return theta;
+}
+
+}  // namespace imutk::noise::detail

@@ -1,0 +1,65 @@
+#pragma once
+// The fitted model in parameter space: theta holds ln(value) of each term in all_terms order (GM, GM2: ln sigma,
+// ln correlation time; LP: ln of the filter's time constant), its Allan variance, the bounds that keep every term
+// finite, and the start values.
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "fit_points.hpp"
+#include "imutk/noise/model.hpp"
+
+namespace imutk::noise::detail {
+
+struct Layout {
+  std::vector<Term> terms;  // in all_terms order
+  double tau0 = 0.0;        // sample interval [s], for LP
+
+  [[nodiscard]] static int width(Term term) { return term == Term::GM || term == Term::GM2 ? 2 : 1; }
+  [[nodiscard]] int parameters() const;
+  [[nodiscard]] int offset(Term term) const;  // index of the term's first parameter, -1 when absent
+  [[nodiscard]] bool contains(Term term) const { return offset(term) >= 0; }
+};
+
+template <typename T>
+T model_variance(const Layout& layout, const T* theta, double tau) {
+  using std::exp;
+  T sum(0.0);
+  int k = 0;
+  const int lp = layout.offset(Term::LP);
+  for (Term term : layout.terms) {
+    const T squared = exp(2.0 * theta[k]);
+    switch (term) {
+      case Term::Q: sum += 3.0 * squared / (tau * tau); break;
+      case Term::N:
+        sum += lp >= 0 ? filtered_white_variance(exp(theta[k]), exp(theta[lp]), tau, layout.tau0) : squared / tau;
+        break;
+      case Term::B: sum += (2.0 * std::numbers::ln2 / std::numbers::pi) * squared; break;
+      case Term::K: sum += squared * (tau / 3.0); break;
+      case Term::R: sum += squared * (tau * tau / 2.0); break;
+      case Term::GM:
+      case Term::GM2: sum += squared * gauss_markov_shape(tau * exp(-theta[k + 1])); break;
+      case Term::LP: break;
+    }
+    k += Layout::width(term);
+  }
+  return sum;
+}
+
+// Bounds of theta: at its lower bound a term contributes at most 1e-8 of the curve anywhere in the fit range (so it
+// has vanished), at its upper bound 1e6 times the curve somewhere; a correlation time stays within a factor of two
+// of the fitted taus, where it is identifiable; the filter's time constant lies in [tau0/20, 50 tau0].
+struct Bounds {
+  std::vector<double> lower, upper;
+};
+Bounds make_bounds(const std::vector<Point>& points, const Layout& layout);
+
+// Whether the parameter at `offset` of `term` has left the curve: an amplitude under 1e-4 of the curve at every tau,
+// or a filter time constant under tau0/10 (its effect on the first tau is then below 1e-4).
+bool vanished(const Layout& layout, const Bounds& bounds, const std::vector<double>& theta, Term term);
+
+// Start values: weighted non-negative least squares on the AVAR (linear in the squared amplitudes) with the
+// correlation times and the filter time constant scanned on grids.
+std::vector<double> start_values(const std::vector<Point>& points, const Layout& layout, const Bounds& bounds);
+
+}  // namespace imutk::noise::detail
