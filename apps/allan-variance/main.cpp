@@ -329,5 +329,6 @@ int main(int argc, char** argv) {
     const Analysis analysis = analyse(options, request, progress);
     imutk::cli::write_output(options.output, format_output(options, analysis));
     imutk::cli::noise_fit::write_files(options.noise, analysis.curves, analysis.noise, analysis.log.rate_hz);
+    imutk::cli::noise_fit::report_quality(options.noise, analysis.noise);
   });
 }

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ struct Options {
   bool strict = false;    // a poor fit exits 1
   std::string plot;       // FILE.svg|png|pdf
   std::string kalibr;     // FILE.yaml
+  std::string vins;       // FILE.yaml
   std::string rostopic = "/imu0";
 };
 
@@ -39,6 +41,7 @@ inline void add_options(CLI::App& app, Options& options) {
   app.add_flag("--strict", options.strict, "with --fit: exit 1 when a fit is poor (it is always warned about)");
   app.add_option("--plot", options.plot, "with --fit: figure of the deviations, fits and terms (.svg, .png or .pdf)");
   app.add_option("--kalibr", options.kalibr, "with --fit: write a Kalibr-style imu.yaml of the noise densities");
+  app.add_option("--vins", options.vins, "with --fit: write a VINS-Mono style yaml (acc_n, acc_w, gyr_n, gyr_w)");
   app.add_option("--rostopic", options.rostopic, "rostopic written to the --kalibr file")->capture_default_str();
 }
 
@@ -59,8 +62,9 @@ inline double parse_seconds(const std::string& text) {
 inline std::optional<noise::AnalysisOptions> make_request(const Options& options,
                                                           const std::vector<allan::Deviation>& deviations) {
   if (!options.fit) {
-    if (!options.plot.empty() || !options.kalibr.empty() || !options.fit_range.empty())
-      throw UsageError("--plot, --kalibr and --fit-range need --fit");
+    if (!options.plot.empty() || !options.kalibr.empty() || !options.vins.empty() || !options.fit_range.empty() ||
+        options.strict)
+      throw UsageError("--plot, --kalibr, --vins, --strict and --fit-range need --fit");
     return std::nullopt;
   }
   noise::AnalysisOptions request;
@@ -109,21 +113,34 @@ inline std::string table(const std::vector<std::optional<noise::ChannelNoise>>& 
   return present.empty() ? std::string() : "\n" + noise::format_table(present);
 }
 
+// Every poor fit is said on standard error whatever -o and --quiet; with --strict it then fails the run (exit 1),
+// after the outputs are written.
+inline void report_quality(const Options& options, const std::vector<std::optional<noise::ChannelNoise>>& analyses) {
+  std::string poor;
+  for (const auto& a : analyses)
+    if (a && !a->fit.summary.good) {
+      std::fprintf(stderr, "allan-variance: warning: %s: poor noise fit: reduced chi^2 %.4g (p = %.3g)\n",
+                   a->channel.c_str(), a->fit.summary.reduced_chi2, a->fit.summary.p_value);
+      poor += (poor.empty() ? "" : ", ") + a->channel;
+    }
+  if (options.strict && !poor.empty()) throw ComputationError("poor noise fit on " + poor + " (--strict)");
+}
+
 // Writes the figure and the Kalibr file when asked.
 inline void write_files(const Options& options, const std::vector<allan::AllanCurve>& curves,
                         const std::vector<std::optional<noise::ChannelNoise>>& analyses, double rate_hz) {
   std::vector<allan::AllanCurve> fitted_curves;
   std::vector<noise::ChannelNoise> fitted;
-  std::vector<noise::NoiseModel> models;
   for (std::size_t i = 0; i < curves.size() && i < analyses.size(); ++i)
     if (analyses[i]) {
       fitted_curves.push_back(curves[i]);
       fitted.push_back(*analyses[i]);
-      models.push_back(analyses[i]->fit.model);
     }
   if (!options.plot.empty()) figure::save(noise::noise_figure(fitted_curves, fitted), options.plot);
-  if (!options.kalibr.empty())
-    noise::write_kalibr_yaml(options.kalibr, noise::kalibr_densities(models), {options.rostopic, rate_hz});
+  if (options.kalibr.empty() && options.vins.empty()) return;
+  const noise::KalibrDensities densities = noise::kalibr_densities(fitted);
+  if (!options.kalibr.empty()) noise::write_kalibr_yaml(options.kalibr, densities, {options.rostopic, rate_hz});
+  if (!options.vins.empty()) noise::write_vins_yaml(options.vins, densities);
 }
 
 }  // namespace imutk::cli::noise_fit

@@ -49,6 +49,8 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const AnalysisOptions& opti
   noise.slope = slope_method(curve, options.slope);
   noise.fit = fit(curve, options.fit);
   noise.allan_minimum = allan_minimum(curve);
+  if (!noise.fit.model.N) noise.N_upper_bound = term_upper_bound(curve, Term::N);
+  if (!noise.fit.model.K) noise.K_upper_bound = term_upper_bound(curve, Term::K);
   noise.tau_min = noise.fit.summary.tau_min ? noise.fit.summary.tau_min : options.fit.tau_min;
   noise.tau_max = options.fit.tau_max;
   return noise;
@@ -148,11 +150,20 @@ nlohmann::json to_json(const ChannelNoise& noise) {
   json out = {{"units", noise.units}, {"kind", std::string(to_string(noise.kind))},
               {"fit", fit}, {"slope", slope}, {"converted", converted}};
   if (noise.allan_minimum) out["allan_minimum"] = to_json(*noise.allan_minimum, noise.kind);
+  json bounds = json::object();
+  const auto bound = [&](const std::optional<UpperBound>& b, const char* key) {
+    if (b) bounds[key] = {{"value", b->value}, {"units", b->units}, {"level", b->level}, {"tau", b->tau}};
+  };
+  bound(noise.N_upper_bound, "N");
+  bound(noise.K_upper_bound, "K");
+  if (!bounds.empty()) out["upper_bounds"] = bounds;
   if (noise.kind != ChannelKind::unknown) {
     const std::string prefix = is_gyro(noise.kind) ? "gyroscope" : "accelerometer";
     json kalibr = json::object();
     if (m.N) kalibr[prefix + "_noise_density"] = kalibr_noise_density(m.N->value, noise.kind);
     if (m.K) kalibr[prefix + "_random_walk"] = kalibr_random_walk(m.K->value, noise.kind);
+    else if (noise.K_upper_bound)
+      kalibr[prefix + "_random_walk_upper_bound"] = kalibr_random_walk(noise.K_upper_bound->value, noise.kind);
     out["kalibr"] = kalibr;
   }
   return out;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
@@ -12,30 +13,51 @@
 namespace imutk::noise {
 namespace {
 
-void take_max(std::optional<double>& slot, double value) { slot = slot ? std::max(*slot, value) : value; }
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+// The channel's density from its fitted term, or else its upper bound (with a note); throws when neither exists.
+double density(const ChannelNoise& c, const std::optional<Estimate>& term, const std::optional<UpperBound>& bound,
+               const char* name, double (*to_kalibr)(double, ChannelKind), std::vector<std::string>& notes) {
+  if (term) return to_kalibr(term->value, c.kind);
+  if (!bound) throw InputError(c.channel + ": no " + name + " in the fit and no curve to bound it: cannot write a complete imu.yaml");
+  notes.push_back(c.channel + ": " + name + " not resolved by the data; written as its one-sided " +
+                  number(100.0 * bound->level) + " % upper bound " + number(bound->value) + " " + bound->units +
+                  " (tightest at tau " + number(bound->tau) + " s)");
+  return to_kalibr(bound->value, c.kind);
+}
 
 }  // namespace
 
-KalibrDensities kalibr_densities(const std::vector<NoiseModel>& models) {
+KalibrDensities kalibr_densities(const std::vector<ChannelNoise>& channels) {
   KalibrDensities d;
   bool gyro = false, accel = false;
-  for (const NoiseModel& model : models) {
-    const ChannelKind kind = detect_kind(model.units);
-    if (kind == ChannelKind::unknown) {
-      d.notes.push_back(model.channel + ": units '" + model.units + "' are neither a gyro's nor an accelerometer's; skipped");
-      continue;
-    }
-    auto& density = is_gyro(kind) ? d.gyroscope_noise_density : d.accelerometer_noise_density;
-    auto& walk = is_gyro(kind) ? d.gyroscope_random_walk : d.accelerometer_random_walk;
-    (is_gyro(kind) ? gyro : accel) = true;
-    if (model.N) take_max(density, kalibr_noise_density(model.N->value, kind));
-    else d.notes.push_back(model.channel + ": no white-noise term N in the fit");
-    if (model.K) take_max(walk, kalibr_random_walk(model.K->value, kind));
-    else d.notes.push_back(model.channel + ": no rate random walk term K in the fit");
+  for (const ChannelNoise& c : channels) {
+    if (c.kind == ChannelKind::unknown)
+      throw InputError(c.channel + ": units '" + c.units + "' are neither a gyro's (deg/s, rad/s) nor an "
+                       "accelerometer's (m/s^2, g): cannot write a Kalibr imu.yaml (give --units)");
+    const bool is_g = is_gyro(c.kind);
+    (is_g ? gyro : accel) = true;
+    double& n = is_g ? d.gyroscope_noise_density : d.accelerometer_noise_density;
+    double& k = is_g ? d.gyroscope_random_walk : d.accelerometer_random_walk;
+    n = std::max(n, density(c, c.fit.model.N, c.N_upper_bound, "white noise N", kalibr_noise_density, d.notes));
+    k = std::max(k, density(c, c.fit.model.K, c.K_upper_bound, "rate random walk K", kalibr_random_walk, d.notes));
   }
-  if (!gyro) d.notes.push_back("no gyro channel");
-  if (!accel) d.notes.push_back("no accelerometer channel");
+  if (!gyro || !accel)
+    throw InputError(std::string("Kalibr imu.yaml needs gyro and accelerometer channels; this log has no ") +
+                     (gyro ? "accelerometer (units m/s^2 or g)" : "gyro (units deg/s or rad/s)") + " channel");
   return d;
+}
+
+double nominal_rate(double measured_hz) {
+  for (double step : {1.0, 0.1}) {
+    const double rounded = std::round(measured_hz / step) * step;
+    if (rounded > 0.0 && std::abs(measured_hz - rounded) <= 1e-6 * measured_hz) return rounded;
+  }
+  return measured_hz;
 }
 
 std::string kalibr_yaml(const KalibrDensities& d, const KalibrOptions& options) {
@@ -45,17 +67,16 @@ std::string kalibr_yaml(const KalibrDensities& d, const KalibrOptions& options) 
   out << YAML::Comment("IMU noise model (Kalibr format), fitted by imutk from Allan deviation (IEEE Std 952 model);"
                        " largest value over each sensor's axes, not inflated");
   out << YAML::BeginMap;
-  auto field = [&](const char* key, const std::optional<double>& value, const char* units) {
-    if (value) {
-      out << YAML::Key << key << YAML::Value << YAML::Precision(6) << *value << YAML::Comment(units);
-    }
+  auto field = [&](const char* key, double value, const char* units) {
+    out << YAML::Key << key << YAML::Value << YAML::Precision(6) << value << YAML::Comment(units);
   };
   field("accelerometer_noise_density", d.accelerometer_noise_density, "[m/s^2/sqrt(Hz)]");
   field("accelerometer_random_walk", d.accelerometer_random_walk, "[m/s^3/sqrt(Hz)]");
   field("gyroscope_noise_density", d.gyroscope_noise_density, "[rad/s/sqrt(Hz)]");
   field("gyroscope_random_walk", d.gyroscope_random_walk, "[rad/s^2/sqrt(Hz)]");
   out << YAML::Key << "rostopic" << YAML::Value << options.rostopic;
-  out << YAML::Key << "update_rate" << YAML::Value << options.update_rate_hz << YAML::Comment("[Hz]");
+  out << YAML::Key << "update_rate" << YAML::Value << YAML::Precision(10) << nominal_rate(options.update_rate_hz)
+      << YAML::Comment("[Hz]");
   out << YAML::EndMap;
   std::string text = out.c_str();
   text += '\n';
@@ -63,9 +84,23 @@ std::string kalibr_yaml(const KalibrDensities& d, const KalibrOptions& options) 
   return text;
 }
 
+std::string vins_yaml(const KalibrDensities& d) {
+  std::string text = "%YAML:1.0\n# IMU noise (VINS-Mono / imu_utils keys), fitted by imutk from Allan deviation\n";
+  text += "acc_n: " + number(d.accelerometer_noise_density) + "   # [m/s^2/sqrt(Hz)]\n";
+  text += "acc_w: " + number(d.accelerometer_random_walk) + "   # [m/s^3/sqrt(Hz)]\n";
+  text += "gyr_n: " + number(d.gyroscope_noise_density) + "   # [rad/s/sqrt(Hz)]\n";
+  text += "gyr_w: " + number(d.gyroscope_random_walk) + "   # [rad/s^2/sqrt(Hz)]\n";
+  for (const std::string& note : d.notes) text += "# note: " + note + '\n';
+  return text;
+}
+
 void write_kalibr_yaml(const std::filesystem::path& path, const KalibrDensities& densities,
                        const KalibrOptions& options) {
   write_file_atomically(path, kalibr_yaml(densities, options));
+}
+
+void write_vins_yaml(const std::filesystem::path& path, const KalibrDensities& densities) {
+  write_file_atomically(path, vins_yaml(densities));
 }
 
 }  // namespace imutk::noise

@@ -39,11 +39,67 @@ std::filesystem::path write_log(const imutk::test::TempDir& dir) {
   return path;
 }
 
+// The same gyro beside an accelerometer column (white 0.002 g*sqrt(s)), units in the header.
+std::filesystem::path write_imu_log(const imutk::test::TempDir& dir) {
+  imutk::synth::LogSpec spec;
+  spec.rate_hz = 100.0;
+  spec.duration_s = 1200.0;
+  spec.seed = 4;
+  spec.with_time = false;
+  imutk::synth::ChannelSpec gx, ax;
+  gx.name = "gx";
+  gx.white = 0.01;
+  gx.flicker = 0.002;
+  ax.name = "ax";
+  ax.white = 0.002;
+  spec.channels = {gx, ax};
+  const auto log = imutk::synth::generate(spec);
+  std::string text = "gx [deg/s],ax [g]\n";
+  char line[64];
+  for (std::size_t i = 0; i < log.channels.front().samples.size(); ++i) {
+    std::snprintf(line, sizeof line, "%.9g,%.9g\n", log.channels[0].samples[i], log.channels[1].samples[i]);
+    text += line;
+  }
+  const auto path = dir / "imu.csv";
+  imutk::write_file_atomically(path, text);
+  return path;
+}
+
+TEST(AllanVarianceFit, KalibrAndVinsFilesAreCompleteOrRefused) {
+  imutk::test::TempDir dir;
+  const auto yaml_path = dir / "imu.yaml", vins_path = dir / "vins.yaml";
+  // A gyro alone cannot fill Kalibr's four keys: refused with exit 3, no file.
+  const auto gyro_only = run_command(command() + " " + write_log(dir).string() + " --rate 100 --units deg/s --fit -q" +
+                                     " --kalibr " + yaml_path.string());
+  EXPECT_EQ(gyro_only.exit_code, 3) << gyro_only.err;
+  EXPECT_NE(gyro_only.err.find("accelerometer"), std::string::npos) << gyro_only.err;
+  EXPECT_FALSE(std::filesystem::exists(yaml_path));
+  // Units neither gyro nor accelerometer: refused naming the channel and its units.
+  const auto volts = run_command(command() + " " + write_log(dir).string() + " --rate 100 --units V --fit -q" +
+                                 " --kalibr " + yaml_path.string());
+  EXPECT_EQ(volts.exit_code, 3) << volts.err;
+  EXPECT_NE(volts.err.find("gx: units 'V'"), std::string::npos) << volts.err;
+
+  const auto r = run_command(command() + " " + write_imu_log(dir).string() + " --rate 100 --fit -q --kalibr " +
+                             yaml_path.string() + " --vins " + vins_path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string yaml = imutk::read_file(yaml_path);
+  for (const char* key : {"gyroscope_noise_density: ", "gyroscope_random_walk: ", "accelerometer_noise_density: ",
+                          "accelerometer_random_walk: ", "update_rate: 100"}) {
+    const auto at = yaml.find(key);
+    ASSERT_NE(at, std::string::npos) << key << "\n" << yaml;
+    EXPECT_GT(std::stod(yaml.substr(at + std::string(key).size() - (key[0] == 'u' ? 3 : 0))), 0.0) << key;
+  }
+  EXPECT_NE(yaml.find("upper bound"), std::string::npos) << yaml;  // no K in 20 minutes of white + flicker
+  const std::string vins = imutk::read_file(vins_path);
+  for (const char* key : {"acc_n: ", "acc_w: ", "gyr_n: ", "gyr_w: "}) EXPECT_NE(vins.find(key), std::string::npos) << vins;
+}
+
 TEST(AllanVarianceFit, JsonPlotAndKalibr) {
   imutk::test::TempDir dir;
   const auto log = write_log(dir);
   const auto r = run_command(command() + " " + log.string() + " --rate 100 --units deg/s --fit --format json -q" +
-                             " --plot " + (dir / "fit.svg").string() + " --kalibr " + (dir / "imu.yaml").string());
+                             " --plot " + (dir / "fit.svg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto& noise = j.at("results").at(0).at("noise");
@@ -55,9 +111,14 @@ TEST(AllanVarianceFit, JsonPlotAndKalibr) {
   EXPECT_NEAR(noise.at("converted").at("N").at("deg/sqrt(h)").at("value").get<double>() / 0.6, 1.0, 0.03);
   const std::string svg = imutk::read_file(dir / "fit.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
-  const std::string yaml = imutk::read_file(dir / "imu.yaml");
-  EXPECT_NE(yaml.find("gyroscope_noise_density"), std::string::npos) << yaml;
-  EXPECT_NE(yaml.find("update_rate: 100"), std::string::npos) << yaml;
+  EXPECT_EQ(noise.at("fit").at("quality"), "good");
+  EXPECT_GT(noise.at("fit").at("p_value").get<double>(), 1e-3);
+  const auto& minimum = noise.at("allan_minimum");
+  EXPECT_LE(minimum.at("lo").get<double>(), minimum.at("value").get<double>());
+  EXPECT_GE(minimum.at("hi").get<double>(), minimum.at("value").get<double>());
+  EXPECT_EQ(minimum.at("units"), "deg/s");
+  EXPECT_GE(minimum.at("averages").get<double>(), 10.0);
+  EXPECT_TRUE(minimum.at("datasheet").contains("deg/h"));
 }
 
 TEST(AllanVarianceFit, TableRangeAndTerms) {

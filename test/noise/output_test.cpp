@@ -93,6 +93,15 @@ TEST(NoiseTable, ShowsTermsDroppedAndDatasheetUnits) {
   EXPECT_NE(table.find("dropped Q"), std::string::npos) << table;
 }
 
+ChannelNoise channel(const NoiseModel& model) {
+  ChannelNoise c;
+  c.channel = model.channel;
+  c.units = model.units;
+  c.kind = detect_kind(model.units);
+  c.fit.model = model;
+  return c;
+}
+
 TEST(NoiseKalibr, YamlHasDensitiesInKalibrUnits) {
   NoiseModel gyro_x, gyro_y, accel;
   gyro_x.channel = "gx";
@@ -105,16 +114,33 @@ TEST(NoiseKalibr, YamlHasDensitiesInKalibrUnits) {
   accel.channel = "ax";
   accel.units = "m/s^2";
   accel.N = test::value(0.002, "m/s^2");
-  const KalibrDensities d = kalibr_densities({gyro_x, gyro_y, accel});
-  const YAML::Node yaml = YAML::Load(kalibr_yaml(d, {"/imu0", 200.0}));
+  std::vector<ChannelNoise> channels{channel(gyro_x), channel(gyro_y), channel(accel)};
+  // The accelerometer has no K: without a bound the file cannot be complete, so it is refused.
+  EXPECT_THROW((void)kalibr_densities(channels), InputError);
+  channels[2].K_upper_bound = UpperBound{3e-4, 1000.0, 0.95, "m/s^2/sqrt(s)"};
+  const KalibrDensities d = kalibr_densities(channels);
+  const YAML::Node yaml = YAML::Load(kalibr_yaml(d, {"/imu0", 199.99999997}));
   const double deg = std::numbers::pi / 180.0;
   EXPECT_NEAR(yaml["gyroscope_noise_density"].as<double>(), 0.02 * deg, 1e-9);  // the larger axis
   EXPECT_NEAR(yaml["gyroscope_random_walk"].as<double>(), 1e-4 * deg, 1e-11);
   EXPECT_NEAR(yaml["accelerometer_noise_density"].as<double>(), 0.002, 1e-9);
-  EXPECT_FALSE(yaml["accelerometer_random_walk"]);  // the accelerometer has no K: left out, with a note
+  EXPECT_NEAR(yaml["accelerometer_random_walk"].as<double>(), 3e-4, 1e-12);  // its upper bound, with a note
+  EXPECT_NE(kalibr_yaml(d, {"/imu0", 200.0}).find("upper bound"), std::string::npos);
   EXPECT_EQ(yaml["rostopic"].as<std::string>(), "/imu0");
-  EXPECT_EQ(yaml["update_rate"].as<double>(), 200.0);
+  EXPECT_EQ(yaml["update_rate"].as<double>(), 200.0);  // nominal, not the measured 199.99999997
   EXPECT_THROW((void)kalibr_yaml(d, {"/imu0", 0.0}), UsageError);
+  const YAML::Node vins = YAML::Load(vins_yaml(d).substr(vins_yaml(d).find('\n') + 1));
+  EXPECT_NEAR(vins["gyr_n"].as<double>(), 0.02 * deg, 1e-9);
+  EXPECT_NEAR(vins["acc_w"].as<double>(), 3e-4, 1e-12);
+
+  // Channels neither gyro nor accelerometer, or a log without accelerometers: refused, never an incomplete file.
+  NoiseModel volts = accel;
+  volts.units = "V";
+  EXPECT_THROW((void)kalibr_densities({channel(gyro_x), channel(volts)}), InputError);
+  EXPECT_THROW((void)kalibr_densities({channel(gyro_x)}), InputError);
+  EXPECT_EQ(nominal_rate(99.999999997817), 100.0);
+  EXPECT_EQ(nominal_rate(94.7), 94.7);
+  EXPECT_NEAR(nominal_rate(123.456), 123.456, 1e-12);
 }
 
 TEST(NoiseFigure, PanelHasDataFitAsymptotesAndReadOffs) {

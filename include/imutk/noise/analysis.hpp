@@ -18,6 +18,7 @@
 //       "reason": "..."}], "warnings": ["..."]
 //     },
 //     "allan_minimum": {...} (see to_json(AllanMinimum)),
+//     "upper_bounds": {"K": {"value", "units", "level": 0.95, "tau"}}  (for N or K when the fit lacks it),
 //     "slope": {
 //       "Q" | "N" | "B" | "K" | "R": {"value", "sigma", "units"}  (present only where that slope appears),
 //       "readings": [{"term", "tau", "dev", "local_slope", "read_tau", "read_dev"}], "notes": ["..."]
@@ -38,6 +39,7 @@
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/slope.hpp"
 #include "imutk/noise/units.hpp"
+#include "imutk/noise/upper_bound.hpp"
 
 namespace imutk::noise {
 
@@ -53,6 +55,7 @@ struct ChannelNoise {
   FitResult fit;
   SlopeResult slope;
   std::optional<AllanMinimum> allan_minimum;  // the datasheet's "bias stability"
+  std::optional<UpperBound> N_upper_bound, K_upper_bound;  // when the fit has no N / no K (upper_bound.hpp)
   std::optional<double> tau_min, tau_max;  // the fit range used
 };
 
