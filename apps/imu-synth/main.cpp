@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", options.seed, "random seed (same seed, same log)")->capture_default_str();
   app.add_option("--channel", options.channels,
                  "NAME:key=value,... (repeatable); keys units, bias, white|N [u*sqrt(s)], flicker|B [u], "
-                 "rw|K [u/sqrt(s)], quant|Q [u*s], ramp|R [u/s], gm_sigma [u], gm_tau [s], lsb [u]")
+                 "rw|K [u/sqrt(s)], quant|Q [u*s], ramp|R [u/s], gm_sigma [u], gm_tau [s], gm2_sigma [u], gm2_tau [s] (a second Markov process), white_bw [Hz] (first-order low-pass on the white noise), lsb [u]")
       ->take_all();
   std::string presets;
   for (const auto& name : imutk::synth::preset_names()) presets += (presets.empty() ? "" : ", ") + name;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <numbers>
 #include <set>
 #include <thread>
 
@@ -18,7 +19,14 @@ namespace imutk::synth {
 namespace {
 
 // Stream identifiers of the terms within a channel.
-enum Term : std::uint64_t { white_term = 1, quantization_term, random_walk_term, gauss_markov_term, flicker_term };
+enum Term : std::uint64_t {
+  white_term = 1,
+  quantization_term,
+  random_walk_term,
+  gauss_markov_term,
+  flicker_term,
+  gauss_markov2_term
+};
 
 std::string number(double value) {
   char text[32];
@@ -36,6 +44,21 @@ void add_white(std::vector<double>& y, double white, double rate_hz, std::mt1993
   const double sigma = white * std::sqrt(rate_hz);
   const ZigguratNormal normal;
   for (double& value : y) value += sigma * normal(random);
+}
+
+// White noise of density `white` through a first-order low-pass of bandwidth f_c, sampled: AR(1) with
+// phi = exp(-2 pi f_c / rate) and stationary variance white^2 rate (1 - phi) / (1 + phi), started stationary.
+void add_filtered_white(std::vector<double>& y, double white, double bandwidth_hz, double rate_hz,
+                        std::mt19937_64 random) {
+  const double phi = std::exp(-2.0 * std::numbers::pi * bandwidth_hz / rate_hz);
+  const double sigma = white * std::sqrt(rate_hz * (1.0 - phi) / (1.0 + phi));
+  const double innovation = sigma * std::sqrt(1.0 - phi * phi);
+  const ZigguratNormal normal;
+  double state = sigma * normal(random);
+  for (double& value : y) {
+    value += state;
+    state = phi * state + innovation * normal(random);
+  }
 }
 
 void add_quantization(std::vector<double>& y, double quantization, double rate_hz, std::mt19937_64 random) {
@@ -106,7 +129,11 @@ void validate(const LogSpec& spec) {
     require_term(channel, "gauss_markov_sigma", channel.gauss_markov_sigma);
     require_term(channel, "gauss_markov_tau", channel.gauss_markov_tau);
     require_term(channel, "lsb", channel.lsb);
-    if (channel.gauss_markov_sigma > 0.0 && channel.gauss_markov_tau <= 0.0)
+    require_term(channel, "gauss_markov2_sigma", channel.gauss_markov2_sigma);
+    require_term(channel, "gauss_markov2_tau", channel.gauss_markov2_tau);
+    require_term(channel, "white_bandwidth_hz", channel.white_bandwidth_hz);
+    if ((channel.gauss_markov_sigma > 0.0 && channel.gauss_markov_tau <= 0.0) ||
+        (channel.gauss_markov2_sigma > 0.0 && channel.gauss_markov2_tau <= 0.0))
       throw UsageError("channel '" + channel.name + "': a Gauss-Markov term needs a correlation time > 0");
   }
 }
@@ -117,11 +144,16 @@ std::vector<double> generate_channel(const ChannelSpec& channel, double rate_hz,
   const auto stream = [&](Term term) { return detail::random_stream(seed, channel_index, term); };
   if (channel.ramp != 0.0)
     for (std::size_t i = 0; i < samples; ++i) y[i] += channel.ramp * (static_cast<double>(i) / rate_hz);
-  if (channel.white > 0.0) add_white(y, channel.white, rate_hz, stream(white_term));
+  if (channel.white > 0.0 && channel.white_bandwidth_hz > 0.0)
+    add_filtered_white(y, channel.white, channel.white_bandwidth_hz, rate_hz, stream(white_term));
+  else if (channel.white > 0.0)
+    add_white(y, channel.white, rate_hz, stream(white_term));
   if (channel.quantization > 0.0) add_quantization(y, channel.quantization, rate_hz, stream(quantization_term));
   if (channel.random_walk > 0.0) add_random_walk(y, channel.random_walk, rate_hz, stream(random_walk_term));
   if (channel.gauss_markov_sigma > 0.0)
     add_gauss_markov(y, channel.gauss_markov_sigma, channel.gauss_markov_tau, rate_hz, stream(gauss_markov_term));
+  if (channel.gauss_markov2_sigma > 0.0)
+    add_gauss_markov(y, channel.gauss_markov2_sigma, channel.gauss_markov2_tau, rate_hz, stream(gauss_markov2_term));
   if (channel.flicker > 0.0)
     add_flicker(y, rate_hz, channel.flicker, stream(flicker_term)(), default_flicker_band(rate_hz, samples));
   if (channel.lsb > 0.0)

@@ -35,6 +35,12 @@ struct ChannelSpec {
   double ramp = 0.0;           // R: rate ramp
   double gauss_markov_sigma = 0.0;  // first-order Markov bias: steady-state std [u]
   double gauss_markov_tau = 0.0;    // and its correlation time [s]
+  double gauss_markov2_sigma = 0.0;  // a second, independent Markov bias process
+  double gauss_markov2_tau = 0.0;
+  // When > 0, the white noise passes a first-order low-pass of this -3 dB bandwidth [Hz] before sampling (as a
+  // sensor's own filter does): an AR(1) sequence with phi = exp(-2 pi f_c / rate) whose long-tau density stays
+  // `white` (noise::filtered_white_variance gives its exact Allan variance).
+  double white_bandwidth_hz = 0.0;
   double lsb = 0.0;            // when > 0, each output sample is rounded to a multiple of lsb
 };
 
