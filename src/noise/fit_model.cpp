@@ -9,7 +9,14 @@ namespace {
 constexpr double vanished_fraction = 1e-8;  // at the lower bound: at most this fraction of the curve anywhere
 constexpr double dominant_multiple = 1e6;   // at the upper bound: at least this multiple of the curve somewhere
 constexpr double gauss_markov_peak = 0.3820;  // max over x of gauss_markov_shape(x), at x = 1.89
-constexpr double fastest_filter = 1.0 / 20.0, slowest_filter = 50.0;  // time constant / tau0
+constexpr double fastest_filter = 1.0 / 20.0, slowest_filter = 20.0;  // time constant / tau0
+
+// A Gauss-Markov process with a correlation time in the filter's range is low-passed white noise: it would take the
+// white noise N's share (N^2 = 2 sigma^2 T at long taus) and leave N wrong. So correlation times start where the
+// filter's end, and short correlations are the filter's (LP) to describe.
+double shortest_correlation(const std::vector<Point>& points, double tau0) {
+  return std::min(std::max(points.front().tau / 2.0, slowest_filter * tau0), points.back().tau);
+}
 
 double min_avar(const std::vector<Point>& points) {
   double v = std::numeric_limits<double>::infinity();
@@ -96,7 +103,8 @@ Grid make_grid(const std::vector<Point>& points, const Layout& layout) {
   if (layout.contains(Term::LP)) grid.filter = {fastest_filter, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
   if (layout.contains(Term::GM) || layout.contains(Term::GM2)) {
     grid.correlation.clear();
-    for (double t = points.front().tau; t <= points.back().tau * 1.0001; t *= std::sqrt(10.0)) grid.correlation.push_back(t);
+    for (double t = shortest_correlation(points, layout.tau0); t <= points.back().tau * 1.0001; t *= std::sqrt(10.0))
+      grid.correlation.push_back(t);
   }
   return grid;
 }
@@ -154,7 +162,7 @@ Bounds make_bounds(const std::vector<Point>& points, const Layout& layout) {
       const double weakest = std::min(gauss_markov_shape(first / (2.0 * last)), gauss_markov_shape(2.0 * last / first));
       bounds.lower.push_back(0.5 * std::log(vanished_fraction * min_avar(points) / gauss_markov_peak));
       bounds.upper.push_back(0.5 * std::log(dominant_multiple * max_avar(points) / weakest));
-      bounds.lower.push_back(std::log(first / 2.0));
+      bounds.lower.push_back(std::log(shortest_correlation(points, layout.tau0)));
       bounds.upper.push_back(std::log(last * 2.0));
     } else if (term == Term::LP) {
       bounds.lower.push_back(std::log(fastest_filter * layout.tau0));

@@ -48,7 +48,8 @@ T model_variance(const Layout& layout, const T* theta, double tau) {
 
 // Bounds of theta: at its lower bound a term contributes at most 1e-8 of the curve anywhere in the fit range (so it
 // has vanished), at its upper bound 1e6 times the curve somewhere; a correlation time stays within a factor of two
-// of the fitted taus, where it is identifiable; the filter's time constant lies in [tau0/20, 50 tau0].
+// of the fitted taus, where it is identifiable, and above 20 tau0 (shorter ones are the filter's); the filter's time
+// constant lies in [tau0/20, 20 tau0].
 struct Bounds {
   std::vector<double> lower, upper;
 };

@@ -61,5 +61,33 @@ TEST(NoiseModel, TermsParseAndPrint) {
   EXPECT_EQ(native_units(Term::K, "m/s^2"), "m/s^2/sqrt(s)");
 }
 
+// The closed form against the direct sum it replaces: AVAR(m) = s^2 [4 D(m) - D(2m)] / (2 m^2),
+// D(m) = m + 2 sum_{k<m} (m - k) phi^k, s^2 = n^2 (1 - phi) / (tau0 (1 + phi)).
+TEST(NoiseModel, FilteredWhiteVarianceMatchesTheDirectSumAndTendsToWhite) {
+  const double tau0 = 0.01, n = 0.02;
+  for (double time_constant : {0.0006, 0.004, 0.01, 0.05, 0.4}) {
+    const double phi = std::exp(-tau0 / time_constant);
+    const auto d = [&](long m) {
+      double sum = static_cast<double>(m);
+      for (long k = 1; k < m; ++k) sum += 2.0 * static_cast<double>(m - k) * std::pow(phi, static_cast<double>(k));
+      return sum;
+    };
+    const double s2 = n * n * (1.0 - phi) / (tau0 * (1.0 + phi));
+    for (long m : {1L, 2L, 3L, 8L, 100L, 1000L}) {
+      const double direct = s2 * (4.0 * d(m) - d(2 * m)) / (2.0 * double(m) * double(m));
+      EXPECT_NEAR(filtered_white_variance(n, time_constant, double(m) * tau0, tau0) / direct, 1.0, 1e-9)
+          << "T " << time_constant << ", m " << m;
+    }
+    // Far beyond the filter the curve is the white noise it was given.
+    EXPECT_NEAR(filtered_white_variance(n, time_constant, 1e5 * tau0, tau0) / (n * n / (1e5 * tau0)), 1.0, 1e-3);
+  }
+  NoiseModel model;
+  model.N = Estimate{n, 0.0, "deg/s*sqrt(s)"};
+  model.low_pass = LowPass{Estimate{5.0, 0.0, "Hz"}, tau0};
+  EXPECT_LT(allan_variance(model, tau0), n * n / tau0);  // the filter lowers the first tau
+  EXPECT_THROW((void)parse_terms("LP"), UsageError);     // a filter needs the white noise it shapes
+  EXPECT_EQ(to_string(parse_terms("gm2,lp,n")), "N,GM2,LP");
+}
+
 }  // namespace
 }  // namespace imutk::noise

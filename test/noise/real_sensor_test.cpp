@@ -1,0 +1,125 @@
+// The terms real sensors add (issue 10): the sensor's low-pass on N (LP) and two Gauss-Markov processes (GM, GM2).
+// Recovery on logs from the project's generator, and calibration of the reported sigmas on seeded model curves with
+// chi-squared scatter, as fit_test.cpp and synthetic_test.cpp do for the power-law terms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "curve_support.hpp"
+#include "imutk/allan/deviation.hpp"
+#include "imutk/allan/estimators.hpp"
+#include "imutk/allan/taus.hpp"
+#include "imutk/noise/fit.hpp"
+#include "imutk/synth/generator.hpp"
+
+namespace imutk::noise {
+namespace {
+
+using test::value;
+
+allan::AllanCurve generated_oadev(const synth::ChannelSpec& channel, double rate_hz, double duration_s,
+                                  std::uint64_t seed) {
+  synth::LogSpec spec;
+  spec.rate_hz = rate_hz;
+  spec.duration_s = duration_s;
+  spec.seed = seed;
+  spec.with_time = false;
+  spec.channels = {channel};
+  const io::ImuLog log = synth::generate(spec);
+  const auto& samples = log.channels.front().samples;
+  const long max_m = allan::max_averaging_factor(allan::Deviation::oadev, samples.size() + 1);
+  const std::vector<long> factors = allan::averaging_factors("octave", rate_hz, max_m, samples.size());
+  allan::AllanCurve curve = allan::compute(samples, rate_hz, allan::DataType::rate, allan::Deviation::oadev, factors);
+  curve.channel = channel.name;
+  curve.units = channel.units;
+  return curve;
+}
+
+TEST(RealSensorFit, LowPassBandwidthAndWhiteDensityAreRecoveredFromAGeneratedLog) {
+  synth::ChannelSpec gx;
+  gx.white = 0.01;
+  gx.white_bandwidth_hz = 5.0;  // a 100 Hz sensor with a 5 Hz digital low-pass
+  const FitResult r = fit(generated_oadev(gx, 100.0, 7200.0, 11), FitOptions::real_sensor());
+  ASSERT_TRUE(r.model.N && r.model.low_pass) << r.summary.reduced_chi2;
+  EXPECT_NEAR(r.model.N->value / 0.01, 1.0, 0.03);
+  EXPECT_NEAR(r.model.low_pass->bandwidth.value / 5.0, 1.0, 0.1);
+  EXPECT_LE(std::abs(r.model.low_pass->bandwidth.value - 5.0), 3.0 * r.model.low_pass->bandwidth.sigma);
+  EXPECT_TRUE(r.summary.good) << r.summary.reduced_chi2;
+  EXPECT_FALSE(r.summary.tau_min) << r.summary.tau_min_reason;  // the model bends; no need to cut points
+}
+
+// Unfiltered white noise: no Markov process, N right, and a low-pass, when the likelihood-ratio test lets one in on
+// the chance scatter of the first points (5 % of logs at 95 %), bends the first tau by under 2 %.
+TEST(RealSensorFit, UnfilteredWhiteNoiseGetsNoMarkovProcessAndNoVisibleFilter) {
+  synth::ChannelSpec gx;
+  gx.white = 0.01;
+  for (std::uint64_t seed : {12u, 14u, 15u}) {
+    const FitResult r = fit(generated_oadev(gx, 100.0, 7200.0, seed), FitOptions::real_sensor());
+    ASSERT_TRUE(r.model.N);
+    EXPECT_FALSE(r.model.gauss_markov || r.model.gauss_markov2) << seed;
+    EXPECT_NEAR(r.model.N->value / 0.01, 1.0, 0.03) << seed;
+    const double first = allan_variance(r.model, 0.01) / (r.model.N->value * r.model.N->value / 0.01);
+    EXPECT_GT(first, 0.98) << seed;
+  }
+}
+
+TEST(RealSensorFit, GaussMarkovProcessIsRecoveredFromAGeneratedLog) {
+  synth::ChannelSpec gx;
+  gx.white = 0.01;
+  gx.gauss_markov_sigma = 0.01;
+  gx.gauss_markov_tau = 20.0;
+  const FitResult r = fit(generated_oadev(gx, 100.0, 6.0 * 3600.0, 13), FitOptions::real_sensor());
+  ASSERT_TRUE(r.model.N && r.model.gauss_markov) << r.summary.reduced_chi2;
+  EXPECT_NEAR(r.model.N->value / 0.01, 1.0, 0.03);
+  const GaussMarkov& gm = *r.model.gauss_markov;
+  EXPECT_LE(std::abs(gm.sigma.value - 0.01), 3.0 * gm.sigma.sigma) << gm.sigma.value << " +- " << gm.sigma.sigma;
+  EXPECT_LE(std::abs(gm.correlation_time.value - 20.0), 3.0 * gm.correlation_time.sigma)
+      << gm.correlation_time.value << " +- " << gm.correlation_time.sigma;
+  EXPECT_TRUE(r.summary.good) << r.summary.reduced_chi2;
+}
+
+NoiseModel two_process_truth() {
+  NoiseModel truth;
+  truth.channel = "gx";
+  truth.units = "deg/s";
+  truth.N = value(0.01);
+  truth.gauss_markov = GaussMarkov{value(0.01), value(2.0, "s")};
+  truth.gauss_markov2 = GaussMarkov{value(0.002), value(500.0, "s")};
+  return truth;
+}
+
+TEST(RealSensorFit, TwoGaussMarkovProcessesAreSeparated) {
+  const FitResult r = fit(test::model_curve(two_process_truth(), 100.0, 12.0 * 3600.0), FitOptions::real_sensor());
+  ASSERT_TRUE(r.model.gauss_markov && r.model.gauss_markov2);
+  EXPECT_NEAR(r.model.gauss_markov->correlation_time.value / 2.0, 1.0, 0.1);
+  EXPECT_NEAR(r.model.gauss_markov2->correlation_time.value / 500.0, 1.0, 0.2);
+  EXPECT_NEAR(r.model.gauss_markov->sigma.value / 0.01, 1.0, 0.05);
+  EXPECT_NEAR(r.model.gauss_markov2->sigma.value / 0.002, 1.0, 0.1);
+}
+
+// Each new parameter inside its reported 2 sigma in at least 90 % of 100 seeded curves (95 % for exact sigmas).
+TEST(RealSensorFit, SigmasOfTheNewTermsAreCalibrated) {
+  NoiseModel truth = two_process_truth();
+  truth.gauss_markov2.reset();
+  truth.low_pass = LowPass{value(8.0, "Hz"), 0.01};
+  FitOptions options;
+  options.terms = parse_terms("N,LP,GM");
+  options.eliminate = false;
+  const int runs = 100;
+  int inside[3] = {};
+  for (int seed = 0; seed < runs; ++seed) {
+    std::mt19937_64 rng(5000 + seed);
+    const FitResult r = fit(test::model_curve(truth, 100.0, 3.0 * 3600.0, &rng), options);
+    ASSERT_TRUE(r.model.low_pass && r.model.gauss_markov);
+    const Estimate estimates[] = {r.model.low_pass->bandwidth, r.model.gauss_markov->sigma,
+                                  r.model.gauss_markov->correlation_time};
+    const double truths[] = {8.0, 0.01, 2.0};
+    for (int j = 0; j < 3; ++j) inside[j] += std::abs(estimates[j].value - truths[j]) <= 2.0 * estimates[j].sigma;
+  }
+  const char* names[] = {"LP bandwidth", "GM sigma", "GM correlation time"};
+  for (int j = 0; j < 3; ++j) EXPECT_GE(inside[j], 0.9 * runs) << names[j] << ": " << inside[j];
+}
+
+}  // namespace
+}  // namespace imutk::noise
