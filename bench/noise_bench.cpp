@@ -61,6 +61,26 @@ void BM_Fit(benchmark::State& state) {
 }
 BENCHMARK(BM_Fit)->Arg(1)->Arg(0)->ArgName("eliminate")->Unit(benchmark::kMillisecond);
 
+// The command's default (FitOptions::real_sensor: Q,N,B,K,R,GM,GM2,LP with elimination) on one channel's octave
+// curve of a 12-hour, 200 Hz log (23 points), as allan-variance --fit runs it once per channel.
+void BM_FitRealSensorOctave(benchmark::State& state) {
+  allan::AllanCurve full = hundred_point_curve();
+  allan::AllanCurve curve = full;
+  curve.points.clear();
+  for (const allan::AllanPoint& p : full.points)
+    if (curve.points.empty() || p.tau >= 2.0 * curve.points.back().tau * (1 - 1e-9)) curve.points.push_back(p);
+  const noise::FitOptions options = noise::FitOptions::real_sensor();
+  int solves = 0;
+  for (auto _ : state) {
+    const noise::FitResult r = noise::fit(curve, options);
+    solves = r.summary.solves;
+    benchmark::DoNotOptimize(r.model.N);
+  }
+  state.counters["points"] = static_cast<double>(curve.points.size());
+  state.counters["solves"] = solves;
+}
+BENCHMARK(BM_FitRealSensorOctave)->Unit(benchmark::kMillisecond);
+
 void BM_SlopeMethod(benchmark::State& state) {
   const allan::AllanCurve curve = hundred_point_curve();
   for (auto _ : state) benchmark::DoNotOptimize(noise::slope_method(curve).readings.size());

@@ -2,6 +2,7 @@
 # Whole-command benchmark: generates (imu-synth) a 12-hour, 200 Hz, 6-axis log and times
 #   allan-variance LOG --taus octave --format json -o OUT
 # with /usr/bin/time -v over a few runs (wall time, peak RSS), plus the command's own read/compute split.
+#   and again with --fit (the default noise fit; target: adds at most 0.5 s).
 # Targets on the project's 2-core machine: under 1.5 s and under 600 MB.
 # Usage: scripts/bench_allan.sh [LOG] [BUILD_DIR]    LOG: reused if it exists, else generated there
 #        (default: a temporary folder, removed afterwards). RUNS=5 to change the number of runs.
@@ -56,5 +57,13 @@ i = d["input"]
 points = sum(len(r["points"]) for r in d["results"])
 print(f"input: {i['samples']} samples x {len(d['results'])} channels at {i['rate_hz']:.6g} Hz; {points} OADEV points")
 PY
+# The default noise fit (issue 10 target: adds at most 0.5 s): the same command with --fit, compute time compared.
+fit_computes=()
+for run in $(seq 1 "$runs"); do
+  "$bin/allan-variance" "$log" --taus octave --format json --quiet --fit -o "$work/fit.json" 2>/dev/null || true
+  fit_computes+=("$(python3 -c 'import json,sys; print("%.3f" % json.load(open(sys.argv[1]))["input"]["compute_s"])' "$work/fit.json")")
+done
+plain_compute=$(python3 -c 'import json,sys; print("%.3f" % json.load(open(sys.argv[1]))["input"]["compute_s"])' "$work/out.json")
+echo "with --fit (default terms): compute ${fit_computes[*]} s vs ${plain_compute} s without (last plain run)"
 echo "machine: $(nproc) cores, load average now: $(cut -d' ' -f1-3 /proc/loadavg) (other work on the machine inflates wall times)"
 lscpu | head -n 12

@@ -61,7 +61,7 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--time-unit", options.time_unit, "unit of the time column: s, ms, us or ns");
   app.add_option("--rate", options.rate_hz, "sample rate [Hz] (default: from the time column)");
   app.add_option("--scale", options.scale, "F (every channel) or col=F,... (per channel); F may be a ratio, e.g. 1/131");
-  app.add_option("--units", options.units, "unit string of the channels after scaling (e.g. deg/s)");
+  app.add_option("--units", options.units, "units after scaling: one for all (deg/s) or col=unit,... (gx=deg/s,ax=g)");
   app.add_option("--data-type", options.data_type, "rate (frequency-type, e.g. gyro deg/s) or angle (phase-type)")
       ->capture_default_str();
   app.add_option("--deviation", options.deviations, "oadev[,adev,mdev,hdev,ohdev,tdev,totdev]")
@@ -152,7 +152,7 @@ Request make_request(const Options& options) {
     throw UsageError("--rate must be a positive number of Hz, got " + shortest(*options.rate_hz));
   request.read.rate_hz = options.rate_hz;
   parse_scale(options.scale, request.read);
-  request.read.units = options.units;
+  io::parse_units(options.units, request.read);
   request.read.accept_gaps = options.accept_gaps;
   request.read.keep_time = false;  // timing is analysed while reading; the column itself is not needed after
   request.data_type = allan::parse_data_type(options.data_type);

@@ -31,4 +31,7 @@ struct ColumnName {
 // "a, b, c" for error messages.
 [[nodiscard]] std::string join_names(const std::vector<std::string>& names);
 
+// Text without leading and trailing white space.
+std::string_view trim_text(std::string_view text);
+
 }  // namespace imutk::io::detail

@@ -84,7 +84,21 @@ double scale_for(const ReadOptions& options, const std::string& channel) {
   return options.scale.value_or(1.0);
 }
 
+// Per-channel units override the rest; each name must be a channel read.
+void apply_channel_units(std::vector<Channel>& channels, const ReadOptions& options) {
+  for (const auto& [name, units] : options.channel_units) {
+    const auto found = std::find_if(channels.begin(), channels.end(), [&](const Channel& c) { return c.name == name; });
+    if (found == channels.end()) {
+      std::string names;
+      for (const Channel& c : channels) names += (names.empty() ? "" : ", ") + c.name;
+      throw UsageError("--units: column '" + name + "' is not among the channels read (" + names + ")");
+    }
+    found->units = units;
+  }
+}
+
 ImuLog finish_log(DecodedLog decoded, const ReadOptions& options, const SampleLine& line_of_sample) {
+  apply_channel_units(decoded.channels, options);
   ImuLog log;
   log.source = decoded.source;
   const std::size_t n = decoded.channels.empty() ? 0 : decoded.channels.front().samples.size();

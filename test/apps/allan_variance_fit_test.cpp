@@ -91,6 +91,16 @@ TEST(AllanVarianceFit, KalibrAndVinsFilesAreCompleteOrRefused) {
     EXPECT_GT(std::stod(yaml.substr(at + std::string(key).size() - (key[0] == 'u' ? 3 : 0))), 0.0) << key;
   }
   EXPECT_NE(yaml.find("upper bound"), std::string::npos) << yaml;  // no K in 20 minutes of white + flicker
+  // Per-channel units (the --scale col=F syntax) override the header's; a name that is no channel is exit 2.
+  const auto per_channel = run_command(command() + " " + (dir / "imu.csv").string() +
+                                       " --rate 100 --units gx=rad/s,ax=m/s^2 --format json -q");
+  ASSERT_EQ(per_channel.exit_code, 0) << per_channel.err;
+  const auto units = nlohmann::json::parse(per_channel.out).at("results");
+  EXPECT_EQ(units.at(0).at("units"), "rad/s");
+  EXPECT_EQ(units.at(1).at("units"), "m/s^2");
+  const auto missing = run_command(command() + " " + (dir / "imu.csv").string() + " --rate 100 --units gx=deg/s,ay=g -q");
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  EXPECT_NE(missing.err.find("'ay'"), std::string::npos) << missing.err;
   const std::string vins = imutk::read_file(vins_path);
   for (const char* key : {"acc_n: ", "acc_w: ", "gyr_n: ", "gyr_w: "}) EXPECT_NE(vins.find(key), std::string::npos) << vins;
 }

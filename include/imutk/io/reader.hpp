@@ -31,6 +31,8 @@ struct ReadOptions {
   std::optional<double> scale;             // multiplies every channel (raw counts to units)
   std::map<std::string, double> channel_scale;  // per-channel scale, overrides `scale`
   std::string units;                       // unit string given to every channel (else from the header, else empty)
+  std::map<std::string, std::string> channel_units;  // per-channel unit strings, override `units` and the header;
+                                                     // a name that is not a channel read is a UsageError
   bool accept_gaps = false;                // gaps/backwards steps: false = InputError naming the line,
                                            // true = keep the longest continuous segment and report the rest
   std::size_t min_samples = 16;            // fewer valid samples is an InputError
@@ -48,5 +50,8 @@ ImuLog read_mat(const std::filesystem::path& path, const ReadOptions& options = 
 ImuLog parse_text(std::string_view text, const std::string& source, const ReadOptions& options = {});
 
 [[nodiscard]] TimeUnit parse_time_unit(const std::string& text);  // throws UsageError
+// "--units" text: one unit for every channel ("deg/s") or per channel ("gx=deg/s,gy=deg/s,ax=g", the syntax of
+// --scale col=F); fills options.units or options.channel_units. Throws UsageError for an empty name or unit.
+void parse_units(const std::string& text, ReadOptions& options);
 
 }  // namespace imutk::io
