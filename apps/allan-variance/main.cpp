@@ -327,8 +327,9 @@ int main(int argc, char** argv) {
     imutk::cli::require_output_folder(options.output);
     const auto progress = imutk::cli::progress_bar(options.quiet);
     const Analysis analysis = analyse(options, request, progress);
-    imutk::cli::write_output(options.output, format_output(options, analysis));
+    // The side files first: a refused Kalibr file (exit 3) leaves no output at all.
     imutk::cli::noise_fit::write_files(options.noise, analysis.curves, analysis.noise, analysis.log.rate_hz);
+    imutk::cli::write_output(options.output, format_output(options, analysis));
     imutk::cli::noise_fit::report_quality(options.noise, analysis.noise);
   });
 }
