@@ -48,7 +48,7 @@ struct Options {
   std::string precision = "float";
   // shared
   std::optional<double> rate_hz;
-  double accel_bandwidth_hz = 260.0;
+  std::optional<double> accel_bandwidth_hz;  // default: from the data (see run_noise)
   double tilt_deg = 45.0;
   std::optional<double> bias_correlation_time_s;
   std::string header, format = "table", output;
@@ -75,7 +75,7 @@ std::string fmt(double value, int precision = 6) {
 kalman::TuningOptions tuning_options(const Options& o) {
   kalman::TuningOptions t;
   t.rate_hz = *o.rate_hz;
-  t.accel_noise_bandwidth_hz = o.accel_bandwidth_hz;
+  if (o.accel_bandwidth_hz) t.accel_noise_bandwidth_hz = *o.accel_bandwidth_hz;
   t.tilt_deg = o.tilt_deg;
   t.bias_correlation_time_s = o.bias_correlation_time_s;
   t.q_bias_override = o.q_bias;
@@ -147,7 +147,20 @@ void run_noise(const Options& o) {
   }
   if (!measurement.angle_std_deg && !measurement.accel_first)
     throw imutk::UsageError("give --angle-std or --accel-channels for R_measure");
-  const auto tuning = kalman::tune(gyro, measurement, tuning_options(o));
+  Options with_bandwidth = o;
+  const kalman::NoiseFitContext context = kalman::parse_noise_fit_context(imutk::read_file(o.noise), o.noise);
+  for (const std::string& poor : context.poor_fits)
+    std::fprintf(stderr, "qr-tune: warning: %s: the noise fit of %s is poor; the tuning inherits it\n", o.noise.c_str(),
+                 poor.c_str());
+  if (measurement.accel_first && !o.accel_bandwidth_hz) {
+    with_bandwidth.accel_bandwidth_hz = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, context.log_rate_hz);
+    std::fprintf(stderr, "qr-tune: warning: no --accel-bandwidth: using %s\n",
+                 with_bandwidth.accel_bandwidth_hz
+                     ? (fmt(*with_bandwidth.accel_bandwidth_hz) + " Hz from the data (" +
+                        (measurement.accel_first->low_pass ? "min(rate/2, pi/2 x the fitted low-pass)" : "the log's rate/2") + ")").c_str()
+                     : "the MPU-6050 DLPF default 260 Hz (the fit file has no input.rate_hz)");
+  }
+  const auto tuning = kalman::tune(gyro, measurement, tuning_options(with_bandwidth));
   json document = kalman::to_json(tuning);
   std::ostringstream table;
   print_tuning(table, tuning);
@@ -155,7 +168,7 @@ void run_noise(const Options& o) {
     // Both given: the angle std sets R, the accelerometer propagation is reported beside it as a cross-check.
     kalman::AngleMeasurement accel_only = measurement;
     accel_only.angle_std_deg.reset();
-    const auto propagated = kalman::tune(gyro, accel_only, tuning_options(o));
+    const auto propagated = kalman::tune(gyro, accel_only, tuning_options(with_bandwidth));
     document["R_measure_from_accelerometers"] = propagated.constants.r_measure;
     table << "cross-check: R_measure from the accelerometer fits = " << fmt(propagated.constants.r_measure)
           << " deg^2\n";
@@ -379,8 +392,8 @@ int main(int argc, char** argv) {
   app.add_option("--plot", o.plot, "replay figure, .svg/.png/.pdf (default <log>-kalman.svg; 'none' to skip)");
   app.add_option("--rate", o.rate_hz, "filter loop rate [Hz]; for --replay it must match the log's time column");
   app.add_option("--accel-bandwidth", o.accel_bandwidth_hz,
-                 "one-sided noise bandwidth of the accelerometer samples [Hz] (MPU-6050 DLPF 260)")
-      ->capture_default_str();
+                 "one-sided noise bandwidth of the accelerometer samples [Hz] (default: from the fit's LP term, "
+                 "else the log's rate/2; the MPU-6050 DLPF's 260 Hz only when the fit has no rate)");
   app.add_option("--tilt", o.tilt_deg, "operating tilt for the atan2 propagation [deg]")->capture_default_str();
   app.add_option("--bias-correlation-time", o.bias_correlation_time_s,
                  "correlation time [s] of the Gauss-Markov equivalent of B (when the fit has no usable K)");

@@ -14,7 +14,13 @@ double accel_tilt_deg(double a_first, double a_second) { return std::atan2(a_fir
 std::vector<double> accel_tilt_deg(const std::vector<double>& first, const std::vector<double>& second) {
   if (first.size() != second.size()) throw UsageError("accelerometer axes differ in length");
   std::vector<double> tilt(first.size());
-  for (std::size_t i = 0; i < first.size(); ++i) tilt[i] = accel_tilt_deg(first[i], second[i]);
+  // Unwrapped: a tilt through 180 deg continues to 181 instead of jumping to -179, as the integrated gyro does.
+  double turns = 0.0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    const double wrapped = accel_tilt_deg(first[i], second[i]);
+    if (i > 0) turns += std::round((tilt[i - 1] - (wrapped + turns)) / 360.0) * 360.0;
+    tilt[i] = wrapped + turns;
+  }
   return tilt;
 }
 

@@ -2,7 +2,9 @@
 
 #include <boost/math/distributions/normal.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <iomanip>
 #include <sstream>
 
@@ -107,9 +109,42 @@ std::vector<noise::NoiseModel> parse_noise_fit(std::string_view text, const std:
       model.gauss_markov = term;
       break;
     }
+    if (const auto lp = fit.find("LP"); lp != fit.end() && lp->is_object()) {
+      const std::string lp_where = fit_where + ".LP";
+      noise::LowPass filter;
+      filter.bandwidth = estimate(member(*lp, "bandwidth", lp_where, source), lp_where + ".bandwidth", source);
+      filter.sample_interval = lp->value("sample_interval", 0.0);
+      model.low_pass = filter;
+    }
     models.push_back(std::move(model));
   }
   return models;
+}
+
+NoiseFitContext parse_noise_fit_context(std::string_view text, const std::string& source) {
+  const json document = parse(text, source);
+  NoiseFitContext context;
+  if (const auto input = document.find("input"); input != document.end() && input->is_object())
+    if (const auto rate = input->find("rate_hz"); rate != input->end() && rate->is_number() && rate->get<double>() > 0.0)
+      context.log_rate_hz = rate->get<double>();
+  if (const auto results = document.find("results"); results != document.end() && results->is_array())
+    for (const json& result : *results) {
+      const json* fit = result.contains("noise") && result["noise"].is_object() && result["noise"].contains("fit")
+                            ? &result["noise"]["fit"]
+                            : nullptr;
+      if (!fit || !fit->is_object() || fit->value("quality", std::string()) != "poor") continue;
+      std::ostringstream line;
+      line << result.value("channel", std::string("?")) << " (reduced chi^2 " << fit->value("reduced_chi2", 0.0) << ")";
+      context.poor_fits.push_back(line.str());
+    }
+  return context;
+}
+
+std::optional<double> accel_noise_bandwidth_from_data(const noise::NoiseModel& accel, std::optional<double> log_rate_hz) {
+  if (!log_rate_hz) return std::nullopt;
+  const double nyquist = *log_rate_hz / 2.0;
+  if (accel.low_pass) return std::min(nyquist, std::numbers::pi / 2.0 * accel.low_pass->bandwidth.value);
+  return nyquist;
 }
 
 const noise::NoiseModel& find_channel(const std::vector<noise::NoiseModel>& models, const std::string& channel,

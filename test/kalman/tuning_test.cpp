@@ -30,6 +30,19 @@ AngleMeasurement angle_std(double std_deg) {
   return m;
 }
 
+// A rotation through 180 deg of tilt: the atan2 series is unwrapped (no 360 deg jump), as the gyro integral is.
+TEST(Tilt, SeriesThroughHalfATurnIsUnwrapped) {
+  std::vector<double> first, second;
+  for (int k = 0; k <= 720; ++k) {
+    const double angle = (90.0 + 0.5 * k) * std::numbers::pi / 180.0;  // 90 .. 450 deg
+    first.push_back(std::sin(angle));
+    second.push_back(std::cos(angle));
+  }
+  const std::vector<double> tilt = accel_tilt_deg(first, second);
+  for (std::size_t k = 0; k < tilt.size(); ++k) EXPECT_NEAR(tilt[k], 90.0 + 0.5 * double(k), 1e-9) << k;
+  EXPECT_NEAR(accel_tilt_deg(0.0, -1.0), 180.0, 1e-12);  // one sample alone stays in (-180, 180]
+}
+
 TEST(Tuning, ConstantsFromNoiseTermsWithUnits) {
   const KalmanTuning t = tune(gyro_fit(0.005, 0.0001, 5e-4, 1e-4), angle_std(0.42));
   EXPECT_DOUBLE_EQ(t.constants.q_angle, 0.005 * 0.005);

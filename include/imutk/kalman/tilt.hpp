@@ -10,7 +10,8 @@ namespace imutk::kalman {
 
 [[nodiscard]] double accel_tilt_deg(double a_first, double a_second);
 
-// Per-sample tilt series for two axis series of equal length (any common unit).
+// Per-sample tilt series for two axis series of equal length (any common unit), unwrapped: consecutive samples never
+// differ by more than 180 deg, so a tilt through +-180 deg stays continuous (the gyro integral it is fused with is).
 [[nodiscard]] std::vector<double> accel_tilt_deg(const std::vector<double>& first, const std::vector<double>& second);
 
 [[nodiscard]] double tilt_variance_deg2(double std_first_g, double std_second_g, double tilt_deg);

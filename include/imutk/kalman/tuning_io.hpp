@@ -18,6 +18,19 @@ namespace imutk::kalman {
 // of malformed JSON, or the missing / mistyped key.
 std::vector<noise::NoiseModel> parse_noise_fit(std::string_view text, const std::string& source);
 
+// What else the noise fit says that a tuning needs: the log's sample rate (input.rate_hz) and the channels whose
+// fit is poor (results[].noise.fit.quality == "poor"), with their reduced chi^2. Missing keys give nullopt / none.
+struct NoiseFitContext {
+  std::optional<double> log_rate_hz;
+  std::vector<std::string> poor_fits;  // "gx (reduced chi^2 8.4)"
+};
+NoiseFitContext parse_noise_fit_context(std::string_view text, const std::string& source);
+
+// The accelerometer's one-sided noise bandwidth [Hz] from the data: pi/2 times the fitted low-pass bandwidth (the
+// equivalent noise bandwidth of a first-order filter) when the fit has LP, capped at the log's Nyquist rate/2;
+// else rate/2. nullopt without a log rate.
+std::optional<double> accel_noise_bandwidth_from_data(const noise::NoiseModel& accel, std::optional<double> log_rate_hz);
+
 // The channel of that name; throws InputError listing the channels present when it is missing.
 const noise::NoiseModel& find_channel(const std::vector<noise::NoiseModel>& models, const std::string& channel,
                                       const std::string& source);
