@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,7 +14,9 @@
 #include "imutk/allan/deviation.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/figure/figure.hpp"
+#include "imutk/core/atomic_file.hpp"
 #include "imutk/noise/analysis.hpp"
+#include "imutk/noise/datasheet.hpp"
 #include "imutk/noise/kalibr.hpp"
 #include "imutk/noise/plot.hpp"
 
@@ -27,6 +30,7 @@ struct Options {
   std::string plot;       // FILE.svg|png|pdf
   std::string kalibr;     // FILE.yaml
   std::string vins;       // FILE.yaml
+  std::string datasheet;  // FILE.json of typical figures (noise/datasheet.hpp)
   std::string rostopic = "/imu0";
 };
 
@@ -42,6 +46,8 @@ inline void add_options(CLI::App& app, Options& options) {
   app.add_option("--plot", options.plot, "with --fit: figure of the deviations, fits and terms (.svg, .png or .pdf)");
   app.add_option("--kalibr", options.kalibr, "with --fit: write a Kalibr-style imu.yaml of the noise densities");
   app.add_option("--vins", options.vins, "with --fit: write a VINS-Mono style yaml (acc_n, acc_w, gyr_n, gyr_w)");
+  app.add_option("--datasheet", options.datasheet,
+                 "with --fit: compare with a datasheet's typical ARW/VRW and bias stability (JSON, see README)");
   app.add_option("--rostopic", options.rostopic, "rostopic written to the --kalibr file")->capture_default_str();
 }
 
@@ -63,11 +69,16 @@ inline std::optional<noise::AnalysisOptions> make_request(const Options& options
                                                           const std::vector<allan::Deviation>& deviations) {
   if (!options.fit) {
     if (!options.plot.empty() || !options.kalibr.empty() || !options.vins.empty() || !options.fit_range.empty() ||
-        options.strict)
-      throw UsageError("--plot, --kalibr, --vins, --strict and --fit-range need --fit");
+        options.strict || !options.datasheet.empty())
+      throw UsageError("--plot, --kalibr, --vins, --datasheet, --strict and --fit-range need --fit");
     return std::nullopt;
   }
   noise::AnalysisOptions request;
+  if (!options.datasheet.empty()) {
+    if (!std::filesystem::is_regular_file(options.datasheet))
+      throw UsageError("--datasheet '" + options.datasheet + "': no such file");
+    request.datasheet = noise::parse_datasheet(read_file(options.datasheet), options.datasheet);
+  }
   request.fit = noise::FitOptions::real_sensor();
   request.fit.terms = noise::parse_terms(options.terms);
   if (!options.fit_range.empty()) {

@@ -51,6 +51,7 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const AnalysisOptions& opti
   noise.allan_minimum = allan_minimum(curve);
   if (!noise.fit.model.N) noise.N_upper_bound = term_upper_bound(curve, Term::N);
   if (!noise.fit.model.K) noise.K_upper_bound = term_upper_bound(curve, Term::K);
+  if (options.datasheet) noise.datasheet = compare(*options.datasheet, noise);
   noise.tau_min = noise.fit.summary.tau_min ? noise.fit.summary.tau_min : options.fit.tau_min;
   noise.tau_max = options.fit.tau_max;
   return noise;
@@ -157,6 +158,7 @@ nlohmann::json to_json(const ChannelNoise& noise) {
   bound(noise.N_upper_bound, "N");
   bound(noise.K_upper_bound, "K");
   if (!bounds.empty()) out["upper_bounds"] = bounds;
+  if (!noise.datasheet.empty()) out["datasheet"] = to_json(noise.datasheet);
   if (noise.kind != ChannelKind::unknown) {
     const std::string prefix = is_gyro(noise.kind) ? "gyroscope" : "accelerometer";
     json kalibr = json::object();
@@ -209,7 +211,7 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
     }
     if (f.low_pass)
       out << "  LP   sensor low-pass on N: bandwidth " << with_sigma(f.low_pass->bandwidth) << " Hz (first order)\n";
-    out << allan_minimum_line(noise);
+    out << allan_minimum_line(noise) << format_datasheet(noise.datasheet);
     for (const DroppedTerm& d : s.dropped) out << "  dropped " << to_string(d.term) << ": " << d.reason << "\n";
     for (const std::string& w : s.warnings) out << "  warning: " << w << "\n";
   }

@@ -105,6 +105,29 @@ TEST(AllanVarianceFit, KalibrAndVinsFilesAreCompleteOrRefused) {
   for (const char* key : {"acc_n: ", "acc_w: ", "gyr_n: ", "gyr_w: "}) EXPECT_NE(vins.find(key), std::string::npos) << vins;
 }
 
+TEST(AllanVarianceFit, DatasheetComparisonAndItsBadFiles) {
+  imutk::test::TempDir dir;
+  const auto log = write_log(dir).string() + " --rate 100 --units deg/s --fit -q --format json --datasheet ";
+  // N = 0.01 deg/s*sqrt(s) is 0.6 deg/sqrt(h): a datasheet of 1.0 is met, one of 0.3 is not.
+  imutk::write_file_atomically(dir / "met.json", R"({"gyro": {"arw_deg_per_sqrt_h": 1.0}})");
+  imutk::write_file_atomically(dir / "not.json", R"({"gyro": {"arw_deg_per_sqrt_h": 0.3}})");
+  for (const auto& [file, met] : {std::pair{"met.json", true}, std::pair{"not.json", false}}) {
+    const auto r = run_command(command() + " " + log + (dir / file).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto rows = nlohmann::json::parse(r.out).at("results").at(0).at("noise").at("datasheet");
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows.at(0).at("quantity"), "ARW");
+    EXPECT_NEAR(rows.at(0).at("measured").get<double>() / 0.6, 1.0, 0.03);
+    EXPECT_EQ(rows.at(0).at("met").get<bool>(), met) << file;
+  }
+  const auto missing = run_command(command() + " " + log + (dir / "absent.json").string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  imutk::write_file_atomically(dir / "bad.json", R"({"gyro": {"arw_deg_per_sqrt_h": "low"}})");
+  const auto bad = run_command(command() + " " + log + (dir / "bad.json").string());
+  EXPECT_EQ(bad.exit_code, 3) << bad.err;
+  EXPECT_NE(bad.err.find("gyro.arw_deg_per_sqrt_h"), std::string::npos) << bad.err;
+}
+
 TEST(AllanVarianceFit, JsonPlotAndKalibr) {
   imutk::test::TempDir dir;
   const auto log = write_log(dir);

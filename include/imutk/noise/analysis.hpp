@@ -18,6 +18,7 @@
 //       "reason": "..."}], "warnings": ["..."]
 //     },
 //     "allan_minimum": {...} (see to_json(AllanMinimum)),
+//     "datasheet": [{"quantity", "units", "datasheet", "measured", "lo", "hi", "met"}]  (with --datasheet),
 //     "upper_bounds": {"K": {"value", "units", "level": 0.95, "tau"}}  (for N or K when the fit lacks it),
 //     "slope": {
 //       "Q" | "N" | "B" | "K" | "R": {"value", "sigma", "units"}  (present only where that slope appears),
@@ -36,6 +37,7 @@
 
 #include "imutk/allan/deviation.hpp"
 #include "imutk/noise/allan_minimum.hpp"
+#include "imutk/noise/datasheet.hpp"
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/slope.hpp"
 #include "imutk/noise/units.hpp"
@@ -46,6 +48,7 @@ namespace imutk::noise {
 struct AnalysisOptions {
   FitOptions fit;
   SlopeOptions slope;
+  std::optional<DatasheetSpec> datasheet;  // compare each channel with it
 };
 
 struct ChannelNoise {
@@ -56,6 +59,7 @@ struct ChannelNoise {
   SlopeResult slope;
   std::optional<AllanMinimum> allan_minimum;  // the datasheet's "bias stability"
   std::optional<UpperBound> N_upper_bound, K_upper_bound;  // when the fit has no N / no K (upper_bound.hpp)
+  std::vector<DatasheetRow> datasheet;  // with AnalysisOptions::datasheet
   std::optional<double> tau_min, tau_max;  // the fit range used
 };
 
