@@ -36,7 +36,8 @@ struct Options {
 
 inline void add_options(CLI::App& app, Options& options) {
   app.add_flag("--fit", options.fit,
-               "fit the IEEE 952 noise model (Q, N, B, K, R) to each adev/oadev result and read the slope method");
+               "fit the noise model (IEEE 952 Q, N, B, K, R plus the sensor low-pass LP and Gauss-Markov GM, GM2) to each "
+               "adev/oadev result, dropping unsupported terms, and read the slope method");
   app.add_option("--fit-range", options.fit_range, "fit only taus in tmin:tmax seconds (either may be empty)");
   app.add_option("--terms", options.terms,
                  "terms to try: any of Q,N,B,K,R,GM,GM2,LP (GM, GM2: first-order Gauss-Markov processes; LP: the "
