@@ -13,3 +13,22 @@ add_dependencies(allan_variance_fit_test allan-variance)
 add_dependencies(balance_sim_test placement-compare)
 imutk_add_test(real_logs_fit_test SOURCES real_logs_fit_test.cpp DEPENDS imutk::core nlohmann_json::nlohmann_json)
 add_dependencies(real_logs_fit_test allan-variance)
+
+# Hostile files and option values against every command (issue 13): time, exit code, standard error, no output on
+# failure, no user text in generated headers. Several times slower under the sanitizers, hence a longer limit there.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME hostile.commands
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/test/hostile/hostile_commands.py ${PROJECT_BINARY_DIR}/bin)
+set(hostile_timeout 10)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(hostile_timeout 120)
+endif()
+set_tests_properties(hostile.commands PROPERTIES LABELS hostile TIMEOUT 1800
+                     ENVIRONMENT "IMUTK_HOSTILE_TIMEOUT=${hostile_timeout}")
+
+add_executable(recorded_inputs_test recorded_inputs_test.cpp)
+target_link_libraries(recorded_inputs_test PRIVATE imutk::core nlohmann_json::nlohmann_json imutk_test_support
+                                                   GTest::gtest_main imutk_warnings)
+gtest_discover_tests(recorded_inputs_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "IMUTK_BUILD_DIR=${PROJECT_BINARY_DIR}" FIXTURES_REQUIRED recorded_logs)
+add_dependencies(recorded_inputs_test allan-variance qr-tune placement-compare)
