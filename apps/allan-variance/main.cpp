@@ -65,7 +65,7 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--time-unit", options.time_unit, "unit of the time column: s, ms, us or ns");
   app.add_option("--rate", options.rate_hz, "sample rate [Hz] (default: from the time column)");
   app.add_option("--scale", options.scale, "F (every channel) or col=F,... (per channel); F may be a ratio, e.g. 1/131");
-  app.add_option("--units", options.units, "unit string of the channels after scaling (e.g. deg/s)");
+  app.add_option("--units", options.units, "units after scaling: one for all (deg/s) or col=unit,... (gx=deg/s,ax=g)");
   app.add_option("--data-type", options.data_type, "rate (frequency-type, e.g. gyro deg/s) or angle (phase-type)")
       ->capture_default_str();
   app.add_option("--deviation", options.deviations, "oadev[,adev,mdev,hdev,ohdev,tdev,totdev]")
@@ -157,7 +157,7 @@ Request make_request(const Options& options) {
     throw UsageError("--rate must be a positive number of Hz, got " + shortest(*options.rate_hz));
   request.read.rate_hz = options.rate_hz;
   parse_scale(options.scale, request.read);
-  request.read.units = options.units;
+  io::parse_units(options.units, request.read);
   request.read.accept_gaps = options.accept_gaps;
   imutk::cli::apply_recording_options(options.recording, request.read);
   request.read.keep_time = false;  // timing is analysed while reading; the column itself is not needed after
@@ -357,7 +357,9 @@ int main(int argc, char** argv) {
     imutk::cli::require_output_folder(options.output);
     const auto progress = imutk::cli::progress_bar(options.quiet);
     const Analysis analysis = analyse(options, request, progress);
-    imutk::cli::write_output(options.output, format_output(options, analysis));
+    // The side files first: a refused Kalibr file (exit 3) leaves no output at all.
     imutk::cli::noise_fit::write_files(options.noise, analysis.curves, analysis.noise, analysis.log.rate_hz);
+    imutk::cli::write_output(options.output, format_output(options, analysis));
+    imutk::cli::noise_fit::report_quality(options.noise, analysis.noise);
   });
 }

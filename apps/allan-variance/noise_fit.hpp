@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,7 +14,9 @@
 #include "imutk/allan/deviation.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/figure/figure.hpp"
+#include "imutk/core/atomic_file.hpp"
 #include "imutk/noise/analysis.hpp"
+#include "imutk/noise/datasheet.hpp"
 #include "imutk/noise/kalibr.hpp"
 #include "imutk/noise/plot.hpp"
 
@@ -21,20 +25,30 @@ namespace imutk::cli::noise_fit {
 struct Options {
   bool fit = false;
   std::string fit_range;  // "tmin:tmax", either side may be empty
-  std::string terms = "Q,N,B,K,R";
+  std::string terms = "Q,N,B,K,R,GM,GM2,LP";
+  bool strict = false;    // a poor fit exits 1
   std::string plot;       // FILE.svg|png|pdf
   std::string kalibr;     // FILE.yaml
+  std::string vins;       // FILE.yaml
+  std::string datasheet;  // FILE.json of typical figures (noise/datasheet.hpp)
   std::string rostopic = "/imu0";
 };
 
 inline void add_options(CLI::App& app, Options& options) {
   app.add_flag("--fit", options.fit,
-               "fit the IEEE 952 noise model (Q, N, B, K, R) to each adev/oadev result and read the slope method");
+               "fit the noise model (IEEE 952 Q, N, B, K, R plus the sensor low-pass LP and Gauss-Markov GM, GM2) to each "
+               "adev/oadev result, dropping unsupported terms, and read the slope method");
   app.add_option("--fit-range", options.fit_range, "fit only taus in tmin:tmax seconds (either may be empty)");
-  app.add_option("--terms", options.terms, "terms to try: any of Q,N,B,K,R,GM (GM: first-order Gauss-Markov)")
+  app.add_option("--terms", options.terms,
+                 "terms to try: any of Q,N,B,K,R,GM,GM2,LP (GM, GM2: first-order Gauss-Markov processes; LP: the "
+                 "sensor's first-order low-pass on N)")
       ->capture_default_str();
+  app.add_flag("--strict", options.strict, "with --fit: exit 1 when a fit is poor (it is always warned about)");
   app.add_option("--plot", options.plot, "with --fit: figure of the deviations, fits and terms (.svg, .png or .pdf)");
   app.add_option("--kalibr", options.kalibr, "with --fit: write a Kalibr-style imu.yaml of the noise densities");
+  app.add_option("--vins", options.vins, "with --fit: write a VINS-Mono style yaml (acc_n, acc_w, gyr_n, gyr_w)");
+  app.add_option("--datasheet", options.datasheet,
+                 "with --fit: compare with a datasheet's typical ARW/VRW and bias stability (JSON, see README)");
   app.add_option("--rostopic", options.rostopic, "rostopic written to the --kalibr file")->capture_default_str();
 }
 
@@ -55,17 +69,25 @@ inline double parse_seconds(const std::string& text) {
 inline std::optional<noise::AnalysisOptions> make_request(const Options& options,
                                                           const std::vector<allan::Deviation>& deviations) {
   if (!options.fit) {
-    if (!options.plot.empty() || !options.kalibr.empty() || !options.fit_range.empty())
-      throw UsageError("--plot, --kalibr and --fit-range need --fit");
+    if (!options.plot.empty() || !options.kalibr.empty() || !options.vins.empty() || !options.fit_range.empty() ||
+        options.strict || !options.datasheet.empty())
+      throw UsageError("--plot, --kalibr, --vins, --datasheet, --strict and --fit-range need --fit");
     return std::nullopt;
   }
   noise::AnalysisOptions request;
+  if (!options.datasheet.empty()) {
+    if (!std::filesystem::is_regular_file(options.datasheet))
+      throw UsageError("--datasheet '" + options.datasheet + "': no such file");
+    request.datasheet = noise::parse_datasheet(read_file(options.datasheet), options.datasheet);
+  }
+  request.fit = noise::FitOptions::real_sensor();
   request.fit.terms = noise::parse_terms(options.terms);
   if (!options.fit_range.empty()) {
     const auto colon = options.fit_range.find(':');
     if (colon == std::string::npos) throw UsageError("--fit-range '" + options.fit_range + "': expected tmin:tmax");
     const std::string low = options.fit_range.substr(0, colon), high = options.fit_range.substr(colon + 1);
     if (!low.empty()) request.fit.tau_min = parse_seconds(low);
+    request.fit.raise_tau_min_when_poor = low.empty();  // a bound the user gives is kept
     if (!high.empty()) request.fit.tau_max = parse_seconds(high);
     if (request.fit.tau_min && request.fit.tau_max && *request.fit.tau_min >= *request.fit.tau_max)
       throw UsageError("--fit-range '" + options.fit_range + "': tmin must be below tmax");
@@ -103,21 +125,34 @@ inline std::string table(const std::vector<std::optional<noise::ChannelNoise>>& 
   return present.empty() ? std::string() : "\n" + noise::format_table(present);
 }
 
+// Every poor fit is said on standard error whatever -o and --quiet; with --strict it then fails the run (exit 1),
+// after the outputs are written.
+inline void report_quality(const Options& options, const std::vector<std::optional<noise::ChannelNoise>>& analyses) {
+  std::string poor;
+  for (const auto& a : analyses)
+    if (a && !a->fit.summary.good) {
+      std::fprintf(stderr, "allan-variance: warning: %s: poor noise fit: reduced chi^2 %.4g (p = %.3g)\n",
+                   a->channel.c_str(), a->fit.summary.reduced_chi2, a->fit.summary.p_value);
+      poor += (poor.empty() ? "" : ", ") + a->channel;
+    }
+  if (options.strict && !poor.empty()) throw ComputationError("poor noise fit on " + poor + " (--strict)");
+}
+
 // Writes the figure and the Kalibr file when asked.
 inline void write_files(const Options& options, const std::vector<allan::AllanCurve>& curves,
                         const std::vector<std::optional<noise::ChannelNoise>>& analyses, double rate_hz) {
   std::vector<allan::AllanCurve> fitted_curves;
   std::vector<noise::ChannelNoise> fitted;
-  std::vector<noise::NoiseModel> models;
   for (std::size_t i = 0; i < curves.size() && i < analyses.size(); ++i)
     if (analyses[i]) {
       fitted_curves.push_back(curves[i]);
       fitted.push_back(*analyses[i]);
-      models.push_back(analyses[i]->fit.model);
     }
   if (!options.plot.empty()) figure::save(noise::noise_figure(fitted_curves, fitted), options.plot);
-  if (!options.kalibr.empty())
-    noise::write_kalibr_yaml(options.kalibr, noise::kalibr_densities(models), {options.rostopic, rate_hz});
+  if (options.kalibr.empty() && options.vins.empty()) return;
+  const noise::KalibrDensities densities = noise::kalibr_densities(fitted);
+  if (!options.kalibr.empty()) noise::write_kalibr_yaml(options.kalibr, densities, {options.rostopic, rate_hz});
+  if (!options.vins.empty()) noise::write_vins_yaml(options.vins, densities);
 }
 
 }  // namespace imutk::cli::noise_fit
