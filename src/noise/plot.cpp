@@ -77,7 +77,9 @@ const std::optional<Estimate>* only_estimate_slot(const NoiseModel& model, Term 
     case Term::B: return &model.B;
     case Term::K: return &model.K;
     case Term::R: return &model.R;
-    case Term::GM: break;
+    case Term::GM:
+    case Term::GM2:
+    case Term::LP: break;
   }
   return nullptr;
 }
