@@ -84,8 +84,6 @@ const std::optional<Estimate>* only_estimate_slot(const NoiseModel& model, Term 
   return nullptr;
 }
 
-const std::optional<Estimate>& only_estimate(const NoiseModel& model, Term term) { return *only_estimate_slot(model, term); }
-
 bool has(const NoiseModel& model, Term term) {
   switch (term) {
     case Term::Q: return model.Q.has_value();
@@ -165,16 +163,18 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
     const std::string fit_label = prefix + "fit (" + number(first) + " to " + number(std::max(first, last)) + " s)";
     // The fitted values, written beside the plot.
     for (Term term : all_terms) {
-      if (term == Term::GM || !has(noise.fit.model, term)) continue;
-      const Estimate& e = *only_estimate(noise.fit.model, term);
+      const std::optional<Estimate>* slot = only_estimate_slot(noise.fit.model, term);
+      if (slot == nullptr || !slot->has_value()) continue;  // GM, GM2 and LP are written below or with N
+      const Estimate& e = **slot;
       panel.notes.push_back(prefix + std::string(to_string(term)) + " = " + number(e.value) +
                             (e.sigma > 0.0 ? " \u00b1 " + two_digits(e.sigma) : std::string()) + " " +
                             (curve.units.empty() ? "(units not given)" : native_units(term, curve.units)));
     }
-    if (noise.fit.model.gauss_markov)
-      panel.notes.push_back(prefix + "GM sigma = " + number(noise.fit.model.gauss_markov->sigma.value) + " " +
-                            curve.units + ", tau_c = " + number(noise.fit.model.gauss_markov->correlation_time.value) +
-                            " s");
+    for (const auto& [name, process] : {std::pair{"GM", &noise.fit.model.gauss_markov},
+                                        std::pair{"GM2", &noise.fit.model.gauss_markov2}})
+      if (*process)
+        panel.notes.push_back(prefix + name + " sigma = " + number((*process)->sigma.value) + " " + curve.units +
+                              ", tau_c = " + number((*process)->correlation_time.value) + " s");
     panel.series.push_back(model_series(noise.fit.model, taus, fit_label, figure::Style::line, base));
     if (options.one_panel_per_channel && options.asymptotes) {
       int color = 1;
