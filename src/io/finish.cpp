@@ -97,14 +97,15 @@ double scale_for(const ReadOptions& options, const std::string& channel) {
 
 // Per-channel units override the rest; each name must be a channel read.
 void apply_channel_units(std::vector<Channel>& channels, const ReadOptions& options) {
-  for (const auto& [name, units] : options.channel_units) {
+  for (const auto& entry : options.channel_units) {
+    const std::string& name = entry.first;  // a named variable, not a binding: clang 14 cannot capture bindings
     const auto found = std::find_if(channels.begin(), channels.end(), [&](const Channel& c) { return c.name == name; });
     if (found == channels.end()) {
       std::string names;
       for (const Channel& c : channels) names += (names.empty() ? "" : ", ") + c.name;
       throw UsageError("--units: column '" + name + "' is not among the channels read (" + names + ")");
     }
-    found->units = units;
+    found->units = entry.second;
   }
 }
 
