@@ -151,7 +151,8 @@ struct Weakest {
   double rise = 0.0, threshold = 0.0;
 };
 
-Weakest weakest_term(Context& context, const Solution& current) {
+// None when no term can be dropped (N with its LP, whose removal would leave nothing).
+std::optional<Weakest> weakest_term(Context& context, const Solution& current) {
   std::optional<Weakest> best;
   for (Term term : current.layout.terms) {
     if (term == Term::LP && current.layout.terms.size() == 2) continue;  // N alone stays N
@@ -162,7 +163,7 @@ Weakest weakest_term(Context& context, const Solution& current) {
     candidate.threshold = keep_threshold(context, current.layout.parameters() - candidate.solution.layout.parameters());
     if (!best || candidate.rise - candidate.threshold < best->rise - best->threshold) best = std::move(candidate);
   }
-  return std::move(*best);
+  return best;
 }
 
 // The one drop-a-term loop: vanished terms always go; with `eliminate`, so does the weakest term while the data do
@@ -177,8 +178,9 @@ Solution select_terms(Context& context, Solution current, std::vector<DroppedTer
       continue;
     }
     if (!context.options->eliminate || current.layout.terms.size() < 2) break;
-    Weakest weakest = weakest_term(context, current);
-    if (!(weakest.rise < weakest.threshold)) break;
+    std::optional<Weakest> candidate = weakest_term(context, current);
+    if (!candidate || !(candidate->rise < candidate->threshold)) break;
+    Weakest& weakest = *candidate;
     dropped.push_back({weakest.term, DropReason::not_supported,
                        "not supported by the data: removing it raises chi^2 by " + format(weakest.rise) + " < " +
                            format(weakest.threshold) + " (likelihood-ratio/BIC threshold)"});
