@@ -176,13 +176,15 @@ BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& cont
   RunOptions limits;
   limits.duration = o.duration;
   for (const PlacementScenario& placement : placements) check_run_limits(controller, placement.sensors, limits);
+  if (!std::isfinite(o.max_total_steps) || !(o.max_total_steps > 0.0))
+    throw UsageError("the limit of steps over all runs (balance-sim --max-steps) must be a positive finite number");
   double total_steps = 0.0;
   for (const PlacementScenario& placement : placements)
     total_steps += static_cast<double>(o.runs) * (limits.duration + limits.hold_time) *
                    std::max(controller.rate_hz, placement.sensors.rate_hz);
   if (!(total_steps <= o.max_total_steps))
-    throw UsageError("the prediction would simulate " + std::to_string(static_cast<long long>(total_steps)) +
-                     " steps, more than the limit of " + std::to_string(static_cast<long long>(o.max_total_steps)) +
+    throw UsageError("the prediction would simulate " + std::to_string(std::llround(std::min(total_steps, 9e18))) +
+                     " steps, more than the limit of " + std::to_string(std::llround(std::min(o.max_total_steps, 9e18))) +
                      "; use fewer runs or a shorter duration, or raise the limit (balance-sim --max-steps)");
   const auto start = std::chrono::steady_clock::now();
   BalancePrediction out;
