@@ -4,7 +4,8 @@
 # dictionary; prints per target the executions, coverage (cov: edges, ft: features) and corpus size.
 # Usage: scripts/fuzz.sh BUILD_DIR [SECONDS_PER_TARGET] [TARGET...]   (default 30 s, every target built)
 # The seed is fixed (FUZZ_SEED, default 1) so that CI's run retraces the session's verified run instead of a new
-# random walk each time; set FUZZ_SEED=0 for libFuzzer's own time-based seed when fuzzing for longer.
+# random walk each time; set FUZZ_SEED=0 for libFuzzer's own time-based seed when fuzzing for longer. FUZZ_RUNS caps
+# the executions (default: none), which with a fixed seed makes a run repeatable whatever the machine's speed.
 # A crash, sanitizer report, leak, timeout (> 10 s for one input) or out-of-memory (> 2 GB) writes the input to
 # BUILD_DIR/fuzz/artifacts/ and fails the script; add it to test/fuzz/regressions/<target>/ once fixed.
 set -euo pipefail
@@ -35,7 +36,7 @@ for target in "${targets[@]}"; do
   [[ -f $build/bin/fuzz/$target.dict ]] && dict=(-dict="$build/bin/fuzz/$target.dict")
   start=$(date +%s)
   status=0
-  "$fuzzer" "${dict[@]}" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  "$fuzzer" "${dict[@]}" -seed="${FUZZ_SEED:-1}" -runs="${FUZZ_RUNS:--1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/$target-" \
     "$corpus" "$work/seeds/$target" "test/fuzz/regressions/$target" >"$work/$target.log" 2>&1 || status=$?
   elapsed=$(($(date +%s) - start))

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -232,6 +233,9 @@ class UlogReader {
     const auto u64 = [&](std::size_t at) {
       std::uint64_t value;
       std::memcpy(&value, data.data() + at, sizeof value);
+      if (value > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max() / 1000))
+        message.fail(subscription.topic + " timestamp of " + std::to_string(value) +
+                     " us is beyond what nanoseconds in 64 bits hold");
       return static_cast<std::int64_t>(value) * 1000;  // microseconds to ns
     };
     std::array<double, 6> values{};
