@@ -131,46 +131,10 @@ class MatReader {
   void open() {
     if (!std::ifstream(path_, std::ios::binary)) throw IoError("cannot open " + source_ + ": " + std::strerror(errno));
     if (std::filesystem::is_directory(path_)) throw IoError("cannot read " + source_ + ": it is a folder");
-    detail::check_mat_header(path_, source_);
+    detail::check_mat_header(path_, source_);  // also every v5 element: matio reads one cut short silently
     matio_message.clear();
     mat_.reset(Mat_Open(source_.c_str(), MAT_ACC_RDONLY));
     if (!mat_) fail("not a MATLAB .mat file (or its header is damaged)" + matio_detail());
-    if (Mat_GetVersion(mat_.get()) == MAT_FT_MAT5) check_v5_elements();
-  }
-
-  // matio reads an uncompressed v5 variable cut short without complaint, so check that every top-level data
-  // element (MAT-File Format, "Data Element Format": 8-byte tag, then the data padded to 8 bytes) fits the file.
-  void check_v5_elements() const {
-    std::ifstream in(path_, std::ios::binary);
-    const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path_));
-    char endian[2] = {};
-    in.seekg(126);
-    in.read(endian, 2);
-    const bool swap = !(endian[0] == 'I' && endian[1] == 'M');
-    const auto word = [swap](const unsigned char* bytes) {
-      const std::uint32_t value = static_cast<std::uint32_t>(bytes[0]) | static_cast<std::uint32_t>(bytes[1]) << 8 |
-                                  static_cast<std::uint32_t>(bytes[2]) << 16 |
-                                  static_cast<std::uint32_t>(bytes[3]) << 24;
-      return swap ? __builtin_bswap32(value) : value;
-    };
-    constexpr std::uint32_t compressed = 15;  // miCOMPRESSED: not padded
-    std::uint64_t offset = 128;
-    while (offset < size) {
-      unsigned char tag[8] = {};
-      in.seekg(static_cast<std::streamoff>(offset));
-      if (size - offset < 8 || !in.read(reinterpret_cast<char*>(tag), 8))
-        fail("the .mat file is truncated (" + std::to_string(size - offset) + " stray bytes at its end)");
-      const std::uint32_t type = word(tag);
-      std::uint64_t length = 8;
-      if ((type >> 16) == 0) {
-        const std::uint64_t bytes = word(tag + 4);
-        length += type == compressed ? bytes : (bytes + 7) / 8 * 8;
-      }
-      if (offset + length > size)
-        fail("the .mat file is truncated: a variable needs " + std::to_string(offset + length - size) +
-             " bytes more than the file holds");
-      offset += length;
-    }
   }
 
   void list_variables() {
