@@ -19,6 +19,7 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # fast CRC-32
 # ROS 1 bags through Debian's rosbag_storage. Its pkg-config file requires a ROS 1 pluginlib that Debian ships as
 # the ROS 2 one (no pluginlib.pc, headers one folder deeper), so the include folders and libraries are named here.
 find_library(ROSBAG_STORAGE_LIBRARY rosbag_storage REQUIRED)
+find_package(BZip2 REQUIRED)  # bz2 chunks, decompressed once by the bag check before rosbag reads them
 foreach(ros_library roslz4 roscpp_serialization rostime cpp_common console_bridge)
   find_library(ROS_${ros_library}_LIBRARY ${ros_library} REQUIRED)
   list(APPEND ROS1_LIBRARIES ${ROS_${ros_library}_LIBRARY})

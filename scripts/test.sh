@@ -30,14 +30,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" --timeout 900
 echo "test: sanitizer build and suite done in $(($(date +%s) - start)) s"
 if [[ ${FUZZ_SECONDS:-45} != 0 ]]; then
-  # Every target but ros1_bag: its first fuzz run found an input on which Debian's rosbag_storage allocates what a
-  # record header claims (2.3 GB, out of memory); open until the bag's records are checked before rosbag sees them.
-  targets=()
-  for fuzzer in build-sanitize/bin/fuzz/fuzz_*; do
-    name=${fuzzer##*/fuzz_}
-    [[ -x $fuzzer && $name != ros1_bag ]] && targets+=("$name")
-  done
-  # A fixed seed and 15 000 executions per target (at most FUZZ_SECONDS): the same inputs on every CI run.
-  FUZZ_RUNS=${FUZZ_RUNS:-15000} bash scripts/fuzz.sh build-sanitize "${FUZZ_SECONDS:-45}" "${targets[@]}"
+  # Every target, a fixed seed and 15 000 executions each (at most FUZZ_SECONDS): the same inputs on every CI run.
+  FUZZ_RUNS=${FUZZ_RUNS:-15000} bash scripts/fuzz.sh build-sanitize "${FUZZ_SECONDS:-45}"
 fi
 echo "test: all done in $(($(date +%s) - start)) s"

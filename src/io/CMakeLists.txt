@@ -1,9 +1,9 @@
 imutk_add_module(io
   SOURCES column_names.cpp text_source.cpp timing.cpp finish.cpp text_reader.cpp mat_header.cpp mat_reader.cpp
           ros2_imu.cpp imu_collector.cpp mcap_reader.cpp ros2_sqlite_reader.cpp ulog_reader.cpp compressed_text.cpp
-          ros1_bag_reader.cpp reader.cpp writer.cpp
+          ros1_bag_check.cpp ros1_bag_reader.cpp reader.cpp writer.cpp
   DEPENDS imutk::core
   PRIVATE_DEPENDS imutk_fast_float PkgConfig::MATIO Threads::Threads PkgConfig::SQLITE3 PkgConfig::ZSTD
-                  PkgConfig::LZ4 PkgConfig::ZLIB PkgConfig::LIBDEFLATE yaml-cpp imutk_ros1)
+                  PkgConfig::LZ4 PkgConfig::ZLIB PkgConfig::LIBDEFLATE BZip2::BZip2 yaml-cpp imutk_ros1)
 # The generated ROS 1 message headers use std::allocator<void>::rebind, removed in C++20.
 set_source_files_properties(ros1_bag_reader.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")

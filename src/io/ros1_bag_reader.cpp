@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "imu_collector.hpp"
+#include "ros1_bag_check.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/io/reader.hpp"
 
@@ -27,6 +28,7 @@ ImuLog read_ros1_bag(const std::filesystem::path& path, const ReadOptions& optio
   const std::string source = path.string();
   detail::ImuCollector collector(options, source, "ros1-bag", "--topic");
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);  // the library reports through exceptions
+  detail::check_ros1_bag(path, source);  // rosbag trusts every length in the file
   std::uint64_t read = 0;
   std::string topic;
   try {

@@ -37,5 +37,5 @@ imutk_add_fuzz_target(kalman_tuning SOURCE kalman_tuning_fuzz.cpp DEPENDS imutk:
 imutk_add_fuzz_target(mcap SOURCE mcap_fuzz.cpp DEPENDS imutk::io)
 imutk_add_fuzz_target(ulog SOURCE ulog_fuzz.cpp DEPENDS imutk::io)
 imutk_add_fuzz_target(ros2_sqlite SOURCE ros2_sqlite_fuzz.cpp DEPENDS imutk::io)
-imutk_add_fuzz_target(ros1_bag SOURCE ros1_bag_fuzz.cpp DEPENDS imutk::io)
+imutk_add_fuzz_target(ros1_bag SOURCE ros1_bag_fuzz.cpp DEPENDS imutk::io DICTIONARY ros1_bag.dict)
 imutk_add_fuzz_target(compressed_text SOURCE compressed_text_fuzz.cpp DEPENDS imutk::io)
