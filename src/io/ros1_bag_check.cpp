@@ -73,9 +73,11 @@ class Fields {
     }
     return {};
   }
+  // The last field of that name, the one rosbag's ros::Header map keeps (a second "op" must not turn the message
+  // this check saw into the connection record rosbag would skip over).
   [[nodiscard]] std::optional<std::string_view> find(std::string_view name) const {
-    for (const auto& [key, value] : fields_)
-      if (key == name) return value;
+    for (auto field = fields_.rbegin(); field != fields_.rend(); ++field)
+      if (field->first == name) return field->second;
     return std::nullopt;
   }
 
@@ -192,7 +194,8 @@ class BagCheck {
       fail(0, "does not start with \"#ROSBAG V2.0\": not a ROS bag of format 2.0 (`rosbag fix` converts older ones)");
     const Record header = read_record(version_line.size());
     if (header.op != op_bag_header) fail(header.offset, "the first record is not the bag header (op 3)");
-    if (const auto encryptor = fields_.find("encryptor"); encryptor && !encryptor->empty())
+    if (const auto encryptor = fields_.find("encryptor");
+        encryptor && !encryptor->empty() && *encryptor != "rosbag/NoEncryptor")
       fail(header.offset, "an encrypted bag (" + std::string(*encryptor) + "): decrypt it with `rosbag decrypt`");
     const auto index_position = number<std::uint64_t>(header, "index_pos");
     const auto connections = number<std::uint32_t>(header, "conn_count");

@@ -120,6 +120,27 @@ mats["sqlite.db3"] = b"SQLite format 3\0" + b"\x00\x10" + b"\xff" * 300
 mats["ulog.ulg"] = b"ULog\x01\x12\x35\x01" + b"\xff" * 300
 mats["gzip.csv.gz"] = b"\x1f\x8b\x08\x00" + b"\xff" * 300
 mats["zstd.csv.zst"] = b"\x28\xb5\x2f\xfd" + b"\xff" * 300
+
+
+# ROS 1 bags whose records lie to rosbag_storage: a chunk header length of 2.3 GB (the fuzzer's out-of-memory
+# find), an lz4 block larger than its frame's buffer (roslz4 would copy past it), a chunk declaring 4 GB.
+def bag_record(fields, data):
+    header = b"".join(struct.pack("<I", len(k) + 1 + len(v)) + k + b"=" + v for k, v in fields)
+    return struct.pack("<I", len(header)) + header + struct.pack("<I", len(data)) + data
+
+
+def bag(chunk):
+    head = lambda index_pos: bag_record([(b"op", b"\x03"), (b"index_pos", struct.pack("<Q", index_pos)),
+                                         (b"conn_count", b"\0" * 4), (b"chunk_count", b"\0" * 4)], b" " * 64)
+    return b"#ROSBAG V2.0\n" + head(13 + len(head(0)) + len(chunk)) + chunk
+
+
+lz4_frame = b"\x04\x22\x4d\x18\x64\x40\xa7" + struct.pack("<I", 0x7FFFFFF0) + b"\0" * 64
+chunk = lambda codec, size, data: bag_record([(b"op", b"\x05"), (b"compression", codec),
+                                              (b"size", struct.pack("<I", size))], data)
+mats["bag-header-len.bag"] = bag(b"\xef\xcd\xab\x89" + b"\0" * 64)
+mats["bag-lz4-block.bag"] = bag(chunk(b"lz4", 1000, lz4_frame))
+mats["bag-4gb-chunk.bag"] = bag(chunk(b"bz2", 0xFFFFFFFF, b"BZh9" + b"\0" * 64))
 for name, data in mats.items():
     run("allan-variance " + name, ["allan-variance", write(name, data), "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"],
         must_fail=True)

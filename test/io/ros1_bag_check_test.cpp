@@ -61,7 +61,8 @@ struct Bag {
   std::vector<std::uint32_t> messages;  // their offsets in the uncompressed chunk
 };
 
-Bag make_bag(const std::string& codec) {
+// `second_message_fields` are appended to the second message's header.
+Bag make_bag(const std::string& codec, const std::string& second_message_fields = "") {
   const std::string connection_header = op(7) + field("conn", little<std::uint32_t>(0)) + field("topic", "/imu");
   const std::string connection_data = field("topic", "/imu") + field("type", "sensor_msgs/Imu") +
                                       field("md5sum", "6a62c6daae103f4ff57a132d6f95cec2") +
@@ -74,7 +75,8 @@ Bag make_bag(const std::string& codec) {
     bag.messages.push_back(static_cast<std::uint32_t>(content.size()));
     std::string payload(400, '\0');  // pseudo-random, 1200 bytes in all: bzip2 cannot shrink them
     for (char& c : payload) c = static_cast<char>((noise = noise * 1103515245 + 12345) >> 24);
-    content += record(op(2) + field("conn", little<std::uint32_t>(0)) + field("time", little<std::uint64_t>(i)),
+    content += record(op(2) + field("conn", little<std::uint32_t>(0)) + field("time", little<std::uint64_t>(i)) +
+                          (i == 1 ? second_message_fields : ""),
                       payload);
   }
   const std::string stored = compress(codec, content);
@@ -184,6 +186,14 @@ TEST_P(Ros1BagCheck, AnIndexEntryThatMissesAMessageIsRefused) {
   put32(bag.bytes, second_offset, bag.messages[2] + 1);
   expect_refused(bag.bytes, bag.index, "index entry 3 (file byte " + std::to_string(bag.connection - 12) +
                                           ") points at byte " + std::to_string(bag.messages[2] + 1));
+}
+
+// rosbag keeps the last of two fields with one name: a message header ending in op=7 is a connection record to
+// it, which it would skip by its header alone and then read the message's data as the next record.
+TEST_P(Ros1BagCheck, TheLastOfRepeatedFieldsCounts) {
+  const Bag bag = make_bag(GetParam(), op(7));
+  expect_refused(bag.bytes, bag.index, "index entry 2 (file byte " + std::to_string(bag.connection - 24) +
+                                           ") points at byte " + std::to_string(bag.messages[1]));
 }
 
 TEST_P(Ros1BagCheck, CountsThatTheFileCannotHoldAreRefused) {
