@@ -8,6 +8,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <memory>
 #include <new>
 #include <optional>
 #include <string>
@@ -120,6 +121,7 @@ class ChunkRecords {
     if (part_ != Part::header_length || !pending_.empty())
       fail(record_start_, "the record starting there is cut short by the end of the chunk");
   }
+  [[nodiscard]] std::uint64_t size() const noexcept { return size_; }
   [[nodiscard]] bool message_starts_at(std::uint32_t offset) const {
     return std::binary_search(message_starts_.begin(), message_starts_.end(), offset);
   }
@@ -375,7 +377,8 @@ class BagCheck {
       roslz4_stream& stream;
       ~End() { roslz4_decompressEnd(&stream); }
     } end{stream};
-    window_.resize(lz4_window_bytes);
+    // A block decompresses to at most the frame's block size and at most the chunk's: no larger window is needed.
+    const std::string_view window = window_for(std::min<std::uint64_t>(lz4_window_bytes, chunk.size()));
     std::uint64_t done = 0;
     for (int status = ROSLZ4_OK; status != ROSLZ4_STREAM_END;) {
       if (stream.input_left == 0) {
@@ -386,13 +389,16 @@ class BagCheck {
         stream.input_next = const_cast<char*>(piece.data());
         stream.input_left = static_cast<int>(piece.size());
       }
-      stream.output_next = window_.data();
-      stream.output_left = static_cast<int>(window_.size());
+      stream.output_next = const_cast<char*>(window.data());
+      stream.output_left = static_cast<int>(window.size());
       status = roslz4_decompress(&stream);
-      const auto produced = window_.size() - static_cast<std::size_t>(stream.output_left);
-      if (status < 0 && !(status == ROSLZ4_OUTPUT_SMALL && produced > 0))
+      const auto produced = window.size() - static_cast<std::size_t>(stream.output_left);
+      if (status == ROSLZ4_OUTPUT_SMALL && produced == 0)  // a block larger than the rest of the declared size
+        fail(record.offset, "chunk: it decompresses to more than the " + std::to_string(chunk.size()) +
+                                " bytes its header declares");
+      if (status < 0 && status != ROSLZ4_OUTPUT_SMALL)
         fail(record.offset, "chunk: its lz4 data is corrupt (roslz4 error " + std::to_string(status) + ")");
-      chunk.feed(std::string_view(window_.data(), produced));
+      chunk.feed(window.substr(0, produced));
     }
   }
 
@@ -403,7 +409,7 @@ class BagCheck {
       bz_stream& stream;
       ~End() { BZ2_bzDecompressEnd(&stream); }
     } end{stream};
-    window_.resize(piece_bytes);
+    const std::string_view window = window_for(std::min<std::uint64_t>(piece_bytes, chunk.size() + 1));
     std::uint64_t done = 0;
     for (int status = BZ_OK; status != BZ_STREAM_END;) {
       if (stream.avail_in == 0) {
@@ -414,12 +420,12 @@ class BagCheck {
         stream.next_in = const_cast<char*>(piece.data());
         stream.avail_in = static_cast<unsigned>(piece.size());
       }
-      stream.next_out = window_.data();
-      stream.avail_out = static_cast<unsigned>(window_.size());
+      stream.next_out = const_cast<char*>(window.data());
+      stream.avail_out = static_cast<unsigned>(window.size());
       status = BZ2_bzDecompress(&stream);
       if (status != BZ_OK && status != BZ_STREAM_END)
         fail(record.offset, "chunk: its bz2 data is corrupt (libbz2 error " + std::to_string(status) + ")");
-      chunk.feed(std::string_view(window_.data(), window_.size() - stream.avail_out));
+      chunk.feed(window.substr(0, window.size() - stream.avail_out));
     }
   }
 
@@ -459,6 +465,16 @@ class BagCheck {
       fail(record.offset, "connection data: " + problem);
   }
 
+  // Output space for decompression, grown when needed and never cleared (a fresh one per chunk would cost more
+  // than decompressing a small chunk).
+  std::string_view window_for(std::uint64_t bytes) {
+    if (bytes > window_size_) {
+      window_ = std::make_unique_for_overwrite<char[]>(bytes);
+      window_size_ = bytes;
+    }
+    return {window_.get(), static_cast<std::size_t>(bytes)};
+  }
+
   static std::string ends_after(std::uint32_t read, std::uint32_t declared, const char* what) {
     return "the file ends after " + std::to_string(read) + " of the " + std::to_string(declared) + " " + what +
            " records the bag header declares";
@@ -471,7 +487,8 @@ class BagCheck {
   TextSource file_;
   const std::string& source_;
   std::vector<char> buffer_;
-  std::vector<char> window_;
+  std::unique_ptr<char[]> window_;
+  std::uint64_t window_size_ = 0;
   std::string header_;
   Fields fields_;  // of the record read last; views header_
 };
