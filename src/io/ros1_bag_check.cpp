@@ -11,6 +11,7 @@
 #include <memory>
 #include <new>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -240,6 +241,7 @@ class BagCheck {
       check_connection_data(record);
       position = record.end();
     }
+    std::set<std::uint64_t> listed;  // chunks a chunk info has named
     for (std::uint32_t i = 0; i < chunks; ++i) {
       if (position == size) fail(position, ends_after(i, chunks, "chunk info"));
       const Record record = read_record(position);
@@ -258,6 +260,9 @@ class BagCheck {
         fail(record.offset, "it lists " + std::to_string(count) + " connections in the chunk at byte " +
                                 std::to_string(target) + ", which " + std::to_string(found->second) +
                                 " index records follow");
+      // rosbag reads a chunk's index once per chunk info naming it: many naming one chunk would multiply it.
+      if (!listed.insert(target).second)
+        fail(record.offset, "a second chunk info for the chunk at byte " + std::to_string(target));
       position = record.end();
     }
   }

@@ -225,6 +225,15 @@ TEST_P(Ros1BagCheck, AChunkPositionOffAChunkIsRefused) {
   expect_refused(bag.bytes, bag.chunk_info, "is not where a chunk starts");
 }
 
+TEST_P(Ros1BagCheck, ASecondChunkInfoForOneChunkIsRefused) {
+  Bag bag = make_bag(GetParam());
+  const std::string chunk_info = bag.bytes.substr(bag.chunk_info);
+  bag.bytes += chunk_info;  // rosbag would read the chunk's index twice, each entry twice in memory
+  put32(bag.bytes, bag.bytes.find("chunk_count=") + 12, 2);
+  expect_refused(bag.bytes, bag.bytes.size() - chunk_info.size(), "a second chunk info for the chunk at byte " +
+                                                                     std::to_string(bag.chunk));
+}
+
 // Cut at every byte, the record boundaries among them: never accepted, always refused at a named offset.
 TEST_P(Ros1BagCheck, EveryTruncationIsRefused) {
   const Bag bag = make_bag(GetParam());
