@@ -20,11 +20,13 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME hostile.commands
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/test/hostile/hostile_commands.py ${PROJECT_BINARY_DIR}/bin)
 set(hostile_timeout 10)
+set(hostile_sanitized 0)
 if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
   set(hostile_timeout 120)
+  set(hostile_sanitized 1)
 endif()
 set_tests_properties(hostile.commands PROPERTIES LABELS hostile TIMEOUT 1800
-                     ENVIRONMENT "IMUTK_HOSTILE_TIMEOUT=${hostile_timeout}")
+                     ENVIRONMENT "IMUTK_HOSTILE_TIMEOUT=${hostile_timeout};IMUTK_HOSTILE_SANITIZED=${hostile_sanitized}")
 
 add_executable(recorded_inputs_test recorded_inputs_test.cpp)
 target_link_libraries(recorded_inputs_test PRIVATE imutk::core nlohmann_json::nlohmann_json imutk_test_support

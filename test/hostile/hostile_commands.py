@@ -32,8 +32,9 @@ def rows(n, step=0.01, value=lambda i: "%.6f" % ((i * 7919 % 1000) / 1000.0 - 0.
     return "".join("%r,%s\n" % (i * step, value(i)) for i in range(n))
 
 
-def run(name, argv, outputs=(), must_fail=False, header=None):
-    """Runs one case; outputs: files that must not exist when it fails."""
+def run(name, argv, outputs=(), must_fail=False, header=None, exits=None, names=None, prefix=()):
+    """Runs one case; outputs: files that must not exist when it fails; exits: the exit codes allowed (else 0-4);
+    names: text standard error must hold (the file at fault); prefix: a command to run it under (prlimit)."""
     global cases
     cases += 1
     out_dir = os.path.join(work, "out-%d" % cases)
@@ -42,7 +43,8 @@ def run(name, argv, outputs=(), must_fail=False, header=None):
     outputs = [o.replace("@OUT", out_dir) for o in outputs]
     header = header.replace("@OUT", out_dir) if header else None
     try:
-        p = subprocess.run([os.path.join(BIN, argv[0])] + argv[1:], capture_output=True, timeout=TIMEOUT, cwd=work)
+        p = subprocess.run(list(prefix) + [os.path.join(BIN, argv[0])] + argv[1:], capture_output=True,
+                           timeout=TIMEOUT, cwd=work)
     except subprocess.TimeoutExpired:
         failures.append("%s: did not end within %g s" % (name, TIMEOUT))
         return
@@ -55,6 +57,10 @@ def run(name, argv, outputs=(), must_fail=False, header=None):
         problems.append("%d lines on standard error" % len(lines))
     if must_fail and p.returncode == 0:
         problems.append("reported success for an impossible request")
+    if exits is not None and p.returncode not in exits and 0 <= p.returncode <= 4:
+        problems.append("exit %d, expected %s" % (p.returncode, " or ".join(map(str, exits))))
+    if names is not None and p.returncode != 0 and names not in err:
+        problems.append("the message does not name %s" % names)
     if p.returncode != 0:
         left = [o for o in outputs if os.path.exists(o)]
         left += [os.path.join(out_dir, f) for f in os.listdir(out_dir) if ".tmp." in f]
@@ -145,6 +151,20 @@ for name, data in mats.items():
     run("allan-variance " + name, ["allan-variance", write(name, data), "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"],
         must_fail=True)
 
+# Finding 6: allocations (and thread starts) failing inside the text reader's worker threads, the address space
+# capped with prlimit, end as one error line, not an abort (134): bad input or I/O (3, 4), "out of memory" (1), or
+# a log that fitted after all (0). Not under the sanitizers, which reserve terabytes of address space up front.
+if os.environ.get("IMUTK_HOSTILE_SANITIZED") != "1" and shutil.which("prlimit"):
+    limited = [write("rows-1m.csv", "time,gx,gy,gz\n" + "".join(
+                   "%.3f,%.6f,%.6f,%.6f\n" % (i * 0.005, (i * 7919 % 1000) / 1e3, (i * 104729 % 997) / 997.0,
+                                              (i * 15485863 % 991) / 991.0) for i in range(1000000))),
+               write("blank-20mb.csv", "time,gx\n" + "\n" * 20000000)]
+    for megabytes in (80, 100, 120, 150, 250, 350):
+        for f in limited:
+            run("allan-variance %s under prlimit --as=%d MB" % (os.path.basename(f), megabytes),
+                ["allan-variance", f, "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"], exits=(0, 1, 3, 4),
+                names="error:", prefix=["prlimit", "--as=%d" % (megabytes * 1000000)])
+
 # ---- option values ------------------------------------------------------------------------------------------
 for opts in (["--taus", "1e300"], ["--taus", "log:0"], ["--taus", "nan"], ["--rate", "nan"], ["--rate", "1e300"],
              ["--rate", "-1"], ["--scale", "inf"], ["--scale", "0"], ["--confidence", "2"], ["--confidence", "nan"],
@@ -174,6 +194,8 @@ run("qr-tune injected placements", ["qr-tune", "--placements", inject_groups, "-
                                     "--gyro-channel", INJECT, "--rate", "50", "--header", "@OUT/k.h"], header="@OUT/k.h")
 bad_json = {
     "huge-number.json": '{"results":[{"channel":"gx","units":"deg/s","noise":{"fit":{"N":{"value":1e400}}}}]}',
+    "huge-integer.json": '{"schema_version":18446744073709551616,"results":[],"groups":[]}',
+    "negative-integer.json": '{"schema_version":-1,"results":[],"groups":[]}',
     "not-json.json": "{\"results\": [",
     "nul.json": b"\0\0\0",
     "deep.json": "[" * 200000 + "]" * 200000,
@@ -185,19 +207,22 @@ bad_json = {
 }
 for name, data in bad_json.items():
     f = write(name, data)
+    bad_input = {"exits": (3,), "names": f}  # finding 13: bad input (exit 3) naming the file, whatever broke
     run("qr-tune --noise " + name, ["qr-tune", "--noise", f, "--angle-std", "0.3", "--rate", "50", "--header",
-                                    "@OUT/k.h", "-o", "@OUT/t.txt"], ["@OUT/k.h", "@OUT/t.txt"], must_fail=True)
+                                    "@OUT/k.h", "-o", "@OUT/t.txt"], ["@OUT/k.h", "@OUT/t.txt"], must_fail=True,
+        **bad_input)
     run("qr-tune --placements " + name, ["qr-tune", "--placements", f, "--gyro-noise", inject_fit, "--rate", "50",
-                                         "--header", "@OUT/k.h"], ["@OUT/k.h"], must_fail=True)
+                                         "--header", "@OUT/k.h"], ["@OUT/k.h"], must_fail=True, **bad_input)
     run("balance-sim --noise " + name, ["balance-sim", "--plant", os.path.join(ROOT, "data/plants/thesis-text.json"),
                                         "--noise", f, "--runs", "2", "--duration", "0.5", "-o", "@OUT/b.txt"],
-        ["@OUT/b.txt"], must_fail=True)
+        ["@OUT/b.txt"], must_fail=True, **bad_input)
     run("balance-sim --placements " + name, ["balance-sim", "--plant", os.path.join(ROOT, "data/plants/thesis-text.json"),
                                              "--placements", f, "--runs", "2", "--duration", "0.5", "-o", "@OUT/b.txt"],
-        ["@OUT/b.txt"], must_fail=True)
+        ["@OUT/b.txt"], must_fail=True, **bad_input)
     run("balance-sim --plant " + name, ["balance-sim", "--plant", f, "--runs", "2", "--duration", "0.5", "-o",
-                                        "@OUT/b.txt"], ["@OUT/b.txt"], must_fail=True)
-    run("placement-compare " + name, ["placement-compare", f, "-o", "@OUT/r", "--quiet"], ["@OUT/r"], must_fail=True)
+                                        "@OUT/b.txt"], ["@OUT/b.txt"], must_fail=True, **bad_input)
+    run("placement-compare " + name, ["placement-compare", f, "-o", "@OUT/r", "--quiet"], ["@OUT/r"], must_fail=True,
+        **bad_input)
 run("qr-tune --noise FOLDER", ["qr-tune", "--noise", work, "--angle-std", "0.3", "--rate", "50"], must_fail=True)
 for opts in (["--rate", "nan"], ["--rate", "1e300"], ["--rate", "-1"], ["--angle-std", "nan"], ["--angle-std", "-1"],
              ["--angle-std", "1e308"], ["--accel-bandwidth", "nan"], ["--tilt", "inf"]):
