@@ -1,1 +1,1 @@
-imutk_add_app(allan-variance SOURCES main.cpp DEPENDS imutk::io imutk::allan imutk::noise nlohmann_json::nlohmann_json)
+imutk_add_app(allan-variance SOURCES main.cpp DEPENDS imutk::io imutk::allan imutk::noise)

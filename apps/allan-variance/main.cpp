@@ -3,10 +3,8 @@
 // Layout, so that later options are additive: Options (every flag) -> add_options (CLI11) -> Request (the
 // validated, parsed options, built before any file is read) -> read + compute -> one formatter per --format, each
 // built from input_json / result_json (JSON) or the same per-result loop (table, csv).
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,7 +20,10 @@
 #include "imutk/allan/batch.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/io/reader.hpp"
+#include "imutk/io/scale_spec.hpp"
+#include "imutk/noise/fit_file.hpp"
 
 namespace {
 
@@ -70,6 +71,7 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--taus", options.taus, "octave, decade, all, log:N, or taus in seconds t1,t2,...")
       ->capture_default_str();
   app.add_option("--confidence", options.confidence, "two-sided confidence level of the bounds, in (0, 1)")
+      ->check(imutk::cli::confidence_level())
       ->capture_default_str();
   app.add_option("--noise-id", options.noise_id,
                  "noise identification: monotone (below 100 averages alpha may not rise above the last reading "
@@ -88,49 +90,7 @@ void add_options(CLI::App& app, Options& options) {
 
 // ---- parsing the options (no file is touched) ----
 
-std::string shortest(double value) {
-  char text[32];
-  return std::string(text, std::to_chars(text, text + sizeof text, value).ptr);
-}
-
-
-// A number, or a ratio of two ("1/131").
-double parse_factor(std::string_view text, const std::string& what) {
-  const auto number = [&](std::string_view part, double& value) {
-    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-    return !part.empty() && error == std::errc() && end == part.data() + part.size() && std::isfinite(value);
-  };
-  double value = 0.0;
-  const auto slash = text.find('/');
-  if (slash == std::string_view::npos) {
-    if (number(text, value) && value > 0.0) return value;
-  } else {
-    double numerator = 0.0, denominator = 0.0;
-    if (number(text.substr(0, slash), numerator) && number(text.substr(slash + 1), denominator) &&
-        numerator > 0.0 && denominator > 0.0)
-      return numerator / denominator;
-  }
-  throw UsageError(what + ": '" + std::string(text) + "' is not a positive number or ratio (e.g. 0.5 or 1/131)");
-}
-
-void parse_scale(const std::string& text, io::ReadOptions& read) {
-  if (text.empty()) return;
-  if (text.find('=') == std::string::npos) {
-    read.scale = parse_factor(text, "--scale");
-    return;
-  }
-  std::string_view rest = text;
-  while (!rest.empty()) {
-    const auto comma = rest.find(',');
-    const std::string_view item = rest.substr(0, comma);
-    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-    const auto equals = item.find('=');
-    if (equals == std::string_view::npos || equals == 0)
-      throw UsageError("--scale '" + text + "': expected F or col=F,... (e.g. gx=1/131,gy=1/131)");
-    read.channel_scale[std::string(item.substr(0, equals))] =
-        parse_factor(item.substr(equals + 1), "--scale " + std::string(item));
-  }
-}
+std::string shortest(double value) { return imutk::format_shortest(value); }
 
 // Everything the run needs, validated before the (possibly long) read.
 struct Request {
@@ -151,7 +111,7 @@ Request make_request(const Options& options) {
   if (options.rate_hz && !(std::isfinite(*options.rate_hz) && *options.rate_hz > 0.0))
     throw UsageError("--rate must be a positive number of Hz, got " + shortest(*options.rate_hz));
   request.read.rate_hz = options.rate_hz;
-  parse_scale(options.scale, request.read);
+  io::parse_scale(options.scale, request.read);
   request.read.units = options.units;
   request.read.accept_gaps = options.accept_gaps;
   request.read.keep_time = false;  // timing is analysed while reading; the column itself is not needed after
@@ -163,9 +123,6 @@ Request make_request(const Options& options) {
   }
   if (request.deviations.empty()) throw UsageError("--deviation needs at least one name");
   request.taus = allan::TauGrid::parse(options.taus);
-  if (!(options.confidence > 0.0 && options.confidence < 1.0))
-    throw UsageError("--confidence must be strictly between 0 and 1 (e.g. 0.683, 0.95), got " +
-                     shortest(options.confidence));
   request.deviation.confidence = options.confidence;
   request.deviation.noise_id = allan::parse_noise_id_rule(options.noise_id);
   request.noise = imutk::cli::noise_fit::make_request(options.noise, request.deviations);
@@ -216,57 +173,14 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
 
 // ---- output ----
 
-nlohmann::ordered_json input_json(const Options& options, const Analysis& analysis) {
-  const auto& log = analysis.log;
-  const auto& timing = log.timing;
-  nlohmann::ordered_json channels = nlohmann::ordered_json::array();
-  for (const auto& channel : log.channels) channels.push_back(channel.name);
-  return {{"path", options.log},
-          {"samples", log.samples()},
-          {"rate_hz", log.rate_hz},
-          {"duration_s", log.duration_s()},
-          {"gaps", timing.gaps},
-          {"has_time", timing.has_time},
-          {"median_step_s", timing.median_step_s},
-          {"min_step_s", timing.min_step_s},
-          {"max_step_s", timing.max_step_s},
-          {"jitter_rms_s", timing.jitter_rms_s},
-          {"longest_gap_samples", timing.longest_gap_samples},
-          {"longest_gap_s", timing.longest_gap_s},
-          {"non_increasing", timing.non_increasing},
-          {"segment_first_sample", timing.segment_first_sample},
-          {"segment_samples", timing.segment_samples},
-          {"channels", channels},
-          {"skipped_columns", log.skipped_columns},
-          {"read_s", analysis.read_s},
-          {"compute_s", analysis.compute_s}};
-}
-
-nlohmann::ordered_json point_json(const allan::AllanPoint& point) {
-  return {{"tau", point.tau}, {"m", point.m},   {"n", point.n},         {"dev", point.dev},
-          {"lo", point.lo},   {"hi", point.hi}, {"alpha", point.alpha}, {"edf", point.edf}};
-}
-
-nlohmann::ordered_json result_json(const allan::AllanCurve& curve, const Options& options) {
-  nlohmann::ordered_json points = nlohmann::ordered_json::array();
-  for (const auto& point : curve.points) points.push_back(point_json(point));
-  return {{"channel", curve.channel},
-          {"units", curve.units},
-          {"deviation", allan::to_string(curve.deviation)},
-          {"data_type", allan::to_string(curve.data_type)},
-          {"confidence", options.confidence},
-          {"noise_id", options.noise_id},
-          {"points", points}};
-}
-
 std::string format_json(const Options& options, const Analysis& analysis) {
-  nlohmann::ordered_json results = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < analysis.curves.size(); ++i) {
-    results.push_back(result_json(analysis.curves[i], options));
-    imutk::cli::noise_fit::add_json(results.back(), analysis.noise, i);
-  }
-  const nlohmann::ordered_json document{{"input", input_json(options, analysis)}, {"results", results}};
-  return document.dump(2) + "\n";
+  imutk::noise::FitFile file;
+  file.input = imutk::noise::describe_input(options.log, analysis.log, analysis.read_s, analysis.compute_s);
+  file.confidence = options.confidence;
+  for (std::size_t i = 0; i < analysis.curves.size(); ++i)
+    file.results.push_back({analysis.curves[i], options.noise_id,
+                            i < analysis.noise.size() ? analysis.noise[i] : std::nullopt});
+  return imutk::noise::to_json(file).dump(2) + "\n";
 }
 
 std::string format_csv(const Analysis& analysis) {
@@ -322,9 +236,10 @@ int main(int argc, char** argv) {
                "allan-variance"};
   Options options;
   add_options(app, options);
+  imutk::cli::add_version(app);
   return imutk::cli::run(app, argc, argv, [&] {
+    imutk::cli::require_output_folders({options.output, options.noise.plot, options.noise.kalibr});
     const Request request = make_request(options);
-    imutk::cli::require_output_folder(options.output);
     const auto progress = imutk::cli::progress_bar(options.quiet);
     const Analysis analysis = analyse(options, request, progress);
     imutk::cli::write_output(options.output, format_output(options, analysis));

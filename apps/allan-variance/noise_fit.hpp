@@ -3,7 +3,6 @@
 // model to each ADEV/OADEV result, a table, a figure and a Kalibr imu.yaml. Kept apart from main.cpp so that the
 // command's own code only gains a few hooks.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
@@ -88,12 +87,6 @@ inline std::vector<std::optional<noise::ChannelNoise>> analyse(const std::vector
       out.push_back(std::nullopt);
   }
   return out;
-}
-
-// Adds "noise" to result i when that curve was analysed.
-template <typename Json>
-void add_json(Json& result, const std::vector<std::optional<noise::ChannelNoise>>& analyses, std::size_t i) {
-  if (i < analyses.size() && analyses[i]) result["noise"] = Json(noise::to_json(*analyses[i]));
 }
 
 inline std::string table(const std::vector<std::optional<noise::ChannelNoise>>& analyses) {

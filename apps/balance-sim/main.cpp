@@ -9,8 +9,10 @@
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/figure/figure.hpp"
-#include "imutk/kalman/tuning_io.hpp"
 #include "imutk/kalman/units.hpp"
+#include "imutk/noise/fit_file.hpp"
+#include "imutk/report/placement_report.hpp"
+#include "imutk/sim/controller_choice.hpp"
 #include "imutk/sim/loop_analysis.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/prediction_report.hpp"
@@ -22,7 +24,7 @@ using namespace imutk;
 // The gyro channel of a noise fit: the named one, else the first whose units are a rate.
 const noise::NoiseModel& gyro_channel(const std::vector<noise::NoiseModel>& models, const std::string& name,
                                       const std::string& source) {
-  if (!name.empty()) return kalman::find_channel(models, name, source);
+  if (!name.empty()) return noise::find_channel(models, name, source);
   for (const noise::NoiseModel& m : models) {
     try {
       (void)kalman::gyro_to_dps(m.units);
@@ -39,11 +41,14 @@ int main(int argc, char** argv) {
   CLI::App app{"Predict balance performance of the reaction-wheel cube for sensor placements (CVODE plant, "
                "simulated IMU, the firmware's Kalman filter, thesis/PID/LQR controller)",
                "balance-sim"};
-  std::string plant_path, controller_name = "thesis", noise_path, channel, placements_path, format = "table",
-              output = "-", plot_path;
-  double rate = 50.0, duration = 10.0, max_angle = 1.0, sensor_rate = 1000.0, coupling = 0.0, confidence = 0.95;
-  int runs = 200, threads = 0, delay = 1;
-  std::uint64_t seed = 1;
+  const sim::ControllerChoice defaults;
+  const sim::MonteCarloOptions mc_defaults;
+  std::string plant_path, controller_name = sim::to_string(defaults.kind), noise_path, channel, placements_path,
+              format = "table", output = "-", plot_path;
+  double rate = defaults.rate_hz, duration = mc_defaults.duration, max_angle = mc_defaults.max_initial_angle_deg,
+         sensor_rate = 1000.0, coupling = 0.0, confidence = mc_defaults.confidence;
+  int runs = mc_defaults.runs, threads = 0, delay = defaults.delay_samples;
+  std::uint64_t seed = mc_defaults.seed;
   std::optional<double> kp, ki, kd, q_angle, q_bias, r_measure;
   bool quiet = false, double_filter = false;
   app.add_option("--plant", plant_path, "plant parameters (JSON, e.g. data/plants/thesis-text.json)")
@@ -77,27 +82,28 @@ int main(int argc, char** argv) {
   app.add_option("--q-bias", q_bias, "Kalman Q_bias (default 0.003)");
   app.add_option("--r-measure", r_measure, "Kalman R_measure (default 0.03)");
   app.add_option("--confidence", confidence, "confidence level of the intervals")
-      ->check(CLI::Range(0.5, 0.9999))->capture_default_str();
+      ->check(cli::confidence_level())->capture_default_str();
   app.add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
   app.add_flag("--double-filter", double_filter, "run the Kalman filter in double instead of the firmware's float");
   app.add_flag("-q,--quiet", quiet, "no progress bar");
+  cli::add_version(app);
 
   return cli::run(app, argc, argv, [&]() {
+    cli::require_output_folders({output, plot_path});
     const sim::Plant plant(sim::load_plant(plant_path));
 
     sim::SensorNoise sensors;
     sensors.rate_hz = sensor_rate;
     sensors.accel.wheel_acceleration_coupling = coupling;
     if (!noise_path.empty()) {
-      const auto models = kalman::parse_noise_fit(read_file(noise_path), noise_path);
+      const auto models = noise::read_noise_fit(read_file(noise_path), noise_path);
       sensors.gyro = sim::gyro_noise_from_fit(gyro_channel(models, channel, noise_path), sensors.gyro);
     }
     std::vector<sim::PlacementScenario> placements =
         placements_path.empty()
             ? sim::thesis_table_4_1_scenarios(sensors)
-            : sim::scenarios_from_placements(kalman::parse_placement_results(read_file(placements_path),
-                                                                             placements_path),
-                                             sensors);
+            : sim::scenarios_from_placements(
+                  report::read_placement_results(read_file(placements_path), placements_path).groups, sensors);
     if (placements.empty()) throw InputError(placements_path, 0, 0, "no groups");
     kalman::FilterConstants<double> filter;
     if (q_angle) filter.q_angle = *q_angle;
@@ -105,21 +111,8 @@ int main(int argc, char** argv) {
     if (r_measure) filter.r_measure = *r_measure;
     for (auto& p : placements) p.filter = filter;
 
-    sim::ControllerSpec controller;
-    const sim::ControllerKind kind = sim::controller_kind(controller_name);
-    if (kind == sim::ControllerKind::thesis) {
-      controller = sim::thesis_controller();
-      controller.rate_hz = rate;
-      controller.delay_samples = delay;
-      if (kp) controller.kp = *kp;
-    } else if (kind == sim::ControllerKind::pid) {
-      controller = sim::tune_pid(plant, rate, filter, delay);
-      if (kp) controller.kp = *kp;
-      if (ki) controller.ki = *ki;
-      if (kd) controller.kd = *kd;
-    } else {
-      controller = sim::lqr_controller(plant, rate, {}, delay);
-    }
+    const sim::ControllerSpec controller =
+        sim::make_controller({sim::controller_kind(controller_name), rate, delay, kp, ki, kd}, plant, filter);
 
     sim::MonteCarloOptions options;
     options.runs = runs;

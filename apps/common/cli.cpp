@@ -43,6 +43,25 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
   }
 }
 
+void add_version(CLI::App& app) { app.set_version_flag("--version", app.get_name() + " " IMUTK_VERSION); }
+
+const CLI::Validator& confidence_level() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !(value > 0.0 && value < 1.0))
+          return "must be strictly between 0 and 1 (e.g. 0.683, 0.95), got " + text;
+        return {};
+      },
+      "LEVEL in (0, 1)");
+  return validator;
+}
+
+void require_output_folders(std::initializer_list<std::string> paths) {
+  for (const std::string& path : paths)
+    if (path != "none") require_output_folder(path);
+}
+
 ProgressCallback progress_bar(bool quiet) {
   if (quiet || ::isatty(STDERR_FILENO) == 0) return {};
   struct State {

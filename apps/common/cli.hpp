@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
@@ -13,6 +14,15 @@ namespace imutk::cli {
 // Parses the arguments with `app` and runs `body`; maps CLI11 errors to exit 2 and imutk::Error to its own
 // exit code, printing one line "<command>: error: ..." on standard error. Returns the process exit code.
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
+
+// Declares --version ("<command> <imutk version>") on `app`; every command calls it.
+void add_version(CLI::App& app);
+
+// A CLI11 validator for confidence levels: strictly between 0 and 1 (e.g. 0.683, 0.95). Every command uses it.
+const CLI::Validator& confidence_level();
+
+// Checks every output path with require_output_folder before any work; "none" (an output turned off) passes.
+void require_output_folders(std::initializer_list<std::string> paths);
 
 // A progress callback drawing a bar on standard error when it is a terminal and `quiet` is false;
 // otherwise an empty callback. The bar appears only once work has taken more than a second.

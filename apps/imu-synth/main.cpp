@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
                  "round every value to this many decimal places (default: exact round-trip digits)");
   app.add_flag("--no-time", options.no_time, "leave out the time column");
   app.add_flag("-q,--quiet", options.quiet, "no progress display");
+  imutk::cli::add_version(app);
 
   return imutk::cli::run(app, argc, argv, [&] {
     const auto spec = log_spec(options);

@@ -12,6 +12,7 @@
 #include "imutk/stats/demo_set.hpp"
 #include "imutk/stats/manifest.hpp"
 #include "imutk/stats/placement.hpp"
+#include "imutk/sim/controller_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/prediction_report.hpp"
 
@@ -32,9 +33,10 @@ std::string quoted_command_line(int argc, char** argv) {
 // accelerometer-angle noise of a closed-loop Monte Carlo (imutk::sim::predict_balance).
 struct SimulateOptions {
   bool enabled = false;
-  std::string plant = "data/plants/thesis-text.json", controller = "lqr";
-  double rate = 1000.0, duration = 10.0;
-  int runs = 50;
+  std::string plant = "data/plants/thesis-text.json";
+  std::string controller = imutk::sim::to_string(imutk::sim::ControllerChoice{}.kind);
+  double rate = imutk::sim::ControllerChoice{}.rate_hz, duration = imutk::sim::MonteCarloOptions{}.duration;
+  int runs = imutk::sim::MonteCarloOptions{}.runs;
 };
 
 void add_balance_prediction(imutk::report::Document& document, const imutk::stats::PlacementStats& stats,
@@ -42,20 +44,11 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   namespace sim = imutk::sim;
   namespace report = imutk::report;
   const sim::Plant plant(sim::load_plant(o.plant));
-  std::vector<sim::PlacementScenario> scenarios;
-  for (const auto& g : stats.groups) {
-    sim::PlacementScenario s;
-    s.position = g.position;
-    s.motor = g.motor;
-    s.label = g.label;
-    s.sensors.accel.angle_std = g.pooled.value;
-    scenarios.push_back(s);
-  }
-  const sim::ControllerKind kind = sim::controller_kind(o.controller);
-  sim::ControllerSpec controller = sim::thesis_controller();
-  if (kind == sim::ControllerKind::lqr) controller = sim::lqr_controller(plant, o.rate);
-  if (kind == sim::ControllerKind::pid) controller = sim::tune_pid(plant, o.rate, {});
-  controller.rate_hz = o.rate;
+  const std::vector<sim::PlacementScenario> scenarios = sim::scenarios_from_placements(report::placement_noise(stats));
+  sim::ControllerChoice choice;
+  choice.kind = sim::controller_kind(o.controller);
+  choice.rate_hz = o.rate;
+  const sim::ControllerSpec controller = sim::make_controller(choice, plant);
   sim::MonteCarloOptions mc;
   mc.runs = o.runs;
   mc.duration = o.duration;
@@ -71,11 +64,11 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   table.caption = "Predicted balance performance per placement";
   table.header = {"placement", "acc std (deg)", "stayed up", "CI", "median fall (s)", "RMS tilt (deg)", "driver trips"};
   for (const auto& g : p.groups) {
-    table.rows.push_back({{g.scenario.position + (g.scenario.motor == "disabled" ? " (motor off)" : "")},
+    table.rows.push_back({{imutk::compact_name(g.scenario.group)},
                           {report::fixed(g.scenario.sensors.accel.angle_std, 3)},
                           {report::fixed(100 * g.success_rate, 1) + " %"},
-                          {"[" + report::fixed(100 * g.success_ci.low, 1) + ", " +
-                           report::fixed(100 * g.success_ci.high, 1) + "] %"},
+                          {"[" + report::fixed(100 * g.success_ci.lo, 1) + ", " +
+                           report::fixed(100 * g.success_ci.hi, 1) + "] %"},
                           {g.time_to_fall.fallen > 0 ? report::fixed(g.time_to_fall.median, 2) : "-"},
                           {report::fixed(g.rms_angle_deg, 4)},
                           {report::fixed(100 * g.shutdown_fraction, 1) + " %"}});
@@ -83,11 +76,11 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   if (p.comparison) {
     table.note = "best " + p.comparison->best + " vs worst " + p.comparison->worst + ": success rate " +
                  report::fixed(100 * p.comparison->success_rate_difference, 1) + " points [" +
-                 report::fixed(100 * p.comparison->success_rate_difference_ci.low, 1) + ", " +
-                 report::fixed(100 * p.comparison->success_rate_difference_ci.high, 1) + "], RMS tilt " +
+                 report::fixed(100 * p.comparison->success_rate_difference_ci.lo, 1) + ", " +
+                 report::fixed(100 * p.comparison->success_rate_difference_ci.hi, 1) + "], RMS tilt " +
                  report::fixed(p.comparison->rms_angle_difference_deg, 4) + " deg [" +
-                 report::fixed(p.comparison->rms_angle_difference_ci.low, 4) + ", " +
-                 report::fixed(p.comparison->rms_angle_difference_ci.high, 4) + "]";
+                 report::fixed(p.comparison->rms_angle_difference_ci.lo, 4) + ", " +
+                 report::fixed(p.comparison->rms_angle_difference_ci.hi, 4) + "]";
   }
   section.blocks.push_back(table);
   section.blocks.push_back(report::FigureBlock{"balance-prediction",
@@ -95,7 +88,7 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
                                                sim::prediction_figure(p)});
   section.blocks.push_back(report::Bullets{p.analysis.findings});
   document.insert_section(section);
-  document.results["balance_prediction"] = nlohmann::ordered_json::parse(sim::to_json(p).dump());
+  document.results["balance_prediction"] = nlohmann::ordered_json(sim::to_json(p));
 }
 
 }  // namespace
@@ -110,7 +103,7 @@ int main(int argc, char** argv) {
   app.add_option("manifest", manifest_path, "placement manifest (JSON)");
   app.add_option("-o,--output", out_dir, "output folder (default reports/<manifest name slug>/, or reports/demo/)");
   app.add_option("--confidence", confidence, "confidence level of intervals; tests use alpha = 1 - confidence")
-      ->check(CLI::Range(0.5, 0.9999));
+      ->check(imutk::cli::confidence_level());
   app.add_option("--format", formats, "comma-separated subset of html,md,json");
   app.add_flag("--demo", demo,
                "generate a synthetic placement data set (6 groups x 6 recordings, like the thesis's) under "
@@ -127,7 +120,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--sim-duration", simulate.duration, "seconds per run for --simulate")->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.set_version_flag("--version", "placement-compare " IMUTK_VERSION);
+  imutk::cli::add_version(app);
 
   return imutk::cli::run(app, argc, argv, [&] {
     if (demo == !manifest_path.empty())

@@ -2,8 +2,6 @@
 // noise (a noise fit plus an angle std or accelerometer fits; or one set per placement group), and an offline
 // replay of the filter over a log.
 #include <cctype>
-#include <chrono>
-#include <ctime>
 #include <optional>
 #include <cmath>
 #include <cstdio>
@@ -15,17 +13,17 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/figure/figure.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/writer.hpp"
-#include "imutk/kalman/consistency.hpp"
-#include "imutk/kalman/replay.hpp"
+#include "imutk/kalman/log_replay.hpp"
 #include "imutk/kalman/replay_figure.hpp"
-#include "imutk/kalman/search.hpp"
-#include "imutk/kalman/tilt.hpp"
 #include "imutk/kalman/tuning_io.hpp"
+#include "imutk/noise/fit_file.hpp"
+#include "imutk/report/placement_report.hpp"
 
 namespace {
 
@@ -39,13 +37,9 @@ struct Options {
   std::vector<std::string> accel_channels;
   // placements mode
   std::string placements, gyro_noise;
-  // replay mode
-  std::string replay, gyro_column, angle_column, truth_column, csv, plot;
-  std::vector<std::string> accel_columns;
-  std::optional<double> q_angle, q_bias, r_measure;
-  bool search = false;
-  double skip_s = 60.0;
-  std::string precision = "float";
+  // replay mode (q_bias also overrides the derived Q_bias in the other modes)
+  std::string replay, csv, plot;
+  kalman::LogReplayOptions replay_options;
   // shared
   std::optional<double> rate_hz;
   double accel_bandwidth_hz = 260.0;
@@ -55,21 +49,8 @@ struct Options {
   bool quiet = false;
 };
 
-std::string today_utc() {
-  const auto now = std::chrono::system_clock::now();
-  const std::time_t t = std::chrono::system_clock::to_time_t(now);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%d", &tm);
-  return buffer;
-}
-
-std::string fmt(double value, int precision = 6) {
-  std::ostringstream out;
-  out.precision(precision);
-  out << value;
-  return out.str();
+std::string fmt(double value, int significant = imutk::digits::constant) {
+  return imutk::format_number(value, significant);
 }
 
 kalman::TuningOptions tuning_options(const Options& o) {
@@ -78,46 +59,25 @@ kalman::TuningOptions tuning_options(const Options& o) {
   t.accel_noise_bandwidth_hz = o.accel_bandwidth_hz;
   t.tilt_deg = o.tilt_deg;
   t.bias_correlation_time_s = o.bias_correlation_time_s;
-  t.q_bias_override = o.q_bias;
+  t.q_bias_override = o.replay_options.q_bias;
   return t;
 }
 
 std::vector<imutk::noise::NoiseModel> read_fit(const std::string& path) {
-  return kalman::parse_noise_fit(imutk::read_file(path), path);
+  return imutk::noise::read_noise_fit(imutk::read_file(path), path);
 }
 
 const imutk::noise::NoiseModel& gyro_model(const std::vector<imutk::noise::NoiseModel>& models, const Options& o,
                                            const std::string& path) {
-  if (!o.gyro_channel.empty()) return kalman::find_channel(models, o.gyro_channel, path);
+  if (!o.gyro_channel.empty()) return imutk::noise::find_channel(models, o.gyro_channel, path);
   if (models.size() == 1) return models.front();
   throw imutk::UsageError("'" + path + "' holds " + std::to_string(models.size()) +
                           " channels: choose the gyro with --gyro-channel");
 }
 
-void print_tuning(std::ostream& out, const kalman::KalmanTuning& t) {
-  out << "derivation:\n";
-  for (const auto& step : t.derivation) {
-    out << "  " << step.quantity << " = " << fmt(step.value);
-    if (step.sigma > 0.0) out << " +- " << fmt(step.sigma, 3);
-    out << " " << step.units << "   [" << step.expression << "]\n";
-  }
-  const auto& s = t.steady_state;
-  const auto& d = t.defaults_comparison;
-  out << "Q_angle   = " << fmt(t.constants.q_angle) << " deg^2/s\n"
-      << "Q_bias    = " << fmt(t.constants.q_bias) << " (deg/s)^2/s\n"
-      << "R_measure = " << fmt(t.constants.r_measure) << " deg^2\n"
-      << "dt        = " << fmt(t.dt) << " s\n"
-      << "steady state: angle std " << fmt(s.angle_std, 4) << " deg, bias std " << fmt(s.bias_std, 4)
-      << " deg/s, gain [" << fmt(s.gain[0], 5) << ", " << fmt(s.gain[1], 5) << "], bandwidth "
-      << fmt(s.bandwidth_hz, 4) << " Hz (time constant " << fmt(s.time_constant_s, 4) << " s); start-up errors "
-      << "(gyro offset) decay with " << fmt(s.slowest_time_constant_s, 4) << " s\n"
-      << "library defaults (0.001, 0.003, 0.03): angle error std " << fmt(d.angle_error_std, 4)
-      << " deg on this sensor, " << fmt(d.error_ratio, 3) << " x the tuned filter's\n";
-}
-
 void write_header_file(const Options& o, const std::vector<kalman::HeaderEntry>& entries, const std::string& source) {
   if (o.header.empty()) return;
-  imutk::write_file_atomically(o.header, kalman::firmware_header(entries, {source, today_utc(), "KALMAN"}));
+  imutk::write_file_atomically(o.header, kalman::firmware_header(entries, {source, "", "KALMAN"}));
 }
 
 void emit(const Options& o, const json& document, const std::string& table) {
@@ -141,63 +101,57 @@ void run_noise(const Options& o) {
   if (!o.accel_channels.empty()) {
     if (o.accel_channels.size() != 2)
       throw imutk::UsageError("--accel-channels takes the two axes of the tilt formula, e.g. ay,az");
-    measurement.accel_first = kalman::find_channel(models, o.accel_channels[0], o.noise);
-    measurement.accel_second = kalman::find_channel(models, o.accel_channels[1], o.noise);
+    measurement.accel_first = imutk::noise::find_channel(models, o.accel_channels[0], o.noise);
+    measurement.accel_second = imutk::noise::find_channel(models, o.accel_channels[1], o.noise);
     if (!o.angle_std) source += ", accelerometers " + o.accel_channels[0] + "," + o.accel_channels[1];
   }
   if (!measurement.angle_std_deg && !measurement.accel_first)
     throw imutk::UsageError("give --angle-std or --accel-channels for R_measure");
-  const auto tuning = kalman::tune(gyro, measurement, tuning_options(o));
-  json document = kalman::to_json(tuning);
+  kalman::TuningFile file;
+  const auto& tuning = file.single.emplace(kalman::tune(gyro, measurement, tuning_options(o)));
   std::ostringstream table;
-  print_tuning(table, tuning);
+  table << kalman::format_tuning(tuning);
   if (o.angle_std && measurement.accel_first) {
     // Both given: the angle std sets R, the accelerometer propagation is reported beside it as a cross-check.
     kalman::AngleMeasurement accel_only = measurement;
     accel_only.angle_std_deg.reset();
     const auto propagated = kalman::tune(gyro, accel_only, tuning_options(o));
-    document["R_measure_from_accelerometers"] = propagated.constants.r_measure;
+    file.r_measure_from_accelerometers = propagated.constants.r_measure;
     table << "cross-check: R_measure from the accelerometer fits = " << fmt(propagated.constants.r_measure)
           << " deg^2\n";
   }
   source += ", " + fmt(*o.rate_hz) + " Hz loop";
-  document["source"] = source;
+  file.source = source;
   write_header_file(o, {{"KALMAN", "", tuning}}, source);
-  emit(o, document, table.str());
+  emit(o, kalman::to_json(file), table.str());
 }
 
 void run_placements(const Options& o) {
   if (!o.rate_hz) throw imutk::UsageError("--placements needs --rate (the filter's loop rate, Hz)");
   if (o.gyro_noise.empty()) throw imutk::UsageError("--placements needs --gyro-noise FIT.json for Q_angle and Q_bias");
-  const auto groups = kalman::parse_placement_results(imutk::read_file(o.placements), o.placements);
+  const auto groups = imutk::report::read_placement_results(imutk::read_file(o.placements), o.placements).groups;
   const auto models = read_fit(o.gyro_noise);
   const auto& gyro = gyro_model(models, o, o.gyro_noise);
-  json out_groups = json::array();
+  kalman::TuningFile file;
   std::vector<kalman::HeaderEntry> entries;
   std::ostringstream table;
   table << "group  motor     pooled_std  Q_angle      Q_bias       R_measure    angle_std  defaults_err  ratio\n";
-  for (const auto& group : groups) {
+  for (const auto& [group, pooled] : groups) {
     kalman::AngleMeasurement measurement;
-    measurement.angle_std_deg = group.pooled_std;
+    measurement.angle_std_deg = pooled.value;
     measurement.angle_std_source = "placement " + group.position + " (" + group.motor + ") pooled_std";
-    measurement.angle_std_sigma_deg = group.pooled_std_sigma;
-    const auto tuning = kalman::tune(gyro, measurement, tuning_options(o));
-    json entry = kalman::to_json(tuning);
-    entry["position"] = group.position;
-    entry["motor"] = group.motor;
-    entry["label"] = group.label;
-    entry["pooled_std"] = group.pooled_std;
-    out_groups.push_back(entry);
+    measurement.angle_std_sigma_deg = pooled.sigma;
+    const auto& tuning = file.groups.emplace_back(group, pooled.value, kalman::tune(gyro, measurement, tuning_options(o))).tuning;
     std::string prefix = "KALMAN_" + group.position;
     if (group.motor == "disabled") prefix += "_MOTOR_OFF";
     for (auto& c : prefix)
       if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     entries.push_back({prefix, "Placement " + group.position + ", motor " + group.motor + ": " + group.label +
-                                   " (pooled angle std " + fmt(group.pooled_std, 4) + " deg)",
+                                   " (pooled angle std " + fmt(pooled.value, 4) + " deg)",
                        tuning});
     char line[256];
     std::snprintf(line, sizeof line, "%-6s %-9s %-11.4f %-12.4g %-12.4g %-12.4g %-10.4f %-13.4f %.2f\n",
-                  group.position.c_str(), group.motor.c_str(), group.pooled_std, tuning.constants.q_angle,
+                  group.position.c_str(), group.motor.c_str(), pooled.value, tuning.constants.q_angle,
                   tuning.constants.q_bias, tuning.constants.r_measure, tuning.steady_state.angle_std,
                   tuning.defaults_comparison.angle_error_std, tuning.defaults_comparison.error_ratio);
     table << line;
@@ -206,142 +160,35 @@ void run_placements(const Options& o) {
                              o.gyro_noise + ", " + fmt(*o.rate_hz) + " Hz loop";
   table << "units: pooled_std, angle_std, defaults_err deg; Q_angle deg^2/s; Q_bias (deg/s)^2/s; R_measure deg^2\n";
   write_header_file(o, entries, source);
-  emit(o, json{{"source", source}, {"groups", out_groups}}, table.str());
-}
-
-json error_json(const kalman::AngleError& e) {
-  return {{"rms", e.rms}, {"mean", e.mean}, {"std", e.std}, {"max_abs", e.max_abs}, {"samples", e.samples}};
+  file.source = source;
+  emit(o, kalman::to_json(file), table.str());
 }
 
 void run_replay(const Options& o) {
-  if (o.gyro_column.empty()) throw imutk::UsageError("--replay needs --gyro COL");
-  if (o.accel_columns.empty() == o.angle_column.empty())
-    throw imutk::UsageError("--replay needs either --accel COL,COL (tilt = atan2) or --angle COL");
-  if (!o.accel_columns.empty() && o.accel_columns.size() != 2)
-    throw imutk::UsageError("--accel takes the two axes of the tilt formula, e.g. ay,az");
-  if (o.precision != "float" && o.precision != "double")
-    throw imutk::UsageError("--precision must be float or double");
+  kalman::check(o.replay_options);
   imutk::io::ReadOptions read;
-  read.columns.push_back(o.gyro_column);
-  for (const auto& c : o.accel_columns) read.columns.push_back(c);
-  if (!o.angle_column.empty()) read.columns.push_back(o.angle_column);
-  if (!o.truth_column.empty()) read.columns.push_back(o.truth_column);
+  read.columns = kalman::replay_columns(o.replay_options);
   read.rate_hz = o.rate_hz;  // checked against the time column by the reader (1 %)
   read.progress = imutk::cli::progress_bar(o.quiet);
-  const imutk::io::ImuLog log = imutk::io::read_log(o.replay, read);
-  if (log.rate_hz <= 0.0) throw imutk::UsageError("'" + o.replay + "' has no time column: give --rate");
-  const auto column = [&](const std::string& name) -> const imutk::io::Channel& {
-    const auto* channel = log.find(name);
-    if (!channel) throw imutk::InputError(o.replay, 0, 0, "no column '" + name + "'");
-    return *channel;
-  };
-  const double dt = 1.0 / log.rate_hz;
-  const auto& gyro_channel = column(o.gyro_column);
-  const double to_dps = gyro_channel.units.empty() ? 1.0 : kalman::gyro_to_dps(gyro_channel.units);
-  std::vector<double> gyro(gyro_channel.samples);
-  for (double& g : gyro) g *= to_dps;
-  const std::vector<double> angle = o.angle_column.empty()
-                                        ? kalman::accel_tilt_deg(column(o.accel_columns[0]).samples,
-                                                                 column(o.accel_columns[1]).samples)
-                                        : column(o.angle_column).samples;
-  const std::vector<double>* truth = o.truth_column.empty() ? nullptr : &column(o.truth_column).samples;
-
-  kalman::FilterConstants<double> constants;
-  if (o.q_angle) constants.q_angle = *o.q_angle;
-  if (o.q_bias) constants.q_bias = *o.q_bias;
-  if (o.r_measure) constants.r_measure = *o.r_measure;
-  for (const auto& [value, name] : {std::pair{constants.q_angle, "--q-angle"}, std::pair{constants.q_bias, "--q-bias"},
-                                    std::pair{constants.r_measure, "--r-measure"}})
-    if (!std::isfinite(value) || value <= 0.0) throw imutk::InputError(std::string(name) + " must be positive");
-  const auto precision = o.precision == "float" ? kalman::Precision::float32 : kalman::Precision::float64;
-  const auto skip = static_cast<std::size_t>(std::llround(o.skip_s * log.rate_hz));
-  if (skip >= gyro.size()) throw imutk::UsageError("--skip is longer than the log");
-
-  json document;
-  std::ostringstream table;
-  if (o.search) {
-    if (!truth) throw imutk::UsageError("--search needs --truth COL");
-    kalman::SearchOptions search;
-    search.skip = skip;
-    search.precision = precision;
-    search.progress = imutk::cli::progress_bar(o.quiet);
-    const auto summary = kalman::search_constants(gyro, angle, *truth, dt, constants, search);
-    document["search"] = {{"start", {{"Q_angle", summary.start.q_angle}, {"Q_bias", summary.start.q_bias},
-                                     {"R_measure", summary.start.r_measure}}},
-                          {"start_rms", summary.start_rms},
-                          {"best_rms", summary.best_rms},
-                          {"evaluations", summary.evaluations},
-                          {"converged", summary.converged}};
-    table << "search: " << summary.evaluations << " replays, rms " << fmt(summary.start_rms, 4) << " -> "
-          << fmt(summary.best_rms, 4) << " deg (R_measure held; only Q/R ratios change the gain)\n";
-    constants = summary.best;
-  }
-  const auto run = kalman::replay(gyro, angle, dt, constants, precision);
-  const auto steady = kalman::steady_state(constants, dt);
-  document["Q_angle"] = constants.q_angle;
-  document["Q_bias"] = constants.q_bias;
-  document["R_measure"] = constants.r_measure;
-  document["dt"] = dt;
-  document["precision"] = o.precision;
-  document["units"] = {{"Q_angle", "deg^2/s"}, {"Q_bias", "(deg/s)^2/s"}, {"R_measure", "deg^2"}, {"dt", "s"},
-                       {"errors", "deg"}};
-  document["steady_state"] = kalman::to_json(steady);
-  document["samples"] = gyro.size();
-  document["skip_samples"] = skip;
-  table << "replay of " << o.replay << ": " << gyro.size() << " samples at " << fmt(log.rate_hz) << " Hz, "
-        << o.precision << ", Q_angle " << fmt(constants.q_angle) << ", Q_bias " << fmt(constants.q_bias)
-        << ", R_measure " << fmt(constants.r_measure) << "\n"
-        << "steady state: angle std " << fmt(steady.angle_std, 4) << " deg, gain [" << fmt(steady.gain[0], 5) << ", "
-        << fmt(steady.gain[1], 5) << "], bandwidth " << fmt(steady.bandwidth_hz, 4) << " Hz\n";
-  if (truth) {
-    const auto filtered = kalman::angle_error(run.filtered, *truth, skip);
-    const auto accel = kalman::angle_error(run.accel_only, *truth, skip);
-    const auto gyro_only = kalman::angle_error(run.gyro_only, *truth, skip);
-    document["error"] = {{"filtered", error_json(filtered)}, {"accel_only", error_json(accel)},
-                         {"gyro_only", error_json(gyro_only)}};
-    table << "error vs truth after " << fmt(o.skip_s) << " s (rms / max, deg): filtered " << fmt(filtered.rms, 4)
-          << " / " << fmt(filtered.max_abs, 4) << ", accelerometer only " << fmt(accel.rms, 4) << " / "
-          << fmt(accel.max_abs, 4) << ", gyro only " << fmt(gyro_only.rms, 4) << " / " << fmt(gyro_only.max_abs, 4)
-          << "\n";
-  }
-  kalman::ConsistencyOptions check;
-  check.skip = skip;
-  try {
-    const auto c = kalman::check_consistency(run.innovation, run.innovation_variance, check);
-    document["consistency"] = {{"nis_mean", c.nis_mean},       {"nis_band", {c.nis_low, c.nis_high}},
-                               {"nis_in_band", c.nis_in_band}, {"ljung_box_q", c.ljung_box_q},
-                               {"ljung_box_lags", check.lags}, {"ljung_box_p", c.ljung_box_p},
-                               {"white", c.white}};
-    table << "consistency: NIS mean " << fmt(c.nis_mean, 4) << " (95 % band " << fmt(c.nis_low, 4) << " - "
-          << fmt(c.nis_high, 4) << (c.nis_in_band ? ", in band" : ", OUT of band") << "), Ljung-Box p "
-          << fmt(c.ljung_box_p, 3) << (c.white ? " (white)" : " (innovations correlated)") << "\n";
-  } catch (const imutk::UsageError&) {
-    table << "consistency: too few samples after --skip for the checks\n";
-  }
-
+  kalman::LogReplayOptions options = o.replay_options;
+  options.progress = imutk::cli::progress_bar(o.quiet);
+  kalman::LogReplay replay = kalman::replay_log(imutk::io::read_log(o.replay, read), o.replay, options);
   const std::string stem = std::filesystem::path(o.replay).stem().string();
   const std::string csv = o.csv.empty() ? stem + "-kalman.csv" : o.csv;
   const std::string plot = o.plot.empty() ? stem + "-kalman.svg" : o.plot;
-  imutk::io::ImuLog out;
-  out.source = csv;
-  out.rate_hz = log.rate_hz;
-  out.time_s.resize(gyro.size());
-  for (std::size_t i = 0; i < gyro.size(); ++i)
-    out.time_s[i] = log.time_s.size() == gyro.size() ? log.time_s[i] : static_cast<double>(i) * dt;
-  out.channels = {{"filtered", "deg", run.filtered}, {"accel_only", "deg", run.accel_only},
-                  {"gyro_only", "deg", run.gyro_only}, {"bias", "deg/s", run.bias}};
-  if (truth) out.channels.push_back({"truth", "deg", *truth});
+  replay.series.source = csv;
   if (csv != "none") {
-    imutk::io::write_csv(out, csv);
-    document["csv"] = csv;
-    table << "wrote " << csv << "\n";
+    imutk::io::write_csv(replay.series, csv);
+    replay.document["csv"] = csv;
+    replay.table += "wrote " + csv + "\n";
   }
   if (plot != "none") {
-    imutk::figure::save(kalman::replay_figure(out.time_s, run, truth), plot);
-    document["plot"] = plot;
-    table << "wrote " << plot << "\n";
+    const auto* truth = replay.has_truth ? &replay.series.channels.back().samples : nullptr;
+    imutk::figure::save(kalman::replay_figure(replay.series.time_s, replay.run, truth), plot);
+    replay.document["plot"] = plot;
+    replay.table += "wrote " + plot + "\n";
   }
-  emit(o, document, table.str());
+  emit(o, replay.document, replay.table);
 }
 
 }  // namespace
@@ -364,16 +211,16 @@ int main(int argc, char** argv) {
   app.add_option("--accel-channels", o.accel_channels, "the two accelerometer channels of the tilt, atan2(a, b)")
       ->delimiter(',');
   app.add_option("--gyro-noise", o.gyro_noise, "noise fit for the gyro (with --placements)");
-  app.add_option("--gyro", o.gyro_column, "gyro column of the replayed log (deg/s, or its units)");
-  app.add_option("--accel", o.accel_columns, "two accelerometer columns: tilt = atan2(first, second)")->delimiter(',');
-  app.add_option("--angle", o.angle_column, "accelerometer-angle column [deg] (instead of --accel)");
-  app.add_option("--truth", o.truth_column, "true angle column [deg], for the error");
-  app.add_option("--q-angle", o.q_angle, "Q_angle for the replay [deg^2/s] (default 0.001)");
-  app.add_option("--q-bias", o.q_bias, "Q_bias [(deg/s)^2/s]: replay constant, or instead of deriving it");
-  app.add_option("--r-measure", o.r_measure, "R_measure for the replay [deg^2] (default 0.03)");
-  app.add_flag("--search", o.search, "tune Q_angle/Q_bias on the replay against --truth (R_measure held)");
-  app.add_option("--skip", o.skip_s, "transient left out of errors and checks [s]")->capture_default_str();
-  app.add_option("--precision", o.precision, "replay arithmetic: float (as the firmware) or double")
+  app.add_option("--gyro", o.replay_options.gyro_column, "gyro column of the replayed log (deg/s, or its units)");
+  app.add_option("--accel", o.replay_options.accel_columns, "two accelerometer columns: tilt = atan2(first, second)")->delimiter(',');
+  app.add_option("--angle", o.replay_options.angle_column, "accelerometer-angle column [deg] (instead of --accel)");
+  app.add_option("--truth", o.replay_options.truth_column, "true angle column [deg], for the error");
+  app.add_option("--q-angle", o.replay_options.q_angle, "Q_angle for the replay [deg^2/s] (default 0.001)");
+  app.add_option("--q-bias", o.replay_options.q_bias, "Q_bias [(deg/s)^2/s]: replay constant, or instead of deriving it");
+  app.add_option("--r-measure", o.replay_options.r_measure, "R_measure for the replay [deg^2] (default 0.03)");
+  app.add_flag("--search", o.replay_options.search, "tune Q_angle/Q_bias on the replay against --truth (R_measure held)");
+  app.add_option("--skip", o.replay_options.skip_s, "transient left out of errors and checks [s]")->capture_default_str();
+  app.add_option("--precision", o.replay_options.precision, "replay arithmetic: float (as the firmware) or double")
       ->capture_default_str();
   app.add_option("--csv", o.csv, "replay CSV (default <log>-kalman.csv; 'none' to skip)");
   app.add_option("--plot", o.plot, "replay figure, .svg/.png/.pdf (default <log>-kalman.svg; 'none' to skip)");
@@ -388,7 +235,9 @@ int main(int argc, char** argv) {
   app.add_option("--format", o.format, "table or json")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
   app.add_option("-o,--output", o.output, "output file (default: standard output)");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar");
+  imutk::cli::add_version(app);
   return imutk::cli::run(app, argc, argv, [&] {
+    imutk::cli::require_output_folders({o.output, o.header, o.csv, o.plot});
     if (!o.noise.empty()) return run_noise(o);
     if (!o.placements.empty()) return run_placements(o);
     if (!o.replay.empty()) return run_replay(o);

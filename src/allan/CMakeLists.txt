@@ -1,6 +1,6 @@
 imutk_add_module(allan
   SOURCES phase.cpp estimators.cpp deviation.cpp taus.cpp confidence.cpp batch.cpp
   DEPENDS imutk::core
-  PRIVATE_DEPENDS Boost::headers Threads::Threads)
+  PRIVATE_DEPENDS Boost::headers)
 # Lets the marked reduction loops be vectorised (reordered sums); no other fast-math licence.
 target_compile_options(imutk_allan PRIVATE -fopenmp-simd)

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
-#include <thread>
 
 #include "imutk/allan/estimators.hpp"
 #include "imutk/allan/phase.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/parallel.hpp"
 
 namespace imutk::allan {
 namespace {
@@ -49,66 +49,42 @@ std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, c
   }
 
   std::vector<AllanCurve> results(jobs.size());
-  std::atomic<std::size_t> next_job{0};
   std::atomic<std::size_t> points_done{0};
   std::mutex progress_mutex;
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  std::atomic<bool> failed{false};
-
-  auto worker = [&] {
-    PhaseArray phase;  // this worker's phase array, reused across jobs
-    std::size_t phase_channel = channels.size();
-    for (;;) {
-      const std::size_t index = next_job.fetch_add(1);
-      if (index >= jobs.size() || failed.load()) return;
-      const Job& job = jobs[index];
-      const ChannelInput& channel = channels[job.channel];
-      try {
-        std::span<const double> x = channel.samples;
-        if (channel.type == DataType::rate) {
-          if (phase_channel != job.channel) {
-            rate_to_phase(channel.samples, channel.rate_hz, phase);
-            phase_channel = job.channel;
-          }
-          x = phase;
-        }
-        const std::string stage = to_string(job.deviation) + " " + channel.name;
-        std::size_t reported = 0;
-        ProgressCallback on_point;
-        if (progress) {
-          on_point = [&](double fraction, std::string_view) {
-            const auto now = static_cast<std::size_t>(fraction * static_cast<double>(job.factors.size()) + 0.5);
-            const std::size_t done = points_done.fetch_add(now - reported) + (now - reported);
-            reported = now;
-            const std::lock_guard lock(progress_mutex);
-            progress(total_points ? static_cast<double>(done) / static_cast<double>(total_points) : 1.0, stage);
-          };
-        }
-        AllanCurve curve =
-            compute_from_phase(x, channel.rate_hz, channel.type, job.deviation, job.factors, options.deviation, on_point);
-        curve.channel = channel.name;
-        curve.units = channel.units;
-        results[index] = std::move(curve);
-      } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed.store(true);
-        return;
+  // Each worker keeps its phase array across jobs (jobs of one channel are adjacent), so the extra memory is
+  // workers x (samples + 1) doubles.
+  const std::size_t workers = worker_count(jobs.size(), options.threads);
+  std::vector<PhaseArray> phases(workers);
+  std::vector<std::size_t> phase_channel(workers, channels.size());
+  parallel_for(jobs.size(), [&](std::size_t index, std::size_t worker) {
+    const Job& job = jobs[index];
+    const ChannelInput& channel = channels[job.channel];
+    std::span<const double> x = channel.samples;
+    if (channel.type == DataType::rate) {
+      if (phase_channel[worker] != job.channel) {
+        rate_to_phase(channel.samples, channel.rate_hz, phases[worker]);
+        phase_channel[worker] = job.channel;
       }
+      x = phases[worker];
     }
-  };
-
-  unsigned threads = options.threads != 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, jobs.size()));
-  if (threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::jthread> pool;
-    pool.reserve(threads);
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
-  }
-  if (error) std::rethrow_exception(error);
+    const std::string stage = to_string(job.deviation) + " " + channel.name;
+    std::size_t reported = 0;
+    ProgressCallback on_point;
+    if (progress) {
+      on_point = [&](double fraction, std::string_view) {
+        const auto now = static_cast<std::size_t>(fraction * static_cast<double>(job.factors.size()) + 0.5);
+        const std::size_t done = points_done.fetch_add(now - reported) + (now - reported);
+        reported = now;
+        const std::lock_guard lock(progress_mutex);
+        progress(total_points ? static_cast<double>(done) / static_cast<double>(total_points) : 1.0, stage);
+      };
+    }
+    AllanCurve curve =
+        compute_from_phase(x, channel.rate_hz, channel.type, job.deviation, job.factors, options.deviation, on_point);
+    curve.channel = channel.name;
+    curve.units = channel.units;
+    results[index] = std::move(curve);
+  }, workers);
   return results;
 }
 

@@ -13,11 +13,11 @@
 #include <limits>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include "column_names.hpp"
 #include "finish.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/parallel.hpp"
 #include "imutk/io/reader.hpp"
 #include "text_source.hpp"
 
@@ -299,25 +299,6 @@ std::size_t count_newlines(const char* p, std::size_t n) {
   return count;
 }
 
-std::size_t workers_for(std::size_t items) {
-  return std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(items, 1));
-}
-
-// Runs work(i, worker) for every index i < items on workers_for(items) threads; worker numbers the thread.
-template <typename Work>
-void for_each_chunk(std::size_t items, Work&& work) {
-  const std::size_t threads = workers_for(items);
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&](std::size_t slot) {
-    for (std::size_t i = next++; i < items; i = next++) work(i, slot);
-  };
-  if (threads <= 1) return worker(0);
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (auto& thread : pool) thread.join();
-}
-
 // A zero-filled column of exactly `rows` doubles, backed by huge pages where the kernel allows (fewer faults).
 std::vector<double> allocate_column(std::size_t rows) {
   std::vector<double> column;
@@ -556,7 +537,7 @@ class TextParser {
 
   void allocate() {
     std::vector<std::vector<double>> columns(selected_.size() + (time_ != no_column ? 1 : 0));
-    for_each_chunk(columns.size(), [&](std::size_t i, std::size_t) { columns[i] = allocate_column(reserved_rows_); });
+    parallel_for(columns.size(), [&](std::size_t i, std::size_t) { columns[i] = allocate_column(reserved_rows_); });
     layout_.target.assign(layout_.columns, nullptr);
     layout_.scale.assign(layout_.columns, 1.0);
     layout_.names = &names_;
@@ -583,9 +564,9 @@ class TextParser {
     std::optional<Failure> earliest;
     std::atomic<std::size_t> done{0};
     std::atomic<bool> failed{false};
-    std::vector<std::vector<char>> buffers(workers_for(chunks_.size()));
+    std::vector<std::vector<char>> buffers(worker_count(chunks_.size()));
     std::optional<IoError> read_error;
-    for_each_chunk(chunks_.size(), [&](std::size_t i, std::size_t worker) {
+    parallel_for(chunks_.size(), [&](std::size_t i, std::size_t worker) {
       if (failed.load(std::memory_order_relaxed)) return;
       Chunk& chunk = chunks_[i];
       std::string_view piece;

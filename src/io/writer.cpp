@@ -4,11 +4,11 @@
 #include <charconv>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/parallel.hpp"
 
 namespace imutk::io {
 namespace {
@@ -63,8 +63,7 @@ void write_csv(const ImuLog& log, std::ostream& out, const WriteOptions& options
 
   // Blocks of rows formatted by all cores, written in order.
   const std::size_t blocks = (rows + rows_per_block - 1) / rows_per_block;
-  const std::size_t threads =
-      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::max<std::size_t>(blocks, 1));
+  const std::size_t threads = worker_count(blocks);
   const std::size_t fields = log.channels.size() + (time ? 1 : 0);
   const std::size_t capacity = rows_per_block * (fields * (longest_double + 1) + 1);
   std::vector<std::unique_ptr<char[]>> buffers(threads);
@@ -76,10 +75,7 @@ void write_csv(const ImuLog& log, std::ostream& out, const WriteOptions& options
       const std::size_t end = std::min(rows, begin + rows_per_block);
       lengths[t] = static_cast<std::size_t>(format_rows(log, time, begin, end, buffers[t].get()) - buffers[t].get());
     };
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(part, t);
-    part(0);
-    for (auto& thread : pool) thread.join();
+    parallel_for(threads, [&](std::size_t t, std::size_t) { part(t); }, threads);
     for (std::size_t t = 0; t < threads; ++t) out.write(buffers[t].get(), static_cast<std::streamsize>(lengths[t]));
     if (!out) throw IoError("writing the CSV failed");
     report_progress(options.progress, static_cast<double>(std::min(rows, block + rows_per_block * threads)) /

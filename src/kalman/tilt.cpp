@@ -3,11 +3,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::kalman {
 
-constexpr double degrees_per_radian = 180.0 / std::numbers::pi;
+constexpr double degrees_per_radian = deg_per_rad;
 
 double accel_tilt_deg(double a_first, double a_second) { return std::atan2(a_first, a_second) * degrees_per_radian; }
 

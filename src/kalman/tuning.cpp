@@ -4,6 +4,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/kalman/tilt.hpp"
 
@@ -146,7 +147,7 @@ void derive_r_measure(const AngleMeasurement& measurement, const TuningOptions& 
   }
   const double theta = options.tilt_deg * std::numbers::pi / 180.0;
   out.constants.r_measure = tilt_variance_deg2(axis_std[0], axis_std[1], options.tilt_deg);
-  const double scale = (180.0 / std::numbers::pi) * (180.0 / std::numbers::pi);
+  const double scale = deg_per_rad * deg_per_rad;
   const double d0 = 2.0 * std::cos(theta) * std::cos(theta) * axis_std[0] * axis_std_sigma[0] * scale;
   const double d1 = 2.0 * std::sin(theta) * std::sin(theta) * axis_std[1] * axis_std_sigma[1] * scale;
   out.r_measure_sigma = std::hypot(d0, d1);

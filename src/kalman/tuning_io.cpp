@@ -1,154 +1,110 @@
 #include "imutk/kalman/tuning_io.hpp"
 
-#include <boost/math/distributions/normal.hpp>
-
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iomanip>
 #include <sstream>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/json_input.hpp"
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::kalman {
 namespace {
 
 using nlohmann::json;
+using json_input::Node;
 
-[[noreturn]] void malformed(const std::string& source, std::string_view text, const json::parse_error& error) {
-  // parse_error::byte is the 1-based offset of the character where parsing failed.
-  std::size_t line = 1, column = 1;
-  const std::size_t end = std::min<std::size_t>(error.byte > 0 ? error.byte - 1 : 0, text.size());
-  for (std::size_t i = 0; i < end; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
+SteadyState steady_state_from(const Node& node) {
+  SteadyState s;
+  s.angle_std = node.at("angle_std").number();
+  s.bias_std = node.at("bias_std").number();
+  s.gain = {node.at("gain")[0].number(), node.at("gain")[1].number()};
+  s.innovation_std = node.at("innovation_std").number();
+  s.bandwidth_hz = node.at("bandwidth_hz").number();
+  s.time_constant_s = node.at("time_constant_s").number();
+  s.slowest_time_constant_s = node.at("slowest_time_constant_s").number();
+  const Node prior = node.at("prior_covariance");
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) s.prior(r, c) = prior[r][c].number();
+  return s;
+}
+
+FilterConstants<double> constants_from(const Node& node) {
+  return {node.at("Q_angle").number(), node.at("Q_bias").number(), node.at("R_measure").number()};
+}
+
+KalmanTuning tuning_from(const Node& node) {
+  KalmanTuning t;
+  t.constants = constants_from(node);
+  t.dt = node.at("dt").number();
+  const Node sigma = node.at("sigma");
+  t.q_angle_sigma = sigma.at("Q_angle").number();
+  t.q_bias_sigma = sigma.at("Q_bias").number();
+  t.r_measure_sigma = sigma.at("R_measure").number();
+  t.q_bias_basis = node.at("basis").at("Q_bias").string();
+  t.r_measure_basis = node.at("basis").at("R_measure").string();
+  t.gyro_channel = node.at("gyro_channel").string();
+  const Node derivation = node.at("derivation");
+  for (std::size_t i = 0; i < derivation.size(); ++i) {
+    const Node step = derivation[i];
+    t.derivation.push_back({step.at("quantity").string(), step.at("expression").string(),
+                            step.at("value").number(), step.at("sigma").number(), step.at("units").string()});
   }
-  throw InputError(source, line, column, std::string("malformed JSON: ") + error.what());
-}
-
-json parse(std::string_view text, const std::string& source) {
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& error) {
-    malformed(source, text, error);
-  }
-}
-
-const json& member(const json& object, const std::string& key, const std::string& where, const std::string& source) {
-  if (!object.is_object()) throw InputError(source, 0, 0, where + " is not an object");
-  const auto it = object.find(key);
-  if (it == object.end()) throw InputError(source, 0, 0, "missing key '" + where + "." + key + "'");
-  return *it;
-}
-
-double number(const json& value, const std::string& where, const std::string& source) {
-  if (!value.is_number()) throw InputError(source, 0, 0, "'" + where + "' must be a number");
-  return value.get<double>();
-}
-
-std::string text_of(const json& value, const std::string& where, const std::string& source) {
-  if (!value.is_string()) throw InputError(source, 0, 0, "'" + where + "' must be a string");
-  return value.get<std::string>();
-}
-
-noise::Estimate estimate(const json& value, const std::string& where, const std::string& source) {
-  noise::Estimate e;
-  e.value = number(member(value, "value", where, source), where + ".value", source);
-  if (value.contains("sigma") && !value["sigma"].is_null())
-    e.sigma = number(value["sigma"], where + ".sigma", source);
-  if (value.contains("units")) e.units = text_of(value["units"], where + ".units", source);
-  return e;
-}
-
-std::optional<noise::Estimate> optional_term(const json& fit, const char* key, const std::string& where,
-                                             const std::string& source) {
-  const auto it = fit.find(key);
-  if (it == fit.end() || it->is_null()) return std::nullopt;
-  return estimate(*it, where + "." + key, source);
+  t.steady_state = steady_state_from(node.at("steady_state"));
+  const Node defaults = node.at("defaults_comparison");
+  DefaultsComparison& d = t.defaults_comparison;
+  d.constants = constants_from(defaults);
+  d.steady_state = steady_state_from(defaults.at("steady_state"));
+  d.angle_error_std = defaults.at("angle_error_std").number();
+  d.tuned_angle_error_std = defaults.at("tuned_angle_error_std").number();
+  d.error_ratio = defaults.at("error_ratio").number();
+  return t;
 }
 
 }  // namespace
 
-std::vector<noise::NoiseModel> parse_noise_fit(std::string_view text, const std::string& source) {
-  const json document = parse(text, source);
-  const json& results = member(document, "results", "(root)", source);
-  if (!results.is_array() || results.empty())
-    throw InputError(source, 0, 0, "'results' must be a non-empty array");
-  std::vector<noise::NoiseModel> models;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const std::string where = "results[" + std::to_string(i) + "]";
-    const json& result = results[i];
-    noise::NoiseModel model;
-    model.channel = text_of(member(result, "channel", where, source), where + ".channel", source);
-    const json& noise = member(result, "noise", where, source);
-    // The channel's units: results[].units, else the noise object's own.
-    if (result.contains("units"))
-      model.units = text_of(result["units"], where + ".units", source);
-    else
-      model.units = text_of(member(noise, "units", where + ".noise", source), where + ".noise.units", source);
-    const json& fit = member(noise, "fit", where + ".noise", source);
-    const std::string fit_where = where + ".noise.fit";
-    if (!fit.is_object()) throw InputError(source, 0, 0, "'" + fit_where + "' must be an object");
-    model.Q = optional_term(fit, "Q", fit_where, source);
-    model.N = optional_term(fit, "N", fit_where, source);
-    model.B = optional_term(fit, "B", fit_where, source);
-    model.K = optional_term(fit, "K", fit_where, source);
-    model.R = optional_term(fit, "R", fit_where, source);
-    for (const char* key : {"GM", "gauss_markov"}) {
-      const auto gm = fit.find(key);
-      if (gm == fit.end() || gm->is_null()) continue;
-      const std::string gm_where = fit_where + "." + key;
-      noise::GaussMarkov term;
-      term.sigma = estimate(member(*gm, "sigma", gm_where, source), gm_where + ".sigma", source);
-      term.correlation_time =
-          estimate(member(*gm, "correlation_time", gm_where, source), gm_where + ".correlation_time", source);
-      model.gauss_markov = term;
-      break;
+nlohmann::json to_json(const TuningFile& file) {
+  json out;
+  if (file.single) {
+    out = to_json(*file.single);
+    if (file.r_measure_from_accelerometers) out["R_measure_from_accelerometers"] = *file.r_measure_from_accelerometers;
+  } else {
+    json groups = json::array();
+    for (const PlacementTuning& g : file.groups) {
+      json entry = to_json(g.tuning);
+      entry["position"] = g.group.position;
+      entry["motor"] = g.group.motor;
+      entry["label"] = g.group.label;
+      entry["pooled_std"] = g.pooled_std;
+      groups.push_back(entry);
     }
-    models.push_back(std::move(model));
+    out["groups"] = groups;
   }
-  return models;
-}
-
-const noise::NoiseModel& find_channel(const std::vector<noise::NoiseModel>& models, const std::string& channel,
-                                      const std::string& source) {
-  std::string present;
-  for (const auto& model : models) {
-    if (model.channel == channel) return model;
-    present += (present.empty() ? "" : ", ") + model.channel;
-  }
-  throw InputError(source, 0, 0, "no channel '" + channel + "' in the noise fit (it has: " + present + ")");
-}
-
-std::vector<PlacementGroup> parse_placement_results(std::string_view text, const std::string& source) {
-  const json document = parse(text, source);
-  const json& groups = member(document, "groups", "(root)", source);
-  if (!groups.is_array() || groups.empty()) throw InputError(source, 0, 0, "'groups' must be a non-empty array");
-  double confidence = 0.95;
-  if (document.contains("confidence")) confidence = number(document["confidence"], "confidence", source);
-  if (!(confidence > 0.0 && confidence < 1.0)) throw InputError(source, 0, 0, "'confidence' must be in (0, 1)");
-  const double z = boost::math::quantile(boost::math::normal(), 0.5 + confidence / 2.0);
-  std::vector<PlacementGroup> out;
-  for (std::size_t i = 0; i < groups.size(); ++i) {
-    const std::string where = "groups[" + std::to_string(i) + "]";
-    const json& group = groups[i];
-    PlacementGroup g;
-    g.position = text_of(member(group, "position", where, source), where + ".position", source);
-    g.motor = group.contains("motor") ? text_of(group["motor"], where + ".motor", source) : "";
-    g.label = group.contains("label") ? text_of(group["label"], where + ".label", source) : "";
-    g.pooled_std = number(member(group, "pooled_std", where, source), where + ".pooled_std", source);
-    if (const auto ci = group.find("pooled_std_ci"); ci != group.end() && !ci->is_null()) {
-      if (!ci->is_array() || ci->size() != 2)
-        throw InputError(source, 0, 0, "'" + where + ".pooled_std_ci' must be [low, high]");
-      g.ci_low = number((*ci)[0], where + ".pooled_std_ci[0]", source);
-      g.ci_high = number((*ci)[1], where + ".pooled_std_ci[1]", source);
-      g.pooled_std_sigma = (*g.ci_high - *g.ci_low) / (2.0 * z);
-    }
-    out.push_back(std::move(g));
-  }
+  out["source"] = file.source;
+  out["schema_version"] = tuning_file_schema_version;
   return out;
+}
+
+TuningFile read_tuning_file(std::string_view text, const std::string& source) {
+  return json_input::read(text, source, [](const Node& root) {
+    (void)json_input::schema_version(root, tuning_file_schema_version, "Kalman tuning");
+    TuningFile file;
+    file.source = root.string_or("source", "");
+    if (const auto groups = root.find("groups")) {
+      for (std::size_t i = 0; i < groups->size(); ++i) {
+        const Node g = (*groups)[i];
+        file.groups.push_back({{g.at("position").string(), g.string_or("motor", ""), g.string_or("label", "")},
+                               g.at("pooled_std").number(),
+                               tuning_from(g)});
+      }
+    } else {
+      file.single = tuning_from(root);
+      if (const auto r = root.find("R_measure_from_accelerometers")) file.r_measure_from_accelerometers = r->number();
+    }
+    return file;
+  });
 }
 
 nlohmann::json to_json(const SteadyState& steady) {
@@ -201,6 +157,44 @@ nlohmann::json to_json(const KalmanTuning& tuning) {
             {"error_ratio", d.error_ratio}}}};
 }
 
+namespace {
+
+std::string fmt(double value, int significant = digits::constant) { return format_number(value, significant); }
+
+std::string today_utc() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%d", &tm);
+  return buffer;
+}
+
+}  // namespace
+
+std::string format_tuning(const KalmanTuning& t) {
+  std::ostringstream out;
+  out << "derivation:\n";
+  for (const auto& step : t.derivation) {
+    out << "  " << step.quantity << " = " << fmt(step.value);
+    if (step.sigma > 0.0) out << " +- " << fmt(step.sigma, 3);
+    out << " " << step.units << "   [" << step.expression << "]\n";
+  }
+  const auto& s = t.steady_state;
+  const auto& d = t.defaults_comparison;
+  out << "Q_angle   = " << fmt(t.constants.q_angle) << " deg^2/s\n"
+      << "Q_bias    = " << fmt(t.constants.q_bias) << " (deg/s)^2/s\n"
+      << "R_measure = " << fmt(t.constants.r_measure) << " deg^2\n"
+      << "dt        = " << fmt(t.dt) << " s\n"
+      << "steady state: angle std " << fmt(s.angle_std, 4) << " deg, bias std " << fmt(s.bias_std, 4)
+      << " deg/s, gain [" << fmt(s.gain[0], 5) << ", " << fmt(s.gain[1], 5) << "], bandwidth "
+      << fmt(s.bandwidth_hz, 4) << " Hz (time constant " << fmt(s.time_constant_s, 4) << " s); start-up errors "
+      << "(gyro offset) decay with " << fmt(s.slowest_time_constant_s, 4) << " s\n"
+      << "library defaults (0.001, 0.003, 0.03): angle error std " << fmt(d.angle_error_std, 4)
+      << " deg on this sensor, " << fmt(d.error_ratio, 3) << " x the tuned filter's\n";
+  return out.str();
+}
+
 std::string firmware_header(const KalmanTuning& tuning, const HeaderInfo& info) {
   return firmware_header(std::vector<HeaderEntry>{{info.prefix, "", tuning}}, info);
 }
@@ -210,7 +204,7 @@ std::string firmware_header(const std::vector<HeaderEntry>& entries, const Heade
   std::ostringstream out;
   const std::string guard = info.prefix + "_TUNING_H";
   out << "// Kalman filter constants for the TKJ Electronics KalmanFilter library, generated by imutk qr-tune.\n"
-      << "// Date: " << info.date << "\n"
+      << "// Date: " << (info.date.empty() ? today_utc() : info.date) << "\n"
       << "// Source: " << info.source << "\n"
       << "// Units: angle in deg, rate in deg/s, dt in s (the library's getAngle(newAngle, newRate, dt)).\n"
       << "#ifndef " << guard << "\n#define " << guard << "\n";

@@ -2,13 +2,14 @@
 
 #include <numbers>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::kalman {
 
 double gyro_to_dps(const std::string& units, const SensorScales& scales) {
   if (units == "deg/s" || units == "dps" || units == "°/s") return 1.0;
-  if (units == "rad/s") return 180.0 / std::numbers::pi;
+  if (units == "rad/s") return deg_per_rad;
   if (units == "deg/h") return 1.0 / 3600.0;
   if (units == "counts" || units == "LSB" || units == "lsb") return 1.0 / scales.gyro_counts_per_dps;
   throw InputError("gyro channel units '" + units + "' are not a rate (expected deg/s, rad/s, deg/h or counts)");

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <numbers>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::noise {
@@ -30,7 +31,7 @@ std::string normalise(std::string_view units) {
 }
 
 constexpr double seconds_per_hour = 3600.0;
-constexpr double deg_per_rad = 180.0 / std::numbers::pi;
+
 
 // Factors from the channel units to deg/s and rad/s (gyro) or to m/s^2 and ug (accelerometer).
 struct Scales {

@@ -197,7 +197,7 @@ Section provenance_section(const stats::PlacementSet& set, const stats::Placemen
         layout = r.time_column.empty() ? "(found by name)" : r.time_column;
       }
       files.rows.push_back({{r.where, false, ""},
-                            {group.position + (group.motor == "enabled" ? "" : " (motor " + group.motor + ")"), false, ""},
+                            {display_name({group.position, group.motor, group.label}), false, ""},
                             {r.file, false, ""},
                             {r.is_mat ? r.variable : r.value_column, false, ""},
                             {layout, false, ""}});

@@ -1,4 +1,8 @@
 #include "imutk/report/placement_report.hpp"
+
+#include <boost/math/distributions/normal.hpp>
+
+#include "imutk/core/json_input.hpp"
 #include "utc.hpp"
 
 namespace imutk::report {
@@ -31,11 +35,56 @@ Json oadev_points(const allan::AllanCurve& curve) {
   return points;
 }
 
+// The 1-sigma of a two-sided interval at `confidence` (normal approximation).
+double sigma_of(const Interval& interval, double confidence) {
+  const double z = boost::math::quantile(boost::math::normal(), 0.5 + confidence / 2.0);
+  return (interval.hi - interval.lo) / (2.0 * z);
+}
+
+std::optional<Interval> interval_at(const json_input::Node& group, const char* key) {
+  const auto ci = group.find(key);
+  if (!ci) return std::nullopt;
+  if (!ci->value().is_array() || ci->value().size() != 2) ci->fail("must be [low, high]");
+  return Interval{(*ci)[0].number(), (*ci)[1].number()};
+}
+
 }  // namespace
+
+PlacementResults read_placement_results(std::string_view text, const std::string& source) {
+  return json_input::read(text, source, [](const json_input::Node& root) {
+    (void)json_input::schema_version(root, placement_results_schema_version, "placement results");
+    PlacementResults out;
+    out.confidence = root.number_or("confidence", 0.95);
+    if (!(out.confidence > 0.0 && out.confidence < 1.0)) root.at("confidence").fail("must be in (0, 1)");
+    const json_input::Node groups = root.at("groups");
+    if (groups.size() == 0) groups.fail("must be a non-empty array");
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      const json_input::Node group = groups[i];
+      PlacementNoise noise;
+      noise.group = {group.at("position").string(), group.string_or("motor", ""), group.string_or("label", "")};
+      noise.angle_std.value = group.at("pooled_std").number();
+      noise.angle_std.units = "deg";
+      const auto chi_squared = interval_at(group, "pooled_std_ci");
+      const auto bootstrap = interval_at(group, "pooled_std_bootstrap_ci");
+      if (bootstrap || chi_squared) noise.angle_std.sigma = sigma_of(bootstrap ? *bootstrap : *chi_squared, out.confidence);
+      out.groups.push_back(std::move(noise));
+    }
+    return out;
+  });
+}
+
+std::vector<PlacementNoise> placement_noise(const stats::PlacementStats& stats) {
+  std::vector<PlacementNoise> out;
+  for (const auto& g : stats.groups)
+    out.push_back({{g.position, g.motor, g.label},
+                   {g.pooled.value, sigma_of(g.pooled_std_bootstrap, stats.confidence), "deg"}});
+  return out;
+}
 
 nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const stats::PlacementStats& stats,
                                          const Provenance& provenance) {
   Json out;
+  out["schema_version"] = placement_results_schema_version;
   out["name"] = stats.name;
   out["signal"] = {{"name", stats.signal_name}, {"units", stats.units}};
   out["confidence"] = stats.confidence;

@@ -4,12 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::sim {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kRadToDeg = deg_per_rad;
 constexpr double kRadPerSecToRpm = 60.0 / (2.0 * std::numbers::pi);
 
 // The H-bridge: |v| limited by the supply, duty in 1/pwm_steps steps (round to nearest).

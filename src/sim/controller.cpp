@@ -5,11 +5,12 @@
 #include <numbers>
 #include <nlohmann/json.hpp>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::sim {
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = rad_per_deg;
 }
 
 ControllerSpec thesis_controller() { return ControllerSpec{}; }

@@ -5,13 +5,14 @@
 #include <numbers>
 #include <nlohmann/json.hpp>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/kalman/steady_state.hpp"
 #include "imutk/sim/lqr.hpp"
 
 namespace imutk::sim {
 namespace {
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kRadToDeg = deg_per_rad;
 
 std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
   char buffer[512];

@@ -9,13 +9,11 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <chrono>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <numbers>
 #include <random>
-#include <thread>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/parallel.hpp"
 
 namespace imutk::sim {
 namespace {
@@ -92,12 +90,9 @@ Comparison compare(const std::vector<GroupPrediction>& groups, const std::vector
     if (better(k, best)) best = k;
     if (better(worst, k)) worst = k;
   }
-  auto name = [](const GroupPrediction& g) {
-    return g.scenario.position + (g.scenario.motor.empty() ? "" : " (motor " + g.scenario.motor + ")");
-  };
   Comparison c;
-  c.best = name(groups[best]);
-  c.worst = name(groups[worst]);
+  c.best = qualified_name(groups[best].scenario.group);
+  c.worst = qualified_name(groups[worst].scenario.group);
   c.success_rate_difference = groups[best].success_rate - groups[worst].success_rate;
   c.success_rate_difference_ci = newcombe_difference(groups[best].successes, groups[best].runs,
                                                      groups[worst].successes, groups[worst].runs, confidence);
@@ -122,19 +117,19 @@ Comparison compare(const std::vector<GroupPrediction>& groups, const std::vector
 std::vector<PlacementScenario> thesis_table_4_1_scenarios(const SensorNoise& base) {
   std::vector<PlacementScenario> out;
   for (const PublishedPlacement& r : thesis_table_4_1) {
-    PlacementScenario s{r.position, r.motor, r.label, base, {}};
+    PlacementScenario s{{r.position, r.motor, r.label}, base, {}};
     s.sensors.accel.angle_std = r.std_deg;
     out.push_back(s);
   }
   return out;
 }
 
-std::vector<PlacementScenario> scenarios_from_placements(const std::vector<kalman::PlacementGroup>& groups,
+std::vector<PlacementScenario> scenarios_from_placements(const std::vector<PlacementNoise>& groups,
                                                          const SensorNoise& base) {
   std::vector<PlacementScenario> out;
-  for (const kalman::PlacementGroup& g : groups) {
-    PlacementScenario s{g.position, g.motor, g.label, base, {}};
-    s.sensors.accel.angle_std = g.pooled_std;
+  for (const PlacementNoise& g : groups) {
+    PlacementScenario s{g.group, base, {}};
+    s.sensors.accel.angle_std = g.angle_std.value;
     out.push_back(s);
   }
   return out;
@@ -143,8 +138,8 @@ std::vector<PlacementScenario> scenarios_from_placements(const std::vector<kalma
 Interval clopper_pearson(int k, int n, double confidence) {
   const double alpha = 1.0 - confidence;
   Interval i;
-  i.low = k == 0 ? 0.0 : boost::math::quantile(boost::math::beta_distribution<double>(k, n - k + 1), alpha / 2);
-  i.high = k == n ? 1.0 : boost::math::quantile(boost::math::beta_distribution<double>(k + 1, n - k), 1 - alpha / 2);
+  i.lo = k == 0 ? 0.0 : boost::math::quantile(boost::math::beta_distribution<double>(k, n - k + 1), alpha / 2);
+  i.hi = k == n ? 1.0 : boost::math::quantile(boost::math::beta_distribution<double>(k + 1, n - k), 1 - alpha / 2);
   return i;
 }
 
@@ -160,8 +155,8 @@ Interval newcombe_difference(int k1, int n1, int k2, int n2, double confidence) 
   const double p1 = static_cast<double>(k1) / n1, p2 = static_cast<double>(k2) / n2;
   const Interval w1 = wilson(k1, n1, confidence), w2 = wilson(k2, n2, confidence);
   const double d = p1 - p2;
-  return {d - std::sqrt((p1 - w1.low) * (p1 - w1.low) + (w2.high - p2) * (w2.high - p2)),
-          d + std::sqrt((w1.high - p1) * (w1.high - p1) + (p2 - w2.low) * (p2 - w2.low))};
+  return {d - std::sqrt((p1 - w1.lo) * (p1 - w1.lo) + (w2.hi - p2) * (w2.hi - p2)),
+          d + std::sqrt((w1.hi - p1) * (w1.hi - p1) + (p2 - w2.lo) * (p2 - w2.lo))};
 }
 
 BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& controller,
@@ -181,46 +176,23 @@ BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& cont
   const std::size_t groups = placements.size(), runs = static_cast<std::size_t>(o.runs);
   const std::size_t jobs = groups * runs;
   std::vector<std::vector<RunResult>> results(groups, std::vector<RunResult>(runs));
-  std::atomic<std::size_t> next{0}, done{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(
-      jobs, o.threads > 0 ? static_cast<unsigned>(o.threads) : hardware));
-  auto worker = [&]() {
-    for (;;) {
-      const std::size_t job = next.fetch_add(1);
-      if (job >= jobs) return;
-      {
-        std::lock_guard lock(failure_mutex);
-        if (failure) return;
-      }
-      const std::size_t g = job / runs, r = job % runs;
-      try {
-        RunOptions ro;
-        ro.duration = o.duration;
-        ro.seed = splitmix64(o.seed * 0x100000001B3ULL + r);  // common random numbers across placements
-        std::mt19937_64 angle_rng(splitmix64(ro.seed ^ 0xA5A5A5A5A5A5A5A5ULL));
-        std::uniform_real_distribution<double> angle(-o.max_initial_angle_deg, o.max_initial_angle_deg);
-        ro.initial_angle = angle(angle_rng) * std::numbers::pi / 180.0;
-        ro.double_filter = o.double_filter;
-        ro.filter = placements[g].filter;
-        ro.solver = o.solver;
-        ro.record_trajectory = static_cast<int>(r) < o.sample_trajectories;
-        results[g][r] = simulate_run(plant, controller, placements[g].sensors, ro);
-      } catch (...) {
-        std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        return;
-      }
-      const std::size_t finished = done.fetch_add(1) + 1;
-      report_progress(progress, static_cast<double>(finished) / jobs, "simulating");
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  std::atomic<std::size_t> done{0};
+  parallel_for(jobs, [&](std::size_t job, std::size_t) {
+    const std::size_t g = job / runs, r = job % runs;
+    RunOptions ro;
+    ro.duration = o.duration;
+    ro.seed = splitmix64(o.seed * 0x100000001B3ULL + r);  // common random numbers across placements
+    std::mt19937_64 angle_rng(splitmix64(ro.seed ^ 0xA5A5A5A5A5A5A5A5ULL));
+    std::uniform_real_distribution<double> angle(-o.max_initial_angle_deg, o.max_initial_angle_deg);
+    ro.initial_angle = angle(angle_rng) * std::numbers::pi / 180.0;
+    ro.double_filter = o.double_filter;
+    ro.filter = placements[g].filter;
+    ro.solver = o.solver;
+    ro.record_trajectory = static_cast<int>(r) < o.sample_trajectories;
+    results[g][r] = simulate_run(plant, controller, placements[g].sensors, ro);
+    const std::size_t finished = done.fetch_add(1) + 1;
+    report_progress(progress, static_cast<double>(finished) / jobs, "simulating");
+  }, o.threads > 0 ? static_cast<std::size_t>(o.threads) : 0);
 
   std::vector<std::vector<double>> rms(groups);
   for (std::size_t g = 0; g < groups; ++g) {

@@ -4,14 +4,16 @@
 #include <numbers>
 #include <nlohmann/json.hpp>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/json_input.hpp"
 
 namespace imutk::sim {
 namespace {
 
 using nlohmann::json;
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = rad_per_deg;
 
 // A value is a plain number or an object {"value": x, "unit": ..., "source": ...}.
 void read_number(const json& section, const char* key, double& target, double scale, const std::string& file,
@@ -37,6 +39,7 @@ const json& section_or_empty(const json& document, const char* key, const std::s
 
 PlantParameters plant_from_json(const json& document, const std::string& file) {
   if (!document.is_object()) throw InputError(file, 0, 0, "a plant file must hold a JSON object");
+  (void)json_input::schema_version(json_input::Node(document, file), plant_file_schema_version, "plant");
   PlantParameters p;
   if (document.contains("name") && document.at("name").is_string()) p.name = document.at("name").get<std::string>();
   if (document.contains("description") && document.at("description").is_string()) {
@@ -94,24 +97,7 @@ PlantParameters plant_from_json(const json& document, const std::string& file) {
 }
 
 PlantParameters load_plant(const std::filesystem::path& path) {
-  const std::string text = read_file(path);
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& error) {
-    // nlohmann reports a byte offset; turn it into line and column.
-    std::size_t line = 1, column = 1;
-    for (std::size_t k = 0; k + 1 < error.byte && k < text.size(); ++k) {
-      if (text[k] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw InputError(path.string(), line, column, "invalid JSON");
-  }
-  return plant_from_json(document, path.string());
+  return plant_from_json(json_input::parse(read_file(path), path.string()), path.string());
 }
 
 void validate(const PlantParameters& p, const std::string& file) {
@@ -150,6 +136,7 @@ void validate(const PlantParameters& p, const std::string& file) {
 
 json to_json(const PlantParameters& p) {
   return json{
+      {"schema_version", plant_file_schema_version},
       {"name", p.name},
       {"description", p.description},
       {"body",

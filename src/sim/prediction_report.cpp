@@ -8,7 +8,7 @@ namespace {
 using nlohmann::json;
 
 std::string group_name(const GroupPrediction& g) {
-  return g.scenario.position + (g.scenario.motor == "disabled" ? " (motor off)" : "");
+  return compact_name(g.scenario.group);
 }
 
 }  // namespace
@@ -35,14 +35,14 @@ json to_json(const BalancePrediction& p) {
                                      std::pair{"max_s", g.time_to_fall.max}}) {
       fall[key] = g.time_to_fall.fallen > 0 ? json(value) : json();
     }
-    groups.push_back(json{{"position", g.scenario.position},
-                          {"motor", g.scenario.motor},
-                          {"label", g.scenario.label},
+    groups.push_back(json{{"position", g.scenario.group.position},
+                          {"motor", g.scenario.group.motor},
+                          {"label", g.scenario.group.label},
                           {"accel_angle_std_deg", g.scenario.sensors.accel.angle_std},
                           {"runs", g.runs},
                           {"successes", g.successes},
                           {"success_rate", g.success_rate},
-                          {"success_ci", {g.success_ci.low, g.success_ci.high}},
+                          {"success_ci", {g.success_ci.lo, g.success_ci.hi}},
                           {"time_to_fall", fall},
                           {"rms_angle_deg", g.rms_angle_deg},
                           {"rms_angle_deg_std", g.rms_angle_deg_std},
@@ -82,10 +82,10 @@ json to_json(const BalancePrediction& p) {
     out["comparison"] = json{{"best", c.best},
                              {"worst", c.worst},
                              {"success_rate_difference", c.success_rate_difference},
-                             {"success_rate_difference_ci", {c.success_rate_difference_ci.low, c.success_rate_difference_ci.high}},
+                             {"success_rate_difference_ci", {c.success_rate_difference_ci.lo, c.success_rate_difference_ci.hi}},
                              {"success_rate_difference_ci_method", "Newcombe hybrid score (Wilson)"},
                              {"rms_angle_difference_deg", c.rms_angle_difference_deg},
-                             {"rms_angle_difference_ci", {c.rms_angle_difference_ci.low, c.rms_angle_difference_ci.high}},
+                             {"rms_angle_difference_ci", {c.rms_angle_difference_ci.lo, c.rms_angle_difference_ci.hi}},
                              {"rms_angle_difference_ci_method", "Welch t"}};
   } else {
     out["comparison"] = json();
@@ -111,7 +111,7 @@ std::string format_table(const BalancePrediction& p) {
     else std::snprintf(fall, sizeof fall, "-");
     std::snprintf(line, sizeof line, "%-14s %6.2f %7.1f%% [%6.1f%%,%6.1f%%] %9s %9.3f %9.2f %8.3f %9.0f %5.1f%% %5.1f%%\n",
                   group_name(g).c_str(), g.scenario.sensors.accel.angle_std, 100 * g.success_rate,
-                  100 * g.success_ci.low, 100 * g.success_ci.high, fall, g.rms_angle_deg, g.peak_angle_deg,
+                  100 * g.success_ci.lo, 100 * g.success_ci.hi, fall, g.rms_angle_deg, g.peak_angle_deg,
                   g.rms_current_a, g.peak_wheel_rpm, 100 * g.saturation_fraction, 100 * g.shutdown_fraction);
     s += line;
   }
@@ -121,8 +121,8 @@ std::string format_table(const BalancePrediction& p) {
                   "\nbest %s vs worst %s: success rate %+.1f points [%+.1f, %+.1f]; RMS angle %+.4f deg [%+.4f, %+.4f]"
                   " (worst - best)\n",
                   c.best.c_str(), c.worst.c_str(), 100 * c.success_rate_difference,
-                  100 * c.success_rate_difference_ci.low, 100 * c.success_rate_difference_ci.high,
-                  c.rms_angle_difference_deg, c.rms_angle_difference_ci.low, c.rms_angle_difference_ci.high);
+                  100 * c.success_rate_difference_ci.lo, 100 * c.success_rate_difference_ci.hi,
+                  c.rms_angle_difference_deg, c.rms_angle_difference_ci.lo, c.rms_angle_difference_ci.hi);
     s += line;
   }
   s += "\nwhy (linear model at upright):\n";
@@ -165,8 +165,8 @@ figure::Figure prediction_figure(const BalancePrediction& p) {
     point.label = group_name(g);
     point.x = {static_cast<double>(k)};
     point.y = {g.success_rate};
-    point.y_lo = {g.success_ci.low};
-    point.y_hi = {g.success_ci.high};
+    point.y_lo = {g.success_ci.lo};
+    point.y_hi = {g.success_ci.hi};
     point.style = figure::Style::points;
     point.color = static_cast<int>(k);
     rates.series.push_back(point);

@@ -3,13 +3,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/kalman/units.hpp"
 
 namespace imutk::sim {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kRadToDeg = deg_per_rad;
 
 // Allan variance of a Gauss-Markov process of unit variance at tau = x T (IEEE Std 952 Annex C):
 //   (2 / x) [1 - (3 - 4 e^-x + e^-2x) / (2 x)].

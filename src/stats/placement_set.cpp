@@ -1,11 +1,11 @@
 #include "imutk/stats/placement_set.hpp"
 
-#include <matio.h>
-
 #include <algorithm>
 #include <memory>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/vocabulary.hpp"
+#include "imutk/io/mat_contents.hpp"
 #include "imutk/io/reader.hpp"
 
 namespace imutk::stats {
@@ -24,24 +24,23 @@ std::string join(const std::vector<std::string>& names) {
 // Checks the variable and its shape before decoding, so the error names the manifest entry that is wrong
 // (".variable" when it is absent, ".layout" when the matrix does not have the rows/columns the layout names).
 void check_mat_variable(const Manifest& manifest, const RecordingEntry& entry) {
-  const std::unique_ptr<mat_t, decltype(&Mat_Close)> file(Mat_Open(entry.path.c_str(), MAT_ACC_RDONLY), &Mat_Close);
-  if (!file) fail(manifest, entry.where + ".file", "cannot open " + entry.path.string() + " as a MATLAB file");
-  std::unique_ptr<matvar_t, decltype(&Mat_VarFree)> info(nullptr, &Mat_VarFree);
+  const io::MatContents contents = io::list_mat_variables(entry.path);
+  if (!contents.opened) fail(manifest, entry.where + ".file", "cannot open " + entry.path.string() + " as a MATLAB file");
+  const io::MatVariableInfo* info = nullptr;
   if (entry.variable.empty()) {
-    info.reset(Mat_VarReadNextInfo(file.get()));
-    if (!info) fail(manifest, entry.where + ".file", "holds no variables");
-    if (std::unique_ptr<matvar_t, decltype(&Mat_VarFree)> second(Mat_VarReadNextInfo(file.get()), &Mat_VarFree);
-        second)
+    if (contents.variables.empty()) fail(manifest, entry.where + ".file", "holds no variables");
+    if (contents.variables.size() > 1)
       fail(manifest, entry.where + ".variable", "missing, and " + entry.file + " holds more than one variable");
+    info = &contents.variables.front();
   } else {
-    info.reset(Mat_VarReadInfo(file.get(), entry.variable.c_str()));
+    for (const auto& v : contents.variables)
+      if (!info && v.name == entry.variable) info = &v;
     if (!info) fail(manifest, entry.where + ".variable", "no variable \"" + entry.variable + "\" in " + entry.file);
   }
-  const std::string name = info->name ? info->name : entry.variable;
-  if (info->rank != 2 || info->class_type == MAT_C_CELL || info->class_type == MAT_C_STRUCT ||
-      info->class_type == MAT_C_CHAR || info->isComplex)
+  const std::string name = info->name.empty() ? entry.variable : info->name;
+  if (info->rank != 2 || !info->real_numeric)
     fail(manifest, entry.where + ".variable", "\"" + name + "\" is not a real 2-D numeric matrix");
-  const std::size_t rows = info->dims[0], cols = info->dims[1];
+  const std::size_t rows = info->rows, cols = info->cols;
   const std::size_t wanted = entry.layout_names.size();
   const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
   const bool fits = entry.layout == io::MatLayout::rows   ? rows == wanted
@@ -110,7 +109,7 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
 
 }  // namespace
 
-std::string Group::name() const { return motor == "enabled" ? position : position + " (motor " + motor + ")"; }
+std::string Group::name() const { return display_name({position, motor, label}); }
 
 PlacementSet load_placement_set(const Manifest& manifest, const ProgressCallback& progress) {
   std::size_t total = 0, done = 0;

@@ -1,2 +1,2 @@
 imutk_add_module(synth SOURCES generator.cpp flicker.cpp channel_spec.cpp DEPENDS imutk::core
-                 PRIVATE_DEPENDS Threads::Threads)
+                 PRIVATE_DEPENDS)

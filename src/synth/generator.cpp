@@ -4,12 +4,10 @@
 #include <atomic>
 #include <charconv>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <set>
-#include <thread>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/parallel.hpp"
 #include "imutk/synth/flicker.hpp"
 #include "imutk/synth/normal.hpp"
 #include "random_stream.hpp"
@@ -146,30 +144,14 @@ io::ImuLog generate(const LogSpec& spec, const ProgressCallback& progress) {
   log.timing.segment_samples = samples;
 
   const std::size_t count = spec.channels.size();
-  std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto worker = [&] {
-    for (std::size_t index = next++; index < count; index = next++) {
-      try {
-        const auto& channel = spec.channels[index];
-        log.channels[index] = io::Channel{channel.name, channel.units,
-                                          generate_channel(channel, spec.rate_hz, samples, spec.seed, index)};
-        round_to_decimals(log.channels[index].samples, spec.decimals);
-      } catch (...) {
-        std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-      }
-      report_progress(progress, static_cast<double>(++done) / static_cast<double>(count), "generating");
-    }
-  };
-  const std::size_t threads = std::min<std::size_t>(count, std::max(1U, std::thread::hardware_concurrency()));
-  std::vector<std::jthread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  pool.clear();
-  if (failure) std::rethrow_exception(failure);
+  parallel_for(count, [&](std::size_t index, std::size_t) {
+    const auto& channel = spec.channels[index];
+    log.channels[index] =
+        io::Channel{channel.name, channel.units, generate_channel(channel, spec.rate_hz, samples, spec.seed, index)};
+    round_to_decimals(log.channels[index].samples, spec.decimals);
+    report_progress(progress, static_cast<double>(++done) / static_cast<double>(count), "generating");
+  });
   return log;
 }
 

@@ -60,7 +60,9 @@ TEST(BalanceSim, JsonPerPlacementWithPlantControllerAndPlot) {
 }
 
 TEST(BalanceSim, TableExplainsWhyTheThesisLoopFalls) {
-  const auto r = test::run_command(balance_sim() + " --plant " + plant() + " --runs 2 --duration 2 -q");
+  // The thesis's own loop (no longer the default, see sim/controller_choice.hpp).
+  const auto r = test::run_command(balance_sim() + " --plant " + plant() +
+                                   " --controller thesis --rate 50 --runs 2 --duration 2 -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("E (motor off)"), std::string::npos);  // Table 4.1 groups by default
   EXPECT_NE(r.out.find("UNSTABLE"), std::string::npos);

@@ -160,7 +160,7 @@ TEST(QrTune, BadInputsGetClearErrorsAndExitCodes) {
   const std::string log = " --replay " + (dir / "turn.csv").string() + " --gyro gx --angle angle --csv none --plot none";
   expect(log + " --rate 100", 3, "disagrees with the time column");  // dt does not match the log
   expect(" --replay " + (dir / "turn.csv").string() + " --gyro gy --angle angle", 3, "gy");  // missing channel
-  expect(log + " --r-measure -1", 3, "--r-measure must be positive");
+  expect(log + " --r-measure -1", 2, "--r-measure must be positive");  // a bad flag value is a usage error
   expect(log + " --accel ay", 2, "either --accel");
 }
 

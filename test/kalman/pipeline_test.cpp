@@ -11,6 +11,7 @@
 #include "imutk/allan/taus.hpp"
 #include "imutk/kalman/tuning_io.hpp"
 #include "imutk/noise/analysis.hpp"
+#include "imutk/noise/fit_file.hpp"
 #include "imutk/synth/generator.hpp"
 
 namespace imutk::kalman {
@@ -49,15 +50,15 @@ TEST(Pipeline, SyntheticLogToConstantsWithinTheStatedTolerances) {
     document["results"].push_back(
         {{"channel", channel.name}, {"units", channel.units}, {"noise", noise::to_json(noise::analyse(curve))}});
   }
-  const auto models = parse_noise_fit(document.dump(), "pipeline");
+  const auto models = noise::read_noise_fit(document.dump(), "pipeline");
   AngleMeasurement measurement;
-  measurement.accel_first = find_channel(models, "ay", "pipeline");
-  measurement.accel_second = find_channel(models, "az", "pipeline");
+  measurement.accel_first = noise::find_channel(models, "ay", "pipeline");
+  measurement.accel_second = noise::find_channel(models, "az", "pipeline");
   TuningOptions options;
   options.rate_hz = 50.0;
   options.accel_noise_bandwidth_hz = rate / 2.0;
   options.tilt_deg = 0.0;
-  const KalmanTuning t = tune(find_channel(models, "gx", "pipeline"), measurement, options);
+  const KalmanTuning t = tune(noise::find_channel(models, "gx", "pipeline"), measurement, options);
 
   const double r_truth = std::pow(n_a * std::sqrt(rate) * 180.0 / std::numbers::pi, 2);  // per-sample variance
   std::printf("pipeline: Q_angle %.4g +- %.2g (truth %.4g), Q_bias %.4g +- %.2g (truth %.4g, %s), R %.4g +- %.2g "

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "imutk/core/error.hpp"
+#include "imutk/noise/fit_file.hpp"
+#include "imutk/core/atomic_file.hpp"
 
 namespace imutk::kalman {
 namespace {
@@ -18,72 +20,12 @@ constexpr const char* fit_json = R"json({
   ]
 })json";
 
-TEST(TuningIo, ParsesTheNoiseFit) {
-  const auto models = parse_noise_fit(fit_json, "fit.json");
-  ASSERT_EQ(models.size(), 2u);
-  const auto& gx = find_channel(models, "gx", "fit.json");
-  EXPECT_EQ(gx.units, "deg/s");
-  ASSERT_TRUE(gx.N && gx.B && gx.K);
-  EXPECT_DOUBLE_EQ(gx.N->value, 0.005);
-  EXPECT_DOUBLE_EQ(gx.K->sigma, 0.0001);
-  EXPECT_EQ(gx.N->units, "deg/s*sqrt(s)");
-  EXPECT_FALSE(gx.Q || gx.R);
-  const auto& ay = find_channel(models, "ay", "fit.json");
-  EXPECT_FALSE(ay.K);
-  try {
-    find_channel(models, "gz", "fit.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("gx, ay"), std::string::npos) << e.what();
-  }
-}
-
-TEST(TuningIo, MalformedJsonNamesLineColumnOrKey) {
-  try {
-    parse_noise_fit("{\n  \"results\": [\n    {\"channel\": }\n]}", "bad.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "bad.json");
-    EXPECT_EQ(e.line(), 3u);
-    EXPECT_GT(e.column(), 1u);
-  }
-  try {
-    parse_noise_fit(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {}}]})json", "f.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("results[0].noise.fit"), std::string::npos) << e.what();
-  }
-  try {
-    parse_noise_fit(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {"N": {"value": "x"}}}}]})json",
-                    "f.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("results[0].noise.fit.N.value"), std::string::npos) << e.what();
-  }
-  EXPECT_THROW(parse_noise_fit(R"json({"groups": []})json", "f.json"), InputError);
-}
-
-TEST(TuningIo, ParsesPlacementResults) {
-  const auto groups = parse_placement_results(
-      R"json({"groups": [{"position": "A", "motor": "enabled", "label": "outer corner", "pooled_std": 0.92,
-                      "pooled_std_ci": [0.85, 1.01], "n": 6},
-                     {"position": "E", "motor": "disabled", "label": "near motor", "pooled_std": 0.11}]})json",
-      "results.json");
-  ASSERT_EQ(groups.size(), 2u);
-  EXPECT_EQ(groups[0].position, "A");
-  EXPECT_DOUBLE_EQ(groups[0].pooled_std, 0.92);
-  EXPECT_DOUBLE_EQ(*groups[0].ci_high, 1.01);
-  EXPECT_NEAR(groups[0].pooled_std_sigma, 0.16 / (2.0 * 1.959964), 1e-6);  // 95 % by default
-  EXPECT_FALSE(groups[1].ci_low);
-  EXPECT_THROW(parse_placement_results(R"json({"groups": [{"position": "A"}]})json", "r.json"), InputError);
-}
-
 TEST(TuningIo, JsonAndFirmwareHeader) {
-  const auto models = parse_noise_fit(fit_json, "fit.json");
+  const auto models = noise::read_noise_fit(fit_json, "fit.json");
   AngleMeasurement m;
   m.angle_std_deg = 0.42;
   m.angle_std_source = "--angle-std";
-  const KalmanTuning t = tune(find_channel(models, "gx", "fit.json"), m);
+  const KalmanTuning t = tune(noise::find_channel(models, "gx", "fit.json"), m);
   const auto j = to_json(t);
   for (const char* key : {"Q_angle", "Q_bias", "R_measure", "dt", "units", "derivation", "steady_state",
                           "defaults_comparison"})
@@ -96,6 +38,57 @@ TEST(TuningIo, JsonAndFirmwareHeader) {
   for (const char* text : {"setQangle(KALMAN_Q_ANGLE)", "setQbias(KALMAN_Q_BIAS)", "setRmeasure(KALMAN_R_MEASURE)",
                            "2026-12-13", "fit.json channel gx", "deg^2/s", "(deg/s)^2/s", "deg^2", "#define KALMAN_Q_ANGLE 2.5e-05f"})
     EXPECT_NE(header.find(text), std::string::npos) << text << "\n" << header;
+}
+
+TEST(TuningIo, TuningFileRoundTrips) {
+  const auto models = noise::read_noise_fit(fit_json, "fit.json");
+  AngleMeasurement m;
+  m.angle_std_deg = 0.42;
+  m.angle_std_sigma_deg = 0.02;
+  TuningFile single;
+  single.source = "fit.json channel gx";
+  single.single = tune(noise::find_channel(models, "gx", "fit.json"), m);
+  single.r_measure_from_accelerometers = 0.17;
+  const nlohmann::json written = to_json(single);
+  EXPECT_EQ(written["schema_version"], tuning_file_schema_version);
+  const TuningFile read = read_tuning_file(written.dump(), "t.json");
+  ASSERT_TRUE(read.single);
+  EXPECT_EQ(to_json(read), written);  // every field written is read back
+  EXPECT_EQ(read.source, single.source);
+  EXPECT_DOUBLE_EQ(read.single->constants.r_measure, 0.42 * 0.42);
+  EXPECT_DOUBLE_EQ(*read.r_measure_from_accelerometers, 0.17);
+
+  TuningFile groups;
+  groups.source = "results.json";
+  groups.groups.push_back({{"E", "disabled", "near the motor"}, 0.11, *single.single});
+  const nlohmann::json written_groups = to_json(groups);
+  const TuningFile read_groups = read_tuning_file(written_groups.dump(), "g.json");
+  ASSERT_EQ(read_groups.groups.size(), 1u);
+  EXPECT_EQ(read_groups.groups[0].group.motor, "disabled");
+  EXPECT_EQ(to_json(read_groups), written_groups);
+}
+
+TEST(TuningIo, TuningFilesOfThePreviousReleaseStillRead) {
+  // Written by qr-tune before schema_version existed (test/data/previous_release, see its README).
+  const std::string single_path = "test/data/previous_release/tuning.json";
+  const TuningFile single = read_tuning_file(read_file(single_path), single_path);
+  ASSERT_TRUE(single.single);
+  EXPECT_DOUBLE_EQ(single.single->constants.r_measure, 0.17639999999999997);
+  EXPECT_EQ(single.single->r_measure_basis, "measured angle std");
+  const std::string groups_path = "test/data/previous_release/placement_tuning.json";
+  const TuningFile groups = read_tuning_file(read_file(groups_path), groups_path);
+  EXPECT_EQ(groups.groups.size(), 6u);
+}
+
+TEST(TuningIo, ReaderNamesTheKeyAndRefusesNewerVersions) {
+  try {
+    (void)read_tuning_file(R"json({"Q_angle": 1, "Q_bias": "x"})json", "t.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "t.json");
+    EXPECT_NE(std::string(e.what()).find("Q_bias"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)read_tuning_file(R"json({"schema_version": 99})json", "t.json"), InputError);
 }
 
 }  // namespace

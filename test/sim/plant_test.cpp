@@ -7,6 +7,8 @@
 #include <random>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "imutk/core/error.hpp"
 #include "imutk/sim/integrator.hpp"
 
@@ -327,6 +329,26 @@ TEST(Plant, RejectsNonPhysicalParameters) {
   PlantParameters q;
   q.body.inertia_about_pivot = q.wheel.inertia;
   EXPECT_THROW(Plant{q}, InputError);
+}
+
+}  // namespace
+}  // namespace imutk::sim
+
+namespace imutk::sim {
+namespace {
+
+TEST(PlantFile, RoundTripsAndReadsThePreviousReleasesFiles) {
+  // data/plants/*.json predate schema_version: they read as version 1.
+  const PlantParameters thesis = load_plant("data/plants/thesis-text.json");
+  const nlohmann::json written = to_json(thesis);
+  EXPECT_EQ(written["schema_version"], plant_file_schema_version);
+  const PlantParameters read = plant_from_json(written, "round-trip.json");
+  EXPECT_EQ(to_json(read), written);
+  EXPECT_DOUBLE_EQ(read.gear.backlash, thesis.gear.backlash);
+  EXPECT_DOUBLE_EQ(read.body.lie_down_angle, thesis.body.lie_down_angle);
+  nlohmann::json newer = written;
+  newer["schema_version"] = plant_file_schema_version + 1;
+  EXPECT_THROW((void)plant_from_json(newer, "newer.json"), InputError);
 }
 
 }  // namespace

@@ -14,19 +14,19 @@ namespace {
 TEST(Intervals, ClopperPearsonAndWilsonKnownValues) {
   // k = 0 of 10: upper limit 1 - 0.025^(1/10).
   const Interval zero = clopper_pearson(0, 10, 0.95);
-  EXPECT_EQ(zero.low, 0.0);
-  EXPECT_NEAR(zero.high, 1.0 - std::pow(0.025, 0.1), 1e-12);
+  EXPECT_EQ(zero.lo, 0.0);
+  EXPECT_NEAR(zero.hi, 1.0 - std::pow(0.025, 0.1), 1e-12);
   // 5 of 10: [0.187086, 0.812914] (Clopper & Pearson's exact limits).
   const Interval half = clopper_pearson(5, 10, 0.95);
-  EXPECT_NEAR(half.low, 0.187086, 1e-6);
-  EXPECT_NEAR(half.high, 0.812914, 1e-6);
+  EXPECT_NEAR(half.lo, 0.187086, 1e-6);
+  EXPECT_NEAR(half.hi, 0.812914, 1e-6);
   // Wilson, 0 of 10: upper z^2 / (n + z^2).
   const double z = 1.959963984540054;
-  EXPECT_NEAR(wilson(0, 10, 0.95).high, z * z / (10 + z * z), 1e-12);
+  EXPECT_NEAR(wilson(0, 10, 0.95).hi, z * z / (10 + z * z), 1e-12);
   // Newcombe's worked example (Statistics in Medicine 17, 1998, table II, method 10): 56/70 - 48/80 -> [0.0524, 0.3339].
   const Interval d = newcombe_difference(56, 70, 48, 80, 0.95);
-  EXPECT_NEAR(d.low, 0.0524, 5e-4);
-  EXPECT_NEAR(d.high, 0.3339, 5e-4);
+  EXPECT_NEAR(d.lo, 0.0524, 5e-4);
+  EXPECT_NEAR(d.hi, 0.3339, 5e-4);
 }
 
 TEST(Prediction, ThesisHardwareAndControllerFallWithinSeconds) {
@@ -56,7 +56,7 @@ TEST(Prediction, LqrAtOneKilohertzBalancesAndRanksPlacements) {
   const std::vector<PlacementScenario> placements = {table[0], table[5]};  // A (0.92 deg) and E motor off (0.11 deg)
   const BalancePrediction p = predict_balance(plant, lqr_controller(plant, 1000.0), placements, o);
   for (const GroupPrediction& g : p.groups) {
-    EXPECT_EQ(g.successes, g.runs) << g.scenario.position;
+    EXPECT_EQ(g.successes, g.runs) << g.scenario.group.position;
     EXPECT_LT(g.rms_angle_deg, 0.5);
     EXPECT_EQ(g.shutdown_fraction, 0.0);
   }
@@ -66,10 +66,10 @@ TEST(Prediction, LqrAtOneKilohertzBalancesAndRanksPlacements) {
   EXPECT_EQ(p.comparison->best, "E (motor disabled)");
   EXPECT_EQ(p.comparison->worst, "A (motor enabled)");
   EXPECT_GT(p.comparison->rms_angle_difference_deg, 0.0);
-  EXPECT_GT(p.comparison->rms_angle_difference_ci.low, 0.0);
+  EXPECT_GT(p.comparison->rms_angle_difference_ci.lo, 0.0);
   EXPECT_NEAR(p.comparison->success_rate_difference, 0.0, 1e-12);
-  EXPECT_LT(p.comparison->success_rate_difference_ci.low, 0.0);
-  EXPECT_GT(p.comparison->success_rate_difference_ci.high, 0.0);
+  EXPECT_LT(p.comparison->success_rate_difference_ci.lo, 0.0);
+  EXPECT_GT(p.comparison->success_rate_difference_ci.hi, 0.0);
 
   const nlohmann::json j = to_json(p);  // const: at() does not insert
   for (const char* key : {"position", "motor", "runs", "success_rate", "success_ci", "time_to_fall", "rms_angle_deg",

@@ -1,44 +1,50 @@
 #pragma once
-// The files qr-tune reads and writes: the noise fit (allan-variance JSON), placement-compare's results.json,
-// the tuning as JSON, and a C header for the firmware.
+// The files qr-tune writes: the tuning as JSON (read back by read_tuning_file) and a C header for the firmware.
+// (It reads the noise fit through noise/fit_file.hpp and results.json through report/placement_report.hpp.)
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "imutk/core/vocabulary.hpp"
 #include "imutk/kalman/tuning.hpp"
-#include "imutk/noise/model.hpp"
 
 namespace imutk::kalman {
 
-// Every channel of an allan-variance JSON (noise/analysis.hpp): results[].channel, results[].units (or
-// results[].noise.units) and results[].noise.fit.{Q,N,B,K,R}.{value,sigma,units} (absent terms stay std::nullopt),
-// plus an optional results[].noise.fit.GM.{sigma,correlation_time}. Throws InputError naming `source`, the line and column
-// of malformed JSON, or the missing / mistyped key.
-std::vector<noise::NoiseModel> parse_noise_fit(std::string_view text, const std::string& source);
+// qr-tune's JSON (the "Kalman tuning" file) is written and read here only. schema_version 1 (a file without it is
+// version 1, core/json_input.hpp). With --noise: to_json(tuning) plus "source" and, when both an angle std and
+// accelerometer fits were given, "R_measure_from_accelerometers"; with --placements: {"source", "groups": [to_json
+// (tuning) plus "position", "motor", "label", "pooled_std"]}.
+inline constexpr int tuning_file_schema_version = 1;
 
-// The channel of that name; throws InputError listing the channels present when it is missing.
-const noise::NoiseModel& find_channel(const std::vector<noise::NoiseModel>& models, const std::string& channel,
-                                      const std::string& source);
-
-struct PlacementGroup {
-  std::string position, motor, label;
-  double pooled_std = 0.0;                      // deg
-  std::optional<double> ci_low, ci_high;        // pooled_std_ci, deg
-  double pooled_std_sigma = 0.0;  // 1-sigma from the interval at the file's "confidence" (normal approximation)
+struct PlacementTuning {
+  GroupId group;
+  double pooled_std = 0.0;  // deg
+  KalmanTuning tuning;
 };
 
-// groups[].{position, motor, label, pooled_std, pooled_std_ci: [low, high]} of placement-compare's results.json,
-// with the interval's level from the root "confidence" (default 0.95).
-std::vector<PlacementGroup> parse_placement_results(std::string_view text, const std::string& source);
+struct TuningFile {
+  std::string source;                                  // what the constants came from
+  std::optional<KalmanTuning> single;                  // --noise
+  std::optional<double> r_measure_from_accelerometers; // --noise cross-check
+  std::vector<PlacementTuning> groups;                 // --placements
+};
+
+[[nodiscard]] nlohmann::json to_json(const TuningFile& file);
+// Throws InputError naming `source` and the key for malformed or incomplete files.
+[[nodiscard]] TuningFile read_tuning_file(std::string_view text, const std::string& source);
 
 nlohmann::json to_json(const SteadyState& steady);
 nlohmann::json to_json(const KalmanTuning& tuning);
 
+// The derivation, the constants with units, the steady state and the comparison with the library defaults, as
+// qr-tune prints them.
+[[nodiscard]] std::string format_tuning(const KalmanTuning& tuning);
+
 struct HeaderInfo {
   std::string source;        // what the constants came from (files, options)
-  std::string date;          // ISO date of generation
+  std::string date;          // ISO date of generation; empty: today (UTC)
   std::string prefix = "KALMAN";  // macro prefix
 };
 

@@ -10,13 +10,11 @@
 #include <string>
 #include <string_view>
 
+#include "imutk/core/vocabulary.hpp"
+
 namespace imutk::noise {
 
-struct Estimate {
-  double value = 0.0;
-  double sigma = 0.0;  // 1-sigma uncertainty; 0 when the estimator gives none
-  std::string units;   // e.g. "deg/s*sqrt(s)"
-};
+using imutk::Estimate;
 
 struct GaussMarkov {
   Estimate sigma;

@@ -7,7 +7,10 @@
 // Document::insert_section(section) — before "provenance" by default — and adds its numbers under its own key of
 // Document::results; nothing here needs to change.
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "imutk/core/vocabulary.hpp"
 
 #include "imutk/report/document.hpp"
 #include "imutk/stats/placement.hpp"
@@ -25,9 +28,25 @@ struct Provenance {
 // published figure the data does not support.
 std::vector<std::string> placement_findings(const stats::PlacementStats& stats);
 
-// results.json: {"name", "signal", "confidence", "groups": [...], "tests": {...}, "ranking": [...], "provenance"}.
+// results.json is written and read here only (schema_version 1; a file without schema_version is version 1,
+// core/json_input.hpp): {"schema_version", "name", "signal", "confidence", "groups": [...], "tests": {...},
+// "ranking": [...], "findings", "provenance"} and, with --simulate, "balance_prediction" (sim/prediction_report.hpp).
+inline constexpr int placement_results_schema_version = 1;
 nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const stats::PlacementStats& stats,
                                          const Provenance& provenance);
+
+// What qr-tune and balance-sim take from a results.json: each group's identity and pooled std [deg] with its
+// 1-sigma. The sigma comes from pooled_std_bootstrap_ci (resampling recordings), not pooled_std_ci: the
+// chi-squared interval treats every sample as independent and is far too narrow for autocorrelated recordings
+// (stats/pooled.hpp). A hand-written file with only pooled_std_ci falls back to it; with neither, sigma is 0.
+// The interval's level is the root "confidence" (default 0.95); sigma = width / (2 z) (normal approximation).
+struct PlacementResults {
+  double confidence = 0.95;
+  std::vector<PlacementNoise> groups;
+};
+[[nodiscard]] PlacementResults read_placement_results(std::string_view text, const std::string& source);
+// The groups of `stats` in the same form, without a file in between (placement-compare --simulate).
+[[nodiscard]] std::vector<PlacementNoise> placement_noise(const stats::PlacementStats& stats);
 
 Document placement_document(const stats::PlacementSet& set, const stats::PlacementStats& stats,
                             const Provenance& provenance);

@@ -10,7 +10,7 @@
 
 #include "imutk/core/progress.hpp"
 #include "imutk/kalman/angle_filter.hpp"
-#include "imutk/kalman/tuning_io.hpp"
+#include "imutk/core/vocabulary.hpp"
 #include "imutk/sim/closed_loop.hpp"
 #include "imutk/sim/loop_analysis.hpp"
 
@@ -18,9 +18,7 @@ namespace imutk::sim {
 
 // One placement: where the IMU sits, and the sensor noise and filter constants that go with it.
 struct PlacementScenario {
-  std::string position;   // "A" .. "E"
-  std::string motor;      // "enabled" / "disabled"
-  std::string label;
+  GroupId group;
   SensorNoise sensors;
   kalman::FilterConstants<double> filter;  // the placement's tuned constants, or the library defaults
 };
@@ -28,8 +26,8 @@ struct PlacementScenario {
 // The thesis' Table 4.1 levels (pooled accelerometer-angle std, deg: A 0.92, B 0.87, C 0.59, D 0.52, E 0.42,
 // E motor disabled 0.11) on top of `base` (gyro noise, rates). Used by balance-sim without --placements.
 std::vector<PlacementScenario> thesis_table_4_1_scenarios(const SensorNoise& base = {});
-// One scenario per placement-compare group, its pooled_std as the accelerometer-angle noise.
-std::vector<PlacementScenario> scenarios_from_placements(const std::vector<kalman::PlacementGroup>& groups,
+// One scenario per placement group, its pooled std as the accelerometer-angle noise.
+std::vector<PlacementScenario> scenarios_from_placements(const std::vector<PlacementNoise>& groups,
                                                          const SensorNoise& base = {});
 
 struct MonteCarloOptions {
@@ -42,10 +40,6 @@ struct MonteCarloOptions {
   int sample_trajectories = 1;         // per placement, recorded for plots
   bool double_filter = false;          // false: the firmware's float filter
   SolverOptions solver = closed_loop_solver_options();
-};
-
-struct Interval {
-  double low = 0.0, high = 0.0;
 };
 
 struct FallTimes {

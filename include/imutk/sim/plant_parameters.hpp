@@ -61,6 +61,9 @@ struct PlantParameters {
   bool ground_contact = true;  // stop at the lie-down angle (false: the cube may swing through, for tests)
 };
 
+// Plant files are read and written here only; schema_version 1 (a file without it, like those in data/plants/, is
+// version 1: core/json_input.hpp).
+inline constexpr int plant_file_schema_version = 1;
 // Reads a plant file. Each value is a number or {"value": number, "unit": ..., "source": ...}; absent values
 // keep the defaults above. Throws IoError (unreadable) or InputError (malformed, non-physical value).
 PlantParameters load_plant(const std::filesystem::path& path);

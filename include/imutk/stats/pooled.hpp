@@ -3,12 +3,11 @@
 #include <cstddef>
 #include <span>
 
+#include "imutk/core/vocabulary.hpp"
+
 namespace imutk::stats {
 
-struct Interval {
-  double lo = 0.0;
-  double hi = 0.0;
-};
+using imutk::Interval;
 
 struct PooledStd {
   double value = 0.0;   // sqrt(sum (n_i - 1) s_i^2 / sum (n_i - 1))

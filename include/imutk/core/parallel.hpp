@@ -1,0 +1,20 @@
+#pragma once
+// The one place that starts worker threads: a data-parallel loop over independent tasks. Every parallel loop of the
+// library (text reading, CSV writing, Allan batches, synthetic channels, Monte Carlo runs) goes through it, so that
+// thread counts mean the same everywhere and a task's exception (std::bad_alloc included) reaches the caller
+// instead of terminating the process from a worker thread.
+#include <cstddef>
+#include <functional>
+
+namespace imutk {
+
+// Workers for `items` tasks: `requested` (0: std::thread::hardware_concurrency()), at least 1, at most `items`.
+[[nodiscard]] std::size_t worker_count(std::size_t items, std::size_t requested = 0);
+
+// Runs task(index, worker) for every index < items on worker_count(items, threads) threads, the calling thread
+// being worker 0; worker numbers let tasks reuse per-worker buffers. Indices are handed out in increasing order.
+// After the first exception no new index starts; it is rethrown here once every worker has stopped.
+void parallel_for(std::size_t items, const std::function<void(std::size_t index, std::size_t worker)>& task,
+                  std::size_t threads = 0);
+
+}  // namespace imutk

@@ -1,0 +1,24 @@
+#pragma once
+// What a MATLAB file holds, without decoding it: the name and shape of every variable, so that callers (the
+// placement manifest) can point at the entry that is wrong before reading. io is the only module that opens logs.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace imutk::io {
+
+struct MatVariableInfo {
+  std::string name;
+  std::size_t rank = 0, rows = 0, cols = 0;  // dims[0], dims[1]
+  bool real_numeric = false;                 // not cell, struct, char or complex
+};
+
+struct MatContents {
+  bool opened = false;  // false: not a MATLAB file matio can open
+  std::vector<MatVariableInfo> variables;
+};
+
+[[nodiscard]] MatContents list_mat_variables(const std::filesystem::path& path);
+
+}  // namespace imutk::io

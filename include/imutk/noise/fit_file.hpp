@@ -1,0 +1,65 @@
+#pragma once
+// The allan-variance JSON (with --fit, the "noise fit" file that qr-tune and balance-sim read): its one writer and
+// its one reader. Layout (schema_version 1; a file without schema_version is version 1, core/json_input.hpp):
+//   {"schema_version": 1,
+//    "input": {"path", "samples", "rate_hz", "duration_s", "gaps", "has_time", "median_step_s", "min_step_s",
+//              "max_step_s", "jitter_rms_s", "longest_gap_samples", "longest_gap_s", "non_increasing",
+//              "segment_first_sample", "segment_samples", "channels": [...], "skipped_columns": [...],
+//              "read_s", "compute_s"},
+//    "results": [{"channel", "units", "deviation", "data_type", "confidence", "noise_id",
+//                 "points": [{"tau", "m", "n", "dev", "lo", "hi", "alpha", "edf"}],
+//                 "noise": {...}}]}        ("noise" with --fit on adev/oadev curves: analysis.hpp's to_json)
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "imutk/allan/deviation.hpp"
+#include "imutk/io/log.hpp"
+#include "imutk/noise/analysis.hpp"
+#include "imutk/noise/model.hpp"
+
+namespace imutk::noise {
+
+inline constexpr int fit_file_schema_version = 1;
+
+// What the file says about the log the curves came from.
+struct FitFileInput {
+  std::string path;
+  std::size_t samples = 0;
+  double rate_hz = 0.0, duration_s = 0.0;
+  io::TimingReport timing;
+  std::vector<std::string> channels, skipped_columns;
+  double read_s = 0.0, compute_s = 0.0;
+};
+[[nodiscard]] FitFileInput describe_input(const std::string& path, const io::ImuLog& log, double read_s,
+                                          double compute_s);
+
+struct FitFileResult {
+  allan::AllanCurve curve;
+  std::string noise_id;               // the identification rule's name
+  std::optional<ChannelNoise> noise;  // with --fit
+};
+
+struct FitFile {
+  FitFileInput input;
+  double confidence = 0.683;
+  std::vector<FitFileResult> results;
+};
+
+[[nodiscard]] nlohmann::ordered_json to_json(const FitFile& file);
+
+// The noise model of every channel that has one, as consumers need it: results[].channel, results[].units (or
+// results[].noise.units) and results[].noise.fit.{Q,N,B,K,R}.{value,sigma,units} (absent terms stay
+// std::nullopt), plus an optional results[].noise.fit.GM.{sigma,correlation_time}. Results without "noise" are
+// required to have it (a file without --fit is not a noise fit). Throws InputError naming `source`, the line and
+// column of malformed JSON, or the missing / mistyped key.
+std::vector<NoiseModel> read_noise_fit(std::string_view text, const std::string& source);
+
+// The channel of that name; throws InputError listing the channels present when it is missing.
+const NoiseModel& find_channel(const std::vector<NoiseModel>& models, const std::string& channel,
+                               const std::string& source);
+
+}  // namespace imutk::noise

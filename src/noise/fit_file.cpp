@@ -1,0 +1,131 @@
+#include "imutk/noise/fit_file.hpp"
+
+#include "imutk/core/error.hpp"
+#include "imutk/core/json_input.hpp"
+
+namespace imutk::noise {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using json_input::Node;
+
+Json input_json(const FitFileInput& input) {
+  const io::TimingReport& timing = input.timing;
+  return {{"path", input.path},
+          {"samples", input.samples},
+          {"rate_hz", input.rate_hz},
+          {"duration_s", input.duration_s},
+          {"gaps", timing.gaps},
+          {"has_time", timing.has_time},
+          {"median_step_s", timing.median_step_s},
+          {"min_step_s", timing.min_step_s},
+          {"max_step_s", timing.max_step_s},
+          {"jitter_rms_s", timing.jitter_rms_s},
+          {"longest_gap_samples", timing.longest_gap_samples},
+          {"longest_gap_s", timing.longest_gap_s},
+          {"non_increasing", timing.non_increasing},
+          {"segment_first_sample", timing.segment_first_sample},
+          {"segment_samples", timing.segment_samples},
+          {"channels", input.channels},
+          {"skipped_columns", input.skipped_columns},
+          {"read_s", input.read_s},
+          {"compute_s", input.compute_s}};
+}
+
+Json result_json(const FitFileResult& result, double confidence) {
+  const allan::AllanCurve& curve = result.curve;
+  Json points = Json::array();
+  for (const auto& p : curve.points)
+    points.push_back({{"tau", p.tau}, {"m", p.m}, {"n", p.n}, {"dev", p.dev}, {"lo", p.lo}, {"hi", p.hi},
+                      {"alpha", p.alpha}, {"edf", p.edf}});
+  Json out{{"channel", curve.channel},
+           {"units", curve.units},
+           {"deviation", allan::to_string(curve.deviation)},
+           {"data_type", allan::to_string(curve.data_type)},
+           {"confidence", confidence},
+           {"noise_id", result.noise_id},
+           {"points", points}};
+  if (result.noise) out["noise"] = Json(to_json(*result.noise));
+  return out;
+}
+
+Estimate estimate(const Node& node) {
+  Estimate e;
+  e.value = node.at("value").number();
+  if (const auto sigma = node.find("sigma")) e.sigma = sigma->number();
+  if (const auto units = node.find("units")) e.units = units->string();
+  return e;
+}
+
+std::optional<Estimate> optional_term(const Node& fit, const char* key) {
+  const auto term = fit.find(key);
+  if (!term) return std::nullopt;
+  return estimate(*term);
+}
+
+NoiseModel model(const Node& result) {
+  NoiseModel model;
+  model.channel = result.at("channel").string();
+  const Node noise = result.at("noise");
+  // The channel's units: results[].units, else the noise object's own.
+  model.units = result.has("units") ? result.at("units").string() : noise.at("units").string();
+  const Node fit = noise.at("fit");
+  if (!fit.value().is_object()) fit.fail("must be an object");
+  model.Q = optional_term(fit, "Q");
+  model.N = optional_term(fit, "N");
+  model.B = optional_term(fit, "B");
+  model.K = optional_term(fit, "K");
+  model.R = optional_term(fit, "R");
+  for (const char* key : {"GM", "gauss_markov"}) {
+    const auto gm = fit.find(key);
+    if (!gm) continue;
+    model.gauss_markov = GaussMarkov{estimate(gm->at("sigma")), estimate(gm->at("correlation_time"))};
+    break;
+  }
+  return model;
+}
+
+}  // namespace
+
+FitFileInput describe_input(const std::string& path, const io::ImuLog& log, double read_s, double compute_s) {
+  FitFileInput input;
+  input.path = path;
+  input.samples = log.samples();
+  input.rate_hz = log.rate_hz;
+  input.duration_s = log.duration_s();
+  input.timing = log.timing;
+  for (const auto& channel : log.channels) input.channels.push_back(channel.name);
+  input.skipped_columns = log.skipped_columns;
+  input.read_s = read_s;
+  input.compute_s = compute_s;
+  return input;
+}
+
+nlohmann::ordered_json to_json(const FitFile& file) {
+  Json results = Json::array();
+  for (const FitFileResult& result : file.results) results.push_back(result_json(result, file.confidence));
+  return {{"schema_version", fit_file_schema_version}, {"input", input_json(file.input)}, {"results", results}};
+}
+
+std::vector<NoiseModel> read_noise_fit(std::string_view text, const std::string& source) {
+  return json_input::read(text, source, [](const Node& root) {
+    (void)json_input::schema_version(root, fit_file_schema_version, "noise fit");
+    const Node results = root.at("results");
+    if (!results.value().is_array() || results.value().empty()) results.fail("must be a non-empty array");
+    std::vector<NoiseModel> models;
+    for (std::size_t i = 0; i < results.size(); ++i) models.push_back(model(results[i]));
+    return models;
+  });
+}
+
+const NoiseModel& find_channel(const std::vector<NoiseModel>& models, const std::string& channel,
+                               const std::string& source) {
+  std::string present;
+  for (const auto& model : models) {
+    if (model.channel == channel) return model;
+    present += (present.empty() ? "" : ", ") + model.channel;
+  }
+  throw InputError(source, 0, 0, "no channel '" + channel + "' in the noise fit (it has: " + present + ")");
+}
+
+}  // namespace imutk::noise

@@ -1,0 +1,45 @@
+#include "imutk/core/parallel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <new>
+#include <stdexcept>
+#include <vector>
+
+namespace imutk {
+namespace {
+
+TEST(Parallel, RunsEveryIndexOnceWithWorkerNumbersInRange) {
+  for (const std::size_t threads : {0u, 1u, 3u, 64u}) {
+    std::vector<std::atomic<int>> runs(1000);
+    const std::size_t workers = worker_count(runs.size(), threads);
+    std::atomic<bool> worker_in_range{true};
+    parallel_for(runs.size(), [&](std::size_t i, std::size_t worker) {
+      ++runs[i];
+      if (worker >= workers) worker_in_range = false;
+    }, threads);
+    for (const auto& r : runs) EXPECT_EQ(r.load(), 1);
+    EXPECT_TRUE(worker_in_range);
+  }
+  EXPECT_EQ(worker_count(3, 8), 3u);
+  EXPECT_EQ(worker_count(0, 8), 1u);
+  EXPECT_GE(worker_count(100), 1u);
+}
+
+// A worker thread's exception used to end the process (std::terminate); it must reach the caller, typed.
+TEST(Parallel, AThrowingTaskReachesTheCaller) {
+  for (const std::size_t threads : {1u, 4u}) {
+    std::atomic<std::size_t> started{0};
+    EXPECT_THROW(parallel_for(10000, [&](std::size_t i, std::size_t) {
+      ++started;
+      if (i == 3) throw std::bad_alloc();
+    }, threads), std::bad_alloc);
+    EXPECT_LT(started.load(), 10000u);  // no new index starts after the failure
+  }
+  EXPECT_THROW(parallel_for(8, [](std::size_t, std::size_t) { throw std::runtime_error("x"); }, 4), std::runtime_error);
+  EXPECT_NO_THROW(parallel_for(0, [](std::size_t, std::size_t) { throw std::runtime_error("never"); }));
+}
+
+}  // namespace
+}  // namespace imutk
