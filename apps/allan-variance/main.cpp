@@ -16,6 +16,7 @@
 
 #include "cli.hpp"
 #include "noise_fit.hpp"
+#include "recording_options.hpp"
 #include "imutk/allan/deviation.hpp"
 #include "imutk/allan/batch.hpp"
 #include "imutk/allan/taus.hpp"
@@ -49,11 +50,14 @@ struct Options {
   std::string output = "-";
   bool quiet = false;
   bool accept_gaps = false;
+  imutk::cli::RecordingFlags recording;  // --topic, --message, --time-source
   imutk::cli::noise_fit::Options noise;  // --fit, --fit-range, --terms, --plot, --kalibr (issue 3)
 };
 
 void add_options(CLI::App& app, Options& options) {
-  app.add_option("LOG", options.log, "log file: .csv/.txt/.dat (delimited text), .mat, or - for standard input")
+  app.add_option("LOG", options.log,
+                 "log file: .csv/.txt/.dat (delimited text, also .gz/.zst), .mat, ROS 1 .bag, ROS 2 .db3/.mcap or bag "
+                 "folder, PX4 .ulg, or - for standard input")
       ->required();
   app.add_option("--columns", options.columns, "channels a,b,c (default: every numeric column except time)")
       ->delimiter(',');
@@ -85,6 +89,7 @@ void add_options(CLI::App& app, Options& options) {
   app.add_flag("-q,--quiet", options.quiet, "no progress display");
   app.add_flag("--accept-gaps", options.accept_gaps,
                "analyse the longest continuous segment instead of failing on gaps or backwards time steps");
+  imutk::cli::add_recording_options(app, options.recording);
   imutk::cli::noise_fit::add_options(app, options.noise);
 }
 
@@ -114,6 +119,7 @@ Request make_request(const Options& options) {
   io::parse_scale(options.scale, request.read);
   request.read.units = options.units;
   request.read.accept_gaps = options.accept_gaps;
+  imutk::cli::apply_recording_options(options.recording, request.read);
   request.read.keep_time = false;  // timing is analysed while reading; the column itself is not needed after
   request.data_type = allan::parse_data_type(options.data_type);
   for (const auto& name : options.deviations) {
@@ -152,6 +158,7 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   };
   analysis.log = io::read_log(options.log, read);  // "-" reads standard input
   analysis.read_s = seconds_since(start);
+  imutk::cli::print_recording_note(analysis.log, "allan-variance");
   if (!(analysis.log.rate_hz > 0.0))
     throw UsageError("'" + options.log + "' has no time column to derive the sample rate from: give --rate HZ");
 
@@ -180,13 +187,25 @@ std::string format_json(const Options& options, const Analysis& analysis) {
   for (std::size_t i = 0; i < analysis.curves.size(); ++i)
     file.results.push_back({analysis.curves[i], options.noise_id,
                             i < analysis.noise.size() ? analysis.noise[i] : std::nullopt});
-  return imutk::noise::to_json(file).dump(2) + "\n";
+  return imutk::noise::to_json(file).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+// RFC 4180 quoting for names from the log, and a leading apostrophe where a spreadsheet would read the name as a
+// formula (=, +, -, @; OWASP's CSV-injection advice).
+std::string csv_field(const std::string& text) {
+  std::string field = !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string_view::npos
+                          ? "'" + text
+                          : text;
+  if (field.find_first_of(",\"\r\n") == std::string::npos) return field;
+  std::string quoted = "\"";
+  for (const char c : field) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
 }
 
 std::string format_csv(const Analysis& analysis) {
   std::string out = "channel,units,deviation,data_type,tau,m,n,dev,lo,hi,alpha,edf\n";
   for (const auto& curve : analysis.curves) {
-    const std::string prefix = curve.channel + "," + curve.units + "," + allan::to_string(curve.deviation) + "," +
+    const std::string prefix = csv_field(curve.channel) + "," + csv_field(curve.units) + "," + allan::to_string(curve.deviation) + "," +
                                allan::to_string(curve.data_type) + ",";
     for (const auto& p : curve.points)
       out += prefix + shortest(p.tau) + "," + std::to_string(p.m) + "," + std::to_string(p.n) + "," + shortest(p.dev) +

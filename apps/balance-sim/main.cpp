@@ -89,6 +89,11 @@ int main(int argc, char** argv) {
   cli::add_version(app);
 
   return cli::run(app, argc, argv, [&]() {
+    cli::require_finite({{"--rate", rate}, {"--duration", duration}, {"--max-initial-angle", max_angle},
+                         {"--sensor-rate", sensor_rate}, {"--vibration-coupling", coupling}, {"--kp", kp}, {"--ki", ki},
+                         {"--kd", kd}, {"--q-angle", q_angle}, {"--q-bias", q_bias}, {"--r-measure", r_measure}});
+    for (const auto& [name, value] : {std::pair{"--q-angle", q_angle}, {"--q-bias", q_bias}, {"--r-measure", r_measure}})
+      if (value && !(*value > 0.0)) throw UsageError(std::string(name) + " must be positive");
     cli::require_output_folders({output, plot_path});
     const sim::Plant plant(sim::load_plant(plant_path));
 
@@ -126,7 +131,7 @@ int main(int argc, char** argv) {
         sim::predict_balance(plant, controller, placements, options, cli::progress_bar(quiet));
 
     if (!plot_path.empty()) figure::save(sim::prediction_figure(prediction), plot_path);
-    cli::write_output(output, format == "json" ? sim::to_json(prediction).dump(2) + "\n"
+    cli::write_output(output, format == "json" ? sim::to_json(prediction).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"
                                                : sim::format_table(prediction));
   });
 }

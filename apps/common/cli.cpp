@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -60,6 +61,11 @@ const CLI::Validator& confidence_level() {
 void require_output_folders(std::initializer_list<std::string> paths) {
   for (const std::string& path : paths)
     if (path != "none") require_output_folder(path);
+}
+
+void require_finite(std::initializer_list<std::pair<const char*, std::optional<double>>> values) {
+  for (const auto& [name, value] : values)
+    if (value && !std::isfinite(*value)) throw UsageError(std::string(name) + " must be a finite number");
 }
 
 ProgressCallback progress_bar(bool quiet) {

@@ -4,6 +4,8 @@
 
 #include <functional>
 #include <initializer_list>
+#include <optional>
+#include <utility>
 #include <string>
 #include <string_view>
 
@@ -23,6 +25,10 @@ const CLI::Validator& confidence_level();
 
 // Checks every output path with require_output_folder before any work; "none" (an output turned off) passes.
 void require_output_folders(std::initializer_list<std::string> paths);
+
+// CLI11 converts "nan" and "inf" without complaint: throws UsageError "<flag> must be a finite number" for the first
+// given value that is not finite (an absent optional passes).
+void require_finite(std::initializer_list<std::pair<const char*, std::optional<double>>> values);
 
 // A progress callback drawing a bar on standard error when it is a terminal and `quiet` is false;
 // otherwise an empty callback. The bar appears only once work has taken more than a second.

@@ -125,6 +125,7 @@ int main(int argc, char** argv) {
   return imutk::cli::run(app, argc, argv, [&] {
     if (demo == !manifest_path.empty())
       throw imutk::UsageError(demo ? "give either a MANIFEST or --demo, not both" : "a MANIFEST (or --demo) is required");
+    if (!(confidence > 0.0 && confidence < 1.0)) throw imutk::UsageError("--confidence must be in (0, 1)");
     const imutk::report::OutputFormats output = imutk::report::parse_formats(formats);
     const imutk::ProgressCallback progress = imutk::cli::progress_bar(quiet);
     if (demo) {

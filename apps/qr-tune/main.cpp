@@ -2,8 +2,8 @@
 // noise (a noise fit plus an angle std or accelerometer fits; or one set per placement group), and an offline
 // replay of the filter over a log.
 #include <cctype>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +14,7 @@
 
 #include "cli.hpp"
 #include "imutk/core/number_format.hpp"
+#include "recording_options.hpp"
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/figure/figure.hpp"
@@ -31,6 +32,7 @@ using nlohmann::json;
 namespace kalman = imutk::kalman;
 
 struct Options {
+  imutk::cli::RecordingFlags recording;  // --topic, --message, --time-source of the replayed log
   // noise mode
   std::string noise, gyro_channel;
   std::optional<double> angle_std;
@@ -82,7 +84,7 @@ void write_header_file(const Options& o, const std::vector<kalman::HeaderEntry>&
 
 void emit(const Options& o, const json& document, const std::string& table) {
   if (o.format == "json")
-    imutk::cli::write_output(o.output, document.dump(2) + "\n");
+    imutk::cli::write_output(o.output, document.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   else
     imutk::cli::write_output(o.output, table);
 }
@@ -170,9 +172,12 @@ void run_replay(const Options& o) {
   read.columns = kalman::replay_columns(o.replay_options);
   read.rate_hz = o.rate_hz;  // checked against the time column by the reader (1 %)
   read.progress = imutk::cli::progress_bar(o.quiet);
+  imutk::cli::apply_recording_options(o.recording, read);
   kalman::LogReplayOptions options = o.replay_options;
   options.progress = imutk::cli::progress_bar(o.quiet);
-  kalman::LogReplay replay = kalman::replay_log(imutk::io::read_log(o.replay, read), o.replay, options);
+  const imutk::io::ImuLog log = imutk::io::read_log(o.replay, read);
+  imutk::cli::print_recording_note(log, "qr-tune");
+  kalman::LogReplay replay = kalman::replay_log(log, o.replay, options);
   const std::string stem = std::filesystem::path(o.replay).stem().string();
   const std::string csv = o.csv.empty() ? stem + "-kalman.csv" : o.csv;
   const std::string plot = o.plot.empty() ? stem + "-kalman.svg" : o.plot;
@@ -203,7 +208,8 @@ int main(int argc, char** argv) {
   Options o;
   auto* noise = app.add_option("--noise", o.noise, "allan-variance JSON with the gyro (and accelerometer) noise fit");
   auto* placements = app.add_option("--placements", o.placements, "placement-compare results.json: one set per group");
-  auto* replay = app.add_option("--replay", o.replay, "log to run the filter over (CSV or MAT)");
+  auto* replay = app.add_option("--replay", o.replay,
+                                "log to run the filter over (CSV, .csv.gz/.zst, MAT, ROS bag, MCAP, ULog)");
   noise->excludes(placements)->excludes(replay);
   placements->excludes(replay);
   app.add_option("--gyro-channel", o.gyro_channel, "gyro channel in the noise fit (needed when it holds several)");
@@ -236,8 +242,14 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.output, "output file (default: standard output)");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar");
   imutk::cli::add_version(app);
+  imutk::cli::add_recording_options(app, o.recording);
   return imutk::cli::run(app, argc, argv, [&] {
     imutk::cli::require_output_folders({o.output, o.header, o.csv, o.plot});
+    imutk::cli::require_finite({{"--angle-std", o.angle_std}, {"--q-angle", o.replay_options.q_angle},
+                                {"--q-bias", o.replay_options.q_bias}, {"--r-measure", o.replay_options.r_measure},
+                                {"--rate", o.rate_hz}, {"--bias-correlation-time", o.bias_correlation_time_s},
+                                {"--skip", o.replay_options.skip_s}, {"--accel-bandwidth", o.accel_bandwidth_hz},
+                                {"--tilt", o.tilt_deg}});
     if (!o.noise.empty()) return run_noise(o);
     if (!o.placements.empty()) return run_placements(o);
     if (!o.replay.empty()) return run_replay(o);

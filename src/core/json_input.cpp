@@ -59,7 +59,7 @@ Node::Node(const nlohmann::json& value, std::string source, std::string path)
     : value_(&value), source_(std::move(source)), path_(std::move(path)) {}
 
 void Node::fail(const std::string& problem) const {
-  throw InputError(source_, 0, 0, "'" + path_ + "': " + problem);
+  throw InputError(source_, 0, 0, "'" + path_ + "' " + problem);
 }
 
 void Node::require_object() const {
@@ -126,8 +126,8 @@ int schema_version(const Node& root, int newest, std::string_view format) {
   const json& value = version->value();
   if (!value.is_number_integer() || value.get<long long>() < 1) version->fail("must be a whole number >= 1");
   if (value.get<long long>() > newest)
-    version->fail("version " + std::to_string(value.get<long long>()) + " of the " + std::string(format) +
-                  " format is newer than this imutk reads (" + std::to_string(newest) + "): update imutk");
+    version->fail("is " + std::to_string(value.get<long long>()) + ": this " + std::string(format) +
+                  " file is newer than this imutk reads (up to " + std::to_string(newest) + "); update imutk");
   return static_cast<int>(value.get<long long>());
 }
 

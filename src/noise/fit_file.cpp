@@ -9,6 +9,16 @@ namespace {
 using Json = nlohmann::ordered_json;
 using json_input::Node;
 
+// Where a ROS / MCAP / ULog log's samples came from; null for text and MAT files.
+Json recording_json(const FitFileInput& input) {
+  if (!input.recording) return nullptr;
+  const auto& recording = *input.recording;
+  return {{"format", recording.format},           {"topic", recording.topic},
+          {"message_type", recording.message_type}, {"messages", recording.messages},
+          {"time_source", recording.time_source},   {"rate_hz", input.rate_hz},
+          {"note", recording.note}};
+}
+
 Json input_json(const FitFileInput& input) {
   const io::TimingReport& timing = input.timing;
   return {{"path", input.path},
@@ -28,6 +38,7 @@ Json input_json(const FitFileInput& input) {
           {"segment_samples", timing.segment_samples},
           {"channels", input.channels},
           {"skipped_columns", input.skipped_columns},
+          {"recording", recording_json(input)},
           {"read_s", input.read_s},
           {"compute_s", input.compute_s}};
 }
@@ -96,6 +107,7 @@ FitFileInput describe_input(const std::string& path, const io::ImuLog& log, doub
   input.timing = log.timing;
   for (const auto& channel : log.channels) input.channels.push_back(channel.name);
   input.skipped_columns = log.skipped_columns;
+  input.recording = log.recording;
   input.read_s = read_s;
   input.compute_s = compute_s;
   return input;

@@ -2,6 +2,8 @@
 
 #include <boost/math/distributions/normal.hpp>
 
+#include <cmath>
+
 #include "imutk/core/json_input.hpp"
 #include "utc.hpp"
 
@@ -64,8 +66,13 @@ PlacementResults read_placement_results(std::string_view text, const std::string
       noise.group = {group.at("position").string(), group.string_or("motor", ""), group.string_or("label", "")};
       noise.angle_std.value = group.at("pooled_std").number();
       noise.angle_std.units = "deg";
+      const double value = noise.angle_std.value;
+      if (!(value > 0.0 && std::isfinite(value))) group.at("pooled_std").fail("must be a positive finite angle std (deg)");
       const auto chi_squared = interval_at(group, "pooled_std_ci");
       const auto bootstrap = interval_at(group, "pooled_std_bootstrap_ci");
+      for (const auto& [ci, key] : {std::pair{&chi_squared, "pooled_std_ci"}, {&bootstrap, "pooled_std_bootstrap_ci"}})
+        if (*ci && !((*ci)->lo >= 0.0 && (*ci)->lo <= value && value <= (*ci)->hi && std::isfinite((*ci)->hi)))
+          group.at(key).fail("must be [low, high] with 0 <= low <= pooled_std <= high, finite");
       if (bootstrap || chi_squared) noise.angle_std.sigma = sigma_of(bootstrap ? *bootstrap : *chi_squared, out.confidence);
       out.groups.push_back(std::move(noise));
     }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include "imutk/core/error.hpp"
 #include "imutk/noise/fit_file.hpp"
 #include "imutk/core/atomic_file.hpp"
@@ -89,6 +91,31 @@ TEST(TuningIo, ReaderNamesTheKeyAndRefusesNewerVersions) {
     EXPECT_NE(std::string(e.what()).find("Q_bias"), std::string::npos) << e.what();
   }
   EXPECT_THROW((void)read_tuning_file(R"json({"schema_version": 99})json", "t.json"), InputError);
+}
+
+// Finding 16 of issue 13: a channel name with "*/ #error /*", a line break or a trailing backslash (a line
+// continuation) must stay inside the header's comments.
+TEST(TuningIo, UserTextInTheHeaderStaysInComments) {
+  const auto models = noise::read_noise_fit(fit_json, "fit.json");
+  AngleMeasurement m;
+  m.angle_std_deg = 0.42;
+  const KalmanTuning t = tune(noise::find_channel(models, "gx", "fit.json"), m);
+  const std::string hostile = "gx */ #error one /*\n#error two \\";
+  const std::string header = firmware_header({{"KALMAN", hostile, t}}, {hostile + "\r\n#error three", "2026", "KALMAN"});
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("#error") != std::string::npos) {
+      EXPECT_TRUE(line.starts_with("// ")) << line;
+    }
+    const bool in_macro = line.starts_with("#define KALMAN_APPLY") || line.starts_with("  ");
+    if (!in_macro) {
+      EXPECT_FALSE(line.ends_with("\\")) << "a line continuation outside the macro: " << line;
+    }
+  }
+  EXPECT_EQ(header.find("*/"), std::string::npos);
+  EXPECT_EQ(header.find("/*"), std::string::npos);
+  EXPECT_NE(header.find("// gx *_ #error one /__#error two _"), std::string::npos) << header;
+  EXPECT_THROW((void)firmware_header({{"KALMAN A", "", t}}, {"", "", "KALMAN"}), UsageError);
 }
 
 }  // namespace

@@ -59,6 +59,25 @@ TEST(ResultsJson, NlohmannErrorsBecomeInputErrorsNamingTheFile) {
   }
 }
 
+// Finding 18: a negative pooled_std and a reversed interval were accepted ("acc sd -1.00").
+TEST(ResultsJson, PlacementResultsWithImpossibleStdsAreInputErrors) {
+  const auto problem = [](const std::string& group) -> std::string {
+    try {
+      (void)read_placement_results(R"({"groups": [)" + group + "]}", "results.json");
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.file(), "results.json");
+      return error.what();
+    }
+    return "";
+  };
+  EXPECT_NE(problem(R"({"position": "A", "pooled_std": -1})").find("groups[0].pooled_std' must be a positive"),
+            std::string::npos);
+  EXPECT_NE(problem(R"({"position": "A", "pooled_std": 0})").find("must be a positive"), std::string::npos);
+  EXPECT_NE(problem(R"({"position": "A", "pooled_std": 1.5, "pooled_std_ci": [2, 1]})").find("pooled_std_ci' must be"),
+            std::string::npos);
+  EXPECT_EQ(problem(R"({"position": "A", "pooled_std": 1.5, "pooled_std_ci": [1, 2]})"), "");
+}
+
 // Which interval gives R_measure's sigma: replicate a placement group many times (6 recordings of autocorrelated
 // angle noise, AR(1) with phi = 0.99 as a slowly wandering accelerometer angle, 4000 samples each) and compare the
 // spread of the pooled std over replications with the 1-sigma each interval implies. The chi-squared interval

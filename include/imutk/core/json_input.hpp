@@ -50,7 +50,7 @@ class Node {
     try {
       return value_->get<T>();
     } catch (const nlohmann::json::exception& error) {
-      fail(error.what());
+      fail(std::string("is unreadable: ") + error.what());
     }
   }
   // member(key).number() etc. with a default when the key is absent or null.
@@ -77,7 +77,7 @@ auto read(std::string_view text, const std::string& source, Read&& read_document
   try {
     return read_document(Node(document, source));
   } catch (const nlohmann::json::exception& error) {
-    Node(document, source).fail(error.what());
+    Node(document, source).fail(std::string("is unreadable: ") + error.what());
   }
 }
 

@@ -5,6 +5,7 @@
 //    "input": {"path", "samples", "rate_hz", "duration_s", "gaps", "has_time", "median_step_s", "min_step_s",
 //              "max_step_s", "jitter_rms_s", "longest_gap_samples", "longest_gap_s", "non_increasing",
 //              "segment_first_sample", "segment_samples", "channels": [...], "skipped_columns": [...],
+//              "recording": null | {"format", "topic", "message_type", "messages", "time_source", "rate_hz", "note"},
 //              "read_s", "compute_s"},
 //    "results": [{"channel", "units", "deviation", "data_type", "confidence", "noise_id",
 //                 "points": [{"tau", "m", "n", "dev", "lo", "hi", "alpha", "edf"}],
@@ -32,6 +33,7 @@ struct FitFileInput {
   double rate_hz = 0.0, duration_s = 0.0;
   io::TimingReport timing;
   std::vector<std::string> channels, skipped_columns;
+  std::optional<io::RecordingSource> recording;  // ROS / MCAP / ULog logs; written as null otherwise
   double read_s = 0.0, compute_s = 0.0;
 };
 [[nodiscard]] FitFileInput describe_input(const std::string& path, const io::ImuLog& log, double read_s,
