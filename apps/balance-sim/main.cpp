@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   const sim::MonteCarloOptions mc_defaults;
   std::string plant_path, controller_name = sim::to_string(defaults.kind), noise_path, channel, placements_path,
               format = "table", output = "-", plot_path;
+  double max_steps = mc_defaults.max_total_steps;
   double rate = defaults.rate_hz, duration = mc_defaults.duration, max_angle = mc_defaults.max_initial_angle_deg,
          sensor_rate = 1000.0, coupling = 0.0, confidence = mc_defaults.confidence;
   int runs = mc_defaults.runs, threads = 0, delay = defaults.delay_samples;
@@ -84,6 +85,8 @@ int main(int argc, char** argv) {
   app.add_option("--confidence", confidence, "confidence level of the intervals")
       ->check(cli::confidence_level())->capture_default_str();
   app.add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--max-steps", max_steps, "refuse predictions of more control/sensor steps than this (all runs)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   app.add_flag("--double-filter", double_filter, "run the Kalman filter in double instead of the firmware's float");
   app.add_flag("-q,--quiet", quiet, "no progress bar");
   cli::add_version(app);
@@ -127,6 +130,7 @@ int main(int argc, char** argv) {
     options.confidence = confidence;
     options.threads = threads;
     options.double_filter = double_filter;
+    options.max_total_steps = max_steps;
     const sim::BalancePrediction prediction =
         sim::predict_balance(plant, controller, placements, options, cli::progress_bar(quiet));
 

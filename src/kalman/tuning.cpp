@@ -1,5 +1,6 @@
 #include "imutk/kalman/tuning.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -197,6 +198,13 @@ KalmanTuning tune(const noise::NoiseModel& gyro, const AngleMeasurement& measure
   out.steady_state = steady_state(out.constants, out.dt);
   out.defaults_comparison = compare_with_defaults(out.constants, out.dt);
   return out;
+}
+
+std::optional<double> accel_noise_bandwidth_from_data(const noise::NoiseModel& accel, std::optional<double> log_rate_hz) {
+  if (!log_rate_hz) return std::nullopt;
+  const double nyquist = *log_rate_hz / 2.0;
+  if (accel.low_pass) return std::min(nyquist, std::numbers::pi / 2.0 * accel.low_pass->bandwidth.value);
+  return nyquist;
 }
 
 }  // namespace imutk::kalman

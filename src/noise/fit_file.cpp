@@ -1,5 +1,7 @@
 #include "imutk/noise/fit_file.hpp"
 
+#include <sstream>
+
 #include "imutk/core/error.hpp"
 #include "imutk/core/json_input.hpp"
 
@@ -93,7 +95,64 @@ NoiseModel model(const Node& result) {
     model.gauss_markov = GaussMarkov{estimate(gm->at("sigma")), estimate(gm->at("correlation_time"))};
     break;
   }
+  if (const auto gm2 = fit.find("GM2"))
+    model.gauss_markov2 = GaussMarkov{estimate(gm2->at("sigma")), estimate(gm2->at("correlation_time"))};
+  if (const auto lp = fit.find("LP"))
+    model.low_pass = LowPass{estimate(lp->at("bandwidth")), lp->number_or("sample_interval", 0.0)};
   return model;
+}
+
+Term term_named(const Node& node) {
+  const std::string name = node.string();
+  for (const Term term : all_terms)
+    if (to_string(term) == name) return term;
+  node.fail("is no noise term: '" + name + "'");
+}
+
+std::optional<UpperBound> upper_bound(const Node& bounds, const char* key) {
+  const auto bound = bounds.find(key);
+  if (!bound) return std::nullopt;
+  return UpperBound{bound->at("value").number(), bound->at("tau").number(), bound->number_or("level", 0.95),
+                    bound->string_or("units", "")};
+}
+
+FitFileChannel channel_summary(const Node& result, const Node& noise) {
+  FitFileChannel out;
+  out.channel = result.at("channel").string();
+  const Node fit = noise.at("fit");
+  if (const auto quality = fit.find("quality")) {
+    const std::string text = quality->string();
+    if (text != "good" && text != "poor") quality->fail("must be \"good\" or \"poor\"");
+    out.good = text == "good";
+  }
+  out.p_value = fit.number_or("p_value", 1.0);
+  out.reduced_chi2 = fit.number_or("reduced_chi2", 0.0);
+  if (const auto tried = fit.find("terms_tried")) {
+    try {
+      out.terms_tried = parse_terms(tried->string());
+    } catch (const UsageError& error) {
+      tried->fail(error.what());
+    }
+  }
+  if (const auto dropped = fit.find("dropped"))
+    for (std::size_t i = 0; i < dropped->size(); ++i) {
+      const Node d = (*dropped)[i];
+      DroppedTerm term{term_named(d.at("term")), DropReason::not_supported, d.string_or("reason", "")};
+      const std::string why = d.string_or("why", "not_supported");
+      if (why != "not_supported" && why != "vanished") d.at("why").fail("must be \"not_supported\" or \"vanished\"");
+      if (why == "vanished") term.why = DropReason::vanished;
+      out.dropped.push_back(std::move(term));
+    }
+  if (const auto bounds = noise.find("upper_bounds")) {
+    out.N_upper_bound = upper_bound(*bounds, "N");
+    out.K_upper_bound = upper_bound(*bounds, "K");
+  }
+  if (const auto minimum = noise.find("allan_minimum"))
+    out.allan_minimum = AllanMinimum{minimum->at("value").number(), minimum->at("tau").number(),
+                                     minimum->at("lo").number(),    minimum->at("hi").number(),
+                                     minimum->number_or("averages", 0.0), minimum->string_or("units", ""),
+                                     minimum->string_or("rule", "")};
+  return out;
 }
 
 }  // namespace
@@ -128,6 +187,32 @@ std::vector<NoiseModel> read_noise_fit(std::string_view text, const std::string&
     for (std::size_t i = 0; i < results.size(); ++i) models.push_back(model(results[i]));
     return models;
   });
+}
+
+NoiseFitContext read_noise_fit_context(std::string_view text, const std::string& source) {
+  return json_input::read(text, source, [](const Node& root) {
+    (void)json_input::schema_version(root, fit_file_schema_version, "noise fit");
+    NoiseFitContext context;
+    if (const auto input = root.find("input"))
+      if (const auto rate = input->find("rate_hz"); rate && rate->number() > 0.0) context.log_rate_hz = rate->number();
+    if (const auto results = root.find("results"))
+      for (std::size_t i = 0; i < results->size(); ++i) {
+        const Node result = (*results)[i];
+        if (const auto noise = result.find("noise")) context.channels.push_back(channel_summary(result, *noise));
+      }
+    return context;
+  });
+}
+
+std::vector<std::string> NoiseFitContext::poor_fits() const {
+  std::vector<std::string> out;
+  for (const FitFileChannel& channel : channels) {
+    if (channel.good) continue;
+    std::ostringstream line;
+    line << channel.channel << " (reduced chi^2 " << channel.reduced_chi2 << ")";
+    out.push_back(line.str());
+  }
+  return out;
 }
 
 const NoiseModel& find_channel(const std::vector<NoiseModel>& models, const std::string& channel,

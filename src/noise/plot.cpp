@@ -56,13 +56,32 @@ NoiseModel only(const NoiseModel& model, Term term) {
   one.units = model.units;
   switch (term) {
     case Term::Q: one.Q = model.Q; break;
-    case Term::N: one.N = model.N; break;
+    case Term::N:
+      one.N = model.N;
+      one.low_pass = model.low_pass;
+      break;
     case Term::B: one.B = model.B; break;
     case Term::K: one.K = model.K; break;
     case Term::R: one.R = model.R; break;
     case Term::GM: one.gauss_markov = model.gauss_markov; break;
+    case Term::GM2: one.gauss_markov2 = model.gauss_markov2; break;
+    case Term::LP: break;  // drawn with N
   }
   return one;
+}
+
+const std::optional<Estimate>* only_estimate_slot(const NoiseModel& model, Term term) {
+  switch (term) {
+    case Term::Q: return &model.Q;
+    case Term::N: return &model.N;
+    case Term::B: return &model.B;
+    case Term::K: return &model.K;
+    case Term::R: return &model.R;
+    case Term::GM:
+    case Term::GM2:
+    case Term::LP: break;
+  }
+  return nullptr;
 }
 
 bool has(const NoiseModel& model, Term term) {
@@ -73,6 +92,8 @@ bool has(const NoiseModel& model, Term term) {
     case Term::K: return model.K.has_value();
     case Term::R: return model.R.has_value();
     case Term::GM: return model.gauss_markov.has_value();
+    case Term::GM2: return model.gauss_markov2.has_value();
+    case Term::LP: return false;  // drawn with N
   }
   return false;
 }
@@ -80,11 +101,13 @@ bool has(const NoiseModel& model, Term term) {
 std::string term_label(Term term) {
   switch (term) {
     case Term::Q: return "Q (quantization, -1)";
-    case Term::N: return "N (white, -1/2)";
+    case Term::N: return "N (white, -1/2; low-passed with LP)";
     case Term::B: return "B (bias instability, 0)";
     case Term::K: return "K (rate random walk, +1/2)";
     case Term::R: return "R (ramp, +1)";
     case Term::GM: return "Gauss-Markov";
+    case Term::GM2: return "Gauss-Markov 2";
+    case Term::LP: return "";
   }
   return "";
 }
@@ -97,7 +120,13 @@ std::string deviation_name(const allan::AllanCurve& curve) {
 
 std::string number(double value) {
   char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+std::string two_digits(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", value);
   return text;
 }
 
@@ -118,7 +147,7 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
       panel.title = options.one_panel_per_channel ? curve.channel + ": " + deviation_name(curve) + " and IEEE 952 fit"
                                                   : deviation_name(curve) + " and IEEE 952 fits";
       panel.x_label = "averaging time tau [s]";
-      panel.y_label = deviation_name(curve) + " [" + curve.units + "]";
+      panel.y_label = deviation_name(curve) + " [" + (curve.units.empty() ? "units not given" : curve.units) + "]";
       panel.log_x = panel.log_y = true;
       fig.panels.push_back(panel);
     }
@@ -130,10 +159,22 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
     const std::vector<double> taus = log_grid(first, std::max(first, last), std::max(2, options.curve_points));
     const std::string prefix = options.one_panel_per_channel ? "" : curve.channel + " ";
     panel.series.push_back(data_series(curve, prefix + deviation_name(curve) + " (68 % bounds)", base));
-    std::string fit_label = prefix + "fit";
-    if (noise.tau_min || noise.tau_max)
-      fit_label += " (" + (noise.tau_min ? number(*noise.tau_min) : std::string()) + " to " +
-                   (noise.tau_max ? number(*noise.tau_max) : std::string()) + " s)";
+    // The range the fit used: the limits given, else the curve's own ends.
+    const std::string fit_label = prefix + "fit (" + number(first) + " to " + number(std::max(first, last)) + " s)";
+    // The fitted values, written beside the plot.
+    for (Term term : all_terms) {
+      const std::optional<Estimate>* slot = only_estimate_slot(noise.fit.model, term);
+      if (slot == nullptr || !slot->has_value()) continue;  // GM, GM2 and LP are written below or with N
+      const Estimate& e = **slot;
+      panel.notes.push_back(prefix + std::string(to_string(term)) + " = " + number(e.value) +
+                            (e.sigma > 0.0 ? " \u00b1 " + two_digits(e.sigma) : std::string()) + " " +
+                            (curve.units.empty() ? "(units not given)" : native_units(term, curve.units)));
+    }
+    for (const auto& [name, process] : {std::pair{"GM", &noise.fit.model.gauss_markov},
+                                        std::pair{"GM2", &noise.fit.model.gauss_markov2}})
+      if (*process)
+        panel.notes.push_back(prefix + name + " sigma = " + number((*process)->sigma.value) + " " + curve.units +
+                              ", tau_c = " + number((*process)->correlation_time.value) + " s");
     panel.series.push_back(model_series(noise.fit.model, taus, fit_label, figure::Style::line, base));
     if (options.one_panel_per_channel && options.asymptotes) {
       int color = 1;
@@ -167,6 +208,10 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
     }
   }
   if (fig.panels.empty()) throw UsageError("noise figure: the curves have no points");
+  // Several channels: a grid of two columns, not a tall stack; wide enough for the legend and the fitted values.
+  fig.columns = fig.panels.size() >= 3 ? 2 : 1;
+  fig.width_px = fig.columns == 1 ? 1100 : 1900;
+  fig.height_px = 560;
   return fig;
 }
 

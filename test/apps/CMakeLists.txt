@@ -11,6 +11,8 @@ add_dependencies(balance_sim_test balance-sim)
 imutk_add_test(allan_variance_fit_test SOURCES allan_variance_fit_test.cpp DEPENDS imutk::synth imutk::core nlohmann_json::nlohmann_json)
 add_dependencies(allan_variance_fit_test allan-variance)
 add_dependencies(balance_sim_test placement-compare)
+imutk_add_test(real_logs_fit_test SOURCES real_logs_fit_test.cpp DEPENDS imutk::core nlohmann_json::nlohmann_json)
+add_dependencies(real_logs_fit_test allan-variance)
 
 # Hostile files and option values against every command (issue 13): time, exit code, standard error, no output on
 # failure, no user text in generated headers. Several times slower under the sanitizers, hence a longer limit there.

@@ -40,7 +40,8 @@ TEST(ResultsJson, AFileOfThePreviousReleaseStillReads) {
   const std::string path = "test/data/previous_release/results.json";
   const PlacementResults results = read_placement_results(read_file(path), path);
   ASSERT_EQ(results.groups.size(), 6u);
-  EXPECT_EQ(display_name(results.groups[5].group), "E (motor disabled)");
+  EXPECT_EQ(qualified_name(results.groups[5].group), "E (motor disabled)");
+  EXPECT_EQ(qualified_name(results.groups[0].group), "A");
   EXPECT_NEAR(results.groups[0].angle_std.value, 0.9153, 5e-5);
   EXPECT_GT(results.groups[0].angle_std.sigma, 0.0);
 }

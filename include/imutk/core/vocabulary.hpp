@@ -19,19 +19,18 @@ struct Estimate {
   std::string units;   // e.g. "deg/s*sqrt(s)"
 };
 
-// One placement group: where the IMU sat and under which motor condition ("enabled" / "disabled").
+// One placement group. From placement-compare, `position` is the group's full name (placement and conditions,
+// "E (motor disabled)") and `motor` is empty; hand-written files and the thesis' Table 4.1 give the placement and
+// the motor state separately.
 struct GroupId {
-  std::string position;  // "A" .. "E"
-  std::string motor;
+  std::string position;  // "A" .. "E", or the group's full name
+  std::string motor;     // the motor state when given apart from the name
   std::string label;     // free description
 };
 
-// The one name a group goes by in tables, findings and comparisons: "A", or "E (motor disabled)".
-[[nodiscard]] std::string display_name(const GroupId& group);
-// The name that always states the motor condition (best / worst of a balance prediction): "A (motor enabled)".
+// The name a group goes by in tables, figures and comparisons: its position, with the motor state when it is given
+// apart ("A (motor enabled)", "E (motor disabled)").
 [[nodiscard]] std::string qualified_name(const GroupId& group);
-// The compact label of the balance-prediction tables and figures: "A", or "E (motor off)".
-[[nodiscard]] std::string compact_name(const GroupId& group);
 
 // The accelerometer-angle noise measured at one placement: the group's pooled standard deviation [deg] with its
 // 1-sigma (from the interval the placement statistics trust), as read from placement-compare's results.json.

@@ -67,6 +67,12 @@ struct KalmanTuning {
   DefaultsComparison defaults_comparison;
 };
 
+// The accelerometer's one-sided noise bandwidth [Hz] from the data: pi/2 times the fitted low-pass bandwidth (the
+// equivalent noise bandwidth of a first-order filter) when the fit has LP, capped at the log's Nyquist rate/2;
+// else rate/2. nullopt without a log rate.
+[[nodiscard]] std::optional<double> accel_noise_bandwidth_from_data(const noise::NoiseModel& accel,
+                                                                    std::optional<double> log_rate_hz);
+
 // Throws InputError for a fit without N, non-positive or non-finite noise values or angle std, unknown units;
 // UsageError for a non-positive rate or bandwidth, or a measurement that gives neither an angle std nor two axes.
 KalmanTuning tune(const noise::NoiseModel& gyro, const AngleMeasurement& measurement,

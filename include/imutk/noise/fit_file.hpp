@@ -55,10 +55,33 @@ struct FitFile {
 
 // The noise model of every channel that has one, as consumers need it: results[].channel, results[].units (or
 // results[].noise.units) and results[].noise.fit.{Q,N,B,K,R}.{value,sigma,units} (absent terms stay
-// std::nullopt), plus an optional results[].noise.fit.GM.{sigma,correlation_time}. Results without "noise" are
+// std::nullopt), plus the optional results[].noise.fit.GM and GM2 {sigma, correlation_time} and
+// LP {bandwidth, sample_interval}. Results without "noise" are
 // required to have it (a file without --fit is not a noise fit). Throws InputError naming `source`, the line and
 // column of malformed JSON, or the missing / mistyped key.
 std::vector<NoiseModel> read_noise_fit(std::string_view text, const std::string& source);
+
+// What the file says about each fit beyond its model (issue 10's fields), for consumers that judge the fit:
+// results[].noise.fit.{quality, p_value, reduced_chi2, terms_tried, dropped[].{term, why}},
+// results[].noise.upper_bounds.{N, K} and results[].noise.allan_minimum. Keys that files of the previous release
+// lack keep the defaults below; a key that is present must have the right type (InputError naming it).
+struct FitFileChannel {
+  std::string channel;
+  bool good = true;  // quality "good"; a file without "quality" states no judgement
+  double p_value = 1.0, reduced_chi2 = 0.0;
+  std::optional<TermSet> terms_tried;
+  std::vector<DroppedTerm> dropped;
+  std::optional<UpperBound> N_upper_bound, K_upper_bound;
+  std::optional<AllanMinimum> allan_minimum;
+};
+
+struct NoiseFitContext {
+  std::optional<double> log_rate_hz;   // input.rate_hz when positive
+  std::vector<FitFileChannel> channels;  // the results that have a "noise" object
+  // The channels whose fit is poor with their reduced chi^2: "gx (reduced chi^2 8.4)".
+  [[nodiscard]] std::vector<std::string> poor_fits() const;
+};
+[[nodiscard]] NoiseFitContext read_noise_fit_context(std::string_view text, const std::string& source);
 
 // The channel of that name; throws InputError listing the channels present when it is missing.
 const NoiseModel& find_channel(const std::vector<NoiseModel>& models, const std::string& channel,
