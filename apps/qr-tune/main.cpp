@@ -156,7 +156,9 @@ void run_placements(const Options& o) {
     measurement.angle_std_deg = pooled.value;
     measurement.angle_std_source = "placement " + group.position + " (" + group.motor + ") pooled_std";
     measurement.angle_std_sigma_deg = pooled.sigma;
-    const auto& tuning = file.groups.emplace_back(group, pooled.value, kalman::tune(gyro, measurement, tuning_options(o))).tuning;
+    // Braces, not emplace_back's parentheses: clang 14 has no parenthesised aggregate initialisation.
+    file.groups.push_back({group, pooled.value, kalman::tune(gyro, measurement, tuning_options(o))});
+    const auto& tuning = file.groups.back().tuning;
     // The macro prefix from the group's name; a motor level other than the file's first is added as placement-compare
     // names groups ("E (motor disabled)" -> KALMAN_E_MOTOR_DISABLED).
     const bool other_level = !group.motor.empty() && group.motor != groups.front().group.motor;
