@@ -105,6 +105,7 @@ TEST(PlacementCompareSimulate, AddsPredictedBalanceSection) {
   // balance-sim's defaults: the thesis controller at 50 Hz.
   EXPECT_EQ(j.at("balance_prediction").at("controller").at("kind"), "thesis");
   EXPECT_NE(md.find("thesis controller at 50 Hz with a computation delay of 1 sample(s)"), std::string::npos);
+  EXPECT_NE(md.find("3 runs of 2 s per group"), std::string::npos);  // the runs asked for, stated
 }
 
 }  // namespace

@@ -1,13 +1,12 @@
 // The Kalman tuning a noise-fit file leads to (kalman::tune) and the firmware header written from it: every
 // channel is tuned and put in a header, which must hold no line of the file's text outside a // comment.
-#include <nlohmann/json.hpp>
-
 #include <cstdlib>
 #include <sstream>
 
 #include "fuzz_support.hpp"
 #include "imutk/kalman/tuning.hpp"
 #include "imutk/kalman/tuning_io.hpp"
+#include "imutk/noise/fit_file.hpp"
 
 namespace {
 
@@ -29,8 +28,7 @@ bool header_is_safe(const std::string& header) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   imutk::fuzz::refuse_or_accept([&] {
-    try {
-      for (const auto& model : imutk::kalman::parse_noise_fit(imutk::fuzz::text(data, size), "fuzz.json")) {
+    for (const auto& model : imutk::noise::read_noise_fit(imutk::fuzz::text(data, size), "fuzz.json")) {
         imutk::fuzz::refuse_or_accept([&] {
           imutk::kalman::AngleMeasurement measurement;
           measurement.angle_std_deg = 0.1;
@@ -42,9 +40,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           if (!header_is_safe(header)) std::abort();
         });
       }
-    } catch (const nlohmann::json::exception&) {
-      // Finding #13 (issue 14), as in noise_fit_fuzz.cpp.
-    }
   });
   return 0;
 }
