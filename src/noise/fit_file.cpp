@@ -62,10 +62,17 @@ Json result_json(const FitFileResult& result, double confidence) {
   return out;
 }
 
+// Every estimate in the file (noise coefficients, Gauss-Markov sigma and time, low-pass bandwidth) and its sigma is
+// a magnitude: a negative one is refused here, where the file can be named, not by the command that uses it.
 Estimate estimate(const Node& node) {
   Estimate e;
-  e.value = node.at("value").number();
-  if (const auto sigma = node.find("sigma")) e.sigma = sigma->number();
+  const Node value = node.at("value");
+  e.value = value.number();
+  if (e.value < 0.0) value.fail("must not be negative (a noise magnitude), got " + value.value().dump());
+  if (const auto sigma = node.find("sigma")) {
+    e.sigma = sigma->number();
+    if (e.sigma < 0.0) sigma->fail("must not be negative, got " + sigma->value().dump());
+  }
   if (const auto units = node.find("units")) e.units = units->string();
   return e;
 }
