@@ -155,7 +155,9 @@ TEST(QrTune, BadInputsGetClearErrorsAndExitCodes) {
   expect(" --noise " + (dir / "nofit.json").string() + " --angle-std 0.4 --rate 50", 3, "results[0].noise.fit");
   write(dir / "negative.json",
         R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {"N": {"value": -1e-3}}}}]})json");
-  expect(" --noise " + (dir / "negative.json").string() + " --angle-std 0.4 --rate 50", 3, "N must be finite and positive");
+  // Refused by the noise-fit reader, which names the file and the key (issue 13: values inside a file).
+  expect(" --noise " + (dir / "negative.json").string() + " --angle-std 0.4 --rate 50", 3,
+         (dir / "negative.json").string() + ": 'results[0].noise.fit.N.value' must not be negative");
   expect(fit + " --angle-std 0.4 --header " + (dir / "fit.json/k.h").string(), 4, "fit.json");  // parent is a file
   const std::string log = " --replay " + (dir / "turn.csv").string() + " --gyro gx --angle angle --csv none --plot none";
   expect(log + " --rate 100", 3, "disagrees with the time column");  // dt does not match the log

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
+#include <utility>
 
 #include "imutk/allan/estimators.hpp"
 #include "imutk/allan/taus.hpp"
@@ -66,6 +68,25 @@ TEST(FitFile, MalformedJsonNamesLineColumnOrKey) {
     EXPECT_NE(std::string(e.what()).find("results[0].noise.fit.N.value"), std::string::npos) << e.what();
   }
   EXPECT_THROW(read_noise_fit(R"json({"groups": []})json", "f.json"), InputError);
+}
+
+// Noise magnitudes and their sigmas are never negative: refused where the file and key can be named.
+TEST(FitFile, NegativeMagnitudesNameFileAndKey) {
+  for (const auto& [term, key] : {std::pair{R"json("K": {"value": -2e-5})json", "results[0].noise.fit.K.value"},
+                                  {R"json("N": {"value": 1e-3, "sigma": -1e-4})json", "results[0].noise.fit.N.sigma"},
+                                  {R"json("GM": {"sigma": {"value": 1e-3}, "correlation_time": {"value": -3}})json",
+                                   "results[0].noise.fit.GM.correlation_time.value"}}) {
+    try {
+      read_noise_fit(std::string(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {)json") +
+                         term + "}}}]}",
+                     "f.json");
+      FAIL() << term;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "f.json");
+      EXPECT_NE(std::string(e.what()).find(std::string("'") + key + "' must not be negative"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(FitFile, RoundTripsTheModelsItWrites) {
