@@ -3,41 +3,37 @@
 #include <algorithm>
 #include <utility>
 
+#include "column_memory.hpp"
 #include "finish.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::io::detail {
 namespace {
 
-bool carries(ImuChannels carried, int channel) {
+bool carries(ImuChannels carried, std::size_t channel) {
   return carried == ImuChannels::all || (carried == ImuChannels::gyro ? channel < 3 : channel >= 3);
 }
 
 std::string carried_names(ImuChannels carried) {
   std::string names;
-  for (int c = 0; c < 6; ++c)
+  for (std::size_t c = 0; c < 6; ++c)
     if (carries(carried, c)) names += std::string(names.empty() ? "" : ", ") + imu_channel_names[c];
   return names;
 }
 
-// Nanoseconds from the first sample, in seconds; the difference is taken in integers so that no precision is
-// lost to the large epoch values of ROS stamps.
-std::vector<double> seconds_from_first(const std::vector<std::int64_t>& ns) {
-  std::vector<double> seconds(ns.size());
-  for (std::size_t i = 0; i < ns.size(); ++i) seconds[i] = static_cast<double>(ns[i] - ns.front()) * 1e-9;
-  return seconds;
-}
-
 }  // namespace
 
-ImuSeries::ImuSeries(const ReadOptions& options, ImuChannels carried) : carried_(carried) {
+ImuSeries::ImuSeries(const ReadOptions& options, ImuChannels carried)
+    : carried_(carried),
+      use_receive_(options.time_source == TimeSource::receive),
+      receive_fallback_(!use_receive_) {
   if (options.columns.empty()) {
-    for (int c = 0; c < 6; ++c)
+    for (std::size_t c = 0; c < 6; ++c)
       if (carries(carried, c)) kept_.push_back(c);
   } else {
     for (const auto& column : options.columns) {
       const auto found = std::find(imu_channel_names.begin(), imu_channel_names.end(), column);
-      const int c = static_cast<int>(found - imu_channel_names.begin());
+      const auto c = static_cast<std::size_t>(found - imu_channel_names.begin());
       if (found == imu_channel_names.end() || !carries(carried, c)) {
         if (missing_column.empty()) missing_column = column;
         continue;
@@ -49,15 +45,18 @@ ImuSeries::ImuSeries(const ReadOptions& options, ImuChannels carried) : carried_
 }
 
 void ImuSeries::reserve(std::size_t messages) {
-  header_ns_.reserve(messages);
-  receive_ns_.reserve(messages);
-  for (auto& values : values_) values.reserve(messages);
+  if (messages <= capacity_) return;
+  reserve_column(time_, messages);
+  if (receive_fallback_) reserve_column(fallback_time_, messages);
+  for (auto& values : values_) reserve_column(values, messages);
+  capacity_ = messages;
 }
 
-void ImuSeries::add(std::int64_t header_ns, std::int64_t receive_ns, const std::array<double, 6>& values) {
-  header_ns_.push_back(header_ns);
-  receive_ns_.push_back(receive_ns);
-  for (std::size_t k = 0; k < kept_.size(); ++k) values_[k].push_back(values[static_cast<std::size_t>(kept_[k])]);
+void ImuSeries::grow() { reserve(std::max<std::size_t>(2 * capacity_, 4096)); }
+
+void ImuSeries::drop_fallback() {
+  receive_fallback_ = false;
+  std::vector<double>().swap(fallback_time_);
 }
 
 ImuCollector::ImuCollector(const ReadOptions& options, std::string source, std::string format, std::string flag)
@@ -69,7 +68,8 @@ ImuCollector::ImuCollector(const ReadOptions& options, std::string source, std::
   validate_options(options);
 }
 
-ImuSeries* ImuCollector::topic(const std::string& name, const std::string& type, bool is_imu, ImuChannels carried) {
+ImuSeries* ImuCollector::topic(const std::string& name, const std::string& type, bool is_imu, ImuChannels carried,
+                               std::size_t messages) {
   auto [entry, added] = topics_.try_emplace(name);
   Topic& topic = entry->second;
   if (added) {
@@ -77,7 +77,7 @@ ImuSeries* ImuCollector::topic(const std::string& name, const std::string& type,
     topic.is_imu = is_imu;
     if (is_imu && (wanted_.empty() || wanted_ == name)) {
       topic.series = std::make_unique<ImuSeries>(options_, carried);
-      topic.series->reserve(std::exchange(expected_, 0));
+      topic.series->reserve(messages > 0 ? messages : std::exchange(expected_, 0));
     }
   }
   return topic.series.get();
@@ -119,20 +119,16 @@ ImuLog ImuCollector::finish() {
   if (series.size() == 0) throw InputError(source_, 0, 0, "topic " + chosen + " has no messages");
 
   RecordingSource recording{format_, chosen, topic.type, series.size(), "header", ""};
-  const bool stamps_zero = std::all_of(series.header_ns_.begin(), series.header_ns_.end(),
-                                       [](std::int64_t t) { return t == 0; });
-  const bool use_receive = options_.time_source == TimeSource::receive || stamps_zero;
-  if (use_receive) recording.time_source = "receive";
-  if (stamps_zero && options_.time_source == TimeSource::header)
+  const bool stamps_zero = series.receive_fallback_;  // still kept: every header stamp was zero
+  if (series.use_receive_ || stamps_zero) recording.time_source = "receive";
+  if (stamps_zero)
     recording.note = "header stamps are all zero; the receive (log) time is used";
 
   DecodedLog decoded;
   decoded.source = source_;
-  decoded.time_s = seconds_from_first(use_receive ? series.receive_ns_ : series.header_ns_);
-  std::vector<std::int64_t>().swap(series.header_ns_);
-  std::vector<std::int64_t>().swap(series.receive_ns_);
+  decoded.time_s = std::move(stamps_zero ? series.fallback_time_ : series.time_);
   for (std::size_t k = 0; k < series.kept_.size(); ++k) {
-    const auto c = static_cast<std::size_t>(series.kept_[k]);
+    const std::size_t c = series.kept_[k];
     Channel channel{imu_channel_names[c], imu_channel_units[c], std::move(series.values_[k])};
     if (const double scale = scale_for(options_, channel.name); scale != 1.0)
       for (auto& v : channel.samples) v *= scale;

@@ -22,22 +22,55 @@ inline constexpr std::array<const char*, 6> imu_channel_units{"rad/s", "rad/s", 
 // Which of the six channels a message type carries (sensor_msgs/Imu all; ULog sensor_gyro only the first three).
 enum class ImuChannels { all, gyro, accel };
 
+// The samples of one topic, stored as they will be returned: seconds from the first message and one column per
+// channel asked for, so that finishing converts and copies nothing.
 class ImuSeries {
  public:
   ImuSeries(const ReadOptions& options, ImuChannels carried);
   // One message: header (sample) time and receive (log) time in ns, and the six values (absent ones ignored).
-  void add(std::int64_t header_ns, std::int64_t receive_ns, const std::array<double, 6>& values);
-  [[nodiscard]] std::size_t size() const noexcept { return header_ns_.size(); }
-  // Room for about this many messages, so that long logs are not copied as their vectors grow.
+  void add(std::int64_t header_ns, std::int64_t receive_ns, const std::array<double, 6>& values) {
+    if (time_.size() == capacity_) grow();
+    if (time_.empty()) {
+      first_header_ns_ = header_ns;
+      first_receive_ns_ = receive_ns;
+    }
+    time_.push_back(use_receive_ ? seconds_between(receive_ns, first_receive_ns_)
+                                 : seconds_between(header_ns, first_header_ns_));
+    // The receive time is kept only while every header stamp so far is zero, the case where it is used instead.
+    if (receive_fallback_) {
+      if (header_ns == 0)
+        fallback_time_.push_back(seconds_between(receive_ns, first_receive_ns_));
+      else
+        drop_fallback();
+    }
+    for (std::size_t k = 0; k < kept_.size(); ++k) values_[k].push_back(values[kept_[k]]);
+  }
+  [[nodiscard]] std::size_t size() const noexcept { return time_.size(); }
+  // Room for this many messages (a count from the file's index, or an estimate), so that long logs are neither
+  // copied as their columns grow nor faulted in page by page.
   void reserve(std::size_t messages);
 
  private:
   friend class ImuCollector;
   ImuChannels carried_;
-  std::vector<int> kept_;                  // indices into the six channels, in the order asked for
+  bool use_receive_;
+  bool receive_fallback_;
+  std::vector<std::size_t> kept_;          // indices into the six channels, in the order asked for
   std::string missing_column;              // a column asked for that this message type does not carry
-  std::vector<std::int64_t> header_ns_, receive_ns_;
+  std::int64_t first_header_ns_ = 0, first_receive_ns_ = 0;
+  std::size_t capacity_ = 0;               // every column has room for this many values
+  std::vector<double> time_, fallback_time_;
   std::vector<std::vector<double>> values_;
+
+  // The difference is taken in integers (wrapping, never undefined) so that no precision is lost to the large
+  // epoch values of ROS stamps.
+  static double seconds_between(std::int64_t ns, std::int64_t origin_ns) noexcept {
+    return static_cast<double>(
+               static_cast<std::int64_t>(static_cast<std::uint64_t>(ns) - static_cast<std::uint64_t>(origin_ns))) *
+           1e-9;
+  }
+  void grow();
+  void drop_fallback();
 };
 
 class ImuCollector {
@@ -46,10 +79,12 @@ class ImuCollector {
   ImuCollector(const ReadOptions& options, std::string source, std::string format, std::string flag);
 
   // A topic present in the file (repeated calls for the same name are fine). Returns where to put its samples,
-  // or nullptr when they are not wanted (not an IMU type, or another topic was asked for).
-  ImuSeries* topic(const std::string& name, const std::string& type, bool is_imu, ImuChannels carried);
+  // or nullptr when they are not wanted (not an IMU type, or another topic was asked for). `messages`: how many
+  // the file's index says the topic holds (0: unknown, then the expectation below is used).
+  ImuSeries* topic(const std::string& name, const std::string& type, bool is_imu, ImuChannels carried,
+                   std::size_t messages = 0);
 
-  // What the reader expects the first IMU topic to hold (e.g. from the file size); reserved when it is created.
+  // What the reader expects the first IMU topic to hold when its index does not say (e.g. from the file size).
   void expect_messages(std::size_t messages) noexcept { expected_ = messages; }
 
   // Picks the topic (throwing UsageError/InputError as documented in reader.hpp) and builds the log.

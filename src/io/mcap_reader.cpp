@@ -8,6 +8,7 @@
 #include <lz4frame.h>
 #include <zstd.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -35,7 +36,9 @@ constexpr std::string_view magic{"\x89MCAP0\r\n", 8};
 constexpr std::size_t record_header_size = 9;  // opcode u8, content length u64
 constexpr std::size_t batch_size = std::size_t{1} << 20;
 
-enum Opcode : std::uint8_t { header = 1, footer = 2, schema = 3, channel = 4, message = 5, chunk = 6 };
+enum Opcode : std::uint8_t {
+  header = 1, footer = 2, schema = 3, channel = 4, message = 5, chunk = 6, statistics = 11
+};
 
 std::string record_name(std::uint8_t opcode) {
   switch (opcode) {
@@ -252,6 +255,44 @@ class BlockReader {
   }
 };
 
+// Messages per channel id from the summary's Statistics record, so that the columns are reserved once. Empty when
+// the file has no summary or anything in it does not add up; the full pass then reports what is wrong.
+std::map<std::uint16_t, std::uint64_t> summary_message_counts(const std::filesystem::path& path,
+                                                              const std::string& source) {
+  std::map<std::uint16_t, std::uint64_t> counts;
+  detail::FileWindow file(path);
+  constexpr std::size_t footer_size = record_header_size + 20;  // summary start, summary offset start, CRC
+  const std::uint64_t size = file.size();
+  if (size < 2 * magic.size() + footer_size) return counts;
+  const std::uint64_t footer_at = size - magic.size() - footer_size;
+  try {
+    ByteCursor footer(file.view(footer_at, footer_size), source, "footer");
+    if (footer.number<std::uint8_t>("opcode") != Opcode::footer || footer.number<std::uint64_t>("length") != 20)
+      return counts;
+    const auto summary_start = footer.number<std::uint64_t>("summary start");
+    if (summary_start < magic.size() || summary_start >= footer_at || footer_at - summary_start > (64u << 20))
+      return counts;
+    std::vector<char> buffer;
+    ByteCursor summary(file.read_into(summary_start, static_cast<std::size_t>(footer_at - summary_start), buffer),
+                       source, "summary");
+    while (!summary.done()) {
+      const auto opcode = summary.number<std::uint8_t>("opcode");
+      ByteCursor record(summary.prefixed<std::uint64_t>("record"), source, "summary record");
+      if (opcode != Opcode::statistics) continue;
+      record.skip(8 + 2 + 4 + 4 + 4 + 4 + 8 + 8, "statistics counts and times");
+      ByteCursor map(record.prefixed<std::uint32_t>("channel message counts"), source, "channel message counts");
+      while (!map.done()) {
+        const auto id = map.number<std::uint16_t>("channel id");
+        counts[id] = map.number<std::uint64_t>("message count");
+      }
+      break;
+    }
+  } catch (const InputError&) {
+    counts.clear();
+  }
+  return counts;
+}
+
 struct ChannelInfo {
   std::string topic;
   std::string of_topic;                 // " of <topic>", for errors
@@ -262,11 +303,15 @@ struct ChannelInfo {
 class McapReader {
  public:
   McapReader(const std::filesystem::path& path, const ReadOptions& options)
-      : source_(path.string()), path_(path), collector_(options, source_, "mcap", "--topic"), options_(options) {
-    // An uncompressed sensor_msgs/Imu message record takes about 350 bytes; compressed files get less, which
-    // only means the vectors grow.
-    std::error_code error;
-    collector_.expect_messages(static_cast<std::size_t>(std::filesystem::file_size(path, error) / 350));
+      : source_(path.string()),
+        path_(path),
+        collector_(options, source_, "mcap", "--topic"),
+        options_(options),
+        file_size_(std::filesystem::file_size(path)),
+        counts_(summary_message_counts(path, source_)) {
+    // Without a count: an uncompressed sensor_msgs/Imu message record takes about 350 bytes; compressed files
+    // get less, which only means the columns grow.
+    collector_.expect_messages(static_cast<std::size_t>(file_size_ / 350));
   }
 
   ImuLog read() {
@@ -281,7 +326,7 @@ class McapReader {
         thread.join();
       }
     } join{queue, reading};
-    const double size = static_cast<double>(std::max<std::uintmax_t>(std::filesystem::file_size(path_), 1));
+    const double size = static_cast<double>(std::max<std::uint64_t>(file_size_, 1));
     for (;;) {
       Block block = queue.pop();
       if (block.error) std::rethrow_exception(block.error);
@@ -298,6 +343,8 @@ class McapReader {
   std::filesystem::path path_;
   detail::ImuCollector collector_;
   const ReadOptions& options_;
+  std::uint64_t file_size_;
+  std::map<std::uint16_t, std::uint64_t> counts_;  // channel id -> messages, from the summary
   std::map<std::uint16_t, std::string> schemas_;  // id -> name (schema encoding ros2msg or ros2idl)
   std::map<std::uint16_t, ChannelInfo> channels_;
 
@@ -336,7 +383,12 @@ class McapReader {
       const std::string type = found == schemas_.end() ? "(schema " + std::to_string(schema_id) + ")" : found->second;
       const bool imu = type == detail::ros2_imu_type && encoding == "cdr";
       const std::string listed = type == detail::ros2_imu_type && !imu ? type + " in " + encoding : type;
-      channels_[id] = {topic, " of " + topic, collector_.topic(topic, listed, imu, detail::ImuChannels::all)};
+      // A count is trusted only as far as the file could hold it (even compressed, a message takes some bytes).
+      const auto count = counts_.find(id);
+      const std::size_t messages =
+          count == counts_.end() ? 0 : static_cast<std::size_t>(std::min(count->second, file_size_ / 16));
+      channels_[id] = {topic, " of " + topic,
+                       collector_.topic(topic, listed, imu, detail::ImuChannels::all, messages)};
     } else {
       const auto id = record.number<std::uint16_t>("message channel id");
       const auto found = channels_.find(id);

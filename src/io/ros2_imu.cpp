@@ -44,19 +44,16 @@ ImuMessage decode_ros2_imu(ByteCursor& cursor) {
   const auto frame_id_length = read<std::uint32_t>(cursor, big_endian, "header.frame_id length");
   cursor.skip(frame_id_length, "header.frame_id");
   // orientation (4), its covariance (9), angular velocity (3), its covariance (9), acceleration (3), covariance (9):
-  // 37 float64 in a row, so one alignment and one copy.
-  double fields[37];
+  // 37 float64 in a row after one alignment, of which only the two vectors are read.
   align(cursor, 8);
-  std::memcpy(fields, cursor.take(sizeof fields, "Imu fields").data(), sizeof fields);
+  const char* fields = cursor.take(37 * sizeof(double), "Imu fields").data();
+  std::memcpy(message.values.data(), fields + 13 * sizeof(double), 3 * sizeof(double));
+  std::memcpy(message.values.data() + 3, fields + 25 * sizeof(double), 3 * sizeof(double));
   if (big_endian)
-    for (double& field : fields) {
-      auto* bytes = reinterpret_cast<unsigned char*>(&field);
-      std::reverse(bytes, bytes + sizeof field);
+    for (double& value : message.values) {
+      auto* bytes = reinterpret_cast<unsigned char*>(&value);
+      std::reverse(bytes, bytes + sizeof value);
     }
-  for (int i = 0; i < 3; ++i) {
-    message.values[static_cast<std::size_t>(i)] = fields[13 + i];
-    message.values[static_cast<std::size_t>(3 + i)] = fields[25 + i];
-  }
   return message;
 }
 

@@ -4,6 +4,9 @@
 #include <sqlite3.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +16,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/io/reader.hpp"
 #include "ros2_imu.hpp"
+#include "sqlite_read_ahead.hpp"
 
 namespace imutk::io {
 namespace {
@@ -23,10 +27,11 @@ using Statement = std::unique_ptr<sqlite3_stmt, decltype(&sqlite3_finalize)>;
 struct Bag {
   std::string storage;                         // sqlite3 or mcap
   std::vector<std::filesystem::path> files;
+  std::map<std::string, std::size_t> messages;  // per topic, from metadata.yaml (absent: unknown)
 };
 
 Bag bag_files(const std::filesystem::path& path) {
-  if (!std::filesystem::is_directory(path)) return {"sqlite3", {path}};
+  if (!std::filesystem::is_directory(path)) return {"sqlite3", {path}, {}};
   const auto metadata = path / "metadata.yaml";
   if (!std::filesystem::exists(metadata))
     throw IoError("cannot read '" + path.string() + "': a folder without metadata.yaml is not a ROS 2 bag");
@@ -35,6 +40,8 @@ Bag bag_files(const std::filesystem::path& path) {
     const YAML::Node info = YAML::LoadFile(metadata.string())["rosbag2_bagfile_information"];
     bag.storage = info["storage_identifier"].as<std::string>();
     for (const auto& file : info["relative_file_paths"]) bag.files.push_back(path / file.as<std::string>());
+    for (const auto& topic : info["topics_with_message_count"])
+      bag.messages[topic["topic_metadata"]["name"].as<std::string>()] = topic["message_count"].as<std::size_t>();
   } catch (const YAML::Exception& error) {
     throw InputError(metadata.string(), error.mark.line + 1, error.mark.column + 1,
                      "not a rosbag2 metadata file: " + error.msg);
@@ -48,7 +55,8 @@ class SqliteBag {
   SqliteBag(const std::filesystem::path& path, detail::ImuCollector& collector)
       : path_(path.string()), db_(open(path_), &sqlite3_close), collector_(collector) {}
 
-  void read() {
+  // `messages`: per-topic counts from the bag's metadata, used to reserve the columns once.
+  void read(const std::map<std::string, std::size_t>& messages, std::uint64_t bag_bytes) {
     struct Wanted {
       std::int64_t id;
       std::string name;
@@ -60,23 +68,35 @@ class SqliteBag {
       while (step(topics.get())) {
         const std::string name = text(topics.get(), 1), type = text(topics.get(), 2), format = text(topics.get(), 3);
         const bool imu = type == detail::ros2_imu_type && format == "cdr";
-        if (auto* series = collector_.topic(name, type, imu, detail::ImuChannels::all))
+        const auto count = messages.find(name);
+        // Without metadata the rows of the table bound the topic's messages (ids are rowids: two lookups).
+        const std::size_t expected = !imu ? 0 : count != messages.end() ? count->second : row_bound();
+        // Even a compressed row takes some bytes: a count beyond that is not trusted for reserving.
+        if (auto* series = collector_.topic(name, type, imu, detail::ImuChannels::all,
+                                            std::min<std::uint64_t>(expected, bag_bytes / 16)))
           wanted.push_back({sqlite3_column_int64(topics.get(), 0), name, series});
       }
     }
-    Statement messages = prepare("SELECT id, timestamp, data FROM messages WHERE topic_id = ? ORDER BY id");
-    for (const auto& topic : wanted) {
-      const std::string where = "topic " + topic.name + ", message id ";
-      sqlite3_reset(messages.get());
-      sqlite3_bind_int64(messages.get(), 1, topic.id);
-      while (step(messages.get())) {
-        const auto* data = static_cast<const char*>(sqlite3_column_blob(messages.get(), 2));
-        const auto bytes = static_cast<std::size_t>(sqlite3_column_bytes(messages.get(), 2));
-        detail::ByteCursor cursor(std::string_view(data ? data : "", bytes), path_, where,
-                                  static_cast<std::uint64_t>(sqlite3_column_int64(messages.get(), 0)), "");
-        const detail::ImuMessage imu = detail::decode_ros2_imu(cursor);
-        topic.series->add(imu.stamp_ns, sqlite3_column_int64(messages.get(), 1), imu.values);
+    // None wanted here; or several IMU topics and none chosen, which the collector refuses, listing them.
+    if (wanted.size() != 1) return;
+    const Wanted& topic = wanted.front();
+    // One pass over the table in rowid (recording) order; each blob is decoded where SQLite holds it.
+    Statement rows = prepare("SELECT timestamp, data, id FROM messages WHERE topic_id = ? ORDER BY id");
+    sqlite3_bind_int64(rows.get(), 1, topic.id);
+    const std::string where = "topic " + topic.name + ", message id ";
+    while (step(rows.get())) {
+      const auto* data = static_cast<const char*>(sqlite3_column_blob(rows.get(), 1));
+      const std::string_view bytes(data ? data : "", static_cast<std::size_t>(sqlite3_column_bytes(rows.get(), 1)));
+      detail::ByteCursor cursor(bytes, path_, where, 0, "");
+      detail::ImuMessage imu;
+      try {
+        imu = detail::decode_ros2_imu(cursor);
+      } catch (const InputError&) {  // decoded again to name the row by its id, fetched only now
+        detail::ByteCursor named(bytes, path_, where, static_cast<std::uint64_t>(sqlite3_column_int64(rows.get(), 2)),
+                                 "");
+        imu = detail::decode_ros2_imu(named);
       }
+      topic.series->add(imu.stamp_ns, sqlite3_column_int64(rows.get(), 0), imu.values);
     }
   }
 
@@ -85,9 +105,11 @@ class SqliteBag {
   Database db_;
   detail::ImuCollector& collector_;
 
+  // Read only, without SQLite's per-call mutexes (the connection stays on this thread), through the read-ahead VFS.
   static sqlite3* open(const std::string& path) {
     sqlite3* db = nullptr;
-    const int status = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+    const int status = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX,
+                                       detail::sqlite_read_ahead_vfs());
     if (status != SQLITE_OK) {
       const std::string why = db ? sqlite3_errmsg(db) : sqlite3_errstr(status);
       sqlite3_close(db);
@@ -116,6 +138,13 @@ class SqliteBag {
     fail();
   }
 
+  std::size_t row_bound() const {
+    Statement first = prepare("SELECT MIN(id) FROM messages"), last = prepare("SELECT MAX(id) FROM messages");
+    if (!step(first.get()) || !step(last.get())) return 0;
+    const sqlite3_int64 low = sqlite3_column_int64(first.get(), 0), high = sqlite3_column_int64(last.get(), 0);
+    return high >= low && high - low < (sqlite3_int64{1} << 40) ? static_cast<std::size_t>(high - low + 1) : 0;
+  }
+
   static std::string text(sqlite3_stmt* statement, int column) {
     const auto* value = sqlite3_column_text(statement, column);
     return value ? reinterpret_cast<const char*>(value) : "";
@@ -134,11 +163,12 @@ ImuLog read_ros2_sqlite(const std::filesystem::path& path, const ReadOptions& op
   if (bag.storage != "sqlite3")
     throw InputError(path.string(), 0, 0, "unsupported rosbag2 storage '" + bag.storage + "'");
   detail::ImuCollector collector(options, path.string(), "ros2-sqlite3", "--topic");
+  std::uint64_t bag_bytes = 0;
   for (const auto& file : bag.files) {
     if (!std::filesystem::is_regular_file(file)) throw IoError("cannot read '" + file.string() + "': no such file");
-    collector.expect_messages(static_cast<std::size_t>(std::filesystem::file_size(file) / 400));  // ~ page use
-    SqliteBag(file, collector).read();
+    bag_bytes += std::filesystem::file_size(file);
   }
+  for (const auto& file : bag.files) SqliteBag(file, collector).read(bag.messages, bag_bytes);
   return collector.finish();
 }
 

@@ -2,7 +2,6 @@
 // newline count) sizes every column once; pass 2 parses the chunks on all cores, each read with pread into a
 // small per-thread buffer and parsed while it is in the CPU cache, straight into its rows of the final columns.
 #include <fast_float/fast_float.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "column_memory.hpp"
 #include "column_names.hpp"
 #include "finish.hpp"
 #include "imutk/core/error.hpp"
@@ -347,15 +347,7 @@ void for_each_chunk(std::size_t items, Work&& work) {
 // A zero-filled column of exactly `rows` doubles, backed by huge pages where the kernel allows (fewer faults).
 std::vector<double> allocate_column(std::size_t rows) {
   std::vector<double> column;
-  column.reserve(rows);
-  const std::size_t bytes = rows * sizeof(double);
-  constexpr std::size_t huge = std::size_t{2} << 20;
-  if (bytes >= 4 * huge) {
-    const auto begin = reinterpret_cast<std::uintptr_t>(column.data());
-    const std::uintptr_t first = (begin + huge - 1) / huge * huge;
-    const std::uintptr_t last = (begin + bytes) / huge * huge;
-    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-  }
+  detail::reserve_column(column, rows);
   column.resize(rows);
   return column;
 }
