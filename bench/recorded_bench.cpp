@@ -3,8 +3,9 @@
 // figure is for 12 hours = 8.64 M messages):
 //   IMUTK_RECORDED_BENCH_HOURS=12 recorded_bench --benchmark_repetitions=3
 // The MCAP and sqlite3 files are written here with the minimal writer below (chunked MCAP per the spec, 1 MiB
-// chunks, with and without zstd; rosbag2's sqlite3 schema), enough for timing; the reader's correctness is tested
-// on files from the reference writers (test/io/recorded).
+// chunks, with and without zstd, and a summary with the Statistics record that the reference writers add;
+// rosbag2's sqlite3 schema), enough for timing; the reader's correctness is tested on files from the reference
+// writers (test/io/recorded).
 #include <benchmark/benchmark.h>
 #include <sqlite3.h>
 #include <zlib.h>
@@ -37,7 +38,8 @@ std::size_t samples() {
 
 fs::path dir() {
   const char* folder = std::getenv("IMUTK_RECORDED_BENCH_DIR");
-  return fs::path(folder ? folder : "/tmp") / ("imutk_recorded_bench_" + std::to_string(samples()));
+  // The version names what the writer below produces: files of an older writer are not reused.
+  return fs::path(folder ? folder : "/tmp") / ("imutk_recorded_bench_v2_" + std::to_string(samples()));
 }
 
 template <typename T>
@@ -177,10 +179,27 @@ const Files& files() {
       sqlite3_reset(insert);
     }
     if (!chunk.empty()) flush(first);
-    for (auto* out : {&plain, &zstd}) {
-      std::string tail;
-      record(tail, 0x0f, std::string(4, '\0'));
-      record(tail, 2, std::string(20, '\0'));
+    for (auto* out : {&plain, &zstd}) {  // data end, a summary holding the Statistics record, footer
+      std::string data_end;
+      record(data_end, 0x0f, std::string(4, '\0'));
+      out->write(data_end.data(), static_cast<std::streamsize>(data_end.size()));
+      const auto summary_start = static_cast<std::uint64_t>(out->tellp());
+      std::string statistics, tail;
+      put(statistics, static_cast<std::uint64_t>(n));
+      put(statistics, std::uint16_t{1});
+      put(statistics, std::uint32_t{1});
+      for (int zero = 0; zero < 3; ++zero) put(statistics, std::uint32_t{0});  // attachments, metadata, chunks
+      put(statistics, static_cast<std::uint64_t>(t0_ns));
+      put(statistics, static_cast<std::uint64_t>(t0_ns + static_cast<std::int64_t>(n) * 5'000'000));
+      put(statistics, std::uint32_t{10});  // channel message counts: one entry (u16 id, u64 count)
+      put(statistics, std::uint16_t{1});
+      put(statistics, static_cast<std::uint64_t>(n));
+      record(tail, 0x0b, statistics);
+      std::string footer;
+      put(footer, summary_start);
+      put(footer, std::uint64_t{0});
+      put(footer, std::uint32_t{0});
+      record(tail, 2, footer);
       tail += std::string("\x89MCAP0\r\n", 8);
       out->write(tail.data(), static_cast<std::streamsize>(tail.size()));
     }

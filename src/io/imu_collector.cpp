@@ -79,6 +79,8 @@ ImuSeries* ImuCollector::topic(const std::string& name, const std::string& type,
       topic.series = std::make_unique<ImuSeries>(options_, carried);
       topic.series->reserve(messages > 0 ? messages : std::exchange(expected_, 0));
     }
+  } else if (topic.series && messages > 0) {
+    topic.series->reserve(topic.series->size() + messages);  // the same topic in the next file of a split bag
   }
   return topic.series.get();
 }

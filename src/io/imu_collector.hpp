@@ -80,7 +80,8 @@ class ImuCollector {
 
   // A topic present in the file (repeated calls for the same name are fine). Returns where to put its samples,
   // or nullptr when they are not wanted (not an IMU type, or another topic was asked for). `messages`: how many
-  // the file's index says the topic holds (0: unknown, then the expectation below is used).
+  // the file's index says it holds (in this file, when a split bag is read file by file; 0: unknown, and a new
+  // topic is then sized by the expectation below).
   ImuSeries* topic(const std::string& name, const std::string& type, bool is_imu, ImuChannels carried,
                    std::size_t messages = 0);
 

@@ -1,6 +1,6 @@
 // ROS 2 bags in the sqlite3 storage (rosbag2_storage_default_plugins): table topics(id, name, type,
 // serialization_format, ...) and messages(id, topic_id, timestamp, data), data in CDR. A bag folder names its
-// files in metadata.yaml; every file listed is read in order (split bags).
+// files in metadata.yaml (storage sqlite3 or mcap); every file listed is read, in order, into one log (split bags).
 #include <sqlite3.h>
 #include <yaml-cpp/yaml.h>
 
@@ -13,6 +13,7 @@
 
 #include "byte_cursor.hpp"
 #include "imu_collector.hpp"
+#include "mcap_reader.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/io/reader.hpp"
 #include "ros2_imu.hpp"
@@ -154,21 +155,25 @@ class SqliteBag {
 }  // namespace
 
 ImuLog read_ros2_sqlite(const std::filesystem::path& path, const ReadOptions& options) {
-  const Bag bag = bag_files(path);
-  if (bag.storage == "mcap") {
-    if (bag.files.size() != 1)
-      throw InputError(path.string(), 0, 0, "split MCAP bags (several files) are not supported; read each file");
-    return read_mcap(bag.files.front(), options);
-  }
-  if (bag.storage != "sqlite3")
+  Bag bag = bag_files(path);
+  if (bag.storage != "sqlite3" && bag.storage != "mcap")
     throw InputError(path.string(), 0, 0, "unsupported rosbag2 storage '" + bag.storage + "'");
-  detail::ImuCollector collector(options, path.string(), "ros2-sqlite3", "--topic");
   std::uint64_t bag_bytes = 0;
   for (const auto& file : bag.files) {
     if (!std::filesystem::is_regular_file(file)) throw IoError("cannot read '" + file.string() + "': no such file");
     bag_bytes += std::filesystem::file_size(file);
   }
-  for (const auto& file : bag.files) SqliteBag(file, collector).read(bag.messages, bag_bytes);
+  // A split bag is one recording: its files are read in the order metadata.yaml lists them into one log.
+  detail::ImuCollector collector(options, path.string(), bag.storage == "mcap" ? "mcap" : "ros2-sqlite3", "--topic");
+  for (const auto& file : bag.files) {
+    if (bag.storage == "mcap") {
+      detail::read_mcap_file(file, collector, options);
+      continue;
+    }
+    SqliteBag(file, collector).read(bag.messages, bag_bytes);
+    // The metadata counts the whole bag, which the first file has reserved: nothing more for the others.
+    for (auto& entry : bag.messages) entry.second = 0;
+  }
   return collector.finish();
 }
 

@@ -72,8 +72,8 @@ TEST_P(EveryFormat, GivesTheNumbersOfTheCsvAndTheHeaderRate) {
 
 INSTANTIATE_TEST_SUITE_P(Recorded, EveryFormat,
                          testing::Values("imu_none.bag", "imu_bz2.bag", "imu_lz4.bag", "imu.db3", "imu_bag",
-                                         "imu_none.mcap", "imu_zstd.mcap", "imu_lz4.mcap", "imu_unchunked.mcap",
-                                         "imu.csv.gz", "imu.csv.zst"));
+                                         "imu_split_db3", "imu_none.mcap", "imu_zstd.mcap", "imu_lz4.mcap",
+                                         "imu_unchunked.mcap", "imu_split_mcap", "imu.csv.gz", "imu.csv.zst"));
 
 TEST(RecordedReader, ReceiveTimeGivesTheLoggerRate) {
   for (const char* name : {"imu_lz4.bag", "imu.db3", "imu_zstd.mcap"}) {
@@ -219,6 +219,33 @@ TEST(RecordedReader, TruncatedFilesAreBadInput) {
   }
 }
 
+// A split bag is one recording; a bad file in it is named, and so is a file metadata.yaml lists but is missing.
+TEST(RecordedReader, SplitBagsNameTheirBadFile) {
+  for (const char* name : {"imu_split_db3", "imu_split_mcap"}) {
+    const fs::path bag = recorded(name);
+    REQUIRE_FIXTURE(bag);
+    test::TempDir dir;
+    const fs::path copy = dir / name;
+    fs::copy(bag, copy);
+    fs::path second;
+    for (const auto& entry : fs::directory_iterator(copy))
+      if (entry.path().filename().string().find("_1") != std::string::npos &&
+          entry.path().filename().string().find(std::string(name).ends_with("db3") ? ".db3" : "_zstd.mcap") !=
+              std::string::npos)
+        second = entry.path();
+    ASSERT_FALSE(second.empty()) << name;
+    fs::resize_file(second, fs::file_size(second) / 2);
+    try {
+      (void)read_log(copy);
+      ADD_FAILURE() << name << " with a truncated second file was read";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(second.string()), std::string::npos) << error.what();
+    }
+    fs::remove(second);
+    EXPECT_THROW((void)read_log(copy), IoError) << name;
+  }
+}
+
 TEST(McapReader, ACorruptChunkFailsItsCrc) {
   const fs::path path = recorded("imu_none.mcap");
   REQUIRE_FIXTURE(path);
@@ -254,7 +281,8 @@ TEST(RecordedReader, RealRecordingGivesTheOadevOfItsCsv) {
   ReadOptions options;
   options.columns = {"gyro_x"};
   const auto reference = oadev(read_log(recorded("real/imu.csv"), options));
-  for (const char* name : {"real/imu_lz4.bag", "real/imu.db3", "real/imu_zstd.mcap"}) {
+  for (const char* name : {"real/imu_lz4.bag", "real/imu.db3", "real/imu_zstd.mcap", "real/imu_split_db3",
+                           "real/imu_split_mcap"}) {
     REQUIRE_FIXTURE(recorded(name));
     const ImuLog log = read_log(recorded(name), options);
     EXPECT_NEAR(log.rate_hz, 100.0, 1e-9);

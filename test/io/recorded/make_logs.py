@@ -100,6 +100,63 @@ def write_bag_folder(folder, topics, count):
                 "  relative_file_paths:\n    - imu_bag_0.db3\n" % (count * 5_000_000, count))
 
 
+def metadata_yaml(storage, files, topics):
+    """rosbag2's metadata.yaml (version 5) for a bag of these files; files: [(name, [(topic, messages)])]."""
+    def time_range(messages):
+        times = [t for t, _ in messages]
+        return (min(times), max(times) - min(times)) if times else (0, 0)
+
+    everything = [m for _, parts in files for _, messages in parts for m in messages]
+    start, duration = time_range(everything)
+    counts = {name: 0 for name, _ in topics}
+    for _, parts in files:
+        for name, messages in parts:
+            counts[name] += len(messages)
+    lines = ["rosbag2_bagfile_information:", "  version: 5", "  storage_identifier: %s" % storage,
+             "  duration:", "    nanoseconds: %d" % duration, "  starting_time:",
+             "    nanoseconds_since_epoch: %d" % start, "  message_count: %d" % len(everything),
+             "  topics_with_message_count:"]
+    for name, type_ in topics:
+        lines += ["    - topic_metadata:", "        name: %s" % name, "        type: %s" % type_,
+                  "        serialization_format: cdr", "        offered_qos_profiles: \"\"",
+                  "      message_count: %d" % counts[name]]
+    lines += ["  compression_format: \"\"", "  compression_mode: \"\"", "  relative_file_paths:"]
+    lines += ["    - %s" % name for name, _ in files]
+    lines += ["  files:"]
+    for name, parts in files:
+        file_start, file_duration = time_range([m for _, messages in parts for m in messages])
+        lines += ["    - path: %s" % name, "      starting_time:", "        nanoseconds_since_epoch: %d" % file_start,
+                  "      duration:", "        nanoseconds: %d" % file_duration,
+                  "      message_count: %d" % sum(len(messages) for _, messages in parts)]
+    return "\n".join(lines) + "\n"
+
+
+def write_split_bags(out, topics, pieces=3):
+    """One recording split into several files, as ros2 bag record --max-bag-size does, in both storages: the
+    IMU messages in consecutive pieces, the other topic in the first file only, and from the second file on the
+    topics listed in another order (so their ids differ from file to file)."""
+    (imu_name, imu_type, imu), (other_name, other_type, other) = topics
+    bounds = [len(imu) * k // pieces for k in range(pieces + 1)]
+    parts = []
+    for k in range(pieces):
+        part = [(imu_name, imu[bounds[k]:bounds[k + 1]]), (other_name, other if k == 0 else [])]
+        parts.append(part if k == 0 else part[::-1])
+    types = {imu_name: imu_type, other_name: other_type}
+    for storage, folder in [("sqlite3", "imu_split_db3"), ("mcap", "imu_split_mcap")]:
+        os.makedirs(os.path.join(out, folder), exist_ok=True)
+        names = []
+        for k, part in enumerate(parts):
+            listed = [(name, types[name], messages) for name, messages in part]
+            if storage == "sqlite3":
+                names.append("imu_split_%d.db3" % k)
+                write_db3(os.path.join(out, folder, names[-1]), listed)
+            else:
+                names.append("imu_split_%d_zstd.mcap" % k)  # written by write_mcap.cjs from this input
+                write_mcap_input(os.path.join(out, folder, "imu_split_%d_mcap_input.bin" % k), listed)
+        with open(os.path.join(out, folder, "metadata.yaml"), "w") as f:
+            f.write(metadata_yaml(storage, list(zip(names, parts)), [(imu_name, imu_type), (other_name, other_type)]))
+
+
 def write_mcap_input(path, topics):
     """For write_mcap.cjs: u8 topic count, then per topic (u16 len, name, u16 len, type), then per message
     u8 topic index, u64 log time, u32 length, CDR bytes."""
@@ -213,6 +270,7 @@ def main():
     write_db3(out("imu.db3"), topics)
     write_bag_folder(out("imu_bag"), topics, count)
     write_mcap_input(out("imu_mcap_input.bin"), topics)
+    write_split_bags(args.out, topics)
     if args.from_csv:
         pass
     else:

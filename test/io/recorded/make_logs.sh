@@ -29,9 +29,8 @@ if [[ ! -d $tools/node_modules/@mcap/core || ! -d $tools/node_modules/lz4js ]]; 
     exit 0
   fi
 fi
-for input in "$out"/*_mcap_input.bin "$out"/real/*_mcap_input.bin; do
-  [[ -f $input ]] || continue
+while IFS= read -r -d '' input; do
   node "$here/write_mcap.cjs" "$tools/node_modules" "$input" "${input%_mcap_input.bin}"
   rm "$input"
-done
+done < <(find "$out" -name '*_mcap_input.bin' -print0)
 touch "$stamp"
