@@ -5,11 +5,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -22,6 +24,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/io/reader.hpp"
 #include "text_source.hpp"
+#include "text_stream.hpp"
 
 namespace imutk::io {
 namespace {
@@ -29,6 +32,8 @@ namespace {
 using detail::join_names;
 
 constexpr std::size_t chunk_bytes = std::size_t{1} << 20;
+// Streamed text is read in blocks of this many bytes, two at a time (one parsed, one being read).
+constexpr std::size_t stream_block_bytes = std::size_t{8} << 20;
 constexpr std::size_t preamble_bytes = std::size_t{64} << 10;
 // The preamble (header and first row) may span at most this much; its lines are read whole.
 constexpr std::size_t max_preamble_bytes = std::size_t{64} << 20;
@@ -176,6 +181,9 @@ struct Chunk {
   std::size_t begin = 0, end = 0;  // byte offsets, line-aligned
   std::size_t lines = 0, rows = 0;  // from pass 1
   std::size_t first_line = 0, first_row = 0;
+  // Streamed text: (row, line) where data resumes after a comment or blank line, since the text cannot be
+  // rescanned later to find a row's line.
+  std::vector<std::pair<std::size_t, std::size_t>> resumes;
 };
 
 struct Failure {
@@ -368,6 +376,19 @@ class TextParser {
     return detail::finish_log(std::move(decoded_), options_, [this](std::size_t row) { return line_of_row(row); });
   }
 
+  // The same rules for text that can be read only once: blocks of it are parsed on all cores while the next
+  // block is being read (decompressed), into columns sized from the stated length of the text.
+  ImuLog parse(detail::TextStream& stream) {
+    stream_ = &stream;
+    detail::validate_options(options_);
+    decoded_.source = source_;
+    read_preamble();
+    choose_columns();
+    stream_rows();
+    return detail::finish_log(std::move(decoded_), options_,
+                              [this](std::size_t row) { return line_of_streamed_row(row); });
+  }
+
  private:
   [[noreturn]] void fail(std::size_t line, std::size_t column, const std::string& problem) const {
     throw InputError(source_, line, column, problem);
@@ -415,16 +436,22 @@ class TextParser {
       if (length > max_preamble_bytes)
         fail(0, 0, "the first " + std::to_string(max_preamble_bytes >> 20) + " MB hold no header and data row (a " +
                        "line longer than that limit); not a delimited text log?");
-      prefix = text_.read(0, length, preamble_);
+      bool whole = false;
+      if (stream_) {
+        prefix = fill(stream_blocks_[0], stream_filled_, length);
+        whole = stream_ended_;
+      } else {
+        prefix = text_.read(0, length, preamble_);
+        whole = prefix.size() == text_.size();
+      }
       if (const auto nul = prefix.find('\0'); nul != std::string_view::npos)
         fail(0, 0, "byte " + std::to_string(nul + 1) + " is NUL: a binary file, not a delimited text log");
-      const bool whole = prefix.size() == text_.size();
       if (scan_preamble(prefix, whole, hash_header, lines, line_starts) || whole) break;
     }
     const char* base = prefix.data();
     if (lines.empty()) {
       if (hash_header.number > 0) fail(hash_header.number, 0, "header only: no data rows");
-      fail(0, 0, text_.size() == 0 ? "empty file" : "no data rows (only comments or blank lines)");
+      fail(0, 0, prefix.empty() ? "empty file" : "no data rows (only comments or blank lines)");
     }
     const Line& reference = lines.size() > 1 ? lines[1] : lines[0];
     layout_.delimiter = detect_delimiter(reference.text);
@@ -618,7 +645,6 @@ class TextParser {
 
   // Pass 2: every chunk parsed straight into its rows; the earliest problem in the file is reported.
   void parse_rows() {
-    const RowParser parser(layout_);
     std::mutex mutex;
     std::optional<Failure> earliest;
     std::atomic<std::size_t> done{0};
@@ -637,28 +663,8 @@ class TextParser {
         failed = true;
         return;
       }
-      const char* p = piece.data();
-      const char* stop = p + piece.size();
-      std::size_t line = chunk.first_line, row = chunk.first_row;
       Failure failure;
-      bool ok = true;
-      while (p < stop) {
-        const char* q = p;
-        while (q < stop && is_blank(*q)) ++q;
-        if (q == stop || *q == '#' || *q == '\n' || *q == '\r') {  // comment or blank line
-          const char* end = line_end(q, stop);
-          p = end < stop ? end + 1 : stop;
-        } else {
-          p = parser.parse(q, stop, row++, line, failure);
-          if (p == nullptr) {
-            ok = false;
-            break;
-          }
-        }
-        ++line;
-      }
-      chunk.rows = row - chunk.first_row;
-      if (!ok) {
+      if (!parse_chunk(chunk, piece, failure)) {
         const std::lock_guard lock(mutex);
         if (!earliest || failure.line < earliest->line) earliest = std::move(failure);
         failed = true;
@@ -672,9 +678,191 @@ class TextParser {
     if (rows_ == 0) fail(header_line_, 0, "no data rows");
   }
 
+  // Streamed text, block by block: each block's line-aligned chunks are counted, the columns grown to hold
+  // them, and the chunks parsed on all cores while one task reads the next block (starting with the partial line
+  // this block ends in). Errors are reported in text order: a bad row before a failure to read on.
+  void stream_rows() {
+    std::vector<char>* block = &stream_blocks_[0];
+    std::vector<char>* next = &stream_blocks_[1];
+    std::size_t filled = stream_filled_, begin = data_begin_, line = data_first_line_;
+    (void)fill(*block, filled, std::max(stream_block_bytes, filled));
+    reserved_rows_ = expected_rows(std::string_view(block->data(), filled).substr(begin));
+    check_memory();
+    allocate();
+    capacity_ = reserved_rows_;
+    std::uint64_t streamed = 0;
+    for (;;) {
+      const std::string_view text(block->data(), filled);
+      std::size_t cut = filled;
+      if (!stream_ended_) {
+        const std::size_t newline = text.rfind('\n');
+        if (newline == std::string_view::npos || newline < begin) {  // a line longer than the block
+          if (filled - begin > max_preamble_bytes)
+            fail(line, 0, "a line longer than " + std::to_string(max_preamble_bytes >> 20) + " MB; not a text log?");
+          (void)fill(*block, filled, 2 * filled);
+          continue;
+        }
+        cut = newline + 1;
+      }
+      grow_columns(split_block(text.substr(0, cut), begin, line));
+      std::size_t next_filled = filled - cut;
+      std::exception_ptr read_failure;
+      std::optional<Failure> earliest;
+      std::mutex mutex;
+      const std::size_t readers = stream_ended_ ? 0 : 1;  // task 0 reads the next block, when there is one
+      for_each_chunk(chunks_.size() + readers, [&](std::size_t i, std::size_t) {
+        if (i < readers) {
+          try {
+            const std::size_t size = std::max(stream_block_bytes, next_filled);
+            if (next->size() < size) next->resize(size);
+            std::memmove(next->data(), block->data() + cut, next_filled);
+            (void)fill(*next, next_filled, size);
+          } catch (...) {
+            read_failure = std::current_exception();
+          }
+          return;
+        }
+        Chunk& chunk = chunks_[i - readers];
+        Failure failure;
+        if (!parse_chunk(chunk, text.substr(chunk.begin, chunk.end - chunk.begin), failure)) {
+          const std::lock_guard lock(mutex);
+          if (!earliest || failure.line < earliest->line) earliest = std::move(failure);
+        }
+      });
+      if (earliest) fail(earliest->line, earliest->column, earliest->problem);
+      if (read_failure) std::rethrow_exception(read_failure);
+      std::vector<std::size_t> parsed_at(chunks_.size());
+      for (std::size_t i = 0; i < chunks_.size(); ++i) parsed_at[i] = chunks_[i].first_row;
+      rows_ = close_holes(rows_);
+      for (std::size_t i = 0; i < chunks_.size(); ++i) {
+        const Chunk& chunk = chunks_[i];
+        row_lines_.emplace_back(chunk.first_row, chunk.first_line);
+        for (const auto& [row, resumed] : chunk.resumes) row_lines_.emplace_back(chunk.first_row + row - parsed_at[i], resumed);
+      }
+      streamed += cut;
+      if (const std::uint64_t stated = stream_->stated_size(); stated > 0)
+        report_progress(options_.progress, std::min(1.0, static_cast<double>(streamed) / static_cast<double>(stated)),
+                        "reading");
+      if (readers == 0) break;
+      std::swap(block, next);
+      filled = next_filled;
+      begin = 0;
+    }
+    for (auto& channel : decoded_.channels) channel.samples.resize(rows_);
+    if (!decoded_.time_s.empty()) decoded_.time_s.resize(rows_);
+    if (rows_ == 0) fail(header_line_, 0, "no data rows");
+  }
+
+  // Up to `length` bytes of the stream in `buffer` (holding `filled` already); fewer only at its end.
+  std::string_view fill(std::vector<char>& buffer, std::size_t& filled, std::size_t length) {
+    if (buffer.size() < length) buffer.resize(length);
+    while (filled < length && !stream_ended_) {
+      const std::size_t got = stream_->read(buffer.data() + filled, length - filled);
+      stream_ended_ = got == 0;
+      filled += got;
+    }
+    return {buffer.data(), filled};
+  }
+
+  // Rows to allocate for the whole stream, from the first block's lines and the stated length of the text (a
+  // little over, so that an accurate statement means no regrowth); without one, the columns grow as needed.
+  std::size_t expected_rows(std::string_view first) const {
+    const std::size_t lines = count_newlines(first.data(), first.size()) + 1;
+    const std::uint64_t stated = stream_->stated_size();
+    if (stream_ended_ || stated <= first.size()) return lines;
+    const double bytes_per_line = static_cast<double>(first.size()) / static_cast<double>(lines);
+    return static_cast<std::size_t>(static_cast<double>(stated) / bytes_per_line * 1.02) + 1024;
+  }
+
+  // chunks_ for the block `text` from byte `begin`: line-aligned pieces of about chunk_bytes, their rows
+  // following the rows parsed so far; `line` moves on to the first line after the block. Returns the rows needed.
+  std::size_t split_block(std::string_view text, std::size_t begin, std::size_t& line) {
+    chunks_.clear();
+    std::size_t row = rows_;
+    while (begin < text.size()) {
+      std::size_t end = std::min(begin + chunk_bytes, text.size());
+      if (end < text.size()) {
+        const std::size_t newline = text.rfind('\n', end - 1);
+        end = (newline != std::string_view::npos && newline >= begin ? newline : text.find('\n', end)) + 1;
+      }
+      const std::string_view piece = text.substr(begin, end - begin);
+      Chunk chunk;
+      chunk.begin = begin;
+      chunk.end = end;
+      chunk.lines = count_newlines(piece.data(), piece.size()) + (piece.back() != '\n' ? 1 : 0);
+      chunk.first_line = line;
+      chunk.first_row = row;
+      line += chunk.lines;
+      row += chunk.lines - count_empty_lines(piece.data(), piece.size());
+      chunks_.push_back(std::move(chunk));
+      begin = end;
+    }
+    return row;
+  }
+
+  // Room for `rows` rows in every column (by half again, so that an unstated length costs few copies).
+  void grow_columns(std::size_t rows) {
+    if (rows <= capacity_) return;
+    capacity_ = std::max(rows, capacity_ + capacity_ / 2);
+    const auto grow = [&](std::vector<double>& column) {
+      detail::reserve_column(column, capacity_);
+      column.resize(capacity_);
+    };
+    for (std::size_t k = 0; k < selected_.size(); ++k) {
+      grow(decoded_.channels[k].samples);
+      layout_.target[selected_[k]] = decoded_.channels[k].samples.data();
+    }
+    if (time_ != no_column) {
+      grow(decoded_.time_s);
+      layout_.time_target = decoded_.time_s.data();
+    }
+  }
+
+  // The line of data row `row` of streamed text, from the anchors stream_rows kept.
+  std::size_t line_of_streamed_row(std::size_t row) const {
+    const auto after = std::upper_bound(row_lines_.begin(), row_lines_.end(), row,
+                                        [](std::size_t r, const auto& anchor) { return r < anchor.first; });
+    if (after == row_lines_.begin()) return 0;
+    const auto& [first_row, first_line] = *std::prev(after);
+    return first_line + (row - first_row);
+  }
+
+  // The rows of one chunk's text, into their rows of the columns; false (with `failure` filled) on a bad row.
+  bool parse_chunk(Chunk& chunk, std::string_view piece, Failure& failure) const {
+    const RowParser parser(layout_);
+    const char* p = piece.data();
+    const char* stop = p + piece.size();
+    std::size_t line = chunk.first_line, row = chunk.first_row;
+    bool ok = true;
+    while (p < stop) {
+      const char* q = p;
+      while (q < stop && is_blank(*q)) ++q;
+      if (q == stop || *q == '#' || *q == '\n' || *q == '\r') {  // comment or blank line
+        const char* end = line_end(q, stop);
+        p = end < stop ? end + 1 : stop;
+        if (stream_) chunk.resumes.emplace_back(row, line + 1);
+      } else {
+        p = parser.parse(q, stop, row++, line, failure);
+        if (p == nullptr) {
+          ok = false;
+          break;
+        }
+      }
+      ++line;
+    }
+    chunk.rows = row - chunk.first_row;
+    return ok;
+  }
+
   // Closes the holes comment and blank lines left at chunk ends, moving each chunk's rows down in order.
   void compact() {
-    std::size_t row = 0;
+    rows_ = close_holes(0);
+    for (auto& channel : decoded_.channels) channel.samples.resize(rows_);
+    if (!decoded_.time_s.empty()) decoded_.time_s.resize(rows_);
+  }
+
+  // The rows of chunks_ moved down to start at `row`; returns the row after them.
+  std::size_t close_holes(std::size_t row) {
     for (auto& chunk : chunks_) {
       if (chunk.first_row != row) {
         const auto move = [&](std::vector<double>& column) {
@@ -686,9 +874,7 @@ class TextParser {
       }
       row += chunk.rows;
     }
-    rows_ = row;
-    for (auto& channel : decoded_.channels) channel.samples.resize(rows_);
-    if (!decoded_.time_s.empty()) decoded_.time_s.resize(rows_);
+    return row;
   }
 
   // The line of data row `row`, found by rescanning its chunk (only needed for error messages).
@@ -726,6 +912,14 @@ class TextParser {
   std::vector<Chunk> chunks_;
   std::size_t reserved_rows_ = 0, rows_ = 0;
   detail::DecodedLog decoded_;
+
+  // Streamed text only.
+  detail::TextStream* stream_ = nullptr;
+  std::array<std::vector<char>, 2> stream_blocks_;  // the block being parsed, the next one being read
+  std::size_t stream_filled_ = 0;                   // bytes of stream_blocks_[0] read for the preamble
+  bool stream_ended_ = false;
+  std::size_t capacity_ = 0;                                   // rows the columns have room for
+  std::vector<std::pair<std::size_t, std::size_t>> row_lines_;  // (row, line) where runs of rows begin
 };
 
 }  // namespace
@@ -734,6 +928,15 @@ ImuLog parse_text(std::string_view text, const std::string& source, const ReadOp
   const detail::TextSource memory(text);
   return TextParser(memory, source, options).parse();
 }
+
+namespace detail {
+
+ImuLog parse_text_stream(TextStream& stream, const std::string& source, const ReadOptions& options) {
+  const TextSource unused(std::string_view{});  // the parser reads only `stream`
+  return TextParser(unused, source, options).parse(stream);
+}
+
+}  // namespace detail
 
 ImuLog read_text(const std::filesystem::path& path, const ReadOptions& options) {
   if (path == "-") return parse_text(detail::read_stream(stdin, "standard input"), "-", options);

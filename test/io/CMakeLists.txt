@@ -1,7 +1,7 @@
 imutk_add_test(io_test
   SOURCES column_names_test.cpp text_source_test.cpp timing_test.cpp finish_test.cpp text_reader_test.cpp
-          mat_reader_test.cpp reader_test.cpp writer_test.cpp
-  DEPENDS imutk::io PkgConfig::MATIO)
+          compressed_text_test.cpp mat_reader_test.cpp reader_test.cpp writer_test.cpp
+  DEPENDS imutk::io PkgConfig::MATIO PkgConfig::ZLIB PkgConfig::ZSTD)
 target_include_directories(io_test PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
 # Recorded-message logs (ROS bags, MCAP, ULog, compressed CSV), written by the real writers before the tests run.
