@@ -39,7 +39,7 @@ std::size_t samples() {
 fs::path dir() {
   const char* folder = std::getenv("IMUTK_RECORDED_BENCH_DIR");
   // The version names what the writer below produces: files of an older writer are not reused.
-  return fs::path(folder ? folder : "/tmp") / ("imutk_recorded_bench_v2_" + std::to_string(samples()));
+  return fs::path(folder ? folder : "/tmp") / ("imutk_recorded_bench_v3_" + std::to_string(samples()));
 }
 
 template <typename T>
@@ -70,13 +70,41 @@ std::string cdr_imu(std::int64_t stamp_ns, const double* values) {
 }
 
 struct Files {
-  fs::path csv, mcap, mcap_zstd, db3;
+  fs::path csv, csv_gz, csv_zst, mcap, mcap_zstd, db3;
 };
+
+// The CSV compressed as `gzip -1` and `zstd` (level 3, the content size in the frame header) would write it.
+void compress_csv(const Files& f) {
+  std::ifstream in(f.csv, std::ios::binary);
+  gzFile gz = gzopen(f.csv_gz.c_str(), "wb1");
+  std::ofstream zst(f.csv_zst, std::ios::binary);
+  ZSTD_CCtx* context = ZSTD_createCCtx();
+  ZSTD_CCtx_setParameter(context, ZSTD_c_compressionLevel, 3);
+  ZSTD_CCtx_setPledgedSrcSize(context, fs::file_size(f.csv));
+  std::vector<char> text(std::size_t{8} << 20), packed(ZSTD_CStreamOutSize());
+  for (;;) {
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    gzwrite(gz, text.data(), static_cast<unsigned>(got));
+    ZSTD_inBuffer input{text.data(), got, 0};
+    const ZSTD_EndDirective mode = got < text.size() ? ZSTD_e_end : ZSTD_e_continue;
+    for (bool done = false; !done;) {
+      ZSTD_outBuffer output{packed.data(), packed.size(), 0};
+      const std::size_t left = ZSTD_compressStream2(context, &output, &input, mode);
+      zst.write(packed.data(), static_cast<std::streamsize>(output.pos));
+      done = mode == ZSTD_e_end ? left == 0 : input.pos == input.size;
+    }
+    if (got < text.size()) break;
+  }
+  ZSTD_freeCCtx(context);
+  gzclose(gz);
+}
 
 const Files& files() {
   static const Files made = [] {
     const fs::path folder = dir();
-    Files f{folder / "imu.csv", folder / "imu.mcap", folder / "imu_zstd.mcap", folder / "imu.db3"};
+    Files f{folder / "imu.csv",  folder / "imu.csv.gz",    folder / "imu.csv.zst",
+            folder / "imu.mcap", folder / "imu_zstd.mcap", folder / "imu.db3"};
     if (fs::exists(folder / "complete")) return f;
     fs::create_directories(folder);
     const std::size_t n = samples();
@@ -96,6 +124,7 @@ const Files& files() {
       std::ofstream out(f.csv);
       imutk::io::write_csv(log, out);
     }
+    compress_csv(f);
     sqlite3* db = nullptr;
     fs::remove(f.db3);
     sqlite3_open(f.db3.c_str(), &db);
@@ -225,10 +254,14 @@ void read(benchmark::State& state, const fs::path& path) {
 }
 
 void BM_ReadCsv(benchmark::State& state) { read(state, files().csv); }
+void BM_ReadCsvGzip(benchmark::State& state) { read(state, files().csv_gz); }
+void BM_ReadCsvZstd(benchmark::State& state) { read(state, files().csv_zst); }
 void BM_ReadMcap(benchmark::State& state) { read(state, files().mcap); }
 void BM_ReadMcapZstd(benchmark::State& state) { read(state, files().mcap_zstd); }
 void BM_ReadRos2Sqlite(benchmark::State& state) { read(state, files().db3); }
 BENCHMARK(BM_ReadCsv)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_ReadCsvGzip)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_ReadCsvZstd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadMcap)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadMcapZstd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadRos2Sqlite)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
