@@ -5,7 +5,6 @@
 
 #include "column_memory.hpp"
 #include "finish.hpp"
-#include "imutk/core/error.hpp"
 
 namespace imutk::io::detail {
 namespace {
@@ -90,6 +89,21 @@ std::string ImuCollector::imu_topic_list() const {
   for (const auto& [name, topic] : topics_)
     if (topic.is_imu) list += std::string(list.empty() ? "" : ", ") + name + " (" + topic.type + ")";
   return list.empty() ? "none" : list;
+}
+
+void ImuCollector::fail_reading(const InputError& error) const {
+  std::string name = wanted_;
+  if (name.empty()) {
+    std::size_t imu = 0;
+    for (const auto& [topic_name, topic] : topics_)
+      if (topic.is_imu) name = topic_name, ++imu;
+    if (imu != 1) name.clear();
+  }
+  if (name.empty() || error.problem().find(name) != std::string::npos) throw error;
+  const auto found = topics_.find(name);
+  const std::size_t read = found != topics_.end() && found->second.series ? found->second.series->size() : 0;
+  throw InputError(error.file(), error.line(), error.column(),
+                   error.problem() + " (reading topic " + name + ", after " + std::to_string(read) + " of its messages)");
 }
 
 ImuLog ImuCollector::finish() {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "imutk/core/error.hpp"
 #include "imutk/io/log.hpp"
 #include "imutk/io/reader.hpp"
 
@@ -87,6 +88,10 @@ class ImuCollector {
 
   // What the reader expects the first IMU topic to hold when its index does not say (e.g. from the file size).
   void expect_messages(std::size_t messages) noexcept { expected_ = messages; }
+
+  // `error` (a file found bad part-way) again, naming the topic being read when the message does not: the one
+  // asked for, or the only IMU topic met so far, with how many of its messages came before the problem.
+  [[noreturn]] void fail_reading(const InputError& error) const;
 
   // Picks the topic (throwing UsageError/InputError as documented in reader.hpp) and builds the log.
   [[nodiscard]] ImuLog finish();

@@ -483,7 +483,11 @@ class McapFile {
 namespace detail {
 
 void read_mcap_file(const std::filesystem::path& path, ImuCollector& collector, const ReadOptions& options) {
-  McapFile(path, collector, options).read();
+  try {
+    McapFile(path, collector, options).read();
+  } catch (const InputError& error) {
+    collector.fail_reading(error);
+  }
 }
 
 }  // namespace detail

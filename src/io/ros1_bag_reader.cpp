@@ -63,10 +63,10 @@ ImuLog read_ros1_bag(const std::filesystem::path& path, const ReadOptions& optio
   } catch (const imutk::Error&) {
     throw;
   } catch (const std::exception& error) {  // read_log checked the file opens: a failed read is a short file
-    throw InputError(source, 0, 0,
-                     (topic.empty() ? std::string("not a readable ROS 1 bag")
-                                    : "topic " + topic + ", message " + std::to_string(read + 1)) +
-                         ": " + error.what());
+    collector.fail_reading(InputError(source, 0, 0,
+                                      (topic.empty() ? std::string("not a readable ROS 1 bag")
+                                                     : "topic " + topic + ", message " + std::to_string(read + 1)) +
+                                          ": " + error.what()));
   }
   return collector.finish();
 }

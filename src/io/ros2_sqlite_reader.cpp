@@ -170,7 +170,11 @@ ImuLog read_ros2_sqlite(const std::filesystem::path& path, const ReadOptions& op
       detail::read_mcap_file(file, collector, options);
       continue;
     }
-    SqliteBag(file, collector).read(bag.messages, bag_bytes);
+    try {
+      SqliteBag(file, collector).read(bag.messages, bag_bytes);
+    } catch (const InputError& error) {
+      collector.fail_reading(error);
+    }
     // The metadata counts the whole bag, which the first file has reserved: nothing more for the others.
     for (auto& entry : bag.messages) entry.second = 0;
   }

@@ -213,7 +213,12 @@ TEST(RecordedReader, TruncatedFilesAreBadInput) {
         (void)read_log(truncated);
         ADD_FAILURE() << name << " cut at " << cut << " of " << bytes.size() << " bytes was read";
       } catch (const InputError& error) {
-        EXPECT_NE(std::string(error.what()).find(truncated.string()), std::string::npos) << error.what();
+        const std::string what = error.what();
+        EXPECT_NE(what.find(truncated.string()), std::string::npos) << what;
+        if (std::string(name).ends_with(".mcap")) {  // where, and in which topic's messages, the file ends
+          EXPECT_NE(what.find("byte"), std::string::npos) << what;
+          EXPECT_NE(what.find("/imu"), std::string::npos) << what;
+        }
       }
     }
   }
