@@ -49,15 +49,19 @@ ImuLog read_ros1_bag(const std::filesystem::path& path, const ReadOptions& optio
     for (const auto& entry : wanted) topics.push_back(entry.first);
     rosbag::View view(bag, rosbag::TopicQuery(topics));
     const double total = static_cast<double>(std::max<std::uint32_t>(view.size(), 1));
+    detail::ImuSeries* series = nullptr;
     for (const rosbag::MessageInstance& instance : view) {
-      topic = instance.getTopic();
+      if (series == nullptr || instance.getTopic() != topic) {  // copied and looked up only when it changes
+        topic = instance.getTopic();
+        series = wanted[topic];
+      }
       const auto message = instance.instantiate<sensor_msgs::Imu>();
       if (!message) continue;
       ++read;
       const std::array<double, 6> values{message->angular_velocity.x,    message->angular_velocity.y,
                                          message->angular_velocity.z,    message->linear_acceleration.x,
                                          message->linear_acceleration.y, message->linear_acceleration.z};
-      wanted[topic]->add(nanoseconds(message->header.stamp), nanoseconds(instance.getTime()), values);
+      series->add(nanoseconds(message->header.stamp), nanoseconds(instance.getTime()), values);
       if (options.progress && (read & 0xffff) == 0) options.progress(static_cast<double>(read) / total, "reading bag");
     }
   } catch (const imutk::Error&) {
