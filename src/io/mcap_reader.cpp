@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <exception>
 #include <map>
 #include <memory>
@@ -285,8 +284,10 @@ class Scanner {
 // The blocks between the threads: free ones, and those handed on in file order.
 class Pipeline {
  public:
+  // Nothing here allocates once constructed, so the scanning thread cannot fail outside its blocks.
   explicit Pipeline(std::size_t blocks) : blocks_(blocks) {
     for (auto& block : blocks_) free_.push_back(&block);
+    queue_.reserve(blocks);
   }
 
   // The scanning thread: reads while a block is free, otherwise prepares chunks; returns when the file has been
@@ -323,7 +324,7 @@ class Pipeline {
                                                            first_raw()); });
       Block* front = queue_.front();
       if (front->state == Block::State::ready) {
-        queue_.pop_front();
+        queue_.erase(queue_.begin());
         return front;
       }
       prepare(front->state == Block::State::raw ? *front : *first_raw(), preparer, source, lock);
@@ -348,7 +349,7 @@ class Pipeline {
   std::condition_variable changed_;
   std::vector<Block> blocks_;
   std::vector<Block*> free_;
-  std::deque<Block*> queue_;
+  std::vector<Block*> queue_;  // in file order
   bool scanned_ = false, stopped_ = false;
 
   Block* first_raw() const {
