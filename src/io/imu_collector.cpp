@@ -91,6 +91,13 @@ std::string ImuCollector::imu_topic_list() const {
   return list.empty() ? "none" : list;
 }
 
+void ImuCollector::project(double fraction) {
+  if (!(fraction > 0.0 && fraction <= 1.0)) return;
+  for (auto& entry : topics_)
+    if (ImuSeries* series = entry.second.series.get(); series && series->size() > 0)
+      series->reserve(static_cast<std::size_t>(static_cast<double>(series->size()) / fraction * 1.05) + 1024);
+}
+
 void ImuCollector::fail_reading(const InputError& error) const {
   std::string name = wanted_;
   if (name.empty()) {

@@ -89,6 +89,10 @@ class ImuCollector {
   // What the reader expects the first IMU topic to hold when its index does not say (e.g. from the file size).
   void expect_messages(std::size_t messages) noexcept { expected_ = messages; }
 
+  // A file without message counts, after its first `fraction` (0..1] has been read: the columns of the topics
+  // read so far are reserved for the whole file at the rate their messages came in.
+  void project(double fraction);
+
   // `error` (a file found bad part-way) again, naming the topic being read when the message does not: the one
   // asked for, or the only IMU topic met so far, with how many of its messages came before the problem.
   [[noreturn]] void fail_reading(const InputError& error) const;

@@ -401,6 +401,11 @@ class McapFile {
       Block* block = pipeline.next(decoding_preparer, source_);
       if (block->error) std::rethrow_exception(block->error);
       decode(*block);
+      // Without a summary, the first chunk tells how many messages the file holds better than its size does.
+      if (counts_.empty() && !projected_ && !block->chunk.empty()) {
+        collector_.project(static_cast<double>(block->end) / size);
+        projected_ = true;
+      }
       if (options_.progress) options_.progress(static_cast<double>(block->end) / size, "reading MCAP");
       if (block->last) break;
       pipeline.recycle(block);
@@ -413,6 +418,7 @@ class McapFile {
   detail::ImuCollector& collector_;
   const ReadOptions& options_;
   std::map<std::uint16_t, std::uint64_t> counts_;  // channel id -> messages, from the summary
+  bool projected_ = false;                          // without counts: sized from the first chunk
   std::map<std::uint16_t, std::string> schemas_;   // id -> name (schema encoding ros2msg or ros2idl)
   std::map<std::uint16_t, ChannelInfo> channels_;
   std::vector<const ChannelInfo*> by_id_ = std::vector<const ChannelInfo*>(1 << 16);  // the same, by id, for
