@@ -26,10 +26,16 @@ constexpr std::size_t piece = std::size_t{1} << 20;
 // beyond it, the length is treated as unstated and the columns grow instead of being reserved from it.
 constexpr std::uint64_t max_ratio = 64;
 
+std::uint64_t size_of(const std::string& path) {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  return error ? 0 : size;  // not a regular file: opening it reports the problem
+}
+
 class GzipStream final : public detail::TextStream {
  public:
   explicit GzipStream(const std::string& path)
-      : path_(path), file_(gzopen(path.c_str(), "rb"), &gzclose), compressed_(std::filesystem::file_size(path)) {
+      : path_(path), file_(gzopen(path.c_str(), "rb"), &gzclose), compressed_(size_of(path)) {
     if (!file_) throw IoError("cannot open '" + path + "': " + std::strerror(errno));
     gzbuffer(file_.get(), piece);
     // ISIZE, the last 4 bytes: the length of the (last member's) text modulo 2^32; a value below the compressed
@@ -79,7 +85,7 @@ class ZstdStream final : public detail::TextStream {
     if (!context_) throw std::bad_alloc();
     refill();
     const unsigned long long stated = ZSTD_getFrameContentSize(input_.data(), in_.size);
-    const std::uint64_t compressed = std::filesystem::file_size(path);
+    const std::uint64_t compressed = size_of(path);
     if (stated != ZSTD_CONTENTSIZE_UNKNOWN && stated != ZSTD_CONTENTSIZE_ERROR && stated <= compressed * max_ratio)
       stated_ = stated;
   }
