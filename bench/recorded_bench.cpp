@@ -1,6 +1,6 @@
-// Reading recorded-message logs against the CSV of the same numbers. The files are generated once per run in
-// $IMUTK_RECORDED_BENCH_DIR (default /tmp), IMUTK_RECORDED_BENCH_HOURS of 200 Hz 6-axis data (default 1; the README
-// figure is for 12 hours = 8.64 M messages):
+// Reading recorded-message logs against the CSV of the same numbers (also as .csv.gz and .csv.zst). The files are
+// generated once in $IMUTK_RECORDED_BENCH_DIR (default /tmp), IMUTK_RECORDED_BENCH_HOURS of 200 Hz 6-axis data
+// (default 1; the README figure is for 12 hours = 8.64 M messages):
 //   IMUTK_RECORDED_BENCH_HOURS=12 recorded_bench --benchmark_repetitions=3
 // The MCAP and sqlite3 files are written here with the minimal writer below (chunked MCAP per the spec, 1 MiB
 // chunks, with and without zstd, and a summary with the Statistics record that the reference writers add;
