@@ -12,6 +12,7 @@
 #include "imutk/stats/demo_set.hpp"
 #include "imutk/stats/manifest.hpp"
 #include "imutk/stats/placement.hpp"
+#include "imutk/sim/controller_choice.hpp"
 #include "imutk/stats/recommendation.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/prediction_report.hpp"
@@ -34,9 +35,10 @@ std::string quoted_command_line(int argc, char** argv) {
 // rate, runs, duration, delay), and the report states the values used.
 struct SimulateOptions {
   bool enabled = false;
-  std::string plant = "data/plants/thesis-text.json", controller = "thesis";
-  double rate = 50.0, duration = 10.0;
-  int runs = 200, delay = 1;
+  std::string plant = "data/plants/thesis-text.json";
+  std::string controller = imutk::sim::to_string(imutk::sim::ControllerChoice{}.kind);
+  double rate = imutk::sim::ControllerChoice{}.rate_hz, duration = imutk::sim::MonteCarloOptions{}.duration;
+  int runs = imutk::sim::MonteCarloOptions{}.runs, delay = imutk::sim::ControllerChoice{}.delay_samples;
 };
 
 void add_balance_prediction(imutk::report::Document& document, const imutk::stats::PlacementStats& stats,
@@ -44,20 +46,12 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   namespace sim = imutk::sim;
   namespace report = imutk::report;
   const sim::Plant plant(sim::load_plant(o.plant));
-  std::vector<sim::PlacementScenario> scenarios;
-  for (const auto& g : stats.groups) {
-    sim::PlacementScenario s;
-    s.position = g.name;  // the group's full name; its conditions are part of it
-    s.label = g.description;
-    s.sensors.accel.angle_std = g.pooled.value;
-    scenarios.push_back(s);
-  }
-  const sim::ControllerKind kind = sim::controller_kind(o.controller);
-  sim::ControllerSpec controller = sim::thesis_controller();
-  controller.delay_samples = o.delay;
-  if (kind == sim::ControllerKind::lqr) controller = sim::lqr_controller(plant, o.rate, {}, o.delay);
-  if (kind == sim::ControllerKind::pid) controller = sim::tune_pid(plant, o.rate, {}, o.delay);
-  controller.rate_hz = o.rate;
+  const std::vector<sim::PlacementScenario> scenarios = sim::scenarios_from_placements(report::placement_noise(stats));
+  sim::ControllerChoice choice;
+  choice.kind = sim::controller_kind(o.controller);
+  choice.rate_hz = o.rate;
+  choice.delay_samples = o.delay;
+  const sim::ControllerSpec controller = sim::make_controller(choice, plant);
   sim::MonteCarloOptions mc;
   mc.runs = o.runs;
   mc.duration = o.duration;
@@ -75,11 +69,11 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   table.caption = "Predicted balance performance per placement";
   table.header = {"group", "acc std (" + (stats.units.empty() ? std::string("units not given") : stats.units) + ")", "stayed up", "CI", "median fall (s)", "RMS tilt (deg)", "driver trips"};
   for (const auto& g : p.groups) {
-    table.rows.push_back({{g.scenario.position},
+    table.rows.push_back({{imutk::qualified_name(g.scenario.group)},
                           {report::fixed(g.scenario.sensors.accel.angle_std, 3)},
                           {report::fixed(100 * g.success_rate, 1) + " %"},
-                          {"[" + report::fixed(100 * g.success_ci.low, 1) + ", " +
-                           report::fixed(100 * g.success_ci.high, 1) + "] %"},
+                          {"[" + report::fixed(100 * g.success_ci.lo, 1) + ", " +
+                           report::fixed(100 * g.success_ci.hi, 1) + "] %"},
                           {g.time_to_fall.fallen > 0 ? report::fixed(g.time_to_fall.median, 2) : "-"},
                           {report::fixed(g.rms_angle_deg, 4)},
                           {report::fixed(100 * g.shutdown_fraction, 1) + " %"}});
@@ -87,11 +81,11 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   if (p.comparison) {
     table.note = "best " + p.comparison->best + " vs worst " + p.comparison->worst + ": success rate " +
                  report::fixed(100 * p.comparison->success_rate_difference, 1) + " points [" +
-                 report::fixed(100 * p.comparison->success_rate_difference_ci.low, 1) + ", " +
-                 report::fixed(100 * p.comparison->success_rate_difference_ci.high, 1) + "], RMS tilt " +
+                 report::fixed(100 * p.comparison->success_rate_difference_ci.lo, 1) + ", " +
+                 report::fixed(100 * p.comparison->success_rate_difference_ci.hi, 1) + "], RMS tilt " +
                  report::fixed(p.comparison->rms_angle_difference_deg, 4) + " deg [" +
-                 report::fixed(p.comparison->rms_angle_difference_ci.low, 4) + ", " +
-                 report::fixed(p.comparison->rms_angle_difference_ci.high, 4) + "]";
+                 report::fixed(p.comparison->rms_angle_difference_ci.lo, 4) + ", " +
+                 report::fixed(p.comparison->rms_angle_difference_ci.hi, 4) + "]";
   }
   section.blocks.push_back(table);
   section.blocks.push_back(report::FigureBlock{"balance-prediction",
@@ -99,7 +93,7 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
                                                sim::prediction_figure(p)});
   section.blocks.push_back(report::Bullets{p.analysis.findings});
   document.insert_section(section);
-  document.results["balance_prediction"] = nlohmann::ordered_json::parse(sim::to_json(p).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  document.results["balance_prediction"] = nlohmann::ordered_json(sim::to_json(p));
 }
 
 }  // namespace
@@ -114,7 +108,7 @@ int main(int argc, char** argv) {
   app.add_option("manifest", manifest_path, "placement manifest (JSON)");
   app.add_option("-o,--output", out_dir, "output folder (default reports/<manifest name slug>/, or reports/demo/)");
   app.add_option("--confidence", confidence, "confidence level of intervals; tests use alpha = 1 - confidence")
-      ->check(CLI::Range(0.5, 0.9999));
+      ->check(imutk::cli::confidence_level());
   app.add_option("--format", formats, "comma-separated subset of html,md,json");
   app.add_flag("--demo", demo,
                "generate a synthetic placement data set (6 groups x 6 recordings, shaped like the founding study's) under "
@@ -142,7 +136,7 @@ int main(int argc, char** argv) {
   app.add_option("--exclude", excluded,
                  "leave a recording out: its entry (groups[1].recordings[0]) or source (file:variable, file:column), "
                  "optionally =reason; repeatable");
-  app.set_version_flag("--version", "placement-compare " IMUTK_VERSION);
+  imutk::cli::add_version(app);
 
   return imutk::cli::run(app, argc, argv, [&] {
     if (demo == !manifest_path.empty())

@@ -1,10 +1,10 @@
 // MCAP (https://mcap.dev/spec, major version 0) with ROS 2 CDR messages. The file is read record by record from
 // the start, so it need not be indexed; the summary section is read too (it may define channels without messages),
 // and its Statistics record, when there is one, sizes the columns before the first message.
-// Work is shared by two threads: the scanning thread reads the file in order, checks every record length against
-// the bytes that remain and hands on blocks (a chunk as stored, or about 1 MiB of top-level records); preparing a
-// chunk (zstd or lz4 decompression, CRC) is done by whichever thread is free, the earliest chunk first; the calling
-// thread decodes the blocks in file order. At most `pool_size` blocks are in memory.
+// Work is shared by two tasks of core/parallel: the scanning task reads the file in order, checks every record length
+// against the bytes that remain and hands on blocks (a chunk as stored, or about 1 MiB of top-level records);
+// preparing a chunk (zstd or lz4 decompression, CRC) is done by whichever task is free, the earliest chunk first;
+// the decoding task decodes the blocks in file order. At most `pool_size` blocks are in memory.
 #include "mcap_reader.hpp"
 
 #include <libdeflate.h>
@@ -20,11 +20,11 @@
 #include <mutex>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <vector>
 
 #include "byte_cursor.hpp"
 #include "file_window.hpp"
+#include "imutk/core/parallel.hpp"
 #include "ros2_imu.hpp"
 
 namespace imutk::io {
@@ -122,7 +122,7 @@ struct Block {
   }
 };
 
-// Decompresses and checks chunks; one per thread, so that its decompression contexts are reused.
+// Decompresses and checks chunks; one per task, so that its decompression contexts are reused.
 class ChunkPreparer {
  public:
   ChunkPreparer() : zstd_(ZSTD_createDCtx(), &ZSTD_freeDCtx), lz4_(nullptr, &LZ4F_freeDecompressionContext) {
@@ -281,16 +281,16 @@ class Scanner {
   }
 };
 
-// The blocks between the threads: free ones, and those handed on in file order.
+// The blocks between the two tasks: free ones, and those handed on in file order.
 class Pipeline {
  public:
-  // Nothing here allocates once constructed, so the scanning thread cannot fail outside its blocks.
+  // Nothing here allocates once constructed, so the scanning task cannot fail outside its blocks.
   explicit Pipeline(std::size_t blocks) : blocks_(blocks) {
     for (auto& block : blocks_) free_.push_back(&block);
     queue_.reserve(blocks);
   }
 
-  // The scanning thread: reads while a block is free, otherwise prepares chunks; returns when the file has been
+  // The scanning task: reads while a block is free, otherwise prepares chunks; returns when the file has been
   // read and no chunk is left to prepare, or when stopped.
   void scan(Scanner& scanner, ChunkPreparer& preparer, const std::string& source) {
     std::unique_lock lock(mutex_);
@@ -315,8 +315,8 @@ class Pipeline {
     }
   }
 
-  // The decoding thread: the next block in file order, prepared (here, if no other thread has started on it);
-  // while another thread prepares it, this one prepares a later chunk.
+  // The decoding task: the next block in file order, prepared (here, if the other task has not started on it);
+  // while the other task prepares it, this one prepares a later chunk.
   Block* next(ChunkPreparer& preparer, const std::string& source) {
     std::unique_lock lock(mutex_);
     for (;;) {
@@ -373,7 +373,7 @@ struct ChannelInfo {
   detail::ImuSeries* series = nullptr;  // null: not read
 };
 
-// The decoding stage, on the calling thread.
+// One file: its summary counts, then the two tasks.
 class McapFile {
  public:
   McapFile(const std::filesystem::path& path, detail::ImuCollector& collector, const ReadOptions& options)
@@ -387,18 +387,26 @@ class McapFile {
     Pipeline pipeline(pool_size);
     Scanner scanner(file_, source_);
     ChunkPreparer decoding_preparer, scanning_preparer;
-    std::thread scanning([&] { pipeline.scan(scanner, scanning_preparer, source_); });
-    struct Join {
-      Pipeline& pipeline;
-      std::thread& thread;
-      ~Join() {
-        pipeline.stop();
-        thread.join();
-      }
-    } join{pipeline, scanning};
+    // Two tasks, each waiting for the other: so two workers even on one core (threads = 2, not the core count).
+    parallel_for(
+        2,
+        [&](std::size_t task, std::size_t) {
+          if (task == 0) return pipeline.scan(scanner, scanning_preparer, source_);
+          try {
+            decode_all(pipeline, decoding_preparer);
+          } catch (...) {
+            pipeline.stop();  // the scanning task returns, and the error reaches the caller
+            throw;
+          }
+        },
+        2);
+  }
+
+ private:
+  void decode_all(Pipeline& pipeline, ChunkPreparer& preparer) {
     const double size = static_cast<double>(std::max<std::uint64_t>(file_.size(), 1));
     for (;;) {
-      Block* block = pipeline.next(decoding_preparer, source_);
+      Block* block = pipeline.next(preparer, source_);
       if (block->error) std::rethrow_exception(block->error);
       decode(*block);
       // Without a summary, the first chunk tells how many messages the file holds better than its size does.
@@ -407,14 +415,16 @@ class McapFile {
         projected_ = true;
       }
       if (options_.progress) options_.progress(static_cast<double>(block->end) / size, "reading MCAP");
-      if (block->last) break;
+      if (block->last) {
+        pipeline.stop();
+        return;
+      }
       pipeline.recycle(block);
     }
   }
 
- private:
   std::string source_;
-  detail::FileWindow file_;  // read by the scanning thread only, once read() has started it
+  detail::FileWindow file_;  // read by the scanning task only, once read() has started it
   detail::ImuCollector& collector_;
   const ReadOptions& options_;
   std::map<std::uint16_t, std::uint64_t> counts_;  // channel id -> messages, from the summary

@@ -1,4 +1,10 @@
 #include "imutk/report/placement_report.hpp"
+
+#include <boost/math/distributions/normal.hpp>
+
+#include <cmath>
+
+#include "imutk/core/json_input.hpp"
 #include "utc.hpp"
 
 namespace imutk::report {
@@ -57,12 +63,67 @@ Json ranking(const std::vector<stats::RankEntry>& entries) {
   return out;
 }
 
+// The 1-sigma of a two-sided interval at `confidence` (normal approximation).
+double sigma_of(const Interval& interval, double confidence) {
+  const double z = boost::math::quantile(boost::math::normal(), 0.5 + confidence / 2.0);
+  return (interval.hi - interval.lo) / (2.0 * z);
+}
+
+std::optional<Interval> interval_at(const json_input::Node& group, const char* key) {
+  const auto ci = group.find(key);
+  if (!ci) return std::nullopt;
+  if (!ci->value().is_array() || ci->value().size() != 2) ci->fail("must be [low, high]");
+  return Interval{(*ci)[0].number(), (*ci)[1].number()};
+}
+
 }  // namespace
+
+PlacementResults read_placement_results(std::string_view text, const std::string& source) {
+  return json_input::read(text, source, [](const json_input::Node& root) {
+    (void)json_input::schema_version(root, placement_results_schema_version, "placement results");
+    PlacementResults out;
+    out.confidence = root.number_or("confidence", 0.95);
+    if (!(out.confidence > 0.0 && out.confidence < 1.0)) root.at("confidence").fail("must be in (0, 1)");
+    const json_input::Node groups = root.at("groups");
+    if (groups.size() == 0) groups.fail("must be a non-empty array");
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      const json_input::Node group = groups[i];
+      PlacementNoise noise;
+      // A placement-compare group's "name" carries its placement and conditions ("E (motor disabled)"), so its
+      // "motor" (files of the previous release) is not added again; hand-written files without a name give the
+      // placement in "position" and may give "motor".
+      noise.group = group.has("name")
+                        ? GroupId{group.at("name").string(), "", group.string_or("label", "")}
+                        : GroupId{group.at("position").string(), group.string_or("motor", ""), group.string_or("label", "")};
+      noise.angle_std.value = group.at("pooled_std").number();
+      noise.angle_std.units = "deg";
+      const double value = noise.angle_std.value;
+      if (!(value > 0.0 && std::isfinite(value))) group.at("pooled_std").fail("must be a positive finite angle std (deg)");
+      const auto chi_squared = interval_at(group, "pooled_std_ci");
+      const auto bootstrap = interval_at(group, "pooled_std_bootstrap_ci");
+      for (const auto& [ci, key] : {std::pair{&chi_squared, "pooled_std_ci"}, {&bootstrap, "pooled_std_bootstrap_ci"}})
+        if (*ci && !((*ci)->lo >= 0.0 && (*ci)->lo <= value && value <= (*ci)->hi && std::isfinite((*ci)->hi)))
+          group.at(key).fail("must be [low, high] with 0 <= low <= pooled_std <= high, finite");
+      if (bootstrap || chi_squared) noise.angle_std.sigma = sigma_of(bootstrap ? *bootstrap : *chi_squared, out.confidence);
+      out.groups.push_back(std::move(noise));
+    }
+    return out;
+  });
+}
+
+std::vector<PlacementNoise> placement_noise(const stats::PlacementStats& stats) {
+  std::vector<PlacementNoise> out;
+  for (const auto& g : stats.groups)
+    out.push_back({{g.name, "", g.description},
+                   {g.pooled.value, sigma_of(g.pooled_std_bootstrap, stats.confidence), "deg"}});
+  return out;
+}
 
 nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const stats::PlacementStats& stats,
                                          const std::vector<stats::Recommendation>& recommendations,
                                          const Provenance& provenance) {
   Json out;
+  out["schema_version"] = placement_results_schema_version;
   out["name"] = stats.name;
   out["signal"] = {{"name", stats.signal_name}, {"units", stats.units}};
   Json factors = Json::array();

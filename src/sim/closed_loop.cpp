@@ -5,12 +5,13 @@
 #include <numbers>
 #include <sstream>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::sim {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kRadToDeg = deg_per_rad;
 constexpr double kRadPerSecToRpm = 60.0 / (2.0 * std::numbers::pi);
 
 // The H-bridge: |v| limited by the supply, duty in 1/pwm_steps steps (round to nearest).

@@ -3,4 +3,4 @@ imutk_add_module(stats
           anova.cpp welch.cpp holm.cpp published.cpp group_stats.cpp placement.cpp demo_set.cpp quality.cpp
           recommendation.cpp
   DEPENDS imutk::core imutk::io imutk::allan imutk::synth
-  PRIVATE_DEPENDS Boost::headers PkgConfig::MATIO)
+  PRIVATE_DEPENDS Boost::headers)

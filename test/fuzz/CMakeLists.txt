@@ -28,11 +28,11 @@ endfunction()
 imutk_add_fuzz_target(text_log SOURCE text_log_fuzz.cpp DEPENDS imutk::io DICTIONARY text_log.dict)
 imutk_add_fuzz_target(mat SOURCE mat_fuzz.cpp DEPENDS imutk::io DICTIONARY mat.dict)
 imutk_add_fuzz_target(manifest SOURCE manifest_fuzz.cpp DEPENDS imutk::stats DICTIONARY json.dict)
-imutk_add_fuzz_target(noise_fit SOURCE noise_fit_fuzz.cpp DEPENDS imutk::kalman imutk::sim DICTIONARY json.dict)
-imutk_add_fuzz_target(placement_results SOURCE placement_results_fuzz.cpp DEPENDS imutk::kalman
+imutk_add_fuzz_target(noise_fit SOURCE noise_fit_fuzz.cpp DEPENDS imutk::noise imutk::sim DICTIONARY json.dict)
+imutk_add_fuzz_target(placement_results SOURCE placement_results_fuzz.cpp DEPENDS imutk::report
                       DICTIONARY json.dict)
 imutk_add_fuzz_target(plant SOURCE plant_fuzz.cpp DEPENDS imutk::sim DICTIONARY json.dict)
-imutk_add_fuzz_target(kalman_tuning SOURCE kalman_tuning_fuzz.cpp DEPENDS imutk::kalman DICTIONARY json.dict)
+imutk_add_fuzz_target(kalman_tuning SOURCE kalman_tuning_fuzz.cpp DEPENDS imutk::kalman imutk::noise DICTIONARY json.dict)
 # Recorded-message logs and compressed text (issue 11).
 imutk_add_fuzz_target(mcap SOURCE mcap_fuzz.cpp DEPENDS imutk::io)
 imutk_add_fuzz_target(ulog SOURCE ulog_fuzz.cpp DEPENDS imutk::io)

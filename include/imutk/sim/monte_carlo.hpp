@@ -10,7 +10,7 @@
 
 #include "imutk/core/progress.hpp"
 #include "imutk/kalman/angle_filter.hpp"
-#include "imutk/kalman/tuning_io.hpp"
+#include "imutk/core/vocabulary.hpp"
 #include "imutk/sim/closed_loop.hpp"
 #include "imutk/sim/loop_analysis.hpp"
 
@@ -18,9 +18,7 @@ namespace imutk::sim {
 
 // One placement: where the IMU sits, and the sensor noise and filter constants that go with it.
 struct PlacementScenario {
-  std::string position;   // "A" .. "E"
-  std::string motor;      // "enabled" / "disabled"
-  std::string label;
+  GroupId group;
   SensorNoise sensors;
   kalman::FilterConstants<double> filter;  // the placement's tuned constants, or the library defaults
 };
@@ -28,8 +26,8 @@ struct PlacementScenario {
 // The thesis' Table 4.1 levels (pooled accelerometer-angle std, deg: A 0.92, B 0.87, C 0.59, D 0.52, E 0.42,
 // E motor disabled 0.11) on top of `base` (gyro noise, rates). Used by balance-sim without --placements.
 std::vector<PlacementScenario> thesis_table_4_1_scenarios(const SensorNoise& base = {});
-// One scenario per placement-compare group, its pooled_std as the accelerometer-angle noise.
-std::vector<PlacementScenario> scenarios_from_placements(const std::vector<kalman::PlacementGroup>& groups,
+// One scenario per placement group, its pooled std as the accelerometer-angle noise.
+std::vector<PlacementScenario> scenarios_from_placements(const std::vector<PlacementNoise>& groups,
                                                          const SensorNoise& base = {});
 
 struct MonteCarloOptions {
@@ -45,10 +43,6 @@ struct MonteCarloOptions {
   // Control and sensor steps over all runs and placements that a prediction may take (2e9: about half an hour on
   // two cores at 1 kHz); larger requests are refused up front, naming this limit, instead of running for hours.
   double max_total_steps = 2e9;
-};
-
-struct Interval {
-  double low = 0.0, high = 0.0;
 };
 
 struct FallTimes {

@@ -1,0 +1,220 @@
+#include "imutk/noise/fit_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "imutk/allan/estimators.hpp"
+#include "imutk/allan/taus.hpp"
+#include "imutk/core/atomic_file.hpp"
+#include "imutk/core/error.hpp"
+
+namespace imutk::noise {
+namespace {
+
+constexpr const char* fit_json = R"json({
+  "results": [
+    {"channel": "gx", "units": "deg/s",
+     "noise": {"fit": {"N": {"value": 0.005, "sigma": 0.0001, "units": "deg/s*sqrt(s)"},
+                       "B": {"value": 0.004, "sigma": 0.0004, "units": "deg/s"},
+                       "K": {"value": 0.0005, "sigma": 0.0001, "units": "deg/s/sqrt(s)"}}}},
+    {"channel": "ay", "units": "g",
+     "noise": {"fit": {"N": {"value": 0.0002, "sigma": 0.000002, "units": "g*sqrt(s)"}, "K": null}}}
+  ]
+})json";
+
+TEST(FitFile, ParsesTheNoiseFit) {
+  const auto models = read_noise_fit(fit_json, "fit.json");
+  ASSERT_EQ(models.size(), 2u);
+  const auto& gx = find_channel(models, "gx", "fit.json");
+  EXPECT_EQ(gx.units, "deg/s");
+  ASSERT_TRUE(gx.N && gx.B && gx.K);
+  EXPECT_DOUBLE_EQ(gx.N->value, 0.005);
+  EXPECT_DOUBLE_EQ(gx.K->sigma, 0.0001);
+  EXPECT_EQ(gx.N->units, "deg/s*sqrt(s)");
+  EXPECT_FALSE(gx.Q || gx.R);
+  const auto& ay = find_channel(models, "ay", "fit.json");
+  EXPECT_FALSE(ay.K);
+  try {
+    find_channel(models, "gz", "fit.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gx, ay"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FitFile, MalformedJsonNamesLineColumnOrKey) {
+  try {
+    read_noise_fit("{\n  \"results\": [\n    {\"channel\": }\n]}", "bad.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "bad.json");
+    EXPECT_EQ(e.line(), 3u);
+    EXPECT_GT(e.column(), 1u);
+  }
+  try {
+    read_noise_fit(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {}}]})json", "f.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("results[0].noise.fit"), std::string::npos) << e.what();
+  }
+  try {
+    read_noise_fit(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {"N": {"value": "x"}}}}]})json",
+                    "f.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("results[0].noise.fit.N.value"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_noise_fit(R"json({"groups": []})json", "f.json"), InputError);
+}
+
+TEST(FitFile, RoundTripsTheModelsItWrites) {
+  FitFile file;
+  file.input.path = "synthetic";
+  std::vector<NoiseModel> written;
+  for (const double n : {0.005, 0.02}) {
+    std::vector<double> samples(200000);
+    std::mt19937_64 rng(static_cast<unsigned>(n * 1e4));
+    std::normal_distribution<double> white(0.0, n * 10.0);  // N = n at 100 Hz
+    for (double& x : samples) x = white(rng);
+    const auto factors = allan::averaging_factors("octave", 100.0, allan::max_averaging_factor(allan::Deviation::oadev, samples.size() + 1), samples.size());
+    allan::AllanCurve curve = allan::compute(samples, 100.0, allan::DataType::rate, allan::Deviation::oadev, factors);
+    curve.channel = n < 0.01 ? "gx" : "gy";
+    curve.units = "deg/s";
+    FitFileResult result{curve, "monotone", analyse(curve)};
+    written.push_back(result.noise->fit.model);
+    written.back().channel = curve.channel;
+    written.back().units = curve.units;
+    file.results.push_back(result);
+  }
+  const auto document = to_json(file);
+  EXPECT_EQ(document["schema_version"], fit_file_schema_version);
+  const auto read = read_noise_fit(document.dump(2), "round-trip.json");
+  ASSERT_EQ(read.size(), written.size());
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(read[i].channel, written[i].channel);
+    EXPECT_EQ(read[i].units, written[i].units);
+    for (const auto& [a, b] : {std::pair{&read[i].Q, &written[i].Q}, {&read[i].N, &written[i].N}, {&read[i].B, &written[i].B},
+                               {&read[i].K, &written[i].K}, {&read[i].R, &written[i].R}}) {
+      ASSERT_EQ(a->has_value(), b->has_value());
+      if (!*a) continue;
+      EXPECT_DOUBLE_EQ((*a)->value, (*b)->value);
+      EXPECT_DOUBLE_EQ((*a)->sigma, (*b)->sigma);
+      EXPECT_EQ((*a)->units, (*b)->units);
+    }
+  }
+  ASSERT_TRUE(read[0].N);
+  EXPECT_NEAR(read[0].N->value, 0.005, 0.0005);
+}
+
+TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
+  // LP, GM2, fit quality and p-value, typed terms_tried / dropped, upper bounds and the Allan minimum: written by
+  // to_json(FitFile) and read back by this module's readers.
+  ChannelNoise noise;
+  noise.channel = "gx";
+  noise.units = "deg/s";
+  noise.kind = detect_kind(noise.units);
+  NoiseModel& m = noise.fit.model;
+  m.channel = "gx";
+  m.units = "deg/s";
+  m.N = Estimate{0.004, 0.0001, "deg/s*sqrt(s)"};
+  m.gauss_markov = GaussMarkov{{0.002, 0.0002, "deg/s"}, {3.5, 0.4, "s"}};
+  m.gauss_markov2 = GaussMarkov{{0.001, 0.0003, "deg/s"}, {250.0, 60.0, "s"}};
+  m.low_pass = LowPass{{42.0, 1.5, "Hz"}, 0.005};
+  FitSummary& s = noise.fit.summary;
+  s.good = false;
+  s.p_value = 2.5e-6;
+  s.reduced_chi2 = 8.4;
+  s.terms_tried = TermSet::real_sensor();
+  s.dropped = {{Term::Q, DropReason::not_supported, "chi^2 rises by 0.3"}, {Term::R, DropReason::vanished, "went to 0"}};
+  noise.K_upper_bound = UpperBound{3e-4, 120.0, 0.95, "deg/s/sqrt(s)"};
+  noise.allan_minimum = AllanMinimum{0.0015, 40.0, 0.0012, 0.0019, 25.0, "deg/s", "taus with >= 8 averages"};
+  FitFile file;
+  file.input.rate_hz = 200.0;
+  allan::AllanCurve curve;
+  curve.channel = "gx";
+  curve.units = "deg/s";
+  file.results.push_back({curve, "monotone", noise});
+  const std::string text = to_json(file).dump(2);
+
+  const auto models = read_noise_fit(text, "issue10.json");
+  ASSERT_EQ(models.size(), 1u);
+  const NoiseModel& read = models.front();
+  ASSERT_TRUE(read.N && read.gauss_markov && read.gauss_markov2 && read.low_pass);
+  EXPECT_FALSE(read.Q || read.B || read.K || read.R);
+  EXPECT_DOUBLE_EQ(read.gauss_markov2->sigma.value, 0.001);
+  EXPECT_DOUBLE_EQ(read.gauss_markov2->correlation_time.value, 250.0);
+  EXPECT_DOUBLE_EQ(read.gauss_markov2->correlation_time.sigma, 60.0);
+  EXPECT_DOUBLE_EQ(read.gauss_markov->correlation_time.value, 3.5);
+  EXPECT_DOUBLE_EQ(read.low_pass->bandwidth.value, 42.0);
+  EXPECT_DOUBLE_EQ(read.low_pass->bandwidth.sigma, 1.5);
+  EXPECT_EQ(read.low_pass->bandwidth.units, "Hz");
+  EXPECT_DOUBLE_EQ(read.low_pass->sample_interval, 0.005);
+
+  const NoiseFitContext context = read_noise_fit_context(text, "issue10.json");
+  ASSERT_TRUE(context.log_rate_hz);
+  EXPECT_DOUBLE_EQ(*context.log_rate_hz, 200.0);
+  ASSERT_EQ(context.channels.size(), 1u);
+  const FitFileChannel& c = context.channels.front();
+  EXPECT_EQ(c.channel, "gx");
+  EXPECT_FALSE(c.good);
+  EXPECT_DOUBLE_EQ(c.p_value, 2.5e-6);
+  EXPECT_DOUBLE_EQ(c.reduced_chi2, 8.4);
+  ASSERT_TRUE(c.terms_tried);
+  EXPECT_EQ(to_string(*c.terms_tried), to_string(TermSet::real_sensor()));
+  ASSERT_EQ(c.dropped.size(), 2u);
+  EXPECT_EQ(c.dropped[0].term, Term::Q);
+  EXPECT_EQ(c.dropped[0].why, DropReason::not_supported);
+  EXPECT_EQ(c.dropped[1].term, Term::R);
+  EXPECT_EQ(c.dropped[1].why, DropReason::vanished);
+  EXPECT_EQ(c.dropped[1].reason, "went to 0");
+  EXPECT_FALSE(c.N_upper_bound);
+  ASSERT_TRUE(c.K_upper_bound);
+  EXPECT_DOUBLE_EQ(c.K_upper_bound->value, 3e-4);
+  EXPECT_DOUBLE_EQ(c.K_upper_bound->tau, 120.0);
+  EXPECT_EQ(c.K_upper_bound->units, "deg/s/sqrt(s)");
+  ASSERT_TRUE(c.allan_minimum);
+  EXPECT_DOUBLE_EQ(c.allan_minimum->value, 0.0015);
+  EXPECT_DOUBLE_EQ(c.allan_minimum->tau, 40.0);
+  EXPECT_DOUBLE_EQ(c.allan_minimum->lo, 0.0012);
+  EXPECT_DOUBLE_EQ(c.allan_minimum->hi, 0.0019);
+  EXPECT_EQ(c.allan_minimum->rule, "taus with >= 8 averages");
+  ASSERT_EQ(context.poor_fits().size(), 1u);
+  EXPECT_EQ(context.poor_fits().front(), "gx (reduced chi^2 8.4)");
+
+  // A file of the previous release has none of these fields: it reads with the defaults (no judgement).
+  const std::string old_path = "test/data/previous_release/noise_fit.json";
+  const NoiseFitContext old = read_noise_fit_context(read_file(old_path), old_path);
+  EXPECT_TRUE(old.poor_fits().empty());
+  for (const FitFileChannel& channel : old.channels) EXPECT_FALSE(channel.allan_minimum) << channel.channel;
+}
+
+TEST(FitFile, AFileOfThePreviousReleaseStillReads) {
+  // allan-variance --fit on data/mpu6050_6axis_30s_200hz.csv before schema_version existed.
+  const std::string path = "test/data/previous_release/noise_fit.json";
+  const auto models = read_noise_fit(read_file(path), path);
+  ASSERT_EQ(models.size(), 6u);
+  const NoiseModel& gx = find_channel(models, "gx", path);
+  EXPECT_EQ(gx.units, "deg/s");
+  ASSERT_TRUE(gx.N);
+  EXPECT_GT(gx.N->value, 0.0);
+}
+
+TEST(FitFile, RefusesANewerSchemaAndDuplicateKeys) {
+  try {
+    (void)read_noise_fit(R"json({"schema_version": 2, "results": []})json", "new.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos) << e.what();
+  }
+  try {
+    (void)read_noise_fit(R"json({"results": [{"channel": "gx", "channel": "gy"}]})json", "dup.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "dup.json");
+    EXPECT_NE(std::string(e.what()).find("'channel' appears twice"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace imutk::noise
