@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "imutk/core/error.hpp"
 #include "imutk/report/document.hpp"
@@ -12,8 +13,9 @@
 #include "imutk/stats/demo_set.hpp"
 #include "imutk/stats/manifest.hpp"
 #include "imutk/stats/placement.hpp"
-#include "imutk/sim/controller_choice.hpp"
 #include "imutk/stats/recommendation.hpp"
+#include "imutk/sim/balance_recommendation.hpp"
+#include "imutk/sim/controller_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/prediction_report.hpp"
 
@@ -41,12 +43,12 @@ struct SimulateOptions {
   int runs = imutk::sim::MonteCarloOptions{}.runs, delay = imutk::sim::ControllerChoice{}.delay_samples;
 };
 
-void add_balance_prediction(imutk::report::Document& document, const imutk::stats::PlacementStats& stats,
-                            const SimulateOptions& o, double confidence, const imutk::ProgressCallback& progress) {
+imutk::sim::BalancePrediction predict_balance(const imutk::stats::PlacementStats& stats, const SimulateOptions& o,
+                                              double confidence, const imutk::ProgressCallback& progress) {
   namespace sim = imutk::sim;
-  namespace report = imutk::report;
   const sim::Plant plant(sim::load_plant(o.plant));
-  const std::vector<sim::PlacementScenario> scenarios = sim::scenarios_from_placements(report::placement_noise(stats));
+  const std::vector<sim::PlacementScenario> scenarios =
+      sim::scenarios_from_placements(imutk::report::placement_noise(stats));
   sim::ControllerChoice choice;
   choice.kind = sim::controller_kind(o.controller);
   choice.rate_hz = o.rate;
@@ -56,8 +58,13 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   mc.runs = o.runs;
   mc.duration = o.duration;
   mc.confidence = confidence;
-  const sim::BalancePrediction p = sim::predict_balance(plant, controller, scenarios, mc, progress);
+  return sim::predict_balance(plant, controller, scenarios, mc, progress);
+}
 
+void add_balance_prediction(imutk::report::Document& document, const imutk::stats::PlacementStats& stats,
+                            const imutk::sim::BalancePrediction& p, const SimulateOptions& o) {
+  namespace sim = imutk::sim;
+  namespace report = imutk::report;
   report::Section section{"balance-prediction", "Predicted balance performance", {}};
   section.blocks.push_back(report::Paragraph{
       "Closed-loop simulation (CVODE plant " + p.plant.name + ", the firmware's Kalman filter, " + o.controller +
@@ -130,7 +137,7 @@ int main(int argc, char** argv) {
   std::string criterion_text = "std";
   app.add_option("--criterion", criterion_text,
                  "what the recommendation ranks by: std (mean of the recordings' stds) or adev:TAU (Allan deviation "
-                 "at TAU seconds)")
+                 "at TAU seconds) or balance (the predicted balance performance; needs --simulate)")
       ->capture_default_str();
   std::vector<std::string> excluded;
   app.add_option("--exclude", excluded,
@@ -149,6 +156,8 @@ int main(int argc, char** argv) {
       manifest_path = imutk::stats::write_demo_set(std::filesystem::path(out_dir) / "data", {}, progress).string();
     }
     const imutk::stats::Criterion criterion = imutk::stats::parse_criterion(criterion_text);
+    if (criterion.kind == imutk::stats::CriterionKind::balance && !simulate.enabled)
+      throw imutk::UsageError("--criterion balance ranks the placements by the balance simulation: add --simulate");
     imutk::stats::Manifest manifest = imutk::stats::read_manifest(manifest_path);
     imutk::stats::exclude_recordings(manifest, excluded);
     if (!manifest.migration.empty())
@@ -162,10 +171,14 @@ int main(int argc, char** argv) {
     provenance.manifest = manifest_path;
     provenance.tool_version = "placement-compare " IMUTK_VERSION;
     provenance.command_line = quoted_command_line(argc, argv);
-    const auto recommendations = imutk::stats::recommend(stats, criterion, options.bootstrap);
+    std::optional<imutk::sim::BalancePrediction> prediction;
+    if (simulate.enabled) prediction = predict_balance(stats, simulate, confidence, progress);
+    const auto recommendations = criterion.kind == imutk::stats::CriterionKind::balance
+                                     ? imutk::sim::recommend_balance(*prediction, stats, options.bootstrap)
+                                     : imutk::stats::recommend(stats, criterion, options.bootstrap);
     imutk::report::Document document =
         imutk::report::placement_document(set, stats, recommendations, provenance, options.quality);
-    if (simulate.enabled) add_balance_prediction(document, stats, simulate, confidence, progress);
+    if (prediction) add_balance_prediction(document, stats, *prediction, simulate);
     const imutk::report::WriteSummary written = imutk::report::write_report(document, out_dir, output, progress);
     if (quiet) return;
     using imutk::report::fixed;

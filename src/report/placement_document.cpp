@@ -366,11 +366,13 @@ std::vector<std::string> recommendation_sentences(const std::vector<stats::Recom
   for (const auto& r : recommendations) {
     if (r.candidates.empty()) continue;
     const auto& best = r.candidates.front();
+    const std::string value =
+        best.summary.empty() ? " (" + significant(best.value, 3) + (units.empty() ? "" : " " + units) + ")"
+                             : ": " + best.summary;
     std::string sentence =
-        cat("Best placement", at_conditions(r.at), ": ", best.group, ", on the ", r.criterion, " (",
-            significant(best.value, 3), units.empty() ? "" : " " + units, "). It comes out best in ",
-            percent_text(best.probability_best), " of ", std::to_string(r.resamples),
-            " bootstrap resamples of the recordings");
+        cat("Best placement", at_conditions(r.at), ": ", best.group, ", on the ", r.criterion, value,
+            ". It comes out best in ", percent_text(best.probability_best), " of ", std::to_string(r.resamples),
+            " bootstrap resamples of ", r.resampled);
     std::vector<std::string> runners;
     for (std::size_t i = 1; i < r.candidates.size() && i < 3; ++i)
       if (r.candidates[i].probability_best > 0.0)
@@ -399,20 +401,22 @@ Section recommendation_section(const stats::PlacementStats& stats,
   for (const auto& r : recommendations) {
     Table table;
     table.caption = "Placements" + at_conditions(r.at) + " by the " + r.criterion + ", best first";
-    table.header = {"group", r.criterion + (stats.units.empty() ? "" : " [" + stats.units + "]"),
+    table.header = {"group",
+                    r.value_heading.empty() ? r.criterion + (stats.units.empty() ? "" : " [" + stats.units + "]")
+                                            : r.value_heading,
                     "probability best (bootstrap)", "distinguishable from the best"};
     for (std::size_t i = 0; i < r.candidates.size(); ++i) {
       const auto& c = r.candidates[i];
       const bool tied = std::find(r.indistinguishable.begin(), r.indistinguishable.end(), c.group) !=
                         r.indistinguishable.end();
       table.rows.push_back({{c.group, false, ""},
-                            {significant(c.value, 4), false, ""},
+                            {c.summary.empty() ? significant(c.value, 4) : c.summary, false, ""},
                             {percent_text(c.probability_best), false, ""},
                             {i == 0 ? "(best)" : tied ? "no" : "yes", false, ""}});
     }
-    table.note = "The probability resamples the recordings there are; with few of them it can be near 100 % for a "
-                 "placement the test cannot separate from the next. Whether two placements can be told apart is the "
-                 "test's call (" + r.indistinguishable_rule + ").";
+    table.note = (r.ranking_rule.empty() ? "" : r.ranking_rule + " ") + "The probability comes from resampling " + r.resampled + "; with few of them it can be near 100 % "
+                 "for a placement the test cannot separate from the next. Whether two placements can be told apart "
+                 "is the test's call (" + r.indistinguishable_rule + ").";
     section.blocks.emplace_back(std::move(table));
   }
   return section;

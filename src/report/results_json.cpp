@@ -133,12 +133,22 @@ nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const s
   Json recommended = Json::array();
   for (const auto& r : recommendations) {
     Json candidates = Json::array();
-    for (const auto& c : r.candidates)
-      candidates.push_back({{"group", c.group}, {"value", c.value}, {"probability_best", c.probability_best}});
-    recommended.push_back({{"at", conditions(r.at)}, {"criterion", r.criterion},
+    for (const auto& c : r.candidates) {
+      Json candidate = {{"group", c.group}, {"value", c.value}, {"probability_best", c.probability_best}};
+      if (!c.summary.empty()) candidate["summary"] = c.summary;
+      if (!c.measures.empty()) {
+        Json measures = Json::object();
+        for (const auto& [name, number] : c.measures) measures[name] = number;
+        candidate["measures"] = measures;
+      }
+      candidates.push_back(candidate);
+    }
+    recommended.push_back({{"at", conditions(r.at)}, {"criterion", r.criterion}, {"criterion_key", r.criterion_key},
                            {"best", r.candidates.empty() ? "" : r.candidates.front().group},
                            {"candidates", candidates}, {"indistinguishable_from_best", r.indistinguishable},
-                           {"indistinguishable_rule", r.indistinguishable_rule}, {"resamples", r.resamples}});
+                           {"indistinguishable_rule", r.indistinguishable_rule}, {"resamples", r.resamples},
+                           {"resampled", r.resampled}});
+    if (!r.ranking_rule.empty()) recommended.back()["ranking_rule"] = r.ranking_rule;
   }
   out["recommendation"] = recommended;
   Json groups = Json::array();

@@ -48,6 +48,7 @@ GroupPrediction summarise(const PlacementScenario& scenario, const std::vector<R
   for (const RunResult& r : runs) {
     if (r.stayed_up) ++g.successes; else falls.push_back(r.time_to_fall);
     rms.push_back(r.rms_angle_deg);
+    g.outcomes.push_back({r.stayed_up, r.time_to_fall, r.rms_angle_deg});
     g.peak_angle_deg += r.peak_angle_deg;
     g.rms_current_a += r.rms_current;
     g.peak_wheel_rpm += r.peak_wheel_rpm;

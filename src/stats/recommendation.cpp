@@ -48,6 +48,7 @@ std::vector<std::size_t> all_indices(std::size_t n) {
 
 Criterion parse_criterion(std::string_view text) {
   if (text == "std") return {};
+  if (text == "balance") return {CriterionKind::balance, 0.0};
   if (text.substr(0, 5) == "adev:") {
     const std::string number(text.substr(5));
     double tau = 0.0;
@@ -55,22 +56,35 @@ Criterion parse_criterion(std::string_view text) {
     if (error == std::errc() && end == number.data() + number.size() && std::isfinite(tau) && tau > 0.0)
       return {CriterionKind::allan_deviation, tau};
   }
-  throw UsageError("--criterion: expected std or adev:TAU (TAU in seconds, > 0), got '" + std::string(text) + "'");
+  throw UsageError("--criterion: expected std, adev:TAU (TAU in seconds, > 0) or balance, got '" + std::string(text) + "'");
 }
 
 std::string describe(const Criterion& criterion) {
   if (criterion.kind == CriterionKind::std) return "mean of the recordings' standard deviations";
+  if (criterion.kind == CriterionKind::balance) return "predicted balance performance";
   char text[64];
   std::snprintf(text, sizeof text, "Allan deviation at tau = %g s", criterion.tau_s);
   return text;
 }
 
+std::string key(const Criterion& criterion) {
+  if (criterion.kind == CriterionKind::std) return "std";
+  if (criterion.kind == CriterionKind::balance) return "balance";
+  char text[64];
+  std::snprintf(text, sizeof text, "adev:%g", criterion.tau_s);
+  return text;
+}
+
 double criterion_value(const GroupStats& group, const Criterion& criterion) {
+  if (criterion.kind == CriterionKind::balance)
+    throw UsageError("the balance criterion has no value from the recordings alone: it needs the simulation");
   return value_over(group, criterion, all_indices(group.recordings.size()));
 }
 
 std::vector<Recommendation> recommend(const PlacementStats& stats, const Criterion& criterion,
                                       const BootstrapOptions& bootstrap) {
+  if (criterion.kind == CriterionKind::balance)
+    throw UsageError("--criterion balance ranks by the balance simulation: it needs --simulate");
   std::vector<Recommendation> out;
   for (const auto& across : stats.across) {
     std::vector<const GroupStats*> groups;
@@ -80,6 +94,7 @@ std::vector<Recommendation> recommend(const PlacementStats& stats, const Criteri
     Recommendation r;
     r.at = across.at;
     r.criterion = describe(criterion);
+    r.criterion_key = key(criterion);
     r.resamples = bootstrap.resamples;
     std::vector<double> values;
     for (const GroupStats* g : groups) values.push_back(criterion_value(*g, criterion));

@@ -400,6 +400,87 @@ TEST(PlacementStudy, RealGyroLogCutsRunWithoutConditions) {
   expect_no_thesis_words(imutk::read_file(dir / "out" / "report.html"));
 }
 
+// --criterion balance: the recommendation on the simulated balance. A placement whose noise is ten times the
+// others' falls in the simulation and is recommended against.
+TEST(BalanceCriterion, ThePlacementWithMuchLargerNoiseIsRecommendedAgainst) {
+  TempDir dir;
+  std::string groups;
+  const std::pair<const char*, double> placements[] = {{"base", 0.3}, {"mast", 0.35}, {"arm", 4.0}};
+  unsigned seed = 0;
+  for (const auto& [name, amplitude] : placements) {
+    std::vector<std::string> files;
+    for (int k = 0; k < 3; ++k) {
+      const std::string file = std::string(name) + std::to_string(k) + ".csv";
+      write_recording(dir / file, amplitude * (1.0 + 0.03 * k), 45.0, seed++);
+      files.push_back(file);
+    }
+    groups += std::string(groups.empty() ? "" : ", ") + R"({"placement": ")" + name + R"(", "recordings": )" +
+              recordings_json(files) + "}";
+  }
+  const std::string manifest = R"({"name": "Balance study", "signal": {"name": "tilt", "units": "deg"}, "groups": [)" +
+                               groups + "]}";
+  const auto r = run(dir, manifest, "--simulate --criterion balance --sim-controller lqr --sim-runs 12 "
+                                    "--sim-duration 3 --format md,json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
+  const auto& recommendation = results.at("recommendation");
+  ASSERT_EQ(recommendation.size(), 1u);
+  EXPECT_EQ(recommendation[0].at("criterion_key"), "balance");
+  const auto& candidates = recommendation[0].at("candidates");
+  ASSERT_EQ(candidates.size(), 3u);
+  EXPECT_NE(recommendation[0].at("best"), "arm");
+  EXPECT_EQ(candidates[2].at("group"), "arm");
+  EXPECT_EQ(candidates[2].at("probability_best").get<double>(), 0.0);
+  const auto& tied = recommendation[0].at("indistinguishable_from_best");
+  EXPECT_EQ(std::find(tied.begin(), tied.end(), "arm"), tied.end());
+  // The numbers behind the ranking travel in results.json.
+  const auto& arm = candidates[2].at("measures");
+  EXPECT_EQ(arm.at("runs"), 12);
+  EXPECT_LT(arm.at("success_rate").get<double>(), candidates[0].at("measures").at("success_rate").get<double>());
+  const std::string md = imutk::read_file(dir / "out" / "report.md");
+  EXPECT_NE(md.find("on the predicted balance (lqr controller at 50 Hz, 1 sample of delay, 12 simulated runs of 3 s)"),
+            std::string::npos)
+      << md.substr(0, 2000);
+  EXPECT_NE(md.find("paired bootstrap resamples"), std::string::npos);
+  expect_no_thesis_words(md.substr(0, md.find("## Predicted balance performance")));
+}
+
+TEST(BalanceCriterion, WithoutSimulateItIsAUsageErrorThatSaysWhy) {
+  TempDir dir;
+  for (unsigned k = 0; k < 4; ++k) write_recording(dir / numbered("r", k), 1.0, 0.0, k);
+  const auto r = run(dir, R"({"name": "s", "groups": [{"placement": "a", "recordings": )" +
+                              recordings_json({"r0.csv", "r1.csv"}) + R"(}, {"placement": "b", "recordings": )" +
+                              recordings_json({"r2.csv", "r3.csv"}) + "}]}",
+                     "--criterion balance");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--criterion balance ranks the placements by the balance simulation: add --simulate"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(BalanceCriterion, ThesisManifestGetsARecommendationThatStatesTheSimulation) {
+  IMUTK_REQUIRE_SHARED(manifest, "thesis/placements.json");
+  TempDir dir;
+  const auto r = imutk::test::run_command(placement_compare() + " " + manifest.string() + " -q -o " +
+                                          (dir / "out").string() + " --format md,json --simulate --criterion balance "
+                                          "--sim-runs 4 --sim-duration 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
+  ASSERT_EQ(results.at("recommendation").size(), 1u);
+  const auto& recommendation = results.at("recommendation")[0];
+  EXPECT_EQ(recommendation.at("criterion_key"), "balance");
+  EXPECT_EQ(recommendation.at("candidates").size(), 5u);  // the motor-enabled placements
+  double total = 0.0;
+  for (const auto& c : recommendation.at("candidates")) total += c.at("probability_best").get<double>();
+  EXPECT_NEAR(total, 1.0, 1e-9);
+  const std::string md = imutk::read_file(dir / "out" / "report.md");
+  EXPECT_NE(md.find("Best placement at motor = enabled: " + recommendation.at("best").get<std::string>() +
+                    ", on the predicted balance (thesis controller at 50 Hz, 1 sample of delay, 4 simulated runs of 2 s)"),
+            std::string::npos)
+      << md.substr(0, 2000);
+}
+
 // Every figure of placement-compare, allan-variance and balance-sim: no legend box covers a data mark.
 TEST(Figures, LegendsCoverNoDataInAnyCommandsFigures) {
   TempDir dir;

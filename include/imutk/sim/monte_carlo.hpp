@@ -50,6 +50,14 @@ struct FallTimes {
   double median = 0.0, mean = 0.0, min = 0.0, max = 0.0;  // s, over those runs (0 when none)
 };
 
+// What a balance recommendation resamples: each run's outcome, in run order (run r has the same noise seed and
+// initial angle in every placement, so outcomes pair across placements).
+struct RunOutcome {
+  bool stayed_up = false;
+  double time_to_fall = 0.0;   // s (the duration when it stayed up)
+  double rms_angle_deg = 0.0;  // over the time it was up
+};
+
 struct GroupPrediction {
   PlacementScenario scenario;
   int runs = 0, successes = 0;
@@ -61,6 +69,7 @@ struct GroupPrediction {
   double peak_angle_deg = 0.0, rms_current_a = 0.0, peak_wheel_rpm = 0.0, saturation_fraction = 0.0;
   double shutdown_fraction = 0.0;  // runs in which the driver's over-current protection tripped
   std::vector<RunResult> samples;  // the first sample_trajectories runs, with trajectories
+  std::vector<RunOutcome> outcomes;  // every run
 };
 
 // Best and worst placement by success rate (ties: lower / higher mean RMS angle).

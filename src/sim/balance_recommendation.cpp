@@ -1,0 +1,152 @@
+#include "imutk/sim/balance_recommendation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "imutk/core/error.hpp"
+
+namespace imutk::sim {
+namespace {
+
+// A placement's balance over a set of runs (indices into its outcomes, repeats allowed).
+struct Score {
+  std::size_t stayed_up = 0, runs = 0;
+  double rms_tilt_up_deg = 0.0;     // mean over the runs that stayed up (0 when none)
+  double mean_time_to_fall = 0.0;   // s, mean over the runs that fell (0 when none)
+};
+
+Score score(const GroupPrediction& group, const std::vector<std::size_t>& indices) {
+  Score s;
+  s.runs = indices.size();
+  double rms = 0.0, fall = 0.0;
+  for (const std::size_t i : indices) {
+    const RunOutcome& run = group.outcomes[i];
+    if (run.stayed_up) {
+      ++s.stayed_up;
+      rms += run.rms_angle_deg;
+    } else {
+      fall += run.time_to_fall;
+    }
+  }
+  if (s.stayed_up > 0) s.rms_tilt_up_deg = rms / static_cast<double>(s.stayed_up);
+  if (s.stayed_up < s.runs) s.mean_time_to_fall = fall / static_cast<double>(s.runs - s.stayed_up);
+  return s;
+}
+
+// a outranks b (both over the same number of runs): more runs up; on a tie, a lower RMS tilt while up, or, when
+// none stayed up, a longer mean time to fall.
+bool outranks(const Score& a, const Score& b) {
+  if (a.stayed_up != b.stayed_up) return a.stayed_up > b.stayed_up;
+  if (a.stayed_up > 0) return a.rms_tilt_up_deg < b.rms_tilt_up_deg;
+  return a.mean_time_to_fall > b.mean_time_to_fall;
+}
+
+std::string number(double value, const char* format) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+std::string summary(const Score& s) {
+  const std::string share = std::to_string(s.stayed_up) + " of " + std::to_string(s.runs) + " runs";
+  if (s.stayed_up == s.runs) return "stayed up in all " + std::to_string(s.runs) + " runs, RMS tilt " +
+                                    number(s.rms_tilt_up_deg, "%.3g") + " deg";
+  if (s.stayed_up == 0) return "fell in all " + std::to_string(s.runs) + " runs, mean time to fall " +
+                               number(s.mean_time_to_fall, "%.3g") + " s";
+  return "stayed up in " + share + ", RMS tilt while up " + number(s.rms_tilt_up_deg, "%.3g") +
+         " deg, mean time to fall " + number(s.mean_time_to_fall, "%.3g") + " s";
+}
+
+std::string criterion_text(const BalancePrediction& p) {
+  const ControllerSpec& c = p.controller;
+  return "predicted balance (" + to_string(c.kind) + " controller at " + number(c.rate_hz, "%g") + " Hz, " +
+         std::to_string(c.delay_samples) + (c.delay_samples == 1 ? " sample" : " samples") + " of delay, " +
+         std::to_string(p.options.runs) + " simulated runs of " + number(p.options.duration, "%g") + " s)";
+}
+
+const GroupPrediction& find(const BalancePrediction& prediction, const std::string& name) {
+  for (const GroupPrediction& g : prediction.groups)
+    if (qualified_name(g.scenario.group) == name) return g;
+  throw UsageError("--criterion balance: placement " + name + " was not simulated");
+}
+
+}  // namespace
+
+std::vector<stats::Recommendation> recommend_balance(const BalancePrediction& prediction,
+                                                     const stats::PlacementStats& stats,
+                                                     const stats::BootstrapOptions& bootstrap) {
+  std::vector<stats::Recommendation> out;
+  const double alpha = 1.0 - stats.confidence;
+  for (const auto& across : stats.across) {
+    std::vector<const GroupPrediction*> groups;
+    for (const auto& name : across.groups) groups.push_back(&find(prediction, name));
+    const std::size_t runs = groups.front()->outcomes.size();
+    for (const GroupPrediction* g : groups)
+      if (g->outcomes.size() != runs || runs == 0)
+        throw UsageError("--criterion balance: the placements were not simulated with the same number of runs");
+
+    std::vector<std::size_t> indices(runs);
+    for (std::size_t i = 0; i < runs; ++i) indices[i] = i;
+    std::vector<Score> scores;
+    for (const GroupPrediction* g : groups) scores.push_back(score(*g, indices));
+    std::vector<std::size_t> order(groups.size());
+    for (std::size_t g = 0; g < order.size(); ++g) order[g] = g;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return outranks(scores[a], scores[b]); });
+    const std::size_t best = order.front();
+
+    // Paired bootstrap: one draw of run indices for every placement.
+    std::mt19937_64 engine(bootstrap.seed);
+    std::vector<double> wins(groups.size(), 0.0);
+    std::vector<std::size_t> best_outranks(groups.size(), 0);
+    std::vector<Score> resampled(groups.size());
+    for (std::size_t b = 0; b < bootstrap.resamples; ++b) {
+      for (auto& i : indices) i = stats::resample_index(engine, runs);
+      for (std::size_t g = 0; g < groups.size(); ++g) resampled[g] = score(*groups[g], indices);
+      std::vector<std::size_t> first;
+      for (std::size_t g = 0; g < groups.size(); ++g) {
+        bool outranked = false;
+        for (std::size_t h = 0; h < groups.size() && !outranked; ++h) outranked = outranks(resampled[h], resampled[g]);
+        if (!outranked) first.push_back(g);
+        if (g != best && outranks(resampled[best], resampled[g])) ++best_outranks[g];
+      }
+      for (const std::size_t g : first) wins[g] += 1.0 / static_cast<double>(first.size());
+    }
+
+    stats::Recommendation r;
+    r.at = across.at;
+    r.criterion = criterion_text(prediction);
+    r.criterion_key = "balance";
+    r.value_heading = "predicted balance";
+    r.resamples = bootstrap.resamples;
+    r.resampled = "the simulated runs, paired across placements";
+    r.ranking_rule = "Ranked by the share of runs that stayed up for the whole run; between equal shares by the lower "
+                     "RMS tilt of the runs that stayed up, or, when none did, by the longer mean time to fall.";
+    const double resamples = static_cast<double>(std::max<std::size_t>(1, bootstrap.resamples));
+    for (const std::size_t g : order) {
+      const Score& s = scores[g];
+      stats::Candidate c;
+      c.group = qualified_name(groups[g]->scenario.group);
+      c.value = static_cast<double>(s.stayed_up) / static_cast<double>(s.runs);
+      c.probability_best = wins[g] / resamples;
+      c.summary = summary(s);
+      c.measures = {{"success_rate", c.value},
+                    {"runs", static_cast<double>(s.runs)},
+                    {"stayed_up", static_cast<double>(s.stayed_up)}};
+      if (s.stayed_up > 0) c.measures.emplace_back("rms_tilt_up_deg", s.rms_tilt_up_deg);
+      if (s.stayed_up < s.runs) c.measures.emplace_back("mean_time_to_fall_s", s.mean_time_to_fall);
+      r.candidates.push_back(std::move(c));
+      if (g != best && static_cast<double>(best_outranks[g]) < (1.0 - alpha / 2.0) * resamples)
+        r.indistinguishable.push_back(qualified_name(groups[g]->scenario.group));
+    }
+    r.indistinguishable_rule = "a placement is indistinguishable when the best does not outrank it in at least " +
+                               number(100.0 * (1.0 - alpha / 2.0), "%g") + " % of the paired bootstrap resamples";
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace imutk::sim
