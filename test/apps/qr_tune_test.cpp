@@ -11,6 +11,7 @@
 #include "../kalman/scenario.hpp"
 #include "imutk/core/atomic_file.hpp"
 #include "shared_data.hpp"
+#include "svg_legend.hpp"
 
 namespace {
 
@@ -200,6 +201,23 @@ TEST(QrTune, PipelineRecoversTruthImpliedConstants) {
   std::printf("pipeline: Q_angle %.4g (truth %.4g), Q_bias %.4g +- %.2g (truth %.4g), R %.4g (truth %.4g)\n",
               j["Q_angle"].get<double>(), n * n, j["Q_bias"].get<double>(), q_bias_sigma, k * k,
               j["R_measure"].get<double>(), r_truth);
+}
+
+// The replay figure, with a truth (angle and error panels) and without (angle and bias): no legend covers data.
+TEST(QrTune, ReplayFigureLegendsCoverNoData) {
+  test::TempDir dir;
+  write_replay_log(dir / "turn.csv", 0.42, 120.0);
+  for (const char* truth : {" --truth truth", ""}) {
+    SCOPED_TRACE(truth);
+    const auto svg = dir / "replay.svg";
+    const auto run = test::run_command(qr_tune() + " --replay " + (dir / "turn.csv").string() + " --gyro gx --angle angle" +
+                                       truth + " --csv none --plot " + svg.string() + " --format json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto check = test::check_legends(imutk::read_file(svg));
+    EXPECT_GE(check.legends, 1);
+    EXPECT_GT(check.data_elements, 0);
+    EXPECT_TRUE(check.overlaps.empty()) << check.overlaps.front();
+  }
 }
 
 }  // namespace
