@@ -46,6 +46,10 @@ struct SimulateOptions {
 imutk::sim::BalancePrediction predict_balance(const imutk::stats::PlacementStats& stats, const SimulateOptions& o,
                                               double confidence, const imutk::ProgressCallback& progress) {
   namespace sim = imutk::sim;
+  // The simulation takes each group's pooled std as the accelerometer-angle noise in degrees.
+  if (!stats.units.empty() && stats.units != "deg" && stats.units != "degrees")
+    throw imutk::UsageError("--simulate takes each group's pooled std as the accelerometer-angle noise in deg; this "
+                            "study's signal is in " + stats.units + " (give the tilt angle in deg)");
   const sim::Plant plant(sim::load_plant(o.plant));
   const std::vector<sim::PlacementScenario> scenarios =
       sim::scenarios_from_placements(imutk::report::placement_noise(stats));
@@ -70,11 +74,12 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
       "Closed-loop simulation (CVODE plant " + p.plant.name + ", the firmware's Kalman filter, " + o.controller +
       " controller at " + report::fixed(o.rate, 0) + " Hz with a computation delay of " + std::to_string(o.delay) +
       " sample(s)), " + std::to_string(o.runs) + " runs of " + report::fixed(o.duration, 0) +
-      " s per group with each group's pooled std as the accelerometer-angle noise. These are balance-sim's "
-      "defaults unless the command line (Provenance) changes them."});
+      " s per group with each group's pooled std as the accelerometer-angle noise" +
+      (stats.units.empty() ? std::string(" (the signal's units are not given: taken as degrees)") : std::string()) +
+      ". These are balance-sim's defaults unless the command line (Provenance) changes them."});
   report::Table table;
   table.caption = "Predicted balance performance per placement";
-  table.header = {"group", "acc std (" + (stats.units.empty() ? std::string("units not given") : stats.units) + ")", "stayed up", "CI", "median fall (s)", "RMS tilt (deg)", "driver trips"};
+  table.header = {"group", "accelerometer-angle std (deg)", "stayed up", "CI", "median fall (s)", "RMS tilt (deg)", "driver trips"};
   for (const auto& g : p.groups) {
     table.rows.push_back({{imutk::qualified_name(g.scenario.group)},
                           {report::fixed(g.scenario.sensors.accel.angle_std, 3)},

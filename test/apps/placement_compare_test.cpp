@@ -457,6 +457,14 @@ TEST(BalanceCriterion, WithoutSimulateItIsAUsageErrorThatSaysWhy) {
             std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  // The simulation reads the std as an angle noise in degrees: a gyro study in rad/s is refused, saying so.
+  const auto gyro = run(dir, R"({"name": "s", "signal": {"name": "gx", "units": "rad/s"}, "groups": [{"placement": "a", "recordings": )" +
+                                 recordings_json({"r0.csv", "r1.csv"}) + R"(}, {"placement": "b", "recordings": )" +
+                                 recordings_json({"r2.csv", "r3.csv"}) + "}]}",
+                        "--simulate --sim-runs 2 --sim-duration 1");
+  EXPECT_EQ(gyro.exit_code, 2);
+  EXPECT_NE(gyro.err.find("this study's signal is in rad/s"), std::string::npos) << gyro.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 TEST(BalanceCriterion, ThesisManifestGetsARecommendationThatStatesTheSimulation) {
