@@ -101,7 +101,8 @@ void add_balance_prediction(imutk::report::Document& document, const imutk::stat
   }
   section.blocks.push_back(table);
   section.blocks.push_back(report::FigureBlock{"balance-prediction",
-                                               "Success rate with Clopper-Pearson intervals; sample trajectories",
+                                               "Share of runs that stayed up with its " + report::fixed(100.0 * p.options.confidence, 0) +
+                                                   " % Clopper-Pearson interval; the mean time to fall of the runs that fell (bars: first to last fall); the first simulated run's tilt at each placement",
                                                sim::prediction_figure(p)});
   section.blocks.push_back(report::Bullets{p.analysis.findings});
   document.insert_section(section);

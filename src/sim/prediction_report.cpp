@@ -155,8 +155,14 @@ figure::Figure prediction_figure(const BalancePrediction& p) {
   rates.y_range = figure::Range{-0.05, 1.05};
   rates.x_range = figure::Range{-0.5, p.groups.size() - 0.5};
   for (const GroupPrediction& g : p.groups) rates.x_categories.push_back(group_name(g));
+  figure::Panel falls;
+  falls.title = "Time to fall of the runs that fell (mean, bars from the first to the last fall)";
+  falls.x_label = "placement";
+  falls.y_label = "time to fall [s]";
+  falls.x_range = rates.x_range;
+  falls.x_categories = rates.x_categories;
   figure::Panel paths;
-  paths.title = "Sample trajectory per placement";
+  paths.title = "Sample trajectory per placement (the same noise seed and initial tilt in each)";
   paths.x_label = "time [s]";
   paths.y_label = "tilt [deg]";
   for (std::size_t k = 0; k < p.groups.size(); ++k) {
@@ -170,16 +176,27 @@ figure::Figure prediction_figure(const BalancePrediction& p) {
     point.style = figure::Style::points;
     point.color = static_cast<int>(k);
     rates.series.push_back(point);
+    if (g.time_to_fall.fallen > 0) {
+      figure::Series fall = point;
+      fall.y = {g.time_to_fall.mean};
+      fall.y_lo = {g.time_to_fall.min};
+      fall.y_hi = {g.time_to_fall.max};
+      falls.series.push_back(fall);
+    }
     if (!g.samples.empty() && g.samples.front().trajectory.time.size() >= 2) {
       figure::Series path;
       path.label = group_name(g);
       path.x = g.samples.front().trajectory.time;
       path.y = g.samples.front().trajectory.angle_deg;
       path.color = static_cast<int>(k);
+      // Placements whose runs coincide would hide one another: each its own dash pattern as well as colour.
+      constexpr figure::Style styles[] = {figure::Style::line, figure::Style::dashed, figure::Style::dotted};
+      path.style = styles[k % 3];
       paths.series.push_back(path);
     }
   }
   fig.panels.push_back(rates);
+  if (!falls.series.empty()) fig.panels.push_back(falls);
   if (!paths.series.empty()) fig.panels.push_back(paths);
   fig.height_px = 420;
   return fig;

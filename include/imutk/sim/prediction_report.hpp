@@ -19,8 +19,9 @@ nlohmann::json to_json(const SolverStatistics& statistics);
 
 std::string format_table(const BalancePrediction& prediction);
 
-// Panel 1: success rate per placement with its confidence interval; panel 2: the first sample run's true angle
-// for each placement.
+// Panel 1: success rate per placement with its confidence interval; then, when runs fell, the mean time to fall
+// with bars from the first to the last fall; last, the first sample run's true angle for each placement (each
+// placement its own colour and dash pattern, since runs that share a seed can coincide).
 figure::Figure prediction_figure(const BalancePrediction& prediction);
 
 }  // namespace imutk::sim
