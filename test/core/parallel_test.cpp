@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <new>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace imutk {
@@ -34,8 +36,14 @@ TEST(Parallel, AThrowingTaskReachesTheCaller) {
     EXPECT_THROW(parallel_for(10000, [&](std::size_t i, std::size_t) {
       ++started;
       if (i == 3) throw std::bad_alloc();
+      // Tasks take time, so that other workers cannot run through every index while the thrower is descheduled.
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
     }, threads), std::bad_alloc);
-    EXPECT_LT(started.load(), 10000u);  // no new index starts after the failure
+    if (threads == 1) {
+      EXPECT_EQ(started.load(), 4u);  // indices in order, none after the failure
+    } else {
+      EXPECT_LT(started.load(), 10000u);  // no new index starts after the failure
+    }
   }
   EXPECT_THROW(parallel_for(8, [](std::size_t, std::size_t) { throw std::runtime_error("x"); }, 4), std::runtime_error);
   EXPECT_NO_THROW(parallel_for(0, [](std::size_t, std::size_t) { throw std::runtime_error("never"); }));
