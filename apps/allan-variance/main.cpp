@@ -19,6 +19,7 @@
 #include "recording_options.hpp"
 #include "imutk/allan/deviation.hpp"
 #include "imutk/allan/batch.hpp"
+#include "imutk/allan/curve_text.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
@@ -168,7 +169,7 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
     channels.push_back({channel.name, channel.units, channel.samples, analysis.log.rate_hz, request.data_type});
   allan::BatchOptions batch;
   batch.deviations = request.deviations;
-  batch.taus = request.taus.spec();
+  batch.taus = request.taus;
   batch.deviation = request.deviation;
   analysis.curves = allan::compute_all(channels, batch, [&](double fraction, std::string_view stage) {
     imutk::report_progress(progress, 0.4 + 0.6 * fraction, stage);
@@ -190,30 +191,6 @@ std::string format_json(const Options& options, const Analysis& analysis) {
   return imutk::noise::to_json(file).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-// RFC 4180 quoting for names from the log, and a leading apostrophe where a spreadsheet would read the name as a
-// formula (=, +, -, @; OWASP's CSV-injection advice).
-std::string csv_field(const std::string& text) {
-  std::string field = !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string_view::npos
-                          ? "'" + text
-                          : text;
-  if (field.find_first_of(",\"\r\n") == std::string::npos) return field;
-  std::string quoted = "\"";
-  for (const char c : field) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
-std::string format_csv(const Analysis& analysis) {
-  std::string out = "channel,units,deviation,data_type,tau,m,n,dev,lo,hi,alpha,edf\n";
-  for (const auto& curve : analysis.curves) {
-    const std::string prefix = csv_field(curve.channel) + "," + csv_field(curve.units) + "," + allan::to_string(curve.deviation) + "," +
-                               allan::to_string(curve.data_type) + ",";
-    for (const auto& p : curve.points)
-      out += prefix + shortest(p.tau) + "," + std::to_string(p.m) + "," + std::to_string(p.n) + "," + shortest(p.dev) +
-             "," + shortest(p.lo) + "," + shortest(p.hi) + "," + std::to_string(p.alpha) + "," + shortest(p.edf) + "\n";
-  }
-  return out;
-}
-
 std::string format_table(const Options& options, const Analysis& analysis) {
   const auto& log = analysis.log;
   std::string out;
@@ -223,26 +200,12 @@ std::string format_table(const Options& options, const Analysis& analysis) {
                 log.samples(), log.rate_hz, log.duration_s(), log.timing.gaps, options.confidence,
                 options.noise_id.c_str());
   out += "# " + options.log + line;
-  for (const auto& curve : analysis.curves) {
-    std::string upper = allan::to_string(curve.deviation);
-    std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return std::toupper(c); });
-    out += "\n" + curve.channel + (curve.units.empty() ? "" : " [" + curve.units + "]") + "  " + upper + "  (" +
-           allan::to_string(curve.data_type) + " data)\n";
-    std::snprintf(line, sizeof line, "%12s %10s %10s %5s %9s %12s %12s %12s\n", "tau [s]", "m", "n", "alpha", "edf",
-                  "lo", "dev", "hi");
-    out += line;
-    for (const auto& p : curve.points) {
-      std::snprintf(line, sizeof line, "%12.5e %10ld %10ld %5d %9.4g %12.5e %12.5e %12.5e\n", p.tau, p.m, p.n,
-                    p.alpha, p.edf, p.lo, p.dev, p.hi);
-      out += line;
-    }
-  }
-  return out + imutk::cli::noise_fit::table(analysis.noise);
+  return out + allan::format_table(analysis.curves) + imutk::cli::noise_fit::table(analysis.noise);
 }
 
 std::string format_output(const Options& options, const Analysis& analysis) {
   if (options.format == "json") return format_json(options, analysis);
-  if (options.format == "csv") return format_csv(analysis);
+  if (options.format == "csv") return allan::format_csv(analysis.curves);
   return format_table(options, analysis);
 }
 
@@ -257,7 +220,7 @@ int main(int argc, char** argv) {
   add_options(app, options);
   imutk::cli::add_version(app);
   return imutk::cli::run(app, argc, argv, [&] {
-    imutk::cli::require_output_folders({options.output, options.noise.plot, options.noise.kalibr});
+    imutk::cli::require_output_folders({options.output, options.noise.plot, options.noise.kalibr, options.noise.vins});
     const Request request = make_request(options);
     const auto progress = imutk::cli::progress_bar(options.quiet);
     const Analysis analysis = analyse(options, request, progress);

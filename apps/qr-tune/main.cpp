@@ -1,7 +1,6 @@
 // qr-tune: firmware-ready Q_angle, Q_bias and R_measure for the TKJ Electronics Kalman library from measured
 // noise (a noise fit plus an angle std or accelerometer fits; or one set per placement group), and an offline
 // replay of the filter over a log.
-#include <cctype>
 #include <cmath>
 #include <optional>
 #include <cstdio>
@@ -21,6 +20,7 @@
 #include "imutk/io/reader.hpp"
 #include "imutk/io/writer.hpp"
 #include "imutk/kalman/log_replay.hpp"
+#include "imutk/kalman/placement_tuning.hpp"
 #include "imutk/kalman/replay_figure.hpp"
 #include "imutk/kalman/tuning_io.hpp"
 #include "imutk/noise/fit_file.hpp"
@@ -148,43 +148,11 @@ void run_placements(const Options& o) {
   const auto models = read_fit(o.gyro_noise);
   const auto& gyro = gyro_model(models, o, o.gyro_noise);
   kalman::TuningFile file;
-  std::vector<kalman::HeaderEntry> entries;
-  std::ostringstream table;
-  table << "group  motor     pooled_std  Q_angle      Q_bias       R_measure    angle_std  defaults_err  ratio\n";
-  for (const auto& [group, pooled] : groups) {
-    kalman::AngleMeasurement measurement;
-    measurement.angle_std_deg = pooled.value;
-    measurement.angle_std_source = "placement " + group.position + " (" + group.motor + ") pooled_std";
-    measurement.angle_std_sigma_deg = pooled.sigma;
-    // Braces, not emplace_back's parentheses: clang 14 has no parenthesised aggregate initialisation.
-    file.groups.push_back({group, pooled.value, kalman::tune(gyro, measurement, tuning_options(o))});
-    const auto& tuning = file.groups.back().tuning;
-    // The macro prefix from the group's name; a motor level other than the file's first is added as placement-compare
-    // names groups ("E (motor disabled)" -> KALMAN_E_MOTOR_DISABLED).
-    const bool other_level = !group.motor.empty() && group.motor != groups.front().group.motor;
-    std::string prefix;
-    for (const char c : "KALMAN_" + group.position + (other_level ? "_MOTOR_" + group.motor : "")) {
-      const bool keep = std::isalnum(static_cast<unsigned char>(c));
-      if (keep) prefix += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-      else if (!prefix.empty() && prefix.back() != '_') prefix += '_';
-    }
-    while (!prefix.empty() && prefix.back() == '_') prefix.pop_back();
-    entries.push_back({prefix, "Placement " + group.position + ", motor " + group.motor + ": " + group.label +
-                                   " (pooled angle std " + fmt(pooled.value, 4) + " deg)",
-                       tuning});
-    char line[256];
-    std::snprintf(line, sizeof line, "%-6s %-9s %-11.4f %-12.4g %-12.4g %-12.4g %-10.4f %-13.4f %.2f\n",
-                  group.position.c_str(), group.motor.c_str(), pooled.value, tuning.constants.q_angle,
-                  tuning.constants.q_bias, tuning.constants.r_measure, tuning.steady_state.angle_std,
-                  tuning.defaults_comparison.angle_error_std, tuning.defaults_comparison.error_ratio);
-    table << line;
-  }
-  const std::string source = o.placements + " (pooled_std per group), gyro " + gyro.channel + " from " +
-                             o.gyro_noise + ", " + fmt(*o.rate_hz) + " Hz loop";
-  table << "units: pooled_std, angle_std, defaults_err deg; Q_angle deg^2/s; Q_bias (deg/s)^2/s; R_measure deg^2\n";
-  write_header_file(o, entries, source);
-  file.source = source;
-  emit(o, kalman::to_json(file), table.str());
+  file.groups = kalman::tune_placements(groups, gyro, tuning_options(o));
+  file.source = o.placements + " (pooled_std per group), gyro " + gyro.channel + " from " + o.gyro_noise + ", " +
+                fmt(*o.rate_hz) + " Hz loop";
+  write_header_file(o, kalman::placement_header_entries(file.groups), file.source);
+  emit(o, kalman::to_json(file), kalman::format_placement_tunings(file.groups));
 }
 
 void run_replay(const Options& o) {

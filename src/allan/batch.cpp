@@ -31,7 +31,7 @@ std::size_t phase_length(const ChannelInput& channel) {
 std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, const BatchOptions& options,
                                     const ProgressCallback& progress) {
   if (options.deviations.empty()) throw UsageError("no deviation requested");
-  const TauGrid grid = TauGrid::parse(options.taus);
+  const TauGrid& grid = options.taus;
   std::vector<Job> jobs;
   std::size_t total_points = 0;
   for (std::size_t c = 0; c < channels.size(); ++c) {

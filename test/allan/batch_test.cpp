@@ -31,7 +31,7 @@ TEST(Batch, EqualsOneCallPerChannelAndDeviation) {
     channels.push_back({names[c], c == 1 ? "m/s^2" : "deg/s", data[c], 200.0, c == 2 ? DataType::angle : DataType::rate});
   BatchOptions options;
   options.deviations = {Deviation::oadev, Deviation::mdev, Deviation::totdev};
-  options.taus = "decade";
+  options.taus = TauGrid::parse("decade");
   options.threads = 2;
   std::mutex mutex;
   std::vector<double> fractions;
@@ -68,11 +68,10 @@ TEST(Batch, ChecksEverythingBeforeWorking) {
   const auto data = white(1000, 0.0, 4);
   std::vector<ChannelInput> channels = {{"gx", "", data, 100.0, DataType::rate}};
   BatchOptions options;
-  options.taus = "log:x";
+  EXPECT_THROW((void)TauGrid::parse("log:x"), UsageError);
+  options.taus = TauGrid::parse("20");  // needs m = 2000 > 500
   EXPECT_THROW((void)compute_all(channels, options), UsageError);
-  options.taus = "20";  // needs m = 2000 > 500
-  EXPECT_THROW((void)compute_all(channels, options), UsageError);
-  options.taus = "octave";
+  options.taus = TauGrid::parse("octave");
   options.deviations.clear();
   EXPECT_THROW((void)compute_all(channels, options), UsageError);
   options.deviations = {Deviation::hdev};

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "imutk/allan/deviation.hpp"
+#include "imutk/allan/taus.hpp"
 #include "imutk/core/progress.hpp"
 
 namespace imutk::allan {
@@ -25,13 +26,13 @@ inline constexpr double max_abs_value = 1e100;
 
 struct BatchOptions {
   std::vector<Deviation> deviations{Deviation::oadev};
-  std::string taus = "octave";  // a TauGrid specification (taus.hpp), resolved per channel and deviation
-  DeviationOptions deviation;   // confidence level, bounds on/off
-  unsigned threads = 0;         // 0: std::thread::hardware_concurrency()
+  TauGrid taus = TauGrid::parse("octave");  // resolved per channel and deviation
+  DeviationOptions deviation;               // confidence level, bounds on/off
+  unsigned threads = 0;                     // 0: std::thread::hardware_concurrency()
 };
 
 // One curve per (channel, deviation), channel-major: result[c * deviations.size() + d], with channel and units set.
-// Everything that can be checked (tau specification, rates, sample counts, explicit taus against each deviation's
+// Everything that can be checked (rates, sample counts, explicit taus against each deviation's
 // largest factor) is checked before any work starts; UsageError / InputError as in compute(). An error inside a
 // job is rethrown here after the workers stop. progress gets the fraction of points done and "<deviation> <channel>";
 // it is called from worker threads, one call at a time.
