@@ -95,8 +95,7 @@ int main(int argc, char** argv) {
     cli::require_finite({{"--rate", rate}, {"--duration", duration}, {"--max-initial-angle", max_angle},
                          {"--sensor-rate", sensor_rate}, {"--vibration-coupling", coupling}, {"--kp", kp}, {"--ki", ki},
                          {"--kd", kd}, {"--q-angle", q_angle}, {"--q-bias", q_bias}, {"--r-measure", r_measure}});
-    for (const auto& [name, value] : {std::pair{"--q-angle", q_angle}, {"--q-bias", q_bias}, {"--r-measure", r_measure}})
-      if (value && !(*value > 0.0)) throw UsageError(std::string(name) + " must be positive");
+    cli::require_positive({{"--q-angle", q_angle}, {"--q-bias", q_bias}, {"--r-measure", r_measure}});
     cli::require_output_folders({output, plot_path});
     const sim::Plant plant(sim::load_plant(plant_path));
 

@@ -12,6 +12,7 @@
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::cli {
 
@@ -66,6 +67,12 @@ void require_output_folders(std::initializer_list<std::string> paths) {
 void require_finite(std::initializer_list<std::pair<const char*, std::optional<double>>> values) {
   for (const auto& [name, value] : values)
     if (value && !std::isfinite(*value)) throw UsageError(std::string(name) + " must be a finite number");
+}
+
+void require_positive(std::initializer_list<std::pair<const char*, std::optional<double>>> values) {
+  for (const auto& [name, value] : values)
+    if (value && !(*value > 0.0))
+      throw UsageError(std::string(name) + " must be positive, got " + format_shortest(*value));
 }
 
 ProgressCallback progress_bar(bool quiet) {

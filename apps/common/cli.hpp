@@ -30,6 +30,10 @@ void require_output_folders(std::initializer_list<std::string> paths);
 // given value that is not finite (an absent optional passes).
 void require_finite(std::initializer_list<std::pair<const char*, std::optional<double>>> values);
 
+// Throws UsageError "<flag> must be positive, got <value>" for the first given value that is not above zero (an
+// absent optional passes). Call it after require_finite.
+void require_positive(std::initializer_list<std::pair<const char*, std::optional<double>>> values);
+
 // A progress callback drawing a bar on standard error when it is a terminal and `quiet` is false;
 // otherwise an empty callback. The bar appears only once work has taken more than a second.
 ProgressCallback progress_bar(bool quiet);

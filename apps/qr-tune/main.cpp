@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "options.hpp"
 #include "imutk/core/number_format.hpp"
 #include "recording_options.hpp"
 #include "imutk/core/atomic_file.hpp"
@@ -30,26 +31,7 @@ namespace {
 
 using nlohmann::json;
 namespace kalman = imutk::kalman;
-
-struct Options {
-  imutk::cli::RecordingFlags recording;  // --topic, --message, --time-source of the replayed log
-  // noise mode
-  std::string noise, gyro_channel;
-  std::optional<double> angle_std;
-  std::vector<std::string> accel_channels;
-  // placements mode
-  std::string placements, gyro_noise;
-  // replay mode (q_bias also overrides the derived Q_bias in the other modes)
-  std::string replay, csv, plot;
-  kalman::LogReplayOptions replay_options;
-  // shared
-  std::optional<double> rate_hz;
-  std::optional<double> accel_bandwidth_hz;  // default: from the data (see run_noise)
-  double tilt_deg = 45.0;
-  std::optional<double> bias_correlation_time_s;
-  std::string header, format = "table", output;
-  bool quiet = false;
-};
+using imutk::cli::qr_tune::Options;
 
 std::string fmt(double value, int significant = imutk::digits::constant) {
   return imutk::format_number(value, significant);
@@ -195,50 +177,10 @@ int main(int argc, char** argv) {
                "  qr-tune --replay LOG --gyro COL --accel COL,COL|--angle COL [--truth COL] [--rate 50]",
                "qr-tune"};
   Options o;
-  auto* noise = app.add_option("--noise", o.noise, "allan-variance JSON with the gyro (and accelerometer) noise fit");
-  auto* placements = app.add_option("--placements", o.placements, "placement-compare results.json: one set per group");
-  auto* replay = app.add_option("--replay", o.replay,
-                                "log to run the filter over (CSV, .csv.gz/.zst, MAT, ROS bag, MCAP, ULog)");
-  noise->excludes(placements)->excludes(replay);
-  placements->excludes(replay);
-  app.add_option("--gyro-channel", o.gyro_channel, "gyro channel in the noise fit (needed when it holds several)");
-  app.add_option("--angle-std", o.angle_std, "stationary accelerometer-angle std [deg] (R_measure = std^2)");
-  app.add_option("--accel-channels", o.accel_channels, "the two accelerometer channels of the tilt, atan2(a, b)")
-      ->delimiter(',');
-  app.add_option("--gyro-noise", o.gyro_noise, "noise fit for the gyro (with --placements)");
-  app.add_option("--gyro", o.replay_options.gyro_column, "gyro column of the replayed log (deg/s, or its units)");
-  app.add_option("--accel", o.replay_options.accel_columns, "two accelerometer columns: tilt = atan2(first, second)")->delimiter(',');
-  app.add_option("--angle", o.replay_options.angle_column, "accelerometer-angle column [deg] (instead of --accel)");
-  app.add_option("--truth", o.replay_options.truth_column, "true angle column [deg], for the error");
-  app.add_option("--q-angle", o.replay_options.q_angle, "Q_angle for the replay [deg^2/s] (default 0.001)");
-  app.add_option("--q-bias", o.replay_options.q_bias, "Q_bias [(deg/s)^2/s]: replay constant, or instead of deriving it");
-  app.add_option("--r-measure", o.replay_options.r_measure, "R_measure for the replay [deg^2] (default 0.03)");
-  app.add_flag("--search", o.replay_options.search, "tune Q_angle/Q_bias on the replay against --truth (R_measure held)");
-  app.add_option("--skip", o.replay_options.skip_s, "transient left out of errors and checks [s]")->capture_default_str();
-  app.add_option("--precision", o.replay_options.precision, "replay arithmetic: float (as the firmware) or double")
-      ->capture_default_str();
-  app.add_option("--csv", o.csv, "replay CSV (default <log>-kalman.csv; 'none' to skip)");
-  app.add_option("--plot", o.plot, "replay figure, .svg/.png/.pdf (default <log>-kalman.svg; 'none' to skip)");
-  app.add_option("--rate", o.rate_hz, "filter loop rate [Hz]; for --replay it must match the log's time column");
-  app.add_option("--accel-bandwidth", o.accel_bandwidth_hz,
-                 "one-sided noise bandwidth of the accelerometer samples [Hz] (default: from the fit's LP term, "
-                 "else the log's rate/2; the MPU-6050 DLPF's 260 Hz only when the fit has no rate)");
-  app.add_option("--tilt", o.tilt_deg, "operating tilt for the atan2 propagation [deg]")->capture_default_str();
-  app.add_option("--bias-correlation-time", o.bias_correlation_time_s,
-                 "correlation time [s] of the Gauss-Markov equivalent of B (when the fit has no usable K)");
-  app.add_option("--header", o.header, "write a C header with the constants and the setter calls");
-  app.add_option("--format", o.format, "table or json")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
-  app.add_option("-o,--output", o.output, "output file (default: standard output)");
-  app.add_flag("-q,--quiet", o.quiet, "no progress bar");
-  imutk::cli::add_version(app);
-  imutk::cli::add_recording_options(app, o.recording);
+  imutk::cli::qr_tune::add_options(app, o);
   return imutk::cli::run(app, argc, argv, [&] {
     imutk::cli::require_output_folders({o.output, o.header, o.csv, o.plot});
-    imutk::cli::require_finite({{"--angle-std", o.angle_std}, {"--q-angle", o.replay_options.q_angle},
-                                {"--q-bias", o.replay_options.q_bias}, {"--r-measure", o.replay_options.r_measure},
-                                {"--rate", o.rate_hz}, {"--bias-correlation-time", o.bias_correlation_time_s},
-                                {"--skip", o.replay_options.skip_s}, {"--accel-bandwidth", o.accel_bandwidth_hz},
-                                {"--tilt", o.tilt_deg}});
+    imutk::cli::qr_tune::check_values(o);
     if (!o.noise.empty()) return run_noise(o);
     if (!o.placements.empty()) return run_placements(o);
     if (!o.replay.empty()) return run_replay(o);

@@ -96,6 +96,7 @@ void check(const LogReplayOptions& o) {
     throw UsageError("--accel takes the two axes of the tilt formula, e.g. ay,az");
   if (o.precision != "float" && o.precision != "double") throw UsageError("--precision must be float or double");
   if (o.search && o.truth_column.empty()) throw UsageError("--search needs --truth COL");
+  if (!(o.skip_s >= 0.0)) throw UsageError("--skip must not be negative");
   const FilterConstants<double> constants = constants_of(o);
   for (const auto& [value, name] : {std::pair{constants.q_angle, "--q-angle"}, std::pair{constants.q_bias, "--q-bias"},
                                     std::pair{constants.r_measure, "--r-measure"}})

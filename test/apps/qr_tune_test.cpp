@@ -145,8 +145,9 @@ TEST(QrTune, BadInputsGetClearErrorsAndExitCodes) {
   };
   expect("", 2, "give one of --noise, --placements or --replay");
   expect(fit, 2, "--angle-std or --accel-channels");
-  expect(fit + " --angle-std 0", 3, "angle std");
-  expect(fit + " --angle-std -0.4", 3, "must be finite and positive");
+  expect(fit + " --angle-std 0", 2, "--angle-std must be positive");  // a bad flag value is a usage error
+  expect(fit + " --angle-std -0.4", 2, "--angle-std must be positive");
+  expect(fit + " --angle-std 0.4 --accel-bandwidth -3", 2, "--accel-bandwidth must be positive");
   expect(" --noise " + (dir / "fit.json").string() + " --gyro-channel gz --angle-std 0.4 --rate 50", 3, "no channel 'gz'");
   expect(" --noise " + (dir / "missing.json").string() + " --gyro-channel gx --angle-std 0.4 --rate 50", 4, "missing.json");
   write(dir / "broken.json", "{\"results\": [ {\"channel\": \"gx\", }");
@@ -161,6 +162,7 @@ TEST(QrTune, BadInputsGetClearErrorsAndExitCodes) {
   expect(log + " --rate 100", 3, "disagrees with the time column");  // dt does not match the log
   expect(" --replay " + (dir / "turn.csv").string() + " --gyro gy --angle angle", 3, "gy");  // missing channel
   expect(log + " --r-measure -1", 2, "--r-measure must be positive");  // a bad flag value is a usage error
+  expect(log + " --skip -1", 2, "--skip must not be negative");
   expect(log + " --accel ay", 2, "either --accel");
 }
 

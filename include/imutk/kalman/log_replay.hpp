@@ -26,8 +26,8 @@ struct LogReplayOptions {
   ProgressCallback progress;
 };
 
-// Throws UsageError for an inconsistent choice of columns, an unknown precision or a non-positive constant
-// (checked before any file is read).
+// Throws UsageError for an inconsistent choice of columns, an unknown precision, a non-positive constant or a
+// negative skip (checked before any file is read).
 void check(const LogReplayOptions& options);
 // The columns the replay reads, for io::ReadOptions::columns.
 [[nodiscard]] std::vector<std::string> replay_columns(const LogReplayOptions& options);
