@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/json_input.hpp"
 #include "imutk/noise/analysis.hpp"
 
 namespace imutk::noise {
@@ -25,12 +26,7 @@ std::optional<Estimate> in_units(Term term, const Estimate& e, ChannelKind kind,
 }  // namespace
 
 DatasheetSpec parse_datasheet(std::string_view text, const std::string& source) {
-  nlohmann::json document;
-  try {
-    document = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(source + ": malformed JSON: " + error.what());
-  }
+  const nlohmann::json document = json_input::parse(text, source);
   if (!document.is_object()) throw InputError(source + ": the datasheet must be a JSON object with 'gyro' and/or 'accelerometer'");
   DatasheetSpec spec;
   for (const auto& [sensor, figures] : document.items()) {
