@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::sim {
 namespace {
@@ -21,30 +21,24 @@ double applied_voltage(double command, const DriverParameters& d) {
   return v;
 }
 
-std::string shortest(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
 }  // namespace
 
 void check_run_limits(const ControllerSpec& controller, const SensorNoise& sensors, const RunOptions& o) {
   const auto rate = [](double hz, const char* what) {
     if (!(hz > 0.0 && hz <= max_simulated_rate_hz))
-      throw UsageError(std::string(what) + " " + shortest(hz) + " Hz is outside (0, " +
-                       shortest(max_simulated_rate_hz) + "] Hz, the rates the simulation supports");
+      throw UsageError(std::string(what) + " " + format_number(hz) + " Hz is outside (0, " +
+                       format_number(max_simulated_rate_hz) + "] Hz, the rates the simulation supports");
   };
   rate(controller.rate_hz, "the control loop rate");
   rate(sensors.rate_hz, "the sensor rate");
   rate(o.record_rate_hz, "the trajectory recording rate");
-  if (!(o.duration > 0.0)) throw UsageError("run duration must be positive, not " + shortest(o.duration) + " s");
+  if (!(o.duration > 0.0)) throw UsageError("run duration must be positive, not " + format_number(o.duration) + " s");
   if (!(o.hold_time >= 0.0)) throw UsageError("the hold time must be zero or positive");
   const double steps = (o.duration + o.hold_time) * std::max(controller.rate_hz, sensors.rate_hz);
   if (!(steps <= max_steps_per_run))
-    throw UsageError("a run of " + shortest(o.duration) + " s at " +
-                     shortest(std::max(controller.rate_hz, sensors.rate_hz)) + " Hz needs " + shortest(steps) +
-                     " steps, more than the " + shortest(max_steps_per_run) +
+    throw UsageError("a run of " + format_number(o.duration) + " s at " +
+                     format_number(std::max(controller.rate_hz, sensors.rate_hz)) + " Hz needs " + format_number(steps) +
+                     " steps, more than the " + format_number(max_steps_per_run) +
                      " one run simulates; shorten the duration or lower the rates");
 }
 
@@ -61,120 +55,160 @@ struct FilterRunner {
   double rate() const { return double(filter.rate()); }
 };
 
-template <typename Real>
-RunResult run(const Plant& plant, const ControllerSpec& spec, const SensorNoise& noise, const RunOptions& o) {
-  check_run_limits(spec, noise, o);
-  const PlantParameters& p = plant.parameters();
-  const double Tc = 1.0 / spec.rate_hz;
-  const double Ts = 1.0 / noise.rate_hz;
-  const long controls = static_cast<long>(std::floor(o.duration * spec.rate_hz + 1e-9));
-  const long record_every = std::max(1L, std::lround(noise.rate_hz / o.record_rate_hz));
-
-  Controller controller(spec);
-  ImuSimulator imu(noise, o.seed);
-  FilterRunner<Real> filter(o.filter);
-  PlantIntegrator integrator(plant, o.solver);
-  State x = plant.initial_state(o.initial_angle, o.initial_rate);
-
-  RunResult result;
-  DriveInput drive{0.0, true};
-  double fault_time = 0.0;
-  long sensor_index = 0;  // next sensor sample at sensor_index * Ts
-  long samples = 0, saturated = 0, intervals = 0;
+// The running sums and the recorded trajectory of one run, taken at every sensor sample.
+struct SampleRecorder {
+  long record_every = 1;
+  bool record_trajectory = false;
+  long samples = 0;
   double sum_angle2 = 0.0, sum_current2 = 0.0;
-  ImuSample latest{};
-  bool fallen = false;
 
-  auto take_sample = [&](const State& s, double t) {
-    latest = imu.sample(s[kAngle], s[kRate], plant.wheel_acceleration(s.data(), drive));
+  void take(const State& s, double t, double estimate_deg, const DriveInput& drive, RunResult& result) {
     const double angle_deg = s[kAngle] * kRadToDeg;
     sum_angle2 += angle_deg * angle_deg;
     sum_current2 += s[kCurrent] * s[kCurrent];
     result.peak_angle_deg = std::max(result.peak_angle_deg, std::abs(angle_deg));
     result.peak_wheel_rpm = std::max(result.peak_wheel_rpm, std::abs(s[kWheelSpeed]) * kRadPerSecToRpm);
-    if (o.record_trajectory && samples % record_every == 0) {
+    if (record_trajectory && samples % record_every == 0) {
       Trajectory& tr = result.trajectory;
       tr.time.push_back(t);
       tr.angle_deg.push_back(angle_deg);
-      tr.estimate_deg.push_back(filter.angle());
+      tr.estimate_deg.push_back(estimate_deg);
       tr.voltage.push_back(drive.enabled ? drive.voltage : 0.0);
       tr.current.push_back(s[kCurrent]);
       tr.wheel_rpm.push_back(s[kWheelSpeed] * kRadPerSecToRpm);
     }
     ++samples;
-  };
+  }
+};
+
+// One closed-loop run: the firmware's loop at the control rate (filter, controller, H-bridge) over the plant
+// integrated by CVODE, the sensors sampled at their own rate in between.
+template <typename Real>
+class ClosedLoopRun {
+ public:
+  ClosedLoopRun(const Plant& plant, const ControllerSpec& spec, const SensorNoise& noise, const RunOptions& o)
+      : plant_(plant), spec_(spec), noise_(noise), o_(o), Tc_(1.0 / spec.rate_hz), Ts_(1.0 / noise.rate_hz),
+        controller_(spec), imu_(noise, o.seed), filter_(o.filter), integrator_(plant, o.solver),
+        x_(plant.initial_state(o.initial_angle, o.initial_rate)) {
+    recorder_.record_every = std::max(1L, std::lround(noise.rate_hz / o.record_rate_hz));
+    recorder_.record_trajectory = o.record_trajectory;
+  }
+
+  RunResult run() {
+    hold_before_release();
+    take_sample(x_, 0.0);
+    sensor_index_ = 1;
+    const long controls = static_cast<long>(std::floor(o_.duration * spec_.rate_hz + 1e-9));
+    for (long k = 0; k < controls && !fallen_; ++k) control_interval(k);
+    result_.stayed_up = !fallen_;
+    if (!fallen_) result_.time_to_fall = controls * Tc_;
+    result_.rms_angle_deg = std::sqrt(recorder_.sum_angle2 / recorder_.samples);
+    result_.rms_current = std::sqrt(recorder_.sum_current2 / recorder_.samples);
+    result_.saturation_fraction = intervals_ > 0 ? static_cast<double>(saturated_) / intervals_ : 0.0;
+    result_.solver = integrator_.statistics();
+    return result_;
+  }
+
+ private:
+  void take_sample(const State& s, double t) {
+    latest_ = imu_.sample(s[kAngle], s[kRate], plant_.wheel_acceleration(s.data(), drive_));
+    recorder_.take(s, t, filter_.angle(), drive_, result_);
+  }
 
   // Held still before release: the sensors run at their rate, the filter at the loop rate, the motor is off.
-  latest = imu.sample(x[kAngle], 0.0, 0.0);
-  filter.set_angle(latest.accel_angle_deg);  // the firmware starts the filter at the accelerometer angle
-  const long hold_samples = std::lround(o.hold_time * noise.rate_hz);
-  for (long j = 1; j <= hold_samples; ++j) {
-    latest = imu.sample(x[kAngle], 0.0, 0.0);
-    if (static_cast<long>(std::floor(j * Ts * spec.rate_hz + 1e-9)) >
-        static_cast<long>(std::floor((j - 1) * Ts * spec.rate_hz + 1e-9))) {
-      filter.update(latest.accel_angle_deg, latest.gyro_rate_dps, Tc);
+  void hold_before_release() {
+    latest_ = imu_.sample(x_[kAngle], 0.0, 0.0);
+    filter_.set_angle(latest_.accel_angle_deg);  // the firmware starts the filter at the accelerometer angle
+    const long hold_samples = std::lround(o_.hold_time * noise_.rate_hz);
+    for (long j = 1; j <= hold_samples; ++j) {
+      latest_ = imu_.sample(x_[kAngle], 0.0, 0.0);
+      if (static_cast<long>(std::floor(j * Ts_ * spec_.rate_hz + 1e-9)) >
+          static_cast<long>(std::floor((j - 1) * Ts_ * spec_.rate_hz + 1e-9))) {
+        filter_.update(latest_.accel_angle_deg, latest_.gyro_rate_dps, Tc_);
+      }
     }
   }
 
-  take_sample(x, 0.0);
-  sensor_index = 1;
-
-  for (long k = 0; k < controls && !fallen; ++k) {
-    const double t0 = k * Tc, t1 = (k + 1) * Tc;
-    if (!drive.enabled && p.driver.shutdown_recovery >= 0.0 && t0 >= fault_time + p.driver.shutdown_recovery) {
-      drive.enabled = true;
+  // Control step k: the filter and controller on the latest sample, then the plant held at that drive to the next
+  // control instant.
+  void control_interval(long k) {
+    const PlantParameters& p = plant_.parameters();
+    const double t0 = k * Tc_, t1 = (k + 1) * Tc_;
+    if (!drive_.enabled && p.driver.shutdown_recovery >= 0.0 && t0 >= fault_time_ + p.driver.shutdown_recovery) {
+      drive_.enabled = true;
     }
-    filter.update(latest.accel_angle_deg, latest.gyro_rate_dps, Tc);
-    const double command = controller.step(
-        ControllerInput{filter.angle(), filter.rate(), x[kWheelSpeed], x[kCurrent]});
-    drive.voltage = drive.enabled ? applied_voltage(command, p.driver) : 0.0;
-    ++intervals;
-    if (std::abs(command) >= std::min(spec.clamp_voltage, p.driver.supply_voltage) - 1e-12) ++saturated;
+    filter_.update(latest_.accel_angle_deg, latest_.gyro_rate_dps, Tc_);
+    const double command = controller_.step(
+        ControllerInput{filter_.angle(), filter_.rate(), x_[kWheelSpeed], x_[kCurrent]});
+    drive_.voltage = drive_.enabled ? applied_voltage(command, p.driver) : 0.0;
+    ++intervals_;
+    if (std::abs(command) >= std::min(spec_.clamp_voltage, p.driver.supply_voltage) - 1e-12) ++saturated_;
     // Zero-order hold: CVODE stops at every control instant and goes on with the new drive (integrator.hpp).
     if (k == 0) {
-      integrator.restart(t0, x, drive, t1);
+      integrator_.restart(t0, x_, drive_, t1);
     } else {
-      integrator.hold(drive, t1);
+      integrator_.hold(drive_, t1);
     }
+    integrate_to(t1);
+  }
+
+  // Integrates to t1, stopping at every sensor sample due, an overcurrent trip (the bridge opens and the run goes
+  // on with the motor off) or the fall.
+  void integrate_to(double t1) {
     for (;;) {
-      const double ts = sensor_index * Ts;
+      const double ts = sensor_index_ * Ts_;
       const bool sample_due = ts <= t1 + 1e-12 * t1;
       // A sample within rounding of the control instant (3 kHz sensors, 1 kHz loop) is taken at the instant
       // itself, so that the interval always ends at CVODE's stop time.
       const bool at_instant = ts >= t1 - 1e-12 * t1;
       const double target = sample_due && !at_instant ? ts : t1;
-      const AdvanceResult r = integrator.advance(target);
-      x = integrator.state();
+      const AdvanceResult r = integrator_.advance(target);
+      x_ = integrator_.state();
       if (r.event == PlantEvent::lie_down) {
-        fallen = true;
-        result.time_to_fall = r.time;
-        break;
+        fallen_ = true;
+        result_.time_to_fall = r.time;
+        return;
       }
       if (r.event == PlantEvent::overcurrent) {
-        if (!result.shutdown) result.shutdown_time = r.time;
-        result.shutdown = true;
-        fault_time = r.time;
-        drive.enabled = false;
-        x[kCurrent] = 0.0;  // the bridge opens; the winding current collapses within microseconds
-        integrator.restart(r.time, x, drive, t1);
+        if (!result_.shutdown) result_.shutdown_time = r.time;
+        result_.shutdown = true;
+        fault_time_ = r.time;
+        drive_.enabled = false;
+        x_[kCurrent] = 0.0;  // the bridge opens; the winding current collapses within microseconds
+        integrator_.restart(r.time, x_, drive_, t1);
         continue;
       }
-      if (sample_due) {
-        take_sample(x, ts);
-        ++sensor_index;
-        if (at_instant) break;
-      } else {
-        break;
-      }
+      if (!sample_due) return;
+      take_sample(x_, ts);
+      ++sensor_index_;
+      if (at_instant) return;
     }
   }
-  result.stayed_up = !fallen;
-  if (!fallen) result.time_to_fall = controls * Tc;
-  result.rms_angle_deg = std::sqrt(sum_angle2 / samples);
-  result.rms_current = std::sqrt(sum_current2 / samples);
-  result.saturation_fraction = intervals > 0 ? static_cast<double>(saturated) / intervals : 0.0;
-  result.solver = integrator.statistics();
-  return result;
+
+  const Plant& plant_;
+  const ControllerSpec& spec_;
+  const SensorNoise& noise_;
+  const RunOptions& o_;
+  const double Tc_, Ts_;  // control and sensor periods
+  Controller controller_;
+  ImuSimulator imu_;
+  FilterRunner<Real> filter_;
+  PlantIntegrator integrator_;
+  State x_;
+  RunResult result_;
+  SampleRecorder recorder_;
+  DriveInput drive_{0.0, true};
+  double fault_time_ = 0.0;
+  long sensor_index_ = 0;  // next sensor sample at sensor_index_ * Ts_
+  long saturated_ = 0, intervals_ = 0;
+  ImuSample latest_{};
+  bool fallen_ = false;
+};
+
+template <typename Real>
+RunResult run(const Plant& plant, const ControllerSpec& spec, const SensorNoise& noise, const RunOptions& o) {
+  check_run_limits(spec, noise, o);
+  return ClosedLoopRun<Real>(plant, spec, noise, o).run();
 }
 
 }  // namespace
