@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
 #include <numbers>
 #include <nlohmann/json.hpp>
 
@@ -72,22 +75,12 @@ Eigen::MatrixXd closed_loop_matrix(const Plant& plant, const ControllerSpec& spe
   return M;
 }
 
-LoopAnalysis analyze_loop(const Plant& plant, const ControllerSpec& spec,
-                          const kalman::FilterConstants<double>& filter) {
-  LoopAnalysis a;
-  const Eigen::Matrix4d A = plant.linearize().A;
-  a.open_loop_unstable_pole = A.eigenvalues().real().maxCoeff();
-  a.open_loop_time_constant = 1.0 / a.open_loop_unstable_pole;
-  a.loop_period = 1.0 / spec.rate_hz;
-  a.effective_delay = (spec.delay_samples + 0.5) * a.loop_period;
-  a.filter_bandwidth_hz = kalman::accel_bandwidth_hz(kalman::steady_state(filter, a.loop_period), a.loop_period);
-  auto radius = [&](double g) {
-    return closed_loop_matrix(plant, spec, filter, g).eigenvalues().cwiseAbs().maxCoeff();
-  };
-  a.spectral_radius = radius(1.0);
-  a.stable = a.spectral_radius < 1.0;
-  if (!a.stable) a.error_doubling_time = a.loop_period * std::log(2.0) / std::log(a.spectral_radius);
-  // Scan gain factors on a log grid and refine the crossings by bisection.
+namespace {
+
+// The intervals of gain factors g in [1e-3, 1e3] for which the linear loop is stable (spectral radius below 1): a
+// scan on a log grid, each crossing refined by bisection.
+std::vector<GainInterval> stable_gain_intervals(const std::function<double(double)>& radius) {
+  std::vector<GainInterval> intervals;
   const int points = 241;
   double previous_g = 0.0;
   bool previous_stable = false;
@@ -101,14 +94,82 @@ LoopAnalysis analyze_loop(const Plant& plant, const ControllerSpec& spec,
         ((radius(mid) < 1.0) == previous_stable ? lo : hi) = mid;
       }
       const double crossing = std::sqrt(lo * hi);
-      if (stable) a.stable_gain_intervals.push_back({crossing, 1e3});
-      else if (!a.stable_gain_intervals.empty()) a.stable_gain_intervals.back().high = crossing;
+      if (stable) intervals.push_back({crossing, 1e3});
+      else if (!intervals.empty()) intervals.back().high = crossing;
     } else if (k == 0 && stable) {
-      a.stable_gain_intervals.push_back({1e-3, 1e3});
+      intervals.push_back({1e-3, 1e3});
     }
     previous_g = g;
     previous_stable = stable;
   }
+  return intervals;
+}
+
+// What the analysis means, in the order a reader needs it.
+std::vector<std::string> loop_findings(const LoopAnalysis& a, const ControllerSpec& spec, const PlantParameters& p) {
+  std::vector<std::string> findings;
+  findings.push_back(format("open-loop unstable pole %.2f 1/s: a tilt error grows e-fold every %.0f ms",
+                            a.open_loop_unstable_pole, 1e3 * a.open_loop_time_constant));
+  findings.push_back(format("loop period %.1f ms with %.0f sample(s) of computation delay: effective delay %.0f ms",
+                            1e3 * a.loop_period, spec.delay_samples, 1e3 * a.effective_delay));
+  if (a.stable) {
+    findings.push_back(format("linear closed loop stable: spectral radius %.4f; gain margin x%.3g up, x%.3g down",
+                              a.spectral_radius, a.gain_margin_up.value_or(0.0), a.gain_margin_down.value_or(0.0)));
+  } else {
+    findings.push_back(
+        format("linear closed loop UNSTABLE at the nominal gains: spectral radius %.4f, errors "
+               "double every %.0f ms",
+               a.spectral_radius, 1e3 * a.error_doubling_time));
+    if (a.stable_gain_intervals.empty()) {
+      findings.push_back(
+          "no scaling of the gains in [0.001, 1000] stabilises the linear loop" +
+          std::string(spec.kind == ControllerKind::thesis
+                          ? ": a proportional-only law gives no damping of the body rate, and the filter lag and "
+                            "delay only add phase lag"
+                          : ""));
+    } else {
+      for (const GainInterval& i : a.stable_gain_intervals) {
+        findings.push_back(
+            format("the linear loop would be stable with the gains scaled by %.3g .. %.3g", i.low, i.high));
+      }
+    }
+  }
+  findings.push_back(
+      format("Kalman filter (steady state) accelerometer bandwidth %.2f Hz at this rate", a.filter_bandwidth_hz));
+  if (a.saturation_angle_deg > 0) {
+    findings.push_back(
+        format("the command reaches the %.0f V clamp at %.1f deg of tilt", spec.clamp_voltage, a.saturation_angle_deg));
+  }
+  if (a.shutdown_voltage > 0) {
+    std::string s = format("a stalled motor draws the %.1f A shutdown current at %.2f V", p.driver.shutdown_current,
+                           a.shutdown_voltage);
+    if (spec.kind != ControllerKind::lqr && spec.kp > 0) {
+      s += format(", which a proportional command of %.2f V/deg asks for at %.2f deg of tilt", spec.kp,
+                  a.shutdown_voltage / spec.kp);
+    }
+    findings.push_back(s);
+  }
+  return findings;
+}
+
+}  // namespace
+
+LoopAnalysis analyze_loop(const Plant& plant, const ControllerSpec& spec,
+                          const kalman::FilterConstants<double>& filter) {
+  LoopAnalysis a;
+  const Eigen::Matrix4d A = plant.linearize().A;
+  a.open_loop_unstable_pole = A.eigenvalues().real().maxCoeff();
+  a.open_loop_time_constant = 1.0 / a.open_loop_unstable_pole;
+  a.loop_period = 1.0 / spec.rate_hz;
+  a.effective_delay = (spec.delay_samples + 0.5) * a.loop_period;
+  a.filter_bandwidth_hz = kalman::accel_bandwidth_hz(kalman::steady_state(filter, a.loop_period), a.loop_period);
+  const auto radius = [&](double g) {
+    return closed_loop_matrix(plant, spec, filter, g).eigenvalues().cwiseAbs().maxCoeff();
+  };
+  a.spectral_radius = radius(1.0);
+  a.stable = a.spectral_radius < 1.0;
+  if (!a.stable) a.error_doubling_time = a.loop_period * std::log(2.0) / std::log(a.spectral_radius);
+  a.stable_gain_intervals = stable_gain_intervals(radius);
   for (const GainInterval& interval : a.stable_gain_intervals) {
     if (interval.low <= 1.0 && 1.0 <= interval.high) {
       a.gain_margin_up = interval.high;
@@ -119,47 +180,7 @@ LoopAnalysis analyze_loop(const Plant& plant, const ControllerSpec& spec,
   a.shutdown_voltage = p.driver.shutdown_current > 0 ? p.driver.shutdown_current * p.motor.resistance : 0.0;
   if (spec.kind != ControllerKind::lqr && spec.kp > 0) a.saturation_angle_deg = spec.clamp_voltage / spec.kp;
 
-  // Findings, in the order a reader needs them.
-  a.findings.push_back(format("open-loop unstable pole %.2f 1/s: a tilt error grows e-fold every %.0f ms", 
-                              a.open_loop_unstable_pole, 1e3 * a.open_loop_time_constant));
-  a.findings.push_back(format("loop period %.1f ms with %.0f sample(s) of computation delay: effective delay %.0f ms",
-                              1e3 * a.loop_period, spec.delay_samples, 1e3 * a.effective_delay));
-  if (a.stable) {
-    a.findings.push_back(format("linear closed loop stable: spectral radius %.4f; gain margin x%.3g up, x%.3g down",
-                                a.spectral_radius, a.gain_margin_up.value_or(0.0), a.gain_margin_down.value_or(0.0)));
-  } else {
-    a.findings.push_back(format("linear closed loop UNSTABLE at the nominal gains: spectral radius %.4f, errors "
-                                "double every %.0f ms",
-                                a.spectral_radius, 1e3 * a.error_doubling_time));
-    if (a.stable_gain_intervals.empty()) {
-      a.findings.push_back(
-          "no scaling of the gains in [0.001, 1000] stabilises the linear loop"
-          + std::string(spec.kind == ControllerKind::thesis
-                            ? ": a proportional-only law gives no damping of the body rate, and the filter lag and "
-                              "delay only add phase lag"
-                            : ""));
-    } else {
-      for (const GainInterval& i : a.stable_gain_intervals) {
-        a.findings.push_back(format("the linear loop would be stable with the gains scaled by %.3g .. %.3g", i.low,
-                                    i.high));
-      }
-    }
-  }
-  a.findings.push_back(format("Kalman filter (steady state) accelerometer bandwidth %.2f Hz at this rate",
-                              a.filter_bandwidth_hz));
-  if (a.saturation_angle_deg > 0) {
-    a.findings.push_back(format("the command reaches the %.0f V clamp at %.1f deg of tilt", spec.clamp_voltage,
-                                a.saturation_angle_deg));
-  }
-  if (a.shutdown_voltage > 0) {
-    std::string s = format("a stalled motor draws the %.1f A shutdown current at %.2f V", p.driver.shutdown_current,
-                           a.shutdown_voltage);
-    if (spec.kind != ControllerKind::lqr && spec.kp > 0) {
-      s += format(", which a proportional command of %.2f V/deg asks for at %.2f deg of tilt", spec.kp,
-                  a.shutdown_voltage / spec.kp);
-    }
-    a.findings.push_back(s);
-  }
+  a.findings = loop_findings(a, spec, p);
   return a;
 }
 

@@ -93,16 +93,10 @@ AcrossPlacements compare_placements(const std::vector<const GroupStats*>& groups
   return out;
 }
 
-}  // namespace
-
-PlacementStats analyse(const PlacementSet& set, const AnalysisOptions& options, const ProgressCallback& progress) {
-  PlacementStats out;
-  out.name = set.manifest.name;
-  out.signal_name = set.manifest.signal_name;
-  out.units = set.manifest.signal_units;
-  out.confidence = options.confidence;
-  const double alpha = 1.0 - options.confidence;
-
+// Each group's statistics, recording by recording, with the quality flags of its recordings and its outliers.
+std::vector<GroupStats> group_statistics(const PlacementSet& set, const AnalysisOptions& options,
+                                         const ProgressCallback& progress) {
+  std::vector<GroupStats> groups;
   std::size_t total = 0, done = 0;
   for (const auto& group : set.groups) total += group.recordings.size();
   GroupOptions group_options;
@@ -115,37 +109,80 @@ PlacementStats analyse(const PlacementSet& set, const AnalysisOptions& options, 
       recordings.push_back(compute_recording_stats(recording, options.recording));
       ++done;
     }
-    out.groups.push_back(compute_group_stats(group, std::move(recordings), group_options));
-    auto& quality = out.groups.back().quality;
+    groups.push_back(compute_group_stats(group, std::move(recordings), group_options));
+    auto& quality = groups.back().quality;
     for (const auto& recording : group.recordings)
       for (auto& flag : recording_quality(recording, options.quality)) quality.push_back(std::move(flag));
-    for (auto& flag : group_outliers(out.groups.back().recordings, options.quality)) quality.push_back(std::move(flag));
+    for (auto& flag : group_outliers(groups.back().recordings, options.quality)) quality.push_back(std::move(flag));
   }
   report_progress(progress, 1.0, "statistics");
+  return groups;
+}
 
-  // The main comparison: groups sharing every condition level, in the order the levels first appear.
+// The main comparison: groups sharing every condition level, in the order the levels first appear.
+std::vector<AcrossPlacements> compare_across(const std::vector<GroupStats>& groups, const PlacementSet& set,
+                                             double confidence) {
   std::vector<std::vector<const GroupStats*>> cells;
-  for (const auto& group : out.groups) {
+  for (const auto& group : groups) {
     auto cell = std::find_if(cells.begin(), cells.end(),
                              [&](const auto& c) { return c.front()->conditions == group.conditions; });
     if (cell == cells.end()) cells.push_back({&group});
     else cell->push_back(&group);
   }
+  std::vector<AcrossPlacements> across;
   for (const auto& cell : cells)
-    if (cell.size() >= 2) out.across.push_back(compare_placements(cell, set, options.confidence));
+    if (cell.size() >= 2) across.push_back(compare_placements(cell, set, confidence));
+  return across;
+}
 
-  for (const auto& factor : set.manifest.paired) {
+// The effect of paired factor f (named `factor`) within one cluster (the same placement, every other condition
+// equal, sorted by the factor's levels): each pair of levels, Holm-adjusted within the cluster.
+void compare_levels(const std::vector<const GroupStats*>& cluster, const std::string& factor, std::size_t f,
+                    double confidence, std::vector<PairedComparison>& paired) {
+  const std::size_t first = paired.size();
+  for (std::size_t i = 0; i < cluster.size(); ++i)
+    for (std::size_t j = i + 1; j < cluster.size(); ++j) {
+      const GroupStats& a = *cluster[i];
+      const GroupStats& b = *cluster[j];
+      PairedComparison effect;
+      effect.factor = factor;
+      effect.placement = a.placement;
+      for (std::size_t k = 0; k < a.conditions.size(); ++k)
+        if (k != f) effect.others.push_back(a.conditions[k]);
+      effect.level_a = a.conditions[f].level;
+      effect.level_b = b.conditions[f].level;
+      effect.std_effect = compare_stds(a, b, confidence);
+      std::vector<double> means_a, means_b;
+      for (const auto& recording : a.recordings) means_a.push_back(recording.mean);
+      for (const auto& recording : b.recordings) means_b.push_back(recording.mean);
+      effect.mean_shift = welch_test(means_a, means_b, confidence);
+      paired.push_back(std::move(effect));
+    }
+  std::vector<double> p;
+  for (std::size_t k = first; k < paired.size(); ++k) p.push_back(paired[k].std_effect.welch.p);
+  const std::vector<double> adjusted = holm_adjust(p);
+  for (std::size_t k = first; k < paired.size(); ++k) {
+    paired[k].std_effect.p_holm = adjusted[k - first];
+    paired[k].std_effect.significant = adjusted[k - first] < 1.0 - confidence;
+  }
+}
+
+// The manifest's paired factors: for each, the clusters of groups that differ in that factor only.
+std::vector<PairedComparison> compare_paired(const std::vector<GroupStats>& groups, const Manifest& manifest,
+                                             double confidence) {
+  std::vector<PairedComparison> paired;
+  for (const auto& factor : manifest.paired) {
     const auto f = static_cast<std::size_t>(
-        std::find_if(set.manifest.factors.begin(), set.manifest.factors.end(),
-                     [&](const Factor& x) { return x.name == factor; }) - set.manifest.factors.begin());
-    if (f >= set.manifest.factors.size()) continue;
-    const auto& levels = set.manifest.factors[f].levels;
+        std::find_if(manifest.factors.begin(), manifest.factors.end(),
+                     [&](const Factor& x) { return x.name == factor; }) - manifest.factors.begin());
+    if (f >= manifest.factors.size()) continue;
+    const auto& levels = manifest.factors[f].levels;
     const auto level_rank = [&](const GroupStats* g) {
       return std::find(levels.begin(), levels.end(), g->conditions[f].level) - levels.begin();
     };
     // Clusters: the same placement with every other condition equal.
     std::vector<std::vector<const GroupStats*>> clusters;
-    for (const auto& group : out.groups) {
+    for (const auto& group : groups) {
       auto cluster = std::find_if(clusters.begin(), clusters.end(), [&](const auto& c) {
         if (c.front()->placement != group.placement) return false;
         for (std::size_t k = 0; k < group.conditions.size(); ++k)
@@ -159,34 +196,23 @@ PlacementStats analyse(const PlacementSet& set, const AnalysisOptions& options, 
       if (cluster.size() < 2) continue;
       std::stable_sort(cluster.begin(), cluster.end(),
                        [&](const GroupStats* a, const GroupStats* b) { return level_rank(a) < level_rank(b); });
-      const std::size_t first = out.paired.size();
-      for (std::size_t i = 0; i < cluster.size(); ++i)
-        for (std::size_t j = i + 1; j < cluster.size(); ++j) {
-          const GroupStats& a = *cluster[i];
-          const GroupStats& b = *cluster[j];
-          PairedComparison effect;
-          effect.factor = factor;
-          effect.placement = a.placement;
-          for (std::size_t k = 0; k < a.conditions.size(); ++k)
-            if (k != f) effect.others.push_back(a.conditions[k]);
-          effect.level_a = a.conditions[f].level;
-          effect.level_b = b.conditions[f].level;
-          effect.std_effect = compare_stds(a, b, options.confidence);
-          std::vector<double> means_a, means_b;
-          for (const auto& recording : a.recordings) means_a.push_back(recording.mean);
-          for (const auto& recording : b.recordings) means_b.push_back(recording.mean);
-          effect.mean_shift = welch_test(means_a, means_b, options.confidence);
-          out.paired.push_back(std::move(effect));
-        }
-      std::vector<double> p;
-      for (std::size_t k = first; k < out.paired.size(); ++k) p.push_back(out.paired[k].std_effect.welch.p);
-      const std::vector<double> adjusted = holm_adjust(p);
-      for (std::size_t k = first; k < out.paired.size(); ++k) {
-        out.paired[k].std_effect.p_holm = adjusted[k - first];
-        out.paired[k].std_effect.significant = adjusted[k - first] < alpha;
-      }
+      compare_levels(cluster, factor, f, confidence, paired);
     }
   }
+  return paired;
+}
+
+}  // namespace
+
+PlacementStats analyse(const PlacementSet& set, const AnalysisOptions& options, const ProgressCallback& progress) {
+  PlacementStats out;
+  out.name = set.manifest.name;
+  out.signal_name = set.manifest.signal_name;
+  out.units = set.manifest.signal_units;
+  out.confidence = options.confidence;
+  out.groups = group_statistics(set, options, progress);
+  out.across = compare_across(out.groups, set, options.confidence);
+  out.paired = compare_paired(out.groups, set.manifest, options.confidence);
   return out;
 }
 
