@@ -5,12 +5,12 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
-#include <sstream>
 
 #include "imutk/allan/estimators.hpp"
 #include "imutk/allan/phase.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/core/parallel.hpp"
 
 namespace imutk::allan {
@@ -26,14 +26,11 @@ std::size_t phase_length(const ChannelInput& channel) {
   return channel.type == DataType::rate ? channel.samples.size() + 1 : channel.samples.size();
 }
 
-}  // namespace
-
-std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, const BatchOptions& options,
-                                    const ProgressCallback& progress) {
+// One job per (channel, deviation), channel-major, with its averaging factors; everything that can be refused is
+// refused here, before any work.
+std::vector<Job> plan_jobs(const std::vector<ChannelInput>& channels, const BatchOptions& options) {
   if (options.deviations.empty()) throw UsageError("no deviation requested");
-  const TauGrid& grid = options.taus;
   std::vector<Job> jobs;
-  std::size_t total_points = 0;
   for (std::size_t c = 0; c < channels.size(); ++c) {
     const ChannelInput& channel = channels[c];
     if (!(channel.rate_hz > 0.0) || !std::isfinite(channel.rate_hz))
@@ -42,19 +39,26 @@ std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, c
     for (std::size_t i = 0; i < channel.samples.size(); ++i)
       if (!(std::abs(channel.samples[i]) <= max_abs_value))
         throw InputError("channel " + channel.name + ": sample " + std::to_string(i + 1) + " (" +
-                         (std::ostringstream() << channel.samples[i]).str() +
+                         format_number(channel.samples[i]) +
                          ") is beyond the +-1e100 the deviations can square; rescale it (--scale)");
     for (const Deviation deviation : options.deviations) {
       const long max_m = max_averaging_factor(deviation, phase_length(channel));
       if (max_m < 1)
         throw InputError("channel " + channel.name + ": too few samples for " + to_string(deviation) + " (" +
                          std::to_string(channel.samples.size()) + ")");
-      Job job{c, deviation, grid.factors(channel.rate_hz, max_m, channel.samples.size())};
-      total_points += job.factors.size();
-      jobs.push_back(std::move(job));
+      jobs.push_back({c, deviation, options.taus.factors(channel.rate_hz, max_m, channel.samples.size())});
     }
   }
+  return jobs;
+}
 
+}  // namespace
+
+std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, const BatchOptions& options,
+                                    const ProgressCallback& progress) {
+  const std::vector<Job> jobs = plan_jobs(channels, options);
+  std::size_t total_points = 0;
+  for (const Job& job : jobs) total_points += job.factors.size();
   std::vector<AllanCurve> results(jobs.size());
   std::atomic<std::size_t> points_done{0};
   std::mutex progress_mutex;
