@@ -3,21 +3,17 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <system_error>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::allan {
 namespace {
 
 constexpr const char* accepted = "octave, decade, all, log:N or a list of taus in seconds t1,t2,...";
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
+std::string number(double value) { return format_number(value, digits::tau); }
 
 double parse_tau(std::string_view text, std::string_view spec) {
   double value = 0.0;

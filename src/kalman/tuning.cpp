@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "imutk/core/angle.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/kalman/tilt.hpp"
 
@@ -19,12 +19,7 @@ constexpr double gm_peak_tau_over_t = 1.8926;
 constexpr double gm_peak_adev_over_sigma = 0.61736;
 const double flicker_floor_over_b = std::sqrt(2.0 * std::numbers::ln2 / std::numbers::pi);
 
-std::string format(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
+std::string format(double value) { return format_number(value, digits::constant); }
 
 void require_positive(double value, const std::string& what) {
   if (!std::isfinite(value) || value <= 0.0)

@@ -1,7 +1,8 @@
 #include "imutk/noise/allan_minimum.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::noise {
 namespace {
@@ -13,11 +14,7 @@ double averages(const allan::AllanCurve& curve, const allan::AllanPoint& p) {
   return (n + 2.0 * m - 1.0) / m;                                  // overlapping: n = N - 2m + 1
 }
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
+std::string number(double value) { return format_number(value, digits::constant); }
 
 }  // namespace
 

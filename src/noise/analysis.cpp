@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "imutk/core/number_format.hpp"
+
 namespace imutk::noise {
 namespace {
 
@@ -17,11 +19,7 @@ std::optional<Estimate> gm_sigma(const NoiseModel& model) {
   return model.gauss_markov->sigma;
 }
 
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
+std::string number(double value) { return format_number(value, digits::measured); }
 
 std::string with_sigma(const Estimate& e) {
   return e.sigma > 0.0 ? number(e.value) + " +- " + number(e.sigma) : number(e.value);

@@ -4,20 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "imutk/core/atomic_file.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/noise/units.hpp"
 
 namespace imutk::noise {
 namespace {
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
+std::string number(double value) { return format_number(value, digits::constant); }
 
 // The channel's density from its fitted term, or else its upper bound (with a note); throws when neither exists.
 double density(const ChannelNoise& c, const std::optional<Estimate>& term, const std::optional<UpperBound>& bound,

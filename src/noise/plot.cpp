@@ -1,9 +1,9 @@
 #include "imutk/noise/plot.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::noise {
 namespace {
@@ -118,17 +118,8 @@ std::string deviation_name(const allan::AllanCurve& curve) {
   return name;
 }
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
-
-std::string two_digits(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2g", value);
-  return text;
-}
+std::string number(double value) { return format_number(value, digits::measured); }
+std::string two_digits(double value) { return format_number(value, digits::label); }
 
 }  // namespace
 

@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <cstdio>
+
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::stats {
 namespace {
@@ -18,11 +19,7 @@ double median(std::vector<double> values) {
   return 0.5 * (*middle + *std::max_element(values.begin(), middle));
 }
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
+std::string number(double value) { return format_number(value, digits::measured); }
 
 QualityFlag flag(const Recording& recording, QualityKind kind, const std::vector<std::size_t>& indices,
                  std::string detail) {

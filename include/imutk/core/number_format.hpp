@@ -11,6 +11,8 @@ inline constexpr int constant = 6;     // filter constants, rates, derived param
 inline constexpr int measured = 4;     // errors, standard deviations, bandwidths
 inline constexpr int ratio = 3;        // ratios, p-values, uncertainties
 inline constexpr int gain = 5;         // Kalman gains
+inline constexpr int tau = 10;         // taus quoted in messages (grid points told apart)
+inline constexpr int label = 2;        // figure annotations
 }  // namespace digits
 
 [[nodiscard]] std::string format_number(double value, int significant = digits::constant);
