@@ -1,5 +1,5 @@
 imutk_add_module(sim
   SOURCES plant_parameters.cpp plant.cpp drive_response.cpp integrator.cpp sensors.cpp lqr.cpp controller.cpp loop_analysis.cpp
           closed_loop.cpp monte_carlo.cpp prediction_report.cpp controller_choice.cpp
-  DEPENDS imutk::core imutk::noise imutk::kalman imutk::figure Eigen3::Eigen nlohmann_json::nlohmann_json
+  DEPENDS imutk::core imutk::noise imutk::stats imutk::kalman imutk::figure Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS SUNDIALS::cvode_static Boost::headers)

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "imutk/core/error.hpp"
+#include "imutk/stats/descriptive.hpp"
 #include "imutk/core/parallel.hpp"
 
 namespace imutk::sim {
@@ -25,19 +26,9 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-double sample_variance(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  const double m = mean(v);
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return s / static_cast<double>(v.size() - 1);
-}
+// stats' mean and sample variance, with 0 where they are undefined (no runs fell; a single run).
+double mean(const std::vector<double>& v) { return v.empty() ? 0.0 : stats::mean_of(v); }
+double variance(const std::vector<double>& v) { return v.size() < 2 ? 0.0 : stats::sample_variance_of(v); }
 
 GroupPrediction summarise(const PlacementScenario& scenario, const std::vector<RunResult>& runs,
                           const MonteCarloOptions& o) {
@@ -58,7 +49,7 @@ GroupPrediction summarise(const PlacementScenario& scenario, const std::vector<R
   g.success_rate = g.successes / n;
   g.success_ci = clopper_pearson(g.successes, g.runs, o.confidence);
   g.rms_angle_deg = mean(rms);
-  g.rms_angle_deg_std = std::sqrt(sample_variance(rms));
+  g.rms_angle_deg_std = std::sqrt(variance(rms));
   g.peak_angle_deg /= n;
   g.rms_current_a /= n;
   g.peak_wheel_rpm /= n;
@@ -96,11 +87,13 @@ Comparison compare(const std::vector<GroupPrediction>& groups, const std::vector
   c.success_rate_difference = groups[best].success_rate - groups[worst].success_rate;
   c.success_rate_difference_ci = newcombe_difference(groups[best].successes, groups[best].runs,
                                                      groups[worst].successes, groups[worst].runs, confidence);
-  // Welch's interval for the difference of mean RMS angles.
+  // Welch's interval for the difference of mean RMS angles. Not stats::welch_test: that one refuses a single run or
+  // no spread (here the interval is then a point) and takes the variance as a squared std and the quantile of the
+  // complement, which would move the published intervals in their 16th digit.
   const std::vector<double>& a = rms[worst];
   const std::vector<double>& b = rms[best];
   c.rms_angle_difference_deg = mean(a) - mean(b);
-  const double va = sample_variance(a) / a.size(), vb = sample_variance(b) / b.size();
+  const double va = variance(a) / a.size(), vb = variance(b) / b.size();
   const double se = std::sqrt(va + vb);
   if (se > 0.0 && a.size() > 1 && b.size() > 1) {
     const double dof = (va + vb) * (va + vb) / (va * va / (a.size() - 1.0) + vb * vb / (b.size() - 1.0));

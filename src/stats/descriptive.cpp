@@ -13,12 +13,17 @@ double mean_of(std::span<const double> values) {
   return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
 }
 
-double sample_std_of(std::span<const double> values) {
-  if (values.size() < 2) throw InputError("a standard deviation needs at least two values");
+double sample_variance_of(std::span<const double> values) {
+  if (values.size() < 2) throw InputError("a variance needs at least two values");
   const double mean = mean_of(values);
   double squares = 0.0;
   for (const double x : values) squares += (x - mean) * (x - mean);
-  return std::sqrt(squares / static_cast<double>(values.size() - 1));
+  return squares / static_cast<double>(values.size() - 1);
+}
+
+double sample_std_of(std::span<const double> values) {
+  if (values.size() < 2) throw InputError("a standard deviation needs at least two values");
+  return std::sqrt(sample_variance_of(values));
 }
 
 Descriptive describe(std::span<const double> values) {

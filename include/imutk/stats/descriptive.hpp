@@ -19,6 +19,7 @@ Descriptive describe(std::span<const double> values);
 
 // Sample mean and sample standard deviation of a handful of values (per-recording figures of a group).
 double mean_of(std::span<const double> values);
+double sample_variance_of(std::span<const double> values);  // n - 1 in the denominator
 double sample_std_of(std::span<const double> values);
 
 }  // namespace imutk::stats
