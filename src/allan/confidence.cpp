@@ -125,6 +125,7 @@ EstimatorShape estimator_shape(Deviation deviation) noexcept {
   return {};
 }
 
+// One function: Greenhall and Riley's (2003) edf algorithm step by step, with the paper's names.
 double greenhall_edf(int alpha, int d, long m, std::size_t phase_samples, bool modified, bool overlapping) {
   if (d < 1 || d > 3) throw UsageError("difference order d must be 1, 2 or 3");
   if (alpha > 2 || alpha < -4 || alpha + 2 * d <= 1)

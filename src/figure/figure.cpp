@@ -162,6 +162,7 @@ const char* marker_for(const Series& series, int colour_index) {
 bool draws_line(Style style) { return style != Style::points; }
 bool draws_points(Style style) { return style == Style::points || style == Style::line_points; }
 
+// One function: the PLplot calls for a panel in the order PLplot needs them (viewport, axes, series, legend).
 void draw_panel(const Panel& panel) {
   std::vector<Mapped> mapped;
   mapped.reserve(panel.series.size());

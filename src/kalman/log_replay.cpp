@@ -111,6 +111,7 @@ std::vector<std::string> replay_columns(const LogReplayOptions& o) {
   return columns;
 }
 
+// One function: the replay's steps (columns, optional search, run, errors, checks, series) in the order of its report.
 LogReplay replay_log(const io::ImuLog& log, const std::string& source, const LogReplayOptions& o) {
   check(o);
   if (log.rate_hz <= 0.0) throw UsageError("'" + source + "' has no time column: give --rate");

@@ -30,6 +30,7 @@ double rms_error(const std::vector<double>& gyro, const std::vector<double>& ang
 
 }  // namespace
 
+// One function: the Nelder-Mead simplex steps in sequence, with the cost and its bookkeeping beside them.
 SearchSummary search_constants(const std::vector<double>& gyro_dps, const std::vector<double>& accel_angle_deg,
                                const std::vector<double>& truth_deg, double dt, const FilterConstants<double>& start,
                                const SearchOptions& options) {

@@ -38,6 +38,7 @@ const noise::Estimate& require_term(const std::optional<noise::Estimate>& term, 
 
 // Q_bias from the gyro fit, by the first usable of: rate random walk K, a fitted Gauss-Markov term, the
 // Gauss-Markov equivalent of the bias instability B.
+// One function: the three derivations are alternatives tried in order, each short; apart they would hide the order.
 void derive_q_bias(const noise::NoiseModel& gyro, double to_dps, double n_dps, const TuningOptions& options,
                    KalmanTuning& out) {
   auto& steps = out.derivation;

@@ -72,6 +72,7 @@ nlohmann::json to_json(const AllanMinimum& minimum, ChannelKind kind) {
 
 nlohmann::json to_json(const Estimate& e) { return {{"value", e.value}, {"sigma", e.sigma}, {"units", e.units}}; }
 
+// One function: the noise section of the fit file key by key, so the format reads top to bottom.
 nlohmann::json to_json(const ChannelNoise& noise) {
   using nlohmann::json;
   auto terms = [](const NoiseModel& model, json& out) {

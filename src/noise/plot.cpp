@@ -123,6 +123,7 @@ std::string two_digits(double value) { return format_number(value, digits::label
 
 }  // namespace
 
+// One function: the figure built panel by panel, series by series, in the order they are drawn.
 figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const std::vector<ChannelNoise>& analyses,
                             const PlotOptions& options) {
   if (curves.empty() || curves.size() != analyses.size())

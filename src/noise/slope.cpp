@@ -42,6 +42,7 @@ struct Line {
 
 }  // namespace
 
+// One function: each term read from the one list of local slopes in turn, so the readings stay comparable.
 SlopeResult slope_method(const allan::AllanCurve& curve, const SlopeOptions& options) {
   if (curve.deviation != allan::Deviation::adev && curve.deviation != allan::Deviation::oadev)
     throw UsageError("the slope method needs an adev or oadev curve, not " + allan::to_string(curve.deviation));

@@ -74,6 +74,7 @@ Section groups_section(const stats::PlacementStats& stats) {
 }
 
 // What was studied, from the manifest: placements, conditions, recordings, and what is compared with what.
+// One function: the section's paragraphs and tables in the order the report shows them.
 Section design_section(const stats::PlacementSet& set, const stats::PlacementStats& stats) {
   const auto& m = set.manifest;
   std::vector<std::string> placements;

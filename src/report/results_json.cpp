@@ -119,6 +119,7 @@ std::vector<PlacementNoise> placement_noise(const stats::PlacementStats& stats) 
   return out;
 }
 
+// One function: results.json laid out key by key in the order it is written, so the format reads top to bottom.
 nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const stats::PlacementStats& stats,
                                          const std::vector<stats::Recommendation>& recommendations,
                                          const Provenance& provenance) {

@@ -39,6 +39,7 @@ const json& section_or_empty(const json& document, const char* key, const std::s
 
 }  // namespace
 
+// One function: the plant file read key by key in the order of its documented layout.
 PlantParameters plant_from_json(const json& document, const std::string& file) {
   if (!document.is_object()) throw InputError(file, 0, 0, "a plant file must hold a JSON object");
   (void)json_input::schema_version(json_input::Node(document, file), plant_file_schema_version, "plant");

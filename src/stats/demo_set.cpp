@@ -37,6 +37,7 @@ class Draws {
 
 }  // namespace
 
+// One function: the manifest and its recordings written side by side, group by group, so the two agree.
 std::filesystem::path write_demo_set(const std::filesystem::path& dir, const DemoOptions& options,
                                      const ProgressCallback& progress) {
   if (!(options.rate_hz > 0.0) || options.samples < 16 || !(options.sensor_noise_deg > 0.0))

@@ -384,6 +384,7 @@ void check_replicates(const Entry& entry, const GroupEntry& group) {
 
 // Factors and their levels across groups, the same factors in every group (sorted into one order), no two
 // groups alike, and the paired factors: named ones must have two levels at one placement.
+// One function: the design checks depend on each other in this order (factors, then groups, then pairing).
 void settle_design(Manifest& manifest, Entry& top) {
   const GroupEntry& first = manifest.groups.front();
   for (const auto& c : first.conditions) manifest.factors.push_back({c.factor, {}});
