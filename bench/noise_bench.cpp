@@ -46,10 +46,8 @@ allan::AllanCurve hundred_point_curve() {
   return curve;
 }
 
-void BM_Fit(benchmark::State& state) {
-  const allan::AllanCurve curve = hundred_point_curve();
-  noise::FitOptions options;
-  options.eliminate = state.range(0) != 0;
+// Times noise::fit on `curve`, with the number of points and of Ceres solves as counters.
+void measure_fit(benchmark::State& state, const allan::AllanCurve& curve, const noise::FitOptions& options) {
   int solves = 0;
   for (auto _ : state) {
     const noise::FitResult r = noise::fit(curve, options);
@@ -58,6 +56,13 @@ void BM_Fit(benchmark::State& state) {
   }
   state.counters["points"] = static_cast<double>(curve.points.size());
   state.counters["solves"] = solves;
+}
+
+void BM_Fit(benchmark::State& state) {
+  const allan::AllanCurve curve = hundred_point_curve();
+  noise::FitOptions options;
+  options.eliminate = state.range(0) != 0;
+  measure_fit(state, curve, options);
 }
 BENCHMARK(BM_Fit)->Arg(1)->Arg(0)->ArgName("eliminate")->Unit(benchmark::kMillisecond);
 
@@ -70,14 +75,7 @@ void BM_FitRealSensorOctave(benchmark::State& state) {
   for (const allan::AllanPoint& p : full.points)
     if (curve.points.empty() || p.tau >= 2.0 * curve.points.back().tau * (1 - 1e-9)) curve.points.push_back(p);
   const noise::FitOptions options = noise::FitOptions::real_sensor();
-  int solves = 0;
-  for (auto _ : state) {
-    const noise::FitResult r = noise::fit(curve, options);
-    solves = r.summary.solves;
-    benchmark::DoNotOptimize(r.model.N);
-  }
-  state.counters["points"] = static_cast<double>(curve.points.size());
-  state.counters["solves"] = solves;
+  measure_fit(state, curve, options);
 }
 BENCHMARK(BM_FitRealSensorOctave)->Unit(benchmark::kMillisecond);
 
