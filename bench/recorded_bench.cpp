@@ -1,10 +1,11 @@
-// Reading recorded-message logs against the CSV of the same numbers. The files are generated once per run in
-// $IMUTK_RECORDED_BENCH_DIR (default /tmp), IMUTK_RECORDED_BENCH_HOURS of 200 Hz 6-axis data (default 1; the README
-// figure is for 12 hours = 8.64 M messages):
+// Reading recorded-message logs against the CSV of the same numbers (also as .csv.gz and .csv.zst). The files are
+// generated once in $IMUTK_RECORDED_BENCH_DIR (default /tmp), IMUTK_RECORDED_BENCH_HOURS of 200 Hz 6-axis data
+// (default 1; the README figure is for 12 hours = 8.64 M messages):
 //   IMUTK_RECORDED_BENCH_HOURS=12 recorded_bench --benchmark_repetitions=3
 // The MCAP and sqlite3 files are written here with the minimal writer below (chunked MCAP per the spec, 1 MiB
-// chunks, with and without zstd; rosbag2's sqlite3 schema), enough for timing; the reader's correctness is tested
-// on files from the reference writers (test/io/recorded).
+// chunks, with and without zstd, and a summary with the Statistics record that the reference writers add;
+// rosbag2's sqlite3 schema), enough for timing; the reader's correctness is tested on files from the reference
+// writers (test/io/recorded).
 #include <benchmark/benchmark.h>
 #include <sqlite3.h>
 #include <zlib.h>
@@ -37,7 +38,8 @@ std::size_t samples() {
 
 fs::path dir() {
   const char* folder = std::getenv("IMUTK_RECORDED_BENCH_DIR");
-  return fs::path(folder ? folder : "/tmp") / ("imutk_recorded_bench_" + std::to_string(samples()));
+  // The version names what the writer below produces: files of an older writer are not reused.
+  return fs::path(folder ? folder : "/tmp") / ("imutk_recorded_bench_v3_" + std::to_string(samples()));
 }
 
 template <typename T>
@@ -68,13 +70,41 @@ std::string cdr_imu(std::int64_t stamp_ns, const double* values) {
 }
 
 struct Files {
-  fs::path csv, mcap, mcap_zstd, db3;
+  fs::path csv, csv_gz, csv_zst, mcap, mcap_zstd, db3;
 };
+
+// The CSV compressed as `gzip -1` and `zstd` (level 3, the content size in the frame header) would write it.
+void compress_csv(const Files& f) {
+  std::ifstream in(f.csv, std::ios::binary);
+  gzFile gz = gzopen(f.csv_gz.c_str(), "wb1");
+  std::ofstream zst(f.csv_zst, std::ios::binary);
+  ZSTD_CCtx* context = ZSTD_createCCtx();
+  ZSTD_CCtx_setParameter(context, ZSTD_c_compressionLevel, 3);
+  ZSTD_CCtx_setPledgedSrcSize(context, fs::file_size(f.csv));
+  std::vector<char> text(std::size_t{8} << 20), packed(ZSTD_CStreamOutSize());
+  for (;;) {
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    gzwrite(gz, text.data(), static_cast<unsigned>(got));
+    ZSTD_inBuffer input{text.data(), got, 0};
+    const ZSTD_EndDirective mode = got < text.size() ? ZSTD_e_end : ZSTD_e_continue;
+    for (bool done = false; !done;) {
+      ZSTD_outBuffer output{packed.data(), packed.size(), 0};
+      const std::size_t left = ZSTD_compressStream2(context, &output, &input, mode);
+      zst.write(packed.data(), static_cast<std::streamsize>(output.pos));
+      done = mode == ZSTD_e_end ? left == 0 : input.pos == input.size;
+    }
+    if (got < text.size()) break;
+  }
+  ZSTD_freeCCtx(context);
+  gzclose(gz);
+}
 
 const Files& files() {
   static const Files made = [] {
     const fs::path folder = dir();
-    Files f{folder / "imu.csv", folder / "imu.mcap", folder / "imu_zstd.mcap", folder / "imu.db3"};
+    Files f{folder / "imu.csv",  folder / "imu.csv.gz",    folder / "imu.csv.zst",
+            folder / "imu.mcap", folder / "imu_zstd.mcap", folder / "imu.db3"};
     if (fs::exists(folder / "complete")) return f;
     fs::create_directories(folder);
     const std::size_t n = samples();
@@ -94,6 +124,7 @@ const Files& files() {
       std::ofstream out(f.csv);
       imutk::io::write_csv(log, out);
     }
+    compress_csv(f);
     sqlite3* db = nullptr;
     fs::remove(f.db3);
     sqlite3_open(f.db3.c_str(), &db);
@@ -177,10 +208,27 @@ const Files& files() {
       sqlite3_reset(insert);
     }
     if (!chunk.empty()) flush(first);
-    for (auto* out : {&plain, &zstd}) {
-      std::string tail;
-      record(tail, 0x0f, std::string(4, '\0'));
-      record(tail, 2, std::string(20, '\0'));
+    for (auto* out : {&plain, &zstd}) {  // data end, a summary holding the Statistics record, footer
+      std::string data_end;
+      record(data_end, 0x0f, std::string(4, '\0'));
+      out->write(data_end.data(), static_cast<std::streamsize>(data_end.size()));
+      const auto summary_start = static_cast<std::uint64_t>(out->tellp());
+      std::string statistics, tail;
+      put(statistics, static_cast<std::uint64_t>(n));
+      put(statistics, std::uint16_t{1});
+      put(statistics, std::uint32_t{1});
+      for (int zero = 0; zero < 3; ++zero) put(statistics, std::uint32_t{0});  // attachments, metadata, chunks
+      put(statistics, static_cast<std::uint64_t>(t0_ns));
+      put(statistics, static_cast<std::uint64_t>(t0_ns + static_cast<std::int64_t>(n) * 5'000'000));
+      put(statistics, std::uint32_t{10});  // channel message counts: one entry (u16 id, u64 count)
+      put(statistics, std::uint16_t{1});
+      put(statistics, static_cast<std::uint64_t>(n));
+      record(tail, 0x0b, statistics);
+      std::string footer;
+      put(footer, summary_start);
+      put(footer, std::uint64_t{0});
+      put(footer, std::uint32_t{0});
+      record(tail, 2, footer);
       tail += std::string("\x89MCAP0\r\n", 8);
       out->write(tail.data(), static_cast<std::streamsize>(tail.size()));
     }
@@ -206,10 +254,14 @@ void read(benchmark::State& state, const fs::path& path) {
 }
 
 void BM_ReadCsv(benchmark::State& state) { read(state, files().csv); }
+void BM_ReadCsvGzip(benchmark::State& state) { read(state, files().csv_gz); }
+void BM_ReadCsvZstd(benchmark::State& state) { read(state, files().csv_zst); }
 void BM_ReadMcap(benchmark::State& state) { read(state, files().mcap); }
 void BM_ReadMcapZstd(benchmark::State& state) { read(state, files().mcap_zstd); }
 void BM_ReadRos2Sqlite(benchmark::State& state) { read(state, files().db3); }
 BENCHMARK(BM_ReadCsv)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_ReadCsvGzip)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_ReadCsvZstd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadMcap)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadMcapZstd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadRos2Sqlite)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
