@@ -1,7 +1,6 @@
 // qr-tune: firmware-ready Q_angle, Q_bias and R_measure for the TKJ Electronics Kalman library from measured
 // noise (a noise fit plus an angle std or accelerometer fits; or one set per placement group), and an offline
 // replay of the filter over a log.
-#include <cctype>
 #include <cmath>
 #include <optional>
 #include <cstdio>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "options.hpp"
 #include "imutk/core/number_format.hpp"
 #include "recording_options.hpp"
 #include "imutk/core/atomic_file.hpp"
@@ -21,6 +21,7 @@
 #include "imutk/io/reader.hpp"
 #include "imutk/io/writer.hpp"
 #include "imutk/kalman/log_replay.hpp"
+#include "imutk/kalman/placement_tuning.hpp"
 #include "imutk/kalman/replay_figure.hpp"
 #include "imutk/kalman/tuning_io.hpp"
 #include "imutk/noise/fit_file.hpp"
@@ -30,26 +31,7 @@ namespace {
 
 using nlohmann::json;
 namespace kalman = imutk::kalman;
-
-struct Options {
-  imutk::cli::RecordingFlags recording;  // --topic, --message, --time-source of the replayed log
-  // noise mode
-  std::string noise, gyro_channel;
-  std::optional<double> angle_std;
-  std::vector<std::string> accel_channels;
-  // placements mode
-  std::string placements, gyro_noise;
-  // replay mode (q_bias also overrides the derived Q_bias in the other modes)
-  std::string replay, csv, plot;
-  kalman::LogReplayOptions replay_options;
-  // shared
-  std::optional<double> rate_hz;
-  std::optional<double> accel_bandwidth_hz;  // default: from the data (see run_noise)
-  double tilt_deg = 45.0;
-  std::optional<double> bias_correlation_time_s;
-  std::string header, format = "table", output;
-  bool quiet = false;
-};
+using imutk::cli::qr_tune::Options;
 
 std::string fmt(double value, int significant = imutk::digits::constant) {
   return imutk::format_number(value, significant);
@@ -148,43 +130,11 @@ void run_placements(const Options& o) {
   const auto models = read_fit(o.gyro_noise);
   const auto& gyro = gyro_model(models, o, o.gyro_noise);
   kalman::TuningFile file;
-  std::vector<kalman::HeaderEntry> entries;
-  std::ostringstream table;
-  table << "group  motor     pooled_std  Q_angle      Q_bias       R_measure    angle_std  defaults_err  ratio\n";
-  for (const auto& [group, pooled] : groups) {
-    kalman::AngleMeasurement measurement;
-    measurement.angle_std_deg = pooled.value;
-    measurement.angle_std_source = "placement " + group.position + " (" + group.motor + ") pooled_std";
-    measurement.angle_std_sigma_deg = pooled.sigma;
-    // Braces, not emplace_back's parentheses: clang 14 has no parenthesised aggregate initialisation.
-    file.groups.push_back({group, pooled.value, kalman::tune(gyro, measurement, tuning_options(o))});
-    const auto& tuning = file.groups.back().tuning;
-    // The macro prefix from the group's name; a motor level other than the file's first is added as placement-compare
-    // names groups ("E (motor disabled)" -> KALMAN_E_MOTOR_DISABLED).
-    const bool other_level = !group.motor.empty() && group.motor != groups.front().group.motor;
-    std::string prefix;
-    for (const char c : "KALMAN_" + group.position + (other_level ? "_MOTOR_" + group.motor : "")) {
-      const bool keep = std::isalnum(static_cast<unsigned char>(c));
-      if (keep) prefix += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-      else if (!prefix.empty() && prefix.back() != '_') prefix += '_';
-    }
-    while (!prefix.empty() && prefix.back() == '_') prefix.pop_back();
-    entries.push_back({prefix, "Placement " + group.position + ", motor " + group.motor + ": " + group.label +
-                                   " (pooled angle std " + fmt(pooled.value, 4) + " deg)",
-                       tuning});
-    char line[256];
-    std::snprintf(line, sizeof line, "%-6s %-9s %-11.4f %-12.4g %-12.4g %-12.4g %-10.4f %-13.4f %.2f\n",
-                  group.position.c_str(), group.motor.c_str(), pooled.value, tuning.constants.q_angle,
-                  tuning.constants.q_bias, tuning.constants.r_measure, tuning.steady_state.angle_std,
-                  tuning.defaults_comparison.angle_error_std, tuning.defaults_comparison.error_ratio);
-    table << line;
-  }
-  const std::string source = o.placements + " (pooled_std per group), gyro " + gyro.channel + " from " +
-                             o.gyro_noise + ", " + fmt(*o.rate_hz) + " Hz loop";
-  table << "units: pooled_std, angle_std, defaults_err deg; Q_angle deg^2/s; Q_bias (deg/s)^2/s; R_measure deg^2\n";
-  write_header_file(o, entries, source);
-  file.source = source;
-  emit(o, kalman::to_json(file), table.str());
+  file.groups = kalman::tune_placements(groups, gyro, tuning_options(o));
+  file.source = o.placements + " (pooled_std per group), gyro " + gyro.channel + " from " + o.gyro_noise + ", " +
+                fmt(*o.rate_hz) + " Hz loop";
+  write_header_file(o, kalman::placement_header_entries(file.groups), file.source);
+  emit(o, kalman::to_json(file), kalman::format_placement_tunings(file.groups));
 }
 
 void run_replay(const Options& o) {
@@ -227,50 +177,10 @@ int main(int argc, char** argv) {
                "  qr-tune --replay LOG --gyro COL --accel COL,COL|--angle COL [--truth COL] [--rate 50]",
                "qr-tune"};
   Options o;
-  auto* noise = app.add_option("--noise", o.noise, "allan-variance JSON with the gyro (and accelerometer) noise fit");
-  auto* placements = app.add_option("--placements", o.placements, "placement-compare results.json: one set per group");
-  auto* replay = app.add_option("--replay", o.replay,
-                                "log to run the filter over (CSV, .csv.gz/.zst, MAT, ROS bag, MCAP, ULog)");
-  noise->excludes(placements)->excludes(replay);
-  placements->excludes(replay);
-  app.add_option("--gyro-channel", o.gyro_channel, "gyro channel in the noise fit (needed when it holds several)");
-  app.add_option("--angle-std", o.angle_std, "stationary accelerometer-angle std [deg] (R_measure = std^2)");
-  app.add_option("--accel-channels", o.accel_channels, "the two accelerometer channels of the tilt, atan2(a, b)")
-      ->delimiter(',');
-  app.add_option("--gyro-noise", o.gyro_noise, "noise fit for the gyro (with --placements)");
-  app.add_option("--gyro", o.replay_options.gyro_column, "gyro column of the replayed log (deg/s, or its units)");
-  app.add_option("--accel", o.replay_options.accel_columns, "two accelerometer columns: tilt = atan2(first, second)")->delimiter(',');
-  app.add_option("--angle", o.replay_options.angle_column, "accelerometer-angle column [deg] (instead of --accel)");
-  app.add_option("--truth", o.replay_options.truth_column, "true angle column [deg], for the error");
-  app.add_option("--q-angle", o.replay_options.q_angle, "Q_angle for the replay [deg^2/s] (default 0.001)");
-  app.add_option("--q-bias", o.replay_options.q_bias, "Q_bias [(deg/s)^2/s]: replay constant, or instead of deriving it");
-  app.add_option("--r-measure", o.replay_options.r_measure, "R_measure for the replay [deg^2] (default 0.03)");
-  app.add_flag("--search", o.replay_options.search, "tune Q_angle/Q_bias on the replay against --truth (R_measure held)");
-  app.add_option("--skip", o.replay_options.skip_s, "transient left out of errors and checks [s]")->capture_default_str();
-  app.add_option("--precision", o.replay_options.precision, "replay arithmetic: float (as the firmware) or double")
-      ->capture_default_str();
-  app.add_option("--csv", o.csv, "replay CSV (default <log>-kalman.csv; 'none' to skip)");
-  app.add_option("--plot", o.plot, "replay figure, .svg/.png/.pdf (default <log>-kalman.svg; 'none' to skip)");
-  app.add_option("--rate", o.rate_hz, "filter loop rate [Hz]; for --replay it must match the log's time column");
-  app.add_option("--accel-bandwidth", o.accel_bandwidth_hz,
-                 "one-sided noise bandwidth of the accelerometer samples [Hz] (default: from the fit's LP term, "
-                 "else the log's rate/2; the MPU-6050 DLPF's 260 Hz only when the fit has no rate)");
-  app.add_option("--tilt", o.tilt_deg, "operating tilt for the atan2 propagation [deg]")->capture_default_str();
-  app.add_option("--bias-correlation-time", o.bias_correlation_time_s,
-                 "correlation time [s] of the Gauss-Markov equivalent of B (when the fit has no usable K)");
-  app.add_option("--header", o.header, "write a C header with the constants and the setter calls");
-  app.add_option("--format", o.format, "table or json")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
-  app.add_option("-o,--output", o.output, "output file (default: standard output)");
-  app.add_flag("-q,--quiet", o.quiet, "no progress bar");
-  imutk::cli::add_version(app);
-  imutk::cli::add_recording_options(app, o.recording);
+  imutk::cli::qr_tune::add_options(app, o);
   return imutk::cli::run(app, argc, argv, [&] {
     imutk::cli::require_output_folders({o.output, o.header, o.csv, o.plot});
-    imutk::cli::require_finite({{"--angle-std", o.angle_std}, {"--q-angle", o.replay_options.q_angle},
-                                {"--q-bias", o.replay_options.q_bias}, {"--r-measure", o.replay_options.r_measure},
-                                {"--rate", o.rate_hz}, {"--bias-correlation-time", o.bias_correlation_time_s},
-                                {"--skip", o.replay_options.skip_s}, {"--accel-bandwidth", o.accel_bandwidth_hz},
-                                {"--tilt", o.tilt_deg}});
+    imutk::cli::qr_tune::check_values(o);
     if (!o.noise.empty()) return run_noise(o);
     if (!o.placements.empty()) return run_placements(o);
     if (!o.replay.empty()) return run_replay(o);

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "imutk/core/angle.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/kalman/tilt.hpp"
 
@@ -19,12 +19,7 @@ constexpr double gm_peak_tau_over_t = 1.8926;
 constexpr double gm_peak_adev_over_sigma = 0.61736;
 const double flicker_floor_over_b = std::sqrt(2.0 * std::numbers::ln2 / std::numbers::pi);
 
-std::string format(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
+std::string format(double value) { return format_number(value, digits::constant); }
 
 void require_positive(double value, const std::string& what) {
   if (!std::isfinite(value) || value <= 0.0)
@@ -43,6 +38,7 @@ const noise::Estimate& require_term(const std::optional<noise::Estimate>& term, 
 
 // Q_bias from the gyro fit, by the first usable of: rate random walk K, a fitted Gauss-Markov term, the
 // Gauss-Markov equivalent of the bias instability B.
+// One function: the three derivations are alternatives tried in order, each short; apart they would hide the order.
 void derive_q_bias(const noise::NoiseModel& gyro, double to_dps, double n_dps, const TuningOptions& options,
                    KalmanTuning& out) {
   auto& steps = out.derivation;
