@@ -107,6 +107,19 @@ void require_output_folder(const std::string& path) {
     throw IoError("cannot write '" + path + "': folder '" + parent.string() + "' does not exist");
 }
 
+void require_report_folder(const std::filesystem::path& folder) {
+  std::error_code error;
+  if (std::filesystem::exists(folder, error) && !std::filesystem::is_directory(folder, error))
+    throw IoError("cannot write the report to '" + folder.string() + "': it is a file, not a folder");
+  std::filesystem::path existing = std::filesystem::absolute(folder, error);
+  while (!existing.empty() && !std::filesystem::exists(existing, error) && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!std::filesystem::is_directory(existing, error))
+    throw IoError("cannot write the report to '" + folder.string() + "': '" + existing.string() + "' is not a folder");
+  if (::access(existing.c_str(), W_OK) != 0)
+    throw IoError("cannot write the report to '" + folder.string() + "': '" + existing.string() + "' is not writable");
+}
+
 void write_output(const std::string& path, std::string_view content) {
   if (path.empty() || path == "-") {
     std::cout << content;

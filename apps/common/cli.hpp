@@ -2,12 +2,13 @@
 // What every command shares: exception-to-exit-code mapping, a progress bar, and output to a file or stdout.
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <functional>
 #include <initializer_list>
 #include <optional>
-#include <utility>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "imutk/core/progress.hpp"
 
@@ -41,6 +42,10 @@ ProgressCallback progress_bar(bool quiet);
 // Throws IoError before any work when `path` (a file, or "-"/empty for standard output) cannot be written where
 // asked: it is a folder, or its folder does not exist (commands do not create folders silently).
 void require_output_folder(const std::string& path);
+
+// Throws IoError before any work when the report folder `folder` could not be made: a file of that name exists,
+// or the nearest existing ancestor is a file or not writable (report writers create the folder itself).
+void require_report_folder(const std::filesystem::path& folder);
 
 // Writes `content` to standard output when path is "-" or empty, else atomically to the file.
 void write_output(const std::string& path, std::string_view content);

@@ -154,11 +154,11 @@ int main(int argc, char** argv) {
   return imutk::cli::run(app, argc, argv, [&] {
     if (demo == !manifest_path.empty())
       throw imutk::UsageError(demo ? "give either a MANIFEST or --demo, not both" : "a MANIFEST (or --demo) is required");
-    if (!(confidence > 0.0 && confidence < 1.0)) throw imutk::UsageError("--confidence must be in (0, 1)");
     const imutk::report::OutputFormats output = imutk::report::parse_formats(formats);
     const imutk::ProgressCallback progress = imutk::cli::progress_bar(quiet);
     if (demo) {
       if (out_dir.empty()) out_dir = "reports/demo";
+      imutk::cli::require_report_folder(out_dir);
       manifest_path = imutk::stats::write_demo_set(std::filesystem::path(out_dir) / "data", {}, progress).string();
     }
     const imutk::stats::Criterion criterion = imutk::stats::parse_criterion(criterion_text);
@@ -169,6 +169,7 @@ int main(int argc, char** argv) {
     if (!manifest.migration.empty())
       std::cerr << "placement-compare: " << manifest_path << ": " << manifest.migration << "\n";
     if (out_dir.empty()) out_dir = "reports/" + imutk::stats::slug(manifest.name);
+    imutk::cli::require_report_folder(out_dir);
     const imutk::stats::PlacementSet set = imutk::stats::load_placement_set(manifest, progress);
     imutk::stats::AnalysisOptions options;
     options.confidence = confidence;

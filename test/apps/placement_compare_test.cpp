@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "imutk/core/atomic_file.hpp"
@@ -126,6 +127,20 @@ TEST(PlacementCompare, FormatConfidenceAndDefaultFolder) {
                                    " d/data/placements.json -q --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "reports" / "synthetic-placement-study-imutk-demo" / "results.json"));
+}
+
+// An unusable report folder is refused before any work: nothing is generated, read or simulated first.
+TEST(PlacementCompare, UnusableReportFolderRefusedBeforeAnyWork) {
+  test::TempDir dir;
+  imutk::write_file_atomically(dir / "a-file", "x");
+  for (const auto& out : {dir / "a-file", dir / "a-file" / "below"}) {
+    SCOPED_TRACE(out.string());
+    const auto r = test::run_command(placement_compare() + " --demo -q --simulate -o " + out.string());
+    EXPECT_EQ(r.exit_code, 4) << r.err;
+    EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(imutk::read_file(dir / "a-file"), "x");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()), 1);
 }
 
 TEST(PlacementCompare, BadManifestsNameTheEntry) {
