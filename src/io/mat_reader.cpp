@@ -13,6 +13,7 @@
 #include <mutex>
 #include <optional>
 
+#include "column_choice.hpp"
 #include "column_names.hpp"
 #include "finish.hpp"
 #include "mat_header.hpp"
@@ -177,11 +178,15 @@ class MatReader {
     return var;
   }
 
-  void split_channels(const matvar_t& var) {
+  // Channels along the stated side (or the shorter one); a vector is one channel named after its variable.
+  struct Orientation {
+    MatLayout layout = MatLayout::cols;
+    std::size_t channels = 0, samples = 0;
+  };
+  Orientation orientation(const matvar_t& var) const {
     const std::size_t rows = var.dims[0], cols = var.dims[1];
-    const bool vector = rows == 1 || cols == 1;
     MatLayout layout = options_.mat_layout;
-    if (vector) {
+    if (rows == 1 || cols == 1) {
       layout = rows == 1 ? MatLayout::rows : MatLayout::cols;
     } else if (layout == MatLayout::detect) {
       if (rows == cols)
@@ -189,105 +194,99 @@ class MatReader {
              " matrix: state whether channels are rows or columns");
       layout = cols > rows ? MatLayout::rows : MatLayout::cols;
     }
-    const std::size_t channels = layout == MatLayout::rows ? rows : cols;
-    const std::size_t samples = layout == MatLayout::rows ? cols : rows;
+    return layout == MatLayout::rows ? Orientation{layout, rows, cols} : Orientation{layout, cols, rows};
+  }
 
-    std::vector<std::string> names = options_.channel_names;
-    if (names.empty()) {
-      if (vector) names.emplace_back(var.name);
-      else for (std::size_t c = 0; c < channels; ++c) names.push_back(std::string(1, 'c').append(std::to_string(c + 1)));
-    } else if (names.size() != channels) {
-      fail(std::to_string(names.size()) + " channel names given, but variable '" + std::string(var.name) + "' (" +
-           shape(var) + ") has " + std::to_string(channels) + " channel(s) as " +
-           (layout == MatLayout::rows ? "rows" : "columns"));
+  // The channel names (stated, the variable's name for a vector, else c1, c2, ...) as the table the shared
+  // column rules choose from.
+  detail::ColumnTable channel_table(const matvar_t& var, const Orientation& side) const {
+    detail::ColumnTable table;
+    table.source = source_;
+    table.noun = "channel";
+    table.names_stated = true;
+    table.time_may_be_elsewhere = true;
+    table.names = options_.channel_names;
+    if (table.names.empty()) {
+      if (var.dims[0] == 1 || var.dims[1] == 1) table.names.emplace_back(var.name);
+      else for (std::size_t c = 0; c < side.channels; ++c) table.names.push_back(std::string(1, 'c').append(std::to_string(c + 1)));
+    } else if (table.names.size() != side.channels) {
+      fail(std::to_string(table.names.size()) + " channel names given, but variable '" + std::string(var.name) +
+           "' (" + shape(var) + ") has " + std::to_string(side.channels) + " channel(s) as " +
+           (side.layout == MatLayout::rows ? "rows" : "columns"));
     }
+    return table;
+  }
 
+  // A time that is not a channel: the variable --time-column names, or else one with a time name and one element
+  // per sample. Empty when there is none.
+  std::string time_variable(const matvar_t& var, const detail::ColumnTable& table, const detail::ColumnChoice& choice,
+                            std::size_t samples) const {
+    if (!choice.time_elsewhere.empty()) {
+      if (!has_variable(choice.time_elsewhere) || choice.time_elsewhere == var.name)
+        fail("time column '" + choice.time_elsewhere + "' is neither a channel (" + join_names(table.names) +
+             ") nor a variable (" + join_names(variables_) + ")");
+      return choice.time_elsewhere;
+    }
+    if (choice.time != detail::no_column || !options_.time_column.empty()) return "";
+    for (const auto& other : variables_)
+      if (other != var.name && detail::is_time_name(other) && variable_length(other) == samples) return other;
+    return "";
+  }
+
+  void split_channels(const matvar_t& var) {
+    const Orientation side = orientation(var);
+    const detail::ColumnTable table = channel_table(var, side);
+    const detail::ColumnChoice choice = detail::choose_columns(table, options_);
     const std::vector<double> all = elements(var);
     const auto channel_values = [&](std::size_t c) {
-      std::vector<double> values(samples);
-      for (std::size_t s = 0; s < samples; ++s)
-        values[s] = layout == MatLayout::rows ? all[c + s * rows] : all[s + c * rows];
+      std::vector<double> values(side.samples);
+      for (std::size_t s = 0; s < side.samples; ++s)
+        values[s] = side.layout == MatLayout::rows ? all[c + s * var.dims[0]] : all[s + c * var.dims[0]];
       return values;
     };
-    const auto find_name = [&](const std::string& name) {
-      return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-    };
 
-    // The time: a named channel, or another variable of the same length; found by name when not stated.
-    std::size_t time_channel = channels;
-    std::string time_variable;
-    const std::string& wanted = options_.time_column;
-    if (wanted == "none") {
-    } else if (!wanted.empty()) {
-      time_channel = find_name(wanted);
-      if (time_channel == channels) {
-        if (!has_variable(wanted) || wanted == var.name)
-          fail("time column '" + wanted + "' is neither a channel (" + join_names(names) + ") nor a variable (" +
-               join_names(variables_) + ")");
-        time_variable = wanted;
-      }
-    } else {
-      for (std::size_t c = 0; c < channels && time_channel == channels; ++c)
-        if (detail::is_time_name(names[c])) time_channel = c;
-      if (time_channel == channels)
-        for (const auto& other : variables_)
-          if (other != var.name && detail::is_time_name(other) && variable_length(other) == samples) {
-            time_variable = other;
-            break;
-          }
-    }
-
-    const double seconds = detail::seconds_per(options_.time_unit.value_or(TimeUnit::s));
     std::vector<double> time;
-    if (time_channel < channels) {
-      time = channel_values(time_channel);
-    } else if (!time_variable.empty()) {
-      const MatVar time_var = read_numeric(time_variable, "time variable");
+    std::string time_label;
+    TimeUnit time_unit = TimeUnit::s;
+    if (choice.time != detail::no_column) {
+      time = channel_values(choice.time);
+      time_label = "time channel '" + table.names[choice.time] + "'";
+      time_unit = detail::time_column_unit(table, choice.time, table.names[choice.time], options_);
+    } else if (const std::string name = time_variable(var, table, choice, side.samples); !name.empty()) {
+      const MatVar time_var = read_numeric(name, "time variable");
       time = elements(*time_var);
-      if (time.size() != samples)
-        fail("time variable '" + time_variable + "' has " + std::to_string(time.size()) + " elements, but '" +
-             std::string(var.name) + "' has " + std::to_string(samples) + " samples");
+      if (time.size() != side.samples)
+        fail("time variable '" + name + "' has " + std::to_string(time.size()) + " elements, but '" +
+             std::string(var.name) + "' has " + std::to_string(side.samples) + " samples");
+      time_label = "time variable '" + name + "'";
+      time_unit = detail::time_column_unit(table, detail::no_column, name, options_);
     }
-    if (!time.empty()) {
-      const std::string label = time_variable.empty() ? "time channel '" + names[time_channel] + "'"
-                                                      : "time variable '" + time_variable + "'";
-      const double origin = time.front();
-      for (std::size_t s = 0; s < time.size(); ++s) {
-        if (!std::isfinite(time[s])) fail(label + ", sample " + std::to_string(s + 1) + ": not a finite number");
-        time[s] = (time[s] - origin) * seconds;
-      }
-    }
+    to_seconds_from_start(time, time_label, detail::seconds_per(time_unit));
 
-    for (const auto& [name, scale] : options_.channel_scale)
-      if (find_name(name) == channels) fail("column '" + name + "' given a scale is not a channel; the channels are: " + join_names(names));
-    std::vector<std::size_t> selected;
-    if (!options_.columns.empty()) {
-      for (const auto& name : options_.columns) {
-        const std::size_t c = find_name(name);
-        if (c == channels) fail("column '" + name + "' not found; the channels are: " + join_names(names));
-        selected.push_back(c);
-      }
-    } else {
-      for (std::size_t c = 0; c < channels; ++c)
-        if (c != time_channel) selected.push_back(c);
-    }
-    if (selected.empty()) fail("no data channels besides the time in variable '" + std::string(var.name) + "'");
-
-    for (const std::size_t c : selected) {
+    for (const std::size_t c : choice.channels) {
       Channel channel;
-      channel.name = names[c];
+      channel.name = table.names[c];
       channel.units = options_.units;
-      channel.samples = c == time_channel ? time : channel_values(c);
+      channel.samples = c == choice.time ? time : channel_values(c);
       const double scale = detail::scale_for(options_, channel.name);
-      for (std::size_t s = 0; s < samples; ++s) {
-        if (!std::isfinite(channel.samples[s]))
+      for (double& value : channel.samples) {
+        if (!std::isfinite(value))
           fail("variable '" + std::string(var.name) + "', channel " + channel.name + ", sample " +
-               std::to_string(s + 1) + ": not a finite number");
-        channel.samples[s] *= scale;
+               std::to_string(&value - channel.samples.data() + 1) + ": not a finite number");
+        value *= scale;
       }
       decoded_.channels.push_back(std::move(channel));
     }
     decoded_.time_s = std::move(time);
+  }
+
+  void to_seconds_from_start(std::vector<double>& time, const std::string& label, double seconds_per_unit) const {
+    if (time.empty()) return;
+    const double origin = time.front();
+    for (std::size_t s = 0; s < time.size(); ++s) {
+      if (!std::isfinite(time[s])) fail(label + ", sample " + std::to_string(s + 1) + ": not a finite number");
+      time[s] = (time[s] - origin) * seconds_per_unit;
+    }
   }
 
   // Elements of a numeric variable, from its header only; 0 when it is not numeric.

@@ -17,6 +17,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "column_choice.hpp"
 #include "column_memory.hpp"
 #include "column_names.hpp"
 #include "finish.hpp"
@@ -39,7 +40,7 @@ constexpr std::size_t preamble_bytes = std::size_t{64} << 10;
 constexpr std::size_t max_preamble_bytes = std::size_t{64} << 20;
 // More columns than any logger writes; the limit keeps a runaway header from costing minutes.
 constexpr std::size_t max_columns = 100000;
-constexpr std::size_t no_column = std::numeric_limits<std::size_t>::max();
+using detail::no_column;
 constexpr char whitespace = ' ';  // the delimiter value meaning "runs of spaces or tabs"
 
 struct Line {
@@ -464,103 +465,53 @@ class TextParser {
     }
     if (!header.empty()) {
       layout_.width_source = "the header";
+      std::unordered_map<std::string, std::size_t> first_use;  // name -> column
       for (std::size_t i = 0; i < header.size(); ++i) {
         auto column = detail::split_column_name(header[i]);
         if (column.name.empty()) column.name = default_name(i);
-        if (const auto [at, added] = column_index_.emplace(column.name, i); !added)
+        if (const auto [at, added] = first_use.emplace(column.name, i); !added)
           fail(header_line_, i + 1,
                "duplicate column name '" + column.name + "' (also column " + std::to_string(at->second + 1) + ")");
-        names_.push_back(column.name);
-        units_.push_back(column.units);
+        table_.names.push_back(column.name);
+        table_.units.push_back(column.units);
       }
     } else {
       layout_.width_source = "the first row";
-      for (std::size_t i = 0; i < first.size(); ++i) {
-        names_.push_back(default_name(i));
-        column_index_.emplace(names_.back(), i);
-      }
-      units_.assign(first.size(), "");
+      for (std::size_t i = 0; i < first.size(); ++i) table_.names.push_back(default_name(i));
+      table_.units.assign(first.size(), "");
     }
-    layout_.columns = names_.size();
-  }
-
-  std::size_t find_column(const std::string& name) const {
-    const auto found = column_index_.find(name);
-    return found == column_index_.end() ? no_column : found->second;
-  }
-
-  [[noreturn]] void fail_unknown(const std::string& what, const std::string& name) const {
-    fail(0, 0, what + " '" + name + "' not found; the columns are: " + join_names(names_));
+    layout_.columns = table_.names.size();
   }
 
   // Time column and unit, the channels and their scales, units and parse targets.
   void choose_columns() {
-    const std::string& wanted_time = options_.time_column;
-    if (wanted_time == "none") {
-      time_ = no_column;
-    } else if (!wanted_time.empty()) {
-      time_ = find_column(wanted_time);
-      if (time_ == no_column && wanted_time.front() == '#') time_ = find_column(wanted_time.substr(1));
-      if (time_ == no_column) fail_unknown("time column", wanted_time);
-    } else if (header_line_ > 0) {
-      for (std::size_t i = 0; i < names_.size() && time_ == no_column; ++i)
-        if (detail::is_time_name(names_[i])) time_ = i;
-    }
-    if (time_ != no_column) {
-      TimeUnit unit = TimeUnit::s;
-      if (options_.time_unit) {
-        unit = *options_.time_unit;
-      } else if (!units_[time_].empty()) {
-        const auto stated = detail::time_unit_from_text(units_[time_]);
-        if (!stated)
-          fail(header_line_, time_ + 1,
-               "time column unit [" + units_[time_] + "] not understood (s, ms, us or ns); state the time unit");
-        unit = *stated;
-      } else if (const auto implied = detail::time_unit_from_name(names_[time_])) {
-        unit = *implied;
-      }
-      layout_.time_field = time_;
-      layout_.seconds_per_unit = detail::seconds_per(unit);
-      const auto fields = split_fields(first_row_, layout_.delimiter);
-      if (time_ < fields.size()) {
-        double relative = 0;
-        const std::string_view field = fields[time_];
-        if (parse_time(field.data(), field.data() + field.size(), TimeOrigin{}, relative) != nullptr) {
-          double value = 0;
-          std::int64_t integer = 0;
-          const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), integer);
-          if (error == std::errc() && end == field.data() + field.size()) layout_.origin.whole = integer;
-          else if (parse_double(field.data(), field.data() + field.size(), value) != nullptr) layout_.origin.rest = value;
-        }
-      }
-    }
+    table_.source = source_;
+    table_.names_stated = header_line_ > 0;
+    table_.header_line = header_line_;
+    const auto fields = split_fields(first_row_, layout_.delimiter);
+    const auto is_text_column = [&](std::size_t i) {
+      return header_line_ > 0 && i < fields.size() && !fields[i].empty() && !is_number(fields[i]);
+    };
+    detail::ColumnChoice choice = detail::choose_columns(table_, options_, is_text_column);
+    time_ = choice.time;
+    selected_ = std::move(choice.channels);
+    decoded_.skipped_columns = std::move(choice.skipped);
+    if (time_ == no_column) return;
+    layout_.time_field = time_;
+    layout_.seconds_per_unit =
+        detail::seconds_per(detail::time_column_unit(table_, time_, table_.names[time_], options_));
+    if (time_ < fields.size()) set_time_origin(fields[time_]);
+  }
 
-    for (const auto& [name, scale] : options_.channel_scale)
-      if (find_column(name) == no_column) fail_unknown("column '" + name + "' given a scale, but it is", name);
-
-    if (!options_.columns.empty()) {
-      for (const auto& name : options_.columns) {
-        const std::size_t index = find_column(name);
-        if (index == no_column) fail_unknown("column", name);
-        if (std::find(selected_.begin(), selected_.end(), index) != selected_.end())
-          throw UsageError("column '" + name + "' selected twice");
-        selected_.push_back(index);
-      }
-    } else {
-      const auto fields = split_fields(first_row_, layout_.delimiter);
-      for (std::size_t i = 0; i < names_.size(); ++i) {
-        if (i == time_) continue;
-        // A text column (a date, a status word) is not a channel unless asked for by name.
-        if (header_line_ > 0 && i < fields.size() && !fields[i].empty() && !is_number(fields[i])) {
-          decoded_.skipped_columns.push_back(names_[i]);
-          continue;
-        }
-        selected_.push_back(i);
-      }
-    }
-    if (selected_.empty())
-      fail(0, 0, "no numeric data columns" + std::string(time_ != no_column ? " besides the time column" : "") +
-                     "; the columns are: " + join_names(names_));
+  // Times are stored relative to the first row's, subtracted as integers where they are integers.
+  void set_time_origin(std::string_view field) {
+    double relative = 0;
+    if (parse_time(field.data(), field.data() + field.size(), TimeOrigin{}, relative) == nullptr) return;
+    double value = 0;
+    std::int64_t integer = 0;
+    const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), integer);
+    if (error == std::errc() && end == field.data() + field.size()) layout_.origin.whole = integer;
+    else if (parse_double(field.data(), field.data() + field.size(), value) != nullptr) layout_.origin.rest = value;
   }
 
   // Pass 1: line-aligned chunks and their line counts (sequential: reading and counting is cheap next to
@@ -607,12 +558,12 @@ class TextParser {
     parallel_for(columns.size(), [&](std::size_t i, std::size_t) { columns[i] = allocate_column(reserved_rows_); });
     layout_.target.assign(layout_.columns, nullptr);
     layout_.scale.assign(layout_.columns, 1.0);
-    layout_.names = &names_;
+    layout_.names = &table_.names;
     for (std::size_t k = 0; k < selected_.size(); ++k) {
       const std::size_t field = selected_[k];
       Channel channel;
-      channel.name = names_[field];
-      channel.units = !options_.units.empty() ? options_.units : units_[field];
+      channel.name = table_.names[field];
+      channel.units = !options_.units.empty() ? options_.units : table_.units[field];
       channel.samples = std::move(columns[k]);
       layout_.target[field] = channel.samples.data();
       layout_.scale[field] = detail::scale_for(options_, channel.name);
@@ -883,8 +834,7 @@ class TextParser {
   std::vector<char> preamble_;  // holds the first lines of a file; first_row_ points into it
 
   RowLayout layout_;
-  std::vector<std::string> names_, units_;
-  std::unordered_map<std::string, std::size_t> column_index_;  // name -> column
+  detail::ColumnTable table_;  // names and units from the header (or c1, c2, ...)
   std::size_t header_line_ = 0;
   std::size_t data_begin_ = 0, data_first_line_ = 0;
   std::string_view first_row_;

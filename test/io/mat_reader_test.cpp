@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <matio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -236,6 +237,64 @@ TEST_P(MatVersions, TruncatedFileIsInputError) {
   options.variable = "big";
   const auto error = mat_error(path_, options);
   EXPECT_EQ(error.file(), path_.string());
+}
+
+// The same table as a CSV and as a MATLAB matrix with stated channel names: every column rule (time found by
+// name, its unit from the name's suffix, --columns order, a column selected twice, a scale for no column) gives the
+// same log or the same kind of error.
+TEST_P(MatVersions, ChannelsFollowTheTextReadersColumnRules) {
+  constexpr std::size_t rows = 40;
+  std::vector<double> matrix(rows * 3);  // column-major: time in ms at 50 Hz, then two channels
+  const std::filesystem::path csv = dir_ / "log.csv";
+  {
+    std::ofstream text(csv);
+    text << "time_ms,gx,gy\n";
+    for (std::size_t s = 0; s < rows; ++s) {
+      const double k = static_cast<double>(s);
+      matrix[s] = 20.0 * k;
+      matrix[s + rows] = 0.5 * k;
+      matrix[s + 2 * rows] = -k;
+      text << matrix[s] << ',' << matrix[s + rows] << ',' << matrix[s + 2 * rows] << '\n';
+    }
+    MatFixture mat(path_, GetParam());
+    mat.add_doubles("imu", rows, 3, matrix);
+  }
+  const auto with = [](auto change) {
+    ReadOptions options = small();
+    options.channel_names = {"time_ms", "gx", "gy"};
+    change(options);
+    return options;
+  };
+  const auto same_log = [&](const ReadOptions& options) {
+    const ImuLog from_mat = read_mat(path_, options);
+    const ImuLog from_text = read_text(csv, options);
+    EXPECT_EQ(from_mat.time_s, from_text.time_s);
+    EXPECT_EQ(from_mat.rate_hz, from_text.rate_hz);
+    EXPECT_EQ(from_mat.channels.size(), from_text.channels.size());
+    for (std::size_t c = 0; c < std::min(from_mat.channels.size(), from_text.channels.size()); ++c) {
+      EXPECT_EQ(from_mat.channels[c].name, from_text.channels[c].name);
+      EXPECT_EQ(from_mat.channels[c].samples, from_text.channels[c].samples);
+    }
+    return from_mat;
+  };
+
+  const ImuLog found = same_log(with([](ReadOptions&) {}));
+  EXPECT_NEAR(found.rate_hz, 50.0, 1e-9);  // "time_ms" is a time in milliseconds in both
+  ASSERT_EQ(found.channels.size(), 2u);
+  const ImuLog reordered = same_log(with([](ReadOptions& o) { o.columns = {"gy", "gx"}; }));
+  EXPECT_EQ(reordered.channels.front().name, "gy");
+  same_log(with([](ReadOptions& o) { o.time_column = "#time_ms"; }));
+  same_log(with([](ReadOptions& o) { o.time_unit = TimeUnit::s; }));
+  EXPECT_EQ(same_log(with([](ReadOptions& o) { o.time_column = "none"; o.rate_hz = 50; })).channels.size(), 3u);
+
+  const ReadOptions twice = with([](ReadOptions& o) { o.columns = {"gx", "gx"}; });
+  EXPECT_THROW((void)read_mat(path_, twice), UsageError);
+  EXPECT_THROW((void)read_text(csv, twice), UsageError);
+  for (const auto& options : {with([](ReadOptions& o) { o.channel_scale["gz"] = 2.0; }),
+                              with([](ReadOptions& o) { o.columns = {"gz"}; })}) {
+    EXPECT_NE(mat_error(path_, options).problem().find("gx, gy"), std::string::npos);
+    EXPECT_THROW((void)read_text(csv, options), InputError);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Versions, MatVersions, ::testing::Values(MAT_FT_MAT5, MAT_FT_MAT73),
