@@ -105,7 +105,7 @@ struct Request {
   std::vector<allan::Deviation> deviations;
   allan::TauGrid taus;
   allan::DeviationOptions deviation;
-  std::optional<imutk::noise::AnalysisOptions> noise;  // with --fit
+  std::optional<imutk::noise::ChannelNoiseOptions> noise;  // with --fit
 };
 
 Request make_request(const Options& options) {

@@ -65,7 +65,7 @@ inline double parse_seconds(const std::string& text) {
 }
 
 // Validates the options against the deviations asked for; returns the analysis options (nullopt without --fit).
-inline std::optional<noise::AnalysisOptions> make_request(const Options& options,
+inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& options,
                                                           const std::vector<allan::Deviation>& deviations) {
   if (!options.fit) {
     if (!options.plot.empty() || !options.kalibr.empty() || !options.vins.empty() || !options.fit_range.empty() ||
@@ -73,7 +73,7 @@ inline std::optional<noise::AnalysisOptions> make_request(const Options& options
       throw UsageError("--plot, --kalibr, --vins, --datasheet, --strict and --fit-range need --fit");
     return std::nullopt;
   }
-  noise::AnalysisOptions request;
+  noise::ChannelNoiseOptions request;
   if (!options.datasheet.empty()) {
     if (!std::filesystem::is_regular_file(options.datasheet))
       throw UsageError("--datasheet '" + options.datasheet + "': no such file");
@@ -100,7 +100,7 @@ inline std::optional<noise::AnalysisOptions> make_request(const Options& options
 
 // One entry per curve: the analysis of every adev/oadev curve, nullopt for the other deviations.
 inline std::vector<std::optional<noise::ChannelNoise>> analyse(const std::vector<allan::AllanCurve>& curves,
-                                                              const noise::AnalysisOptions& request) {
+                                                              const noise::ChannelNoiseOptions& request) {
   std::vector<std::optional<noise::ChannelNoise>> out;
   for (const allan::AllanCurve& curve : curves) {
     if (curve.deviation == allan::Deviation::adev || curve.deviation == allan::Deviation::oadev)

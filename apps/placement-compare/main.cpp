@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
     if (out_dir.empty()) out_dir = "reports/" + imutk::stats::slug(manifest.name);
     imutk::cli::require_report_folder(out_dir);
     const imutk::stats::PlacementSet set = imutk::stats::load_placement_set(manifest, progress);
-    imutk::stats::AnalysisOptions options;
+    imutk::stats::PlacementStatsOptions options;
     options.confidence = confidence;
     const imutk::stats::PlacementStats stats = imutk::stats::analyse(set, options, progress);
     imutk::report::Provenance provenance;

@@ -45,14 +45,14 @@ AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, Dat
   curve.points.reserve(averaging_factors.size());
   for (const long m : averaging_factors)
     if (m < 1) throw UsageError("averaging factor must be at least 1, got " + std::to_string(m));
-  const std::vector<Estimate> estimates = estimate(deviation, phase, averaging_factors, tau0);
+  const std::vector<VarianceAtTau> estimates = estimate(deviation, phase, averaging_factors, tau0);
   std::optional<int> previous_alpha;
   std::optional<int> reliable_alpha;  // at the last factor with monotone_below_averages or more averages
   std::size_t done = 0;
   for (std::size_t j = 0; j < averaging_factors.size(); ++j) {
     const long m = averaging_factors[j];
     if (m > max_m) continue;
-    const Estimate& estimate_m = estimates[j];
+    const VarianceAtTau& estimate_m = estimates[j];
     AllanPoint point;
     point.m = m;
     point.tau = static_cast<double>(m) * tau0;

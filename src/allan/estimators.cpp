@@ -97,7 +97,7 @@ long max_averaging_factor(Deviation deviation, std::size_t phase_samples) noexce
 }
 
 // SP 1065 eq. (7) on phase decimated by m: sigma^2 = sum (x_{i+2} - 2x_{i+1} + x_i)^2 / (2 tau^2 n).
-Estimate adev_kernel(std::span<const double> x, long m, double tau0) {
+VarianceAtTau adev_kernel(std::span<const double> x, long m, double tau0) {
   const Index points = (static_cast<Index>(x.size()) - 1) / m + 1;
   const Index n = points - 2;
   double sum = 0.0;
@@ -110,7 +110,7 @@ Estimate adev_kernel(std::span<const double> x, long m, double tau0) {
 }
 
 // SP 1065 eq. (11): sigma^2 = sum_{i=0}^{N-2m-1} (x_{i+2m} - 2x_{i+m} + x_i)^2 / (2 tau^2 (N - 2m)).
-Estimate oadev_kernel(std::span<const double> x, long m, double tau0) {
+VarianceAtTau oadev_kernel(std::span<const double> x, long m, double tau0) {
   const Index n = static_cast<Index>(x.size()) - 2 * m;
   const double sum = second_difference_energy(x.data(), m, n);
   const double tau = static_cast<double>(m) * tau0;
@@ -118,7 +118,7 @@ Estimate oadev_kernel(std::span<const double> x, long m, double tau0) {
 }
 
 // SP 1065 eq. (14): Mod sigma^2 = sum_j (sum_{i=j}^{j+m-1} x_{i+2m} - 2x_{i+m} + x_i)^2 / (2 m^2 tau^2 (N-3m+1)).
-Estimate mdev_kernel(std::span<const double> x, long m, double tau0) {
+VarianceAtTau mdev_kernel(std::span<const double> x, long m, double tau0) {
   const Index n = static_cast<Index>(x.size()) - 3 * m + 1;
   const double sum = modified_energy(x.data(), m, n);
   const double md = static_cast<double>(m);
@@ -127,14 +127,14 @@ Estimate mdev_kernel(std::span<const double> x, long m, double tau0) {
 }
 
 // SP 1065 eq. (17): sigma_x^2 = tau^2 / 3 * Mod sigma_y^2.
-Estimate tdev_kernel(std::span<const double> x, long m, double tau0) {
-  const Estimate modified = mdev_kernel(x, m, tau0);
+VarianceAtTau tdev_kernel(std::span<const double> x, long m, double tau0) {
+  const VarianceAtTau modified = mdev_kernel(x, m, tau0);
   const double tau = static_cast<double>(m) * tau0;
   return {modified.variance * tau * tau / 3.0, modified.n};
 }
 
 // SP 1065 eq. (18) on phase decimated by m: H sigma^2 = sum (x_{i+3} - 3x_{i+2} + 3x_{i+1} - x_i)^2 / (6 tau^2 n).
-Estimate hdev_kernel(std::span<const double> x, long m, double tau0) {
+VarianceAtTau hdev_kernel(std::span<const double> x, long m, double tau0) {
   const Index points = (static_cast<Index>(x.size()) - 1) / m + 1;
   const Index n = points - 3;
   double sum = 0.0;
@@ -147,7 +147,7 @@ Estimate hdev_kernel(std::span<const double> x, long m, double tau0) {
 }
 
 // SP 1065 eq. (20): H sigma^2 = sum_{i=0}^{N-3m-1} (x_{i+3m} - 3x_{i+2m} + 3x_{i+m} - x_i)^2 / (6 tau^2 (N-3m)).
-Estimate ohdev_kernel(std::span<const double> x, long m, double tau0) {
+VarianceAtTau ohdev_kernel(std::span<const double> x, long m, double tau0) {
   const Index n = static_cast<Index>(x.size()) - 3 * m;
   const double sum = third_difference_energy(x.data(), m, n);
   const double tau = static_cast<double>(m) * tau0;
@@ -156,7 +156,7 @@ Estimate ohdev_kernel(std::span<const double> x, long m, double tau0) {
 
 // SP 1065 eq. (25): Tot var = sum_{i=2}^{N-1} (x*_{i-m} - 2x*_i + x*_{i+m})^2 / (2 tau^2 (N-2)) (1-based), with the
 // phase reflected at both ends: x*_{1-j} = 2x_1 - x_{1+j}, x*_{N+j} = 2x_N - x_{N-j}.
-Estimate totdev_kernel(std::span<const double> x, long m, double tau0) {
+VarianceAtTau totdev_kernel(std::span<const double> x, long m, double tau0) {
   const Index size = static_cast<Index>(x.size());
   const Index last = size - 1;
   auto extended = [&](Index k) {
@@ -180,7 +180,7 @@ Estimate totdev_kernel(std::span<const double> x, long m, double tau0) {
   return {sum / (2.0 * tau * tau * static_cast<double>(n)), static_cast<long>(n)};
 }
 
-std::vector<Estimate> oadev_kernel(std::span<const double> x, std::span<const long> factors, double tau0) {
+std::vector<VarianceAtTau> oadev_kernel(std::span<const double> x, std::span<const long> factors, double tau0) {
   // One sweep over the phase in cache-sized blocks, every factor per block, ascending: the block at offset 0 stays
   // in cache for all factors, and on octave grids the block at x + 2m is the one the next factor reads at x + m',
   // so each part of the array comes from memory about once per offset instead of three times per tau.
@@ -193,7 +193,7 @@ std::vector<Estimate> oadev_kernel(std::span<const double> x, std::span<const lo
       const Index end = std::min(begin + block, size - 2 * m);
       if (m >= 1 && end > begin) sums[j] += second_difference_energy(x.data() + begin, m, end - begin);
     }
-  std::vector<Estimate> result(factors.size());
+  std::vector<VarianceAtTau> result(factors.size());
   for (std::size_t j = 0; j < factors.size(); ++j) {
     const Index n = size - 2 * factors[j];
     if (factors[j] < 1 || n < 1) continue;
@@ -203,18 +203,18 @@ std::vector<Estimate> oadev_kernel(std::span<const double> x, std::span<const lo
   return result;
 }
 
-std::vector<Estimate> estimate(Deviation deviation, std::span<const double> phase, std::span<const long> factors,
+std::vector<VarianceAtTau> estimate(Deviation deviation, std::span<const double> phase, std::span<const long> factors,
                                double tau0) {
   if (deviation == Deviation::oadev && std::is_sorted(factors.begin(), factors.end()))
     return oadev_kernel(phase, factors, tau0);
-  std::vector<Estimate> result(factors.size());
+  std::vector<VarianceAtTau> result(factors.size());
   const long max_m = max_averaging_factor(deviation, phase.size());
   for (std::size_t j = 0; j < factors.size(); ++j)
     if (factors[j] >= 1 && factors[j] <= max_m) result[j] = estimate(deviation, phase, factors[j], tau0);
   return result;
 }
 
-Estimate estimate(Deviation deviation, std::span<const double> phase, long m, double tau0) {
+VarianceAtTau estimate(Deviation deviation, std::span<const double> phase, long m, double tau0) {
   switch (deviation) {
     case Deviation::adev:
       return adev_kernel(phase, m, tau0);

@@ -39,7 +39,7 @@ std::string allan_minimum_line(const ChannelNoise& noise) {
 
 }  // namespace
 
-ChannelNoise analyse(const allan::AllanCurve& curve, const AnalysisOptions& options) {
+ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options) {
   ChannelNoise noise;
   noise.channel = curve.channel;
   noise.units = curve.units;

@@ -79,8 +79,8 @@ namespace {
 
 // The intervals of gain factors g in [1e-3, 1e3] for which the linear loop is stable (spectral radius below 1): a
 // scan on a log grid, each crossing refined by bisection.
-std::vector<GainInterval> stable_gain_intervals(const std::function<double(double)>& radius) {
-  std::vector<GainInterval> intervals;
+std::vector<Interval> stable_gain_intervals(const std::function<double(double)>& radius) {
+  std::vector<Interval> intervals;
   const int points = 241;
   double previous_g = 0.0;
   bool previous_stable = false;
@@ -95,7 +95,7 @@ std::vector<GainInterval> stable_gain_intervals(const std::function<double(doubl
       }
       const double crossing = std::sqrt(lo * hi);
       if (stable) intervals.push_back({crossing, 1e3});
-      else if (!intervals.empty()) intervals.back().high = crossing;
+      else if (!intervals.empty()) intervals.back().hi = crossing;
     } else if (k == 0 && stable) {
       intervals.push_back({1e-3, 1e3});
     }
@@ -128,9 +128,9 @@ std::vector<std::string> loop_findings(const LoopAnalysis& a, const ControllerSp
                             "delay only add phase lag"
                           : ""));
     } else {
-      for (const GainInterval& i : a.stable_gain_intervals) {
+      for (const Interval& i : a.stable_gain_intervals) {
         findings.push_back(
-            format("the linear loop would be stable with the gains scaled by %.3g .. %.3g", i.low, i.high));
+            format("the linear loop would be stable with the gains scaled by %.3g .. %.3g", i.lo, i.hi));
       }
     }
   }
@@ -154,7 +154,7 @@ std::vector<std::string> loop_findings(const LoopAnalysis& a, const ControllerSp
 
 }  // namespace
 
-LoopAnalysis analyze_loop(const Plant& plant, const ControllerSpec& spec,
+LoopAnalysis analyse_loop(const Plant& plant, const ControllerSpec& spec,
                           const kalman::FilterConstants<double>& filter) {
   LoopAnalysis a;
   const Eigen::Matrix4d A = plant.linearize().A;
@@ -170,10 +170,10 @@ LoopAnalysis analyze_loop(const Plant& plant, const ControllerSpec& spec,
   a.stable = a.spectral_radius < 1.0;
   if (!a.stable) a.error_doubling_time = a.loop_period * std::log(2.0) / std::log(a.spectral_radius);
   a.stable_gain_intervals = stable_gain_intervals(radius);
-  for (const GainInterval& interval : a.stable_gain_intervals) {
-    if (interval.low <= 1.0 && 1.0 <= interval.high) {
-      a.gain_margin_up = interval.high;
-      a.gain_margin_down = interval.low;
+  for (const Interval& interval : a.stable_gain_intervals) {
+    if (interval.lo <= 1.0 && 1.0 <= interval.hi) {
+      a.gain_margin_up = interval.hi;
+      a.gain_margin_down = interval.lo;
     }
   }
   const PlantParameters& p = plant.parameters();
@@ -217,7 +217,7 @@ ControllerSpec tune_pid(const Plant& plant, double rate_hz, const kalman::Filter
 
 nlohmann::json to_json(const LoopAnalysis& a) {
   nlohmann::json intervals = nlohmann::json::array();
-  for (const GainInterval& i : a.stable_gain_intervals) intervals.push_back({i.low, i.high});
+  for (const Interval& i : a.stable_gain_intervals) intervals.push_back({i.lo, i.hi});
   nlohmann::json j{{"open_loop_unstable_pole_per_s", a.open_loop_unstable_pole},
                    {"open_loop_time_constant_s", a.open_loop_time_constant},
                    {"loop_period_s", a.loop_period},

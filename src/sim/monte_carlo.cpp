@@ -180,7 +180,7 @@ BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& cont
   out.plant = plant.parameters();
   out.controller = controller;
   out.options = o;
-  out.analysis = analyze_loop(plant, controller, placements.front().filter);
+  out.analysis = analyse_loop(plant, controller, placements.front().filter);
 
   const std::size_t groups = placements.size(), runs = static_cast<std::size_t>(o.runs);
   const std::size_t jobs = groups * runs;

@@ -94,7 +94,7 @@ AcrossPlacements compare_placements(const std::vector<const GroupStats*>& groups
 }
 
 // Each group's statistics, recording by recording, with the quality flags of its recordings and its outliers.
-std::vector<GroupStats> group_statistics(const PlacementSet& set, const AnalysisOptions& options,
+std::vector<GroupStats> group_statistics(const PlacementSet& set, const PlacementStatsOptions& options,
                                          const ProgressCallback& progress) {
   std::vector<GroupStats> groups;
   std::size_t total = 0, done = 0;
@@ -204,7 +204,8 @@ std::vector<PairedComparison> compare_paired(const std::vector<GroupStats>& grou
 
 }  // namespace
 
-PlacementStats analyse(const PlacementSet& set, const AnalysisOptions& options, const ProgressCallback& progress) {
+PlacementStats analyse(const PlacementSet& set, const PlacementStatsOptions& options,
+                       const ProgressCallback& progress) {
   PlacementStats out;
   out.name = set.manifest.name;
   out.signal_name = set.manifest.signal_name;

@@ -40,7 +40,7 @@ TEST(Estimators, MatchStable32OnPhaseDat) {
     double worst = 0.0;
     for (const auto& row : rows) {
       ASSERT_LE(row.m, max_averaging_factor(table.deviation, x.size()));
-      const Estimate e = estimate(table.deviation, x, row.m, 1.0);
+      const VarianceAtTau e = estimate(table.deviation, x, row.m, 1.0);
       EXPECT_EQ(e.n, row.n) << "m = " << row.m;
       const double relative = std::abs(std::sqrt(e.variance) / row.dev - 1.0);
       worst = std::max(worst, relative);
@@ -105,7 +105,7 @@ TEST(Estimators, ModifiedKernelEqualsDirectDoubleSum) {
       sum += inner * inner;
     }
     const double expected = sum / (2.0 * m * m * static_cast<double>(m * m) * n);
-    const Estimate e = mdev_kernel(x, m, 1.0);
+    const VarianceAtTau e = mdev_kernel(x, m, 1.0);
     EXPECT_EQ(e.n, n);
     EXPECT_NEAR(e.variance / expected, 1.0, 1e-12) << "m = " << m;
   }
@@ -127,7 +127,7 @@ TEST(Estimators, TotalKernelEqualsExplicitReflection) {
       sum += d * d;
     }
     const double expected = sum / (2.0 * m * m * static_cast<double>(N - 2));
-    const Estimate e = totdev_kernel(x, m, 1.0);
+    const VarianceAtTau e = totdev_kernel(x, m, 1.0);
     EXPECT_EQ(e.n, N - 2);
     EXPECT_NEAR(e.variance / expected, 1.0, 1e-12) << "m = " << m;
   }
@@ -144,7 +144,7 @@ TEST(Estimators, BlockedOverlappingSweepEqualsOneTauKernel) {
       EXPECT_EQ(all[j].n, 0) << factors[j];
       continue;
     }
-    const Estimate one = oadev_kernel(x, factors[j], 0.01);
+    const VarianceAtTau one = oadev_kernel(x, factors[j], 0.01);
     EXPECT_EQ(all[j].n, one.n);
     EXPECT_NEAR(all[j].variance / one.variance, 1.0, 1e-12) << "m = " << factors[j];
   }

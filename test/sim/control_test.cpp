@@ -59,7 +59,7 @@ TEST(Lqr, DesignForTheCubeIsStableWithSmallResidual) {
 
 TEST(LoopAnalysis, ThesisLoopIsUnstableAtAnyProportionalGain) {
   const Plant plant{PlantParameters{}};
-  const LoopAnalysis a = analyze_loop(plant, thesis_controller(), {});
+  const LoopAnalysis a = analyse_loop(plant, thesis_controller(), {});
   EXPECT_FALSE(a.stable);
   EXPECT_GT(a.spectral_radius, 1.0);
   EXPECT_TRUE(a.stable_gain_intervals.empty());
@@ -73,7 +73,7 @@ TEST(LoopAnalysis, ThesisLoopIsUnstableAtAnyProportionalGain) {
 TEST(LoopAnalysis, LqrAtOneKilohertzHasGainMarginOnBothSides) {
   const Plant plant{PlantParameters{}};
   const ControllerSpec lqr = lqr_controller(plant, 1000.0);
-  const LoopAnalysis a = analyze_loop(plant, lqr, {});
+  const LoopAnalysis a = analyse_loop(plant, lqr, {});
   EXPECT_TRUE(a.stable);
   ASSERT_TRUE(a.gain_margin_up.has_value());
   EXPECT_GT(*a.gain_margin_up, 1.5);

@@ -12,7 +12,9 @@
 
 namespace imutk::allan {
 
-struct Estimate {
+// One estimator's variance at one tau and the number of terms it averages (not an imutk::Estimate: no sigma,
+// no units; the confidence interval comes from n and the noise type, in allan/confidence.hpp).
+struct VarianceAtTau {
   double variance = 0.0;
   long n = 0;  // number of terms in the sum
 };
@@ -22,22 +24,22 @@ struct Estimate {
 [[nodiscard]] long max_averaging_factor(Deviation deviation, std::size_t phase_samples) noexcept;
 
 // Requires 1 <= m <= max_averaging_factor(deviation, phase.size()) (checked by the caller).
-[[nodiscard]] Estimate estimate(Deviation deviation, std::span<const double> phase, long m, double tau0);
+[[nodiscard]] VarianceAtTau estimate(Deviation deviation, std::span<const double> phase, long m, double tau0);
 
 // The same at several factors; factors outside 1 .. max_averaging_factor give n = 0. OADEV does all factors up to a
 // cache block in one sweep over the phase, so the array is read from memory once for those instead of once per tau.
-[[nodiscard]] std::vector<Estimate> estimate(Deviation deviation, std::span<const double> phase,
+[[nodiscard]] std::vector<VarianceAtTau> estimate(Deviation deviation, std::span<const double> phase,
                                              std::span<const long> factors, double tau0);
 
 // The individual kernels, for benchmarks and tests.
-[[nodiscard]] Estimate adev_kernel(std::span<const double> x, long m, double tau0);
-[[nodiscard]] Estimate oadev_kernel(std::span<const double> x, long m, double tau0);
-[[nodiscard]] std::vector<Estimate> oadev_kernel(std::span<const double> x, std::span<const long> factors,
+[[nodiscard]] VarianceAtTau adev_kernel(std::span<const double> x, long m, double tau0);
+[[nodiscard]] VarianceAtTau oadev_kernel(std::span<const double> x, long m, double tau0);
+[[nodiscard]] std::vector<VarianceAtTau> oadev_kernel(std::span<const double> x, std::span<const long> factors,
                                                  double tau0);
-[[nodiscard]] Estimate mdev_kernel(std::span<const double> x, long m, double tau0);
-[[nodiscard]] Estimate tdev_kernel(std::span<const double> x, long m, double tau0);
-[[nodiscard]] Estimate hdev_kernel(std::span<const double> x, long m, double tau0);
-[[nodiscard]] Estimate ohdev_kernel(std::span<const double> x, long m, double tau0);
-[[nodiscard]] Estimate totdev_kernel(std::span<const double> x, long m, double tau0);
+[[nodiscard]] VarianceAtTau mdev_kernel(std::span<const double> x, long m, double tau0);
+[[nodiscard]] VarianceAtTau tdev_kernel(std::span<const double> x, long m, double tau0);
+[[nodiscard]] VarianceAtTau hdev_kernel(std::span<const double> x, long m, double tau0);
+[[nodiscard]] VarianceAtTau ohdev_kernel(std::span<const double> x, long m, double tau0);
+[[nodiscard]] VarianceAtTau totdev_kernel(std::span<const double> x, long m, double tau0);
 
 }  // namespace imutk::allan

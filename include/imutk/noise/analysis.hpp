@@ -45,7 +45,7 @@
 
 namespace imutk::noise {
 
-struct AnalysisOptions {
+struct ChannelNoiseOptions {
   FitOptions fit;
   SlopeOptions slope;
   std::optional<DatasheetSpec> datasheet;  // compare each channel with it
@@ -59,12 +59,12 @@ struct ChannelNoise {
   SlopeResult slope;
   std::optional<AllanMinimum> allan_minimum;  // the datasheet's "bias stability"
   std::optional<UpperBound> N_upper_bound, K_upper_bound;  // when the fit has no N / no K (upper_bound.hpp)
-  std::vector<DatasheetRow> datasheet;  // with AnalysisOptions::datasheet
+  std::vector<DatasheetRow> datasheet;  // with ChannelNoiseOptions::datasheet
   std::optional<double> tau_min, tau_max;  // the fit range used
 };
 
 // Slope method and fit of one ADEV/OADEV curve; exceptions as fit() and slope_method().
-ChannelNoise analyse(const allan::AllanCurve& curve, const AnalysisOptions& options = {});
+ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {});
 
 [[nodiscard]] nlohmann::json to_json(const Estimate& estimate);
 // {"value", "tau", "lo", "hi", "units", "averages", "rule", "B_equivalent" (= value / 0.664),

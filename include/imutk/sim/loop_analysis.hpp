@@ -9,15 +9,12 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "imutk/core/vocabulary.hpp"
 #include "imutk/kalman/angle_filter.hpp"
 #include "imutk/sim/controller.hpp"
 #include "imutk/sim/plant.hpp"
 
 namespace imutk::sim {
-
-struct GainInterval {
-  double low = 0.0, high = 0.0;  // factors on the controller's gains for which the linear loop is stable
-};
 
 struct LoopAnalysis {
   double open_loop_unstable_pole = 0.0;   // 1/s, largest real part of the continuous plant's poles
@@ -28,7 +25,8 @@ struct LoopAnalysis {
   double spectral_radius = 0.0;           // of the closed loop at the nominal gains
   bool stable = false;
   double error_doubling_time = 0.0;       // s, when unstable: T ln 2 / ln(radius); 0 when stable
-  std::vector<GainInterval> stable_gain_intervals;  // over factors 1e-3 .. 1e3
+  // Factors on the controller's gains for which the linear loop is stable, searched over 1e-3 .. 1e3.
+  std::vector<Interval> stable_gain_intervals;
   std::optional<double> gain_margin_up, gain_margin_down;  // factors from the interval holding 1, if any
   double saturation_angle_deg = 0.0;      // tilt at which a proportional command reaches the clamp (0 for LQR)
   double shutdown_voltage = 0.0;          // V at which a stalled motor draws the driver's shutdown current
@@ -40,7 +38,7 @@ struct LoopAnalysis {
 Eigen::MatrixXd closed_loop_matrix(const Plant& plant, const ControllerSpec& controller,
                                    const kalman::FilterConstants<double>& filter, double gain_factor = 1.0);
 
-LoopAnalysis analyze_loop(const Plant& plant, const ControllerSpec& controller,
+LoopAnalysis analyse_loop(const Plant& plant, const ControllerSpec& controller,
                           const kalman::FilterConstants<double>& filter);
 
 nlohmann::json to_json(const LoopAnalysis& analysis);
@@ -48,7 +46,7 @@ nlohmann::json to_json(const LoopAnalysis& analysis);
 // A PD law on the angle (ki = 0) whose kp [V/deg] and kd [V/(deg/s)] minimise the linear closed loop's spectral
 // radius over a logarithmic grid (kp 0.3 .. min(100, stall shutdown voltage per degree), kd 0.003 .. 3), with the given filter in the loop. Without
 // wheel-speed feedback that radius stays at or just above 1 (the wheel speed drifts while the body is held up),
-// so the result balances for seconds, not indefinitely; analyze_loop reports the radius.
+// so the result balances for seconds, not indefinitely; analyse_loop reports the radius.
 ControllerSpec tune_pid(const Plant& plant, double rate_hz, const kalman::FilterConstants<double>& filter,
                         int delay_samples = 1);
 

@@ -20,7 +20,7 @@
 
 namespace imutk::stats {
 
-struct AnalysisOptions {
+struct PlacementStatsOptions {
   double confidence = 0.95;     // intervals; tests are judged at alpha = 1 - confidence
   RecordingOptions recording;
   BootstrapOptions bootstrap;
@@ -82,7 +82,7 @@ struct PlacementStats {
   std::vector<PairedComparison> paired;   // for each of the manifest's paired factors
 };
 
-PlacementStats analyse(const PlacementSet& set, const AnalysisOptions& options = {},
+PlacementStats analyse(const PlacementSet& set, const PlacementStatsOptions& options = {},
                        const ProgressCallback& progress = {});
 
 }  // namespace imutk::stats
