@@ -96,8 +96,6 @@ void add_options(CLI::App& app, Options& options) {
 
 // ---- parsing the options (no file is touched) ----
 
-std::string shortest(double value) { return imutk::format_shortest(value); }
-
 // Everything the run needs, validated before the (possibly long) read.
 struct Request {
   io::ReadOptions read;
@@ -115,7 +113,7 @@ Request make_request(const Options& options) {
   request.read.time_column = options.time_column;
   if (!options.time_unit.empty()) request.read.time_unit = io::parse_time_unit(options.time_unit);
   if (options.rate_hz && !(std::isfinite(*options.rate_hz) && *options.rate_hz > 0.0))
-    throw UsageError("--rate must be a positive number of Hz, got " + shortest(*options.rate_hz));
+    throw UsageError("--rate must be a positive number of Hz, got " + imutk::format_shortest(*options.rate_hz));
   request.read.rate_hz = options.rate_hz;
   io::parse_scale(options.scale, request.read);
   io::parse_units(options.units, request.read);

@@ -33,10 +33,6 @@ using nlohmann::json;
 namespace kalman = imutk::kalman;
 using imutk::cli::qr_tune::Options;
 
-std::string fmt(double value, int significant = imutk::digits::constant) {
-  return imutk::format_number(value, significant);
-}
-
 kalman::TuningOptions tuning_options(const Options& o) {
   kalman::TuningOptions t;
   t.rate_hz = *o.rate_hz;
@@ -79,8 +75,8 @@ void run_noise(const Options& o) {
   std::string source = o.noise + " channel " + gyro.channel;
   if (o.angle_std) {
     measurement.angle_std_deg = *o.angle_std;
-    measurement.angle_std_source = "--angle-std " + fmt(*o.angle_std);
-    source += ", --angle-std " + fmt(*o.angle_std) + " deg";
+    measurement.angle_std_source = "--angle-std " + imutk::format_number(*o.angle_std);
+    source += ", --angle-std " + imutk::format_number(*o.angle_std) + " deg";
   }
   if (!o.accel_channels.empty()) {
     if (o.accel_channels.size() != 2)
@@ -100,7 +96,7 @@ void run_noise(const Options& o) {
     with_bandwidth.accel_bandwidth_hz = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, context.log_rate_hz);
     std::fprintf(stderr, "qr-tune: warning: no --accel-bandwidth: using %s\n",
                  with_bandwidth.accel_bandwidth_hz
-                     ? (fmt(*with_bandwidth.accel_bandwidth_hz) + " Hz from the data (" +
+                     ? (imutk::format_number(*with_bandwidth.accel_bandwidth_hz) + " Hz from the data (" +
                         (measurement.accel_first->low_pass ? "min(rate/2, pi/2 x the fitted low-pass)" : "the log's rate/2") + ")").c_str()
                      : "the MPU-6050 DLPF default 260 Hz (the fit file has no input.rate_hz)");
   }
@@ -114,10 +110,10 @@ void run_noise(const Options& o) {
     accel_only.angle_std_deg.reset();
     const auto propagated = kalman::tune(gyro, accel_only, tuning_options(with_bandwidth));
     file.r_measure_from_accelerometers = propagated.constants.r_measure;
-    table << "cross-check: R_measure from the accelerometer fits = " << fmt(propagated.constants.r_measure)
-          << " deg^2\n";
+    table << "cross-check: R_measure from the accelerometer fits = "
+          << imutk::format_number(propagated.constants.r_measure) << " deg^2\n";
   }
-  source += ", " + fmt(*o.rate_hz) + " Hz loop";
+  source += ", " + imutk::format_number(*o.rate_hz) + " Hz loop";
   file.source = source;
   write_header_file(o, {{"KALMAN", "", tuning}}, source);
   emit(o, kalman::to_json(file), table.str());
@@ -132,7 +128,7 @@ void run_placements(const Options& o) {
   kalman::TuningFile file;
   file.groups = kalman::tune_placements(groups, gyro, tuning_options(o));
   file.source = o.placements + " (pooled_std per group), gyro " + gyro.channel + " from " + o.gyro_noise + ", " +
-                fmt(*o.rate_hz) + " Hz loop";
+                imutk::format_number(*o.rate_hz) + " Hz loop";
   write_header_file(o, kalman::placement_header_entries(file.groups), file.source);
   emit(o, kalman::to_json(file), kalman::format_placement_tunings(file.groups));
 }

@@ -217,7 +217,7 @@ double equivalent_dof(Deviation deviation, int alpha, long m, std::size_t phase_
   return greenhall_edf(alpha, shape.d, m, phase_samples, shape.modified, shape.overlapping);
 }
 
-Bounds chi_squared_bounds(double deviation, double edf, double confidence) {
+Interval chi_squared_bounds(double deviation, double edf, double confidence) {
   if (!(confidence > 0.0 && confidence < 1.0))
     throw UsageError("confidence level must be between 0 and 1, got " + std::to_string(confidence));
   if (!(edf > 0.0) || !std::isfinite(edf)) throw ComputationError("edf must be positive, got " + std::to_string(edf));

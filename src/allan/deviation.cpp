@@ -62,7 +62,7 @@ AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, Dat
       point.alpha =
           identify_noise(phase, type, deviation, m, point.n, previous_alpha, options.noise_id, reliable_alpha).alpha;
       point.edf = equivalent_dof(deviation, point.alpha, m, phase.size());
-      const Bounds bounds = chi_squared_bounds(point.dev, point.edf, options.confidence);
+      const Interval bounds = chi_squared_bounds(point.dev, point.edf, options.confidence);
       point.lo = bounds.lo;
       point.hi = bounds.hi;
     }

@@ -13,8 +13,6 @@ namespace {
 
 constexpr const char* accepted = "octave, decade, all, log:N or a list of taus in seconds t1,t2,...";
 
-std::string number(double value) { return format_number(value, digits::tau); }
-
 double parse_tau(std::string_view text, std::string_view spec) {
   double value = 0.0;
   const auto* end = text.data() + text.size();
@@ -62,7 +60,7 @@ TauGrid TauGrid::parse(std::string_view spec) {
 
 std::vector<long> TauGrid::factors(double rate_hz, long max_factor, std::size_t samples) const {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
-    throw UsageError("sample rate must be positive and finite, got " + number(rate_hz) + " Hz");
+    throw UsageError("sample rate must be positive and finite, got " + format_number(rate_hz, digits::tau) + " Hz");
   std::vector<long> result;
   switch (kind_) {
     case Kind::octave:
@@ -93,12 +91,14 @@ std::vector<long> TauGrid::factors(double rate_hz, long max_factor, std::size_t 
         const double exact = tau * rate_hz;
         const double rounded = std::round(exact);
         if (rounded < 1.0 || std::abs(exact - rounded) > 1e-6 * rounded)
-          throw UsageError("tau " + number(tau) + " s is not a positive multiple of the sample interval " +
-                           number(1.0 / rate_hz) + " s (rate " + number(rate_hz) + " Hz)");
+          throw UsageError(
+              "tau " + format_number(tau, digits::tau) + " s is not a positive multiple of the sample interval " +
+              format_number(1.0 / rate_hz, digits::tau) + " s (rate " + format_number(rate_hz, digits::tau) + " Hz)");
         if (rounded > static_cast<double>(max_factor))
-          throw UsageError("tau " + number(tau) + " s needs averaging factor " + number(rounded) + ", above the largest computable, " +
-                           std::to_string(max_factor) + " (tau " + number(static_cast<double>(max_factor) / rate_hz) +
-                           " s)");
+          throw UsageError("tau " + format_number(tau, digits::tau) + " s needs averaging factor " +
+                           format_number(rounded, digits::tau) + ", above the largest computable, " +
+                           std::to_string(max_factor) + " (tau " +
+                           format_number(static_cast<double>(max_factor) / rate_hz, digits::tau) + " s)");
         result.push_back(static_cast<long>(rounded));
       }
       std::sort(result.begin(), result.end());

@@ -2,20 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/io/timing.hpp"
 
 namespace imutk::io::detail {
 namespace {
-
-std::string number(double value) {
-  std::ostringstream text;
-  text.precision(6);
-  text << value;
-  return text.str();
-}
 
 // A located error: "file:line: problem" for text, "file: sample k: problem" when there are no lines.
 [[noreturn]] void fail_at(const std::string& source, const SampleLine& line_of_sample, std::size_t sample,
@@ -28,8 +21,9 @@ std::string number(double value) {
 void check_rate(const std::string& source, double derived_hz, double given_hz, double median_step_s) {
   if (std::abs(given_hz - derived_hz) > 0.01 * derived_hz)
     throw InputError(source, 0, 0,
-                     "the rate given (" + number(given_hz) + " Hz) disagrees with the time column (median step " +
-                         number(median_step_s) + " s, i.e. " + number(derived_hz) +
+                     "the rate given (" + format_number(given_hz) +
+                         " Hz) disagrees with the time column (median step " + format_number(median_step_s) +
+                         " s, i.e. " + format_number(derived_hz) +
                          " Hz) by more than 1 %; fix the rate, the time unit, or choose no time column");
 }
 
@@ -39,13 +33,13 @@ void check_rate(const std::string& source, double derived_hz, double given_hz, d
   const double step = after - before;
   std::string problem;
   if (!(step > 0.0)) {
-    problem = std::string(step == 0.0 ? "duplicate timestamp" : "time goes backwards") + ": " + number(after) +
-              " s after " + number(before) + " s";
+    problem = std::string(step == 0.0 ? "duplicate timestamp" : "time goes backwards") + ": " + format_number(after) +
+              " s after " + format_number(before) + " s";
   } else {
     // As a double: a step of 1e300 s is about 1e303 missing samples, beyond every integer type.
-    problem = "gap in the time column: step of " + number(step) + " s (about " +
-              number(std::round(step / timing.median_step_s) - 1.0) + " missing samples at the median step " +
-              number(timing.median_step_s) + " s)";
+    problem = "gap in the time column: step of " + format_number(step) + " s (about " +
+              format_number(std::round(step / timing.median_step_s) - 1.0) + " missing samples at the median step " +
+              format_number(timing.median_step_s) + " s)";
   }
   problem += "; the log has " + std::to_string(timing.gaps) + " gap(s) and " + std::to_string(timing.non_increasing) +
              " non-increasing step(s); accept gaps to analyse the longest continuous segment (" +
@@ -72,16 +66,17 @@ void keep_segment(DecodedLog& log, std::size_t first, std::size_t count) {
 void check_rate_range(const DecodedLog& log, double rate_hz) {
   if (rate_hz != 0.0 && !(rate_hz >= min_rate_hz && rate_hz <= max_rate_hz))
     throw InputError(log.source, 0, 0,
-                     "sample rate " + number(rate_hz) + " Hz is outside the supported " + number(min_rate_hz) +
-                         " .. " + number(max_rate_hz) + " Hz; give the time unit (or --rate) that the log uses");
+                     "sample rate " + format_number(rate_hz) + " Hz is outside the supported " +
+                         format_number(min_rate_hz) + " .. " + format_number(max_rate_hz) +
+                         " Hz; give the time unit (or --rate) that the log uses");
 }
 
 }  // namespace
 
 void validate_options(const ReadOptions& options) {
   if (options.rate_hz && !(*options.rate_hz >= min_rate_hz && *options.rate_hz <= max_rate_hz))
-    throw UsageError("the rate must be a number of Hz from " + number(min_rate_hz) + " to " + number(max_rate_hz) +
-                     ", not " + number(*options.rate_hz));
+    throw UsageError("the rate must be a number of Hz from " + format_number(min_rate_hz) + " to " +
+                     format_number(max_rate_hz) + ", not " + format_number(*options.rate_hz));
   const auto check_scale = [](double scale, const std::string& what) {
     if (!std::isfinite(scale) || scale == 0.0) throw UsageError("the scale" + what + " must be finite and non-zero");
   };
@@ -120,7 +115,7 @@ ImuLog finish_log(DecodedLog decoded, const ReadOptions& options, const SampleLi
     if (n >= 2) {
       if (!(log.timing.median_step_s > 0.0))
         fail_at(decoded.source, line_of_sample, first_break(decoded.time_s, 0.0) + 1,
-                "the time column does not increase (median step " + number(log.timing.median_step_s) + " s)");
+                "the time column does not increase (median step " + format_number(log.timing.median_step_s) + " s)");
       const double derived_hz = 1.0 / log.timing.median_step_s;
       if (options.rate_hz) check_rate(decoded.source, derived_hz, *options.rate_hz, log.timing.median_step_s);
       log.rate_hz = options.rate_hz.value_or(derived_hz);

@@ -17,8 +17,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string fmt(double value, int significant = digits::constant) { return format_number(value, significant); }
-
 json error_json(const AngleError& e) {
   return {{"rms", e.rms}, {"mean", e.mean}, {"std", e.std}, {"max_abs", e.max_abs}, {"samples", e.samples}};
 }
@@ -41,10 +39,11 @@ void add_consistency(const ReplayResult& run, std::size_t skip, json& document, 
                                {"nis_in_band", c.nis_in_band}, {"ljung_box_q", c.ljung_box_q},
                                {"ljung_box_lags", check.lags}, {"ljung_box_p", c.ljung_box_p},
                                {"white", c.white}};
-    table << "consistency: NIS mean " << fmt(c.nis_mean, digits::measured) << " (95 % band "
-          << fmt(c.nis_low, digits::measured) << " - " << fmt(c.nis_high, digits::measured)
-          << (c.nis_in_band ? ", in band" : ", OUT of band") << "), Ljung-Box p " << fmt(c.ljung_box_p, digits::ratio)
-          << (c.white ? " (white)" : " (innovations correlated)") << "\n";
+    table << "consistency: NIS mean " << format_number(c.nis_mean, digits::measured) << " (95 % band "
+          << format_number(c.nis_low, digits::measured) << " - " << format_number(c.nis_high, digits::measured)
+          << (c.nis_in_band ? ", in band" : ", OUT of band") << "), Ljung-Box p "
+          << format_number(c.ljung_box_p, digits::ratio) << (c.white ? " (white)" : " (innovations correlated)")
+          << "\n";
   } catch (const UsageError&) {
     table << "consistency: too few samples after --skip for the checks\n";
   }
@@ -66,8 +65,8 @@ FilterConstants<double> search(const std::vector<double>& gyro, const std::vecto
                         {"best_rms", summary.best_rms},
                         {"evaluations", summary.evaluations},
                         {"converged", summary.converged}};
-  table << "search: " << summary.evaluations << " replays, rms " << fmt(summary.start_rms, digits::measured)
-        << " -> " << fmt(summary.best_rms, digits::measured)
+  table << "search: " << summary.evaluations << " replays, rms " << format_number(summary.start_rms, digits::measured)
+        << " -> " << format_number(summary.best_rms, digits::measured)
         << " deg (R_measure held; only Q/R ratios change the gain)\n";
   return summary.best;
 }
@@ -150,20 +149,20 @@ LogReplay replay_log(const io::ImuLog& log, const std::string& source, const Log
   document["steady_state"] = to_json(steady);
   document["samples"] = gyro.size();
   document["skip_samples"] = skip;
-  table << "replay of " << source << ": " << gyro.size() << " samples at " << fmt(log.rate_hz) << " Hz, "
-        << o.precision << ", Q_angle " << fmt(constants.q_angle) << ", Q_bias " << fmt(constants.q_bias)
-        << ", R_measure " << fmt(constants.r_measure) << "\n"
-        << "steady state: angle std " << fmt(steady.angle_std, digits::measured) << " deg, gain ["
-        << fmt(steady.gain[0], digits::gain) << ", " << fmt(steady.gain[1], digits::gain) << "], bandwidth "
-        << fmt(steady.bandwidth_hz, digits::measured) << " Hz\n";
+  table << "replay of " << source << ": " << gyro.size() << " samples at " << format_number(log.rate_hz) << " Hz, "
+        << o.precision << ", Q_angle " << format_number(constants.q_angle) << ", Q_bias "
+        << format_number(constants.q_bias) << ", R_measure " << format_number(constants.r_measure) << "\n"
+        << "steady state: angle std " << format_number(steady.angle_std, digits::measured) << " deg, gain ["
+        << format_number(steady.gain[0], digits::gain) << ", " << format_number(steady.gain[1], digits::gain)
+        << "], bandwidth " << format_number(steady.bandwidth_hz, digits::measured) << " Hz\n";
   if (truth) {
     const auto filtered = angle_error(out.run.filtered, *truth, skip);
     const auto accel = angle_error(out.run.accel_only, *truth, skip);
     const auto gyro_only = angle_error(out.run.gyro_only, *truth, skip);
     document["error"] = {{"filtered", error_json(filtered)}, {"accel_only", error_json(accel)},
                          {"gyro_only", error_json(gyro_only)}};
-    const auto m = [](double v) { return fmt(v, digits::measured); };
-    table << "error vs truth after " << fmt(o.skip_s) << " s (rms / max, deg): filtered " << m(filtered.rms)
+    const auto m = [](double v) { return format_number(v, digits::measured); };
+    table << "error vs truth after " << format_number(o.skip_s) << " s (rms / max, deg): filtered " << m(filtered.rms)
           << " / " << m(filtered.max_abs) << ", accelerometer only " << m(accel.rms) << " / " << m(accel.max_abs)
           << ", gyro only " << m(gyro_only.rms) << " / " << m(gyro_only.max_abs) << "\n";
   }

@@ -19,11 +19,9 @@ constexpr double gm_peak_tau_over_t = 1.8926;
 constexpr double gm_peak_adev_over_sigma = 0.61736;
 const double flicker_floor_over_b = std::sqrt(2.0 * std::numbers::ln2 / std::numbers::pi);
 
-std::string format(double value) { return format_number(value, digits::constant); }
-
 void require_positive(double value, const std::string& what) {
   if (!std::isfinite(value) || value <= 0.0)
-    throw InputError(what + " must be finite and positive, got " + format(value));
+    throw InputError(what + " must be finite and positive, got " + format_number(value));
 }
 
 const noise::Estimate& require_term(const std::optional<noise::Estimate>& term, const noise::NoiseModel& model,
@@ -55,8 +53,9 @@ void derive_q_bias(const noise::NoiseModel& gyro, double to_dps, double n_dps, c
     const auto& k = require_term(gyro.K, gyro, "K", "rate random walk");
     const double k_dps = k.value * to_dps;
     const double k_sigma = k.sigma * to_dps;
-    steps.push_back({"K", "rate random walk from the fit, " + format(k.value) + " " + k.units + " x " +
-                              format(to_dps) + " (deg/s per " + gyro.units + ")",
+    steps.push_back({"K",
+                     "rate random walk from the fit, " + format_number(k.value) + " " + k.units + " x " +
+                         format_number(to_dps) + " (deg/s per " + gyro.units + ")",
                      k_dps, k_sigma, "deg/s/sqrt(s)"});
     out.constants.q_bias = k_dps * k_dps;
     out.q_bias_sigma = 2.0 * k_dps * k_sigma;
@@ -80,7 +79,8 @@ void derive_q_bias(const noise::NoiseModel& gyro, double to_dps, double n_dps, c
     const auto& b = require_term(gyro.B, gyro, "K, Gauss-Markov or B", "a bias term is needed for Q_bias");
     const double b_dps = b.value * to_dps;
     const double b_sigma = b.sigma * to_dps;
-    steps.push_back({"B", "bias instability from the fit, x " + format(to_dps) + " (deg/s per " + gyro.units + ")",
+    steps.push_back({"B",
+                     "bias instability from the fit, x " + format_number(to_dps) + " (deg/s per " + gyro.units + ")",
                      b_dps, b_sigma, "deg/s"});
     sigma_dps = b_dps * flicker_floor_over_b / gm_peak_adev_over_sigma;
     sigma_sigma = b_sigma * flicker_floor_over_b / gm_peak_adev_over_sigma;
@@ -133,14 +133,14 @@ void derive_r_measure(const AngleMeasurement& measurement, const TuningOptions& 
     const double to_g = accel_to_g(axis.units, options.scales);
     const auto& n = require_term(axis.N, axis, "N", "velocity random walk");
     const double n_g = n.value * to_g;
-    steps.push_back({"N_" + axis.channel, "velocity random walk from the fit, x " + format(to_g) + " (g per " +
-                                              axis.units + ")",
-                     n_g, n.sigma * to_g, "g*sqrt(s)"});
+    steps.push_back({"N_" + axis.channel,
+                     "velocity random walk from the fit, x " + format_number(to_g) + " (g per " + axis.units + ")", n_g,
+                     n.sigma * to_g, "g*sqrt(s)"});
     // N^2 is the two-sided white-noise density, so a sample of noise bandwidth B_eq has variance 2 N^2 B_eq.
     axis_std[i] = n_g * std::sqrt(2.0 * bandwidth);
     axis_std_sigma[i] = n.sigma * to_g * std::sqrt(2.0 * bandwidth);
-    steps.push_back({"sigma_" + axis.channel, "N sqrt(2 B_eq), B_eq = " + format(bandwidth) + " Hz",
-                     axis_std[i], axis_std_sigma[i], "g"});
+    steps.push_back({"sigma_" + axis.channel, "N sqrt(2 B_eq), B_eq = " + format_number(bandwidth) + " Hz", axis_std[i],
+                     axis_std_sigma[i], "g"});
   }
   const double theta = options.tilt_deg * std::numbers::pi / 180.0;
   out.constants.r_measure = tilt_variance_deg2(axis_std[0], axis_std[1], options.tilt_deg);
@@ -151,7 +151,7 @@ void derive_r_measure(const AngleMeasurement& measurement, const TuningOptions& 
   out.r_measure_basis = "accelerometer white noise through atan2";
   steps.push_back({"R_measure",
                    "(cos^2(theta) sigma_" + axes[0]->channel + "^2 + sin^2(theta) sigma_" + axes[1]->channel +
-                       "^2) (180/pi)^2, theta = " + format(options.tilt_deg) + " deg" +
+                       "^2) (180/pi)^2, theta = " + format_number(options.tilt_deg) + " deg" +
                        (bandwidth >= 0.5 * options.rate_hz ? "; samples independent at the loop rate"
                                                            : "; WARNING: bandwidth below the loop's Nyquist, "
                                                              "samples correlated"),
@@ -174,14 +174,15 @@ KalmanTuning tune(const noise::NoiseModel& gyro, const AngleMeasurement& measure
   KalmanTuning out;
   out.dt = 1.0 / options.rate_hz;
   out.gyro_channel = gyro.channel;
-  out.derivation.push_back({"dt", "1 / loop rate " + format(options.rate_hz) + " Hz", out.dt, 0.0, "s"});
+  out.derivation.push_back({"dt", "1 / loop rate " + format_number(options.rate_hz) + " Hz", out.dt, 0.0, "s"});
 
   const double to_dps = gyro_to_dps(gyro.units, options.scales);
   const auto& n = require_term(gyro.N, gyro, "N", "angle random walk");
   const double n_dps = n.value * to_dps;
   const double n_sigma = n.sigma * to_dps;
-  out.derivation.push_back({"N", "angle random walk from the fit, " + format(n.value) + " " + n.units + " x " +
-                                     format(to_dps) + " (deg/s per " + gyro.units + ")",
+  out.derivation.push_back({"N",
+                            "angle random walk from the fit, " + format_number(n.value) + " " + n.units + " x " +
+                                format_number(to_dps) + " (deg/s per " + gyro.units + ")",
                             n_dps, n_sigma, "deg/sqrt(s)"});
   out.constants.q_angle = n_dps * n_dps;
   out.q_angle_sigma = 2.0 * n_dps * n_sigma;

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <iomanip>
 #include <sstream>
 
 #include "imutk/core/error.hpp"
@@ -236,19 +235,20 @@ std::string firmware_header(const std::vector<HeaderEntry>& entries, const Heade
   for (const auto& entry : entries) {
     const KalmanTuning& t = entry.tuning;
     const std::string& p = entry.prefix;
-    out << std::setprecision(6) << "\n";
+    out << "\n";
     if (!entry.description.empty()) out << "// " << comment_text(entry.description) << "\n";
-    out << "// Loop: dt = " << t.dt << " s (" << 1.0 / t.dt << " Hz). Q_bias from " << comment_text(t.q_bias_basis)
-        << "; R_measure from " << comment_text(t.r_measure_basis) << ".\n"
-        << "// Predicted steady state: angle std " << t.steady_state.angle_std << " deg, bias std "
-        << t.steady_state.bias_std << " deg/s, gain [" << t.steady_state.gain[0] << ", " << t.steady_state.gain[1]
-        << "], accelerometer-path bandwidth " << t.steady_state.bandwidth_hz << " Hz.\n"
+    const auto constant = [](double value) { return format_number(value, digits::float_round_trip); };
+    out << "// Loop: dt = " << format_number(t.dt) << " s (" << format_number(1.0 / t.dt) << " Hz). Q_bias from "
+        << comment_text(t.q_bias_basis) << "; R_measure from " << comment_text(t.r_measure_basis) << ".\n"
+        << "// Predicted steady state: angle std " << format_number(t.steady_state.angle_std) << " deg, bias std "
+        << format_number(t.steady_state.bias_std) << " deg/s, gain [" << format_number(t.steady_state.gain[0]) << ", "
+        << format_number(t.steady_state.gain[1]) << "], accelerometer-path bandwidth "
+        << format_number(t.steady_state.bandwidth_hz) << " Hz.\n"
         << "// The library defaults (0.001, 0.003, 0.03) would give an angle error std of "
-        << t.defaults_comparison.angle_error_std << " deg on this sensor.\n"
-        << std::setprecision(9)
-        << "#define " << p << "_Q_ANGLE " << t.constants.q_angle << "f   // deg^2/s: gyro angle random walk\n"
-        << "#define " << p << "_Q_BIAS " << t.constants.q_bias << "f    // (deg/s)^2/s: gyro bias drift\n"
-        << "#define " << p << "_R_MEASURE " << t.constants.r_measure
+        << format_number(t.defaults_comparison.angle_error_std) << " deg on this sensor.\n"
+        << "#define " << p << "_Q_ANGLE " << constant(t.constants.q_angle) << "f   // deg^2/s: gyro angle random walk\n"
+        << "#define " << p << "_Q_BIAS " << constant(t.constants.q_bias) << "f    // (deg/s)^2/s: gyro bias drift\n"
+        << "#define " << p << "_R_MEASURE " << constant(t.constants.r_measure)
         << "f // deg^2: accelerometer-angle variance per sample\n"
         << "// Apply to a Kalman object, e.g. in setup():  " << p << "_APPLY(kalmanX);\n"
         << "#define " << p << "_APPLY(filter)             \\\n"

@@ -14,8 +14,6 @@ double averages(const allan::AllanCurve& curve, const allan::AllanPoint& p) {
   return (n + 2.0 * m - 1.0) / m;                                  // overlapping: n = N - 2m + 1
 }
 
-std::string number(double value) { return format_number(value, digits::constant); }
-
 }  // namespace
 
 std::optional<AllanMinimum> allan_minimum(const allan::AllanCurve& curve, double min_averages) {
@@ -27,7 +25,7 @@ std::optional<AllanMinimum> allan_minimum(const allan::AllanCurve& curve, double
   }
   if (best)
     best->rule = "smallest " + allan::to_string(curve.deviation) + " among taus with at least " +
-                 number(min_averages) + " non-overlapping averages";
+                 format_number(min_averages) + " non-overlapping averages";
   return best;
 }
 

@@ -19,21 +19,23 @@ std::optional<Estimate> gm_sigma(const NoiseModel& model) {
   return model.gauss_markov->sigma;
 }
 
-std::string number(double value) { return format_number(value, digits::measured); }
-
 std::string with_sigma(const Estimate& e) {
-  return e.sigma > 0.0 ? number(e.value) + " +- " + number(e.sigma) : number(e.value);
+  return e.sigma > 0.0 ? format_number(e.value, digits::measured) + " +- " + format_number(e.sigma, digits::measured)
+                       : format_number(e.value, digits::measured);
 }
 
 // The datasheet's bias stability beside the IEEE 952 B it implies, labelled so that nobody confuses the two.
 std::string allan_minimum_line(const ChannelNoise& noise) {
   if (!noise.allan_minimum) return "  Allan minimum: none (no tau with enough averages)\n";
   const AllanMinimum& a = *noise.allan_minimum;
-  std::string text = "  Allan minimum (datasheet \"bias stability\") " + number(a.value) + " " + a.units + " [" +
-                     number(a.lo) + ", " + number(a.hi) + "] at tau " + number(a.tau) + " s";
+  std::string text = "  Allan minimum (datasheet \"bias stability\") " + format_number(a.value, digits::measured) +
+                     " " + a.units + " [" + format_number(a.lo, digits::measured) + ", " +
+                     format_number(a.hi, digits::measured) + "] at tau " + format_number(a.tau, digits::measured) +
+                     " s";
   for (const Estimate& e : convert(Term::B, Estimate{a.value, 0.0, a.units}, noise.kind))
-    text += ", " + number(e.value) + " " + e.units;
-  text += "; B = minimum/0.664 = " + number(a.value / flicker_floor_factor) + " " + a.units + "\n    (" + a.rule + ")\n";
+    text += ", " + format_number(e.value, digits::measured) + " " + e.units;
+  text += "; B = minimum/0.664 = " + format_number(a.value / flicker_floor_factor, digits::measured) + " " + a.units +
+          "\n    (" + a.rule + ")\n";
   return text;
 }
 
@@ -175,8 +177,9 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
   for (const ChannelNoise& noise : channels) {
     const FitSummary& s = noise.fit.summary;
     out << "noise model " << noise.channel << " [" << noise.units << "]: fit of " << s.points << " points, "
-        << s.parameters << " parameters, reduced chi^2 " << number(s.reduced_chi2) << " (p = " << number(s.p_value)
-        << "): " << (s.good ? "good fit" : "POOR FIT") << "\n";
+        << s.parameters << " parameters, reduced chi^2 " << format_number(s.reduced_chi2, digits::measured)
+        << " (p = " << format_number(s.p_value, digits::measured) << "): " << (s.good ? "good fit" : "POOR FIT")
+        << "\n";
     if (!s.tau_min_reason.empty()) out << "  fit range: " << s.tau_min_reason << "\n";
     char line[256];
     std::snprintf(line, sizeof line, "  %-4s %-26s %-26s %-18s %s\n", "term", "fit (1 sigma)", "slope method",
@@ -192,7 +195,7 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
       std::string datasheet;
       if (*row.fit)
         for (const Estimate& e : convert(row.term, **row.fit, noise.kind))
-          datasheet += (datasheet.empty() ? "" : ", ") + number(e.value) + " " + e.units;
+          datasheet += (datasheet.empty() ? "" : ", ") + format_number(e.value, digits::measured) + " " + e.units;
       std::snprintf(line, sizeof line, "  %-4s %-26s %-26s %-18s %s\n", std::string(to_string(row.term)).c_str(),
                     *row.fit ? with_sigma(**row.fit).c_str() : "-", *row.slope ? with_sigma(**row.slope).c_str() : "-",
                     native_units(row.term, noise.units).c_str(), datasheet.c_str());
@@ -203,7 +206,7 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
     if (f.gauss_markov2) {
       std::string datasheet;
       for (const Estimate& e : convert(Term::GM2, f.gauss_markov2->sigma, noise.kind))
-        datasheet += (datasheet.empty() ? "" : ", ") + number(e.value) + " " + e.units;
+        datasheet += (datasheet.empty() ? "" : ", ") + format_number(e.value, digits::measured) + " " + e.units;
       std::snprintf(line, sizeof line, "  %-4s %-26s %-26s %-18s %s\n", "GM2", with_sigma(f.gauss_markov2->sigma).c_str(),
                     "-", noise.units.c_str(), datasheet.c_str());
       out << line << "  GM2 correlation time " << with_sigma(f.gauss_markov2->correlation_time) << " s\n";

@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
-#include <sstream>
 
 #include "fit_model.hpp"
 #include "fit_points.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::noise {
 namespace {
@@ -124,13 +124,6 @@ Solution without(const Solution& solution, Term term) {
   return fewer;
 }
 
-std::string format(double value) {
-  std::ostringstream out;
-  out.precision(4);
-  out << value;
-  return out.str();
-}
-
 std::optional<Term> first_vanished(const Context& context, const Solution& solution) {
   if (solution.layout.terms.size() < 2) return std::nullopt;
   const Bounds bounds = detail::make_bounds(context.points, solution.layout);
@@ -182,8 +175,9 @@ Solution select_terms(Context& context, Solution current, std::vector<DroppedTer
     if (!candidate || !(candidate->rise < candidate->threshold)) break;
     Weakest& weakest = *candidate;
     dropped.push_back({weakest.term, DropReason::not_supported,
-                       "not supported by the data: removing it raises chi^2 by " + format(weakest.rise) + " < " +
-                           format(weakest.threshold) + " (likelihood-ratio/BIC threshold)"});
+                       "not supported by the data: removing it raises chi^2 by " +
+                           format_number(weakest.rise, digits::measured) + " < " +
+                           format_number(weakest.threshold, digits::measured) + " (likelihood-ratio/BIC threshold)"});
     if (weakest.term == Term::N && current.layout.contains(Term::LP))
       dropped.push_back({Term::LP, DropReason::not_supported, "removed with N, whose filter it is"});
     current = std::move(weakest.solution);
@@ -202,8 +196,8 @@ Estimate estimate(const Solution& s, int index, const std::string& units, double
 
 void warn_if_uncertain(FitSummary& summary, const std::string& name, const Estimate& e, bool has_covariance) {
   if (has_covariance && e.sigma > e.value)
-    summary.warnings.push_back(name + " is uncertain: its sigma " + format(e.sigma) + " exceeds its value " +
-                               format(e.value));
+    summary.warnings.push_back(name + " is uncertain: its sigma " + format_number(e.sigma, digits::measured) +
+                               " exceeds its value " + format_number(e.value, digits::measured));
 }
 
 // The model's terms from the solution, with sigmas scaled by `scale`; the two GM processes ordered by correlation time.
@@ -256,8 +250,9 @@ void judge(FitSummary& summary, const FitOptions& options) {
   summary.p_value = dof > 0 ? boost::math::cdf(boost::math::complement(boost::math::chi_squared(dof), summary.chi2)) : 1.0;
   summary.good = summary.p_value >= options.poor_p_value;
   if (!summary.good)
-    summary.warnings.push_back("poor fit: reduced chi^2 " + format(summary.reduced_chi2) + " on " +
-                               std::to_string(dof) + " degrees of freedom (p = " + format(summary.p_value) +
+    summary.warnings.push_back("poor fit: reduced chi^2 " + format_number(summary.reduced_chi2, digits::measured) +
+                               " on " + std::to_string(dof) +
+                               " degrees of freedom (p = " + format_number(summary.p_value, digits::measured) +
                                "); the model does not describe this curve (try another fit range or term set)");
 }
 
@@ -310,7 +305,8 @@ void validate(const allan::AllanCurve& curve, const FitOptions& options) {
   if (options.terms.contains(Term::LP) && !options.terms.contains(Term::N))
     throw UsageError("the noise term LP (the sensor's low-pass filter) needs N");
   if (options.tau_min && options.tau_max && !(*options.tau_min <= *options.tau_max))
-    throw UsageError("fit range: tmin " + format(*options.tau_min) + " is above tmax " + format(*options.tau_max));
+    throw UsageError("fit range: tmin " + format_number(*options.tau_min, digits::measured) + " is above tmax " +
+                     format_number(*options.tau_max, digits::measured));
   if (!(options.keep_level > 0.0 && options.keep_level < 1.0)) throw UsageError("keep_level must be in (0, 1)");
   if (!(options.octave_correlation >= 0.0 && options.octave_correlation < 1.0))
     throw UsageError("octave_correlation must be in [0, 1)");
@@ -339,10 +335,11 @@ FitResult fit(const allan::AllanCurve& curve, const FitOptions& options) {
     FitResult raised = fit_range(curve, options, all[first].tau);
     if (!raised.summary.good) continue;
     raised.summary.tau_min = all[first].tau;
-    raised.summary.tau_min_reason = "automatic lower bound: the fit from " + format(all.front().tau) +
-                                    " s was poor (reduced chi^2 " + format(result.summary.reduced_chi2) + ", p = " +
-                                    format(result.summary.p_value) + "); from " + format(all[first].tau) +
-                                    " s it is good (the sensor's filters shape the shorter taus)";
+    raised.summary.tau_min_reason =
+        "automatic lower bound: the fit from " + format_number(all.front().tau, digits::measured) +
+        " s was poor (reduced chi^2 " + format_number(result.summary.reduced_chi2, digits::measured) +
+        ", p = " + format_number(result.summary.p_value, digits::measured) + "); from " +
+        format_number(all[first].tau, digits::measured) + " s it is good (the sensor's filters shape the shorter taus)";
     return raised;
   }
   return result;

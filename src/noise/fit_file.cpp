@@ -1,9 +1,8 @@
 #include "imutk/noise/fit_file.hpp"
 
-#include <sstream>
-
 #include "imutk/core/error.hpp"
 #include "imutk/core/json_input.hpp"
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::noise {
 namespace {
@@ -215,9 +214,7 @@ std::vector<std::string> NoiseFitContext::poor_fits() const {
   std::vector<std::string> out;
   for (const FitFileChannel& channel : channels) {
     if (channel.good) continue;
-    std::ostringstream line;
-    line << channel.channel << " (reduced chi^2 " << channel.reduced_chi2 << ")";
-    out.push_back(line.str());
+    out.push_back(channel.channel + " (reduced chi^2 " + format_number(channel.reduced_chi2) + ")");
   }
   return out;
 }

@@ -13,16 +13,14 @@
 namespace imutk::noise {
 namespace {
 
-std::string number(double value) { return format_number(value, digits::constant); }
-
 // The channel's density from its fitted term, or else its upper bound (with a note); throws when neither exists.
 double density(const ChannelNoise& c, const std::optional<Estimate>& term, const std::optional<UpperBound>& bound,
                const char* name, double (*to_kalibr)(double, ChannelKind), std::vector<std::string>& notes) {
   if (term) return to_kalibr(term->value, c.kind);
   if (!bound) throw InputError(c.channel + ": no " + name + " in the fit and no curve to bound it: cannot write a complete imu.yaml");
   notes.push_back(c.channel + ": " + name + " not resolved by the data; written as its one-sided " +
-                  number(100.0 * bound->level) + " % upper bound " + number(bound->value) + " " + bound->units +
-                  " (tightest at tau " + number(bound->tau) + " s)");
+                  format_number(100.0 * bound->level) + " % upper bound " + format_number(bound->value) + " " +
+                  bound->units + " (tightest at tau " + format_number(bound->tau) + " s)");
   return to_kalibr(bound->value, c.kind);
 }
 
@@ -82,10 +80,10 @@ std::string kalibr_yaml(const KalibrDensities& d, const KalibrOptions& options) 
 
 std::string vins_yaml(const KalibrDensities& d) {
   std::string text = "%YAML:1.0\n# IMU noise (VINS-Mono / imu_utils keys), fitted by imutk from Allan deviation\n";
-  text += "acc_n: " + number(d.accelerometer_noise_density) + "   # [m/s^2/sqrt(Hz)]\n";
-  text += "acc_w: " + number(d.accelerometer_random_walk) + "   # [m/s^3/sqrt(Hz)]\n";
-  text += "gyr_n: " + number(d.gyroscope_noise_density) + "   # [rad/s/sqrt(Hz)]\n";
-  text += "gyr_w: " + number(d.gyroscope_random_walk) + "   # [rad/s^2/sqrt(Hz)]\n";
+  text += "acc_n: " + format_number(d.accelerometer_noise_density) + "   # [m/s^2/sqrt(Hz)]\n";
+  text += "acc_w: " + format_number(d.accelerometer_random_walk) + "   # [m/s^3/sqrt(Hz)]\n";
+  text += "gyr_n: " + format_number(d.gyroscope_noise_density) + "   # [rad/s/sqrt(Hz)]\n";
+  text += "gyr_w: " + format_number(d.gyroscope_random_walk) + "   # [rad/s^2/sqrt(Hz)]\n";
   for (const std::string& note : d.notes) text += "# note: " + note + '\n';
   return text;
 }

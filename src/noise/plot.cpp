@@ -118,9 +118,6 @@ std::string deviation_name(const allan::AllanCurve& curve) {
   return name;
 }
 
-std::string number(double value) { return format_number(value, digits::measured); }
-std::string two_digits(double value) { return format_number(value, digits::label); }
-
 }  // namespace
 
 // One function: the figure built panel by panel, series by series, in the order they are drawn.
@@ -152,21 +149,23 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
     const std::string prefix = options.one_panel_per_channel ? "" : curve.channel + " ";
     panel.series.push_back(data_series(curve, prefix + deviation_name(curve) + " (68 % bounds)", base));
     // The range the fit used: the limits given, else the curve's own ends.
-    const std::string fit_label = prefix + "fit (" + number(first) + " to " + number(std::max(first, last)) + " s)";
+    const std::string fit_label = prefix + "fit (" + format_number(first, digits::measured) + " to " +
+                                  format_number(std::max(first, last), digits::measured) + " s)";
     // The fitted values, written beside the plot.
     for (Term term : all_terms) {
       const std::optional<Estimate>* slot = only_estimate_slot(noise.fit.model, term);
       if (slot == nullptr || !slot->has_value()) continue;  // GM, GM2 and LP are written below or with N
       const Estimate& e = **slot;
-      panel.notes.push_back(prefix + std::string(to_string(term)) + " = " + number(e.value) +
-                            (e.sigma > 0.0 ? " \u00b1 " + two_digits(e.sigma) : std::string()) + " " +
+      panel.notes.push_back(prefix + std::string(to_string(term)) + " = " + format_number(e.value, digits::measured) +
+                            (e.sigma > 0.0 ? " \u00b1 " + format_number(e.sigma, digits::label) : std::string()) + " " +
                             (curve.units.empty() ? "(units not given)" : native_units(term, curve.units)));
     }
     for (const auto& [name, process] : {std::pair{"GM", &noise.fit.model.gauss_markov},
                                         std::pair{"GM2", &noise.fit.model.gauss_markov2}})
       if (*process)
-        panel.notes.push_back(prefix + name + " sigma = " + number((*process)->sigma.value) + " " + curve.units +
-                              ", tau_c = " + number((*process)->correlation_time.value) + " s");
+        panel.notes.push_back(
+            prefix + name + " sigma = " + format_number((*process)->sigma.value, digits::measured) + " " + curve.units +
+            ", tau_c = " + format_number((*process)->correlation_time.value, digits::measured) + " s");
     panel.series.push_back(model_series(noise.fit.model, taus, fit_label, figure::Style::line, base));
     if (options.one_panel_per_channel && options.asymptotes) {
       int color = 1;

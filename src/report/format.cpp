@@ -1,38 +1,17 @@
 #include "imutk/report/format.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::report {
 
-namespace {
-
-// More digits than a double holds are noise; the bound also keeps "%.*f" from formatting billions of them.
-constexpr int max_digits = 40;
-
-// printf into a string of the size it needs (a fixed buffer would cut 1e300 printed in full).
-std::string print(const char* format, int precision, double value) {
-  precision = std::clamp(precision, 0, max_digits);
-  const int size = std::snprintf(nullptr, 0, format, precision, value);
-  std::string text(static_cast<std::size_t>(std::max(size, 0)) + 1, '\0');
-  std::snprintf(text.data(), text.size(), format, precision, value);
-  text.pop_back();
-  return text;
-}
-
-}  // namespace
-
 std::string fixed(double value, int decimals) {
-  if (!std::isfinite(value)) return std::isnan(value) ? "n/a" : (value > 0 ? "inf" : "-inf");
-  std::string out = print("%.*f", decimals, value);
-  if (out.find_first_not_of("-0.") == std::string::npos && out.front() == '-') out.erase(0, 1);  // no "-0.00"
-  return out;
+  return std::isnan(value) ? "n/a" : format_fixed(value, decimals);
 }
 
 std::string significant(double value, int digits) {
-  if (!std::isfinite(value)) return fixed(value, 0);
-  return print("%.*g", digits, value);
+  return std::isnan(value) ? "n/a" : format_number(value, digits);
 }
 
 std::string p_value(double p) {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <string>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::sim {
 namespace {
@@ -44,27 +44,23 @@ bool outranks(const Score& a, const Score& b) {
   return a.mean_time_to_fall > b.mean_time_to_fall;
 }
 
-std::string number(double value, const char* format) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, value);
-  return text;
-}
-
 std::string summary(const Score& s) {
   const std::string share = std::to_string(s.stayed_up) + " of " + std::to_string(s.runs) + " runs";
-  if (s.stayed_up == s.runs) return "stayed up in all " + std::to_string(s.runs) + " runs, RMS tilt " +
-                                    number(s.rms_tilt_up_deg, "%.3g") + " deg";
-  if (s.stayed_up == 0) return "fell in all " + std::to_string(s.runs) + " runs, mean time to fall " +
-                               number(s.mean_time_to_fall, "%.3g") + " s";
-  return "stayed up in " + share + ", RMS tilt while up " + number(s.rms_tilt_up_deg, "%.3g") +
-         " deg, mean time to fall " + number(s.mean_time_to_fall, "%.3g") + " s";
+  if (s.stayed_up == s.runs)
+    return "stayed up in all " + std::to_string(s.runs) + " runs, RMS tilt " +
+           format_number(s.rms_tilt_up_deg, digits::ratio) + " deg";
+  if (s.stayed_up == 0)
+    return "fell in all " + std::to_string(s.runs) + " runs, mean time to fall " +
+           format_number(s.mean_time_to_fall, digits::ratio) + " s";
+  return "stayed up in " + share + ", RMS tilt while up " + format_number(s.rms_tilt_up_deg, digits::ratio) +
+         " deg, mean time to fall " + format_number(s.mean_time_to_fall, digits::ratio) + " s";
 }
 
 std::string criterion_text(const BalancePrediction& p) {
   const ControllerSpec& c = p.controller;
-  return "predicted balance (" + to_string(c.kind) + " controller at " + number(c.rate_hz, "%g") + " Hz, " +
+  return "predicted balance (" + to_string(c.kind) + " controller at " + format_number(c.rate_hz) + " Hz, " +
          std::to_string(c.delay_samples) + (c.delay_samples == 1 ? " sample" : " samples") + " of delay, " +
-         std::to_string(p.options.runs) + " simulated runs of " + number(p.options.duration, "%g") + " s)";
+         std::to_string(p.options.runs) + " simulated runs of " + format_number(p.options.duration) + " s)";
 }
 
 const GroupPrediction& find(const BalancePrediction& prediction, const std::string& name) {
@@ -143,7 +139,7 @@ std::vector<stats::Recommendation> recommend_balance(const BalancePrediction& pr
         r.indistinguishable.push_back(qualified_name(groups[g]->scenario.group));
     }
     r.indistinguishable_rule = "a placement is indistinguishable when the best does not outrank it in at least " +
-                               number(100.0 * (1.0 - alpha / 2.0), "%g") + " % of the paired bootstrap resamples";
+                               format_number(100.0 * (1.0 - alpha / 2.0)) + " % of the paired bootstrap resamples";
     out.push_back(std::move(r));
   }
   return out;

@@ -1,28 +1,19 @@
 #include "imutk/sim/loop_analysis.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <functional>
+#include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
-#include <numbers>
-#include <nlohmann/json.hpp>
 
 #include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/kalman/steady_state.hpp"
 #include "imutk/sim/lqr.hpp"
 
 namespace imutk::sim {
-namespace {
-constexpr double kRadToDeg = deg_per_rad;
-
-std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
-  char buffer[512];
-  std::snprintf(buffer, sizeof buffer, pattern, a, b, c);
-  return buffer;
-}
-}  // namespace
 
 Eigen::MatrixXd closed_loop_matrix(const Plant& plant, const ControllerSpec& spec,
                                    const kalman::FilterConstants<double>& filter, double g) {
@@ -37,7 +28,7 @@ Eigen::MatrixXd closed_loop_matrix(const Plant& plant, const ControllerSpec& spe
   using Row = Eigen::RowVectorXd;
   auto unit = [n](int k) { Row r = Row::Zero(n); r[k] = 1.0; return r; };
   // Measurements of x[k] in the filter's units.
-  const Row z = kRadToDeg * unit(kAngle), r = kRadToDeg * unit(kRate);
+  const Row z = deg_per_rad * unit(kAngle), r = deg_per_rad * unit(kRate);
   // TKJ filter: predicted angle p = a + T (r - b); a' = p + k0 (z - p); b' = b + k1 (z - p); rate out = r - b.
   const Row p = unit(ia) + T * (r - unit(ib));
   const Row a_new = p + k0 * (z - p);
@@ -54,7 +45,7 @@ Eigen::MatrixXd closed_loop_matrix(const Plant& plant, const ControllerSpec& spe
       break;
     case ControllerKind::lqr: {
       const Eigen::RowVectorXd& K = spec.lqr_gain;
-      v = -g * (K[0] * a_new / kRadToDeg + K[1] * rate_out / kRadToDeg + K[2] * unit(kWheelSpeed) +
+      v = -g * (K[0] * a_new / deg_per_rad + K[1] * rate_out / deg_per_rad + K[2] * unit(kWheelSpeed) +
                 K[3] * unit(kCurrent));
       for (int k = 0; k < d; ++k) v -= g * K[4 + k] * unit(iq + k);
       break;
@@ -108,18 +99,20 @@ std::vector<Interval> stable_gain_intervals(const std::function<double(double)>&
 // What the analysis means, in the order a reader needs it.
 std::vector<std::string> loop_findings(const LoopAnalysis& a, const ControllerSpec& spec, const PlantParameters& p) {
   std::vector<std::string> findings;
-  findings.push_back(format("open-loop unstable pole %.2f 1/s: a tilt error grows e-fold every %.0f ms",
-                            a.open_loop_unstable_pole, 1e3 * a.open_loop_time_constant));
-  findings.push_back(format("loop period %.1f ms with %.0f sample(s) of computation delay: effective delay %.0f ms",
-                            1e3 * a.loop_period, spec.delay_samples, 1e3 * a.effective_delay));
+  findings.push_back("open-loop unstable pole " + format_fixed(a.open_loop_unstable_pole, 2) +
+                     " 1/s: a tilt error grows e-fold every " + format_fixed(1e3 * a.open_loop_time_constant, 0) +
+                     " ms");
+  findings.push_back("loop period " + format_fixed(1e3 * a.loop_period, 1) + " ms with " +
+                     format_fixed(spec.delay_samples, 0) + " sample(s) of computation delay: effective delay " +
+                     format_fixed(1e3 * a.effective_delay, 0) + " ms");
   if (a.stable) {
-    findings.push_back(format("linear closed loop stable: spectral radius %.4f; gain margin x%.3g up, x%.3g down",
-                              a.spectral_radius, a.gain_margin_up.value_or(0.0), a.gain_margin_down.value_or(0.0)));
+    findings.push_back("linear closed loop stable: spectral radius " + format_fixed(a.spectral_radius, 4) +
+                       "; gain margin x" + format_number(a.gain_margin_up.value_or(0.0), digits::ratio) + " up, x" +
+                       format_number(a.gain_margin_down.value_or(0.0), digits::ratio) + " down");
   } else {
-    findings.push_back(
-        format("linear closed loop UNSTABLE at the nominal gains: spectral radius %.4f, errors "
-               "double every %.0f ms",
-               a.spectral_radius, 1e3 * a.error_doubling_time));
+    findings.push_back("linear closed loop UNSTABLE at the nominal gains: spectral radius " +
+                       format_fixed(a.spectral_radius, 4) + ", errors double every " +
+                       format_fixed(1e3 * a.error_doubling_time, 0) + " ms");
     if (a.stable_gain_intervals.empty()) {
       findings.push_back(
           "no scaling of the gains in [0.001, 1000] stabilises the linear loop" +
@@ -129,23 +122,23 @@ std::vector<std::string> loop_findings(const LoopAnalysis& a, const ControllerSp
                           : ""));
     } else {
       for (const Interval& i : a.stable_gain_intervals) {
-        findings.push_back(
-            format("the linear loop would be stable with the gains scaled by %.3g .. %.3g", i.lo, i.hi));
+        findings.push_back("the linear loop would be stable with the gains scaled by " +
+                           format_number(i.lo, digits::ratio) + " .. " + format_number(i.hi, digits::ratio));
       }
     }
   }
-  findings.push_back(
-      format("Kalman filter (steady state) accelerometer bandwidth %.2f Hz at this rate", a.filter_bandwidth_hz));
+  findings.push_back("Kalman filter (steady state) accelerometer bandwidth " + format_fixed(a.filter_bandwidth_hz, 2) +
+                     " Hz at this rate");
   if (a.saturation_angle_deg > 0) {
-    findings.push_back(
-        format("the command reaches the %.0f V clamp at %.1f deg of tilt", spec.clamp_voltage, a.saturation_angle_deg));
+    findings.push_back("the command reaches the " + format_fixed(spec.clamp_voltage, 0) + " V clamp at " +
+                       format_fixed(a.saturation_angle_deg, 1) + " deg of tilt");
   }
   if (a.shutdown_voltage > 0) {
-    std::string s = format("a stalled motor draws the %.1f A shutdown current at %.2f V", p.driver.shutdown_current,
-                           a.shutdown_voltage);
+    std::string s = "a stalled motor draws the " + format_fixed(p.driver.shutdown_current, 1) +
+                    " A shutdown current at " + format_fixed(a.shutdown_voltage, 2) + " V";
     if (spec.kind != ControllerKind::lqr && spec.kp > 0) {
-      s += format(", which a proportional command of %.2f V/deg asks for at %.2f deg of tilt", spec.kp,
-                  a.shutdown_voltage / spec.kp);
+      s += ", which a proportional command of " + format_fixed(spec.kp, 2) + " V/deg asks for at " +
+           format_fixed(a.shutdown_voltage / spec.kp, 2) + " deg of tilt";
     }
     findings.push_back(s);
   }

@@ -19,8 +19,6 @@ double median(std::vector<double> values) {
   return 0.5 * (*middle + *std::max_element(values.begin(), middle));
 }
 
-std::string number(double value) { return format_number(value, digits::measured); }
-
 QualityFlag flag(const Recording& recording, QualityKind kind, const std::vector<std::size_t>& indices,
                  std::string detail) {
   QualityFlag out{recording.where, recording.source, kind, {}, indices.size(), std::move(detail)};
@@ -55,8 +53,11 @@ void find_spikes(const Recording& r, const QualityOptions& o, std::vector<Qualit
   }
   if (!at.empty())
     out.push_back(flag(r, QualityKind::spike, at,
-                       "first difference up to " + number(worst) + " robust sigmas from the median difference "
-                       "(robust sigma " + number(scale) + ", threshold " + number(o.spike_sigmas) + ")"));
+                       "first difference up to " + format_number(worst, digits::measured) +
+                           " robust sigmas from the median difference "
+                           "(robust sigma " +
+                           format_number(scale, digits::measured) + ", threshold " +
+                           format_number(o.spike_sigmas, digits::measured) + ")"));
 }
 
 // Runs of identical consecutive values, as (start, length).
@@ -100,12 +101,13 @@ void find_stuck_and_saturated(const Recording& r, const QualityOptions& o, std::
     out.push_back(flag(r, QualityKind::stuck, stuck,
                        std::to_string(stuck.size()) + " run(s) of identical values, the longest " +
                            std::to_string(longest) + " samples; consecutive samples are equal " +
-                           number(100.0 * p_equal) + " % of the time elsewhere"));
+                           format_number(100.0 * p_equal, digits::measured) + " % of the time elsewhere"));
   if (!saturated.empty())
-    out.push_back(flag(r, QualityKind::saturation, saturated,
-                       "repeated samples at the recording's extreme value (" + number(*min_it) + " or " +
-                           number(*max_it) + "), the longest run " + std::to_string(longest_at_extreme) +
-                           " samples, in a signal that otherwise rarely repeats a value"));
+    out.push_back(
+        flag(r, QualityKind::saturation, saturated,
+             "repeated samples at the recording's extreme value (" + format_number(*min_it, digits::measured) + " or " +
+                 format_number(*max_it, digits::measured) + "), the longest run " + std::to_string(longest_at_extreme) +
+                 " samples, in a signal that otherwise rarely repeats a value"));
 }
 
 void find_clock_gaps(const Recording& r, const QualityOptions& o, std::vector<QualityFlag>& out) {
@@ -123,8 +125,9 @@ void find_clock_gaps(const Recording& r, const QualityOptions& o, std::vector<Qu
     }
   if (!at.empty())
     out.push_back(flag(r, QualityKind::clock_gap, at,
-                       "time steps of up to " + number(longest) + " s (or not increasing) against a median step of " +
-                           number(typical) + " s"));
+                       "time steps of up to " + format_number(longest, digits::measured) +
+                           " s (or not increasing) against a median step of " +
+                           format_number(typical, digits::measured) + " s"));
 }
 
 }  // namespace
@@ -174,9 +177,11 @@ std::vector<QualityFlag> group_outliers(const std::vector<RecordingStats>& recor
       if (!(sd > 0.0)) continue;
       const double t = (measure.value(recordings[i]) - mean) / (sd * std::sqrt(1.0 + 1.0 / static_cast<double>(n - 1)));
       if (std::abs(t) > t_crit)
-        detail += std::string(detail.empty() ? "" : "; ") + measure.name + " " + number(measure.value(recordings[i])) +
-                  " against " + number(mean) + " +- " + number(sd) + " in the other " + std::to_string(n - 1) +
-                  " (t = " + number(t) + ", limit " + number(t_crit) + ")";
+        detail += std::string(detail.empty() ? "" : "; ") + measure.name + " " +
+                  format_number(measure.value(recordings[i]), digits::measured) + " against " +
+                  format_number(mean, digits::measured) + " +- " + format_number(sd, digits::measured) +
+                  " in the other " + std::to_string(n - 1) + " (t = " + format_number(t, digits::measured) +
+                  ", limit " + format_number(t_crit, digits::measured) + ")";
     }
     if (!detail.empty())
       out.push_back({recordings[i].where, recordings[i].source, QualityKind::outlier_recording, {}, 1, detail});

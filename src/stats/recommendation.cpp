@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::stats {
 namespace {
@@ -21,9 +21,8 @@ double allan_variance_at(const RecordingStats& recording, double tau) {
     return std::exp(2.0 * ((1.0 - w) * std::log(a.dev) + w * std::log(b.dev)));
   }
   if (points.size() == 1 && std::abs(points[0].tau - tau) <= 1e-9 * tau) return points[0].dev * points[0].dev;
-  char range[96];
-  std::snprintf(range, sizeof range, "%.4g to %.4g s", points.empty() ? 0.0 : points.front().tau,
-                points.empty() ? 0.0 : points.back().tau);
+  const std::string range = format_number(points.empty() ? 0.0 : points.front().tau, digits::measured) + " to " +
+                            format_number(points.empty() ? 0.0 : points.back().tau, digits::measured) + " s";
   throw UsageError("--criterion adev: tau " + std::to_string(tau) + " s is outside the Allan curve of " +
                    recording.source + " (" + range + ")");
 }
@@ -62,17 +61,13 @@ Criterion parse_criterion(std::string_view text) {
 std::string describe(const Criterion& criterion) {
   if (criterion.kind == CriterionKind::std) return "mean of the recordings' standard deviations";
   if (criterion.kind == CriterionKind::balance) return "predicted balance performance";
-  char text[64];
-  std::snprintf(text, sizeof text, "Allan deviation at tau = %g s", criterion.tau_s);
-  return text;
+  return "Allan deviation at tau = " + format_number(criterion.tau_s) + " s";
 }
 
 std::string key(const Criterion& criterion) {
   if (criterion.kind == CriterionKind::std) return "std";
   if (criterion.kind == CriterionKind::balance) return "balance";
-  char text[64];
-  std::snprintf(text, sizeof text, "adev:%g", criterion.tau_s);
-  return text;
+  return "adev:" + format_number(criterion.tau_s);
 }
 
 double criterion_value(const GroupStats& group, const Criterion& criterion) {

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <set>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/core/parallel.hpp"
 #include "imutk/synth/flicker.hpp"
 #include "imutk/synth/normal.hpp"
@@ -26,16 +26,10 @@ enum Term : std::uint64_t {
   gauss_markov2_term
 };
 
-std::string number(double value) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-  return std::string(text, end);
-}
-
 void require_term(const ChannelSpec& channel, const char* term, double value) {
   if (!std::isfinite(value) || value < 0.0)
     throw UsageError("channel '" + channel.name + "': " + term + " must be a finite value >= 0, got " +
-                     number(value));
+                     format_shortest(value));
 }
 
 void add_white(std::vector<double>& y, double white, double rate_hz, std::mt19937_64 random) {
@@ -106,9 +100,9 @@ std::size_t sample_count(const LogSpec& spec) {
 
 void validate(const LogSpec& spec) {
   if (!std::isfinite(spec.rate_hz) || spec.rate_hz <= 0.0)
-    throw UsageError("the sample rate must be > 0 Hz, got " + number(spec.rate_hz));
+    throw UsageError("the sample rate must be > 0 Hz, got " + format_shortest(spec.rate_hz));
   if (!std::isfinite(spec.duration_s) || spec.duration_s <= 0.0)
-    throw UsageError("the duration must be > 0 s, got " + number(spec.duration_s));
+    throw UsageError("the duration must be > 0 s, got " + format_shortest(spec.duration_s));
   if (spec.duration_s * spec.rate_hz > 1e10)
     throw UsageError("rate x duration is more than 1e10 samples per channel");
   if (sample_count(spec) < 2) throw UsageError("rate x duration gives fewer than 2 samples");

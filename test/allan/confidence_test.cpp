@@ -73,10 +73,10 @@ TEST(Confidence, ReproducesStable32AlphaAndBoundsOnPhaseDat) {
 
 // Chi-squared quantiles from printed tables: chi2(0.025; 10) = 3.247, chi2(0.975; 10) = 20.483.
 TEST(Confidence, ChiSquaredBoundsUseTheQuantiles) {
-  const Bounds b = chi_squared_bounds(1.0, 10.0, 0.95);
+  const Interval b = chi_squared_bounds(1.0, 10.0, 0.95);
   EXPECT_NEAR(b.lo, std::sqrt(10.0 / 20.483), 1e-4);
   EXPECT_NEAR(b.hi, std::sqrt(10.0 / 3.247), 1e-4);
-  const Bounds tight = chi_squared_bounds(2.0, 1e6, 0.683);
+  const Interval tight = chi_squared_bounds(2.0, 1e6, 0.683);
   EXPECT_NEAR(tight.lo, 2.0, 2e-3);
   EXPECT_NEAR(tight.hi, 2.0, 2e-3);
   EXPECT_THROW((void)chi_squared_bounds(1.0, 10.0, 1.0), UsageError);

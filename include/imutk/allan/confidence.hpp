@@ -15,6 +15,7 @@
 #include <span>
 
 #include "imutk/allan/deviation.hpp"
+#include "imutk/core/vocabulary.hpp"
 
 namespace imutk::allan {
 
@@ -39,12 +40,8 @@ struct EstimatorShape {
 // The edf of one deviation point: greenhall_edf with the estimator's shape, or totdev_edf.
 [[nodiscard]] double equivalent_dof(Deviation deviation, int alpha, long m, std::size_t phase_samples);
 
-struct Bounds {
-  double lo = 0.0;
-  double hi = 0.0;
-};
 // sigma_lo = sigma sqrt(edf / chi2(1 - p; edf)), sigma_hi = sigma sqrt(edf / chi2(p; edf)), p = (1 - confidence)/2.
-[[nodiscard]] Bounds chi_squared_bounds(double deviation, double edf, double confidence);
+[[nodiscard]] Interval chi_squared_bounds(double deviation, double edf, double confidence);
 
 enum class NoiseMethod {
   lag1_autocorrelation,  // enough averages for the lag-1 method
