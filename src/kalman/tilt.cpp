@@ -1,16 +1,13 @@
 #include "imutk/kalman/tilt.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::kalman {
 
-constexpr double degrees_per_radian = deg_per_rad;
-
-double accel_tilt_deg(double a_first, double a_second) { return std::atan2(a_first, a_second) * degrees_per_radian; }
+double accel_tilt_deg(double a_first, double a_second) { return std::atan2(a_first, a_second) * deg_per_rad; }
 
 std::vector<double> accel_tilt_deg(const std::vector<double>& first, const std::vector<double>& second) {
   if (first.size() != second.size()) throw UsageError("accelerometer axes differ in length");
@@ -26,10 +23,10 @@ std::vector<double> accel_tilt_deg(const std::vector<double>& first, const std::
 }
 
 double tilt_variance_deg2(double std_first_g, double std_second_g, double tilt_deg) {
-  const double c = std::cos(tilt_deg / degrees_per_radian);
-  const double s = std::sin(tilt_deg / degrees_per_radian);
-  return (c * c * std_first_g * std_first_g + s * s * std_second_g * std_second_g) * degrees_per_radian *
-         degrees_per_radian;
+  const double c = std::cos(tilt_deg / deg_per_rad);
+  const double s = std::sin(tilt_deg / deg_per_rad);
+  return (c * c * std_first_g * std_first_g + s * s * std_second_g * std_second_g) * deg_per_rad *
+         deg_per_rad;
 }
 
 }  // namespace imutk::kalman

@@ -142,7 +142,7 @@ void derive_r_measure(const AngleMeasurement& measurement, const TuningOptions& 
     steps.push_back({"sigma_" + axis.channel, "N sqrt(2 B_eq), B_eq = " + format_number(bandwidth) + " Hz", axis_std[i],
                      axis_std_sigma[i], "g"});
   }
-  const double theta = options.tilt_deg * std::numbers::pi / 180.0;
+  const double theta = deg_to_rad(options.tilt_deg);
   out.constants.r_measure = tilt_variance_deg2(axis_std[0], axis_std[1], options.tilt_deg);
   const double scale = deg_per_rad * deg_per_rad;
   const double d0 = 2.0 * std::cos(theta) * std::cos(theta) * axis_std[0] * axis_std_sigma[0] * scale;

@@ -11,7 +11,6 @@
 namespace imutk::sim {
 namespace {
 
-constexpr double kRadToDeg = deg_per_rad;
 constexpr double kRadPerSecToRpm = 60.0 / (2.0 * std::numbers::pi);
 
 // The H-bridge: |v| limited by the supply, duty in 1/pwm_steps steps (round to nearest).
@@ -63,7 +62,7 @@ struct SampleRecorder {
   double sum_angle2 = 0.0, sum_current2 = 0.0;
 
   void take(const State& s, double t, double estimate_deg, const DriveInput& drive, RunResult& result) {
-    const double angle_deg = s[kAngle] * kRadToDeg;
+    const double angle_deg = s[kAngle] * deg_per_rad;
     sum_angle2 += angle_deg * angle_deg;
     sum_current2 += s[kCurrent] * s[kCurrent];
     result.peak_angle_deg = std::max(result.peak_angle_deg, std::abs(angle_deg));

@@ -2,17 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::sim {
-namespace {
-constexpr double kDeg = rad_per_deg;
-}
-
 ControllerSpec thesis_controller() { return ControllerSpec{}; }
 
 ControllerSpec lqr_controller(const Plant& plant, double rate_hz, const LqrWeights& w, int delay_samples) {
@@ -21,8 +16,8 @@ ControllerSpec lqr_controller(const Plant& plant, double rate_hz, const LqrWeigh
   const DiscreteModel model = with_input_delay(discretize(lin.A, lin.B, 1.0 / rate_hz), delay_samples);
   const Eigen::Index n = model.A.rows();
   Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(n, n);
-  Q(0, 0) = 1.0 / std::pow(w.angle_deg * kDeg, 2);
-  Q(1, 1) = 1.0 / std::pow(w.rate_dps * kDeg, 2);
+  Q(0, 0) = 1.0 / std::pow(w.angle_deg * rad_per_deg, 2);
+  Q(1, 1) = 1.0 / std::pow(w.rate_dps * rad_per_deg, 2);
   Q(2, 2) = 1.0 / std::pow(w.wheel_speed_rad_s, 2);
   Q(3, 3) = 1.0 / std::pow(w.current_a, 2);
   Eigen::MatrixXd R(1, 1);
@@ -101,7 +96,7 @@ double Controller::step(const ControllerInput& in) {
     }
     case ControllerKind::lqr: {
       const Eigen::RowVectorXd& K = spec_.lqr_gain;
-      command = -(K[0] * in.angle_deg * kDeg + K[1] * in.rate_dps * kDeg + K[2] * in.wheel_speed +
+      command = -(K[0] * in.angle_deg * rad_per_deg + K[1] * in.rate_dps * rad_per_deg + K[2] * in.wheel_speed +
                   K[3] * in.current);
       for (std::size_t k = 0; k < pending_.size(); ++k) command -= K[4 + static_cast<Eigen::Index>(k)] * pending_[k];
       break;

@@ -9,9 +9,9 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <random>
 
+#include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/stats/descriptive.hpp"
 #include "imutk/core/parallel.hpp"
@@ -193,7 +193,7 @@ BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& cont
     ro.seed = splitmix64(o.seed * 0x100000001B3ULL + r);  // common random numbers across placements
     std::mt19937_64 angle_rng(splitmix64(ro.seed ^ 0xA5A5A5A5A5A5A5A5ULL));
     std::uniform_real_distribution<double> angle(-o.max_initial_angle_deg, o.max_initial_angle_deg);
-    ro.initial_angle = angle(angle_rng) * std::numbers::pi / 180.0;
+    ro.initial_angle = deg_to_rad(angle(angle_rng));
     ro.double_filter = o.double_filter;
     ro.filter = placements[g].filter;
     ro.solver = o.solver;

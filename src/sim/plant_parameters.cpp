@@ -15,7 +15,6 @@ namespace imutk::sim {
 namespace {
 
 using nlohmann::json;
-constexpr double kDeg = rad_per_deg;
 
 // A value is a plain number or an object {"value": x, "unit": ..., "source": ...}.
 void read_number(const json& section, const char* key, double& target, double scale, const std::string& file,
@@ -62,7 +61,7 @@ PlantParameters plant_from_json(const json& document, const std::string& file) {
   read_number(body, "com_distance_m", p.body.com_distance, 1.0, file, "body");
   read_number(body, "inertia_about_pivot_kg_m2", p.body.inertia_about_pivot, 1.0, file, "body");
   read_number(body, "gravity_m_s2", p.body.gravity, 1.0, file, "body");
-  read_number(body, "lie_down_angle_deg", p.body.lie_down_angle, kDeg, file, "body");
+  read_number(body, "lie_down_angle_deg", p.body.lie_down_angle, rad_per_deg, file, "body");
 
   const json& motor = section_or_empty(document, "motor", file);
   read_number(motor, "torque_constant_nm_per_a", p.motor.torque_constant, 1.0, file, "motor");
@@ -75,10 +74,10 @@ PlantParameters plant_from_json(const json& document, const std::string& file) {
   const json& gear = section_or_empty(document, "gear", file);
   read_number(gear, "ratio", p.gear.ratio, 1.0, file, "gear");
   read_number(gear, "efficiency", p.gear.efficiency, 1.0, file, "gear");
-  read_number(gear, "backlash_deg", p.gear.backlash, kDeg, file, "gear");
+  read_number(gear, "backlash_deg", p.gear.backlash, rad_per_deg, file, "gear");
   read_number(gear, "contact_stiffness_nm_per_rad", p.gear.contact_stiffness, 1.0, file, "gear");
   read_number(gear, "contact_damping_nm_s_per_rad", p.gear.contact_damping, 1.0, file, "gear");
-  read_number(gear, "contact_smoothing_deg", p.gear.contact_smoothing, kDeg, file, "gear");
+  read_number(gear, "contact_smoothing_deg", p.gear.contact_smoothing, rad_per_deg, file, "gear");
 
   const json& wheel = section_or_empty(document, "wheel", file);
   read_number(wheel, "inertia_kg_m2", p.wheel.inertia, 1.0, file, "wheel");
@@ -156,7 +155,7 @@ json to_json(const PlantParameters& p) {
         {"com_distance_m", p.body.com_distance},
         {"inertia_about_pivot_kg_m2", p.body.inertia_about_pivot},
         {"gravity_m_s2", p.body.gravity},
-        {"lie_down_angle_deg", p.body.lie_down_angle / kDeg}}},
+        {"lie_down_angle_deg", p.body.lie_down_angle / rad_per_deg}}},
       {"motor",
        {{"torque_constant_nm_per_a", p.motor.torque_constant},
         {"back_emf_constant_v_s_per_rad", p.motor.back_emf_constant},
@@ -167,10 +166,10 @@ json to_json(const PlantParameters& p) {
       {"gear",
        {{"ratio", p.gear.ratio},
         {"efficiency", p.gear.efficiency},
-        {"backlash_deg", p.gear.backlash / kDeg},
+        {"backlash_deg", p.gear.backlash / rad_per_deg},
         {"contact_stiffness_nm_per_rad", p.gear.contact_stiffness},
         {"contact_damping_nm_s_per_rad", p.gear.contact_damping},
-        {"contact_smoothing_deg", p.gear.contact_smoothing / kDeg}}},
+        {"contact_smoothing_deg", p.gear.contact_smoothing / rad_per_deg}}},
       {"wheel",
        {{"inertia_kg_m2", p.wheel.inertia},
         {"viscous_friction_nm_s_per_rad", p.wheel.viscous_friction},

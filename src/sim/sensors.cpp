@@ -10,8 +10,6 @@
 namespace imutk::sim {
 namespace {
 
-constexpr double kRadToDeg = deg_per_rad;
-
 // Allan variance of a Gauss-Markov process of unit variance at tau = x T (IEEE Std 952 Annex C):
 //   (2 / x) [1 - (3 - 4 e^-x + e^-2x) / (2 x)].
 double gauss_markov_avar(double x) {
@@ -70,11 +68,11 @@ ImuSimulator::ImuSimulator(const SensorNoise& noise, std::uint64_t seed) : noise
 
 ImuSample ImuSimulator::sample(double angle, double rate, double wheel_acceleration) {
   ImuSample s;
-  const double truth = rate * kRadToDeg;
+  const double truth = rate * deg_per_rad;
   double gyro = truth + turn_on_ + gauss_markov_ + walk_ + white_std_ * normal_(rng_);
   if (noise_.gyro.lsb > 0.0) gyro = std::round(gyro / noise_.gyro.lsb) * noise_.gyro.lsb;
   s.gyro_rate_dps = gyro;
-  s.accel_angle_deg = angle * kRadToDeg + noise_.accel.angle_std * normal_(rng_) +
+  s.accel_angle_deg = angle * deg_per_rad + noise_.accel.angle_std * normal_(rng_) +
                       noise_.accel.wheel_acceleration_coupling * wheel_acceleration;
   walk_ += walk_std_ * normal_(rng_);
   gauss_markov_ = gm_decay_ * gauss_markov_ + gm_drive_std_ * normal_(rng_);
