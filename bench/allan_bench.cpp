@@ -105,7 +105,7 @@ void BM_ComputeAllSixChannels(benchmark::State& state) {
   const char* names[] = {"gx", "gy", "gz", "ax", "ay", "az"};
   for (unsigned c = 0; c < 6; ++c) inputs.push_back({names[c], "deg/s", channel(c), rate_hz});
   BatchOptions options;
-  options.threads = static_cast<unsigned>(state.range(0));
+  options.threads = static_cast<std::size_t>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(compute_all(inputs, options));
   const auto taus = averaging_factors("octave", rate_hz, max_averaging_factor(Deviation::oadev, samples + 1), samples);
   state.counters["ns_per_sample_tau"] = benchmark::Counter(

@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     options.seed = seed;
     options.max_initial_angle_deg = max_angle;
     options.confidence = confidence;
-    options.threads = threads;
+    options.threads = static_cast<std::size_t>(threads);  // checked non-negative
     options.double_filter = double_filter;
     options.max_total_steps = max_steps;
     const sim::BalancePrediction prediction =

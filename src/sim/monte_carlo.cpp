@@ -201,7 +201,7 @@ BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& cont
     results[g][r] = simulate_run(plant, controller, placements[g].sensors, ro);
     const std::size_t finished = done.fetch_add(1) + 1;
     report_progress(progress, static_cast<double>(finished) / jobs, "simulating");
-  }, o.threads > 0 ? static_cast<std::size_t>(o.threads) : 0);
+  }, o.threads);
 
   std::vector<std::vector<double>> rms(groups);
   for (std::size_t g = 0; g < groups; ++g) {

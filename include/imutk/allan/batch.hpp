@@ -28,7 +28,7 @@ struct BatchOptions {
   std::vector<Deviation> deviations{Deviation::oadev};
   TauGrid taus = TauGrid::parse("octave");  // resolved per channel and deviation
   DeviationOptions deviation;               // confidence level, bounds on/off
-  unsigned threads = 0;                     // 0: std::thread::hardware_concurrency()
+  std::size_t threads = 0;                  // workers for core/parallel_for (0: all cores)
 };
 
 // One curve per (channel, deviation), channel-major: result[c * deviations.size() + d], with channel and units set.

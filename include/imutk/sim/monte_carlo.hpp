@@ -3,6 +3,7 @@
 // per-placement success rate with an exact (Clopper-Pearson) confidence interval, and the best-vs-worst
 // difference with its interval. This is the library entry point for `balance-sim` and `placement-compare
 // --simulate`.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -36,7 +37,7 @@ struct MonteCarloOptions {
   std::uint64_t seed = 1;              // run r uses the same noise seed and initial angle in every placement
   double max_initial_angle_deg = 1.0;  // initial tilt uniform in [-max, max]
   double confidence = 0.95;
-  int threads = 0;                     // 0: std::thread::hardware_concurrency()
+  std::size_t threads = 0;             // workers for core/parallel_for (0: all cores)
   int sample_trajectories = 1;         // per placement, recorded for plots
   bool double_filter = false;          // false: the firmware's float filter
   SolverOptions solver = closed_loop_solver_options();
