@@ -17,7 +17,7 @@ namespace {
 // q = 2 sigma^2 / T; IEEE Std 952-1997 Annex C). A bias-instability floor sits at sqrt(2 ln 2 / pi) B = 0.66428 B.
 constexpr double gm_peak_tau_over_t = 1.8926;
 constexpr double gm_peak_adev_over_sigma = 0.61736;
-const double flicker_floor_over_b = std::sqrt(2.0 * std::numbers::ln2 / std::numbers::pi);
+const double flicker_floor_over_b = std::sqrt(noise::bias_instability_avar_per_b2);
 
 void require_positive(double value, const std::string& what) {
   if (!std::isfinite(value) || value <= 0.0)

@@ -3,7 +3,6 @@
 // ln correlation time; LP: ln of the filter's time constant), its Allan variance, the bounds that keep every term
 // finite, and the start values.
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "fit_points.hpp"
@@ -34,7 +33,7 @@ T model_variance(const Layout& layout, const T* theta, double tau) {
       case Term::N:
         sum += lp >= 0 ? filtered_white_variance(exp(theta[k]), exp(theta[lp]), tau, layout.tau0) : squared / tau;
         break;
-      case Term::B: sum += (2.0 * std::numbers::ln2 / std::numbers::pi) * squared; break;
+      case Term::B: sum += bias_instability_avar_per_b2 * squared; break;
       case Term::K: sum += squared * (tau / 3.0); break;
       case Term::R: sum += squared * (tau * tau / 2.0); break;
       case Term::GM:

@@ -78,7 +78,7 @@ double term_variance(Term term, double value, double tau, double gm_tau) {
   switch (term) {
     case Term::Q: return 3.0 * v2 / (tau * tau);
     case Term::N: return v2 / tau;
-    case Term::B: return 2.0 * std::numbers::ln2 / std::numbers::pi * v2;
+    case Term::B: return bias_instability_avar_per_b2 * v2;
     case Term::K: return v2 * tau / 3.0;
     case Term::R: return v2 * tau * tau / 2.0;
     case Term::GM:

@@ -3,7 +3,6 @@
 #include <boost/math/special_functions/trigamma.hpp>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <optional>
 
 #include "imutk/core/error.hpp"
@@ -73,7 +72,7 @@ SlopeResult slope_method(const allan::AllanCurve& curve, const SlopeOptions& opt
     }
   };
 
-  const double b_coefficient = std::sqrt(2.0 * std::numbers::ln2 / std::numbers::pi);  // 0.664
+  const double b_coefficient = std::sqrt(bias_instability_avar_per_b2);  // 0.664
   const Line lines[] = {{Term::Q, -1.0, std::sqrt(3.0), 1.0},
                         {Term::N, -0.5, 1.0, 1.0},
                         {Term::K, 0.5, 3.0, 1.0},

@@ -1,7 +1,6 @@
 #include "imutk/sim/sensors.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
@@ -31,7 +30,7 @@ double gauss_markov_avar_peak() {
 
 double gauss_markov_sigma_for_bias_instability(double bias_instability) {
   static const double peak = gauss_markov_avar_peak();
-  const double floor_variance = 2.0 * std::log(2.0) / std::numbers::pi * bias_instability * bias_instability;
+  const double floor_variance = noise::bias_instability_avar_per_b2 * bias_instability * bias_instability;
   return std::sqrt(floor_variance / peak);
 }
 
@@ -56,7 +55,7 @@ ImuSimulator::ImuSimulator(const SensorNoise& noise, std::uint64_t seed) : noise
   double tc = g.bias_correlation_time;
   if (tc <= 0.0 && g.bias_instability > 0.0) {
     // The Allan peak of the process (at 1.89 T) where white noise N^2/tau meets the B floor (as kalman::tune).
-    const double floor = 2.0 * std::log(2.0) / std::numbers::pi * g.bias_instability * g.bias_instability;
+    const double floor = noise::bias_instability_avar_per_b2 * g.bias_instability * g.bias_instability;
     tc = g.white_density * g.white_density / floor / 1.8926;
   }
   const double sigma = gauss_markov_sigma_for_bias_instability(g.bias_instability);

@@ -24,6 +24,15 @@ TEST(NoiseModel, PowerLawTermsFollowIeee952Coefficients) {
   EXPECT_DOUBLE_EQ(term_variance(Term::R, 2.0, std::sqrt(2.0)), 4.0);       // R read at tau = sqrt 2
 }
 
+// One coefficient for the flicker-FM floor everywhere (fit, slope method, tuning, simulator): the same double as the
+// expressions it replaced, the sim's std::log(2.0) spelling included, so no figure moves.
+TEST(NoiseModel, BiasInstabilityCoefficientIsTwoLnTwoOverPi) {
+  volatile double two = 2.0;  // not folded by the compiler: the library's log at run time
+  EXPECT_EQ(bias_instability_avar_per_b2, 2.0 * std::log(two) / std::numbers::pi);
+  EXPECT_NEAR(std::sqrt(bias_instability_avar_per_b2), 0.66428, 1e-5);
+  EXPECT_EQ(term_variance(Term::B, 3.0, 10.0), bias_instability_avar_per_b2 * 9.0);
+}
+
 TEST(NoiseModel, GaussMarkovShapeIsContinuousAndHasItsAsymptotes) {
   // Series (x < 0.5) and closed form (x >= 0.5) against a long-double evaluation, accurate to 1e-12 for x >= 0.01.
   for (double x : {1e-2, 0.1, 0.3, 0.49, 0.4999, 0.5, 0.51, 1.0, 5.0})

@@ -10,6 +10,7 @@
 //    (time constant T = 1/(2 pi f_c)) ahead of sampling at tau0, which makes the first taus fall slower than
 //    tau^-1/2 (or even rise). N stays the white-noise density the filter lets through at long taus.
 #include <array>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -19,6 +20,11 @@
 namespace imutk::noise {
 
 using imutk::Estimate;
+
+// The Allan variance of bias instability (flicker FM) over B^2: sigma^2 = (2 ln 2 / pi) B^2, flat in tau (IEEE Std
+// 952-1997 Annex C; NIST SP 1065, the Allan variance of flicker FM, 2 ln 2 h_-1, with h_-1 = B^2 / pi). Its square
+// root, 0.66428, is the Allan deviation floor per unit B.
+inline constexpr double bias_instability_avar_per_b2 = 2.0 * std::numbers::ln2 / std::numbers::pi;
 
 struct GaussMarkov {
   Estimate sigma;
