@@ -4,10 +4,15 @@
 
 #include <memory>
 
+#include "mat_header.hpp"
+#include "matio_diagnostics.hpp"
+
 namespace imutk::io {
 
 MatContents list_mat_variables(const std::filesystem::path& path) {
   MatContents contents;
+  detail::quiet_matio();
+  detail::check_mat_header(path, path.string());  // matio trusts the sizes a header states
   const std::unique_ptr<mat_t, decltype(&Mat_Close)> file(Mat_Open(path.c_str(), MAT_ACC_RDONLY), &Mat_Close);
   if (!file) return contents;
   contents.opened = true;

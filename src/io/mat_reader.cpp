@@ -1,6 +1,5 @@
 // MATLAB files (v4, v5, v7.3/HDF5) through matio: a numeric vector or matrix, channels along the shorter side
 // unless stated, an optional time row or a separate time variable.
-#include <hdf5.h>
 #include <matio.h>
 
 #include <algorithm>
@@ -10,13 +9,13 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
-#include <mutex>
 #include <optional>
 
 #include "column_choice.hpp"
 #include "column_names.hpp"
 #include "finish.hpp"
 #include "mat_header.hpp"
+#include "matio_diagnostics.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/io/reader.hpp"
 
@@ -24,24 +23,6 @@ namespace imutk::io {
 namespace {
 
 using detail::join_names;
-
-// matio reports problems through a log function (stderr by default); keep the last message for our errors.
-thread_local std::string matio_message;
-void matio_log(int level, char* message) {
-  if (level <= 2 && message != nullptr) matio_message = message;  // errors and critical messages only
-}
-void quiet_libraries() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    Mat_LogInitFunc("imutk", matio_log);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // HDF5 would print its error stack for corrupt v7.3 files
-  });
-}
-std::string matio_detail() {
-  std::string text = matio_message.empty() ? "" : " (" + matio_message + ")";
-  matio_message.clear();
-  return text;
-}
 
 struct MatCloser {
   void operator()(mat_t* mat) const { Mat_Close(mat); }
@@ -116,7 +97,7 @@ class MatReader {
   ImuLog read() {
     detail::validate_options(options_);
     decoded_.source = source_;
-    quiet_libraries();
+    detail::quiet_matio();
     open();
     list_variables();
     const std::string name = choose_variable();
@@ -133,9 +114,9 @@ class MatReader {
     if (!std::ifstream(path_, std::ios::binary)) throw IoError("cannot open " + source_ + ": " + std::strerror(errno));
     if (std::filesystem::is_directory(path_)) throw IoError("cannot read " + source_ + ": it is a folder");
     detail::check_mat_header(path_, source_);  // also every v5 element: matio reads one cut short silently
-    matio_message.clear();
+    detail::clear_matio_detail();
     mat_.reset(Mat_Open(source_.c_str(), MAT_ACC_RDONLY));
-    if (!mat_) fail("not a MATLAB .mat file (or its header is damaged)" + matio_detail());
+    if (!mat_) fail("not a MATLAB .mat file (or its header is damaged)" + detail::take_matio_detail());
   }
 
   void list_variables() {
@@ -144,7 +125,7 @@ class MatReader {
       if (info->name != nullptr) variables_.emplace_back(info->name);
     }
     Mat_Rewind(mat_.get());
-    if (variables_.empty()) fail("the .mat file holds no variables (empty, truncated or damaged)" + matio_detail());
+    if (variables_.empty()) fail("the .mat file holds no variables (empty, truncated or damaged)" + detail::take_matio_detail());
   }
 
   bool has_variable(const std::string& name) const {
@@ -163,9 +144,9 @@ class MatReader {
   }
 
   MatVar read_numeric(const std::string& name, const std::string& role) const {
-    matio_message.clear();
+    detail::clear_matio_detail();
     MatVar var(Mat_VarRead(mat_.get(), name.c_str()));
-    if (!var) fail("cannot read " + role + " '" + name + "': the file is truncated or damaged" + matio_detail());
+    if (!var) fail("cannot read " + role + " '" + name + "': the file is truncated or damaged" + detail::take_matio_detail());
     if (!is_numeric(var->class_type))
       fail(role + " '" + name + "' is " + class_name(var->class_type) + ", not a numeric matrix");
     if (var->isComplex) fail(role + " '" + name + "' is complex; only real data can be analysed");
@@ -174,7 +155,7 @@ class MatReader {
     if (var->rank < 2 || var->dims[0] == 0 || var->dims[1] == 0) fail(role + " '" + name + "' is empty");
     if (var->data == nullptr || var->data_size <= 0 ||
         var->nbytes != var->dims[0] * var->dims[1] * static_cast<std::size_t>(var->data_size))
-      fail("cannot read " + role + " '" + name + "': the file is truncated or damaged" + matio_detail());
+      fail("cannot read " + role + " '" + name + "': the file is truncated or damaged" + detail::take_matio_detail());
     return var;
   }
 

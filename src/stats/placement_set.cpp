@@ -23,11 +23,16 @@ std::string join(const std::vector<std::string>& names) {
 // Checks the variable and its shape before decoding, so the error names the manifest entry that is wrong
 // (".variable" when it is absent, ".layout" when the matrix does not have the rows/columns the layout names).
 void check_mat_variable(const Manifest& manifest, const RecordingEntry& entry) {
-  const io::MatContents contents = io::list_mat_variables(entry.path);
+  io::MatContents contents;
+  try {
+    contents = io::list_mat_variables(entry.path);
+  } catch (const InputError& error) {
+    fail(manifest, entry.where + ".file", error.what());
+  }
   if (!contents.opened) fail(manifest, entry.where + ".file", "cannot open " + entry.path.string() + " as a MATLAB file");
   const io::MatVariableInfo* info = nullptr;
+  if (contents.variables.empty()) fail(manifest, entry.where + ".file", entry.path.string() + " holds no variables");
   if (entry.variable.empty()) {
-    if (contents.variables.empty()) fail(manifest, entry.where + ".file", "holds no variables");
     if (contents.variables.size() > 1)
       fail(manifest, entry.where + ".variable", "missing, and " + entry.file + " holds more than one variable");
     info = &contents.variables.front();

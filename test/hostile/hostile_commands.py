@@ -150,6 +150,14 @@ mats["bag-4gb-chunk.bag"] = bag(chunk(b"bz2", 0xFFFFFFFF, b"BZh9" + b"\0" * 64))
 for name, data in mats.items():
     run("allan-variance " + name, ["allan-variance", write(name, data), "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"],
         must_fail=True)
+# The same MAT files named in a placement manifest, which lists the file's variables before reading it: the
+# structure check must come first there too.
+for name in [n for n in mats if n.endswith(".mat")]:
+    listed = write("listing-%d.json" % len(name), json.dumps({"name": "x", "signal": {"name": "angle", "units": "deg"},
+        "groups": [{"placement": p, "recordings": [{"file": path(name), "variable": "GyroData", "rate_hz": 95}] * 2}
+                   for p in "AB"]}))
+    run("placement-compare with " + name, ["placement-compare", listed, "-o", "@OUT/r", "--quiet"], ["@OUT/r"],
+        must_fail=True, exits=(3,), names=name)
 
 # Finding 6: allocations (and thread starts) failing inside the text reader's worker threads, the address space
 # capped with prlimit, end as one error line, not an abort (134): bad input or I/O (3, 4), "out of memory" (1), or

@@ -19,6 +19,8 @@ struct MatContents {
   std::vector<MatVariableInfo> variables;
 };
 
+// Throws InputError for a file whose structure is implausible (the check read_mat makes before matio; see
+// mat_header.hpp), IoError when it cannot be read.
 [[nodiscard]] MatContents list_mat_variables(const std::filesystem::path& path);
 
 }  // namespace imutk::io
