@@ -101,9 +101,13 @@ PlacementResults read_placement_results(std::string_view text, const std::string
       if (!(value > 0.0 && std::isfinite(value))) group.at("pooled_std").fail("must be a positive finite angle std (deg)");
       const auto chi_squared = interval_at(group, "pooled_std_ci");
       const auto bootstrap = interval_at(group, "pooled_std_bootstrap_ci");
-      for (const auto& [ci, key] : {std::pair{&chi_squared, "pooled_std_ci"}, {&bootstrap, "pooled_std_bootstrap_ci"}})
-        if (*ci && !((*ci)->lo >= 0.0 && (*ci)->lo <= value && value <= (*ci)->hi && std::isfinite((*ci)->hi)))
-          group.at(key).fail("must be [low, high] with 0 <= low <= pooled_std <= high, finite");
+      if (chi_squared && !(chi_squared->lo >= 0.0 && chi_squared->lo <= value && value <= chi_squared->hi &&
+                           std::isfinite(chi_squared->hi)))
+        group.at("pooled_std_ci").fail("must be [low, high] with 0 <= low <= pooled_std <= high, finite");
+      // A percentile bootstrap interval of a skewed statistic need not contain the estimate (at a low --confidence
+      // it often does not), so only its order is checked.
+      if (bootstrap && !(bootstrap->lo >= 0.0 && bootstrap->lo <= bootstrap->hi && std::isfinite(bootstrap->hi)))
+        group.at("pooled_std_bootstrap_ci").fail("must be [low, high] with 0 <= low <= high, finite");
       if (bootstrap || chi_squared) noise.angle_std.sigma = sigma_of(bootstrap ? *bootstrap : *chi_squared, out.confidence);
       out.groups.push_back(std::move(noise));
     }

@@ -77,6 +77,11 @@ TEST(ResultsJson, PlacementResultsWithImpossibleStdsAreInputErrors) {
   EXPECT_NE(problem(R"({"position": "A", "pooled_std": 1.5, "pooled_std_ci": [2, 1]})").find("pooled_std_ci' must be"),
             std::string::npos);
   EXPECT_EQ(problem(R"({"position": "A", "pooled_std": 1.5, "pooled_std_ci": [1, 2]})"), "");
+  EXPECT_NE(problem(R"({"position": "A", "pooled_std": 1.5, "pooled_std_bootstrap_ci": [2, 1]})")
+                .find("pooled_std_bootstrap_ci' must be"),
+            std::string::npos);
+  // A percentile bootstrap interval may lie beside the estimate (a skewed statistic, a low confidence level).
+  EXPECT_EQ(problem(R"({"position": "A", "pooled_std": 1.5, "pooled_std_bootstrap_ci": [1.51, 1.6]})"), "");
 }
 
 // Which interval gives R_measure's sigma: replicate a placement group many times (6 recordings of autocorrelated
