@@ -463,6 +463,11 @@ class TextParser {
         }
       }
     }
+    name_columns(header, first.size());
+  }
+
+  // Names and units from the header (duplicates refused), else c1, c2, ... for the first row's fields.
+  void name_columns(const std::vector<std::string_view>& header, std::size_t fields) {
     if (!header.empty()) {
       layout_.width_source = "the header";
       std::unordered_map<std::string, std::size_t> first_use;  // name -> column
@@ -477,8 +482,8 @@ class TextParser {
       }
     } else {
       layout_.width_source = "the first row";
-      for (std::size_t i = 0; i < first.size(); ++i) table_.names.push_back(default_name(i));
-      table_.units.assign(first.size(), "");
+      for (std::size_t i = 0; i < fields; ++i) table_.names.push_back(default_name(i));
+      table_.units.assign(fields, "");
     }
     layout_.columns = table_.names.size();
   }
@@ -612,7 +617,8 @@ class TextParser {
 
   // Streamed text, block by block: each block's line-aligned chunks are counted, the columns grown to hold
   // them, and the chunks parsed on all cores while one task reads the next block (starting with the partial line
-  // this block ends in). Errors are reported in text order: a bad row before a failure to read on.
+  // this block ends in). Errors are reported in text order: a bad row before a failure to read on. Kept whole: the
+  // two buffers, the cut and the line count are the loop's state, shared by the reading and the parsing task.
   void stream_rows() {
     std::vector<char>* block = &stream_blocks_[0];
     std::vector<char>* next = &stream_blocks_[1];
@@ -663,14 +669,7 @@ class TextParser {
       });
       if (earliest) fail(earliest->line, earliest->column, earliest->problem);
       if (read_failure) std::rethrow_exception(read_failure);
-      std::vector<std::size_t> parsed_at(chunks_.size());
-      for (std::size_t i = 0; i < chunks_.size(); ++i) parsed_at[i] = chunks_[i].first_row;
-      rows_ = close_holes(rows_);
-      for (std::size_t i = 0; i < chunks_.size(); ++i) {
-        const Chunk& chunk = chunks_[i];
-        row_lines_.emplace_back(chunk.first_row, chunk.first_line);
-        for (const auto& [row, resumed] : chunk.resumes) row_lines_.emplace_back(chunk.first_row + row - parsed_at[i], resumed);
-      }
+      close_block_holes();
       streamed += cut;
       if (const std::uint64_t stated = stream_->stated_size(); stated > 0)
         report_progress(options_.progress, std::min(1.0, static_cast<double>(streamed) / static_cast<double>(stated)),
@@ -683,6 +682,19 @@ class TextParser {
     for (auto& channel : decoded_.channels) channel.samples.resize(rows_);
     if (!decoded_.time_s.empty()) decoded_.time_s.resize(rows_);
     if (rows_ == 0) fail(header_line_, 0, "no data rows");
+  }
+
+  // Closes the holes comment and blank lines left in this block's rows, and records the line each run of rows
+  // starts at: streamed text cannot be rescanned later to name a bad row's line.
+  void close_block_holes() {
+    std::vector<std::size_t> parsed_at(chunks_.size());
+    for (std::size_t i = 0; i < chunks_.size(); ++i) parsed_at[i] = chunks_[i].first_row;
+    rows_ = close_holes(rows_);
+    for (std::size_t i = 0; i < chunks_.size(); ++i) {
+      const Chunk& chunk = chunks_[i];
+      row_lines_.emplace_back(chunk.first_row, chunk.first_line);
+      for (const auto& [row, resumed] : chunk.resumes) row_lines_.emplace_back(chunk.first_row + row - parsed_at[i], resumed);
+    }
   }
 
   // Up to `length` bytes of the stream in `buffer` (holding `filled` already); fewer only at its end.
