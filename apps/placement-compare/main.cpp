@@ -9,6 +9,7 @@
 #include "imutk/report/document.hpp"
 #include "imutk/report/format.hpp"
 #include "imutk/report/placement_report.hpp"
+#include "imutk/report/prediction_section.hpp"
 #include "imutk/report/writer.hpp"
 #include "imutk/stats/demo_set.hpp"
 #include "imutk/stats/manifest.hpp"
@@ -17,7 +18,8 @@
 #include "imutk/sim/balance_recommendation.hpp"
 #include "imutk/sim/controller_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
-#include "imutk/sim/prediction_report.hpp"
+#include "imutk/sim/plant.hpp"
+#include "imutk/sim/plant_parameters.hpp"
 
 namespace {
 
@@ -32,82 +34,25 @@ std::string quoted_command_line(int argc, char** argv) {
   return out;
 }
 
-// --simulate: the "Predicted balance performance" section: each group's pooled std as the accelerometer-angle
-// noise of a closed-loop Monte Carlo (imutk::sim::predict_balance). The defaults are balance-sim's (controller,
-// rate, runs, duration, delay), and the report states the values used.
+// --simulate and its options; the defaults are balance-sim's.
 struct SimulateOptions {
   bool enabled = false;
   std::string plant = "data/plants/thesis-text.json";
   std::string controller = imutk::sim::to_string(imutk::sim::ControllerChoice{}.kind);
   double rate = imutk::sim::ControllerChoice{}.rate_hz, duration = imutk::sim::MonteCarloOptions{}.duration;
   int runs = imutk::sim::MonteCarloOptions{}.runs, delay = imutk::sim::ControllerChoice{}.delay_samples;
+
+  [[nodiscard]] imutk::report::PlacementSimulation setup(double confidence) const {
+    imutk::report::PlacementSimulation simulation;
+    simulation.controller.kind = imutk::sim::controller_kind(controller);
+    simulation.controller.rate_hz = rate;
+    simulation.controller.delay_samples = delay;
+    simulation.monte_carlo.runs = runs;
+    simulation.monte_carlo.duration = duration;
+    simulation.monte_carlo.confidence = confidence;
+    return simulation;
+  }
 };
-
-imutk::sim::BalancePrediction predict_balance(const imutk::stats::PlacementStats& stats, const SimulateOptions& o,
-                                              double confidence, const imutk::ProgressCallback& progress) {
-  namespace sim = imutk::sim;
-  // The simulation takes each group's pooled std as the accelerometer-angle noise in degrees.
-  if (!stats.units.empty() && stats.units != "deg" && stats.units != "degrees")
-    throw imutk::UsageError("--simulate takes each group's pooled std as the accelerometer-angle noise in deg; this "
-                            "study's signal is in " + stats.units + " (give the tilt angle in deg)");
-  const sim::Plant plant(sim::load_plant(o.plant));
-  const std::vector<sim::PlacementScenario> scenarios =
-      sim::scenarios_from_placements(imutk::report::placement_noise(stats));
-  sim::ControllerChoice choice;
-  choice.kind = sim::controller_kind(o.controller);
-  choice.rate_hz = o.rate;
-  choice.delay_samples = o.delay;
-  const sim::ControllerSpec controller = sim::make_controller(choice, plant);
-  sim::MonteCarloOptions mc;
-  mc.runs = o.runs;
-  mc.duration = o.duration;
-  mc.confidence = confidence;
-  return sim::predict_balance(plant, controller, scenarios, mc, progress);
-}
-
-void add_balance_prediction(imutk::report::Document& document, const imutk::stats::PlacementStats& stats,
-                            const imutk::sim::BalancePrediction& p, const SimulateOptions& o) {
-  namespace sim = imutk::sim;
-  namespace report = imutk::report;
-  report::Section section{"balance-prediction", "Predicted balance performance", {}};
-  section.blocks.push_back(report::Paragraph{
-      "Closed-loop simulation (CVODE plant " + p.plant.name + ", the firmware's Kalman filter, " + o.controller +
-      " controller at " + report::fixed(o.rate, 0) + " Hz with a computation delay of " + std::to_string(o.delay) +
-      " sample(s)), " + std::to_string(o.runs) + " runs of " + report::fixed(o.duration, 0) +
-      " s per group with each group's pooled std as the accelerometer-angle noise" +
-      (stats.units.empty() ? std::string(" (the signal's units are not given: taken as degrees)") : std::string()) +
-      ". These are balance-sim's defaults unless the command line (Provenance) changes them."});
-  report::Table table;
-  table.caption = "Predicted balance performance per placement";
-  table.header = {"group", "accelerometer-angle std (deg)", "stayed up", "CI", "median fall (s)", "RMS tilt (deg)", "driver trips"};
-  for (const auto& g : p.groups) {
-    table.rows.push_back({{imutk::qualified_name(g.scenario.group)},
-                          {report::fixed(g.scenario.sensors.accel.angle_std, 3)},
-                          {report::fixed(100 * g.success_rate, 1) + " %"},
-                          {"[" + report::fixed(100 * g.success_ci.lo, 1) + ", " +
-                           report::fixed(100 * g.success_ci.hi, 1) + "] %"},
-                          {g.time_to_fall.fallen > 0 ? report::fixed(g.time_to_fall.median, 2) : "-"},
-                          {report::fixed(g.rms_angle_deg, 4)},
-                          {report::fixed(100 * g.shutdown_fraction, 1) + " %"}});
-  }
-  if (p.comparison) {
-    table.note = "best " + p.comparison->best + " vs worst " + p.comparison->worst + ": success rate " +
-                 report::fixed(100 * p.comparison->success_rate_difference, 1) + " points [" +
-                 report::fixed(100 * p.comparison->success_rate_difference_ci.lo, 1) + ", " +
-                 report::fixed(100 * p.comparison->success_rate_difference_ci.hi, 1) + "], RMS tilt " +
-                 report::fixed(p.comparison->rms_angle_difference_deg, 4) + " deg [" +
-                 report::fixed(p.comparison->rms_angle_difference_ci.lo, 4) + ", " +
-                 report::fixed(p.comparison->rms_angle_difference_ci.hi, 4) + "]";
-  }
-  section.blocks.push_back(table);
-  section.blocks.push_back(report::FigureBlock{"balance-prediction",
-                                               "Share of runs that stayed up with its " + report::fixed(100.0 * p.options.confidence, 0) +
-                                                   " % Clopper-Pearson interval; the mean time to fall of the runs that fell (bars: first to last fall); the first simulated run's tilt at each placement",
-                                               sim::prediction_figure(p)});
-  section.blocks.push_back(report::Bullets{p.analysis.findings});
-  document.insert_section(section);
-  document.results["balance_prediction"] = nlohmann::ordered_json(sim::to_json(p));
-}
 
 }  // namespace
 
@@ -166,6 +111,11 @@ int main(int argc, char** argv) {
       throw imutk::UsageError("--criterion balance ranks the placements by the balance simulation: add --simulate");
     imutk::stats::Manifest manifest = imutk::stats::read_manifest(manifest_path);
     imutk::stats::exclude_recordings(manifest, excluded);
+    std::optional<imutk::sim::Plant> plant;  // checked before the statistics, like every other input
+    if (simulate.enabled) {
+      imutk::report::require_angle_in_degrees(manifest.signal_units);
+      plant.emplace(imutk::sim::load_plant(simulate.plant));
+    }
     if (!manifest.migration.empty())
       std::cerr << "placement-compare: " << manifest_path << ": " << manifest.migration << "\n";
     if (out_dir.empty()) out_dir = "reports/" + imutk::stats::slug(manifest.name);
@@ -179,13 +129,13 @@ int main(int argc, char** argv) {
     provenance.tool_version = "placement-compare " IMUTK_VERSION;
     provenance.command_line = quoted_command_line(argc, argv);
     std::optional<imutk::sim::BalancePrediction> prediction;
-    if (simulate.enabled) prediction = predict_balance(stats, simulate, confidence, progress);
+    if (plant) prediction = imutk::report::simulate_placements(stats, *plant, simulate.setup(confidence), progress);
     const auto recommendations = criterion.kind == imutk::stats::CriterionKind::balance
                                      ? imutk::sim::recommend_balance(*prediction, stats, options.bootstrap)
                                      : imutk::stats::recommend(stats, criterion, options.bootstrap);
     imutk::report::Document document =
         imutk::report::placement_document(set, stats, recommendations, provenance, options.quality);
-    if (prediction) add_balance_prediction(document, stats, *prediction, simulate);
+    if (prediction) imutk::report::add_prediction_section(document, stats, *prediction);
     const imutk::report::WriteSummary written = imutk::report::write_report(document, out_dir, output, progress);
     if (quiet) return;
     using imutk::report::fixed;
