@@ -24,7 +24,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
 #include "imutk/io/reader.hpp"
-#include "imutk/io/scale_spec.hpp"
+#include "imutk/io/option_text.hpp"
 #include "imutk/noise/fit_file.hpp"
 
 namespace {

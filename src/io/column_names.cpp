@@ -95,29 +95,3 @@ std::string join_names(const std::vector<std::string>& names) {
 }
 
 }  // namespace imutk::io::detail
-
-namespace imutk::io {
-
-void parse_units(const std::string& text, ReadOptions& options) {
-  if (text.find('=') == std::string::npos) {
-    options.units = text;
-    return;
-  }
-  std::string_view rest = text;
-  while (!rest.empty()) {
-    const auto comma = rest.find(',');
-    const std::string_view item = detail::trim_text(rest.substr(0, comma));
-    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-    const auto equals = item.find('=');
-    if (equals == std::string_view::npos || detail::trim_text(item.substr(0, equals)).empty() || detail::trim_text(item.substr(equals + 1)).empty())
-      throw UsageError("--units '" + text + "': expected one unit or col=unit,... (e.g. gx=deg/s,ax=g)");
-    options.channel_units[std::string(detail::trim_text(item.substr(0, equals)))] = std::string(detail::trim_text(item.substr(equals + 1)));
-  }
-}
-
-TimeUnit parse_time_unit(const std::string& text) {
-  if (const auto unit = detail::time_unit_from_text(text)) return *unit;
-  throw UsageError("time unit '" + text + "' not understood: use s, ms, us or ns");
-}
-
-}  // namespace imutk::io

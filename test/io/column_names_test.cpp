@@ -37,8 +37,6 @@ TEST(ColumnNames, ParsesTimeUnits) {
   EXPECT_EQ(time_unit_from_text("ns"), TimeUnit::ns);
   EXPECT_EQ(time_unit_from_text("min"), std::nullopt);
   EXPECT_DOUBLE_EQ(seconds_per(TimeUnit::us), 1e-6);
-  EXPECT_EQ(parse_time_unit("us"), TimeUnit::us);
-  EXPECT_THROW((void)parse_time_unit("hours"), UsageError);
   EXPECT_EQ(join_names({"a", "b"}), "a, b");
 }
 

@@ -66,10 +66,6 @@ ImuLog read_mat(const std::filesystem::path& path, const ReadOptions& options = 
 // Parses text already in memory; `source` names it in errors.
 ImuLog parse_text(std::string_view text, const std::string& source, const ReadOptions& options = {});
 
-[[nodiscard]] TimeUnit parse_time_unit(const std::string& text);  // throws UsageError
-// "--units" text: one unit for every channel ("deg/s") or per channel ("gx=deg/s,gy=deg/s,ax=g", the syntax of
-// --scale col=F); fills options.units or options.channel_units. Throws UsageError for an empty name or unit.
-void parse_units(const std::string& text, ReadOptions& options);
 [[nodiscard]] TimeSource parse_time_source(const std::string& text);  // header or receive; throws UsageError
 
 }  // namespace imutk::io
