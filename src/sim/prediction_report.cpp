@@ -11,6 +11,66 @@ std::string group_name(const GroupPrediction& g) {
   return qualified_name(g.scenario.group);
 }
 
+// The fall statistics are null when no run fell.
+json group_json(const GroupPrediction& g) {
+  json fall{{"fallen", g.time_to_fall.fallen}};
+  for (const auto& [key, value] : {std::pair{"median_s", g.time_to_fall.median},
+                                   std::pair{"mean_s", g.time_to_fall.mean},
+                                   std::pair{"min_s", g.time_to_fall.min},
+                                   std::pair{"max_s", g.time_to_fall.max}}) {
+    fall[key] = g.time_to_fall.fallen > 0 ? json(value) : json();
+  }
+  return json{{"position", g.scenario.group.position},
+              {"motor", g.scenario.group.motor},
+              {"label", g.scenario.group.label},
+              {"accel_angle_std_deg", g.scenario.sensors.accel.angle_std},
+              {"runs", g.runs},
+              {"successes", g.successes},
+              {"success_rate", g.success_rate},
+              {"success_ci", {g.success_ci.lo, g.success_ci.hi}},
+              {"time_to_fall", fall},
+              {"rms_angle_deg", g.rms_angle_deg},
+              {"rms_angle_deg_std", g.rms_angle_deg_std},
+              {"peak_angle_deg", g.peak_angle_deg},
+              {"rms_current_a", g.rms_current_a},
+              {"peak_wheel_rpm", g.peak_wheel_rpm},
+              {"saturation_fraction", g.saturation_fraction},
+              {"shutdown_fraction", g.shutdown_fraction}};
+}
+
+// The options every run shared; the filter constants and sensor noise are the first placement's.
+json monte_carlo_json(const BalancePrediction& p) {
+  const PlacementScenario& first = p.groups.empty() ? PlacementScenario{} : p.groups.front().scenario;
+  return json{{"runs_per_group", p.options.runs},
+              {"duration_s", p.options.duration},
+              {"seed", p.options.seed},
+              {"max_initial_angle_deg", p.options.max_initial_angle_deg},
+              {"confidence", p.options.confidence},
+              {"success_ci_method", "Clopper-Pearson"},
+              {"filter_precision", p.options.double_filter ? "double" : "float"},
+              {"filter_constants",
+               {{"q_angle", first.filter.q_angle}, {"q_bias", first.filter.q_bias}, {"r_measure", first.filter.r_measure}}},
+              {"sensor_rate_hz", first.sensors.rate_hz},
+              {"gyro",
+               {{"N_deg_per_sqrt_s", first.sensors.gyro.white_density},
+                {"B_deg_per_s", first.sensors.gyro.bias_instability},
+                {"K_deg_per_s_sqrt_s", first.sensors.gyro.rate_random_walk},
+                {"turn_on_bias_deg_per_s", first.sensors.gyro.turn_on_bias},
+                {"lsb_deg_per_s", first.sensors.gyro.lsb}}},
+              {"accel_wheel_acceleration_coupling_deg_per_rad_s2", first.sensors.accel.wheel_acceleration_coupling}};
+}
+
+json comparison_json(const Comparison& c) {
+  return json{{"best", c.best},
+              {"worst", c.worst},
+              {"success_rate_difference", c.success_rate_difference},
+              {"success_rate_difference_ci", {c.success_rate_difference_ci.lo, c.success_rate_difference_ci.hi}},
+              {"success_rate_difference_ci_method", "Newcombe hybrid score (Wilson)"},
+              {"rms_angle_difference_deg", c.rms_angle_difference_deg},
+              {"rms_angle_difference_ci", {c.rms_angle_difference_ci.lo, c.rms_angle_difference_ci.hi}},
+              {"rms_angle_difference_ci_method", "Welch t"}};
+}
+
 }  // namespace
 
 json to_json(const SolverStatistics& s) {
@@ -27,70 +87,15 @@ json to_json(const SolverStatistics& s) {
 
 json to_json(const BalancePrediction& p) {
   json groups = json::array();
-  for (const GroupPrediction& g : p.groups) {
-    json fall{{"fallen", g.time_to_fall.fallen}};
-    for (const auto& [key, value] : {std::pair{"median_s", g.time_to_fall.median},
-                                     std::pair{"mean_s", g.time_to_fall.mean},
-                                     std::pair{"min_s", g.time_to_fall.min},
-                                     std::pair{"max_s", g.time_to_fall.max}}) {
-      fall[key] = g.time_to_fall.fallen > 0 ? json(value) : json();
-    }
-    groups.push_back(json{{"position", g.scenario.group.position},
-                          {"motor", g.scenario.group.motor},
-                          {"label", g.scenario.group.label},
-                          {"accel_angle_std_deg", g.scenario.sensors.accel.angle_std},
-                          {"runs", g.runs},
-                          {"successes", g.successes},
-                          {"success_rate", g.success_rate},
-                          {"success_ci", {g.success_ci.lo, g.success_ci.hi}},
-                          {"time_to_fall", fall},
-                          {"rms_angle_deg", g.rms_angle_deg},
-                          {"rms_angle_deg_std", g.rms_angle_deg_std},
-                          {"peak_angle_deg", g.peak_angle_deg},
-                          {"rms_current_a", g.rms_current_a},
-                          {"peak_wheel_rpm", g.peak_wheel_rpm},
-                          {"saturation_fraction", g.saturation_fraction},
-                          {"shutdown_fraction", g.shutdown_fraction}});
-  }
-  const PlacementScenario& first = p.groups.empty() ? PlacementScenario{} : p.groups.front().scenario;
-  json out{{"plant", to_json(p.plant)},
-           {"controller", to_json(p.controller)},
-           {"analysis", to_json(p.analysis)},
-           {"monte_carlo",
-            {{"runs_per_group", p.options.runs},
-             {"duration_s", p.options.duration},
-             {"seed", p.options.seed},
-             {"max_initial_angle_deg", p.options.max_initial_angle_deg},
-             {"confidence", p.options.confidence},
-             {"success_ci_method", "Clopper-Pearson"},
-             {"filter_precision", p.options.double_filter ? "double" : "float"},
-             {"filter_constants",
-              {{"q_angle", first.filter.q_angle}, {"q_bias", first.filter.q_bias}, {"r_measure", first.filter.r_measure}}},
-             {"sensor_rate_hz", first.sensors.rate_hz},
-             {"gyro",
-              {{"N_deg_per_sqrt_s", first.sensors.gyro.white_density},
-               {"B_deg_per_s", first.sensors.gyro.bias_instability},
-               {"K_deg_per_s_sqrt_s", first.sensors.gyro.rate_random_walk},
-               {"turn_on_bias_deg_per_s", first.sensors.gyro.turn_on_bias},
-               {"lsb_deg_per_s", first.sensors.gyro.lsb}}},
-             {"accel_wheel_acceleration_coupling_deg_per_rad_s2", first.sensors.accel.wheel_acceleration_coupling}}},
-           {"groups", groups},
-           {"solver", to_json(p.solver)},
-           {"wall_seconds", p.wall_seconds}};
-  if (p.comparison) {
-    const Comparison& c = *p.comparison;
-    out["comparison"] = json{{"best", c.best},
-                             {"worst", c.worst},
-                             {"success_rate_difference", c.success_rate_difference},
-                             {"success_rate_difference_ci", {c.success_rate_difference_ci.lo, c.success_rate_difference_ci.hi}},
-                             {"success_rate_difference_ci_method", "Newcombe hybrid score (Wilson)"},
-                             {"rms_angle_difference_deg", c.rms_angle_difference_deg},
-                             {"rms_angle_difference_ci", {c.rms_angle_difference_ci.lo, c.rms_angle_difference_ci.hi}},
-                             {"rms_angle_difference_ci_method", "Welch t"}};
-  } else {
-    out["comparison"] = json();
-  }
-  return out;
+  for (const GroupPrediction& g : p.groups) groups.push_back(group_json(g));
+  return json{{"plant", to_json(p.plant)},
+              {"controller", to_json(p.controller)},
+              {"analysis", to_json(p.analysis)},
+              {"monte_carlo", monte_carlo_json(p)},
+              {"groups", groups},
+              {"solver", to_json(p.solver)},
+              {"wall_seconds", p.wall_seconds},
+              {"comparison", p.comparison ? comparison_json(*p.comparison) : json()}};
 }
 
 std::string format_table(const BalancePrediction& p) {
