@@ -106,6 +106,46 @@ Comparison compare(const std::vector<GroupPrediction>& groups, const std::vector
   return c;
 }
 
+// Refuses, before any run starts, options out of range and a prediction over the budget of steps.
+void check_prediction(const ControllerSpec& controller, const std::vector<PlacementScenario>& placements,
+                      const MonteCarloOptions& o) {
+  if (placements.empty()) throw UsageError("predict_balance: no placements");
+  if (o.runs < 1) throw UsageError("predict_balance: runs must be >= 1");
+  if (!(o.duration > 0.0)) throw UsageError("predict_balance: duration must be positive");
+  if (!(o.confidence > 0.0 && o.confidence < 1.0)) throw UsageError("predict_balance: confidence must be in (0, 1)");
+  if (!(std::abs(o.max_initial_angle_deg) <= 90.0))
+    throw UsageError("the initial tilt must be within +-90 deg, not " + std::to_string(o.max_initial_angle_deg));
+  RunOptions limits;
+  limits.duration = o.duration;
+  for (const PlacementScenario& placement : placements) check_run_limits(controller, placement.sensors, limits);
+  if (!std::isfinite(o.max_total_steps) || !(o.max_total_steps > 0.0))
+    throw UsageError("the limit of steps over all runs (balance-sim --max-steps) must be a positive finite number");
+  double total_steps = 0.0;
+  for (const PlacementScenario& placement : placements)
+    total_steps += static_cast<double>(o.runs) * (limits.duration + limits.hold_time) *
+                   std::max(controller.rate_hz, placement.sensors.rate_hz);
+  if (!(total_steps <= o.max_total_steps))
+    throw UsageError("the prediction would simulate " + std::to_string(std::llround(std::min(total_steps, 9e18))) +
+                     " steps, more than the limit of " + std::to_string(std::llround(std::min(o.max_total_steps, 9e18))) +
+                     "; use fewer runs or a shorter duration, or raise the limit (balance-sim --max-steps)");
+}
+
+// Run r draws the same noise seed and initial tilt at every placement (common random numbers), so differences
+// between placements are not differences of luck.
+RunOptions run_options(const MonteCarloOptions& o, std::size_t r, const kalman::FilterConstants<double>& filter) {
+  RunOptions ro;
+  ro.duration = o.duration;
+  ro.seed = splitmix64(o.seed * 0x100000001B3ULL + r);
+  std::mt19937_64 angle_rng(splitmix64(ro.seed ^ 0xA5A5A5A5A5A5A5A5ULL));
+  std::uniform_real_distribution<double> angle(-o.max_initial_angle_deg, o.max_initial_angle_deg);
+  ro.initial_angle = angle(angle_rng) * std::numbers::pi / 180.0;
+  ro.double_filter = o.double_filter;
+  ro.filter = filter;
+  ro.solver = o.solver;
+  ro.record_trajectory = static_cast<int>(r) < o.sample_trajectories;
+  return ro;
+}
+
 }  // namespace
 
 std::vector<PlacementScenario> thesis_table_4_1_scenarios(const SensorNoise& base) {
@@ -156,25 +196,7 @@ Interval newcombe_difference(int k1, int n1, int k2, int n2, double confidence) 
 BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& controller,
                                   const std::vector<PlacementScenario>& placements, const MonteCarloOptions& o,
                                   const ProgressCallback& progress) {
-  if (placements.empty()) throw UsageError("predict_balance: no placements");
-  if (o.runs < 1) throw UsageError("predict_balance: runs must be >= 1");
-  if (!(o.duration > 0.0)) throw UsageError("predict_balance: duration must be positive");
-  if (!(o.confidence > 0.0 && o.confidence < 1.0)) throw UsageError("predict_balance: confidence must be in (0, 1)");
-  if (!(std::abs(o.max_initial_angle_deg) <= 90.0))
-    throw UsageError("the initial tilt must be within +-90 deg, not " + std::to_string(o.max_initial_angle_deg));
-  RunOptions limits;
-  limits.duration = o.duration;
-  for (const PlacementScenario& placement : placements) check_run_limits(controller, placement.sensors, limits);
-  if (!std::isfinite(o.max_total_steps) || !(o.max_total_steps > 0.0))
-    throw UsageError("the limit of steps over all runs (balance-sim --max-steps) must be a positive finite number");
-  double total_steps = 0.0;
-  for (const PlacementScenario& placement : placements)
-    total_steps += static_cast<double>(o.runs) * (limits.duration + limits.hold_time) *
-                   std::max(controller.rate_hz, placement.sensors.rate_hz);
-  if (!(total_steps <= o.max_total_steps))
-    throw UsageError("the prediction would simulate " + std::to_string(std::llround(std::min(total_steps, 9e18))) +
-                     " steps, more than the limit of " + std::to_string(std::llround(std::min(o.max_total_steps, 9e18))) +
-                     "; use fewer runs or a shorter duration, or raise the limit (balance-sim --max-steps)");
+  check_prediction(controller, placements, o);
   const auto start = std::chrono::steady_clock::now();
   BalancePrediction out;
   out.plant = plant.parameters();
@@ -188,17 +210,7 @@ BalancePrediction predict_balance(const Plant& plant, const ControllerSpec& cont
   std::atomic<std::size_t> done{0};
   parallel_for(jobs, [&](std::size_t job, std::size_t) {
     const std::size_t g = job / runs, r = job % runs;
-    RunOptions ro;
-    ro.duration = o.duration;
-    ro.seed = splitmix64(o.seed * 0x100000001B3ULL + r);  // common random numbers across placements
-    std::mt19937_64 angle_rng(splitmix64(ro.seed ^ 0xA5A5A5A5A5A5A5A5ULL));
-    std::uniform_real_distribution<double> angle(-o.max_initial_angle_deg, o.max_initial_angle_deg);
-    ro.initial_angle = angle(angle_rng) * std::numbers::pi / 180.0;
-    ro.double_filter = o.double_filter;
-    ro.filter = placements[g].filter;
-    ro.solver = o.solver;
-    ro.record_trajectory = static_cast<int>(r) < o.sample_trajectories;
-    results[g][r] = simulate_run(plant, controller, placements[g].sensors, ro);
+    results[g][r] = simulate_run(plant, controller, placements[g].sensors, run_options(o, r, placements[g].filter));
     const std::size_t finished = done.fetch_add(1) + 1;
     report_progress(progress, static_cast<double>(finished) / jobs, "simulating");
   }, o.threads > 0 ? static_cast<std::size_t>(o.threads) : 0);
