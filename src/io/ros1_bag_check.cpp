@@ -191,30 +191,50 @@ class BagCheck {
  public:
   BagCheck(const std::filesystem::path& path, const std::string& source) : file_(path), source_(source) {}
 
+  // The file's sections in their order: bag header, chunks with their index records, connections, chunk infos.
   void run() {
+    const BagHeader header = check_bag_header();
+    const auto index_records = check_chunks(header);
+    const std::uint64_t position = check_connections(header.index_position, header.connections);
+    check_chunk_infos(position, header.chunks, index_records);
+  }
+
+ private:
+  struct BagHeader {
+    Record record;
+    std::uint64_t index_position = 0;  // where the connection records start
+    std::uint32_t connections = 0, chunks = 0;
+  };
+  using IndexRecords = std::map<std::uint64_t, std::uint32_t>;  // chunk position -> index records after it
+
+  BagHeader check_bag_header() {
     const std::uint64_t size = file_.size();
     if (file_.read(0, version_line.size(), buffer_) != version_line)
       fail(0, "does not start with \"#ROSBAG V2.0\": not a ROS bag of format 2.0 (`rosbag fix` converts older ones)");
-    const Record header = read_record(version_line.size());
+    BagHeader bag{read_record(version_line.size())};
+    const Record& header = bag.record;
     if (header.op != op_bag_header) fail(header.offset, "the first record is not the bag header (op 3)");
     if (const auto encryptor = fields_.find("encryptor");
         encryptor && !encryptor->empty() && *encryptor != "rosbag/NoEncryptor")
       fail(header.offset, "an encrypted bag (" + std::string(*encryptor) + "): decrypt it with `rosbag decrypt`");
-    const auto index_position = number<std::uint64_t>(header, "index_pos");
-    const auto connections = number<std::uint32_t>(header, "conn_count");
-    const auto chunks = number<std::uint32_t>(header, "chunk_count");
-    if (index_position == 0)
+    bag.index_position = number<std::uint64_t>(header, "index_pos");
+    bag.connections = number<std::uint32_t>(header, "conn_count");
+    bag.chunks = number<std::uint32_t>(header, "chunk_count");
+    if (bag.index_position == 0)
       fail(header.offset, "the bag has no index (its recording did not finish): `rosbag reindex` writes one");
-    if (index_position < header.end() || index_position > size)
-      fail(header.offset, "its index_pos " + std::to_string(index_position) + " lies outside the file's records (" +
+    if (bag.index_position < header.end() || bag.index_position > size)
+      fail(header.offset, "its index_pos " + std::to_string(bag.index_position) + " lies outside the file's records (" +
                               std::to_string(header.end()) + " to " + std::to_string(size) + ")");
+    return bag;
+  }
 
-    // Chunks, each followed by one index record per connection in it, up to the index.
-    std::map<std::uint64_t, std::uint32_t> index_records;  // chunk position -> index records after it
+  // Chunks, each followed by one index record per connection in it, up to the index.
+  IndexRecords check_chunks(const BagHeader& bag) {
+    IndexRecords index_records;
     std::optional<ChunkRecords> chunk;
     std::uint64_t chunk_position = 0;
-    std::uint64_t position = header.end();
-    while (position < index_position) {
+    std::uint64_t position = bag.record.end();
+    while (position < bag.index_position) {
       const Record record = read_record(position);
       if (record.op == op_chunk) {
         chunk_position = record.offset;
@@ -228,12 +248,16 @@ class BagCheck {
       }  // other record types are not read by rosbag here, and the format lets a reader skip them
       position = record.end();
     }
-    if (position != index_position)
-      fail(header.offset, "its index_pos " + std::to_string(index_position) + " is not where a record starts (one " +
-                              "runs to byte " + std::to_string(position) + ")");
+    if (position != bag.index_position)
+      fail(bag.record.offset, "its index_pos " + std::to_string(bag.index_position) +
+                                  " is not where a record starts (one runs to byte " + std::to_string(position) + ")");
+    return index_records;
+  }
 
+  // The connection records at the index; returns where they end.
+  std::uint64_t check_connections(std::uint64_t position, std::uint32_t connections) {
     for (std::uint32_t i = 0; i < connections; ++i) {
-      if (position == size) fail(position, ends_after(i, connections, "connection"));
+      if (position == file_.size()) fail(position, ends_after(i, connections, "connection"));
       const Record record = read_record(position);
       if (record.op != op_connection) fail(record.offset, "connection record " + std::to_string(i + 1) + " expected");
       (void)number<std::uint32_t>(record, "conn");
@@ -241,9 +265,14 @@ class BagCheck {
       check_connection_data(record);
       position = record.end();
     }
+    return position;
+  }
+
+  // The chunk infos after the connections, each naming a chunk and the index records that follow it.
+  void check_chunk_infos(std::uint64_t position, std::uint32_t chunks, const IndexRecords& index_records) {
     std::set<std::uint64_t> listed;  // chunks a chunk info has named
     for (std::uint32_t i = 0; i < chunks; ++i) {
-      if (position == size) fail(position, ends_after(i, chunks, "chunk info"));
+      if (position == file_.size()) fail(position, ends_after(i, chunks, "chunk info"));
       const Record record = read_record(position);
       if (record.op != op_chunk_info) fail(record.offset, "chunk info record " + std::to_string(i + 1) + " expected");
       if (const auto version = number<std::uint32_t>(record, "ver"); version != 1)
@@ -267,7 +296,6 @@ class BagCheck {
     }
   }
 
- private:
   // Reads the record at `offset` (its header into fields_) after checking its lengths against the file.
   Record read_record(std::uint64_t offset) {
     const std::uint64_t left = file_.size() - offset;
