@@ -1,6 +1,5 @@
 // MATLAB files (v4, v5, v7.3/HDF5) through matio: a numeric vector or matrix, channels along the shorter side
 // unless stated, an optional time row or a separate time variable.
-#include <hdf5.h>
 #include <matio.h>
 
 #include <algorithm>
@@ -10,12 +9,13 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
-#include <mutex>
 #include <optional>
 
+#include "column_choice.hpp"
 #include "column_names.hpp"
 #include "finish.hpp"
 #include "mat_header.hpp"
+#include "matio_diagnostics.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/io/reader.hpp"
 
@@ -23,24 +23,6 @@ namespace imutk::io {
 namespace {
 
 using detail::join_names;
-
-// matio reports problems through a log function (stderr by default); keep the last message for our errors.
-thread_local std::string matio_message;
-void matio_log(int level, char* message) {
-  if (level <= 2 && message != nullptr) matio_message = message;  // errors and critical messages only
-}
-void quiet_libraries() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    Mat_LogInitFunc("imutk", matio_log);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // HDF5 would print its error stack for corrupt v7.3 files
-  });
-}
-std::string matio_detail() {
-  std::string text = matio_message.empty() ? "" : " (" + matio_message + ")";
-  matio_message.clear();
-  return text;
-}
 
 struct MatCloser {
   void operator()(mat_t* mat) const { Mat_Close(mat); }
@@ -115,7 +97,7 @@ class MatReader {
   ImuLog read() {
     detail::validate_options(options_);
     decoded_.source = source_;
-    quiet_libraries();
+    detail::quiet_matio();
     open();
     list_variables();
     const std::string name = choose_variable();
@@ -132,9 +114,9 @@ class MatReader {
     if (!std::ifstream(path_, std::ios::binary)) throw IoError("cannot open " + source_ + ": " + std::strerror(errno));
     if (std::filesystem::is_directory(path_)) throw IoError("cannot read " + source_ + ": it is a folder");
     detail::check_mat_header(path_, source_);  // also every v5 element: matio reads one cut short silently
-    matio_message.clear();
+    detail::clear_matio_detail();
     mat_.reset(Mat_Open(source_.c_str(), MAT_ACC_RDONLY));
-    if (!mat_) fail("not a MATLAB .mat file (or its header is damaged)" + matio_detail());
+    if (!mat_) fail("not a MATLAB .mat file (or its header is damaged)" + detail::take_matio_detail());
   }
 
   void list_variables() {
@@ -143,7 +125,7 @@ class MatReader {
       if (info->name != nullptr) variables_.emplace_back(info->name);
     }
     Mat_Rewind(mat_.get());
-    if (variables_.empty()) fail("the .mat file holds no variables (empty, truncated or damaged)" + matio_detail());
+    if (variables_.empty()) fail("the .mat file holds no variables (empty, truncated or damaged)" + detail::take_matio_detail());
   }
 
   bool has_variable(const std::string& name) const {
@@ -162,9 +144,9 @@ class MatReader {
   }
 
   MatVar read_numeric(const std::string& name, const std::string& role) const {
-    matio_message.clear();
+    detail::clear_matio_detail();
     MatVar var(Mat_VarRead(mat_.get(), name.c_str()));
-    if (!var) fail("cannot read " + role + " '" + name + "': the file is truncated or damaged" + matio_detail());
+    if (!var) fail("cannot read " + role + " '" + name + "': the file is truncated or damaged" + detail::take_matio_detail());
     if (!is_numeric(var->class_type))
       fail(role + " '" + name + "' is " + class_name(var->class_type) + ", not a numeric matrix");
     if (var->isComplex) fail(role + " '" + name + "' is complex; only real data can be analysed");
@@ -173,15 +155,19 @@ class MatReader {
     if (var->rank < 2 || var->dims[0] == 0 || var->dims[1] == 0) fail(role + " '" + name + "' is empty");
     if (var->data == nullptr || var->data_size <= 0 ||
         var->nbytes != var->dims[0] * var->dims[1] * static_cast<std::size_t>(var->data_size))
-      fail("cannot read " + role + " '" + name + "': the file is truncated or damaged" + matio_detail());
+      fail("cannot read " + role + " '" + name + "': the file is truncated or damaged" + detail::take_matio_detail());
     return var;
   }
 
-  void split_channels(const matvar_t& var) {
+  // Channels along the stated side (or the shorter one); a vector is one channel named after its variable.
+  struct Orientation {
+    MatLayout layout = MatLayout::cols;
+    std::size_t channels = 0, samples = 0;
+  };
+  Orientation orientation(const matvar_t& var) const {
     const std::size_t rows = var.dims[0], cols = var.dims[1];
-    const bool vector = rows == 1 || cols == 1;
     MatLayout layout = options_.mat_layout;
-    if (vector) {
+    if (rows == 1 || cols == 1) {
       layout = rows == 1 ? MatLayout::rows : MatLayout::cols;
     } else if (layout == MatLayout::detect) {
       if (rows == cols)
@@ -189,105 +175,99 @@ class MatReader {
              " matrix: state whether channels are rows or columns");
       layout = cols > rows ? MatLayout::rows : MatLayout::cols;
     }
-    const std::size_t channels = layout == MatLayout::rows ? rows : cols;
-    const std::size_t samples = layout == MatLayout::rows ? cols : rows;
+    return layout == MatLayout::rows ? Orientation{layout, rows, cols} : Orientation{layout, cols, rows};
+  }
 
-    std::vector<std::string> names = options_.channel_names;
-    if (names.empty()) {
-      if (vector) names.emplace_back(var.name);
-      else for (std::size_t c = 0; c < channels; ++c) names.push_back(std::string(1, 'c').append(std::to_string(c + 1)));
-    } else if (names.size() != channels) {
-      fail(std::to_string(names.size()) + " channel names given, but variable '" + std::string(var.name) + "' (" +
-           shape(var) + ") has " + std::to_string(channels) + " channel(s) as " +
-           (layout == MatLayout::rows ? "rows" : "columns"));
+  // The channel names (stated, the variable's name for a vector, else c1, c2, ...) as the table the shared
+  // column rules choose from.
+  detail::ColumnTable channel_table(const matvar_t& var, const Orientation& side) const {
+    detail::ColumnTable table;
+    table.source = source_;
+    table.noun = "channel";
+    table.names_stated = true;
+    table.time_may_be_elsewhere = true;
+    table.names = options_.channel_names;
+    if (table.names.empty()) {
+      if (var.dims[0] == 1 || var.dims[1] == 1) table.names.emplace_back(var.name);
+      else for (std::size_t c = 0; c < side.channels; ++c) table.names.push_back(std::string(1, 'c').append(std::to_string(c + 1)));
+    } else if (table.names.size() != side.channels) {
+      fail(std::to_string(table.names.size()) + " channel names given, but variable '" + std::string(var.name) +
+           "' (" + shape(var) + ") has " + std::to_string(side.channels) + " channel(s) as " +
+           (side.layout == MatLayout::rows ? "rows" : "columns"));
     }
+    return table;
+  }
 
+  // A time that is not a channel: the variable --time-column names, or else one with a time name and one element
+  // per sample. Empty when there is none.
+  std::string time_variable(const matvar_t& var, const detail::ColumnTable& table, const detail::ColumnChoice& choice,
+                            std::size_t samples) const {
+    if (!choice.time_elsewhere.empty()) {
+      if (!has_variable(choice.time_elsewhere) || choice.time_elsewhere == var.name)
+        fail("time column '" + choice.time_elsewhere + "' is neither a channel (" + join_names(table.names) +
+             ") nor a variable (" + join_names(variables_) + ")");
+      return choice.time_elsewhere;
+    }
+    if (choice.time != detail::no_column || !options_.time_column.empty()) return "";
+    for (const auto& other : variables_)
+      if (other != var.name && detail::is_time_name(other) && variable_length(other) == samples) return other;
+    return "";
+  }
+
+  void split_channels(const matvar_t& var) {
+    const Orientation side = orientation(var);
+    const detail::ColumnTable table = channel_table(var, side);
+    const detail::ColumnChoice choice = detail::choose_columns(table, options_);
     const std::vector<double> all = elements(var);
     const auto channel_values = [&](std::size_t c) {
-      std::vector<double> values(samples);
-      for (std::size_t s = 0; s < samples; ++s)
-        values[s] = layout == MatLayout::rows ? all[c + s * rows] : all[s + c * rows];
+      std::vector<double> values(side.samples);
+      for (std::size_t s = 0; s < side.samples; ++s)
+        values[s] = side.layout == MatLayout::rows ? all[c + s * var.dims[0]] : all[s + c * var.dims[0]];
       return values;
     };
-    const auto find_name = [&](const std::string& name) {
-      return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
-    };
 
-    // The time: a named channel, or another variable of the same length; found by name when not stated.
-    std::size_t time_channel = channels;
-    std::string time_variable;
-    const std::string& wanted = options_.time_column;
-    if (wanted == "none") {
-    } else if (!wanted.empty()) {
-      time_channel = find_name(wanted);
-      if (time_channel == channels) {
-        if (!has_variable(wanted) || wanted == var.name)
-          fail("time column '" + wanted + "' is neither a channel (" + join_names(names) + ") nor a variable (" +
-               join_names(variables_) + ")");
-        time_variable = wanted;
-      }
-    } else {
-      for (std::size_t c = 0; c < channels && time_channel == channels; ++c)
-        if (detail::is_time_name(names[c])) time_channel = c;
-      if (time_channel == channels)
-        for (const auto& other : variables_)
-          if (other != var.name && detail::is_time_name(other) && variable_length(other) == samples) {
-            time_variable = other;
-            break;
-          }
-    }
-
-    const double seconds = detail::seconds_per(options_.time_unit.value_or(TimeUnit::s));
     std::vector<double> time;
-    if (time_channel < channels) {
-      time = channel_values(time_channel);
-    } else if (!time_variable.empty()) {
-      const MatVar time_var = read_numeric(time_variable, "time variable");
+    std::string time_label;
+    TimeUnit time_unit = TimeUnit::s;
+    if (choice.time != detail::no_column) {
+      time = channel_values(choice.time);
+      time_label = "time channel '" + table.names[choice.time] + "'";
+      time_unit = detail::time_column_unit(table, choice.time, table.names[choice.time], options_);
+    } else if (const std::string name = time_variable(var, table, choice, side.samples); !name.empty()) {
+      const MatVar time_var = read_numeric(name, "time variable");
       time = elements(*time_var);
-      if (time.size() != samples)
-        fail("time variable '" + time_variable + "' has " + std::to_string(time.size()) + " elements, but '" +
-             std::string(var.name) + "' has " + std::to_string(samples) + " samples");
+      if (time.size() != side.samples)
+        fail("time variable '" + name + "' has " + std::to_string(time.size()) + " elements, but '" +
+             std::string(var.name) + "' has " + std::to_string(side.samples) + " samples");
+      time_label = "time variable '" + name + "'";
+      time_unit = detail::time_column_unit(table, detail::no_column, name, options_);
     }
-    if (!time.empty()) {
-      const std::string label = time_variable.empty() ? "time channel '" + names[time_channel] + "'"
-                                                      : "time variable '" + time_variable + "'";
-      const double origin = time.front();
-      for (std::size_t s = 0; s < time.size(); ++s) {
-        if (!std::isfinite(time[s])) fail(label + ", sample " + std::to_string(s + 1) + ": not a finite number");
-        time[s] = (time[s] - origin) * seconds;
-      }
-    }
+    to_seconds_from_start(time, time_label, detail::seconds_per(time_unit));
 
-    for (const auto& [name, scale] : options_.channel_scale)
-      if (find_name(name) == channels) fail("column '" + name + "' given a scale is not a channel; the channels are: " + join_names(names));
-    std::vector<std::size_t> selected;
-    if (!options_.columns.empty()) {
-      for (const auto& name : options_.columns) {
-        const std::size_t c = find_name(name);
-        if (c == channels) fail("column '" + name + "' not found; the channels are: " + join_names(names));
-        selected.push_back(c);
-      }
-    } else {
-      for (std::size_t c = 0; c < channels; ++c)
-        if (c != time_channel) selected.push_back(c);
-    }
-    if (selected.empty()) fail("no data channels besides the time in variable '" + std::string(var.name) + "'");
-
-    for (const std::size_t c : selected) {
+    for (const std::size_t c : choice.channels) {
       Channel channel;
-      channel.name = names[c];
+      channel.name = table.names[c];
       channel.units = options_.units;
-      channel.samples = c == time_channel ? time : channel_values(c);
+      channel.samples = c == choice.time ? time : channel_values(c);
       const double scale = detail::scale_for(options_, channel.name);
-      for (std::size_t s = 0; s < samples; ++s) {
-        if (!std::isfinite(channel.samples[s]))
+      for (double& value : channel.samples) {
+        if (!std::isfinite(value))
           fail("variable '" + std::string(var.name) + "', channel " + channel.name + ", sample " +
-               std::to_string(s + 1) + ": not a finite number");
-        channel.samples[s] *= scale;
+               std::to_string(&value - channel.samples.data() + 1) + ": not a finite number");
+        value *= scale;
       }
       decoded_.channels.push_back(std::move(channel));
     }
     decoded_.time_s = std::move(time);
+  }
+
+  void to_seconds_from_start(std::vector<double>& time, const std::string& label, double seconds_per_unit) const {
+    if (time.empty()) return;
+    const double origin = time.front();
+    for (std::size_t s = 0; s < time.size(); ++s) {
+      if (!std::isfinite(time[s])) fail(label + ", sample " + std::to_string(s + 1) + ": not a finite number");
+      time[s] = (time[s] - origin) * seconds_per_unit;
+    }
   }
 
   // Elements of a numeric variable, from its header only; 0 when it is not numeric.
