@@ -2,11 +2,11 @@
 """Lists the function definitions in C++ sources longer than a limit that have no reason at their top.
 
 The developers' rule: no library function over about 60 lines without a reason written at its top. A reason is a
-comment directly above the definition containing "One function:" (a long function kept whole on purpose, e.g.
-"// One function: the Nelder-Mead steps in sequence, ..."). A function's length runs from the first line of its
-declaration (template, return type) to its closing brace; lambdas and local classes count with the function that
-holds them. The C++ is read by brace matching after blanking comments, literals and preprocessor lines, which is
-enough for this project's code (not a C++ parser). Exit status 1 when a long function has no reason.
+comment directly above the definition containing "One function:" or "Kept whole:" (a long function kept whole on
+purpose, e.g. "// One function: the Nelder-Mead steps in sequence, ..."). A function's length runs from the first
+line of its declaration (template, return type) to its closing brace; lambdas and local classes count with the
+function that holds them. The C++ is read by brace matching after blanking comments, literals and preprocessor
+lines, which is enough for this project's code (not a C++ parser). Exit status 1 when a long function has no reason.
 
 usage: python3 scripts/long_functions.py [--limit 60] [--all] src
 """
@@ -15,7 +15,7 @@ import pathlib
 import re
 import sys
 
-REASON = "One function:"
+REASONS = ("One function:", "Kept whole:")
 QUALIFIERS = re.compile(r"^(\s|const\b|noexcept\b(\s*\([^()]*\))?|override\b|final\b|mutable\b|&&?|->[^;{}=]*)*$")
 
 
@@ -173,7 +173,7 @@ def functions(path):
         while k >= 0 and lines[k].lstrip().startswith(("//", "/*", "*")):
             comment.insert(0, lines[k])
             k -= 1
-        yield first, last - first + 1, name, REASON in "\n".join(comment)
+        yield first, last - first + 1, name, any(reason in "\n".join(comment) for reason in REASONS)
 
 
 def main():
