@@ -9,3 +9,7 @@ foreach(module core io allan synth figure noise stats kalman sim report apps)
   endif()
 endforeach()
 add_subdirectory(fuzz)
+
+# Issue 14's structural rules (thin commands, one thread starter, io alone opens logs, reasons on long functions).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME structure COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_structure.py ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""The structural rules of issue 14, measured on the tree; exit status 1 naming every breach.
+
+- every command's apps/*/main.cpp is under 250 lines (commands parse, call the library and write);
+- worker threads are started in one place only, src/core/parallel.cpp;
+- no domain value is compared as a string ("enabled"/"disabled" motor states);
+- only io opens log files (matio, SQLite, compressed streams, rosbag);
+- no library function over 60 lines without a reason at its top (scripts/long_functions.py).
+
+usage: python3 scripts/check_structure.py [ROOT]
+"""
+import pathlib
+import re
+import subprocess
+import sys
+
+root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).resolve().parent.parent)
+breaches = []
+
+
+def code(path):
+    """The file without // comments, so that a comment naming std::thread is not a breach."""
+    return "\n".join(line.split("//", 1)[0] for line in path.read_text(encoding="utf-8").split("\n"))
+
+
+sources = [p for d in ("src", "apps", "include") for p in (root / d).rglob("*") if p.suffix in (".cpp", ".hpp")]
+
+for main in sorted((root / "apps").glob("*/main.cpp")):
+    lines = main.read_text(encoding="utf-8").count("\n")
+    if lines >= 250:
+        breaches.append("%s: %d lines (a command's main.cpp stays under 250)" % (main.relative_to(root), lines))
+
+thread_start = re.compile(r"std::(thread|jthread)\s*[({]|std::async\s*\(|pthread_create\s*\(|std::(thread|jthread)\s+\w+\s*[({]")
+log_opening = re.compile(r"\b(Mat_Open|Mat_CreateVer|sqlite3_open\w*|gzopen|ZSTD_createDStream|rosbag::Bag)\b")
+string_state = re.compile(r"""[=!]=\s*"(enabled|disabled)"|"(enabled|disabled)"\s*[=!]=""")
+for path in sources:
+    text = code(path)
+    name = str(path.relative_to(root))
+    if thread_start.search(text) and name != "src/core/parallel.cpp":
+        breaches.append(name + ": starts a thread (core/parallel is the one place that does)")
+    if log_opening.search(text) and not name.startswith(("src/io/", "include/imutk/io/")):
+        breaches.append(name + ": opens a log file (io is the only module that does)")
+    if string_state.search(text):
+        breaches.append(name + ': compares a motor state as a string (use the vocabulary type)')
+
+long = subprocess.run([sys.executable, str(root / "scripts/long_functions.py"), str(root / "src")],
+                      capture_output=True, text=True)
+if long.returncode != 0:
+    breaches.append("long functions without a reason:\n" + long.stdout.strip())
+
+for breach in breaches:
+    print("BREACH " + breach)
+print("check_structure: %d files, %d breaches" % (len(sources), len(breaches)))
+sys.exit(1 if breaches else 0)
