@@ -63,7 +63,7 @@ void Node::fail(const std::string& problem) const {
 }
 
 void Node::require_object() const {
-  if (!value_->is_object()) throw InputError(source_, 0, 0, path_ + " is not an object");
+  if (!value_->is_object()) throw InputError(source_, 0, 0, "'" + path_ + "' is not an object");
 }
 
 bool Node::has(std::string_view key) const {
