@@ -178,8 +178,6 @@ nlohmann::json to_json(const KalmanTuning& tuning) {
 
 namespace {
 
-std::string fmt(double value, int significant = digits::constant) { return format_number(value, significant); }
-
 std::string today_utc() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -195,22 +193,24 @@ std::string format_tuning(const KalmanTuning& t) {
   std::ostringstream out;
   out << "derivation:\n";
   for (const auto& step : t.derivation) {
-    out << "  " << step.quantity << " = " << fmt(step.value);
-    if (step.sigma > 0.0) out << " +- " << fmt(step.sigma, 3);
+    out << "  " << step.quantity << " = " << format_number(step.value);
+    if (step.sigma > 0.0) out << " +- " << format_number(step.sigma, digits::ratio);
     out << " " << step.units << "   [" << step.expression << "]\n";
   }
   const auto& s = t.steady_state;
   const auto& d = t.defaults_comparison;
-  out << "Q_angle   = " << fmt(t.constants.q_angle) << " deg^2/s\n"
-      << "Q_bias    = " << fmt(t.constants.q_bias) << " (deg/s)^2/s\n"
-      << "R_measure = " << fmt(t.constants.r_measure) << " deg^2\n"
-      << "dt        = " << fmt(t.dt) << " s\n"
-      << "steady state: angle std " << fmt(s.angle_std, 4) << " deg, bias std " << fmt(s.bias_std, 4)
-      << " deg/s, gain [" << fmt(s.gain[0], 5) << ", " << fmt(s.gain[1], 5) << "], bandwidth "
-      << fmt(s.bandwidth_hz, 4) << " Hz (time constant " << fmt(s.time_constant_s, 4) << " s); start-up errors "
-      << "(gyro offset) decay with " << fmt(s.slowest_time_constant_s, 4) << " s\n"
-      << "library defaults (0.001, 0.003, 0.03): angle error std " << fmt(d.angle_error_std, 4)
-      << " deg on this sensor, " << fmt(d.error_ratio, 3) << " x the tuned filter's\n";
+  out << "Q_angle   = " << format_number(t.constants.q_angle) << " deg^2/s\n"
+      << "Q_bias    = " << format_number(t.constants.q_bias) << " (deg/s)^2/s\n"
+      << "R_measure = " << format_number(t.constants.r_measure) << " deg^2\n"
+      << "dt        = " << format_number(t.dt) << " s\n"
+      << "steady state: angle std " << format_number(s.angle_std, digits::measured) << " deg, bias std "
+      << format_number(s.bias_std, digits::measured) << " deg/s, gain [" << format_number(s.gain[0], digits::gain)
+      << ", " << format_number(s.gain[1], digits::gain) << "], bandwidth "
+      << format_number(s.bandwidth_hz, digits::measured) << " Hz (time constant "
+      << format_number(s.time_constant_s, digits::measured) << " s); start-up errors "
+      << "(gyro offset) decay with " << format_number(s.slowest_time_constant_s, digits::measured) << " s\n"
+      << "library defaults (0.001, 0.003, 0.03): angle error std " << format_number(d.angle_error_std, digits::measured)
+      << " deg on this sensor, " << format_number(d.error_ratio, digits::ratio) << " x the tuned filter's\n";
   return out.str();
 }
 

@@ -9,8 +9,6 @@
 namespace imutk::report {
 namespace {
 
-std::string percent(double confidence) { return significant(confidence * 100.0, 3) + " %"; }
-
 std::string with_units(double value, const std::string& units) {
   return significant(value, 3) + (units.empty() ? "" : " " + units);
 }
@@ -47,8 +45,8 @@ std::string pairwise_sentence(const stats::StdComparison& c, double confidence, 
   const double hi = a_quieter ? c.ratio_ci.hi : 1.0 / c.ratio_ci.lo;
   const std::string numbers =
       cat("(", with_units(std::min(c.std_a, c.std_b), units), " vs ", with_units(std::max(c.std_a, c.std_b), units),
-          ", std ratio ", fixed(ratio, 2), ", ", percent(confidence), " CI ", fixed(lo, 2), "\u2013", fixed(hi, 2),
-          "; Holm-adjusted ", p_phrase(c.p_holm), ")");
+          ", std ratio ", fixed(ratio, 2), ", ", confidence_percent(confidence), " CI ", fixed(lo, 2), "\u2013",
+          fixed(hi, 2), "; Holm-adjusted ", p_phrase(c.p_holm), ")");
   return c.significant ? cat(quiet, " is quieter than ", loud, " ", numbers, ".")
                        : cat(quiet, " and ", loud, " are not distinguishable ", numbers, ".");
 }
@@ -60,7 +58,7 @@ std::string paired_sentence(const stats::PairedComparison& m, const stats::Place
   return cat("At ", m.placement, m.others.empty() ? "" : " (" + conditions_text(m.others) + ")", ", ", m.factor, " ",
              m.level_a, " instead of ", m.level_b, " ", change, " the std (", with_units(c.std_b, u), " at ",
              m.level_b, ", ", with_units(c.std_a, u), " at ", m.level_a, ", ratio ", fixed(c.ratio, 2), ", ",
-             percent(stats.confidence), " CI ", fixed(c.ratio_ci.lo, 2), "\u2013", fixed(c.ratio_ci.hi, 2),
+             confidence_percent(stats.confidence), " CI ", fixed(c.ratio_ci.lo, 2), "\u2013", fixed(c.ratio_ci.hi, 2),
              ", Welch ", p_phrase(c.welch.p),
              c.p_holm != c.welch.p ? ", Holm-adjusted " + p_phrase(c.p_holm) : std::string(), "); the mean ",
              stats.signal_name, " shifts by ", with_units(m.mean_shift.difference, u), " (", p_phrase(m.mean_shift.p),

@@ -14,6 +14,8 @@ std::string significant(double value, int digits) {
   return std::isnan(value) ? "n/a" : format_number(value, digits);
 }
 
+std::string confidence_percent(double confidence) { return significant(confidence * 100.0, 3) + " %"; }
+
 std::string p_value(double p) {
   if (!(p > 0.0)) return "< 1e-300";
   if (p >= 0.001) return significant(p, 3);

@@ -11,8 +11,6 @@
 namespace imutk::report {
 namespace {
 
-std::string pct(double confidence) { return significant(confidence * 100.0, 3) + " %"; }
-
 std::string range(const stats::Interval& i, int decimals) {
   return fixed(i.lo, decimals) + "\u2013" + fixed(i.hi, decimals);
 }
@@ -37,8 +35,9 @@ Section groups_section(const stats::PlacementStats& stats) {
   if (any_published) table.header.push_back("published std");
   table.header.push_back("mean of means");
   if (any_published) table.header.push_back("published mean");
-  for (const std::string& column : std::vector<std::string>{"pooled std", "chi\u00b2 " + pct(stats.confidence) + " CI",
-                                   "bootstrap " + pct(stats.confidence) + " CI", "std of recording means"})
+  const std::string level = confidence_percent(stats.confidence);
+  for (const std::string& column : std::vector<std::string>{"pooled std", "chi\u00b2 " + level + " CI",
+                                                            "bootstrap " + level + " CI", "std of recording means"})
     table.header.push_back(column);
   if (any_published) table.header.push_back("mismatch");
   for (const auto& g : stats.groups) {
@@ -192,7 +191,7 @@ void pairwise_and_ranking(Section& section, const stats::AcrossPlacements& acros
   {
     Table table;
     table.caption = "Pairwise comparisons of the recordings' stds" + at;
-    table.header = {"a", "b", "mean of stds a", "mean of stds b", "ratio a/b", pct(confidence) + " CI",
+    table.header = {"a", "b", "mean of stds a", "mean of stds b", "ratio a/b", confidence_percent(confidence) + " CI",
                     "Welch p", "Holm p", "significant"};
     for (const auto& c : across.pairwise)
       table.rows.push_back({{c.a, false, ""},
@@ -231,7 +230,7 @@ void paired_table(Section& section, const stats::PlacementStats& stats) {
   Table table;
   table.caption = "One condition changed at the same placement";
   table.header = {"placement", "condition", "other conditions", "level a", "level b", "std a", "std b", "ratio a/b",
-                  pct(stats.confidence) + " CI", "Welch p", "Holm p", "mean shift a\u2212b", "p"};
+                  confidence_percent(stats.confidence) + " CI", "Welch p", "Holm p", "mean shift a\u2212b", "p"};
   for (const auto& m : stats.paired)
     table.rows.push_back({{m.placement, false, ""},
                           {m.factor, false, ""},
@@ -288,7 +287,7 @@ Section provenance_section(const stats::PlacementSet& set, const stats::Placemen
   facts.items.push_back("Tool: " + provenance.tool_version);
   if (!provenance.command_line.empty()) facts.items.push_back("Command: " + provenance.command_line);
   facts.items.push_back("Generated: " + (provenance.generated_utc.empty() ? utc_now() : provenance.generated_utc));
-  facts.items.push_back("Confidence level: " + pct(stats.confidence) +
+  facts.items.push_back("Confidence level: " + confidence_percent(stats.confidence) +
                         "; bootstrap: percentile, resampling whole recordings, fixed seed");
   section.blocks.emplace_back(std::move(facts));
   Table files;
@@ -461,7 +460,7 @@ Document placement_document(const stats::PlacementSet& set, const stats::Placeme
        "Standard deviation per group",
        {FigureBlock{"std_per_group",
                     "Per group (named on the axis): each recording's standard deviation (circles), the group's "
-                    "pooled standard deviation with its " + pct(stats.confidence) +
+                    "pooled standard deviation with its " + confidence_percent(stats.confidence) +
                         " bootstrap interval over recordings (squares with bars)" +
                         (any_published ? " and the published figure where there is one (diamonds)." : "."),
                     spread_figure(stats)}}});

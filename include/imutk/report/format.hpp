@@ -15,5 +15,7 @@ std::string p_value(double p);
 std::string p_phrase(double p);
 // format_number, "n/a" for NaN ("0.00412", "1.2e-05").
 std::string significant(double value, int digits = digits::ratio);
+// A confidence level as the report names its intervals: 0.95 -> "95 %".
+std::string confidence_percent(double confidence);
 
 }  // namespace imutk::report
