@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     sensors.rate_hz = sensor_rate;
     sensors.accel.wheel_acceleration_coupling = coupling;
     if (!noise_path.empty()) {
-      const auto models = noise::read_noise_fit(read_file(noise_path), noise_path);
+      const auto models = noise::read_fit_file(read_file(noise_path), noise_path).models;
       sensors.gyro = sim::gyro_noise_from_fit(gyro_channel(models, channel, noise_path), sensors.gyro);
     }
     std::vector<sim::PlacementScenario> placements =

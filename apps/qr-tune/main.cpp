@@ -47,8 +47,8 @@ kalman::TuningOptions tuning_options(const Options& o) {
   return t;
 }
 
-std::vector<imutk::noise::NoiseModel> read_fit(const std::string& path) {
-  return imutk::noise::read_noise_fit(imutk::read_file(path), path);
+imutk::noise::NoiseFitFile read_fit(const std::string& path) {
+  return imutk::noise::read_fit_file(imutk::read_file(path), path);
 }
 
 const imutk::noise::NoiseModel& gyro_model(const std::vector<imutk::noise::NoiseModel>& models, const Options& o,
@@ -73,7 +73,8 @@ void emit(const Options& o, const json& document, const std::string& table) {
 
 void run_noise(const Options& o) {
   if (!o.rate_hz) throw imutk::UsageError("--noise needs --rate (the filter's loop rate, Hz)");
-  const auto models = read_fit(o.noise);
+  const imutk::noise::NoiseFitFile fit = read_fit(o.noise);
+  const auto& models = fit.models;
   const auto& gyro = gyro_model(models, o, o.noise);
   kalman::AngleMeasurement measurement;
   std::string source = o.noise + " channel " + gyro.channel;
@@ -91,28 +92,28 @@ void run_noise(const Options& o) {
   }
   if (!measurement.angle_std_deg && !measurement.accel_first)
     throw imutk::UsageError("give --angle-std or --accel-channels for R_measure");
-  Options with_bandwidth = o;
-  const imutk::noise::NoiseFitContext context = imutk::noise::read_noise_fit_context(imutk::read_file(o.noise), o.noise);
-  for (const std::string& poor : context.poor_fits())
+  kalman::TuningOptions options = tuning_options(o);
+  for (const std::string& poor : fit.context.poor_fits())
     std::fprintf(stderr, "qr-tune: warning: %s: the noise fit of %s is poor; the tuning inherits it\n", o.noise.c_str(),
                  poor.c_str());
   if (measurement.accel_first && !o.accel_bandwidth_hz) {
-    with_bandwidth.accel_bandwidth_hz = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, context.log_rate_hz);
+    const auto bandwidth = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, fit.context.log_rate_hz);
+    if (bandwidth) options.accel_noise_bandwidth_hz = *bandwidth;
     std::fprintf(stderr, "qr-tune: warning: no --accel-bandwidth: using %s\n",
-                 with_bandwidth.accel_bandwidth_hz
-                     ? (fmt(*with_bandwidth.accel_bandwidth_hz) + " Hz from the data (" +
+                 bandwidth
+                     ? (fmt(*bandwidth) + " Hz from the data (" +
                         (measurement.accel_first->low_pass ? "min(rate/2, pi/2 x the fitted low-pass)" : "the log's rate/2") + ")").c_str()
                      : "the MPU-6050 DLPF default 260 Hz (the fit file has no input.rate_hz)");
   }
   kalman::TuningFile file;
-  const auto& tuning = file.single.emplace(kalman::tune(gyro, measurement, tuning_options(with_bandwidth)));
+  const auto& tuning = file.single.emplace(kalman::tune(gyro, measurement, options));
   std::ostringstream table;
   table << kalman::format_tuning(tuning);
   if (o.angle_std && measurement.accel_first) {
     // Both given: the angle std sets R, the accelerometer propagation is reported beside it as a cross-check.
     kalman::AngleMeasurement accel_only = measurement;
     accel_only.angle_std_deg.reset();
-    const auto propagated = kalman::tune(gyro, accel_only, tuning_options(with_bandwidth));
+    const auto propagated = kalman::tune(gyro, accel_only, options);
     file.r_measure_from_accelerometers = propagated.constants.r_measure;
     table << "cross-check: R_measure from the accelerometer fits = " << fmt(propagated.constants.r_measure)
           << " deg^2\n";
@@ -127,8 +128,8 @@ void run_placements(const Options& o) {
   if (!o.rate_hz) throw imutk::UsageError("--placements needs --rate (the filter's loop rate, Hz)");
   if (o.gyro_noise.empty()) throw imutk::UsageError("--placements needs --gyro-noise FIT.json for Q_angle and Q_bias");
   const auto groups = imutk::report::read_placement_results(imutk::read_file(o.placements), o.placements).groups;
-  const auto models = read_fit(o.gyro_noise);
-  const auto& gyro = gyro_model(models, o, o.gyro_noise);
+  const imutk::noise::NoiseFitFile fit = read_fit(o.gyro_noise);
+  const auto& gyro = gyro_model(fit.models, o, o.gyro_noise);
   kalman::TuningFile file;
   file.groups = kalman::tune_placements(groups, gyro, tuning_options(o));
   file.source = o.placements + " (pooled_std per group), gyro " + gyro.channel + " from " + o.gyro_noise + ", " +

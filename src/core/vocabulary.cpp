@@ -3,7 +3,9 @@
 namespace imutk {
 
 std::string qualified_name(const GroupId& group) {
-  return group.motor.empty() ? group.position : group.position + " (motor " + group.motor + ")";
+  std::string conditions = group.motor.empty() ? "" : "motor " + group.motor;
+  for (const GroupCondition& c : group.conditions) conditions += (conditions.empty() ? "" : ", ") + c.factor + " " + c.level;
+  return conditions.empty() ? group.position : group.position + " (" + conditions + ")";
 }
 
 }  // namespace imutk

@@ -94,9 +94,15 @@ nlohmann::json to_json(const TuningFile& file) {
     json groups = json::array();
     for (const PlacementTuning& g : file.groups) {
       json entry = to_json(g.tuning);
+      entry["name"] = qualified_name(g.group);
       entry["position"] = g.group.position;
       entry["motor"] = g.group.motor;
       entry["label"] = g.group.label;
+      if (!g.group.conditions.empty()) {
+        json conditions = json::object();
+        for (const GroupCondition& c : g.group.conditions) conditions[c.factor] = c.level;
+        entry["conditions"] = conditions;
+      }
       entry["pooled_std"] = g.pooled_std;
       groups.push_back(entry);
     }
@@ -115,9 +121,11 @@ TuningFile read_tuning_file(std::string_view text, const std::string& source) {
     if (const auto groups = root.find("groups")) {
       for (std::size_t i = 0; i < groups->size(); ++i) {
         const Node g = (*groups)[i];
-        file.groups.push_back({{g.at("position").string(), g.string_or("motor", ""), g.string_or("label", "")},
-                               g.at("pooled_std").number(),
-                               tuning_from(g)});
+        GroupId group{g.at("position").string(), g.string_or("motor", ""), g.string_or("label", ""), {}};
+        if (const auto conditions = g.find("conditions"))
+          for (const auto& [factor, level] : conditions->value().items())
+            group.conditions.push_back({factor, conditions->at(factor).string()});
+        file.groups.push_back({std::move(group), g.at("pooled_std").number(), tuning_from(g)});
       }
     } else {
       file.single = tuning_from(root);

@@ -162,6 +162,61 @@ FitFileChannel channel_summary(const Node& result, const Node& noise) {
   return out;
 }
 
+// The input section as input_json writes it; keys that files of the previous release lack keep their defaults.
+FitFileInput input_from(const Node& input) {
+  FitFileInput out;
+  io::TimingReport& timing = out.timing;
+  const auto count = [&](const char* key) { return static_cast<std::size_t>(input.number_or(key, 0.0)); };
+  out.path = input.string_or("path", "");
+  out.samples = count("samples");
+  out.rate_hz = input.number_or("rate_hz", 0.0);
+  out.duration_s = input.number_or("duration_s", 0.0);
+  timing.gaps = count("gaps");
+  if (const auto has_time = input.find("has_time")) timing.has_time = has_time->boolean();
+  timing.median_step_s = input.number_or("median_step_s", 0.0);
+  timing.min_step_s = input.number_or("min_step_s", 0.0);
+  timing.max_step_s = input.number_or("max_step_s", 0.0);
+  timing.jitter_rms_s = input.number_or("jitter_rms_s", 0.0);
+  timing.longest_gap_samples = count("longest_gap_samples");
+  timing.longest_gap_s = input.number_or("longest_gap_s", 0.0);
+  timing.non_increasing = count("non_increasing");
+  timing.segment_first_sample = count("segment_first_sample");
+  timing.segment_samples = count("segment_samples");
+  if (const auto channels = input.find("channels")) out.channels = channels->get<std::vector<std::string>>();
+  if (const auto skipped = input.find("skipped_columns")) out.skipped_columns = skipped->get<std::vector<std::string>>();
+  if (const auto recording = input.find("recording"))
+    out.recording = io::RecordingSource{recording->string_or("format", ""), recording->string_or("topic", ""),
+                                        recording->string_or("message_type", ""),
+                                        static_cast<std::size_t>(recording->number_or("messages", 0.0)),
+                                        recording->string_or("time_source", ""), recording->string_or("note", "")};
+  out.read_s = input.number_or("read_s", 0.0);
+  out.compute_s = input.number_or("compute_s", 0.0);
+  return out;
+}
+
+// A result's curve as result_json writes it (the rate is the input's: a curve does not carry its own).
+allan::AllanCurve curve_from(const Node& result, double rate_hz) {
+  allan::AllanCurve curve;
+  curve.channel = result.at("channel").string();
+  curve.units = result.string_or("units", "");
+  curve.rate_hz = rate_hz;
+  try {
+    if (const auto deviation = result.find("deviation")) curve.deviation = allan::parse_deviation(deviation->string());
+    if (const auto data_type = result.find("data_type")) curve.data_type = allan::parse_data_type(data_type->string());
+  } catch (const UsageError& error) {
+    result.fail(error.what());
+  }
+  if (const auto points = result.find("points"))
+    for (std::size_t i = 0; i < points->size(); ++i) {
+      const Node p = (*points)[i];
+      curve.points.push_back({p.at("tau").number(), static_cast<long>(p.at("m").number()),
+                              static_cast<long>(p.number_or("n", 0.0)), p.at("dev").number(), p.number_or("lo", 0.0),
+                              p.number_or("hi", 0.0), static_cast<int>(p.number_or("alpha", 0.0)),
+                              p.number_or("edf", 0.0)});
+    }
+  return curve;
+}
+
 }  // namespace
 
 FitFileInput describe_input(const std::string& path, const io::ImuLog& log, double read_s, double compute_s) {
@@ -185,29 +240,22 @@ nlohmann::ordered_json to_json(const FitFile& file) {
   return {{"schema_version", fit_file_schema_version}, {"input", input_json(file.input)}, {"results", results}};
 }
 
-std::vector<NoiseModel> read_noise_fit(std::string_view text, const std::string& source) {
+NoiseFitFile read_fit_file(std::string_view text, const std::string& source) {
   return json_input::read(text, source, [](const Node& root) {
     (void)json_input::schema_version(root, fit_file_schema_version, "noise fit");
+    NoiseFitFile file;
+    if (const auto input = root.find("input")) file.input = input_from(*input);
+    if (file.input.rate_hz > 0.0) file.context.log_rate_hz = file.input.rate_hz;
     const Node results = root.at("results");
     if (!results.value().is_array() || results.value().empty()) results.fail("must be a non-empty array");
-    std::vector<NoiseModel> models;
-    for (std::size_t i = 0; i < results.size(); ++i) models.push_back(model(results[i]));
-    return models;
-  });
-}
-
-NoiseFitContext read_noise_fit_context(std::string_view text, const std::string& source) {
-  return json_input::read(text, source, [](const Node& root) {
-    (void)json_input::schema_version(root, fit_file_schema_version, "noise fit");
-    NoiseFitContext context;
-    if (const auto input = root.find("input"))
-      if (const auto rate = input->find("rate_hz"); rate && rate->number() > 0.0) context.log_rate_hz = rate->number();
-    if (const auto results = root.find("results"))
-      for (std::size_t i = 0; i < results->size(); ++i) {
-        const Node result = (*results)[i];
-        if (const auto noise = result.find("noise")) context.channels.push_back(channel_summary(result, *noise));
-      }
-    return context;
+    file.confidence = results[0].number_or("confidence", file.confidence);
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const Node result = results[i];
+      file.curves.push_back({curve_from(result, file.input.rate_hz), result.string_or("noise_id", "")});
+      file.models.push_back(model(result));
+      file.context.channels.push_back(channel_summary(result, result.at("noise")));
+    }
+    return file;
   });
 }
 

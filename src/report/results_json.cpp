@@ -76,6 +76,31 @@ std::optional<Interval> interval_at(const json_input::Node& group, const char* k
   return Interval{(*ci)[0].number(), (*ci)[1].number()};
 }
 
+// The group's identity by one rule: the placement ("placement", else "position") with the conditions its name
+// carries, those not at their reference level. The reference is the factor's first level in "design" (files from
+// placement-compare) or else the first group's level: files of the previous release and hand-written ones give
+// the motor state of every group in "motor" and name only the other states ("E (motor disabled)").
+GroupId group_id(const json_input::Node& group, const json_input::Node& root, const json_input::Node& first) {
+  GroupId id{group.has("placement") ? group.at("placement").string() : group.at("position").string(), "",
+             group.string_or("label", ""), {}};
+  const auto design = root.find("design");
+  const auto conditions = group.find("conditions");
+  if (design && conditions) {
+    const json_input::Node factors = design->at("factors");
+    for (std::size_t f = 0; f < factors.size(); ++f) {
+      const json_input::Node factor = factors[f];
+      const std::string name = factor.at("name").string();
+      const auto level = conditions->find(name);
+      if (!level || level->string() == factor.at("levels")[0].string()) continue;
+      if (name == "motor") id.motor = level->string();
+      else id.conditions.push_back({name, level->string()});
+    }
+  } else if (const std::string motor = group.string_or("motor", ""); motor != first.string_or("motor", "")) {
+    id.motor = motor;
+  }
+  return id;
+}
+
 }  // namespace
 
 PlacementResults read_placement_results(std::string_view text, const std::string& source) {
@@ -89,12 +114,7 @@ PlacementResults read_placement_results(std::string_view text, const std::string
     for (std::size_t i = 0; i < groups.size(); ++i) {
       const json_input::Node group = groups[i];
       PlacementNoise noise;
-      // A placement-compare group's "name" carries its placement and conditions ("E (motor disabled)"), so its
-      // "motor" (files of the previous release) is not added again; hand-written files without a name give the
-      // placement in "position" and may give "motor".
-      noise.group = group.has("name")
-                        ? GroupId{group.at("name").string(), "", group.string_or("label", "")}
-                        : GroupId{group.at("position").string(), group.string_or("motor", ""), group.string_or("label", "")};
+      noise.group = group_id(group, root, groups[0]);
       noise.angle_std.value = group.at("pooled_std").number();
       noise.angle_std.units = "deg";
       const double value = noise.angle_std.value;
@@ -114,7 +134,7 @@ PlacementResults read_placement_results(std::string_view text, const std::string
 std::vector<PlacementNoise> placement_noise(const stats::PlacementStats& stats) {
   std::vector<PlacementNoise> out;
   for (const auto& g : stats.groups)
-    out.push_back({{g.name, "", g.description},
+    out.push_back({g.id,
                    {g.pooled.value, sigma_of(g.pooled_std_bootstrap, stats.confidence), "deg"}});
   return out;
 }

@@ -52,6 +52,7 @@ GroupStats compute_group_stats(const Group& group, std::vector<RecordingStats> r
     throw InputError("group " + group.name + " has " + std::to_string(recordings.size()) +
                      " recording(s); at least two are needed");
   GroupStats out;
+  out.id = group.id;
   out.name = group.name;
   out.placement = group.placement;
   out.position_m = group.position_m;

@@ -109,12 +109,19 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
 
 }  // namespace
 
+GroupId group_id(const Manifest& manifest, const GroupEntry& group) {
+  GroupId id{group.placement, "", group.description, {}};
+  for (std::size_t f = 0; f < group.conditions.size() && f < manifest.factors.size(); ++f) {
+    const Condition& c = group.conditions[f];
+    if (c.level == manifest.factors[f].levels.front()) continue;
+    if (c.factor == "motor") id.motor = c.level;
+    else id.conditions.push_back(c);
+  }
+  return id;
+}
+
 std::string group_name(const Manifest& manifest, const GroupEntry& group) {
-  std::string conditions;
-  for (std::size_t f = 0; f < group.conditions.size() && f < manifest.factors.size(); ++f)
-    if (group.conditions[f].level != manifest.factors[f].levels.front())
-      conditions += (conditions.empty() ? "" : ", ") + group.conditions[f].factor + " " + group.conditions[f].level;
-  return conditions.empty() ? group.placement : group.placement + " (" + conditions + ")";
+  return qualified_name(group_id(manifest, group));
 }
 
 std::string recording_source(const RecordingEntry& entry) {
@@ -129,7 +136,8 @@ PlacementSet load_placement_set(const Manifest& manifest, const ProgressCallback
   set.manifest = manifest;
   for (const auto& entry : manifest.groups) {
     Group group;
-    group.name = group_name(manifest, entry);
+    group.id = group_id(manifest, entry);
+    group.name = qualified_name(group.id);
     group.placement = entry.placement;
     group.position_m = entry.position_m;
     group.description = entry.description;

@@ -1,5 +1,5 @@
 imutk_add_test(qr_tune_test SOURCES qr_tune_test.cpp DEPENDS imutk::core nlohmann_json::nlohmann_json)
-add_dependencies(qr_tune_test qr-tune imu-synth allan-variance)
+add_dependencies(qr_tune_test qr-tune imu-synth allan-variance placement-compare)
 imutk_add_test(placement_compare_test SOURCES placement_compare_test.cpp DEPENDS imutk::core nlohmann_json::nlohmann_json)
 add_dependencies(placement_compare_test placement-compare)
 imutk_add_test(allan_variance_test SOURCES allan_variance_test.cpp DEPENDS imutk::core nlohmann_json::nlohmann_json)

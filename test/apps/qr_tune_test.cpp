@@ -90,6 +90,42 @@ TEST(QrTune, PlacementsModeOneSetPerGroup) {
                               (dir / "fit.json").string() + " --rate 50").exit_code, 2);
 }
 
+// Finding of issue 14: a placement-compare results.json (groups named with their conditions, no separate motor)
+// gave "placement E (motor disabled) () pooled_std", "// Placement E (motor disabled), motor : ..." and a blank
+// motor column. The study here is placement-compare's own demo set (Table 4.1's levels).
+TEST(QrTune, PlacementCompareResultsGiveEachGroupOneName) {
+  test::TempDir dir;
+  write(dir / "fit.json", fit_json);
+  const auto study = test::run_command((test::binary_dir() / "placement-compare").string() + " --demo -q -o " +
+                                       (dir / "study").string() + " --format json");
+  ASSERT_EQ(study.exit_code, 0) << study.err;
+  const std::string command = qr_tune() + " --placements " + (dir / "study" / "results.json").string() +
+                              " --gyro-noise " + (dir / "fit.json").string() + " --gyro-channel gx --rate 50";
+  const auto r = test::run_command(command + " --format json --header " + (dir / "h.h").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json groups = json::parse(r.out).at("groups");
+  ASSERT_EQ(groups.size(), 6u);
+  EXPECT_EQ(groups[0]["name"], "A");
+  EXPECT_EQ(groups[5]["name"], "E (motor disabled)");
+  EXPECT_EQ(groups[5]["position"], "E");
+  EXPECT_EQ(groups[5]["motor"], "disabled");
+  std::string source;
+  for (const json& step : groups[5]["derivation"])
+    if (step["quantity"] == "sigma_angle") source = step["expression"];
+  EXPECT_EQ(source, "stationary accelerometer-angle std, placement E (motor disabled) pooled_std");
+  const std::string header = imutk::read_file(dir / "h.h");
+  EXPECT_NE(header.find("\n// Placement A: outer corner of the front face, next to the reaction wheel (pooled angle std "),
+            std::string::npos) << header;
+  EXPECT_NE(header.find("\n// Placement E (motor disabled): near the motor, inside, motor off (pooled angle std "),
+            std::string::npos) << header;
+  EXPECT_EQ(header.find("motor :"), std::string::npos) << header;  // the empty motor of the finding
+  EXPECT_NE(header.find("#define KALMAN_E_MOTOR_DISABLED_APPLY(filter)"), std::string::npos);
+  const auto table = test::run_command(command + " --format table");
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_EQ(table.out.rfind("group   ", 0), 0u) << table.out;
+  EXPECT_NE(table.out.find("\nE (motor disabled)  0."), std::string::npos) << table.out;
+}
+
 void write_replay_log(const std::filesystem::path& path, double sigma, double duration_s) {
   imutk::kalman::test::Scenario s;
   s.sigma_angle = sigma;

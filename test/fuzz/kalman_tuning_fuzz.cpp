@@ -28,7 +28,7 @@ bool header_is_safe(const std::string& header) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   imutk::fuzz::refuse_or_accept([&] {
-    for (const auto& model : imutk::noise::read_noise_fit(imutk::fuzz::text(data, size), "fuzz.json")) {
+    for (const auto& model : imutk::noise::read_fit_file(imutk::fuzz::text(data, size), "fuzz.json").models) {
         imutk::fuzz::refuse_or_accept([&] {
           imutk::kalman::AngleMeasurement measurement;
           measurement.angle_std_deg = 0.1;

@@ -30,11 +30,36 @@ TEST(PlacementTuning, OneTuningPerGroupWithItsPooledStdAsRMeasure) {
   ASSERT_EQ(entries.size(), 2u);
   EXPECT_EQ(entries[0].prefix, "KALMAN_A");                  // the first group's motor level is not repeated
   EXPECT_EQ(entries[1].prefix, "KALMAN_E_MOTOR_DISABLED");  // another level is
-  EXPECT_NE(entries[1].description.find("pooled angle std 0.5 deg"), std::string::npos) << entries[1].description;
+  EXPECT_EQ(entries[1].description, "Placement E (motor disabled): base (pooled angle std 0.5 deg)");
+  bool named = false;
+  for (const DerivationStep& step : tunings[1].tuning.derivation)
+    named |= step.expression == "stationary accelerometer-angle std, placement E (motor disabled) pooled_std";
+  EXPECT_TRUE(named);
 
   const std::string table = format_placement_tunings(tunings);
-  EXPECT_NE(table.find("\nE      disabled  0.5000"), std::string::npos) << table;
+  EXPECT_NE(table.find("\nE (motor disabled)  0.5000"), std::string::npos) << table;
   EXPECT_NE(table.find("units: pooled_std"), std::string::npos);
+}
+
+// The groups of a placement-compare study carry only the conditions not at their first level, any factor: the
+// name, the source of R_measure and the macro prefix all come from qualified_name's parts, with no empty motor.
+TEST(PlacementTuning, GroupsOfAStudyAreNamedOnceWithTheirConditions) {
+  TuningOptions options;
+  options.rate_hz = 50.0;
+  const std::vector<PlacementNoise> groups = {{{"arm", "", "on the arm", {}}, {0.2, 0.01, "deg"}},
+                                              {{"arm", "", "on the arm", {{"mount", "screw"}}}, {0.3, 0.01, "deg"}},
+                                              {{"E", "disabled", "", {}}, {0.1, 0.01, "deg"}}};
+  const auto tunings = tune_placements(groups, gyro(), options);
+  const auto entries = placement_header_entries(tunings);
+  EXPECT_EQ(entries[0].prefix, "KALMAN_ARM");
+  EXPECT_EQ(entries[1].prefix, "KALMAN_ARM_MOUNT_SCREW");
+  EXPECT_EQ(entries[2].prefix, "KALMAN_E_MOTOR_DISABLED");
+  EXPECT_EQ(entries[1].description, "Placement arm (mount screw): on the arm (pooled angle std 0.3 deg)");
+  EXPECT_EQ(entries[2].description, "Placement E (motor disabled) (pooled angle std 0.1 deg)");
+  const std::string table = format_placement_tunings(tunings);
+  EXPECT_EQ(table.rfind("group ", 0), 0u) << table;
+  EXPECT_EQ(table.find("motor "), table.find("motor disabled)")) << table;  // no motor column
+  EXPECT_NE(table.find("\narm (mount screw)   0.3000"), std::string::npos) << table;
 }
 
 TEST(PlacementTuning, PrefixKeepsOnlyLettersAndDigitsWithSingleUnderscores) {

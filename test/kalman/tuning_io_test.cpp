@@ -23,7 +23,7 @@ constexpr const char* fit_json = R"json({
 })json";
 
 TEST(TuningIo, JsonAndFirmwareHeader) {
-  const auto models = noise::read_noise_fit(fit_json, "fit.json");
+  const auto models = noise::read_fit_file(fit_json, "fit.json").models;
   AngleMeasurement m;
   m.angle_std_deg = 0.42;
   m.angle_std_source = "--angle-std";
@@ -43,7 +43,7 @@ TEST(TuningIo, JsonAndFirmwareHeader) {
 }
 
 TEST(TuningIo, TuningFileRoundTrips) {
-  const auto models = noise::read_noise_fit(fit_json, "fit.json");
+  const auto models = noise::read_fit_file(fit_json, "fit.json").models;
   AngleMeasurement m;
   m.angle_std_deg = 0.42;
   m.angle_std_sigma_deg = 0.02;
@@ -96,7 +96,7 @@ TEST(TuningIo, ReaderNamesTheKeyAndRefusesNewerVersions) {
 // Finding 16 of issue 13: a channel name with "*/ #error /*", a line break or a trailing backslash (a line
 // continuation) must stay inside the header's comments.
 TEST(TuningIo, UserTextInTheHeaderStaysInComments) {
-  const auto models = noise::read_noise_fit(fit_json, "fit.json");
+  const auto models = noise::read_fit_file(fit_json, "fit.json").models;
   AngleMeasurement m;
   m.angle_std_deg = 0.42;
   const KalmanTuning t = tune(noise::find_channel(models, "gx", "fit.json"), m);

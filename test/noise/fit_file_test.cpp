@@ -26,7 +26,7 @@ constexpr const char* fit_json = R"json({
 })json";
 
 TEST(FitFile, ParsesTheNoiseFit) {
-  const auto models = read_noise_fit(fit_json, "fit.json");
+  const auto models = read_fit_file(fit_json, "fit.json").models;
   ASSERT_EQ(models.size(), 2u);
   const auto& gx = find_channel(models, "gx", "fit.json");
   EXPECT_EQ(gx.units, "deg/s");
@@ -47,7 +47,7 @@ TEST(FitFile, ParsesTheNoiseFit) {
 
 TEST(FitFile, MalformedJsonNamesLineColumnOrKey) {
   try {
-    read_noise_fit("{\n  \"results\": [\n    {\"channel\": }\n]}", "bad.json");
+    read_fit_file("{\n  \"results\": [\n    {\"channel\": }\n]}", "bad.json").models;
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "bad.json");
@@ -55,19 +55,19 @@ TEST(FitFile, MalformedJsonNamesLineColumnOrKey) {
     EXPECT_GT(e.column(), 1u);
   }
   try {
-    read_noise_fit(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {}}]})json", "f.json");
+    read_fit_file(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {}}]})json", "f.json").models;
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("results[0].noise.fit"), std::string::npos) << e.what();
   }
   try {
-    read_noise_fit(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {"N": {"value": "x"}}}}]})json",
-                    "f.json");
+    read_fit_file(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {"N": {"value": "x"}}}}]})json",
+                    "f.json").models;
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("results[0].noise.fit.N.value"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(read_noise_fit(R"json({"groups": []})json", "f.json"), InputError);
+  EXPECT_THROW(read_fit_file(R"json({"groups": []})json", "f.json").models, InputError);
 }
 
 // Noise magnitudes and their sigmas are never negative: refused where the file and key can be named.
@@ -77,9 +77,9 @@ TEST(FitFile, NegativeMagnitudesNameFileAndKey) {
                                   {R"json("GM": {"sigma": {"value": 1e-3}, "correlation_time": {"value": -3}})json",
                                    "results[0].noise.fit.GM.correlation_time.value"}}) {
     try {
-      read_noise_fit(std::string(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {)json") +
+      read_fit_file(std::string(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {)json") +
                          term + "}}}]}",
-                     "f.json");
+                     "f.json").models;
       FAIL() << term;
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), "f.json");
@@ -108,9 +108,63 @@ TEST(FitFile, RoundTripsTheModelsItWrites) {
     written.back().units = curve.units;
     file.results.push_back(result);
   }
+  file.input.samples = 200000;
+  file.input.rate_hz = 100.0;
+  file.input.duration_s = 2000.0;
+  file.input.timing.has_time = true;
+  file.input.timing.median_step_s = 0.01;
+  file.input.timing.gaps = 2;
+  file.input.timing.longest_gap_samples = 7;
+  file.input.timing.segment_samples = 199000;
+  file.input.channels = {"gx", "gy"};
+  file.input.skipped_columns = {"temp"};
+  file.input.recording = io::RecordingSource{"mcap", "/imu", "sensor_msgs/msg/Imu", 200000, "header", ""};
+  file.input.read_s = 0.25;
+  file.confidence = 0.9;
   const auto document = to_json(file);
   EXPECT_EQ(document["schema_version"], fit_file_schema_version);
-  const auto read = read_noise_fit(document.dump(2), "round-trip.json");
+  const NoiseFitFile whole = read_fit_file(document.dump(2), "round-trip.json");
+  // The input and the curves come back as written.
+  const FitFileInput& input = whole.input;
+  EXPECT_EQ(input.path, "synthetic");
+  EXPECT_EQ(input.samples, 200000u);
+  EXPECT_EQ(input.rate_hz, 100.0);
+  EXPECT_EQ(input.duration_s, 2000.0);
+  EXPECT_TRUE(input.timing.has_time);
+  EXPECT_EQ(input.timing.median_step_s, 0.01);
+  EXPECT_EQ(input.timing.gaps, 2u);
+  EXPECT_EQ(input.timing.longest_gap_samples, 7u);
+  EXPECT_EQ(input.timing.segment_samples, 199000u);
+  EXPECT_EQ(input.channels, file.input.channels);
+  EXPECT_EQ(input.skipped_columns, file.input.skipped_columns);
+  ASSERT_TRUE(input.recording);
+  EXPECT_EQ(input.recording->format, "mcap");
+  EXPECT_EQ(input.recording->topic, "/imu");
+  EXPECT_EQ(input.recording->messages, 200000u);
+  EXPECT_EQ(input.read_s, 0.25);
+  EXPECT_EQ(whole.confidence, 0.9);
+  ASSERT_EQ(whole.curves.size(), file.results.size());
+  for (std::size_t i = 0; i < whole.curves.size(); ++i) {
+    const allan::AllanCurve& a = whole.curves[i].curve;
+    const allan::AllanCurve& b = file.results[i].curve;
+    EXPECT_EQ(whole.curves[i].noise_id, "monotone");
+    EXPECT_EQ(a.channel, b.channel);
+    EXPECT_EQ(a.units, b.units);
+    EXPECT_EQ(a.deviation, b.deviation);
+    EXPECT_EQ(a.data_type, b.data_type);
+    ASSERT_EQ(a.points.size(), b.points.size());
+    for (std::size_t k = 0; k < a.points.size(); ++k) {
+      EXPECT_EQ(a.points[k].tau, b.points[k].tau);
+      EXPECT_EQ(a.points[k].m, b.points[k].m);
+      EXPECT_EQ(a.points[k].n, b.points[k].n);
+      EXPECT_EQ(a.points[k].dev, b.points[k].dev);
+      EXPECT_EQ(a.points[k].lo, b.points[k].lo);
+      EXPECT_EQ(a.points[k].hi, b.points[k].hi);
+      EXPECT_EQ(a.points[k].alpha, b.points[k].alpha);
+      EXPECT_EQ(a.points[k].edf, b.points[k].edf);
+    }
+  }
+  const auto& read = whole.models;
   ASSERT_EQ(read.size(), written.size());
   for (std::size_t i = 0; i < read.size(); ++i) {
     EXPECT_EQ(read[i].channel, written[i].channel);
@@ -158,7 +212,7 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
   file.results.push_back({curve, "monotone", noise});
   const std::string text = to_json(file).dump(2);
 
-  const auto models = read_noise_fit(text, "issue10.json");
+  const auto models = read_fit_file(text, "issue10.json").models;
   ASSERT_EQ(models.size(), 1u);
   const NoiseModel& read = models.front();
   ASSERT_TRUE(read.N && read.gauss_markov && read.gauss_markov2 && read.low_pass);
@@ -172,7 +226,7 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
   EXPECT_EQ(read.low_pass->bandwidth.units, "Hz");
   EXPECT_DOUBLE_EQ(read.low_pass->sample_interval, 0.005);
 
-  const NoiseFitContext context = read_noise_fit_context(text, "issue10.json");
+  const NoiseFitContext context = read_fit_file(text, "issue10.json").context;
   ASSERT_TRUE(context.log_rate_hz);
   EXPECT_DOUBLE_EQ(*context.log_rate_hz, 200.0);
   ASSERT_EQ(context.channels.size(), 1u);
@@ -205,7 +259,7 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
 
   // A file of the previous release has none of these fields: it reads with the defaults (no judgement).
   const std::string old_path = "test/data/previous_release/noise_fit.json";
-  const NoiseFitContext old = read_noise_fit_context(read_file(old_path), old_path);
+  const NoiseFitContext old = read_fit_file(read_file(old_path), old_path).context;
   EXPECT_TRUE(old.poor_fits().empty());
   for (const FitFileChannel& channel : old.channels) EXPECT_FALSE(channel.allan_minimum) << channel.channel;
 }
@@ -213,7 +267,7 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
 TEST(FitFile, AFileOfThePreviousReleaseStillReads) {
   // allan-variance --fit on data/mpu6050_6axis_30s_200hz.csv before schema_version existed.
   const std::string path = "test/data/previous_release/noise_fit.json";
-  const auto models = read_noise_fit(read_file(path), path);
+  const auto models = read_fit_file(read_file(path), path).models;
   ASSERT_EQ(models.size(), 6u);
   const NoiseModel& gx = find_channel(models, "gx", path);
   EXPECT_EQ(gx.units, "deg/s");
@@ -223,13 +277,13 @@ TEST(FitFile, AFileOfThePreviousReleaseStillReads) {
 
 TEST(FitFile, RefusesANewerSchemaAndDuplicateKeys) {
   try {
-    (void)read_noise_fit(R"json({"schema_version": 2, "results": []})json", "new.json");
+    (void)read_fit_file(R"json({"schema_version": 2, "results": []})json", "new.json").models;
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos) << e.what();
   }
   try {
-    (void)read_noise_fit(R"json({"results": [{"channel": "gx", "channel": "gy"}]})json", "dup.json");
+    (void)read_fit_file(R"json({"results": [{"channel": "gx", "channel": "gy"}]})json", "dup.json").models;
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "dup.json");

@@ -1,9 +1,10 @@
 #pragma once
 // The value types every module shares, so that no module takes another's internal types in its public API:
-// an interval, an estimate with its 1-sigma and units, the identity of a placement group, and the per-placement
-// noise that the placement statistics hand to the Kalman tuning and the balance simulation. The noise model
-// itself (IEEE 952 terms of one channel) is noise/model.hpp, built on Estimate.
+// an interval, an estimate with its 1-sigma and units, the identity of a placement group with its one display
+// name, and the per-placement noise that the placement statistics hand to the Kalman tuning and the balance
+// simulation. The noise model itself (IEEE 952 terms of one channel) is noise/model.hpp, built on Estimate.
 #include <string>
+#include <vector>
 
 namespace imutk {
 
@@ -19,17 +20,28 @@ struct Estimate {
   std::string units;   // e.g. "deg/s*sqrt(s)"
 };
 
-// One placement group. From placement-compare, `position` is the group's full name (placement and conditions,
-// "E (motor disabled)") and `motor` is empty; hand-written files and the thesis' Table 4.1 give the placement and
-// the motor state separately.
-struct GroupId {
-  std::string position;  // "A" .. "E", or the group's full name
-  std::string motor;     // the motor state when given apart from the name
-  std::string label;     // free description
+// One condition a group was recorded under: a factor of the study and its level ("motor", "disabled").
+struct GroupCondition {
+  std::string factor;
+  std::string level;
+  bool operator==(const GroupCondition&) const = default;
 };
 
-// The name a group goes by in tables, figures and comparisons: its position, with the motor state when it is given
-// apart ("A (motor enabled)", "E (motor disabled)").
+// One placement group: the placement, and the conditions its name carries. A study names a group by the
+// conditions that are not at their reference level (a placement-compare study: the factor's first level in the
+// manifest; a file without a design: the first group's level), so "A" and "E (motor disabled)" in the thesis
+// study. The motor state, the founding study's one condition, has its own field; other factors are in
+// `conditions`.
+struct GroupId {
+  std::string position;  // the placement: "A" .. "E", "arm"
+  std::string motor;     // the motor state when the name carries it ("disabled"); empty when it does not
+  std::string label;     // free description
+  std::vector<GroupCondition> conditions;  // the other conditions the name carries, in the study's factor order
+};
+
+// The name a group goes by in tables, figures, comparisons, headers and reports: its placement followed by the
+// conditions the name carries, the motor state first ("A", "E (motor disabled)", "P (mount tape, temperature 40)").
+// The only place a group's display name is built.
 [[nodiscard]] std::string qualified_name(const GroupId& group);
 
 // The accelerometer-angle noise measured at one placement: the group's pooled standard deviation [deg] with its

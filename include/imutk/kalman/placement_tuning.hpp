@@ -14,13 +14,14 @@ namespace imutk::kalman {
                                                            const noise::NoiseModel& gyro,
                                                            const TuningOptions& options);
 
-// One line per group: position, motor, pooled std, the three constants, the steady-state angle std, the error
+// One line per group: its name (qualified_name), pooled std, the three constants, the steady-state angle std, the error
 // with the library defaults and its ratio; then a units line.
 [[nodiscard]] std::string format_placement_tunings(const std::vector<PlacementTuning>& tunings);
 
-// One header entry per group, its macro prefix from the group's name: KALMAN_<position>, with _MOTOR_<motor> added
-// for a motor level other than the first group's ("E (motor disabled)" -> KALMAN_E_MOTOR_DISABLED); characters
-// other than letters and digits become single underscores.
+// One header entry per group, described as "Placement <qualified_name>: <label> (pooled angle std ...)", its macro
+// prefix KALMAN_<position> with _MOTOR_<motor> and _<factor>_<level> added for each condition the first group
+// does not share ("E (motor disabled)" -> KALMAN_E_MOTOR_DISABLED); characters other than letters and digits
+// become single underscores.
 [[nodiscard]] std::vector<HeaderEntry> placement_header_entries(const std::vector<PlacementTuning>& tunings);
 
 }  // namespace imutk::kalman

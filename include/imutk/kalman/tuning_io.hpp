@@ -15,7 +15,8 @@ namespace imutk::kalman {
 // qr-tune's JSON (the "Kalman tuning" file) is written and read here only. schema_version 1 (a file without it is
 // version 1, core/json_input.hpp). With --noise: to_json(tuning) plus "source" and, when both an angle std and
 // accelerometer fits were given, "R_measure_from_accelerometers"; with --placements: {"source", "groups": [to_json
-// (tuning) plus "position", "motor", "label", "pooled_std"]}.
+// (tuning) plus "name" (qualified_name, not read back), "position", "motor", "label", "conditions" (when the name
+// carries conditions other than the motor's), "pooled_std"]}.
 inline constexpr int tuning_file_schema_version = 1;
 
 struct PlacementTuning {

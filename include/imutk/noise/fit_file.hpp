@@ -53,15 +53,7 @@ struct FitFile {
 
 [[nodiscard]] nlohmann::ordered_json to_json(const FitFile& file);
 
-// The noise model of every channel that has one, as consumers need it: results[].channel, results[].units (or
-// results[].noise.units) and results[].noise.fit.{Q,N,B,K,R}.{value,sigma,units} (absent terms stay
-// std::nullopt), plus the optional results[].noise.fit.GM and GM2 {sigma, correlation_time} and
-// LP {bandwidth, sample_interval}. Results without "noise" are
-// required to have it (a file without --fit is not a noise fit). Throws InputError naming `source`, the line and
-// column of malformed JSON, or the missing / mistyped key.
-std::vector<NoiseModel> read_noise_fit(std::string_view text, const std::string& source);
-
-// What the file says about each fit beyond its model (issue 10's fields), for consumers that judge the fit:
+// What a consumer needs from each channel's fit beyond its model (issue 10's fields), to judge the fit:
 // results[].noise.fit.{quality, p_value, reduced_chi2, terms_tried, dropped[].{term, why}},
 // results[].noise.upper_bounds.{N, K} and results[].noise.allan_minimum. Keys that files of the previous release
 // lack keep the defaults below; a key that is present must have the right type (InputError naming it).
@@ -77,11 +69,32 @@ struct FitFileChannel {
 
 struct NoiseFitContext {
   std::optional<double> log_rate_hz;   // input.rate_hz when positive
-  std::vector<FitFileChannel> channels;  // the results that have a "noise" object
+  std::vector<FitFileChannel> channels;  // one per result
   // The channels whose fit is poor with their reduced chi^2: "gx (reduced chi^2 8.4)".
   [[nodiscard]] std::vector<std::string> poor_fits() const;
 };
-[[nodiscard]] NoiseFitContext read_noise_fit_context(std::string_view text, const std::string& source);
+
+// One result's curve as written (channel, units, deviation, data type, points; rate_hz is the input's).
+struct FitFileCurve {
+  allan::AllanCurve curve;
+  std::string noise_id;
+};
+
+// The file as its consumers read it, from one parse and one schema check: the input and the curves as written
+// (the writer's FitFileInput and curves, so the round trip covers them), and per result the noise model
+// (results[].noise.fit.{Q,N,B,K,R}.{value,sigma,units}, absent terms std::nullopt; GM and GM2 {sigma,
+// correlation_time}, LP {bandwidth, sample_interval}; units from results[].units or results[].noise.units) and
+// the fit's context. The fit's full analysis (slope method, datasheet rows) is written for readers, not read back.
+// Every result must have "noise" (a file without --fit is not a noise fit). Throws InputError naming `source`,
+// the line and column of malformed JSON, or the missing / mistyped key.
+struct NoiseFitFile {
+  FitFileInput input;         // keys absent from files of the previous release keep their defaults
+  double confidence = 0.683;  // results[0].confidence
+  std::vector<FitFileCurve> curves;
+  std::vector<NoiseModel> models;
+  NoiseFitContext context;
+};
+[[nodiscard]] NoiseFitFile read_fit_file(std::string_view text, const std::string& source);
 
 // The channel of that name; throws InputError listing the channels present when it is missing.
 const NoiseModel& find_channel(const std::vector<NoiseModel>& models, const std::string& channel,

@@ -30,7 +30,7 @@ struct SensorNoise {
   double rate_hz = 1000.0;  // IMU sample rate (firmware: 1 kHz sample-rate register)
 };
 
-// N, B, K of a noise fit (the allan-variance JSON as read by noise::read_noise_fit) in deg/s units;
+// N, B, K of a noise fit (the allan-variance JSON as read by noise::read_fit_file) in deg/s units;
 // absent terms become 0. Throws InputError for a non-rate unit or a fit without N.
 GyroNoise gyro_noise_from_fit(const noise::NoiseModel& fit, GyroNoise base = {});
 

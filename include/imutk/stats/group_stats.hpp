@@ -24,7 +24,8 @@ struct GroupAllanPoint {
 };
 
 struct GroupStats {
-  std::string name;      // "A", "E (motor disabled)": stats::group_name
+  GroupId id;            // Group::id
+  std::string name;      // "A", "E (motor disabled)": qualified_name(id)
   std::string placement;
   std::optional<std::array<double, 3>> position_m;
   std::string description;

@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "imutk/core/vocabulary.hpp"
 #include "imutk/io/reader.hpp"
 
 namespace imutk::stats {
@@ -65,11 +66,7 @@ struct RecordingEntry {
 };
 
 // One level of one factor of the study design, both as the user wrote them (a number keeps its printed text).
-struct Condition {
-  std::string factor;
-  std::string level;
-  bool operator==(const Condition&) const = default;
-};
+using Condition = GroupCondition;
 
 struct GroupEntry {
   std::string where;        // "groups[2]"

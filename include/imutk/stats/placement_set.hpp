@@ -24,7 +24,8 @@ struct ExcludedRecording {
 };
 
 struct Group {
-  std::string name;  // see group_name
+  GroupId id;        // see group_id
+  std::string name;  // qualified_name(id)
   std::string placement;
   std::optional<std::array<double, 3>> position_m;
   std::string description;
@@ -34,9 +35,11 @@ struct Group {
   std::optional<Published> published;
 };
 
-// The placement, followed by every condition whose level is not its factor's first level in the manifest:
-// "A", "E (motor disabled)", "P (mount tape, temperature 40)". The first levels are named where groups are
-// compared, so a short name is never ambiguous in its context.
+// The placement, with every condition whose level is not its factor's first level in the manifest (a "motor"
+// factor as GroupId::motor). The first levels are named where groups are compared, so a short name is never
+// ambiguous in its context.
+[[nodiscard]] GroupId group_id(const Manifest& manifest, const GroupEntry& group);
+// qualified_name(group_id(...)): "A", "E (motor disabled)", "P (mount tape, temperature 40)".
 [[nodiscard]] std::string group_name(const Manifest& manifest, const GroupEntry& group);
 // "file:variable" for MAT recordings, "file:column" for text.
 [[nodiscard]] std::string recording_source(const RecordingEntry& entry);
