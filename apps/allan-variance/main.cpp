@@ -1,12 +1,11 @@
 // allan-variance: Allan-family deviations with confidence bounds for every channel of an IMU log.
 //
 // Layout, so that later options are additive: Options (every flag) -> add_options (CLI11) -> Request (the
-// validated, parsed options, built before any file is read) -> read + compute -> one formatter per --format, each
-// built from input_json / result_json (JSON) or the same per-result loop (table, csv).
+// validated, parsed options, built before any file is read) -> read + compute -> one formatter per --format (JSON
+// through noise/fit_file's to_json; table and csv from the same per-result loop).
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -22,7 +21,6 @@
 #include "imutk/allan/curve_text.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
-#include "imutk/core/number_format.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/scale_spec.hpp"
 #include "imutk/noise/fit_file.hpp"
@@ -96,8 +94,6 @@ void add_options(CLI::App& app, Options& options) {
 
 // ---- parsing the options (no file is touched) ----
 
-std::string shortest(double value) { return imutk::format_shortest(value); }
-
 // Everything the run needs, validated before the (possibly long) read.
 struct Request {
   io::ReadOptions read;
@@ -114,8 +110,8 @@ Request make_request(const Options& options) {
   request.read.variable = options.variable;
   request.read.time_column = options.time_column;
   if (!options.time_unit.empty()) request.read.time_unit = io::parse_time_unit(options.time_unit);
-  if (options.rate_hz && !(std::isfinite(*options.rate_hz) && *options.rate_hz > 0.0))
-    throw UsageError("--rate must be a positive number of Hz, got " + shortest(*options.rate_hz));
+  imutk::cli::require_finite({{"--rate", options.rate_hz}});
+  imutk::cli::require_positive({{"--rate", options.rate_hz}});
   request.read.rate_hz = options.rate_hz;
   io::parse_scale(options.scale, request.read);
   io::parse_units(options.units, request.read);

@@ -4,6 +4,7 @@
 // command's own code only gains a few hooks.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>

@@ -1,7 +1,5 @@
 // balance-sim: predicts how well the reaction-wheel cube balances with a given plant, controller and sensor
 // placements (Monte Carlo over noise seeds and initial tilts), and explains the outcome from the linear model.
-#include <cmath>
-#include <iostream>
 #include <optional>
 #include <string>
 
@@ -13,9 +11,9 @@
 #include "imutk/noise/fit_file.hpp"
 #include "imutk/report/placement_report.hpp"
 #include "imutk/sim/controller_choice.hpp"
-#include "imutk/sim/loop_analysis.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/prediction_report.hpp"
+#include "imutk/sim/sensors.hpp"
 
 namespace {
 
@@ -47,7 +45,7 @@ int main(int argc, char** argv) {
               format = "table", output = "-", plot_path;
   double max_steps = mc_defaults.max_total_steps;
   double rate = defaults.rate_hz, duration = mc_defaults.duration, max_angle = mc_defaults.max_initial_angle_deg,
-         sensor_rate = 1000.0, coupling = 0.0, confidence = mc_defaults.confidence;
+         sensor_rate = sim::SensorNoise{}.rate_hz, coupling = 0.0, confidence = mc_defaults.confidence;
   int runs = mc_defaults.runs, threads = 0, delay = defaults.delay_samples;
   std::uint64_t seed = mc_defaults.seed;
   std::optional<double> kp, ki, kd, q_angle, q_bias, r_measure;

@@ -1,9 +1,10 @@
 // placement-compare: per-placement statistics and a report (HTML, Markdown, JSON) from a placement manifest.
-#include <cli.hpp>
-
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+
+#include "cli.hpp"
 
 #include "imutk/core/error.hpp"
 #include "imutk/report/document.hpp"
@@ -17,6 +18,7 @@
 #include "imutk/sim/balance_recommendation.hpp"
 #include "imutk/sim/controller_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
+#include "imutk/sim/plant_parameters.hpp"
 #include "imutk/sim/prediction_report.hpp"
 
 namespace {
@@ -155,6 +157,14 @@ int main(int argc, char** argv) {
     if (demo == !manifest_path.empty())
       throw imutk::UsageError(demo ? "give either a MANIFEST or --demo, not both" : "a MANIFEST (or --demo) is required");
     const imutk::report::OutputFormats output = imutk::report::parse_formats(formats);
+    if (simulate.enabled) {
+      // Everything the simulation takes is checked before the study is read and analysed: the plant is loaded
+      // (and loaded again by predict_balance) so that a missing or malformed file is refused now.
+      imutk::cli::require_finite({{"--sim-rate", simulate.rate}, {"--sim-duration", simulate.duration}});
+      if (!std::filesystem::is_regular_file(simulate.plant))
+        throw imutk::UsageError("--sim-plant: no plant file " + simulate.plant);
+      (void)imutk::sim::load_plant(simulate.plant);
+    }
     const imutk::ProgressCallback progress = imutk::cli::progress_bar(quiet);
     if (demo) {
       if (out_dir.empty()) out_dir = "reports/demo";

@@ -1,11 +1,9 @@
 // qr-tune: firmware-ready Q_angle, Q_bias and R_measure for the TKJ Electronics Kalman library from measured
 // noise (a noise fit plus an angle std or accelerometer fits; or one set per placement group), and an offline
 // replay of the filter over a log.
-#include <cmath>
-#include <optional>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -140,6 +138,11 @@ void run_placements(const Options& o) {
 
 void run_replay(const Options& o) {
   kalman::check(o.replay_options);
+  // The default outputs are named after the log: checked with the others before the log is read.
+  const std::string stem = std::filesystem::path(o.replay).stem().string();
+  const std::string csv = o.csv.empty() ? stem + "-kalman.csv" : o.csv;
+  const std::string plot = o.plot.empty() ? stem + "-kalman.svg" : o.plot;
+  imutk::cli::require_output_folders({csv, plot});
   imutk::io::ReadOptions read;
   read.columns = kalman::replay_columns(o.replay_options);
   read.rate_hz = o.rate_hz;  // checked against the time column by the reader (1 %)
@@ -150,9 +153,6 @@ void run_replay(const Options& o) {
   const imutk::io::ImuLog log = imutk::io::read_log(o.replay, read);
   imutk::cli::print_recording_note(log, "qr-tune");
   kalman::LogReplay replay = kalman::replay_log(log, o.replay, options);
-  const std::string stem = std::filesystem::path(o.replay).stem().string();
-  const std::string csv = o.csv.empty() ? stem + "-kalman.csv" : o.csv;
-  const std::string plot = o.plot.empty() ? stem + "-kalman.svg" : o.plot;
   replay.series.source = csv;
   if (csv != "none") {
     imutk::io::write_csv(replay.series, csv);

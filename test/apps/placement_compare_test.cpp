@@ -143,6 +143,31 @@ TEST(PlacementCompare, UnusableReportFolderRefusedBeforeAnyWork) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()), 1);
 }
 
+// --simulate's values and its plant are checked before the demo set is written and the study analysed: nothing
+// is written (the report folder is not even made).
+TEST(PlacementCompare, BadSimulationOptionsRefusedBeforeAnyWork) {
+  test::TempDir dir;
+  const std::string out = (dir / "out").string();
+  for (const auto& [options, message] :
+       {std::pair{"--sim-rate nan", "--sim-rate must be a finite number"},
+        {"--sim-duration nan", "--sim-duration must be a finite number"},
+        {"--sim-rate inf", "--sim-rate"},
+        {"--sim-plant no-such-plant.json", "--sim-plant: no plant file no-such-plant.json"},
+        {"--sim-plant .", "--sim-plant: no plant file ."}}) {
+    SCOPED_TRACE(options);
+    const auto r = test::run_command(placement_compare() + " --demo -q --simulate " + options + " -o " + out);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  imutk::write_file_atomically(dir / "plant.json", R"({"name": "unfinished")");
+  const auto r = test::run_command(placement_compare() + " --demo -q --simulate --sim-plant " +
+                                   (dir / "plant.json").string() + " -o " + out);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("plant.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST(PlacementCompare, BadManifestsNameTheEntry) {
   test::TempDir dir;
   {

@@ -139,6 +139,25 @@ void write_replay_log(const std::filesystem::path& path, double sigma, double du
     out << static_cast<double>(i) * d.dt << "," << d.gyro[i] << "," << d.accel_angle[i] << "," << d.truth[i] << "\n";
 }
 
+// Without --csv/--plot the replay writes <stem>-kalman.csv and .svg in the current folder: both are checked before
+// the log is read, so a folder in the way of the figure leaves no CSV behind.
+TEST(QrTune, DefaultReplayOutputsCheckedBeforeTheLogIsRead) {
+  test::TempDir dir;
+  write_replay_log(dir / "turn.csv", 0.3, 120.0);
+  std::filesystem::create_directory(dir / "turn-kalman.svg");
+  const auto r = test::run_command("cd " + test::shell_quote(dir.path()) + " && " + qr_tune() +
+                                   " --replay turn.csv --gyro gx --angle angle");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("turn-kalman.svg"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "turn-kalman.csv"));
+  std::filesystem::remove(dir / "turn-kalman.svg");
+  const auto ok = test::run_command("cd " + test::shell_quote(dir.path()) + " && " + qr_tune() +
+                                    " --replay turn.csv --gyro gx --angle angle");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "turn-kalman.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "turn-kalman.svg"));
+}
+
 TEST(QrTune, ReplayWritesCsvPlotAndErrorsMatchingTheSteadyState) {
   test::TempDir dir;
   write_replay_log(dir / "turn.csv", 0.42, 1800.0);

@@ -29,7 +29,6 @@ class Node {
   [[nodiscard]] const nlohmann::json& value() const noexcept { return *value_; }
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
   [[nodiscard]] const std::string& source() const noexcept { return source_; }
-  [[nodiscard]] bool is_null() const noexcept { return value_->is_null(); }
 
   // Present and not null.
   [[nodiscard]] bool has(std::string_view key) const;

@@ -1,8 +1,8 @@
 #pragma once
 // The one place that starts worker threads: a data-parallel loop over independent tasks. Every parallel loop of the
-// library (text reading, CSV writing, Allan batches, synthetic channels, Monte Carlo runs) goes through it, so that
-// thread counts mean the same everywhere and a task's exception (std::bad_alloc included) reaches the caller
-// instead of terminating the process from a worker thread.
+// library (text reading, CSV writing, the MCAP reader's chunk pipeline, Allan batches, synthetic channels, Monte
+// Carlo runs) goes through it, so that thread counts mean the same everywhere and a task's exception
+// (std::bad_alloc included) reaches the caller instead of terminating the process from a worker thread.
 #include <cstddef>
 #include <functional>
 
