@@ -22,7 +22,7 @@
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/io/reader.hpp"
-#include "imutk/io/scale_spec.hpp"
+#include "imutk/io/option_text.hpp"
 #include "imutk/noise/fit_file.hpp"
 
 namespace {
