@@ -170,7 +170,7 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   analysis.curves = allan::compute_all(channels, batch, [&](double fraction, std::string_view stage) {
     imutk::report_progress(progress, 0.4 + 0.6 * fraction, stage);
   });
-  if (request.noise) analysis.noise = imutk::cli::noise_fit::analyse(analysis.curves, *request.noise);
+  if (request.noise) analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise);
   analysis.compute_s = seconds_since(start);
   return analysis;
 }
@@ -196,7 +196,7 @@ std::string format_table(const Options& options, const Analysis& analysis) {
                 log.samples(), log.rate_hz, log.duration_s(), log.timing.gaps, options.confidence,
                 options.noise_id.c_str());
   out += "# " + options.log + line;
-  return out + allan::format_table(analysis.curves) + imutk::cli::noise_fit::table(analysis.noise);
+  return out + allan::format_table(analysis.curves) + imutk::noise::curve_noise_table(analysis.noise);
 }
 
 std::string format_output(const Options& options, const Analysis& analysis) {
@@ -221,7 +221,8 @@ int main(int argc, char** argv) {
     const auto progress = imutk::cli::progress_bar(options.quiet);
     const Analysis analysis = analyse(options, request, progress);
     // The side files first: a refused Kalibr file (exit 3) leaves no output at all.
-    imutk::cli::noise_fit::write_files(options.noise, analysis.curves, analysis.noise, analysis.log.rate_hz);
+    imutk::noise::write_curve_noise_files(imutk::cli::noise_fit::files(options.noise), analysis.curves, analysis.noise,
+                                          analysis.log.rate_hz);
     imutk::cli::write_output(options.output, format_output(options, analysis));
     imutk::cli::noise_fit::report_quality(options.noise, analysis.noise);
   });

@@ -1,7 +1,7 @@
 #pragma once
-// The --fit family of allan-variance options (issue 3): parsing, and the calls into imutk::noise that add a noise
-// model to each ADEV/OADEV result, a table, a figure and a Kalibr imu.yaml. Kept apart from main.cpp so that the
-// command's own code only gains a few hooks.
+// The --fit family of allan-variance options (issue 3): their declaration and validation, the files they ask for,
+// and the poor-fit warnings on standard error; the analysis itself is noise/curve_noise.hpp. Kept apart from
+// main.cpp so that the command's own code only gains a few hooks.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -13,12 +13,11 @@
 
 #include "imutk/allan/deviation.hpp"
 #include "imutk/core/error.hpp"
-#include "imutk/figure/figure.hpp"
 #include "imutk/core/atomic_file.hpp"
+#include "imutk/figure/figure.hpp"
 #include "imutk/noise/analysis.hpp"
+#include "imutk/noise/curve_noise.hpp"
 #include "imutk/noise/datasheet.hpp"
-#include "imutk/noise/kalibr.hpp"
-#include "imutk/noise/plot.hpp"
 
 namespace imutk::cli::noise_fit {
 
@@ -99,26 +98,6 @@ inline std::optional<noise::AnalysisOptions> make_request(const Options& options
   return request;
 }
 
-// One entry per curve: the analysis of every adev/oadev curve, nullopt for the other deviations.
-inline std::vector<std::optional<noise::ChannelNoise>> analyse(const std::vector<allan::AllanCurve>& curves,
-                                                              const noise::AnalysisOptions& request) {
-  std::vector<std::optional<noise::ChannelNoise>> out;
-  for (const allan::AllanCurve& curve : curves) {
-    if (curve.deviation == allan::Deviation::adev || curve.deviation == allan::Deviation::oadev)
-      out.push_back(noise::analyse(curve, request));
-    else
-      out.push_back(std::nullopt);
-  }
-  return out;
-}
-
-inline std::string table(const std::vector<std::optional<noise::ChannelNoise>>& analyses) {
-  std::vector<noise::ChannelNoise> present;
-  for (const auto& a : analyses)
-    if (a) present.push_back(*a);
-  return present.empty() ? std::string() : "\n" + noise::format_table(present);
-}
-
 // Every poor fit is said on standard error whatever -o and --quiet; with --strict it then fails the run (exit 1),
 // after the outputs are written.
 inline void report_quality(const Options& options, const std::vector<std::optional<noise::ChannelNoise>>& analyses) {
@@ -132,21 +111,9 @@ inline void report_quality(const Options& options, const std::vector<std::option
   if (options.strict && !poor.empty()) throw ComputationError("poor noise fit on " + poor + " (--strict)");
 }
 
-// Writes the figure and the Kalibr file when asked.
-inline void write_files(const Options& options, const std::vector<allan::AllanCurve>& curves,
-                        const std::vector<std::optional<noise::ChannelNoise>>& analyses, double rate_hz) {
-  std::vector<allan::AllanCurve> fitted_curves;
-  std::vector<noise::ChannelNoise> fitted;
-  for (std::size_t i = 0; i < curves.size() && i < analyses.size(); ++i)
-    if (analyses[i]) {
-      fitted_curves.push_back(curves[i]);
-      fitted.push_back(*analyses[i]);
-    }
-  if (!options.plot.empty()) figure::save(noise::noise_figure(fitted_curves, fitted), options.plot);
-  if (options.kalibr.empty() && options.vins.empty()) return;
-  const noise::KalibrDensities densities = noise::kalibr_densities(fitted);
-  if (!options.kalibr.empty()) noise::write_kalibr_yaml(options.kalibr, densities, {options.rostopic, rate_hz});
-  if (!options.vins.empty()) noise::write_vins_yaml(options.vins, densities);
+// The files --plot, --kalibr and --vins ask for.
+inline noise::CurveNoiseFiles files(const Options& options) {
+  return {options.plot, options.kalibr, options.vins, options.rostopic};
 }
 
 }  // namespace imutk::cli::noise_fit

@@ -1,0 +1,35 @@
+#pragma once
+// The noise analysis of a set of deviation curves, as allan-variance --fit runs it: every ADEV/OADEV curve is
+// analysed (the IEEE 952 model is the Allan variance), the other deviations are passed over; then the table, the
+// figure and the Kalibr / VINS files of the analysed ones.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "imutk/allan/deviation.hpp"
+#include "imutk/noise/analysis.hpp"
+
+namespace imutk::noise {
+
+// One entry per curve, in order: the analysis of an adev/oadev curve, nullopt for the other deviations.
+// Exceptions as analyse().
+[[nodiscard]] std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
+                                                                   const AnalysisOptions& options);
+
+// format_table of the analysed curves after a blank line; empty when none was analysed.
+[[nodiscard]] std::string curve_noise_table(const std::vector<std::optional<ChannelNoise>>& analyses);
+
+// The files made from the analysed curves; an empty path is not written.
+struct CurveNoiseFiles {
+  std::string plot;    // figure of the deviations, fits and terms (.svg, .png, .pdf)
+  std::string kalibr;  // Kalibr imu.yaml
+  std::string vins;    // VINS-Mono yaml
+  std::string rostopic = "/imu0";  // written to the Kalibr file
+};
+
+// Writes the figure and the yaml files asked for from the curves that have an analysis (analyses as curve_noise
+// returns them); `rate_hz` is the log's, for Kalibr's update_rate. Throws as figure::save and write_kalibr_yaml.
+void write_curve_noise_files(const CurveNoiseFiles& files, const std::vector<allan::AllanCurve>& curves,
+                             const std::vector<std::optional<ChannelNoise>>& analyses, double rate_hz);
+
+}  // namespace imutk::noise

@@ -1,0 +1,47 @@
+#include "imutk/noise/curve_noise.hpp"
+
+#include "imutk/figure/figure.hpp"
+#include "imutk/noise/kalibr.hpp"
+#include "imutk/noise/plot.hpp"
+
+namespace imutk::noise {
+
+std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
+                                                     const AnalysisOptions& options) {
+  std::vector<std::optional<ChannelNoise>> out;
+  for (const allan::AllanCurve& curve : curves) {
+    if (curve.deviation == allan::Deviation::adev || curve.deviation == allan::Deviation::oadev)
+      out.push_back(analyse(curve, options));
+    else
+      out.push_back(std::nullopt);
+  }
+  return out;
+}
+
+std::string curve_noise_table(const std::vector<std::optional<ChannelNoise>>& analyses) {
+  std::vector<ChannelNoise> present;
+  for (const auto& a : analyses)
+    if (a) present.push_back(*a);
+  if (present.empty()) return "";
+  std::string table(1, '\n');  // appended, not "\n" + ...: GCC 12's -Wrestrict misreads that here
+  table += format_table(present);
+  return table;
+}
+
+void write_curve_noise_files(const CurveNoiseFiles& files, const std::vector<allan::AllanCurve>& curves,
+                             const std::vector<std::optional<ChannelNoise>>& analyses, double rate_hz) {
+  std::vector<allan::AllanCurve> fitted_curves;
+  std::vector<ChannelNoise> fitted;
+  for (std::size_t i = 0; i < curves.size() && i < analyses.size(); ++i)
+    if (analyses[i]) {
+      fitted_curves.push_back(curves[i]);
+      fitted.push_back(*analyses[i]);
+    }
+  if (!files.plot.empty()) figure::save(noise_figure(fitted_curves, fitted), files.plot);
+  if (files.kalibr.empty() && files.vins.empty()) return;
+  const KalibrDensities densities = kalibr_densities(fitted);
+  if (!files.kalibr.empty()) write_kalibr_yaml(files.kalibr, densities, {files.rostopic, rate_hz});
+  if (!files.vins.empty()) write_vins_yaml(files.vins, densities);
+}
+
+}  // namespace imutk::noise
