@@ -1,5 +1,6 @@
 // balance-sim: predicts how well the reaction-wheel cube balances with a given plant, controller and sensor
 // placements (Monte Carlo over noise seeds and initial tilts), and explains the outcome from the linear model.
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -33,106 +34,118 @@ const noise::NoiseModel& gyro_channel(const std::vector<noise::NoiseModel>& mode
   throw InputError(source, 0, 0, "no channel with rate units and an N term; name one with --channel");
 }
 
+// Every flag, with balance-sim's defaults (sim/controller_choice.hpp, sim/monte_carlo.hpp, sim/sensors.hpp).
+struct Options {
+  std::string plant_path, controller_name = sim::to_string(sim::ControllerChoice{}.kind), noise_path, channel,
+              placements_path, format = "table", output = "-", plot_path;
+  double max_steps = sim::MonteCarloOptions{}.max_total_steps;
+  double rate = sim::ControllerChoice{}.rate_hz, duration = sim::MonteCarloOptions{}.duration,
+         max_angle = sim::MonteCarloOptions{}.max_initial_angle_deg, sensor_rate = sim::SensorNoise{}.rate_hz,
+         coupling = 0.0, confidence = sim::MonteCarloOptions{}.confidence;
+  int runs = sim::MonteCarloOptions{}.runs, threads = 0, delay = sim::ControllerChoice{}.delay_samples;
+  std::uint64_t seed = sim::MonteCarloOptions{}.seed;
+  std::optional<double> kp, ki, kd, q_angle, q_bias, r_measure;
+  bool quiet = false, double_filter = false;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("--plant", o.plant_path, "plant parameters (JSON, e.g. data/plants/thesis-text.json)")
+      ->required()->check(CLI::ExistingFile);
+  app.add_option("--controller", o.controller_name, "thesis | pid | lqr")
+      ->check(CLI::IsMember({"thesis", "pid", "lqr"}))->capture_default_str();
+  app.add_option("--rate", o.rate, "control loop rate, Hz")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--noise", o.noise_path, "gyro noise fit (allan-variance --fit JSON); default: thesis Table 3.1")
+      ->check(CLI::ExistingFile);
+  app.add_option("--channel", o.channel, "channel of the noise fit to use (default: the first rate channel)");
+  app.add_option("--placements", o.placements_path,
+                 "placement-compare results.json (groups[].pooled_std as accelerometer-angle noise); "
+                 "default: the thesis' Table 4.1 levels")
+      ->check(CLI::ExistingFile);
+  app.add_option("--runs", o.runs, "runs per placement")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--duration", o.duration, "seconds per run")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--seed", o.seed, "base seed")->capture_default_str();
+  app.add_option("--format", o.format, "table | json")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
+  app.add_option("-o,--output", o.output, "output file ('-' = standard output)")->capture_default_str();
+  app.add_option("--plot", o.plot_path, "figure file (.svg, .png, .pdf): success rates and sample trajectories");
+  app.add_option("--max-initial-angle", o.max_angle, "initial tilt uniform in +-this, deg")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--sensor-rate", o.sensor_rate, "IMU sample rate, Hz")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--vibration-coupling", o.coupling, "accelerometer angle error per wheel acceleration, deg/(rad/s^2)")
+      ->capture_default_str();
+  app.add_option("--delay", o.delay, "computation delay, samples")->check(CLI::Range(0, 10))->capture_default_str();
+  app.add_option("--kp", o.kp, "proportional gain, V/deg (thesis, pid)");
+  app.add_option("--ki", o.ki, "integral gain, V/(deg s) (pid)");
+  app.add_option("--kd", o.kd, "derivative gain, V/(deg/s) (pid)");
+  app.add_option("--q-angle", o.q_angle, "Kalman Q_angle (default 0.001)");
+  app.add_option("--q-bias", o.q_bias, "Kalman Q_bias (default 0.003)");
+  app.add_option("--r-measure", o.r_measure, "Kalman R_measure (default 0.03)");
+  app.add_option("--confidence", o.confidence, "confidence level of the intervals")
+      ->check(cli::confidence_level())->capture_default_str();
+  app.add_option("--threads", o.threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--max-steps", o.max_steps, "refuse predictions of more control/sensor steps than this (all runs)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("--double-filter", o.double_filter, "run the Kalman filter in double instead of the firmware's float");
+  app.add_flag("-q,--quiet", o.quiet, "no progress bar");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Predict balance performance of the reaction-wheel cube for sensor placements (CVODE plant, "
                "simulated IMU, the firmware's Kalman filter, thesis/PID/LQR controller)",
                "balance-sim"};
-  const sim::ControllerChoice defaults;
-  const sim::MonteCarloOptions mc_defaults;
-  std::string plant_path, controller_name = sim::to_string(defaults.kind), noise_path, channel, placements_path,
-              format = "table", output = "-", plot_path;
-  double max_steps = mc_defaults.max_total_steps;
-  double rate = defaults.rate_hz, duration = mc_defaults.duration, max_angle = mc_defaults.max_initial_angle_deg,
-         sensor_rate = sim::SensorNoise{}.rate_hz, coupling = 0.0, confidence = mc_defaults.confidence;
-  int runs = mc_defaults.runs, threads = 0, delay = defaults.delay_samples;
-  std::uint64_t seed = mc_defaults.seed;
-  std::optional<double> kp, ki, kd, q_angle, q_bias, r_measure;
-  bool quiet = false, double_filter = false;
-  app.add_option("--plant", plant_path, "plant parameters (JSON, e.g. data/plants/thesis-text.json)")
-      ->required()->check(CLI::ExistingFile);
-  app.add_option("--controller", controller_name, "thesis | pid | lqr")
-      ->check(CLI::IsMember({"thesis", "pid", "lqr"}))->capture_default_str();
-  app.add_option("--rate", rate, "control loop rate, Hz")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--noise", noise_path, "gyro noise fit (allan-variance --fit JSON); default: thesis Table 3.1")
-      ->check(CLI::ExistingFile);
-  app.add_option("--channel", channel, "channel of the noise fit to use (default: the first rate channel)");
-  app.add_option("--placements", placements_path,
-                 "placement-compare results.json (groups[].pooled_std as accelerometer-angle noise); "
-                 "default: the thesis' Table 4.1 levels")
-      ->check(CLI::ExistingFile);
-  app.add_option("--runs", runs, "runs per placement")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--duration", duration, "seconds per run")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--seed", seed, "base seed")->capture_default_str();
-  app.add_option("--format", format, "table | json")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
-  app.add_option("-o,--output", output, "output file ('-' = standard output)")->capture_default_str();
-  app.add_option("--plot", plot_path, "figure file (.svg, .png, .pdf): success rates and sample trajectories");
-  app.add_option("--max-initial-angle", max_angle, "initial tilt uniform in +-this, deg")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--sensor-rate", sensor_rate, "IMU sample rate, Hz")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--vibration-coupling", coupling, "accelerometer angle error per wheel acceleration, deg/(rad/s^2)")
-      ->capture_default_str();
-  app.add_option("--delay", delay, "computation delay, samples")->check(CLI::Range(0, 10))->capture_default_str();
-  app.add_option("--kp", kp, "proportional gain, V/deg (thesis, pid)");
-  app.add_option("--ki", ki, "integral gain, V/(deg s) (pid)");
-  app.add_option("--kd", kd, "derivative gain, V/(deg/s) (pid)");
-  app.add_option("--q-angle", q_angle, "Kalman Q_angle (default 0.001)");
-  app.add_option("--q-bias", q_bias, "Kalman Q_bias (default 0.003)");
-  app.add_option("--r-measure", r_measure, "Kalman R_measure (default 0.03)");
-  app.add_option("--confidence", confidence, "confidence level of the intervals")
-      ->check(cli::confidence_level())->capture_default_str();
-  app.add_option("--threads", threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
-  app.add_option("--max-steps", max_steps, "refuse predictions of more control/sensor steps than this (all runs)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_flag("--double-filter", double_filter, "run the Kalman filter in double instead of the firmware's float");
-  app.add_flag("-q,--quiet", quiet, "no progress bar");
+  Options o;
+  add_options(app, o);
   cli::add_version(app);
 
   return cli::run(app, argc, argv, [&]() {
-    cli::require_finite({{"--rate", rate}, {"--duration", duration}, {"--max-initial-angle", max_angle},
-                         {"--sensor-rate", sensor_rate}, {"--vibration-coupling", coupling}, {"--kp", kp}, {"--ki", ki},
-                         {"--kd", kd}, {"--q-angle", q_angle}, {"--q-bias", q_bias}, {"--r-measure", r_measure}});
-    cli::require_positive({{"--q-angle", q_angle}, {"--q-bias", q_bias}, {"--r-measure", r_measure}});
-    cli::require_output_folders({output, plot_path});
-    const sim::Plant plant(sim::load_plant(plant_path));
+    cli::require_finite({{"--rate", o.rate}, {"--duration", o.duration}, {"--max-initial-angle", o.max_angle},
+                         {"--sensor-rate", o.sensor_rate}, {"--vibration-coupling", o.coupling}, {"--kp", o.kp},
+                         {"--ki", o.ki}, {"--kd", o.kd}, {"--q-angle", o.q_angle}, {"--q-bias", o.q_bias},
+                         {"--r-measure", o.r_measure}});
+    cli::require_positive({{"--q-angle", o.q_angle}, {"--q-bias", o.q_bias}, {"--r-measure", o.r_measure}});
+    cli::require_output_folders({o.output, o.plot_path});
+    const sim::Plant plant(sim::load_plant(o.plant_path));
 
     sim::SensorNoise sensors;
-    sensors.rate_hz = sensor_rate;
-    sensors.accel.wheel_acceleration_coupling = coupling;
-    if (!noise_path.empty()) {
-      const auto models = noise::read_fit_file(read_file(noise_path), noise_path).models;
-      sensors.gyro = sim::gyro_noise_from_fit(gyro_channel(models, channel, noise_path), sensors.gyro);
+    sensors.rate_hz = o.sensor_rate;
+    sensors.accel.wheel_acceleration_coupling = o.coupling;
+    if (!o.noise_path.empty()) {
+      const auto models = noise::read_fit_file(read_file(o.noise_path), o.noise_path).models;
+      sensors.gyro = sim::gyro_noise_from_fit(gyro_channel(models, o.channel, o.noise_path), sensors.gyro);
     }
     std::vector<sim::PlacementScenario> placements =
-        placements_path.empty()
+        o.placements_path.empty()
             ? sim::thesis_table_4_1_scenarios(sensors)
             : sim::scenarios_from_placements(
-                  report::read_placement_results(read_file(placements_path), placements_path).groups, sensors);
-    if (placements.empty()) throw InputError(placements_path, 0, 0, "no groups");
+                  report::read_placement_results(read_file(o.placements_path), o.placements_path).groups, sensors);
+    if (placements.empty()) throw InputError(o.placements_path, 0, 0, "no groups");
     kalman::FilterConstants<double> filter;
-    if (q_angle) filter.q_angle = *q_angle;
-    if (q_bias) filter.q_bias = *q_bias;
-    if (r_measure) filter.r_measure = *r_measure;
+    if (o.q_angle) filter.q_angle = *o.q_angle;
+    if (o.q_bias) filter.q_bias = *o.q_bias;
+    if (o.r_measure) filter.r_measure = *o.r_measure;
     for (auto& p : placements) p.filter = filter;
 
     const sim::ControllerSpec controller =
-        sim::make_controller({sim::controller_kind(controller_name), rate, delay, kp, ki, kd}, plant, filter);
+        sim::make_controller({sim::controller_kind(o.controller_name), o.rate, o.delay, o.kp, o.ki, o.kd}, plant,
+                             filter);
 
     sim::MonteCarloOptions options;
-    options.runs = runs;
-    options.duration = duration;
-    options.seed = seed;
-    options.max_initial_angle_deg = max_angle;
-    options.confidence = confidence;
-    options.threads = threads;
-    options.double_filter = double_filter;
-    options.max_total_steps = max_steps;
+    options.runs = o.runs;
+    options.duration = o.duration;
+    options.seed = o.seed;
+    options.max_initial_angle_deg = o.max_angle;
+    options.confidence = o.confidence;
+    options.threads = o.threads;
+    options.double_filter = o.double_filter;
+    options.max_total_steps = o.max_steps;
     const sim::BalancePrediction prediction =
-        sim::predict_balance(plant, controller, placements, options, cli::progress_bar(quiet));
+        sim::predict_balance(plant, controller, placements, options, cli::progress_bar(o.quiet));
 
-    if (!plot_path.empty()) figure::save(sim::prediction_figure(prediction), plot_path);
-    cli::write_output(output, format == "json" ? sim::to_json(prediction).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"
-                                               : sim::format_table(prediction));
+    if (!o.plot_path.empty()) figure::save(sim::prediction_figure(prediction), o.plot_path);
+    cli::write_output(o.output, o.format == "json" ? sim::to_json(prediction).dump(2, ' ', false,
+                                                                                   nlohmann::json::error_handler_t::replace) +
+                                                         "\n"
+                                                   : sim::format_table(prediction));
   });
 }

@@ -4,7 +4,8 @@ namespace imutk {
 
 std::string qualified_name(const GroupId& group) {
   std::string conditions = group.motor.empty() ? "" : "motor " + group.motor;
-  for (const GroupCondition& c : group.conditions) conditions += (conditions.empty() ? "" : ", ") + c.factor + " " + c.level;
+  for (const GroupCondition& c : group.conditions)
+    conditions += (conditions.empty() ? "" : ", ") + c.factor + " " + c.level;
   return conditions.empty() ? group.position : group.position + " (" + conditions + ")";
 }
 

@@ -24,7 +24,8 @@ std::vector<PlacementTuning> tune_placements(const std::vector<PlacementNoise>& 
 
 std::string format_placement_tunings(const std::vector<PlacementTuning>& tunings) {
   int width = 6;
-  for (const PlacementTuning& t : tunings) width = std::max(width, static_cast<int>(qualified_name(t.group).size()) + 1);
+  for (const PlacementTuning& t : tunings)
+    width = std::max(width, static_cast<int>(qualified_name(t.group).size()) + 1);
   char line[512];
   std::snprintf(line, sizeof line, "%-*s %-11s %-12s %-12s %-12s %-10s %-13s %s\n", width, "group", "pooled_std",
                 "Q_angle", "Q_bias", "R_measure", "angle_std", "defaults_err", "ratio");

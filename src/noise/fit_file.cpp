@@ -183,7 +183,8 @@ FitFileInput input_from(const Node& input) {
   timing.segment_first_sample = count("segment_first_sample");
   timing.segment_samples = count("segment_samples");
   if (const auto channels = input.find("channels")) out.channels = channels->get<std::vector<std::string>>();
-  if (const auto skipped = input.find("skipped_columns")) out.skipped_columns = skipped->get<std::vector<std::string>>();
+  if (const auto skipped = input.find("skipped_columns"))
+    out.skipped_columns = skipped->get<std::vector<std::string>>();
   if (const auto recording = input.find("recording"))
     out.recording = io::RecordingSource{recording->string_or("format", ""), recording->string_or("topic", ""),
                                         recording->string_or("message_type", ""),
