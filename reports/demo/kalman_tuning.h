@@ -5,12 +5,12 @@
 #ifndef KALMAN_TUNING_H
 #define KALMAN_TUNING_H
 
-// Placement A, motor : outer corner of the front face, next to the reaction wheel (pooled angle std 0.9153 deg)
-// Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0585125 deg, bias std 0.0083275 deg/s, gain [0.00408626, -0.000403444], accelerometer-path bandwidth 0.0469115 Hz.
-// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.167192 deg on this sensor.
-#define KALMAN_A_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_A_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
+// Placement A: outer corner of the front face, next to the reaction wheel (pooled angle std 0.9153 deg)
+// Loop: dt = 0.02 s (50 Hz). Q_bias from rate random walk K; R_measure from measured angle std.
+// Predicted steady state: angle std 0.0356582 deg, bias std 0.00164951 deg/s, gain [0.00151756, -4.27329e-05], accelerometer-path bandwidth 0.0162874 Hz.
+// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.16719 deg on this sensor.
+#define KALMAN_A_Q_ANGLE 2.49636135e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_A_Q_BIAS 7.66169466e-08f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_A_R_MEASURE 0.837860041f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_A_APPLY(kalmanX);
 #define KALMAN_A_APPLY(filter)             \
@@ -20,12 +20,12 @@
     (filter).setRmeasure(KALMAN_A_R_MEASURE); \
   } while (0)
 
-// Placement B, motor : inner corner (pooled angle std 0.9264 deg)
-// Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0590361 deg, bias std 0.00835166 deg/s, gain [0.00406098, -0.000398632], accelerometer-path bandwidth 0.0466264 Hz.
-// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.169212 deg on this sensor.
-#define KALMAN_B_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_B_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
+// Placement B: inner corner (pooled angle std 0.9264 deg)
+// Loop: dt = 0.02 s (50 Hz). Q_bias from rate random walk K; R_measure from measured angle std.
+// Predicted steady state: angle std 0.0359532 deg, bias std 0.00165319 deg/s, gain [0.00150616, -4.22229e-05], accelerometer-path bandwidth 0.0161768 Hz.
+// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.16921 deg on this sensor.
+#define KALMAN_B_Q_ANGLE 2.49636135e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_B_Q_BIAS 7.66169466e-08f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_B_R_MEASURE 0.858232576f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_B_APPLY(kalmanX);
 #define KALMAN_B_APPLY(filter)             \
@@ -35,12 +35,12 @@
     (filter).setRmeasure(KALMAN_B_R_MEASURE); \
   } while (0)
 
-// Placement C, motor : middle of the wall, inside (pooled angle std 0.6051 deg)
-// Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0430781 deg, bias std 0.00754268 deg/s, gain [0.00506903, -0.000610043], accelerometer-path bandwidth 0.0579275 Hz.
-// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.110529 deg on this sensor.
-#define KALMAN_C_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_C_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
+// Placement C: middle of the wall, inside (pooled angle std 0.6051 deg)
+// Loop: dt = 0.02 s (50 Hz). Q_bias from rate random walk K; R_measure from measured angle std.
+// Predicted steady state: angle std 0.0269633 deg, bias std 0.00153432 deg/s, gain [0.00198591, -6.46326e-05], accelerometer-path bandwidth 0.0207227 Hz.
+// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.110527 deg on this sensor.
+#define KALMAN_C_Q_ANGLE 2.49636135e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_C_Q_BIAS 7.66169466e-08f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_C_R_MEASURE 0.366090547f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_C_APPLY(kalmanX);
 #define KALMAN_C_APPLY(filter)             \
@@ -50,12 +50,12 @@
     (filter).setRmeasure(KALMAN_C_R_MEASURE); \
   } while (0)
 
-// Placement D, motor : centre of the middle wall, inside (pooled angle std 0.5399 deg)
-// Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0396087 deg, bias std 0.00734245 deg/s, gain [0.00538248, -0.000683576], accelerometer-path bandwidth 0.0614103 Hz.
-// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0986294 deg on this sensor.
-#define KALMAN_D_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_D_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
+// Placement D: centre of the middle wall, inside (pooled angle std 0.5399 deg)
+// Loop: dt = 0.02 s (50 Hz). Q_bias from rate random walk K; R_measure from measured angle std.
+// Predicted steady state: angle std 0.0250073 deg, bias std 0.00150652 deg/s, gain [0.00214553, -7.24289e-05], accelerometer-path bandwidth 0.0221929 Hz.
+// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0986265 deg on this sensor.
+#define KALMAN_D_Q_ANGLE 2.49636135e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_D_Q_BIAS 7.66169466e-08f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_D_R_MEASURE 0.291472979f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_D_APPLY(kalmanX);
 #define KALMAN_D_APPLY(filter)             \
@@ -65,12 +65,12 @@
     (filter).setRmeasure(KALMAN_D_R_MEASURE); \
   } while (0)
 
-// Placement E, motor : near the motor, inside (pooled angle std 0.4068 deg)
-// Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0321797 deg, bias std 0.00687354 deg/s, gain [0.00625715, -0.00090678], accelerometer-path bandwidth 0.0710464 Hz.
-// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0743348 deg on this sensor.
-#define KALMAN_E_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_E_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
+// Placement E: near the motor, inside (pooled angle std 0.4068 deg)
+// Loop: dt = 0.02 s (50 Hz). Q_bias from rate random walk K; R_measure from measured angle std.
+// Predicted steady state: angle std 0.0208105 deg, bias std 0.00144442 deg/s, gain [0.00261684, -9.60982e-05], accelerometer-path bandwidth 0.026441 Hz.
+// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0743309 deg on this sensor.
+#define KALMAN_E_Q_ANGLE 2.49636135e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_E_Q_BIAS 7.66169466e-08f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_E_R_MEASURE 0.165495643f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_E_APPLY(kalmanX);
 #define KALMAN_E_APPLY(filter)             \
@@ -80,12 +80,12 @@
     (filter).setRmeasure(KALMAN_E_R_MEASURE); \
   } while (0)
 
-// Placement E (motor disabled), motor : near the motor, inside, motor off (pooled angle std 0.1099 deg)
-// Loop: dt = 0.02 s (50 Hz). Q_bias from Gauss-Markov equivalent of bias instability B (no usable K); R_measure from measured angle std.
-// Predicted steady state: angle std 0.0126133 deg, bias std 0.00519338 deg/s, gain [0.0131802, -0.00334587], accelerometer-path bandwidth 0.143026 Hz.
-// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.0201993 deg on this sensor.
-#define KALMAN_E_MOTOR_DISABLED_Q_ANGLE 2.49326532e-05f   // deg^2/s: gyro angle random walk
-#define KALMAN_E_MOTOR_DISABLED_Q_BIAS 6.84677965e-06f    // (deg/s)^2/s: gyro bias drift
+// Placement E (motor disabled): near the motor, inside, motor off (pooled angle std 0.1099 deg)
+// Loop: dt = 0.02 s (50 Hz). Q_bias from rate random walk K; R_measure from measured angle std.
+// Predicted steady state: angle std 0.00947009 deg, bias std 0.00126635 deg/s, gain [0.00742972, -0.000354969], accelerometer-path bandwidth 0.0668073 Hz.
+// The library defaults (0.001, 0.003, 0.03) would give an angle error std of 0.020185 deg on this sensor.
+#define KALMAN_E_MOTOR_DISABLED_Q_ANGLE 2.49636135e-05f   // deg^2/s: gyro angle random walk
+#define KALMAN_E_MOTOR_DISABLED_Q_BIAS 7.66169466e-08f    // (deg/s)^2/s: gyro bias drift
 #define KALMAN_E_MOTOR_DISABLED_R_MEASURE 0.0120708035f // deg^2: accelerometer-angle variance per sample
 // Apply to a Kalman object, e.g. in setup():  KALMAN_E_MOTOR_DISABLED_APPLY(kalmanX);
 #define KALMAN_E_MOTOR_DISABLED_APPLY(filter)             \
