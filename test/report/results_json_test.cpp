@@ -46,6 +46,35 @@ TEST(ResultsJson, AFileOfThePreviousReleaseStillReads) {
   EXPECT_GT(results.groups[0].angle_std.sigma, 0.0);
 }
 
+// One naming rule: the placement with the conditions not at their reference level (the design's first level, or
+// without a design the first group's motor state), the motor apart from the other factors.
+TEST(ResultsJson, GroupsAreNamedByTheConditionsNotAtTheirReferenceLevel) {
+  const auto study = read_placement_results(
+      R"json({"design": {"factors": [{"name": "mount", "levels": ["foam", "screw"]},
+                                     {"name": "motor", "levels": ["enabled", "disabled"]}]},
+              "groups": [{"name": "c", "placement": "c", "conditions": {"mount": "foam", "motor": "enabled"},
+                          "pooled_std": 0.5},
+                         {"name": "c (motor disabled, mount screw)", "placement": "c",
+                          "conditions": {"mount": "screw", "motor": "disabled"}, "pooled_std": 0.3}]})json",
+      "results.json").groups;
+  EXPECT_EQ(qualified_name(study[0].group), "c");
+  const GroupId& second = study[1].group;
+  EXPECT_EQ(second.position, "c");
+  EXPECT_EQ(second.motor, "disabled");
+  ASSERT_EQ(second.conditions.size(), 1u);
+  EXPECT_EQ(second.conditions[0], (GroupCondition{"mount", "screw"}));
+  EXPECT_EQ(qualified_name(second), "c (motor disabled, mount screw)");
+
+  const auto by_hand = read_placement_results(
+      R"json({"groups": [{"position": "A", "motor": "enabled", "pooled_std": 0.9},
+                         {"position": "E", "motor": "enabled", "pooled_std": 0.4},
+                         {"position": "E", "motor": "disabled", "pooled_std": 0.1}]})json",
+      "hand.json").groups;
+  EXPECT_EQ(qualified_name(by_hand[0].group), "A");
+  EXPECT_EQ(qualified_name(by_hand[1].group), "E");
+  EXPECT_EQ(qualified_name(by_hand[2].group), "E (motor disabled)");
+}
+
 TEST(ResultsJson, NlohmannErrorsBecomeInputErrorsNamingTheFile) {
   for (const char* text : {R"json({"groups": [{"position": 3, "pooled_std": 1}]})json",
                            R"json({"groups": [{"position": "A", "pooled_std": 1, "pooled_std_ci": [1]}]})json",
