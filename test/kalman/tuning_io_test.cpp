@@ -63,10 +63,15 @@ TEST(TuningIo, TuningFileRoundTrips) {
   TuningFile groups;
   groups.source = "results.json";
   groups.groups.push_back({{"E", "disabled", "near the motor"}, 0.11, *single.single});
+  groups.groups.push_back({{"arm", "", "on the arm", {{"mount", "screw"}}}, 0.3, *single.single});
   const nlohmann::json written_groups = to_json(groups);
+  EXPECT_EQ(written_groups["groups"][0]["name"], "E (motor disabled)");
+  EXPECT_FALSE(written_groups["groups"][0].contains("conditions"));
+  EXPECT_EQ(written_groups["groups"][1]["name"], "arm (mount screw)");
   const TuningFile read_groups = read_tuning_file(written_groups.dump(), "g.json");
-  ASSERT_EQ(read_groups.groups.size(), 1u);
+  ASSERT_EQ(read_groups.groups.size(), 2u);
   EXPECT_EQ(read_groups.groups[0].group.motor, "disabled");
+  EXPECT_EQ(read_groups.groups[1].group.conditions, (std::vector<GroupCondition>{{"mount", "screw"}}));
   EXPECT_EQ(to_json(read_groups), written_groups);
 }
 
