@@ -1,12 +1,11 @@
 // allan-variance: Allan-family deviations with confidence bounds for every channel of an IMU log.
 //
 // Layout, so that later options are additive: Options (every flag) -> add_options (CLI11) -> Request (the
-// validated, parsed options, built before any file is read) -> read + compute -> one formatter per --format, each
-// built from input_json / result_json (JSON) or the same per-result loop (table, csv).
+// validated, parsed options, built before any file is read) -> read + compute -> one formatter per --format (JSON
+// through noise/fit_file's to_json; table and csv from the same per-result loop).
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -22,7 +21,6 @@
 #include "imutk/allan/curve_text.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
-#include "imutk/core/number_format.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/option_text.hpp"
 #include "imutk/noise/fit_file.hpp"
@@ -112,8 +110,8 @@ Request make_request(const Options& options) {
   request.read.variable = options.variable;
   request.read.time_column = options.time_column;
   if (!options.time_unit.empty()) request.read.time_unit = io::parse_time_unit(options.time_unit);
-  if (options.rate_hz && !(std::isfinite(*options.rate_hz) && *options.rate_hz > 0.0))
-    throw UsageError("--rate must be a positive number of Hz, got " + imutk::format_shortest(*options.rate_hz));
+  imutk::cli::require_finite({{"--rate", options.rate_hz}});
+  imutk::cli::require_positive({{"--rate", options.rate_hz}});
   request.read.rate_hz = options.rate_hz;
   io::parse_scale(options.scale, request.read);
   io::parse_units(options.units, request.read);
@@ -172,7 +170,7 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   analysis.curves = allan::compute_all(channels, batch, [&](double fraction, std::string_view stage) {
     imutk::report_progress(progress, 0.4 + 0.6 * fraction, stage);
   });
-  if (request.noise) analysis.noise = imutk::cli::noise_fit::analyse(analysis.curves, *request.noise);
+  if (request.noise) analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise);
   analysis.compute_s = seconds_since(start);
   return analysis;
 }
@@ -198,7 +196,7 @@ std::string format_table(const Options& options, const Analysis& analysis) {
                 log.samples(), log.rate_hz, log.duration_s(), log.timing.gaps, options.confidence,
                 options.noise_id.c_str());
   out += "# " + options.log + line;
-  return out + allan::format_table(analysis.curves) + imutk::cli::noise_fit::table(analysis.noise);
+  return out + allan::format_table(analysis.curves) + imutk::noise::curve_noise_table(analysis.noise);
 }
 
 std::string format_output(const Options& options, const Analysis& analysis) {
@@ -223,7 +221,8 @@ int main(int argc, char** argv) {
     const auto progress = imutk::cli::progress_bar(options.quiet);
     const Analysis analysis = analyse(options, request, progress);
     // The side files first: a refused Kalibr file (exit 3) leaves no output at all.
-    imutk::cli::noise_fit::write_files(options.noise, analysis.curves, analysis.noise, analysis.log.rate_hz);
+    imutk::noise::write_curve_noise_files(imutk::cli::noise_fit::files(options.noise), analysis.curves, analysis.noise,
+                                          analysis.log.rate_hz);
     imutk::cli::write_output(options.output, format_output(options, analysis));
     imutk::cli::noise_fit::report_quality(options.noise, analysis.noise);
   });

@@ -1,11 +1,9 @@
 // qr-tune: firmware-ready Q_angle, Q_bias and R_measure for the TKJ Electronics Kalman library from measured
 // noise (a noise fit plus an angle std or accelerometer fits; or one set per placement group), and an offline
 // replay of the filter over a log.
-#include <cmath>
-#include <optional>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -43,8 +41,8 @@ kalman::TuningOptions tuning_options(const Options& o) {
   return t;
 }
 
-std::vector<imutk::noise::NoiseModel> read_fit(const std::string& path) {
-  return imutk::noise::read_noise_fit(imutk::read_file(path), path);
+imutk::noise::NoiseFitFile read_fit(const std::string& path) {
+  return imutk::noise::read_fit_file(imutk::read_file(path), path);
 }
 
 const imutk::noise::NoiseModel& gyro_model(const std::vector<imutk::noise::NoiseModel>& models, const Options& o,
@@ -69,7 +67,8 @@ void emit(const Options& o, const json& document, const std::string& table) {
 
 void run_noise(const Options& o) {
   if (!o.rate_hz) throw imutk::UsageError("--noise needs --rate (the filter's loop rate, Hz)");
-  const auto models = read_fit(o.noise);
+  const imutk::noise::NoiseFitFile fit = read_fit(o.noise);
+  const auto& models = fit.models;
   const auto& gyro = gyro_model(models, o, o.noise);
   kalman::AngleMeasurement measurement;
   std::string source = o.noise + " channel " + gyro.channel;
@@ -87,28 +86,28 @@ void run_noise(const Options& o) {
   }
   if (!measurement.angle_std_deg && !measurement.accel_first)
     throw imutk::UsageError("give --angle-std or --accel-channels for R_measure");
-  Options with_bandwidth = o;
-  const imutk::noise::NoiseFitContext context = imutk::noise::read_noise_fit_context(imutk::read_file(o.noise), o.noise);
-  for (const std::string& poor : context.poor_fits())
+  kalman::TuningOptions options = tuning_options(o);
+  for (const std::string& poor : fit.context.poor_fits())
     std::fprintf(stderr, "qr-tune: warning: %s: the noise fit of %s is poor; the tuning inherits it\n", o.noise.c_str(),
                  poor.c_str());
   if (measurement.accel_first && !o.accel_bandwidth_hz) {
-    with_bandwidth.accel_bandwidth_hz = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, context.log_rate_hz);
+    const auto bandwidth = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, fit.context.log_rate_hz);
+    if (bandwidth) options.accel_noise_bandwidth_hz = *bandwidth;
     std::fprintf(stderr, "qr-tune: warning: no --accel-bandwidth: using %s\n",
-                 with_bandwidth.accel_bandwidth_hz
-                     ? (imutk::format_number(*with_bandwidth.accel_bandwidth_hz) + " Hz from the data (" +
+                 bandwidth
+                     ? (imutk::format_number(*bandwidth) + " Hz from the data (" +
                         (measurement.accel_first->low_pass ? "min(rate/2, pi/2 x the fitted low-pass)" : "the log's rate/2") + ")").c_str()
                      : "the MPU-6050 DLPF default 260 Hz (the fit file has no input.rate_hz)");
   }
   kalman::TuningFile file;
-  const auto& tuning = file.single.emplace(kalman::tune(gyro, measurement, tuning_options(with_bandwidth)));
+  const auto& tuning = file.single.emplace(kalman::tune(gyro, measurement, options));
   std::ostringstream table;
   table << kalman::format_tuning(tuning);
   if (o.angle_std && measurement.accel_first) {
     // Both given: the angle std sets R, the accelerometer propagation is reported beside it as a cross-check.
     kalman::AngleMeasurement accel_only = measurement;
     accel_only.angle_std_deg.reset();
-    const auto propagated = kalman::tune(gyro, accel_only, tuning_options(with_bandwidth));
+    const auto propagated = kalman::tune(gyro, accel_only, options);
     file.r_measure_from_accelerometers = propagated.constants.r_measure;
     table << "cross-check: R_measure from the accelerometer fits = "
           << imutk::format_number(propagated.constants.r_measure) << " deg^2\n";
@@ -123,8 +122,8 @@ void run_placements(const Options& o) {
   if (!o.rate_hz) throw imutk::UsageError("--placements needs --rate (the filter's loop rate, Hz)");
   if (o.gyro_noise.empty()) throw imutk::UsageError("--placements needs --gyro-noise FIT.json for Q_angle and Q_bias");
   const auto groups = imutk::report::read_placement_results(imutk::read_file(o.placements), o.placements).groups;
-  const auto models = read_fit(o.gyro_noise);
-  const auto& gyro = gyro_model(models, o, o.gyro_noise);
+  const imutk::noise::NoiseFitFile fit = read_fit(o.gyro_noise);
+  const auto& gyro = gyro_model(fit.models, o, o.gyro_noise);
   kalman::TuningFile file;
   file.groups = kalman::tune_placements(groups, gyro, tuning_options(o));
   file.source = o.placements + " (pooled_std per group), gyro " + gyro.channel + " from " + o.gyro_noise + ", " +
@@ -135,6 +134,11 @@ void run_placements(const Options& o) {
 
 void run_replay(const Options& o) {
   kalman::check(o.replay_options);
+  // The default outputs are named after the log: checked with the others before the log is read.
+  const std::string stem = std::filesystem::path(o.replay).stem().string();
+  const std::string csv = o.csv.empty() ? stem + "-kalman.csv" : o.csv;
+  const std::string plot = o.plot.empty() ? stem + "-kalman.svg" : o.plot;
+  imutk::cli::require_output_folders({csv, plot});
   imutk::io::ReadOptions read;
   read.columns = kalman::replay_columns(o.replay_options);
   read.rate_hz = o.rate_hz;  // checked against the time column by the reader (1 %)
@@ -145,9 +149,6 @@ void run_replay(const Options& o) {
   const imutk::io::ImuLog log = imutk::io::read_log(o.replay, read);
   imutk::cli::print_recording_note(log, "qr-tune");
   kalman::LogReplay replay = kalman::replay_log(log, o.replay, options);
-  const std::string stem = std::filesystem::path(o.replay).stem().string();
-  const std::string csv = o.csv.empty() ? stem + "-kalman.csv" : o.csv;
-  const std::string plot = o.plot.empty() ? stem + "-kalman.svg" : o.plot;
   replay.series.source = csv;
   if (csv != "none") {
     imutk::io::write_csv(replay.series, csv);
