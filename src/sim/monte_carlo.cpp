@@ -150,8 +150,10 @@ RunOptions run_options(const MonteCarloOptions& o, std::size_t r, const kalman::
 
 std::vector<PlacementScenario> thesis_table_4_1_scenarios(const SensorNoise& base) {
   std::vector<PlacementScenario> out;
+  // Named as the study names them: the motor state only where it is not the first row's (the reference level).
+  const std::string reference_motor = thesis_table_4_1.front().motor;
   for (const PublishedPlacement& r : thesis_table_4_1) {
-    PlacementScenario s{{r.position, r.motor, r.label}, base, {}};
+    PlacementScenario s{{r.position, r.motor == reference_motor ? "" : r.motor, r.label}, base, {}};
     s.sensors.accel.angle_std = r.std_deg;
     out.push_back(s);
   }

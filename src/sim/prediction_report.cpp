@@ -20,8 +20,12 @@ json group_json(const GroupPrediction& g) {
                                    std::pair{"max_s", g.time_to_fall.max}}) {
     fall[key] = g.time_to_fall.fallen > 0 ? json(value) : json();
   }
-  return json{{"position", g.scenario.group.position},
+  json conditions = json::array();
+  for (const GroupCondition& c : g.scenario.group.conditions) conditions.push_back({{"factor", c.factor}, {"level", c.level}});
+  return json{{"name", qualified_name(g.scenario.group)},
+              {"position", g.scenario.group.position},
               {"motor", g.scenario.group.motor},
+              {"conditions", conditions},
               {"label", g.scenario.group.label},
               {"accel_angle_std_deg", g.scenario.sensors.accel.angle_std},
               {"runs", g.runs},

@@ -64,7 +64,7 @@ TEST(Prediction, LqrAtOneKilohertzBalancesAndRanksPlacements) {
   // Same seeds and initial tilts in both: the noisier accelerometer gives the larger RMS tilt, and the interval
   // says the difference is real.
   EXPECT_EQ(p.comparison->best, "E (motor disabled)");
-  EXPECT_EQ(p.comparison->worst, "A (motor enabled)");
+  EXPECT_EQ(p.comparison->worst, "A");  // named as placement-compare names the group
   EXPECT_GT(p.comparison->rms_angle_difference_deg, 0.0);
   EXPECT_GT(p.comparison->rms_angle_difference_ci.lo, 0.0);
   EXPECT_NEAR(p.comparison->success_rate_difference, 0.0, 1e-12);
