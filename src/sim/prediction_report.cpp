@@ -1,5 +1,6 @@
 #include "imutk/sim/prediction_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace imutk::sim {
@@ -111,15 +112,17 @@ std::string format_table(const BalancePrediction& p) {
                 to_string(p.controller.kind).c_str(), p.controller.rate_hz, p.options.runs, p.options.duration,
                 p.options.max_initial_angle_deg);
   s += line;
-  std::snprintf(line, sizeof line, "%-14s %6s %8s %17s %9s %9s %9s %8s %9s %6s %6s\n", "placement", "acc sd", "success",
+  int name_width = 14;  // the first column fits the longest group name ("E (motor disabled)")
+  for (const GroupPrediction& g : p.groups) name_width = std::max(name_width, static_cast<int>(group_name(g).size()));
+  std::snprintf(line, sizeof line, "%-*s %6s %8s %17s %9s %9s %9s %8s %9s %6s %6s\n", name_width, "placement", "acc sd", "success",
                 "95% CI", "fall med", "rms deg", "peak deg", "rms A", "wheel rpm", "sat", "trip");
   s += line;
   for (const GroupPrediction& g : p.groups) {
     char fall[32];
     if (g.time_to_fall.fallen > 0) std::snprintf(fall, sizeof fall, "%.2f s", g.time_to_fall.median);
     else std::snprintf(fall, sizeof fall, "-");
-    std::snprintf(line, sizeof line, "%-14s %6.2f %7.1f%% [%6.1f%%,%6.1f%%] %9s %9.3f %9.2f %8.3f %9.0f %5.1f%% %5.1f%%\n",
-                  group_name(g).c_str(), g.scenario.sensors.accel.angle_std, 100 * g.success_rate,
+    std::snprintf(line, sizeof line, "%-*s %6.2f %7.1f%% [%6.1f%%,%6.1f%%] %9s %9.3f %9.2f %8.3f %9.0f %5.1f%% %5.1f%%\n",
+                  name_width, group_name(g).c_str(), g.scenario.sensors.accel.angle_std, 100 * g.success_rate,
                   100 * g.success_ci.lo, 100 * g.success_ci.hi, fall, g.rms_angle_deg, g.peak_angle_deg,
                   g.rms_current_a, g.peak_wheel_rpm, 100 * g.saturation_fraction, 100 * g.shutdown_fraction);
     s += line;

@@ -72,13 +72,21 @@ TEST(Prediction, LqrAtOneKilohertzBalancesAndRanksPlacements) {
   EXPECT_GT(p.comparison->success_rate_difference_ci.hi, 0.0);
 
   const nlohmann::json j = to_json(p);  // const: at() does not insert
-  for (const char* key : {"position", "motor", "runs", "success_rate", "success_ci", "time_to_fall", "rms_angle_deg",
+  for (const char* key : {"name", "position", "motor", "conditions", "runs", "success_rate", "success_ci", "time_to_fall", "rms_angle_deg",
                           "peak_angle_deg", "rms_current_a", "peak_wheel_rpm", "saturation_fraction"}) {
     EXPECT_TRUE(j.at("groups").at(0).contains(key)) << key;
   }
   EXPECT_EQ(j.at("controller").at("kind"), "lqr");
   EXPECT_TRUE(j.at("groups").at(0).at("time_to_fall").at("median_s").is_null());
-  EXPECT_NE(format_table(p).find("best E"), std::string::npos);
+  EXPECT_EQ(j.at("groups").at(1).at("name"), "E (motor disabled)");
+  const std::string text = format_table(p);
+  EXPECT_NE(text.find("best E"), std::string::npos);
+  // The name column fits the longest name: the accelerometer std starts at the same place in every row.
+  const auto column_of = [&](const std::string& row_start, const std::string& value) {
+    const std::size_t row = text.find("\n" + row_start + " ");
+    return row == std::string::npos ? std::string::npos : text.find(value, row) - row;
+  };
+  EXPECT_EQ(column_of("A", "0.92"), column_of("E (motor disabled)", "0.11"));
   EXPECT_EQ(prediction_figure(p).panels.size(), 2u);
 }
 
