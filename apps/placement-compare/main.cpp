@@ -37,7 +37,7 @@ std::string quoted_command_line(int argc, char** argv) {
 // --simulate and its options; the defaults are balance-sim's.
 struct SimulateOptions {
   bool enabled = false;
-  std::string plant = "data/plants/thesis-text.json";
+  std::string plant = IMUTK_DATA_DIR "/plants/thesis-text.json";  // the shipped plant, wherever the command runs
   std::string controller = imutk::sim::to_string(imutk::sim::ControllerChoice{}.kind);
   double rate = imutk::sim::ControllerChoice{}.rate_hz, duration = imutk::sim::MonteCarloOptions{}.duration;
   int runs = imutk::sim::MonteCarloOptions{}.runs, delay = imutk::sim::ControllerChoice{}.delay_samples;

@@ -143,6 +143,16 @@ TEST(PlacementCompare, UnusableReportFolderRefusedBeforeAnyWork) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()), 1);
 }
 
+// The default --sim-plant is the shipped thesis plant, found from any working folder.
+TEST(PlacementCompare, SimulateFindsTheShippedPlantFromAnyFolder) {
+  test::TempDir dir;
+  const auto r = test::run_command("cd " + dir.path().string() + " && " + placement_compare() +
+                                   " --demo -q --format json --simulate --sim-runs 2 --sim-duration 0.5 -o out");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(imutk::read_file(dir / "out" / "results.json")).at("balance_prediction").at("plant").at("name"),
+            "thesis-text");
+}
+
 // --simulate's values and its plant are checked before the demo set is written and the study analysed: nothing
 // is written (the report folder is not even made).
 TEST(PlacementCompare, BadSimulationOptionsRefusedBeforeAnyWork) {
