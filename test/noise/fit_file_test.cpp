@@ -47,7 +47,7 @@ TEST(FitFile, ParsesTheNoiseFit) {
 
 TEST(FitFile, MalformedJsonNamesLineColumnOrKey) {
   try {
-    read_fit_file("{\n  \"results\": [\n    {\"channel\": }\n]}", "bad.json").models;
+    (void)read_fit_file("{\n  \"results\": [\n    {\"channel\": }\n]}", "bad.json").models;
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "bad.json");
@@ -55,13 +55,13 @@ TEST(FitFile, MalformedJsonNamesLineColumnOrKey) {
     EXPECT_GT(e.column(), 1u);
   }
   try {
-    read_fit_file(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {}}]})json", "f.json").models;
+    (void)read_fit_file(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {}}]})json", "f.json").models;
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("results[0].noise.fit"), std::string::npos) << e.what();
   }
   try {
-    read_fit_file(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {"N": {"value": "x"}}}}]})json",
+    (void)read_fit_file(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {"N": {"value": "x"}}}}]})json",
                     "f.json").models;
     FAIL();
   } catch (const InputError& e) {
@@ -77,7 +77,7 @@ TEST(FitFile, NegativeMagnitudesNameFileAndKey) {
                                   {R"json("GM": {"sigma": {"value": 1e-3}, "correlation_time": {"value": -3}})json",
                                    "results[0].noise.fit.GM.correlation_time.value"}}) {
     try {
-      read_fit_file(std::string(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {)json") +
+      (void)read_fit_file(std::string(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {)json") +
                          term + "}}}]}",
                      "f.json").models;
       FAIL() << term;
