@@ -163,11 +163,13 @@ class MatReader {
   struct Orientation {
     MatLayout layout = MatLayout::cols;
     std::size_t channels = 0, samples = 0;
+    bool vector = false;  // one row or one column: a single channel
   };
   Orientation orientation(const matvar_t& var) const {
     const std::size_t rows = var.dims[0], cols = var.dims[1];
     MatLayout layout = options_.mat_layout;
-    if (rows == 1 || cols == 1) {
+    const bool vector = rows == 1 || cols == 1;
+    if (vector) {
       layout = rows == 1 ? MatLayout::rows : MatLayout::cols;
     } else if (layout == MatLayout::detect) {
       if (rows == cols)
@@ -175,7 +177,7 @@ class MatReader {
              " matrix: state whether channels are rows or columns");
       layout = cols > rows ? MatLayout::rows : MatLayout::cols;
     }
-    return layout == MatLayout::rows ? Orientation{layout, rows, cols} : Orientation{layout, cols, rows};
+    return layout == MatLayout::rows ? Orientation{layout, rows, cols, vector} : Orientation{layout, cols, rows, vector};
   }
 
   // The channel names (stated, the variable's name for a vector, else c1, c2, ...) as the table the shared
@@ -188,7 +190,7 @@ class MatReader {
     table.time_may_be_elsewhere = true;
     table.names = options_.channel_names;
     if (table.names.empty()) {
-      if (var.dims[0] == 1 || var.dims[1] == 1) table.names.emplace_back(var.name);
+      if (side.vector) table.names.emplace_back(var.name);
       else for (std::size_t c = 0; c < side.channels; ++c) table.names.push_back(std::string(1, 'c').append(std::to_string(c + 1)));
     } else if (table.names.size() != side.channels) {
       fail(std::to_string(table.names.size()) + " channel names given, but variable '" + std::string(var.name) +
