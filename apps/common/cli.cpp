@@ -102,6 +102,7 @@ ProgressCallback progress_bar(bool quiet) {
 void require_output_folder(const std::string& path) {
   if (path.empty() || path == "-") return;
   if (std::filesystem::is_directory(path)) throw IoError("cannot write '" + path + "': it is a folder");
+  check_output_target(path);
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
     throw IoError("cannot write '" + path + "': folder '" + parent.string() + "' does not exist");

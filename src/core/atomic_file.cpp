@@ -33,6 +33,15 @@ void remove_stale_temporaries(const std::filesystem::path& path) {
   }
 }
 
+std::string describe_file_type(std::filesystem::file_type type) {
+  switch (type) {
+    case std::filesystem::file_type::directory: return "a folder";
+    case std::filesystem::file_type::block: return "a block device";
+    case std::filesystem::file_type::socket: return "a socket";
+    default: return "a special file";
+  }
+}
+
 // fsync of a file or folder by name; `what` names it in the error.
 void sync(const std::filesystem::path& path, int flags, const std::string& what) {
   const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
@@ -43,9 +52,51 @@ void sync(const std::filesystem::path& path, int flags, const std::string& what)
   if (!ok) throw IoError("cannot flush " + what + " to disk: " + std::strerror(saved));
 }
 
+// The file a write to `path` lands on: a symlink is followed to its final target (which may not exist yet, as the
+// shell's `>` creates it), so that the rename replaces the target and not the link.
+std::filesystem::path resolve_links(const std::filesystem::path& path) {
+  constexpr int kMaxLinks = 40;  // the kernel's own limit (ELOOP)
+  std::filesystem::path current = path;
+  for (int hops = 0; hops <= kMaxLinks; ++hops) {
+    std::error_code ec;
+    if (!std::filesystem::is_symlink(std::filesystem::symlink_status(current, ec))) return current;
+    const std::filesystem::path target = std::filesystem::read_symlink(current, ec);
+    if (ec) throw IoError("cannot read the link " + current.string() + ": " + ec.message());
+    current = target.is_absolute() ? target : current.parent_path() / target;
+  }
+  throw IoError("cannot write " + path.string() + ": too many levels of symbolic links");
+}
+
+// Asked of the path as given, so that the kernel follows /proc's links (/dev/stdout onto a pipe reads "pipe:[N]",
+// which is no path to resolve by hand).
+bool is_stream_target(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  return std::filesystem::is_character_file(status) || std::filesystem::is_fifo(status);
+}
+
 }  // namespace
 
-AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
+void check_output_target(const std::filesystem::path& path) {
+  if (is_stream_target(path)) return;
+  std::error_code ec;
+  const auto status = std::filesystem::status(resolve_links(path), ec);
+  if (!std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) return;
+  throw IoError("cannot write " + path.string() + ": it is " + describe_file_type(status.type()) +
+                ", not a regular file");
+}
+
+AtomicFile::AtomicFile(std::filesystem::path path) : requested_(std::move(path)) {
+  if (is_stream_target(requested_)) {
+    // A device or a pipe (/dev/null, /dev/stdout, a FIFO) is a stream, not a file to replace: written in place.
+    direct_ = true;
+    path_ = requested_;
+    out_.open(path_, std::ios::binary);
+    if (!out_) throw IoError("cannot write " + requested_.string() + ": " + std::strerror(errno));
+    return;
+  }
+  check_output_target(requested_);
+  path_ = resolve_links(requested_);
   if (path_.has_parent_path()) {
     std::error_code ec;
     std::filesystem::create_directories(path_.parent_path(), ec);
@@ -59,7 +110,7 @@ AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
+  if (!committed_ && !direct_) {
     out_.close();
     std::error_code ignored;
     std::filesystem::remove(temporary_, ignored);
@@ -68,8 +119,13 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   out_.flush();
-  if (!out_) throw IoError("cannot write " + path_.string() + " (disk full or file closed?)");
+  if (!out_) throw IoError("cannot write " + requested_.string() + " (disk full or file closed?)");
   out_.close();
+  if (direct_) {
+    if (out_.fail()) throw IoError("cannot write " + requested_.string());
+    committed_ = true;
+    return;
+  }
   // Data on disk before the rename, and the rename itself after it: a crash leaves the old file or the new one.
   sync(temporary_, O_RDONLY, temporary_.string());
   std::error_code ec;

@@ -165,6 +165,40 @@ TEST(AllanVarianceCommand, TableAndStdinAndUnitsAndScale) {
     }
 }
 
+// Issue 21 (critical): `-o /dev/null` as root turned the device into a regular file, and an output symlink was
+// replaced by a file. Every output (JSON, figure, Kalibr) onto a device is written in place; a link is followed.
+TEST(AllanVarianceCommand, OutputsOntoADeviceOrASymlinkKeepWhatTheyAre) {
+  test::TempDir dir;
+  ASSERT_EQ(test::run_command(imu_synth() + " --rate 100 --duration 60s --seed 4 --channel gx:white=0.005 -q -o " +
+                              test::shell_quote(dir / "log.csv")).exit_code, 0);
+  const auto to_null = test::run_command(allan_variance() + " " + test::shell_quote(dir / "log.csv") +
+                                         " --format json -q -o /dev/null");
+  ASSERT_EQ(to_null.exit_code, 0) << to_null.err;
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  // /dev/stdout onto a pipe: /proc's link reads "pipe:[N]", which must be written through, not resolved.
+  const auto to_pipe = test::run_command(allan_variance() + " " + test::shell_quote(dir / "log.csv") +
+                                         " --format json -q -o /dev/stdout | cat");
+  ASSERT_EQ(to_pipe.exit_code, 0) << to_pipe.err;
+  EXPECT_EQ(json::parse(to_pipe.out)["results"].size(), 1U);
+  std::filesystem::create_directories(dir / "results");
+  std::filesystem::create_symlink("results/allan.json", dir / "latest.json");
+  const auto linked = test::run_command(allan_variance() + " " + test::shell_quote(dir / "log.csv") +
+                                        " --format json -q -o " + test::shell_quote(dir / "latest.json"));
+  ASSERT_EQ(linked.exit_code, 0) << linked.err;
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "latest.json"));
+  EXPECT_EQ(json::parse(imutk::read_file(dir / "results" / "allan.json"))["results"].size(), 1U);
+  // A socket is neither a file to replace nor a stream to write: exit 4 naming it, before any work.
+  const auto socket = test::run_command("python3 -c 'import socket,sys; s=socket.socket(socket.AF_UNIX); "
+                                        "s.bind(sys.argv[1])' " + test::shell_quote(dir / "sock"));
+  ASSERT_EQ(socket.exit_code, 0) << socket.err;
+  const auto onto_socket = test::run_command(allan_variance() + " " + test::shell_quote(dir / "log.csv") +
+                                             " --format json -o " + test::shell_quote(dir / "sock"));
+  EXPECT_EQ(onto_socket.exit_code, 4) << onto_socket.err;
+  EXPECT_NE(onto_socket.err.find("sock"), std::string::npos) << onto_socket.err;
+  EXPECT_NE(onto_socket.err.find("not a regular file"), std::string::npos) << onto_socket.err;
+  EXPECT_TRUE(std::filesystem::is_socket(dir / "sock"));
+}
+
 TEST(AllanVarianceCommand, GapsAreErrorsUnlessAccepted) {
   test::TempDir dir;
   std::ofstream csv(dir / "gap.csv");

@@ -1,6 +1,15 @@
 #include "imutk/core/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <future>
+#include <iterator>
 
 #include "imutk/core/error.hpp"
 #include "shared_data.hpp"
@@ -60,6 +69,76 @@ TEST(AtomicFile, ReadingAFolderIsAnIoErrorNamingIt) {
   } catch (const IoError& error) {
     EXPECT_NE(std::string(error.what()).find("it is a folder"), std::string::npos) << error.what();
   }
+}
+
+// Issue 21 (critical): an output onto /dev/null, run as root, turned the device into a regular file. A device is
+// written in place; the file stays a character device.
+TEST(AtomicFile, ACharacterDeviceIsWrittenInPlaceNotReplaced) {
+  ASSERT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  write_file_atomically("/dev/null", "discarded\n");
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null")) << "/dev/null was replaced";
+  for (const auto& entry : std::filesystem::directory_iterator("/dev"))
+    EXPECT_FALSE(entry.path().filename().string().starts_with("null.tmp.")) << entry.path();
+}
+
+TEST(AtomicFile, AFifoIsWrittenToNotReplaced) {
+  test::TempDir dir;
+  const auto fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto reader = std::async(std::launch::async, [&] {
+    std::ifstream in(fifo, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  });
+  write_file_atomically(fifo, "through the pipe");
+  EXPECT_EQ(reader.get(), "through the pipe");
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo)) << "the FIFO was replaced by a regular file";
+}
+
+TEST(AtomicFile, ASymlinkIsFollowedAndItsTargetReplaced) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir / "real");
+  write_file_atomically(dir / "real" / "out.json", "old");
+  std::filesystem::create_symlink("real/out.json", dir / "link.json");  // relative to the link's folder
+  std::filesystem::create_symlink("link.json", dir / "link-to-link.json");
+  write_file_atomically(dir / "link-to-link.json", "new");
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link-to-link.json"));
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.json"));
+  EXPECT_EQ(read_file(dir / "real" / "out.json"), "new");
+  // A dangling link is followed as the shell's '>' would: its target is created.
+  std::filesystem::create_symlink("real/created.json", dir / "dangling.json");
+  write_file_atomically(dir / "dangling.json", "made");
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "dangling.json"));
+  EXPECT_EQ(read_file(dir / "real" / "created.json"), "made");
+}
+
+TEST(AtomicFile, ALinkLoopIsAnIoError) {
+  test::TempDir dir;
+  std::filesystem::create_symlink("b", dir / "a");
+  std::filesystem::create_symlink("a", dir / "b");
+  EXPECT_THROW(write_file_atomically(dir / "a", "x"), IoError);
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "a"));
+}
+
+TEST(AtomicFile, ASocketOrFolderIsAnIoErrorAndStaysWhatItWas) {
+  test::TempDir dir;
+  const auto socket_path = dir / "sock";
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  std::snprintf(address.sun_path, sizeof address.sun_path, "%s", socket_path.c_str());
+  ASSERT_EQ(::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address), 0);
+  try {
+    write_file_atomically(socket_path, "x");
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& error) {
+    EXPECT_NE(std::string(error.what()).find("a socket, not a regular file"), std::string::npos) << error.what();
+  }
+  ::close(fd);
+  EXPECT_TRUE(std::filesystem::is_socket(socket_path));
+  std::filesystem::create_directories(dir / "folder");
+  EXPECT_THROW(write_file_atomically(dir / "folder", "x"), IoError);
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "folder"));
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #pragma once
 // Output files are written under a temporary name in the same folder and renamed on commit,
-// so a failure never leaves half a file where the user expects a result.
+// so a failure never leaves half a file where the user expects a result. The rename is for regular files only:
+// a symlink is followed to its target (the target is replaced, the link stays), a character device or FIFO
+// (/dev/null, /dev/stdout, a named pipe) is written directly, and any other kind of file is an IoError.
 #include <filesystem>
 #include <fstream>
 #include <string_view>
@@ -9,7 +11,8 @@ namespace imutk {
 
 class AtomicFile {
  public:
-  // Opens "<path>.tmp.<pid>" for writing; throws IoError when it cannot.
+  // Opens "<target>.tmp.<pid>" beside the link-resolved target for writing (or the device itself); throws IoError
+  // when it cannot, or when the target is a folder, block device or socket.
   explicit AtomicFile(std::filesystem::path path);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -19,14 +22,21 @@ class AtomicFile {
   std::ostream& stream() { return out_; }
   // Flushes, closes and renames onto the final path; throws IoError on any failure.
   void commit();
-  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+  // The path as given (a link is not resolved here).
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return requested_; }
 
  private:
-  std::filesystem::path path_;
+  std::filesystem::path path_;       // where the bytes land: the link-resolved target
+  std::filesystem::path requested_;  // what the user named, for messages
   std::filesystem::path temporary_;
   std::ofstream out_;
   bool committed_ = false;
+  bool direct_ = false;  // a device or FIFO, written in place
 };
+
+// Throws IoError when `path` (its links followed) is something an output cannot go to: a folder, a block device, a
+// socket. A missing file, a regular file, a character device and a FIFO pass. Commands call it before any work.
+void check_output_target(const std::filesystem::path& path);
 
 // Writes the whole content atomically (creating parent folders as needed).
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
