@@ -5,7 +5,10 @@
 - worker threads are started in one place only, src/core/parallel.cpp;
 - no domain value is compared as a string ("enabled"/"disabled" motor states);
 - only io opens log files (matio, SQLite, compressed streams, rosbag);
-- no library function over 60 lines without a reason at its top (scripts/long_functions.py).
+- no library function over 60 lines without a reason at its top (scripts/long_functions.py);
+- the Python extension (python/src) is held to the same thread and file rules as the library (it calls the
+  library, which starts the threads and opens the logs), and of the Python package (python/imutk) only fleet.py
+  reaches for parallelism, through Dask (no module starts threads or processes itself).
 
 usage: python3 scripts/check_structure.py [ROOT]
 """
@@ -23,7 +26,8 @@ def code(path):
     return "\n".join(line.split("//", 1)[0] for line in path.read_text(encoding="utf-8").split("\n"))
 
 
-sources = [p for d in ("src", "apps", "include") for p in (root / d).rglob("*") if p.suffix in (".cpp", ".hpp")]
+sources = [p for d in ("src", "apps", "include", "python/src") for p in (root / d).rglob("*")
+           if p.suffix in (".cpp", ".hpp")]
 
 for main in sorted((root / "apps").glob("*/main.cpp")):
     lines = main.read_text(encoding="utf-8").count("\n")
@@ -43,6 +47,15 @@ for path in sources:
     if string_state.search(text):
         breaches.append(name + ': compares a motor state as a string (use the vocabulary type)')
 
+python_parallelism = re.compile(r"^\s*(import|from)\s+(threading|multiprocessing|concurrent|subprocess|dask|distributed)\b",
+                                re.MULTILINE)
+python_modules = sorted((root / "python/imutk").glob("*.py"))
+for path in python_modules:
+    name = str(path.relative_to(root))
+    found = python_parallelism.search(path.read_text(encoding="utf-8"))
+    if found and (name != "python/imutk/fleet.py" or found.group(2) not in ("dask", "distributed")):
+        breaches.append(name + ": imports " + found.group(2) + " (only fleet.py distributes work, through Dask)")
+
 long = subprocess.run([sys.executable, str(root / "scripts/long_functions.py"), str(root / "src")],
                       capture_output=True, text=True)
 if long.returncode != 0:
@@ -50,5 +63,5 @@ if long.returncode != 0:
 
 for breach in breaches:
     print("BREACH " + breach)
-print("check_structure: %d files, %d breaches" % (len(sources), len(breaches)))
+print("check_structure: %d files, %d breaches" % (len(sources) + len(python_modules), len(breaches)))
 sys.exit(1 if breaches else 0)
