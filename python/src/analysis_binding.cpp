@@ -12,6 +12,7 @@
 #include "bindings.hpp"
 #include "json_value.hpp"
 #include "log_binding.hpp"
+#include "imutk/core/error.hpp"
 #include "imutk/allan/batch.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/noise/curve_noise.hpp"

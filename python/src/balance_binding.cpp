@@ -8,6 +8,7 @@
 
 #include "bindings.hpp"
 #include "json_value.hpp"
+#include "imutk/core/error.hpp"
 #include "imutk/kalman/units.hpp"
 #include "imutk/noise/fit_file.hpp"
 #include "imutk/report/placement_report.hpp"

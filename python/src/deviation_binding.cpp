@@ -6,6 +6,7 @@
 
 #include "bindings.hpp"
 #include "numpy_io.hpp"
+#include "imutk/core/error.hpp"
 #include "imutk/allan/deviation.hpp"
 #include "imutk/allan/estimators.hpp"
 

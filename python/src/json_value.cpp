@@ -31,12 +31,12 @@ py::object convert(const Json& value) {
     case Type::array: {
       py::list list;
       for (const auto& item : value) list.append(convert(item));
-      return std::move(list);
+      return list;
     }
     case Type::object: {
       py::dict dict;
       for (const auto& [key, item] : value.items()) dict[py::str(key)] = convert(item);
-      return std::move(dict);
+      return dict;
     }
     default:
       return py::none();

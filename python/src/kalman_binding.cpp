@@ -8,6 +8,7 @@
 
 #include "bindings.hpp"
 #include "json_value.hpp"
+#include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
 #include "imutk/kalman/placement_tuning.hpp"
 #include "imutk/kalman/tuning_io.hpp"

@@ -41,7 +41,9 @@ std::shared_ptr<LogHandle> from_arrays(const py::dict& channels, double rate_hz,
   for (const auto& [key, value] : channels) {
     io::Channel channel;
     channel.name = py::str(key).cast<std::string>();
-    const auto samples = samples_of(Samples::ensure(value), "channel '" + channel.name + "'");
+    const Samples array = Samples::ensure(value);
+    if (!array) throw UsageError("Log.from_arrays: channel '" + channel.name + "' is not an array of numbers");
+    const auto samples = samples_of(array, "channel '" + channel.name + "'");
     if (samples.empty()) throw InputError(source, 0, 0, "channel '" + channel.name + "' has no samples");
     for (std::size_t i = 0; i < samples.size(); ++i)
       if (!std::isfinite(samples[i]))
@@ -64,7 +66,7 @@ std::shared_ptr<LogHandle> from_arrays(const py::dict& channels, double rate_hz,
 py::array view(const std::vector<double>& values, const py::object& owner) {
   py::array_t<double> array(static_cast<py::ssize_t>(values.size()), values.data(), owner);
   array.attr("setflags")(py::arg("write") = false);
-  return std::move(array);
+  return array;
 }
 
 // What the commands' JSON says about the log ("input" of allan-variance --format json, without timings).

@@ -8,6 +8,7 @@
 
 #include "bindings.hpp"
 #include "json_value.hpp"
+#include "imutk/core/error.hpp"
 #include "imutk/report/document.hpp"
 #include "imutk/report/placement_report.hpp"
 #include "imutk/report/prediction_section.hpp"

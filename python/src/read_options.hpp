@@ -3,6 +3,7 @@
 // commands' meaning: columns, variable, time_column, time_unit, rate, scale, units, accept_gaps, topic, message,
 // time_source.
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>  // as bindings.hpp: every part sees the same casters
 
 #include "imutk/io/reader.hpp"
 
