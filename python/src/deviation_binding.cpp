@@ -1,5 +1,6 @@
 // One deviation of one array at given averaging factors (allan::compute), for imutk/deviations.py, which builds the
 // AllanTools-shaped calls on it. The GIL is released while the library computes.
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "bindings.hpp"
 #include "numpy_io.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/allan/batch.hpp"
 #include "imutk/allan/deviation.hpp"
 #include "imutk/allan/estimators.hpp"
 
@@ -27,6 +29,11 @@ py::dict deviation(const Samples& data, double rate_hz, const std::string& data_
   allan::AllanCurve curve;
   {
     py::gil_scoped_release release;
+    // As the readers refuse them for the commands: a NaN would give NaN deviations, a huge value overflowing squares.
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      if (!(std::abs(samples[i]) <= allan::max_abs_value))
+        throw InputError("data sample " + std::to_string(i) + " is " +
+                         (std::isfinite(samples[i]) ? "beyond +-1e100" : "not finite"));
     curve = allan::compute(samples, rate_hz, type, kind, factors, options);
   }
   const std::size_t count = curve.points.size();

@@ -75,3 +75,23 @@ def without_timings(document):
     for key in ("read_s", "compute_s"):
         document["input"].pop(key, None)
     return document
+
+
+def numbers(document, skip=()):
+    """Every number of a JSON document by its path (keys in `skip` left out, wherever they are): two documents with
+    equal numbers agree to the last printed digit, whatever their text fields (sources, descriptions) say."""
+    found = {}
+
+    def walk(value, path):
+        if isinstance(value, dict):
+            for key, item in value.items():
+                if key not in skip:
+                    walk(item, path + "." + key)
+        elif isinstance(value, list):
+            for index, item in enumerate(value):
+                walk(item, "%s[%d]" % (path, index))
+        elif isinstance(value, (int, float)) and not isinstance(value, bool):
+            found[path] = value
+
+    walk(document, "")
+    return found

@@ -53,8 +53,9 @@ def test_real_epfl_gyro_log_with_fit():
 
 def test_thesis_gyro_readings_with_fit():
     path = shared("thesis/Gyroreadings.mat")
-    same_document(imutk.analyse(path, fit=True, rate=95),
-                  command_json("allan-variance", path, "--fit", "--rate", "95"))
+    same_document(imutk.analyse(path, fit=True, variable="GyroData", scale=0.00875, units="deg/s", rate=95),
+                  command_json("allan-variance", path, "--fit", "--variable", "GyroData", "--scale", "0.00875",
+                               "--units", "deg/s", "--rate", "95"))
 
 
 @pytest.mark.parametrize("arguments, error", [
@@ -65,7 +66,7 @@ def test_thesis_gyro_readings_with_fit():
     (dict(taus="weekly"), imutk.UsageError),
     (dict(confidence=1.0), imutk.UsageError),
     (dict(threads=-1), imutk.UsageError),
-    (dict(columns=["nope"]), imutk.UsageError),
+    (dict(columns=["nope"]), imutk.InputError),  # as allan-variance: exit 3
 ])
 def test_bad_arguments(white_log, arguments, error):
     path, _, _ = white_log

@@ -130,10 +130,13 @@ def test_bad_data_raise_the_documented_errors():
     with pytest.raises(imutk.InputError) as caught:
         imutk.adev(np.array([]))
     assert caught.value.exit_code == 3
-    with pytest.raises(imutk.InputError):
-        imutk.oadev([1.0, 2.0, 3.0], data_type="freq")  # too few samples for any deviation
-    with pytest.raises((imutk.InputError, imutk.UsageError)):
+    with pytest.raises(imutk.InputError, match="too few samples"):
+        imutk.oadev([1.0], data_type="freq")
+    assert imutk.oadev([1.0, 2.0], data_type="freq")[0].size == 0  # one term at m = 1: left out, as by AllanTools
+    with pytest.raises(imutk.InputError, match="sample 1 is not finite"):
         imutk.oadev(np.array([1.0, float("nan")] * 50), data_type="freq")
+    with pytest.raises(imutk.InputError, match="sample 0 is beyond"):
+        imutk.mdev(np.array([1e101] + [0.0] * 50))
 
 
 def test_all_is_refused_beyond_the_commands_limit():

@@ -85,8 +85,10 @@ def test_real_epfl_gyro_log():
 
 
 def test_thesis_mat_file():
-    log = imutk.read_log(shared("thesis/Gyroreadings.mat"))
-    assert log.samples > 10000 and log.channel_names
-    document = command_json("allan-variance", shared("thesis/Gyroreadings.mat"), "--rate", "95")
-    assert without_timings({"input": dict(imutk.read_log(shared("thesis/Gyroreadings.mat"), rate=95).metadata)}) == \
-        without_timings({"input": document["input"]})
+    path = shared("thesis/Gyroreadings.mat")
+    options = dict(variable="GyroData", scale=0.00875, units="deg/s", rate=95)
+    log = imutk.read_log(path, **options)
+    assert log.samples > 10000 and log.units == {name: "deg/s" for name in log.channel_names}
+    expected = command_json("allan-variance", path, "--variable", "GyroData", "--scale", "0.00875", "--units", "deg/s",
+                            "--rate", "95")
+    assert without_timings({"input": log.metadata}) == without_timings({"input": expected["input"]})

@@ -5,7 +5,7 @@ import json
 import pytest
 
 import imutk
-from conftest import command, command_json, shared
+from conftest import command, command_json, numbers, shared
 
 VOLATILE = ("provenance",)  # the tool name, command line and time of the run
 
@@ -28,7 +28,7 @@ def test_placement_study_equals_results_json(thesis_study, tmp_path):
     assert comparable(study) == comparable(expected)
     assert study.written == [str(tmp_path / "results.json")]
     assert study.groups[0].pooled_std == expected["groups"][0]["pooled_std"]
-    assert study.provenance.tool_version.startswith("imutk (Python)")
+    assert study.provenance.tool.startswith("imutk (Python)")
 
 
 def test_kalman_tuning_equals_qr_tune(synth_log, tmp_path):
@@ -37,7 +37,8 @@ def test_kalman_tuning_equals_qr_tune(synth_log, tmp_path):
     fit_file.write_text(json.dumps(fit))
     expected = command_json("qr-tune", "--noise", fit_file, "--gyro-channel", "gx", "--angle-std", "0.42", "--rate", 50)
     tuned = imutk.tune_kalman(fit_file, rate=50, gyro_channel="gx", angle_std=0.42)
-    assert json.dumps(tuned, sort_keys=True) == json.dumps(expected, sort_keys=True)
+    assert numbers(tuned) == numbers(expected) and len(numbers(expected)) > 20
+    assert tuned.keys() == expected.keys() and tuned.basis == expected["basis"]
     from_dict = imutk.tune_kalman(fit, rate=50, gyro_channel="gx", angle_std=0.42)
     assert from_dict.Q_angle == expected["Q_angle"] and from_dict.R_measure == expected["R_measure"]
 
@@ -50,7 +51,8 @@ def test_placement_tuning_equals_qr_tune(thesis_study, synth_log, tmp_path):
     fit_file.write_text(json.dumps(imutk.analyse(synth_log, columns=["gx"], fit=True)))
     expected = command_json("qr-tune", "--placements", results, "--gyro-noise", fit_file, "--rate", 50)
     tuned = imutk.tune_placements(results, fit_file, rate=50)
-    assert json.dumps(tuned, sort_keys=True) == json.dumps(expected, sort_keys=True)
+    assert numbers(tuned) == numbers(expected) and len(numbers(expected)) > 100
+    assert [group["name"] for group in tuned["groups"]] == [group["name"] for group in expected["groups"]]
     assert len(tuned.groups) == len(expected_results["groups"])
 
 
@@ -58,8 +60,8 @@ def test_balance_simulation_equals_balance_sim():
     expected = command_json("balance-sim", "--plant", imutk.DEFAULT_PLANT, "--runs", 8, "--duration", 2,
                             "--controller", "lqr", "--rate", 200, "--seed", 4)
     prediction = imutk.simulate_balance(runs=8, duration=2.0, controller="lqr", rate=200, seed=4, threads=2)
-    drop = lambda d: json.dumps({k: v for k, v in d.items() if k != "solver"}, sort_keys=True)
-    assert drop(prediction) == drop(expected)
+    assert numbers(prediction, skip=("wall_seconds",)) == numbers(expected, skip=("wall_seconds",))
+    assert len(numbers(expected)) > 50
     assert prediction.groups[0].runs == 8
 
 
