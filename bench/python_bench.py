@@ -68,7 +68,10 @@ def main():
 
     small = y[:1000]
     calls = 2000
+    factors = imutk.averaging_factors("octave", rate, small.size + 1)[:-1].tolist()
     for label, function in (("imutk.oadev", lambda: imutk.oadev(small, rate, "freq", "octave")),
+                            ("of which imutk._core.deviation", lambda: imutk._core.deviation(small, rate, "rate",
+                                                                                              "oadev", factors)),
                             ("numpy-only", lambda: numpy_oadev(small, rate))):
         times = []
         for _ in range(5):
