@@ -64,24 +64,24 @@ def _data(data):
 def averaging_factors(taus, rate, phase_samples):
     """AllanTools' averaging factors for ``taus`` on ``phase_samples`` phase samples (sorted, unique, 0 < m < N)."""
     n = phase_samples
-    tau0 = 1.0 / rate
     if taus is None or (isinstance(taus, (list, tuple)) and len(taus) == 0):
         taus = "octave"
     if isinstance(taus, str):
+        # AllanTools' tau0 * 2^k and tau0 * {1, 2, 4} * 10^k round to exactly these factors: no float round trip.
         if taus == "octave":
-            top = int(math.floor(math.log2(n)))
-            taus = tau0 * np.logspace(0, top, top + 1, base=2.0)
-        elif taus == "decade":
+            return np.array([2 ** k for k in range(int(math.floor(math.log2(n))) + 1) if 2 ** k < n], dtype=np.int64)
+        if taus == "decade":
             top = int(math.floor(math.log10(n)))
-            taus = [f * tau0 * 10.0 ** k for k in range(top + 1) for f in (1.0, 2.0, 4.0)]
-        elif taus == "log10":
+            return np.array(sorted(f * 10 ** k for k in range(top + 1) for f in (1, 2, 4) if f * 10 ** k < n),
+                            dtype=np.int64)
+        if taus == "log10":
             top = math.log10(n)
-            taus = tau0 * np.logspace(0, top, int(10 * top), base=10.0)
+            taus = np.logspace(0, top, int(10 * top), base=10.0) / rate
         elif taus == "all":
             if n - 1 > ALL_TAUS_SAMPLE_LIMIT:
                 raise UsageError("taus='all' is refused above %d samples (its cost is quadratic): give 'log10', "
                                  "'octave' or a list" % ALL_TAUS_SAMPLE_LIMIT)
-            taus = tau0 * np.linspace(1.0, n, n)
+            return np.arange(1, n, dtype=np.int64)
         else:
             raise UsageError("taus %r: expected a list of taus in seconds, 'octave', 'decade', 'log10' or 'all'" % taus)
     try:
@@ -107,7 +107,7 @@ def _deviation(name, data, rate, data_type, taus, ci, noise_id):
     phase_samples = x.size if data_type == "phase" else x.size + 1
     factors = averaging_factors(taus, rate, phase_samples)
     factors = factors[factors <= _core.max_averaging_factor(name, phase_samples)]
-    curve = _core.deviation(x, rate, _DATA_TYPES[data_type], name, factors.tolist(),
+    curve = _core.deviation(x, rate, _DATA_TYPES[data_type], name, factors,
                             None if ci is None else float(ci), noise_id)
     keep = curve["n"] > 1
     ns = curve["n"][keep].astype(np.float64)
