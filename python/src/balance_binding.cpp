@@ -48,6 +48,28 @@ const noise::NoiseModel& gyro_channel(const std::vector<noise::NoiseModel>& mode
   throw InputError(source, 0, 0, "no channel with rate units and an N term; name one with channel=");
 }
 
+// The Monte Carlo itself, with no Python object touched (it runs without the GIL).
+nlohmann::json predict(const Setup& setup, std::vector<sim::PlacementScenario>& scenarios) {
+  const sim::Plant plant(sim::load_plant(setup.plant));
+  kalman::FilterConstants<double> filter;
+  if (setup.q_angle) filter.q_angle = *setup.q_angle;
+  if (setup.q_bias) filter.q_bias = *setup.q_bias;
+  if (setup.r_measure) filter.r_measure = *setup.r_measure;
+  for (auto& scenario : scenarios) scenario.filter = filter;
+  const sim::ControllerSpec controller = sim::make_controller(
+      {sim::controller_kind(setup.controller), setup.rate_hz, setup.delay, setup.kp, setup.ki, setup.kd}, plant, filter);
+  sim::MonteCarloOptions options;
+  options.runs = setup.runs;
+  options.duration = setup.duration_s;
+  options.seed = setup.seed;
+  options.max_initial_angle_deg = setup.max_initial_angle_deg;
+  options.confidence = setup.confidence;
+  options.threads = setup.threads;
+  options.double_filter = setup.double_filter;
+  options.max_total_steps = setup.max_steps;
+  return sim::to_json(sim::predict_balance(plant, controller, scenarios, options));
+}
+
 py::object simulate_balance(const Setup& setup, const py::object& noise_fit, const std::optional<std::string>& channel,
                             const py::object& placements) {
   sim::SensorNoise sensors;
@@ -69,25 +91,8 @@ py::object simulate_balance(const Setup& setup, const py::object& noise_fit, con
   }
   nlohmann::json document;
   {
-  py::gil_scoped_release release;
-  const sim::Plant plant(sim::load_plant(setup.plant));
-  kalman::FilterConstants<double> filter;
-  if (setup.q_angle) filter.q_angle = *setup.q_angle;
-  if (setup.q_bias) filter.q_bias = *setup.q_bias;
-  if (setup.r_measure) filter.r_measure = *setup.r_measure;
-  for (auto& scenario : scenarios) scenario.filter = filter;
-  const sim::ControllerSpec controller = sim::make_controller(
-      {sim::controller_kind(setup.controller), setup.rate_hz, setup.delay, setup.kp, setup.ki, setup.kd}, plant, filter);
-  sim::MonteCarloOptions options;
-  options.runs = setup.runs;
-  options.duration = setup.duration_s;
-  options.seed = setup.seed;
-  options.max_initial_angle_deg = setup.max_initial_angle_deg;
-  options.confidence = setup.confidence;
-  options.threads = setup.threads;
-  options.double_filter = setup.double_filter;
-  options.max_total_steps = setup.max_steps;
-  document = sim::to_json(sim::predict_balance(plant, controller, scenarios, options));
+    py::gil_scoped_release release;
+    document = predict(setup, scenarios);
   }
   return to_python(document);
 }
