@@ -7,42 +7,12 @@
 
 #include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
+#include "imutk/sim/balance_score.hpp"
 
 namespace imutk::sim {
 namespace {
 
-// A placement's balance over a set of runs (indices into its outcomes, repeats allowed).
-struct Score {
-  std::size_t stayed_up = 0, runs = 0;
-  double rms_tilt_up_deg = 0.0;     // mean over the runs that stayed up (0 when none)
-  double mean_time_to_fall = 0.0;   // s, mean over the runs that fell (0 when none)
-};
-
-Score score(const GroupPrediction& group, const std::vector<std::size_t>& indices) {
-  Score s;
-  s.runs = indices.size();
-  double rms = 0.0, fall = 0.0;
-  for (const std::size_t i : indices) {
-    const RunOutcome& run = group.outcomes[i];
-    if (run.stayed_up) {
-      ++s.stayed_up;
-      rms += run.rms_angle_deg;
-    } else {
-      fall += run.time_to_fall;
-    }
-  }
-  if (s.stayed_up > 0) s.rms_tilt_up_deg = rms / static_cast<double>(s.stayed_up);
-  if (s.stayed_up < s.runs) s.mean_time_to_fall = fall / static_cast<double>(s.runs - s.stayed_up);
-  return s;
-}
-
-// a outranks b (both over the same number of runs): more runs up; on a tie, a lower RMS tilt while up, or, when
-// none stayed up, a longer mean time to fall.
-bool outranks(const Score& a, const Score& b) {
-  if (a.stayed_up != b.stayed_up) return a.stayed_up > b.stayed_up;
-  if (a.stayed_up > 0) return a.rms_tilt_up_deg < b.rms_tilt_up_deg;
-  return a.mean_time_to_fall > b.mean_time_to_fall;
-}
+using Score = BalanceScore;
 
 std::string summary(const Score& s) {
   const std::string share = std::to_string(s.stayed_up) + " of " + std::to_string(s.runs) + " runs";
@@ -96,7 +66,7 @@ BootstrapTally paired_bootstrap(const std::vector<const GroupPrediction*>& group
   std::vector<Score> resampled(groups.size());
   for (std::size_t b = 0; b < bootstrap.resamples; ++b) {
     for (auto& i : indices) i = stats::resample_index(engine, runs);
-    for (std::size_t g = 0; g < groups.size(); ++g) resampled[g] = score(*groups[g], indices);
+    for (std::size_t g = 0; g < groups.size(); ++g) resampled[g] = balance_score(groups[g]->outcomes, indices);
     std::vector<std::size_t> first;
     for (std::size_t g = 0; g < groups.size(); ++g) {
       bool outranked = false;
@@ -135,7 +105,7 @@ std::vector<stats::Recommendation> recommend_balance(const BalancePrediction& pr
     std::vector<std::size_t> every_run(groups.front()->outcomes.size());
     for (std::size_t i = 0; i < every_run.size(); ++i) every_run[i] = i;
     std::vector<Score> scores;
-    for (const GroupPrediction* g : groups) scores.push_back(score(*g, every_run));
+    for (const GroupPrediction* g : groups) scores.push_back(balance_score(g->outcomes, every_run));
     std::vector<std::size_t> order(groups.size());
     for (std::size_t g = 0; g < order.size(); ++g) order[g] = g;
     std::stable_sort(order.begin(), order.end(),

@@ -61,7 +61,8 @@ struct SampleRecorder {
   long samples = 0;
   double sum_angle2 = 0.0, sum_current2 = 0.0;
 
-  void take(const State& s, double t, double estimate_deg, const DriveInput& drive, RunResult& result) {
+  void take(const State& s, double t, double estimate_deg, double accel_deg, const DriveInput& drive,
+            RunResult& result) {
     const double angle_deg = s[kAngle] * deg_per_rad;
     sum_angle2 += angle_deg * angle_deg;
     sum_current2 += s[kCurrent] * s[kCurrent];
@@ -72,6 +73,7 @@ struct SampleRecorder {
       tr.time.push_back(t);
       tr.angle_deg.push_back(angle_deg);
       tr.estimate_deg.push_back(estimate_deg);
+      tr.accel_angle_deg.push_back(accel_deg);
       tr.voltage.push_back(drive.enabled ? drive.voltage : 0.0);
       tr.current.push_back(s[kCurrent]);
       tr.wheel_rpm.push_back(s[kWheelSpeed] * kRadPerSecToRpm);
@@ -110,8 +112,16 @@ class ClosedLoopRun {
 
  private:
   void take_sample(const State& s, double t) {
-    latest_ = imu_.sample(s[kAngle], s[kRate], plant_.wheel_acceleration(s.data(), drive_));
-    recorder_.take(s, t, filter_.angle(), drive_, result_);
+    if (noise_.position) {
+      double dx[kMaxStates];
+      plant_.derivatives(s.data(), drive_, dx);
+      const double tilt = accelerometer_tilt({s[kAngle], s[kRate], dx[kRate]}, *noise_.position,
+                                             plant_.parameters().body.gravity);
+      latest_ = imu_.sample(tilt, s[kRate], dx[kWheelSpeed]);  // the gyro takes the rate, the accelerometer the tilt
+    } else {
+      latest_ = imu_.sample(s[kAngle], s[kRate], plant_.wheel_acceleration(s.data(), drive_));
+    }
+    recorder_.take(s, t, filter_.angle(), latest_.accel_angle_deg, drive_, result_);
   }
 
   // Held still before release: the sensors run at their rate, the filter at the loop rate, the motor is off.

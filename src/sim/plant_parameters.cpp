@@ -28,12 +28,44 @@ void read_number(const json& section, const char* key, double& target, double sc
   target = value.get<double>() * scale;
 }
 
-const json& section_or_empty(const json& document, const char* key, const std::string& file) {
+// A section and the keys its layout has: any other key, in the section or in a value's object, is refused with its
+// path, so a misspelt key is an error instead of a default silently simulated.
+const json& section_or_empty(const json& document, const char* key, const std::string& file,
+                             std::initializer_list<std::string_view> keys) {
   static const json empty = json::object();
   if (!document.contains(key)) return empty;
   const json& section = document.at(key);
   if (!section.is_object()) throw InputError(file, 0, 0, std::string(key) + ": expected an object");
+  for (const auto& item : section.items()) {
+    const std::string where = std::string(key) + "." + item.key();
+    if (std::find(keys.begin(), keys.end(), item.key()) == keys.end()) {
+      std::string accepted;
+      for (const auto k : keys) accepted.append(accepted.empty() ? "" : ", ").append(k);
+      throw InputError(file, 0, 0, where + ": unknown key (" + key + " has " + accepted + ")");
+    }
+    if (!item.value().is_object()) continue;
+    for (const auto& field : item.value().items())
+      if (field.key() != "value" && field.key() != "unit" && field.key() != "source")
+        throw InputError(file, 0, 0, where + "." + field.key() + ": unknown key (a value has value, unit, source)");
+  }
   return section;
+}
+
+// body.cross_section_m: three [x, y] corners, or {"value": those, ...}.
+std::optional<CrossSection> read_cross_section(const json& body, const std::string& file) {
+  if (!body.contains("cross_section_m")) return std::nullopt;
+  const json& entry = body.at("cross_section_m");
+  const json& value = entry.is_object() ? (entry.contains("value") ? entry.at("value") : json()) : entry;
+  const auto point = [&](std::size_t k) {
+    const json& p = value.at(k);
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      throw InputError(file, 0, 0, "body.cross_section_m[" + std::to_string(k) + "]: expected [x, y] in metres");
+    return std::array<double, 2>{p[0].get<double>(), p[1].get<double>()};
+  };
+  if (!value.is_array() || value.size() != 3)
+    throw InputError(file, 0, 0, "body.cross_section_m: expected three corners [[x, y], [x, y], [x, y]] (a corner and "
+                                 "its two neighbours)");
+  return CrossSection{point(0), point(1), point(2)};
 }
 
 }  // namespace
@@ -56,14 +88,19 @@ PlantParameters plant_from_json(const json& document, const std::string& file) {
   if (document.contains("description") && document.at("description").is_string()) {
     p.description = document.at("description").get<std::string>();
   }
-  const json& body = section_or_empty(document, "body", file);
+  const json& body = section_or_empty(document, "body", file,
+                                      {"mass_kg", "com_distance_m", "inertia_about_pivot_kg_m2", "gravity_m_s2",
+                                       "lie_down_angle_deg", "cross_section_m"});
   read_number(body, "mass_kg", p.body.mass, 1.0, file, "body");
   read_number(body, "com_distance_m", p.body.com_distance, 1.0, file, "body");
   read_number(body, "inertia_about_pivot_kg_m2", p.body.inertia_about_pivot, 1.0, file, "body");
   read_number(body, "gravity_m_s2", p.body.gravity, 1.0, file, "body");
   read_number(body, "lie_down_angle_deg", p.body.lie_down_angle, rad_per_deg, file, "body");
+  p.body.cross_section = read_cross_section(body, file);
 
-  const json& motor = section_or_empty(document, "motor", file);
+  const json& motor = section_or_empty(document, "motor", file,
+                                       {"torque_constant_nm_per_a", "back_emf_constant_v_s_per_rad", "resistance_ohm",
+                                        "inductance_h", "rotor_inertia_kg_m2", "efficiency"});
   read_number(motor, "torque_constant_nm_per_a", p.motor.torque_constant, 1.0, file, "motor");
   read_number(motor, "back_emf_constant_v_s_per_rad", p.motor.back_emf_constant, 1.0, file, "motor");
   read_number(motor, "resistance_ohm", p.motor.resistance, 1.0, file, "motor");
@@ -71,7 +108,9 @@ PlantParameters plant_from_json(const json& document, const std::string& file) {
   read_number(motor, "rotor_inertia_kg_m2", p.motor.rotor_inertia, 1.0, file, "motor");
   read_number(motor, "efficiency", p.motor.efficiency, 1.0, file, "motor");
 
-  const json& gear = section_or_empty(document, "gear", file);
+  const json& gear = section_or_empty(document, "gear", file,
+                                      {"ratio", "efficiency", "backlash_deg", "contact_stiffness_nm_per_rad",
+                                       "contact_damping_nm_s_per_rad", "contact_smoothing_deg"});
   read_number(gear, "ratio", p.gear.ratio, 1.0, file, "gear");
   read_number(gear, "efficiency", p.gear.efficiency, 1.0, file, "gear");
   read_number(gear, "backlash_deg", p.gear.backlash, rad_per_deg, file, "gear");
@@ -79,13 +118,17 @@ PlantParameters plant_from_json(const json& document, const std::string& file) {
   read_number(gear, "contact_damping_nm_s_per_rad", p.gear.contact_damping, 1.0, file, "gear");
   read_number(gear, "contact_smoothing_deg", p.gear.contact_smoothing, rad_per_deg, file, "gear");
 
-  const json& wheel = section_or_empty(document, "wheel", file);
+  const json& wheel = section_or_empty(document, "wheel", file,
+                                       {"inertia_kg_m2", "viscous_friction_nm_s_per_rad", "coulomb_friction_nm",
+                                        "coulomb_smoothing_rad_s"});
   read_number(wheel, "inertia_kg_m2", p.wheel.inertia, 1.0, file, "wheel");
   read_number(wheel, "viscous_friction_nm_s_per_rad", p.wheel.viscous_friction, 1.0, file, "wheel");
   read_number(wheel, "coulomb_friction_nm", p.wheel.coulomb_friction, 1.0, file, "wheel");
   read_number(wheel, "coulomb_smoothing_rad_s", p.wheel.coulomb_smoothing_speed, 1.0, file, "wheel");
 
-  const json& driver = section_or_empty(document, "driver", file);
+  const json& driver = section_or_empty(document, "driver", file,
+                                        {"supply_voltage_v", "pwm_steps", "continuous_current_a", "shutdown_current_a",
+                                         "shutdown_recovery_s"});
   read_number(driver, "supply_voltage_v", p.driver.supply_voltage, 1.0, file, "driver");
   double steps = p.driver.pwm_steps;
   read_number(driver, "pwm_steps", steps, 1.0, file, "driver");
@@ -99,6 +142,10 @@ PlantParameters plant_from_json(const json& document, const std::string& file) {
 
   if (document.contains("ground_contact")) {
     const json& ground = document.at("ground_contact");
+    if (ground.is_object())
+      for (const auto& field : ground.items())
+        if (field.key() != "value" && field.key() != "unit" && field.key() != "source")
+          throw InputError(file, 0, 0, "ground_contact." + field.key() + ": unknown key (a value has value, unit, source)");
     const json& value = ground.is_object() && ground.contains("value") ? ground.at("value") : ground;
     if (!value.is_boolean()) throw InputError(file, 0, 0, "ground_contact: expected true or false");
     p.ground_contact = value.get<bool>();
@@ -143,10 +190,16 @@ void validate(const PlantParameters& p, const std::string& file) {
           "body.inertia_about_pivot_kg_m2 must exceed the wheel's and rotor's own inertia");
   require(p.driver.supply_voltage > 0, "driver.supply_voltage_v must be > 0");
   require(p.driver.continuous_current >= 0, "driver.continuous_current_a must be >= 0");
+  if (const auto& c = p.body.cross_section) {
+    const double area = (c->first[0] - c->corner[0]) * (c->second[1] - c->corner[1]) -
+                        (c->first[1] - c->corner[1]) * (c->second[0] - c->corner[0]);
+    require(std::isfinite(area) && std::abs(area) > 0, "body.cross_section_m must span an area (three distinct, "
+                                                       "non-collinear corners)");
+  }
 }
 
 json to_json(const PlantParameters& p) {
-  return json{
+  json out{
       {"schema_version", plant_file_schema_version},
       {"name", p.name},
       {"description", p.description},
@@ -183,6 +236,10 @@ json to_json(const PlantParameters& p) {
         {"shutdown_recovery_s", p.driver.shutdown_recovery}}},
       {"ground_contact", p.ground_contact},
   };
+  if (const auto& c = p.body.cross_section)
+    out["body"]["cross_section_m"] = json::array({{c->corner[0], c->corner[1]}, {c->first[0], c->first[1]},
+                                                  {c->second[0], c->second[1]}});
+  return out;
 }
 
 }  // namespace imutk::sim

@@ -23,7 +23,7 @@ json group_json(const GroupPrediction& g) {
   }
   json conditions = json::array();
   for (const GroupCondition& c : g.scenario.group.conditions) conditions.push_back({{"factor", c.factor}, {"level", c.level}});
-  return json{{"name", qualified_name(g.scenario.group)},
+  json out{{"name", qualified_name(g.scenario.group)},
               {"position", g.scenario.group.position},
               {"motor", g.scenario.group.motor},
               {"conditions", conditions},
@@ -41,6 +41,9 @@ json group_json(const GroupPrediction& g) {
               {"peak_wheel_rpm", g.peak_wheel_rpm},
               {"saturation_fraction", g.saturation_fraction},
               {"shutdown_fraction", g.shutdown_fraction}};
+  // Only with kinematics, so that a prediction without positions writes what it wrote before them.
+  if (const auto& arm = g.scenario.sensors.position) out["lever_arm_m"] = {arm->x, arm->y};
+  return out;
 }
 
 // The options every run shared; the filter constants and sensor noise are the first placement's.

@@ -4,3 +4,6 @@ imutk_add_test(sim_prediction_test SOURCES prediction_test.cpp DEPENDS imutk::si
 imutk_add_test(sim_drive_response_test SOURCES drive_response_test.cpp DEPENDS imutk::sim)
 imutk_add_test(sim_closed_loop_test SOURCES closed_loop_test.cpp DEPENDS imutk::sim)
 imutk_add_test(sim_balance_recommendation_test SOURCES balance_recommendation_test.cpp DEPENDS imutk::sim)
+imutk_add_test(sim_lever_arm_test SOURCES lever_arm_test.cpp DEPENDS imutk::sim)
+imutk_add_test(sim_vibration_field_test SOURCES vibration_field_test.cpp DEPENDS imutk::sim)
+imutk_add_test(sim_placement_map_test SOURCES placement_map_test.cpp DEPENDS imutk::sim)

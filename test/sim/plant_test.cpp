@@ -5,6 +5,7 @@
 #include <cmath>
 #include <complex>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -349,6 +350,38 @@ TEST(PlantFile, RoundTripsAndReadsThePreviousReleasesFiles) {
   nlohmann::json newer = written;
   newer["schema_version"] = plant_file_schema_version + 1;
   EXPECT_THROW((void)plant_from_json(newer, "newer.json"), InputError);
+}
+
+TEST(PlantFile, UnknownKeysAreRefusedAtEveryLevelNamingTheirPath) {
+  // The issue's file: a misspelt nested key once ran the default 1.35 kg and exited 0.
+  const auto message = [](const char* text) {
+    try {
+      (void)plant_from_json(nlohmann::json::parse(text), "p.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message(R"({"body": {"mass_kgs": 100}})").find("body.mass_kgs: unknown key"), std::string::npos)
+      << message(R"({"body": {"mass_kgs": 100}})");
+  EXPECT_NE(message(R"({"gear": {"ratio": {"valeu": 5}}})").find("gear.ratio.valeu: unknown key"), std::string::npos);
+  EXPECT_NE(message(R"({"driver": {"pwm_step": 5}})").find("driver.pwm_step"), std::string::npos);
+  EXPECT_NE(message(R"({"ground_contact": {"value": true, "sorce": "x"}})").find("ground_contact.sorce"),
+            std::string::npos);
+  EXPECT_EQ(message(R"({"body": {"mass_kg": {"value": 2, "unit": "kg", "source": "scale"}}})"), "accepted");
+}
+
+TEST(PlantFile, CrossSectionIsReadCheckedAndWritten) {
+  const PlantParameters thesis = load_plant("data/plants/thesis-text.json");
+  ASSERT_TRUE(thesis.body.cross_section);
+  const auto top = thesis.body.cross_section->at(1.0, 1.0);  // the corner opposite the pivot
+  EXPECT_NEAR(top[0], 0.0, 1e-12);
+  EXPECT_NEAR(top[1], 0.17 * std::sqrt(2.0), 1e-6);
+  EXPECT_EQ(plant_from_json(to_json(thesis)).body.cross_section->first, thesis.body.cross_section->first);
+  EXPECT_THROW((void)plant_from_json(nlohmann::json::parse(R"({"body": {"cross_section_m": [[0, 0], [1, 1], [2, 2]]}})")),
+               InputError);
+  EXPECT_THROW((void)plant_from_json(nlohmann::json::parse(R"({"body": {"cross_section_m": [[0, 0], [1, 1]]}})")),
+               InputError);
 }
 
 }  // namespace

@@ -34,7 +34,8 @@ struct RunOptions {
 };
 
 struct Trajectory {
-  std::vector<double> time, angle_deg, estimate_deg, voltage, current, wheel_rpm;
+  // accel_angle_deg: the accelerometer's tilt as the filter received it (noise and lever-arm error included).
+  std::vector<double> time, angle_deg, estimate_deg, accel_angle_deg, voltage, current, wheel_rpm;
 };
 
 struct RunResult {

@@ -2,12 +2,26 @@
 // Physical parameters of the one-degree-of-freedom reaction-wheel cube (Block, Astrom & Spong, "The Reaction
 // Wheel Pendulum", 2007; the thesis' appendix B). SI units throughout; every value's source is documented
 // in the plant JSON files under data/plants/ and in docs/balance-prediction.md.
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json_fwd.hpp>
 
 namespace imutk::sim {
+
+// The body's cross-section in the plane of the model (lever_arm.hpp's body frame, metres) as a parallelogram: a
+// corner and its two neighbours, so a box section (the cube's square standing on its edge) is three points. Where
+// the placement map (placement_map.hpp) looks for IMU positions.
+struct CrossSection {
+  std::array<double, 2> corner{}, first{}, second{};
+  // The point at fractions (u, v) of the two edges from the corner.
+  [[nodiscard]] std::array<double, 2> at(double u, double v) const {
+    return {corner[0] + u * (first[0] - corner[0]) + v * (second[0] - corner[0]),
+            corner[1] + u * (first[1] - corner[1]) + v * (second[1] - corner[1])};
+  }
+};
 
 struct BodyParameters {
   double mass = 1.35;                   // kg, everything that tilts (wheel included)
@@ -15,6 +29,7 @@ struct BodyParameters {
   double inertia_about_pivot = 0.015;   // kg m^2, whole cube about the pivot with the wheel locked to it
   double gravity = 9.82;                // m/s^2
   double lie_down_angle = 0.7853981633974483;  // rad from upright where a face touches the ground (45 deg)
+  std::optional<CrossSection> cross_section;   // absent: the plant cannot be mapped
 };
 
 struct MotorParameters {
@@ -65,7 +80,8 @@ struct PlantParameters {
 // version 1: core/json_input.hpp).
 inline constexpr int plant_file_schema_version = 1;
 // Reads a plant file. Each value is a number or {"value": number, "unit": ..., "source": ...}; absent values
-// keep the defaults above. Throws IoError (unreadable) or InputError (malformed, non-physical value).
+// keep the defaults above; body.cross_section_m is three [x, y] corners (or {"value": those, ...}). Every key at
+// every level must be one of the layout's: a misspelt one is an InputError naming its path ("body.mass_kgs"). Throws IoError (unreadable) or InputError (malformed, non-physical value).
 PlantParameters load_plant(const std::filesystem::path& path);
 PlantParameters plant_from_json(const nlohmann::json& document, const std::string& file_name = "");
 // Plain numbers, SI units, with the same keys load_plant accepts.

@@ -4,9 +4,11 @@
 // LSB; IEEE Std 952-1997 Annex C for the meaning of N, B, K. Accelerometer angle (deg) = true angle + white noise
 // at the placement's measured standard deviation + an optional term proportional to the wheel's acceleration.
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include "imutk/noise/model.hpp"
+#include "imutk/sim/lever_arm.hpp"
 
 namespace imutk::sim {
 
@@ -28,6 +30,9 @@ struct SensorNoise {
   GyroNoise gyro;
   AccelNoise accel;
   double rate_hz = 1000.0;  // IMU sample rate (firmware: 1 kHz sample-rate register)
+  // Where the IMU sits (lever_arm.hpp): its accelerometer then reads the specific force there, not the true tilt.
+  // Absent: no kinematics, the accelerometer angle is the true tilt plus noise (as before positions were modelled).
+  std::optional<LeverArm> position;
 };
 
 // N, B, K of a noise fit (the allan-variance JSON as read by noise::read_fit_file) in deg/s units;
