@@ -5,7 +5,10 @@
 #      and no duplicate ids (several inline SVGs must not share clip-path ids);
 #   2. Chromium's DOM after loading has as many <svg> elements as the file, each with drawing content and a
 #      non-empty viewBox, and the document has no parser-inserted error elements;
-#   3. a full-page screenshot is not blank (many distinct colours, most rows not white).
+#   3. laid out in a 1400 px wide window, every figure's text lies inside its figure's frame and every legend
+#      entry inside its legend box (measured by the browser: a copy of the report with a measuring script, the
+#      report itself has none);
+#   4. a full-page screenshot at that width is not blank (many distinct colours, most rows not white).
 # Usage: scripts/check_report_browser.sh REPORT.html [SCREENSHOT.png]
 # Exit 0: all checks passed; 1: a check failed; 77: Chromium is not installed (only allowed outside CI).
 set -euo pipefail
@@ -75,9 +78,62 @@ if problems:
 print(f"check_report_browser: DOM ok: {len(svgs)} figures, each with drawing content")
 PY
 
-# 3. A screenshot of the whole page is not blank. The page height comes from the figures' and text's extent;
+# 3. Figures fit their frame at 1400 px: the browser measures every <text> of every figure against the figure's
+#    frame and, for legend entries, against the legend's box (its outline is the one #4D4D4D stroke, figure.hpp).
+cp "$report" "$work/measured.html"
+cat >>"$work/measured.html" <<'JS'
+<script>
+window.addEventListener("load", () => {
+  const lines = [];
+  document.querySelectorAll("figure svg").forEach((svg) => {
+    const frame = svg.getBoundingClientRect();
+    const boxes = [...svg.querySelectorAll('polyline[stroke="#4D4D4D"]')].map((p) => p.getBoundingClientRect());
+    let frame_over = 0, box_over = 0, frame_text = "", box_text = "";
+    svg.querySelectorAll("text").forEach((t) => {
+      const r = t.getBoundingClientRect();
+      if (r.width === 0) return;
+      const f = Math.max(r.right - frame.right, frame.left - r.left, r.bottom - frame.bottom, frame.top - r.top);
+      if (f > frame_over) { frame_over = f; frame_text = t.textContent; }
+      boxes.forEach((b) => {
+        if (r.left < b.left - 1 || r.left > b.right || r.top < b.top - 1 || r.bottom > b.bottom + 1) return;
+        if (r.right - b.right > box_over) { box_over = r.right - b.right; box_text = t.textContent; }
+      });
+    });
+    lines.push([svg.closest("figure").id, frame.width.toFixed(0), frame_over.toFixed(1), box_over.toFixed(1),
+                JSON.stringify(frame_text), JSON.stringify(box_text)].join("\t"));
+  });
+  const pre = document.createElement("pre");
+  pre.id = "figure-fit";
+  pre.textContent = lines.join("\n");
+  document.body.appendChild(pre);
+});
+</script>
+JS
+timeout 120 "$chromium" "${flags[@]}" --window-size=1400,2000 --virtual-time-budget=10000 --dump-dom \
+  "file://$work/measured.html" >"$work/measured-dom.html" 2>"$work/measured.err" ||
+  fail "chromium --dump-dom (figure fit) failed: $(tail -3 "$work/measured.err")"
+python3 - "$work/measured-dom.html" <<'PY' || exit 1
+import html, re, sys
+dom = open(sys.argv[1], encoding="utf-8").read()
+found = re.search(r'<pre id="figure-fit">(.*?)</pre>', dom, flags=re.S)
+if not found:
+    sys.exit("check_report_browser: FAIL: the figure-fit measurement did not run")
+problems, count = [], 0
+for line in html.unescape(found.group(1)).splitlines():
+    figure, width, frame_over, box_over, frame_text, box_text = line.split("\t")
+    count += 1
+    if float(frame_over) > 0.5:
+        problems.append(f"{figure}: text {frame_text} runs {frame_over} px past the figure's frame ({width} px wide)")
+    if float(box_over) > 0.5:
+        problems.append(f"{figure}: legend entry {box_text} runs {box_over} px past its legend box")
+if problems:
+    sys.exit("check_report_browser: FAIL: at a 1400 px window " + "; ".join(problems))
+print(f"check_report_browser: figures fit at 1400 px: {count} figures, every text inside its frame and legend box")
+PY
+
+# 4. A screenshot of the whole page is not blank. The page height comes from the figures' and text's extent;
 #    a tall window captures all of it; a 0.3 scale factor keeps the PNG small enough to decode quickly.
-timeout 120 "$chromium" "${flags[@]}" --window-size=1200,9000 --force-device-scale-factor=0.3 --screenshot="$screenshot" "$url" \
+timeout 120 "$chromium" "${flags[@]}" --window-size=1400,9000 --force-device-scale-factor=0.3 --screenshot="$screenshot" "$url" \
   >"$work/shot.out" 2>"$work/shot.err" || fail "chromium --screenshot failed: $(tail -3 "$work/shot.err")"
 [[ -s $screenshot ]] || fail "no screenshot written"
 python3 - "$screenshot" <<'PY' || exit 1

@@ -3,9 +3,11 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "cli.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/report/document.hpp"
 #include "imutk/report/format.hpp"
 #include "imutk/report/placement_report.hpp"
@@ -34,22 +36,37 @@ std::string quoted_command_line(int argc, char** argv) {
   return out;
 }
 
-// --simulate and its options; the defaults are balance-sim's.
+// --simulate and its options; the defaults are balance-sim's. No plant or gyro noise is assumed: they come from the
+// command line or the manifest (report::simulation_source).
 struct SimulateOptions {
-  bool enabled = false;
-  std::string plant = IMUTK_DATA_DIR "/plants/thesis-text.json";  // the shipped plant, wherever the command runs
+  bool enabled = false, map = false;
+  std::string plant, gyro_noise, positions, map_grid = "20x20", map_reference;
   std::string controller = imutk::sim::to_string(imutk::sim::ControllerChoice{}.kind);
-  double rate = imutk::sim::ControllerChoice{}.rate_hz, duration = imutk::sim::MonteCarloOptions{}.duration;
-  int runs = imutk::sim::MonteCarloOptions{}.runs, delay = imutk::sim::ControllerChoice{}.delay_samples;
+  std::string rate = imutk::format_number(imutk::sim::ControllerChoice{}.rate_hz);
+  double duration = imutk::sim::MonteCarloOptions{}.duration, map_duration = 0.0;
+  int runs = imutk::sim::MonteCarloOptions{}.runs, delay = imutk::sim::ControllerChoice{}.delay_samples, map_runs = 0;
 
-  [[nodiscard]] imutk::report::PlacementSimulation setup(double confidence) const {
+  [[nodiscard]] imutk::report::PlacementSimulation setup(double confidence, const imutk::stats::Manifest& manifest) const {
     imutk::report::PlacementSimulation simulation;
-    simulation.controller.kind = imutk::sim::controller_kind(controller);
-    simulation.controller.rate_hz = rate;
-    simulation.controller.delay_samples = delay;
+    simulation.controllers = imutk::report::controller_choices(controller, rate, delay);
     simulation.monte_carlo.runs = runs;
     simulation.monte_carlo.duration = duration;
     simulation.monte_carlo.confidence = confidence;
+    imutk::report::SimulationSource source = imutk::report::simulation_source(manifest, plant, gyro_noise);
+    simulation.plant_file = source.plant;
+    simulation.gyro = source.gyro;
+    if (!positions.empty()) simulation.positions = imutk::sim::load_positions(positions);
+    if (!map) return simulation;
+    imutk::sim::PlacementMapOptions m;
+    char x = 0, rest = 0;
+    std::istringstream grid(map_grid);
+    if (!(grid >> m.columns >> x >> m.rows) || x != 'x' || grid >> rest)
+      throw imutk::UsageError("--map-grid: expected COLUMNSxROWS, e.g. 20x20, not " + map_grid);
+    m.monte_carlo = simulation.monte_carlo;
+    if (map_runs > 0) m.monte_carlo.runs = map_runs;
+    if (map_duration > 0.0) m.monte_carlo.duration = map_duration;
+    m.reference = map_reference;
+    simulation.map = m;
     return simulation;
   }
 };
@@ -74,11 +91,25 @@ void add_options(CLI::App& app, Options& o) {
                "OUTDIR/data and report on it");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar, no summary");
   app.add_flag("--simulate", o.simulate.enabled, "add a 'Predicted balance performance' section (balance simulation)");
-  app.add_option("--sim-plant", o.simulate.plant, "plant for --simulate")->capture_default_str();
-  app.add_option("--sim-controller", o.simulate.controller, "thesis | pid | lqr for --simulate")
-      ->check(CLI::IsMember({"thesis", "pid", "lqr"}))->capture_default_str();
-  app.add_option("--sim-rate", o.simulate.rate, "control rate for --simulate, Hz")->check(CLI::PositiveNumber)
+  app.add_option("--sim-plant", o.simulate.plant,
+                 "the robot for --simulate: a plant file (default: the manifest's \"plant\"; data/plants/thesis-text.json "
+                 "is the thesis cube)");
+  app.add_option("--sim-gyro-noise", o.simulate.gyro_noise,
+                 "the study's gyro for --simulate: FIT.json[:CHANNEL] (allan-variance --fit) or N=..,B=..,K=.. in deg/s "
+                 "units (default: the manifest's \"gyro_noise\")");
+  app.add_option("--sim-controller", o.simulate.controller, "thesis | pid | lqr, or a list (thesis,lqr), for --simulate")
       ->capture_default_str();
+  app.add_option("--sim-rate", o.simulate.rate, "control rate for --simulate, Hz (one, or one per controller)")
+      ->capture_default_str();
+  app.add_option("--positions", o.simulate.positions,
+                 "placement positions for a manifest without them (data/thesis/positions.json for the thesis cube)");
+  app.add_flag("--map", o.simulate.map, "with --simulate: map the balance over the cross-section and find the optimum");
+  app.add_option("--map-grid", o.simulate.map_grid, "grid of --map, COLUMNSxROWS")->capture_default_str();
+  app.add_option("--map-runs", o.simulate.map_runs, "runs per grid point (default: --sim-runs)")->check(CLI::PositiveNumber);
+  app.add_option("--map-duration", o.simulate.map_duration, "seconds per run on the map (default: --sim-duration)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--map-reference", o.simulate.map_reference,
+                 "measured placement to state the optimum's gain against (default: the quietest)");
   app.add_option("--sim-runs", o.simulate.runs, "runs per placement for --simulate")->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--sim-duration", o.simulate.duration, "seconds per run for --simulate")->check(CLI::PositiveNumber)
@@ -109,14 +140,11 @@ int main(int argc, char** argv) {
       throw imutk::UsageError(o.demo ? "give either a MANIFEST or --demo, not both"
                                      : "a MANIFEST (or --demo) is required");
     const imutk::report::OutputFormats output = imutk::report::parse_formats(o.formats);
-    std::optional<imutk::sim::Plant> plant;  // --simulate's inputs are checked before any work
-    if (o.simulate.enabled) {
-      imutk::cli::require_finite({{"--sim-rate", o.simulate.rate}, {"--sim-duration", o.simulate.duration}});
-      if (!std::filesystem::is_regular_file(o.simulate.plant))
-        throw imutk::UsageError("--sim-plant: no plant file " + o.simulate.plant);
-      plant.emplace(imutk::sim::load_plant(o.simulate.plant));
-    }
+    if (o.simulate.enabled) imutk::cli::require_finite({{"--sim-duration", o.simulate.duration}});
+    if (o.simulate.map && !o.simulate.enabled) throw imutk::UsageError("--map needs --simulate");
     const imutk::ProgressCallback progress = imutk::cli::progress_bar(o.quiet);
+    if (o.demo && o.simulate.enabled)  // the generated manifest names no robot: checked before anything is written
+      (void)imutk::sim::load_plant(o.simulate.setup(o.confidence, imutk::stats::Manifest{}).plant_file);
     if (o.demo) {
       if (o.out_dir.empty()) o.out_dir = "reports/demo";
       imutk::cli::require_report_folder(o.out_dir);
@@ -127,7 +155,13 @@ int main(int argc, char** argv) {
       throw imutk::UsageError("--criterion balance ranks the placements by the balance simulation: add --simulate");
     imutk::stats::Manifest manifest = imutk::stats::read_manifest(o.manifest_path);
     imutk::stats::exclude_recordings(manifest, o.excluded);
-    if (o.simulate.enabled) imutk::report::require_angle_in_degrees(manifest.signal_units);
+    std::optional<imutk::report::PlacementSimulation> simulation;  // --simulate's inputs are checked before any work
+    std::optional<imutk::sim::Plant> plant;
+    if (o.simulate.enabled) {
+      imutk::report::require_angle_in_degrees(manifest.signal_units);
+      simulation = o.simulate.setup(o.confidence, manifest);
+      plant.emplace(imutk::sim::load_plant(simulation->plant_file));
+    }
     if (!manifest.migration.empty())
       std::cerr << "placement-compare: " << o.manifest_path << ": " << manifest.migration << "\n";
     if (o.out_dir.empty()) o.out_dir = "reports/" + imutk::stats::slug(manifest.name);
@@ -140,14 +174,15 @@ int main(int argc, char** argv) {
     provenance.manifest = o.manifest_path;
     provenance.tool_version = "placement-compare " IMUTK_VERSION;
     provenance.command_line = quoted_command_line(argc, argv);
-    std::optional<imutk::sim::BalancePrediction> prediction;
-    if (plant) prediction = imutk::report::simulate_placements(stats, *plant, o.simulate.setup(o.confidence), progress);
+    std::optional<imutk::report::PlacementPrediction> prediction;
+    if (plant) prediction = imutk::report::simulate_placements(stats, *plant, *simulation, progress);
     const auto recommendations = criterion.kind == imutk::stats::CriterionKind::balance
-                                     ? imutk::sim::recommend_balance(*prediction, stats, options.bootstrap)
+                                     ? imutk::sim::recommend_balance(prediction->predictions.front(), stats,
+                                                                     options.bootstrap)
                                      : imutk::stats::recommend(stats, criterion, options.bootstrap);
     imutk::report::Document document =
         imutk::report::placement_document(set, stats, recommendations, provenance, options.quality);
-    if (prediction) imutk::report::add_prediction_section(document, stats, *prediction);
+    if (prediction) imutk::report::add_prediction_section(document, stats, *prediction, *simulation);
     const imutk::report::WriteSummary written = imutk::report::write_report(document, o.out_dir, output, progress);
     if (o.quiet) return;
     using imutk::report::fixed;

@@ -148,10 +148,25 @@ PLINT legend_placement(LegendPosition position) {
   return PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE;
 }
 
-std::size_t utf8_length(const std::string& text) {
-  std::size_t n = 0;
-  for (const unsigned char c : text) n += (c & 0xC0) != 0x80;
-  return n;
+// A label's width in "average characters": each ASCII character weighted by its advance in DejaVu Sans (the widest
+// of the common sans-serif fonts a browser or cairo falls back to; units per em 2048) over the mean advance of
+// lowercase text with spaces (1065), so that ordinary labels measure as before and capitals, 'm' and 'w' wider.
+// Other characters (degree signs, Greek) count as an 'M'.
+double text_width(const std::string& text) {
+  static constexpr std::array<short, 95> advance{
+      651,  823,  942,  1716, 1303, 1946, 1597, 563,  799,  799,  1024, 1716, 651,  739,  651,  690,   // ' '..'/'
+      1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 690,  690,  1716, 1716, 1716, 1087,  // '0'..'?'
+      2048, 1401, 1405, 1430, 1577, 1294, 1178, 1587, 1540, 604,  604,  1343, 1141, 1767, 1532, 1612,  // '@'..'O'
+      1235, 1612, 1423, 1300, 1251, 1499, 1401, 2025, 1403, 1251, 1403, 799,  690,  799,  1716, 1024,  // 'P'..'_'
+      1024, 1255, 1300, 1126, 1300, 1260, 721,  1300, 1298, 569,  569,  1186, 569,  1995, 1298, 1253,  // '`'..'o'
+      1300, 1300, 842,  1067, 803,  1298, 1212, 1675, 1212, 1212, 1075, 1303, 690,  1303, 1716};       // 'p'..'~'
+  double width = 0.0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if ((c & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte
+    width += (c >= 32 && c < 127 ? advance[c - 32] : 1767) / 1065.0;
+  }
+  return width;
 }
 
 const char* marker_for(const Series& series, int colour_index) {
@@ -172,18 +187,18 @@ void draw_panel(const Panel& panel) {
 
   pladv(0);
   // Room for an outside legend: the longest label at the legend's character size (this PLplot has no plstrl, so
-  // 0.72 of the character height per character, over the sans-serif average of the cairo and SVG fonts), the sample line (plot_width
+  // 0.72 of the character height per average character, text_width's), the sample line (plot_width
   // below, a fraction of the plot's width) and the text offset and box margins.
   double right = 0.95;
   if ((panel.legend && panel.legend_position == LegendPosition::outside_right) || !panel.notes.empty()) {
     plschr(0.0, 0.7);
     PLFLT default_height = 0.0, char_mm = 0.0;
     plgchr(&default_height, &char_mm);
-    std::size_t longest = 0;
+    double longest = 0.0;
     for (const auto& series : panel.series)
-      if (panel.legend) longest = std::max(longest, utf8_length(series.label));
-    for (const auto& note : panel.notes) longest = std::max(longest, utf8_length(note));
-    const double longest_mm = 0.72 * char_mm * static_cast<double>(longest);
+      if (panel.legend) longest = std::max(longest, text_width(series.label));
+    for (const auto& note : panel.notes) longest = std::max(longest, text_width(note));
+    const double longest_mm = 0.72 * char_mm * longest;
     plschr(0.0, 0.8);
     if (longest_mm > 0.0) {
       PLFLT x_min = 0, x_max = 0, y_min = 0, y_max = 0;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+
+#include "imutk/core/number_format.hpp"
 
 namespace imutk::report {
 namespace {
@@ -128,6 +131,145 @@ figure::Figure allan_figure(const stats::PlacementStats& stats) {
   fig.width_px = 1000;
   fig.height_px = 540;
   fig.panels.push_back(std::move(panel));
+  return fig;
+}
+
+}  // namespace imutk::report
+
+namespace imutk::report {
+
+MapMerit map_merit(const sim::PlacementMap& map) {
+  MapMerit m;
+  bool differ = false;
+  for (const auto& p : map.points) differ = differ || p.score.stayed_up != map.points.front().score.stayed_up;
+  const bool all_up = !differ && map.points.front().score.stayed_up == map.points.front().score.runs;
+  const bool none_up = !differ && map.points.front().score.stayed_up == 0;
+  for (const auto& p : map.points) {
+    const double share = static_cast<double>(p.score.stayed_up) / static_cast<double>(p.score.runs);
+    m.values.push_back(all_up ? -p.score.rms_tilt_up_deg : none_up ? p.score.mean_time_to_fall : 100.0 * share);
+  }
+  m.name = all_up ? "RMS tilt" : none_up ? "mean time to fall" : "runs up";
+  m.units = all_up ? "deg" : none_up ? "s" : "%";
+  m.lower_is_better = all_up;
+  return m;
+}
+
+namespace {
+
+constexpr int kClasses = 5;
+
+// The grid points in kClasses equal-width classes of `values` (higher better first), one square series each.
+void add_classes(figure::Panel& panel, const sim::PlacementMap& map, const std::vector<double>& values, bool negate,
+                 const std::string& units, int decimals) {
+  const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
+  const double lo = *lo_it, hi = *hi_it, width = hi > lo ? (hi - lo) / kClasses : 1.0;
+  for (int c = kClasses - 1; c >= 0; --c) {
+    figure::Series s;
+    s.style = figure::Style::points;
+    s.marker = 1;
+    s.color = kClasses - 1 - c;
+    for (std::size_t p = 0; p < map.points.size(); ++p) {
+      const int k = std::min(kClasses - 1, static_cast<int>((values[p] - lo) / width));
+      if (k != c) continue;
+      s.x.push_back(map.points[p].position[0]);
+      s.y.push_back(map.points[p].position[1]);
+    }
+    const double a = lo + c * width, b = hi > lo ? a + width : a;
+    const double from = negate ? -b : a, to = negate ? -a : b;
+    s.label = format_fixed(from, decimals) + " to " + format_fixed(to, decimals) + " " + units;
+    if (!s.x.empty()) panel.series.push_back(std::move(s));
+    if (hi <= lo) break;
+  }
+}
+
+// Outline, hull, measured placements: the same on both panels.
+void add_geometry(figure::Panel& panel, const sim::PlacementMap& map, const sim::VibrationField& field) {
+  figure::Series outline;
+  outline.label = "cross-section";
+  outline.color = 6;
+  for (const auto& [u, v] :
+       {std::pair{0.0, 0.0}, std::pair{1.0, 0.0}, std::pair{1.0, 1.0}, std::pair{0.0, 1.0}, std::pair{0.0, 0.0}}) {
+    const auto p = map.section.at(u, v);
+    outline.x.push_back(p[0]);
+    outline.y.push_back(p[1]);
+  }
+  panel.series.push_back(outline);
+  figure::Series hull;
+  hull.label = "measured hull (outside: extrapolated)";
+  hull.style = figure::Style::dashed;
+  hull.color = 6;
+  for (const auto& p : field.hull()) {
+    hull.x.push_back(p[0]);
+    hull.y.push_back(p[1]);
+  }
+  hull.x.push_back(field.hull().front()[0]);
+  hull.y.push_back(field.hull().front()[1]);
+  panel.series.push_back(hull);
+  int marker = 2;
+  for (const auto& m : map.measured) {
+    figure::Series s;
+    s.label = m.placement.name + " (measured)";
+    s.style = figure::Style::points;
+    s.color = 6;
+    s.marker = marker;
+    marker = marker == 6 ? 2 : marker + 1;
+    s.x = {m.placement.position[0]};
+    s.y = {m.placement.position[1]};
+    panel.series.push_back(std::move(s));
+  }
+}
+
+}  // namespace
+
+figure::Figure placement_map_figure(const sim::PlacementMap& map, const sim::VibrationField& field) {
+  figure::Figure fig;
+  fig.columns = 2;
+  fig.width_px = 1300;
+  fig.height_px = 560;
+  double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+  for (const auto& [u, v] : {std::pair{0.0, 0.0}, std::pair{1.0, 0.0}, std::pair{1.0, 1.0}, std::pair{0.0, 1.0}}) {
+    const auto p = map.section.at(u, v);
+    x_lo = std::min(x_lo, p[0]);
+    x_hi = std::max(x_hi, p[0]);
+    y_lo = std::min(y_lo, p[1]);
+    y_hi = std::max(y_hi, p[1]);
+  }
+  const double margin = 0.05 * std::max(x_hi - x_lo, y_hi - y_lo);
+  const MapMerit merit = map_merit(map);
+  figure::Panel balance;
+  balance.title = "Predicted " + merit.name;
+  balance.x_label = "x [m]";
+  balance.y_label = "y [m] (up from the pivot)";
+  balance.x_range = figure::Range{x_lo - margin, x_hi + margin};
+  balance.y_range = figure::Range{y_lo - margin, y_hi + margin};
+  add_classes(balance, map, merit.values, merit.lower_is_better, merit.units, merit.units == "%" ? 0 : 3);
+  add_geometry(balance, map, field);
+  figure::Series region;
+  region.label = "best region";
+  region.style = figure::Style::points;
+  region.marker = 5;
+  region.color = 6;
+  for (const std::size_t p : map.region) {
+    region.x.push_back(map.points[p].position[0]);
+    region.y.push_back(map.points[p].position[1]);
+  }
+  balance.series.push_back(region);
+  figure::Series best;
+  best.label = "optimum";
+  best.style = figure::Style::points;
+  best.marker = 7;
+  best.color = 7;
+  best.x = {map.points[map.best].position[0]};
+  best.y = {map.points[map.best].position[1]};
+  balance.series.push_back(best);
+  figure::Panel noise = balance;
+  noise.title = "Accelerometer-angle std (vibration field)";
+  noise.series.clear();
+  std::vector<double> stds;
+  for (const auto& p : map.points) stds.push_back(-p.noise.std_deg);  // quieter is better: first class
+  add_classes(noise, map, stds, true, "deg", 3);
+  add_geometry(noise, map, field);
+  fig.panels = {balance, noise};
   return fig;
 }
 

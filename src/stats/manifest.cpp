@@ -461,6 +461,17 @@ bool RecordingEntry::has_value() const {
   return !value_column.empty();
 }
 
+namespace {
+
+// The study's optional texts: its source, and the robot and gyro noise a --simulate takes (manifest.hpp).
+void read_study_entries(Manifest& manifest, Entry& top) {
+  manifest.source = top.string("source", false);
+  manifest.plant = top.string("plant", false);
+  manifest.gyro_noise = top.string("gyro_noise", false);
+}
+
+}  // namespace
+
 Manifest parse_manifest(std::string_view json_text, const std::filesystem::path& path) {
   const std::string file = path.string();
   StrictBuilder builder;
@@ -487,7 +498,7 @@ Manifest parse_manifest(std::string_view json_text, const std::filesystem::path&
   const std::filesystem::path base = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   Entry top(builder.root, "", file);
   manifest.name = top.string("name", true);
-  manifest.source = top.string("source", false);
+  read_study_entries(manifest, top);
   if (top.has("signal")) {
     Entry signal(top.get("signal"), "signal", file);
     manifest.signal_name = signal.string("name", false);

@@ -93,7 +93,8 @@ TEST(PlacementCompareSimulate, AddsPredictedBalanceSection) {
   test::TempDir dir;
   const auto r = test::run_command((test::binary_dir() / "placement-compare").string() + " " + manifest.string() +
                                    " -o " + (dir / "report").string() +
-                                   " --simulate --sim-runs 3 --sim-duration 2 --format md,json -q");
+                                   " --simulate --sim-runs 3 --sim-duration 2 --format md,json -q --sim-plant "
+                                   "data/plants/thesis-text.json --sim-gyro-noise N=0.00905,B=0.00395,K=0.014");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = imutk::read_file(dir / "report" / "report.md");
   EXPECT_NE(md.find("## Predicted balance performance"), std::string::npos);
@@ -104,7 +105,7 @@ TEST(PlacementCompareSimulate, AddsPredictedBalanceSection) {
   EXPECT_EQ(groups.at(0).at("runs"), 3);
   // balance-sim's defaults: the thesis controller at 50 Hz.
   EXPECT_EQ(j.at("balance_prediction").at("controller").at("kind"), "thesis");
-  EXPECT_NE(md.find("thesis controller at 50 Hz with a computation delay of 1 sample(s)"), std::string::npos);
+  EXPECT_NE(md.find("the thesis controller at 50 Hz with a computation delay of 1 sample)"), std::string::npos);
   EXPECT_NE(md.find("3 runs of 2 s per group"), std::string::npos);  // the runs asked for, stated
 }
 

@@ -13,6 +13,14 @@
 
 namespace {
 
+// The robot and gyro a --simulate is given (the shipped thesis plant by its full path, so it works from any folder).
+std::string thesis_robot(bool plant = true, bool gyro = true) {
+  return (plant ? " --sim-plant " + (std::filesystem::current_path() / "data" / "plants" / "thesis-text.json").string()
+                : std::string()) +
+         (gyro ? " --sim-gyro-noise N=0.00905,B=0.00395,K=0.014 " : " ");
+}
+
+
 using nlohmann::json;
 namespace test = imutk::test;
 
@@ -135,7 +143,7 @@ TEST(PlacementCompare, UnusableReportFolderRefusedBeforeAnyWork) {
   imutk::write_file_atomically(dir / "a-file", "x");
   for (const auto& out : {dir / "a-file", dir / "a-file" / "below"}) {
     SCOPED_TRACE(out.string());
-    const auto r = test::run_command(placement_compare() + " --demo -q --simulate -o " + out.string());
+    const auto r = test::run_command(placement_compare() + " --demo -q --simulate" + thesis_robot() + "-o " + out.string());
     EXPECT_EQ(r.exit_code, 4) << r.err;
     EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
   }
@@ -143,14 +151,33 @@ TEST(PlacementCompare, UnusableReportFolderRefusedBeforeAnyWork) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()), 1);
 }
 
-// The default --sim-plant is the shipped thesis plant, found from any working folder.
-TEST(PlacementCompare, SimulateFindsTheShippedPlantFromAnyFolder) {
+// --simulate simulates the user's robot with the study's own gyro: without them it is a usage error saying what to
+// give; given, the report's first paragraph names both (here from another working folder).
+TEST(PlacementCompare, SimulateNeedsThePlantAndTheGyroNoiseAndNamesThem) {
   test::TempDir dir;
-  const auto r = test::run_command("cd " + dir.path().string() + " && " + placement_compare() +
-                                   " --demo -q --format json --simulate --sim-runs 2 --sim-duration 0.5 -o out");
+  const std::string command = "cd " + dir.path().string() + " && " + placement_compare() + " --demo -q --simulate ";
+  const auto no_plant = test::run_command(command + "--sim-gyro-noise N=0.02 -o out");
+  EXPECT_EQ(no_plant.exit_code, 2);
+  EXPECT_NE(no_plant.err.find("--simulate needs the robot it simulates: give --sim-plant FILE"), std::string::npos)
+      << no_plant.err;
+  const std::string plant = (std::filesystem::current_path() / "data" / "plants" / "thesis-text.json").string();
+  const auto no_gyro = test::run_command(command + "--sim-plant " + plant + " -o out");
+  EXPECT_EQ(no_gyro.exit_code, 2);
+  EXPECT_NE(no_gyro.err.find("--simulate needs the study's own gyro noise"), std::string::npos) << no_gyro.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  const auto r = test::run_command(command + "--format md,json --sim-runs 2 --sim-duration 0.5 --sim-plant " + plant +
+                                   " --sim-gyro-noise N=0.0208,B=0.004 -o out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(json::parse(imutk::read_file(dir / "out" / "results.json")).at("balance_prediction").at("plant").at("name"),
-            "thesis-text");
+  const json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
+  EXPECT_EQ(results.at("balance_prediction").at("plant").at("name"), "thesis-text");
+  EXPECT_EQ(results.at("balance_prediction").at("monte_carlo").at("gyro").at("N_deg_per_sqrt_s"), 0.0208);
+  const std::string md = imutk::read_file(dir / "out" / "report.md");
+  const auto first = md.find("## Recommendation");
+  ASSERT_NE(first, std::string::npos);
+  const std::string opening = md.substr(first, 600);
+  EXPECT_NE(opening.find("Balance predicted on the plant thesis-text"), std::string::npos) << opening;
+  EXPECT_NE(opening.find("N 0.0208 deg/sqrt(s), B 0.004 deg/s, K 0 deg/s/sqrt(s) (given explicitly)"),
+            std::string::npos) << opening;
 }
 
 // --simulate's values and its plant are checked before the demo set is written and the study analysed: nothing
@@ -159,20 +186,29 @@ TEST(PlacementCompare, BadSimulationOptionsRefusedBeforeAnyWork) {
   test::TempDir dir;
   const std::string out = (dir / "out").string();
   for (const auto& [options, message] :
-       {std::pair{"--sim-rate nan", "--sim-rate must be a finite number"},
+       {std::pair{"--sim-rate nan", "--sim-rate: 'nan' is not a positive number of Hz"},
         {"--sim-duration nan", "--sim-duration must be a finite number"},
         {"--sim-rate inf", "--sim-rate"},
-        {"--sim-plant no-such-plant.json", "--sim-plant: no plant file no-such-plant.json"},
-        {"--sim-plant .", "--sim-plant: no plant file ."}}) {
+        {"--sim-rate 50,1000", "--sim-rate: give one rate, or one per controller"},
+        {"--sim-controller thesis,lqq", "lqq"},
+        {"--sim-gyro-noise N=-1", "gyro noise: N must be >= 0"},
+        {"--sim-gyro-noise nofit.json", "gyro noise: no noise-fit file nofit.json"},
+        {"--map-grid 20y20", "--map-grid: expected COLUMNSxROWS"},
+        {"--sim-plant no-such-plant.json", "--simulate: no plant file no-such-plant.json"},
+        {"--sim-plant .", "--simulate: no plant file ."}}) {
     SCOPED_TRACE(options);
-    const auto r = test::run_command(placement_compare() + " --demo -q --simulate " + options + " -o " + out);
+    const std::string given = options;
+    const auto r = test::run_command(placement_compare() + " --demo -q --simulate" +
+                                     thesis_robot(given.find("--sim-plant") == std::string::npos,
+                                                  given.find("--sim-gyro-noise") == std::string::npos) +
+                                     " --map " + options + " -o " + out);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(out));
   }
   imutk::write_file_atomically(dir / "plant.json", R"({"name": "unfinished")");
-  const auto r = test::run_command(placement_compare() + " --demo -q --simulate --sim-plant " +
-                                   (dir / "plant.json").string() + " -o " + out);
+  const auto r = test::run_command(placement_compare() + " --demo -q --simulate" + thesis_robot(false) +
+                                   "--sim-plant " + (dir / "plant.json").string() + " -o " + out);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("plant.json"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
@@ -469,7 +505,8 @@ TEST(BalanceCriterion, ThePlacementWithMuchLargerNoiseIsRecommendedAgainst) {
   }
   const std::string manifest = R"({"name": "Balance study", "signal": {"name": "tilt", "units": "deg"}, "groups": [)" +
                                groups + "]}";
-  const auto r = run(dir, manifest, "--simulate --criterion balance --sim-controller lqr --sim-runs 12 "
+  const auto r = run(dir, manifest, "--simulate --criterion balance --sim-controller lqr --sim-runs 12 " + thesis_robot() +
+                                    "
                                     "--sim-duration 3 --format md,json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
@@ -511,7 +548,7 @@ TEST(BalanceCriterion, WithoutSimulateItIsAUsageErrorThatSaysWhy) {
   const auto gyro = run(dir, R"({"name": "s", "signal": {"name": "gx", "units": "rad/s"}, "groups": [{"placement": "a", "recordings": )" +
                                  recordings_json({"r0.csv", "r1.csv"}) + R"(}, {"placement": "b", "recordings": )" +
                                  recordings_json({"r2.csv", "r3.csv"}) + "}]}",
-                        "--simulate --sim-runs 2 --sim-duration 1");
+                        "--simulate --sim-runs 2 --sim-duration 1" + thesis_robot());
   EXPECT_EQ(gyro.exit_code, 2);
   EXPECT_NE(gyro.err.find("this study's signal is in rad/s"), std::string::npos) << gyro.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
@@ -522,7 +559,7 @@ TEST(BalanceCriterion, ThesisManifestGetsARecommendationThatStatesTheSimulation)
   TempDir dir;
   const auto r = imutk::test::run_command(placement_compare() + " " + manifest.string() + " -q -o " +
                                           (dir / "out").string() + " --format md,json --simulate --criterion balance "
-                                          "--sim-runs 4 --sim-duration 2");
+                                          "--sim-runs 4 --sim-duration 2" + thesis_robot());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
   ASSERT_EQ(results.at("recommendation").size(), 1u);
@@ -543,7 +580,7 @@ TEST(BalanceCriterion, ThesisManifestGetsARecommendationThatStatesTheSimulation)
 TEST(Figures, LegendsCoverNoDataInAnyCommandsFigures) {
   TempDir dir;
   ASSERT_EQ(imutk::test::run_command(placement_compare() + " --demo -q --format md -o " + (dir / "demo").string() +
-                                     " --simulate --sim-runs 2 --sim-duration 1")
+                                     " --simulate --sim-runs 2 --sim-duration 1" + thesis_robot())
                 .exit_code,
             0);
   ASSERT_EQ(imutk::test::run_command((imutk::test::binary_dir() / "imu-synth").string() +

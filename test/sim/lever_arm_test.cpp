@@ -46,8 +46,8 @@ TEST(LeverArm, ErrorFollowsTheLinearisedModelToSecondOrder) {
   }
 }
 
-// A closed-loop LQR run with noise-free accelerometer readings recorded at every sensor sample.
-Trajectory noise_free_run(const Plant& plant, std::optional<LeverArm> position) {
+// A closed-loop run with noise-free accelerometer readings recorded at every sensor sample.
+Trajectory noise_free_run(const Plant& plant, const ControllerSpec& controller, std::optional<LeverArm> position) {
   SensorNoise sensors;
   sensors.accel.angle_std = 0.0;
   sensors.position = position;
@@ -56,36 +56,42 @@ Trajectory noise_free_run(const Plant& plant, std::optional<LeverArm> position) 
   o.initial_angle = deg_to_rad(1.0);
   o.record_trajectory = true;
   o.record_rate_hz = sensors.rate_hz;
-  const RunResult r = simulate_run(plant, lqr_controller(plant, 1000.0), sensors, o);
-  EXPECT_TRUE(r.stayed_up);
-  return r.trajectory;
+  return simulate_run(plant, controller, sensors, o).trajectory;
 }
 
 TEST(LeverArm, ClosedLoopAccelerometerIsExactAtThePivot) {
   const Plant plant{PlantParameters{}};
-  const Trajectory t = noise_free_run(plant, LeverArm{});
-  ASSERT_GT(t.time.size(), 1000u);
+  const Trajectory t = noise_free_run(plant, lqr_controller(plant, 1000.0), LeverArm{});
+  ASSERT_GT(t.time.size(), 1000u);  // it balanced for the whole run
   for (std::size_t k = 0; k < t.time.size(); ++k) ASSERT_NEAR(t.accel_angle_deg[k], t.angle_deg[k], 1e-12) << k;
 }
 
 TEST(LeverArm, ClosedLoopErrorMatchesTheLinearisedPrediction) {
-  // At 0.2 m up the body the accelerometer's error is -y alpha / g; alpha from the recorded true angle's second
-  // differences at the 1 kHz sensor instants.
+  // The cube released at 1 deg with the motor commanded to 0 V falls under gravity alone (a smooth alpha). An
+  // accelerometer 0.2 m up and 0.03 m aside reads -(y alpha - x omega^2) / g less than the tilt (the tangential term
+  // dominates: a falling body's accelerometer feels part of gravity cancelled), alpha and omega from the recorded
+  // true angle's differences at the 1 kHz sensor instants, up to 5 deg of tilt (where the error reaches 0.15 rad
+  // and atan2's curvature about 2 % of it).
   const Plant plant{PlantParameters{}};
-  const LeverArm arm{0.0, 0.2};
-  const Trajectory t = noise_free_run(plant, arm);
+  ControllerSpec idle = thesis_controller();
+  idle.kp = 0.0;
+  const LeverArm arm{0.03, 0.2};
+  const Trajectory t = noise_free_run(plant, idle, arm);
   const double dt = t.time[2] - t.time[1];
   double error2 = 0.0, departure2 = 0.0;
-  for (std::size_t k = 2; k + 1 < t.time.size(); ++k) {
+  std::size_t compared = 0;
+  for (std::size_t k = 2; k + 1 < t.time.size() && std::abs(t.angle_deg[k]) < 5.0; ++k, ++compared) {
     const double alpha = (t.angle_deg[k + 1] - 2 * t.angle_deg[k] + t.angle_deg[k - 1]) / (dt * dt) * rad_per_deg;
     const double rate = (t.angle_deg[k + 1] - t.angle_deg[k - 1]) / (2 * dt) * rad_per_deg;
     const double predicted = linearised_tilt_error({0.0, rate, alpha}, arm, plant.parameters().body.gravity);
     const double error = (t.accel_angle_deg[k] - t.angle_deg[k]) * rad_per_deg;
+    EXPECT_LT(error, 0.0) << k;
     error2 += error * error;
     departure2 += (error - predicted) * (error - predicted);
   }
-  EXPECT_GT(std::sqrt(error2 / t.time.size()), deg_to_rad(0.01));  // the lever arm matters at this size
-  EXPECT_LT(std::sqrt(departure2 / error2), 0.05);
+  ASSERT_GT(compared, 150u);
+  EXPECT_GT(std::sqrt(error2 / compared), deg_to_rad(1.0));  // the lever arm matters at this size
+  EXPECT_LT(std::sqrt(departure2 / error2), 0.04);
 }
 
 }  // namespace

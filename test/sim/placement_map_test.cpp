@@ -54,9 +54,11 @@ TEST(PlacementMap, WithTheSameNoiseEverywhereTheLeverArmPutsTheOptimumNearThePiv
   EXPECT_GT(map.probability_best, 0.0);
   ASSERT_TRUE(map.gain);
   EXPECT_EQ(map.gain->reference, "top");
-  ASSERT_TRUE(map.gain->rms_difference_deg);
-  EXPECT_GT(*map.gain->rms_difference_deg, 0.0);  // the top of the cube is worse than the optimum
-  EXPECT_GT(map.gain->rms_difference_ci.lo, 0.0);
+  // 0.22 m up, the motor's reaction torque corrupts the accelerometer so much that the LQR loses the cube.
+  EXPECT_EQ(map.gain->at_reference.stayed_up, 0u);
+  EXPECT_DOUBLE_EQ(map.gain->success_difference, 1.0);
+  EXPECT_GT(map.gain->success_difference_ci.lo, 0.5);
+  EXPECT_FALSE(map.gain->rms_difference_deg);  // no run stayed up at both
   EXPECT_NEAR(map.gain->distance_m, std::hypot(best.position[0], best.position[1] - 0.22), 1e-12);
   EXPECT_EQ(map.runs_simulated, (9u + 4u + 1u) * 12u);
 }

@@ -19,7 +19,8 @@ std::vector<FieldSample> grid_samples(double log_variance) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       const double x = -0.1 + 0.1 * i, y = 0.05 + 0.08 * j;
-      out.push_back({"P" + std::to_string(3 * i + j), {x, y}, known_std(x, y), log_variance});
+      std::string name(1, 'P');  // not "P" + ...: GCC 12 warns falsely (-Wrestrict) on that concatenation
+      out.push_back({name.append(std::to_string(3 * i + j)), {x, y}, known_std(x, y), log_variance});
     }
   return out;
 }
@@ -48,7 +49,7 @@ TEST(VibrationField, UncertaintyGrowsAwayFromTheMeasurementsWhichAreMarkedExtrap
   const VibrationField field(grid_samples(1e-4));
   const FieldPrediction inside = field.at({0.0, 0.13});
   const FieldPrediction near = field.at({0.15, 0.13});
-  const FieldPrediction far = field.at({2.0, 2.0});
+  const FieldPrediction far = field.at({100.0, 100.0});  // hundreds of length scales away
   EXPECT_FALSE(inside.extrapolated);
   EXPECT_TRUE(near.extrapolated);
   EXPECT_TRUE(far.extrapolated);

@@ -3,6 +3,7 @@
 // optional position [x, y, z] in metres in the body frame, an optional description) measured under one set of
 // conditions: free factors the user names ("motor": "on", "mount": "foam", "temperature": 40), none required.
 //   {"name": "...", "source": "...", "signal": {"name": "angle", "units": "deg"},
+//    "plant": "robot.json", "gyro_noise": "gyro_fit.json:gx",   (optional: the robot for --simulate)
 //    "paired": ["motor"],                                   (optional: factors to compare at the same placement)
 //    "groups": [{"placement": "A", "position": [0.08, 0.0, 0.12], "description": "...",
 //                "conditions": {"motor": "on"},
@@ -91,6 +92,10 @@ struct Manifest {
   std::string source;
   std::string signal_name = "value";
   std::string signal_units;
+  // The robot and gyro placement-compare --simulate takes, as written (relative to the manifest's folder): a plant
+  // file, and a noise fit ("fit.json", "fit.json:CHANNEL") or explicit terms ("N=0.02,B=0.004,K=0.01"). Empty: none.
+  std::string plant;
+  std::string gyro_noise;
   std::vector<GroupEntry> groups;
   std::vector<Factor> factors;       // the conditions the groups name (every group names the same ones)
   std::vector<std::string> paired;   // factors compared at the same placement; from "paired", else every factor
