@@ -154,8 +154,8 @@ void add_map_section(Document& document, const sim::PlacementMap& map, const sim
   section.blocks.push_back(Bullets{answer(map, merit)});
   section.blocks.push_back(FigureBlock{
       "placement-map" + key,
-      "Left: the predicted " + merit.name + " at each grid point (five classes), the best region (crosses) and the "
-      "optimum (star); right: the vibration field's accelerometer-angle std. Both with the cross-section, the hull of "
+      "Top: the predicted " + merit.name + " at each grid point (five classes), the best region (crosses) and the "
+      "optimum (star); bottom: the vibration field's accelerometer-angle std. Both with the cross-section, the hull of "
       "the measured positions (dashed; outside it the field is extrapolated) and the measured placements.",
       placement_map_figure(map, field)});
   section.blocks.push_back(field_text(field));

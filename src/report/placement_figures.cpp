@@ -195,7 +195,7 @@ void add_geometry(figure::Panel& panel, const sim::PlacementMap& map, const sim:
   }
   panel.series.push_back(outline);
   figure::Series hull;
-  hull.label = "measured hull (outside: extrapolated)";
+  hull.label = "hull of the measured";
   hull.style = figure::Style::dashed;
   hull.color = 6;
   for (const auto& p : field.hull()) {
@@ -223,9 +223,9 @@ void add_geometry(figure::Panel& panel, const sim::PlacementMap& map, const sim:
 
 figure::Figure placement_map_figure(const sim::PlacementMap& map, const sim::VibrationField& field) {
   figure::Figure fig;
-  fig.columns = 2;
-  fig.width_px = 1300;
-  fig.height_px = 560;
+  fig.columns = 1;  // one above the other: each map keeps its legend beside it at the report's width
+  fig.width_px = 1000;
+  fig.height_px = 620;
   double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
   for (const auto& [u, v] : {std::pair{0.0, 0.0}, std::pair{1.0, 0.0}, std::pair{1.0, 1.0}, std::pair{0.0, 1.0}}) {
     const auto p = map.section.at(u, v);
@@ -263,7 +263,7 @@ figure::Figure placement_map_figure(const sim::PlacementMap& map, const sim::Vib
   best.y = {map.points[map.best].position[1]};
   balance.series.push_back(best);
   figure::Panel noise = balance;
-  noise.title = "Accelerometer-angle std (vibration field)";
+  noise.title = "Accelerometer-angle std, vibration field";
   noise.series.clear();
   std::vector<double> stds;
   for (const auto& p : map.points) stds.push_back(-p.noise.std_deg);  // quieter is better: first class
