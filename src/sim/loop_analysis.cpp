@@ -101,9 +101,11 @@ std::vector<std::string> loop_findings(const LoopAnalysis& a, const ControllerSp
   findings.push_back("open-loop unstable pole " + format_fixed(a.open_loop_unstable_pole, 2) +
                      " 1/s: a tilt error grows e-fold every " + format_fixed(1e3 * a.open_loop_time_constant, 0) +
                      " ms");
-  findings.push_back("loop period " + format_fixed(1e3 * a.loop_period, 1) + " ms with " +
-                     format_fixed(spec.delay_samples, 0) + " sample(s) of computation delay: effective delay " +
-                     format_fixed(1e3 * a.effective_delay, 0) + " ms");
+  const std::string delay = spec.delay_samples == 0   ? std::string("no computation delay")
+                            : spec.delay_samples == 1 ? std::string("1 sample of computation delay")
+                                                      : std::to_string(spec.delay_samples) + " samples of computation delay";
+  findings.push_back("loop period " + format_fixed(1e3 * a.loop_period, 1) + " ms with " + delay +
+                     ": effective delay " + format_fixed(1e3 * a.effective_delay, 0) + " ms");
   if (a.stable) {
     findings.push_back("linear closed loop stable: spectral radius " + format_fixed(a.spectral_radius, 4) +
                        "; gain margin x" + format_number(a.gain_margin_up.value_or(0.0), digits::ratio) + " up, x" +

@@ -505,8 +505,10 @@ TEST(BalanceCriterion, ThePlacementWithMuchLargerNoiseIsRecommendedAgainst) {
   }
   const std::string manifest = R"({"name": "Balance study", "signal": {"name": "tilt", "units": "deg"}, "groups": [)" +
                                groups + "]}";
-  const auto r = run(dir, manifest, "--simulate --criterion balance --sim-controller lqr --sim-runs 12 " + thesis_robot() +
-                                    "
+  // The study's own robot (the default parameters under its own name) and gyro.
+  imutk::write_file_atomically(dir / "robot.json", R"({"name": "pan-tilt rig", "description": "a test robot"})");
+  const auto r = run(dir, manifest, "--simulate --criterion balance --sim-controller lqr --sim-runs 12 --sim-plant " +
+                                    (dir / "robot.json").string() + " --sim-gyro-noise N=0.02 "
                                     "--sim-duration 3 --format md,json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json results = json::parse(imutk::read_file(dir / "out" / "results.json"));
