@@ -14,9 +14,9 @@ using namespace imutk;
 allan::AllanCurve hundred_point_curve() {
   noise::NoiseModel truth;
   truth.units = "deg/s";
-  truth.N = noise::Estimate{0.01, 0, ""};
-  truth.B = noise::Estimate{0.005, 0, ""};
-  truth.K = noise::Estimate{3e-4, 0, ""};
+  truth.set(noise::Term::N, {noise::Estimate{0.01, 0, ""}});
+  truth.set(noise::Term::B, {noise::Estimate{0.005, 0, ""}});
+  truth.set(noise::Term::K, {noise::Estimate{3e-4, 0, ""}});
   const double rate = 200.0, samples = rate * 43200.0;
   std::mt19937_64 rng(1);
   allan::AllanCurve curve;
@@ -52,7 +52,7 @@ void measure_fit(benchmark::State& state, const allan::AllanCurve& curve, const 
   for (auto _ : state) {
     const noise::FitResult r = noise::fit(curve, options);
     solves = r.summary.solves;
-    benchmark::DoNotOptimize(r.model.N);
+    benchmark::DoNotOptimize(r.model.get(noise::Term::N));
   }
   state.counters["points"] = static_cast<double>(curve.points.size());
   state.counters["solves"] = solves;

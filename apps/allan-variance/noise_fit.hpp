@@ -24,7 +24,7 @@ namespace imutk::cli::noise_fit {
 struct Options {
   bool fit = false;
   std::string fit_range;  // "tmin:tmax", either side may be empty
-  std::string terms = "Q,N,B,K,R,GM,GM2,LP";
+  std::string terms = noise::to_string(noise::TermSet::real_sensor());
   bool strict = false;    // a poor fit exits 1
   std::string plot;       // FILE.svg|png|pdf
   std::string kalibr;     // FILE.yaml
@@ -39,8 +39,8 @@ inline void add_options(CLI::App& app, Options& options) {
                "adev/oadev result, dropping unsupported terms, and read the slope method");
   app.add_option("--fit-range", options.fit_range, "fit only taus in tmin:tmax seconds (either may be empty)");
   app.add_option("--terms", options.terms,
-                 "terms to try: any of Q,N,B,K,R,GM,GM2,LP (GM, GM2: first-order Gauss-Markov processes; LP: the "
-                 "sensor's first-order low-pass on N)")
+                 "terms to try: any of " + noise::term_names(",") +
+                     " (GM, GM2: first-order Gauss-Markov processes; LP: the sensor's first-order low-pass on N)")
       ->capture_default_str();
   app.add_flag("--strict", options.strict, "with --fit: exit 1 when a fit is poor (it is always warned about)");
   app.add_option("--plot", options.plot, "with --fit: figure of the deviations, fits and terms (.svg, .png or .pdf)");

@@ -27,7 +27,7 @@ const noise::NoiseModel& gyro_channel(const std::vector<noise::NoiseModel>& mode
   for (const noise::NoiseModel& m : models) {
     try {
       (void)kalman::gyro_to_dps(m.units);
-      if (m.N) return m;
+      if (m.has(noise::Term::N)) return m;
     } catch (const InputError&) {
     }
   }
@@ -51,8 +51,8 @@ struct Options {
 void add_options(CLI::App& app, Options& o) {
   app.add_option("--plant", o.plant_path, "plant parameters (JSON, e.g. data/plants/thesis-text.json)")
       ->required()->check(CLI::ExistingFile);
-  app.add_option("--controller", o.controller_name, "thesis | pid | lqr")
-      ->check(CLI::IsMember({"thesis", "pid", "lqr"}))->capture_default_str();
+  app.add_option("--controller", o.controller_name, sim::controller_names_text())
+      ->check(CLI::IsMember(sim::controller_names()))->capture_default_str();
   app.add_option("--rate", o.rate, "control loop rate, Hz")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--noise", o.noise_path, "gyro noise fit (allan-variance --fit JSON); default: thesis Table 3.1")
       ->check(CLI::ExistingFile);

@@ -75,8 +75,8 @@ void add_options(CLI::App& app, Options& o) {
   app.add_flag("-q,--quiet", o.quiet, "no progress bar, no summary");
   app.add_flag("--simulate", o.simulate.enabled, "add a 'Predicted balance performance' section (balance simulation)");
   app.add_option("--sim-plant", o.simulate.plant, "plant for --simulate")->capture_default_str();
-  app.add_option("--sim-controller", o.simulate.controller, "thesis | pid | lqr for --simulate")
-      ->check(CLI::IsMember({"thesis", "pid", "lqr"}))->capture_default_str();
+  app.add_option("--sim-controller", o.simulate.controller, imutk::sim::controller_names_text() + " for --simulate")
+      ->check(CLI::IsMember(imutk::sim::controller_names()))->capture_default_str();
   app.add_option("--sim-rate", o.simulate.rate, "control rate for --simulate, Hz")->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--sim-runs", o.simulate.runs, "runs per placement for --simulate")->check(CLI::PositiveNumber)

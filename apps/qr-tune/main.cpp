@@ -96,7 +96,7 @@ void run_noise(const Options& o) {
     std::fprintf(stderr, "qr-tune: warning: no --accel-bandwidth: using %s\n",
                  bandwidth
                      ? (imutk::format_number(*bandwidth) + " Hz from the data (" +
-                        (measurement.accel_first->low_pass ? "min(rate/2, pi/2 x the fitted low-pass)" : "the log's rate/2") + ")").c_str()
+                        (measurement.accel_first->has(imutk::noise::Term::LP) ? "min(rate/2, pi/2 x the fitted low-pass)" : "the log's rate/2") + ")").c_str()
                      : "the MPU-6050 DLPF default 260 Hz (the fit file has no input.rate_hz)");
   }
   kalman::TuningFile file;

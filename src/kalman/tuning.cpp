@@ -24,8 +24,8 @@ void require_positive(double value, const std::string& what) {
     throw InputError(what + " must be finite and positive, got " + format_number(value));
 }
 
-const noise::Estimate& require_term(const std::optional<noise::Estimate>& term, const noise::NoiseModel& model,
-                                    const char* name, const char* meaning) {
+noise::Estimate require_term(const std::optional<noise::Estimate>& term, const noise::NoiseModel& model,
+                             const char* name, const char* meaning) {
   if (!term)
     throw InputError("noise fit of channel '" + model.channel + "' has no " + name + " (" + meaning + ")");
   require_positive(term->value, std::string("noise fit of channel '") + model.channel + "': " + name);
@@ -47,10 +47,12 @@ void derive_q_bias(const noise::NoiseModel& gyro, double to_dps, double n_dps, c
     steps.push_back({"Q_bias", "given (--q-bias)", out.constants.q_bias, 0.0, "(deg/s)^2/s"});
     return;
   }
-  const bool k_usable = gyro.K && std::isfinite(gyro.K->value) && gyro.K->value > 0.0 &&
-                        std::isfinite(gyro.K->sigma) && gyro.K->sigma < gyro.K->value;
-  if (k_usable || (gyro.K && !gyro.gauss_markov && !gyro.B)) {
-    const auto& k = require_term(gyro.K, gyro, "K", "rate random walk");
+  using noise::Term;
+  const std::optional<noise::Estimate> fitted_k = gyro.get(Term::K);
+  const bool k_usable = fitted_k && std::isfinite(fitted_k->value) && fitted_k->value > 0.0 &&
+                        std::isfinite(fitted_k->sigma) && fitted_k->sigma < fitted_k->value;
+  if (k_usable || (fitted_k && !gyro.has(Term::GM) && !gyro.has(Term::B))) {
+    const auto& k = require_term(fitted_k, gyro, "K", "rate random walk");
     const double k_dps = k.value * to_dps;
     const double k_sigma = k.sigma * to_dps;
     steps.push_back({"K",
@@ -64,19 +66,21 @@ void derive_q_bias(const noise::NoiseModel& gyro, double to_dps, double n_dps, c
     return;
   }
   double sigma_dps = 0.0, sigma_sigma = 0.0, correlation_time = 0.0, correlation_sigma = 0.0;
-  if (gyro.gauss_markov && !options.bias_correlation_time_s) {
-    const auto& gm = *gyro.gauss_markov;
-    require_positive(gm.sigma.value, "noise fit of channel '" + gyro.channel + "': Gauss-Markov sigma");
-    require_positive(gm.correlation_time.value, "noise fit of channel '" + gyro.channel + "': correlation time");
-    sigma_dps = gm.sigma.value * to_dps;
-    sigma_sigma = gm.sigma.sigma * to_dps;
-    correlation_time = gm.correlation_time.value;
-    correlation_sigma = gm.correlation_time.sigma;
+  if (gyro.has(Term::GM) && !options.bias_correlation_time_s) {
+    const noise::Estimate gm_sigma = *gyro.get(Term::GM, noise::parameter::amplitude);
+    const noise::Estimate gm_time = *gyro.get(Term::GM, noise::parameter::correlation_time);
+    require_positive(gm_sigma.value, "noise fit of channel '" + gyro.channel + "': Gauss-Markov sigma");
+    require_positive(gm_time.value, "noise fit of channel '" + gyro.channel + "': correlation time");
+    sigma_dps = gm_sigma.value * to_dps;
+    sigma_sigma = gm_sigma.sigma * to_dps;
+    correlation_time = gm_time.value;
+    correlation_sigma = gm_time.sigma;
     steps.push_back({"sigma_GM", "fitted Gauss-Markov bias std", sigma_dps, sigma_sigma, "deg/s"});
     steps.push_back({"T_GM", "fitted Gauss-Markov correlation time", correlation_time, correlation_sigma, "s"});
     out.q_bias_basis = "fitted Gauss-Markov bias (no usable K)";
   } else {
-    const auto& b = require_term(gyro.B, gyro, "K, Gauss-Markov or B", "a bias term is needed for Q_bias");
+    const std::optional<noise::Estimate> fitted_b = gyro.get(Term::B);
+    const auto& b = require_term(fitted_b, gyro, "K, Gauss-Markov or B", "a bias term is needed for Q_bias");
     const double b_dps = b.value * to_dps;
     const double b_sigma = b.sigma * to_dps;
     steps.push_back({"B",
@@ -131,7 +135,7 @@ void derive_r_measure(const AngleMeasurement& measurement, const TuningOptions& 
   for (int i = 0; i < 2; ++i) {
     const auto& axis = *axes[i];
     const double to_g = accel_to_g(axis.units, options.scales);
-    const auto& n = require_term(axis.N, axis, "N", "velocity random walk");
+    const auto& n = require_term(axis.get(noise::Term::N), axis, "N", "velocity random walk");
     const double n_g = n.value * to_g;
     steps.push_back({"N_" + axis.channel,
                      "velocity random walk from the fit, x " + format_number(to_g) + " (g per " + axis.units + ")", n_g,
@@ -177,7 +181,7 @@ KalmanTuning tune(const noise::NoiseModel& gyro, const AngleMeasurement& measure
   out.derivation.push_back({"dt", "1 / loop rate " + format_number(options.rate_hz) + " Hz", out.dt, 0.0, "s"});
 
   const double to_dps = gyro_to_dps(gyro.units, options.scales);
-  const auto& n = require_term(gyro.N, gyro, "N", "angle random walk");
+  const auto& n = require_term(gyro.get(noise::Term::N), gyro, "N", "angle random walk");
   const double n_dps = n.value * to_dps;
   const double n_sigma = n.sigma * to_dps;
   out.derivation.push_back({"N",
@@ -200,7 +204,7 @@ KalmanTuning tune(const noise::NoiseModel& gyro, const AngleMeasurement& measure
 std::optional<double> accel_noise_bandwidth_from_data(const noise::NoiseModel& accel, std::optional<double> log_rate_hz) {
   if (!log_rate_hz) return std::nullopt;
   const double nyquist = *log_rate_hz / 2.0;
-  if (accel.low_pass) return std::min(nyquist, std::numbers::pi / 2.0 * accel.low_pass->bandwidth.value);
+  if (const auto bandwidth = accel.get(noise::Term::LP)) return std::min(nyquist, std::numbers::pi / 2.0 * bandwidth->value);
   return nyquist;
 }
 

@@ -8,17 +8,6 @@
 namespace imutk::noise {
 namespace {
 
-struct Row {
-  Term term;
-  const std::optional<Estimate>* fit;
-  const std::optional<Estimate>* slope;
-};
-
-std::optional<Estimate> gm_sigma(const NoiseModel& model) {
-  if (!model.gauss_markov) return std::nullopt;
-  return model.gauss_markov->sigma;
-}
-
 std::string with_sigma(const Estimate& e) {
   return e.sigma > 0.0 ? format_number(e.value, digits::measured) + " +- " + format_number(e.sigma, digits::measured)
                        : format_number(e.value, digits::measured);
@@ -49,8 +38,9 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
   noise.slope = slope_method(curve, options.slope);
   noise.fit = fit(curve, options.fit);
   noise.allan_minimum = allan_minimum(curve);
-  if (!noise.fit.model.N) noise.N_upper_bound = term_upper_bound(curve, Term::N);
-  if (!noise.fit.model.K) noise.K_upper_bound = term_upper_bound(curve, Term::K);
+  for (const TermInfo& entry : term_table())
+    if (!entry.kalibr_key.empty() && !noise.fit.model.has(entry.id))
+      if (const auto bound = term_upper_bound(curve, entry.id)) noise.upper_bounds[entry.id] = *bound;
   if (options.datasheet) noise.datasheet = compare(*options.datasheet, noise);
   noise.tau_min = noise.fit.summary.tau_min ? noise.fit.summary.tau_min : options.fit.tau_min;
   noise.tau_max = options.fit.tau_max;
@@ -77,20 +67,20 @@ nlohmann::json to_json(const Estimate& e) { return {{"value", e.value}, {"sigma"
 // One function: the noise section of the fit file key by key, so the format reads top to bottom.
 nlohmann::json to_json(const ChannelNoise& noise) {
   using nlohmann::json;
+  // A one-parameter term is its estimate; a term of several parameters (or a filter) an object of them by key.
   auto terms = [](const NoiseModel& model, json& out) {
-    if (model.Q) out["Q"] = to_json(*model.Q);
-    if (model.N) out["N"] = to_json(*model.N);
-    if (model.B) out["B"] = to_json(*model.B);
-    if (model.K) out["K"] = to_json(*model.K);
-    if (model.R) out["R"] = to_json(*model.R);
-    const auto gm = [](const GaussMarkov& g) {
-      return json{{"sigma", to_json(g.sigma)}, {"correlation_time", to_json(g.correlation_time)}};
-    };
-    if (model.gauss_markov) out["GM"] = gm(*model.gauss_markov);
-    if (model.gauss_markov2) out["GM2"] = gm(*model.gauss_markov2);
-    if (model.low_pass)
-      out["LP"] = {{"bandwidth", to_json(model.low_pass->bandwidth)},
-                   {"sample_interval", model.low_pass->sample_interval}};
+    for (const auto& [term, parameters] : model.terms) {
+      const TermInfo& entry = info(term);
+      if (entry.parameters.size() == 1 && entry.parameters[0].key.empty()) {
+        out[std::string(entry.name)] = to_json(parameters[0]);
+        continue;
+      }
+      json object = json::object();
+      for (std::size_t p = 0; p < parameters.size(); ++p)
+        object[std::string(entry.parameters[p].key)] = to_json(parameters[p]);
+      if (entry.role == FitRole::filter) object["sample_interval"] = model.sample_interval;
+      out[std::string(entry.name)] = object;
+    }
   };
   const FitSummary& s = noise.fit.summary;
   json fit = json::object();
@@ -129,44 +119,36 @@ nlohmann::json to_json(const ChannelNoise& noise) {
 
   json converted = json::object();
   const NoiseModel& m = noise.fit.model;
-  const Row rows[] = {{Term::Q, &m.Q, nullptr}, {Term::N, &m.N, nullptr}, {Term::B, &m.B, nullptr},
-                      {Term::K, &m.K, nullptr}, {Term::R, &m.R, nullptr}};
-  for (const Row& row : rows) {
-    if (!*row.fit) continue;
+  // Each term's first parameter in datasheet units, its other parameters beside them under their converted keys.
+  for (const auto& [term, parameters] : m.terms) {
     json entry = json::object();
-    for (const Estimate& e : convert(row.term, **row.fit, noise.kind))
+    for (const Estimate& e : convert(term, parameters[0], noise.kind))
       entry[e.units] = {{"value", e.value}, {"sigma", e.sigma}};
-    if (!entry.empty()) converted[std::string(to_string(row.term))] = entry;
+    if (entry.empty()) continue;
+    for (std::size_t p = 1; p < parameters.size(); ++p)
+      entry[std::string(info(term).parameters[p].converted_key)] = {{"value", parameters[p].value},
+                                                                    {"sigma", parameters[p].sigma}};
+    converted[std::string(to_string(term))] = entry;
   }
-  const auto gm_converted = [&](const std::optional<GaussMarkov>& g, const char* key) {
-    if (!g || noise.kind == ChannelKind::unknown) return;
-    json entry = json::object();
-    for (const Estimate& e : convert(Term::GM, g->sigma, noise.kind))
-      entry[e.units] = {{"value", e.value}, {"sigma", e.sigma}};
-    entry["correlation_time_s"] = {{"value", g->correlation_time.value}, {"sigma", g->correlation_time.sigma}};
-    converted[key] = entry;
-  };
-  gm_converted(m.gauss_markov, "GM");
-  gm_converted(m.gauss_markov2, "GM2");
 
   json out = {{"units", noise.units}, {"kind", std::string(to_string(noise.kind))},
               {"fit", fit}, {"slope", slope}, {"converted", converted}};
   if (noise.allan_minimum) out["allan_minimum"] = to_json(*noise.allan_minimum, noise.kind);
   json bounds = json::object();
-  const auto bound = [&](const std::optional<UpperBound>& b, const char* key) {
-    if (b) bounds[key] = {{"value", b->value}, {"units", b->units}, {"level", b->level}, {"tau", b->tau}};
-  };
-  bound(noise.N_upper_bound, "N");
-  bound(noise.K_upper_bound, "K");
+  for (const auto& [term, b] : noise.upper_bounds)
+    bounds[std::string(to_string(term))] = {{"value", b.value}, {"units", b.units}, {"level", b.level}, {"tau", b.tau}};
   if (!bounds.empty()) out["upper_bounds"] = bounds;
   if (!noise.datasheet.empty()) out["datasheet"] = to_json(noise.datasheet);
   if (noise.kind != ChannelKind::unknown) {
     const std::string prefix = is_gyro(noise.kind) ? "gyroscope" : "accelerometer";
     json kalibr = json::object();
-    if (m.N) kalibr[prefix + "_noise_density"] = kalibr_noise_density(m.N->value, noise.kind);
-    if (m.K) kalibr[prefix + "_random_walk"] = kalibr_random_walk(m.K->value, noise.kind);
-    else if (noise.K_upper_bound)
-      kalibr[prefix + "_random_walk_upper_bound"] = kalibr_random_walk(noise.K_upper_bound->value, noise.kind);
+    for (const TermInfo& entry : term_table()) {
+      if (entry.kalibr_key.empty()) continue;
+      const std::string key = prefix + "_" + std::string(entry.kalibr_key);
+      if (const auto value = m.get(entry.id)) kalibr[key] = kalibr_density(value->value, noise.kind);
+      else if (const auto bound = noise.upper_bounds.find(entry.id); bound != noise.upper_bounds.end())
+        kalibr[key + "_upper_bound"] = kalibr_density(bound->second.value, noise.kind);
+    }
     out["kalibr"] = kalibr;
   }
   return out;
@@ -187,32 +169,31 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
     out << line;
     const NoiseModel& f = noise.fit.model;
     const NoiseModel& sl = noise.slope.model;
-    const std::optional<Estimate> f_gm = gm_sigma(f), s_gm = gm_sigma(sl);
-    const Row rows[] = {{Term::Q, &f.Q, &sl.Q}, {Term::N, &f.N, &sl.N}, {Term::B, &f.B, &sl.B},
-                        {Term::K, &f.K, &sl.K}, {Term::R, &f.R, &sl.R}, {Term::GM, &f_gm, &s_gm}};
-    for (const Row& row : rows) {
-      if (!*row.fit && !*row.slope) continue;
+    // One row per term the fit or the slope method has (its first parameter), its other parameters on lines below;
+    // a filter is one line.
+    for (const TermInfo& entry : term_table()) {
+      const std::optional<Estimate> fitted = f.get(entry.id), read = sl.get(entry.id);
+      if (entry.role == FitRole::filter) {
+        if (fitted)
+          out << "  " << entry.name << std::string(entry.name.size() < 4 ? 4 - entry.name.size() : 0, ' ') << " "
+              << entry.parameters[0].text << " " << with_sigma(*fitted) << " " << native_units(entry.id, noise.units)
+              << entry.table_note << "\n";
+        continue;
+      }
+      if (!fitted && !read) continue;
       std::string datasheet;
-      if (*row.fit)
-        for (const Estimate& e : convert(row.term, **row.fit, noise.kind))
+      if (fitted)
+        for (const Estimate& e : convert(entry.id, *fitted, noise.kind))
           datasheet += (datasheet.empty() ? "" : ", ") + format_number(e.value, digits::measured) + " " + e.units;
-      std::snprintf(line, sizeof line, "  %-4s %-26s %-26s %-18s %s\n", std::string(to_string(row.term)).c_str(),
-                    *row.fit ? with_sigma(**row.fit).c_str() : "-", *row.slope ? with_sigma(**row.slope).c_str() : "-",
-                    native_units(row.term, noise.units).c_str(), datasheet.c_str());
+      std::snprintf(line, sizeof line, "  %-4s %-26s %-26s %-18s %s\n", std::string(entry.name).c_str(),
+                    fitted ? with_sigma(*fitted).c_str() : "-", read ? with_sigma(*read).c_str() : "-",
+                    native_units(entry.id, noise.units).c_str(), datasheet.c_str());
       out << line;
+      for (std::size_t p = 1; p < entry.parameters.size(); ++p)
+        if (const std::optional<Estimate> more = f.get(entry.id, p))
+          out << "  " << entry.name << " " << entry.parameters[p].text << " " << with_sigma(*more) << " "
+              << native_units(entry.id, noise.units, p) << "\n";
     }
-    if (f.gauss_markov)
-      out << "  GM correlation time " << with_sigma(f.gauss_markov->correlation_time) << " s\n";
-    if (f.gauss_markov2) {
-      std::string datasheet;
-      for (const Estimate& e : convert(Term::GM2, f.gauss_markov2->sigma, noise.kind))
-        datasheet += (datasheet.empty() ? "" : ", ") + format_number(e.value, digits::measured) + " " + e.units;
-      std::snprintf(line, sizeof line, "  %-4s %-26s %-26s %-18s %s\n", "GM2", with_sigma(f.gauss_markov2->sigma).c_str(),
-                    "-", noise.units.c_str(), datasheet.c_str());
-      out << line << "  GM2 correlation time " << with_sigma(f.gauss_markov2->correlation_time) << " s\n";
-    }
-    if (f.low_pass)
-      out << "  LP   sensor low-pass on N: bandwidth " << with_sigma(f.low_pass->bandwidth) << " Hz (first order)\n";
     out << allan_minimum_line(noise) << format_datasheet(noise.datasheet);
     for (const DroppedTerm& d : s.dropped) out << "  dropped " << to_string(d.term) << ": " << d.reason << "\n";
     for (const std::string& w : s.warnings) out << "  warning: " << w << "\n";

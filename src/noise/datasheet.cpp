@@ -51,8 +51,8 @@ std::vector<DatasheetRow> compare(const DatasheetSpec& spec, const ChannelNoise&
   const std::optional<double> white = gyro ? spec.gyro_arw : spec.accel_vrw;
   const std::optional<double> stability = gyro ? spec.gyro_bias_stability : spec.accel_bias_stability;
   const std::string white_units = gyro ? "deg/sqrt(h)" : "m/s/sqrt(h)", stability_units = gyro ? "deg/h" : "ug";
-  if (white && c.fit.model.N)
-    if (const auto n = in_units(Term::N, *c.fit.model.N, c.kind, white_units))
+  if (white && c.fit.model.has(Term::N))
+    if (const auto n = in_units(Term::N, *c.fit.model.get(Term::N), c.kind, white_units))
       rows.push_back({c.channel, gyro ? "ARW" : "VRW", white_units, *white, n->value, n->value - n->sigma,
                       n->value + n->sigma, n->value <= *white});
   if (stability && c.allan_minimum) {

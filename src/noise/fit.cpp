@@ -107,14 +107,17 @@ void solve(Context& context, Solution& solution, bool with_covariance) {
     solution.covariance = covariance_of(problem, solution.theta.data(), parameters);
 }
 
-// The solution's layout and theta without `term` (N takes its filter LP with it), not yet solved.
+// Whether removing `removed` removes `term`: the term itself, or a filter of it (N takes its LP with it).
+bool goes_with(Term term, Term removed) { return term == removed || info(term).shapes == removed; }
+
+// The solution's layout and theta without `term` and its filter, not yet solved.
 Solution without(const Solution& solution, Term term) {
   Solution fewer;
   fewer.layout.tau0 = solution.layout.tau0;
   std::size_t k = 0;
   for (Term t : solution.layout.terms) {
     const auto width = static_cast<std::size_t>(Layout::width(t));
-    if (t != term && !(term == Term::N && t == Term::LP)) {
+    if (!goes_with(t, term)) {
       fewer.layout.terms.push_back(t);
       fewer.theta.insert(fewer.theta.end(), solution.theta.begin() + static_cast<long>(k),
                          solution.theta.begin() + static_cast<long>(k + width));
@@ -144,11 +147,11 @@ struct Weakest {
   double rise = 0.0, threshold = 0.0;
 };
 
-// None when no term can be dropped (N with its LP, whose removal would leave nothing).
+// None when no term can be dropped (N with its filter LP, whose removal would leave nothing).
 std::optional<Weakest> weakest_term(Context& context, const Solution& current) {
   std::optional<Weakest> best;
   for (Term term : current.layout.terms) {
-    if (term == Term::LP && current.layout.terms.size() == 2) continue;  // N alone stays N
+    if (info(term).shapes && current.layout.terms.size() == 2) continue;  // N alone stays N
     Weakest candidate{without(current, term), term, 0.0, 0.0};
     if (candidate.solution.layout.terms.empty()) continue;
     solve(context, candidate.solution, false);
@@ -178,8 +181,10 @@ Solution select_terms(Context& context, Solution current, std::vector<DroppedTer
                        "not supported by the data: removing it raises chi^2 by " +
                            format_number(weakest.rise, digits::measured) + " < " +
                            format_number(weakest.threshold, digits::measured) + " (likelihood-ratio/BIC threshold)"});
-    if (weakest.term == Term::N && current.layout.contains(Term::LP))
-      dropped.push_back({Term::LP, DropReason::not_supported, "removed with N, whose filter it is"});
+    for (Term term : current.layout.terms)
+      if (term != weakest.term && goes_with(term, weakest.term))
+        dropped.push_back({term, DropReason::not_supported,
+                           "removed with " + std::string(to_string(weakest.term)) + ", whose filter it is"});
     current = std::move(weakest.solution);
   }
   solve(context, current, true);
@@ -200,43 +205,46 @@ void warn_if_uncertain(FitSummary& summary, const std::string& name, const Estim
                                " exceeds its value " + format_number(e.value, digits::measured));
 }
 
-// The model's terms from the solution, with sigmas scaled by `scale`; the two GM processes ordered by correlation time.
+// The model's terms from the solution, with sigmas scaled by `scale`; the correlated terms ordered by correlation
+// time (GM the shorter).
 NoiseModel model_of(const Solution& s, const allan::AllanCurve& curve, double scale, FitSummary& summary) {
   NoiseModel model;
   model.channel = curve.channel;
   model.units = curve.units;
+  model.sample_interval = s.layout.tau0;
   const bool cov = s.covariance.has_value();
   for (Term term : s.layout.terms) {
+    const TermInfo& entry = info(term);
     const int k = s.layout.offset(term);
-    const std::string name(to_string(term));
-    const Estimate value = estimate(s, k, native_units(term, curve.units), scale);
-    if (term != Term::LP) warn_if_uncertain(summary, name, value, cov);
-    switch (term) {
-      case Term::Q: model.Q = value; break;
-      case Term::N: model.N = value; break;
-      case Term::B: model.B = value; break;
-      case Term::K: model.K = value; break;
-      case Term::R: model.R = value; break;
-      case Term::GM:
-      case Term::GM2: {
-        const Estimate time = estimate(s, k + 1, "s", scale);
-        warn_if_uncertain(summary, name + " correlation time", time, cov);
-        (term == Term::GM ? model.gauss_markov : model.gauss_markov2) = GaussMarkov{value, time};
-        break;
-      }
-      case Term::LP: {
-        // f_c = 1 / (2 pi T): the same relative sigma as T.
-        const Estimate time = estimate(s, k, "s", scale);
-        model.low_pass = LowPass{{1.0 / (2.0 * std::numbers::pi * time.value), time.sigma / time.value /
-                                  (2.0 * std::numbers::pi * time.value), "Hz"}, s.layout.tau0};
-        break;
-      }
+    const std::string name(entry.name);
+    if (entry.role == FitRole::filter) {
+      // theta is ln of the time constant T; f_c = 1 / (2 pi T) has the same relative sigma as T.
+      const Estimate time = estimate(s, k, "s", scale);
+      model.set(term, {{1.0 / (2.0 * std::numbers::pi * time.value),
+                        time.sigma / time.value / (2.0 * std::numbers::pi * time.value), "Hz"}});
+      continue;
     }
+    std::vector<Estimate> parameters;
+    for (std::size_t p = 0; p < entry.parameters.size(); ++p) {
+      parameters.push_back(estimate(s, k + static_cast<int>(p), native_units(term, curve.units, p), scale));
+      warn_if_uncertain(summary, p == 0 ? name : name + " " + std::string(entry.parameters[p].text),
+                        parameters.back(), cov);
+    }
+    model.set(term, std::move(parameters));
   }
-  if (model.gauss_markov && model.gauss_markov2 &&
-      model.gauss_markov->correlation_time.value > model.gauss_markov2->correlation_time.value)
-    std::swap(model.gauss_markov, model.gauss_markov2);
-  if (!model.gauss_markov && model.gauss_markov2) std::swap(model.gauss_markov, model.gauss_markov2);
+  // Correlated terms are interchangeable: the shortest correlation time goes to the first of them.
+  std::vector<Term> slots;
+  std::vector<std::vector<Estimate>> processes;
+  for (const TermInfo& entry : term_table()) {
+    if (entry.role != FitRole::correlated) continue;
+    slots.push_back(entry.id);
+    if (model.has(entry.id)) processes.push_back(model.terms.at(entry.id));
+    model.erase(entry.id);
+  }
+  std::stable_sort(processes.begin(), processes.end(), [](const auto& a, const auto& b) {
+    return a[parameter::correlation_time].value < b[parameter::correlation_time].value;
+  });
+  for (std::size_t i = 0; i < processes.size(); ++i) model.set(slots[i], std::move(processes[i]));
   return model;
 }
 
@@ -272,8 +280,8 @@ FitResult fit_range(const allan::AllanCurve& curve, const FitOptions& options, s
   FitSummary& summary = result.summary;
   Solution start;
   start.layout.tau0 = curve.rate_hz > 0.0 ? 1.0 / curve.rate_hz : context.points.front().tau;
-  for (Term term : all_terms)
-    if (options.terms.contains(term)) start.layout.terms.push_back(term);
+  for (const TermInfo& entry : term_table())
+    if (options.terms.contains(entry.id)) start.layout.terms.push_back(entry.id);
   start.theta = detail::start_values(context.points, start.layout,
                                      detail::make_bounds(context.points, start.layout));
   const Solution final = select_terms(context, std::move(start), summary.dropped);
@@ -302,8 +310,10 @@ void validate(const allan::AllanCurve& curve, const FitOptions& options) {
     throw UsageError("the noise fit needs an adev or oadev curve (the IEEE 952 model is the Allan variance), not " +
                      allan::to_string(curve.deviation));
   if (options.terms.empty()) throw UsageError("the noise fit needs at least one term");
-  if (options.terms.contains(Term::LP) && !options.terms.contains(Term::N))
-    throw UsageError("the noise term LP (the sensor's low-pass filter) needs N");
+  for (const TermInfo& entry : term_table())
+    if (entry.shapes && options.terms.contains(entry.id) && !options.terms.contains(*entry.shapes))
+      throw UsageError("the noise term " + std::string(entry.name) + " (" + std::string(entry.description) +
+                       ") needs " + std::string(to_string(*entry.shapes)));
   if (options.tau_min && options.tau_max && !(*options.tau_min <= *options.tau_max))
     throw UsageError("fit range: tmin " + format_number(*options.tau_min, digits::measured) + " is above tmax " +
                      format_number(*options.tau_max, digits::measured));

@@ -76,12 +76,8 @@ Estimate estimate(const Node& node) {
   return e;
 }
 
-std::optional<Estimate> optional_term(const Node& fit, const char* key) {
-  const auto term = fit.find(key);
-  if (!term) return std::nullopt;
-  return estimate(*term);
-}
-
+// The fit's terms by their entries: a one-parameter term is its estimate, one of several an object of them by key
+// (a filter also carries the sample interval it was fitted at); an entry's legacy name is read too ("gauss_markov").
 NoiseModel model(const Node& result) {
   NoiseModel model;
   model.channel = result.at("channel").string();
@@ -90,28 +86,23 @@ NoiseModel model(const Node& result) {
   model.units = result.has("units") ? result.at("units").string() : noise.at("units").string();
   const Node fit = noise.at("fit");
   if (!fit.value().is_object()) fit.fail("must be an object");
-  model.Q = optional_term(fit, "Q");
-  model.N = optional_term(fit, "N");
-  model.B = optional_term(fit, "B");
-  model.K = optional_term(fit, "K");
-  model.R = optional_term(fit, "R");
-  for (const char* key : {"GM", "gauss_markov"}) {
-    const auto gm = fit.find(key);
-    if (!gm) continue;
-    model.gauss_markov = GaussMarkov{estimate(gm->at("sigma")), estimate(gm->at("correlation_time"))};
-    break;
+  for (const TermInfo& entry : term_table()) {
+    std::optional<Node> term;
+    for (std::string_view key : {entry.name, entry.legacy_name})
+      if (!term && !key.empty()) term = fit.find(std::string(key).c_str());
+    if (!term) continue;
+    std::vector<Estimate> parameters;
+    for (const ParameterInfo& p : entry.parameters)
+      parameters.push_back(estimate(p.key.empty() ? *term : term->at(std::string(p.key).c_str())));
+    if (entry.role == FitRole::filter) model.sample_interval = term->number_or("sample_interval", 0.0);
+    model.set(entry.id, std::move(parameters));
   }
-  if (const auto gm2 = fit.find("GM2"))
-    model.gauss_markov2 = GaussMarkov{estimate(gm2->at("sigma")), estimate(gm2->at("correlation_time"))};
-  if (const auto lp = fit.find("LP"))
-    model.low_pass = LowPass{estimate(lp->at("bandwidth")), lp->number_or("sample_interval", 0.0)};
   return model;
 }
 
-Term term_named(const Node& node) {
+Term term_from(const Node& node) {
   const std::string name = node.string();
-  for (const Term term : all_terms)
-    if (to_string(term) == name) return term;
+  if (const auto term = term_named(name)) return *term;
   node.fail("is no noise term: '" + name + "'");
 }
 
@@ -143,16 +134,15 @@ FitFileChannel channel_summary(const Node& result, const Node& noise) {
   if (const auto dropped = fit.find("dropped"))
     for (std::size_t i = 0; i < dropped->size(); ++i) {
       const Node d = (*dropped)[i];
-      DroppedTerm term{term_named(d.at("term")), DropReason::not_supported, d.string_or("reason", "")};
+      DroppedTerm term{term_from(d.at("term")), DropReason::not_supported, d.string_or("reason", "")};
       const std::string why = d.string_or("why", "not_supported");
       if (why != "not_supported" && why != "vanished") d.at("why").fail("must be \"not_supported\" or \"vanished\"");
       if (why == "vanished") term.why = DropReason::vanished;
       out.dropped.push_back(std::move(term));
     }
-  if (const auto bounds = noise.find("upper_bounds")) {
-    out.N_upper_bound = upper_bound(*bounds, "N");
-    out.K_upper_bound = upper_bound(*bounds, "K");
-  }
+  if (const auto bounds = noise.find("upper_bounds"))
+    for (const TermInfo& entry : term_table())
+      if (const auto bound = upper_bound(*bounds, std::string(entry.name).c_str())) out.upper_bounds[entry.id] = *bound;
   if (const auto minimum = noise.find("allan_minimum"))
     out.allan_minimum = AllanMinimum{minimum->at("value").number(), minimum->at("tau").number(),
                                      minimum->at("lo").number(),    minimum->at("hi").number(),

@@ -33,7 +33,7 @@ double max_avar(const std::vector<Point>& points) {
 // The Allan variance of one term with unit amplitude (and the given correlation or filter time; N is unfiltered for
 // time 0) at tau.
 double unit_variance(Term term, double tau, double time, double tau0) {
-  if (term == Term::N && time > 0.0) return filtered_white_variance(1.0, time, tau, tau0);
+  if (info(term).filtered_by && time > 0.0) return filtered_white_variance(1.0, time, tau, tau0);
   return term_variance(term, 1.0, tau, time);
 }
 
@@ -92,16 +92,16 @@ Eigen::VectorXd non_negative_least_squares(Eigen::MatrixXd a, const Eigen::Vecto
   return x;
 }
 
-// The times each nonlinear parameter is scanned over: correlation times two per decade over the fitted taus (GM2
-// only above GM's), the filter from none to 16 tau0.
+// The times each nonlinear parameter is scanned over: correlation times two per decade over the fitted taus (the
+// second correlated term's only above the first's), the filter from none to 16 tau0.
 struct Grid {
   std::vector<double> filter{0.0}, correlation{1.0};
 };
 
 Grid make_grid(const std::vector<Point>& points, const Layout& layout) {
   Grid grid;
-  if (layout.contains(Term::LP)) grid.filter = {fastest_filter, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
-  if (layout.contains(Term::GM) || layout.contains(Term::GM2)) {
+  if (layout.has_role(FitRole::filter)) grid.filter = {fastest_filter, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
+  if (layout.has_role(FitRole::correlated)) {
     grid.correlation.clear();
     for (double t = shortest_correlation(points, layout.tau0); t <= points.back().tau * 1.0001; t *= std::sqrt(10.0))
       grid.correlation.push_back(t);
@@ -111,9 +111,15 @@ Grid make_grid(const std::vector<Point>& points, const Layout& layout) {
 
 struct Candidate {
   double filter = 0.0;  // time constant [s]
-  double gm = 1.0, gm2 = 1.0;
+  double gm = 1.0, gm2 = 1.0;  // correlation times of the first and second correlated term
   std::vector<double> squared;  // per term
   double cost = std::numeric_limits<double>::infinity();
+
+  // The time a term's unit variance takes: the filter's for the term it filters, else its correlation time.
+  [[nodiscard]] double time_of(const Layout& layout, Term term) const {
+    if (info(term).filtered_by) return filter;
+    return layout.correlated_slot(term) == 1 ? gm2 : gm;
+  }
 };
 
 void solve_linear(const std::vector<Point>& points, const Layout& layout, Candidate& c) {
@@ -126,9 +132,8 @@ void solve_linear(const std::vector<Point>& points, const Layout& layout, Candid
     const double w = std::sqrt(p.edf / 2.0) / p.avar;
     for (Eigen::Index j = 0; j < t; ++j) {
       const Term term = layout.terms[static_cast<std::size_t>(j)];
-      if (term == Term::LP) continue;
-      const double time = term == Term::N ? c.filter : term == Term::GM2 ? c.gm2 : c.gm;
-      a(i, j) = w * unit_variance(term, p.tau, time, layout.tau0);
+      if (info(term).role == FitRole::filter) continue;
+      a(i, j) = w * unit_variance(term, p.tau, c.time_of(layout, term), layout.tau0);
     }
     b(i) = w * p.avar;
   }
@@ -145,6 +150,21 @@ int Layout::parameters() const {
   return count;
 }
 
+bool Layout::has_role(FitRole role) const {
+  for (Term t : terms)
+    if (info(t).role == role) return true;
+  return false;
+}
+
+int Layout::correlated_slot(Term term) const {
+  int seen = 0;
+  for (Term t : terms) {
+    if (t == term) return info(t).role == FitRole::correlated && seen > 0 ? 1 : 0;
+    if (info(t).role == FitRole::correlated) ++seen;
+  }
+  return 0;
+}
+
 int Layout::offset(Term term) const {
   int k = 0;
   for (Term t : terms) {
@@ -158,17 +178,18 @@ Bounds make_bounds(const std::vector<Point>& points, const Layout& layout) {
   Bounds bounds;
   const double first = points.front().tau, last = points.back().tau;
   for (Term term : layout.terms) {
-    if (term == Term::GM || term == Term::GM2) {
+    const FitRole role = info(term).role;
+    if (role == FitRole::correlated) {
       const double weakest = std::min(gauss_markov_shape(first / (2.0 * last)), gauss_markov_shape(2.0 * last / first));
       bounds.lower.push_back(0.5 * std::log(vanished_fraction * min_avar(points) / gauss_markov_peak));
       bounds.upper.push_back(0.5 * std::log(dominant_multiple * max_avar(points) / weakest));
       bounds.lower.push_back(std::log(shortest_correlation(points, layout.tau0)));
       bounds.upper.push_back(std::log(last * 2.0));
-    } else if (term == Term::LP) {
+    } else if (role == FitRole::filter) {
       bounds.lower.push_back(std::log(fastest_filter * layout.tau0));
       bounds.upper.push_back(std::log(slowest_filter * layout.tau0));
     } else {
-      // N's strongest showing is unfiltered, so its bounds do not depend on the filter.
+      // A filtered term's strongest showing is unfiltered, so its bounds do not depend on the filter.
       const double ratio = strongest_ratio(points, term, 0.0, layout.tau0);
       bounds.lower.push_back(0.5 * std::log(vanished_fraction / ratio));
       bounds.upper.push_back(0.5 * std::log(dominant_multiple / ratio));
@@ -179,14 +200,17 @@ Bounds make_bounds(const std::vector<Point>& points, const Layout& layout) {
 
 bool vanished(const Layout& layout, const Bounds& bounds, const std::vector<double>& theta, Term term) {
   const int k = layout.offset(term);
-  if (term == Term::LP) return theta[static_cast<std::size_t>(k)] < std::log(2.0 * fastest_filter * layout.tau0);
+  if (info(term).role == FitRole::filter)
+    return theta[static_cast<std::size_t>(k)] < std::log(2.0 * fastest_filter * layout.tau0);
   return theta[static_cast<std::size_t>(k)] < bounds.lower[static_cast<std::size_t>(k)] + 0.5 * std::log(1e4);
 }
 
 std::vector<double> start_values(const std::vector<Point>& points, const Layout& layout, const Bounds& bounds) {
   const Grid grid = make_grid(points, layout);
   Candidate best;
-  const bool two = layout.contains(Term::GM) && layout.contains(Term::GM2);
+  int correlated = 0;
+  for (Term term : layout.terms) correlated += info(term).role == FitRole::correlated ? 1 : 0;
+  const bool two = correlated >= 2;
   for (double filter : grid.filter)
     for (std::size_t i = 0; i < grid.correlation.size(); ++i)
       for (std::size_t j = two ? i + 1 : i; j < (two ? grid.correlation.size() : i + 1); ++j) {
@@ -202,15 +226,16 @@ std::vector<double> start_values(const std::vector<Point>& points, const Layout&
   for (std::size_t j = 0; j < layout.terms.size(); ++j) {
     const Term term = layout.terms[j];
     const std::size_t k = theta.size();
-    if (term == Term::LP) {
+    const FitRole role = info(term).role;
+    if (role == FitRole::filter) {
       theta.push_back(std::clamp(std::log(best.filter), bounds.lower[k], bounds.upper[k]));
       continue;
     }
-    const double time = term == Term::N ? best.filter : term == Term::GM2 ? best.gm2 : best.gm;
+    const double time = best.time_of(layout, term);
     const double ratio = strongest_ratio(points, term, time, layout.tau0);
     const double squared = best.squared[j] > 0.0 ? best.squared[j] : 1e-3 / ratio;
     theta.push_back(std::clamp(0.5 * std::log(squared), bounds.lower[k], bounds.upper[k]));
-    if (term == Term::GM || term == Term::GM2)
+    if (role == FitRole::correlated)
       theta.push_back(std::clamp(std::log(time), bounds.lower[k + 1], bounds.upper[k + 1]));
   }
   return theta;

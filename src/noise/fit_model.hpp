@@ -1,6 +1,6 @@
 #pragma once
-// The fitted model in parameter space: theta holds ln(value) of each term in all_terms order (GM, GM2: ln sigma,
-// ln correlation time; LP: ln of the filter's time constant), its Allan variance, the bounds that keep every term
+// The fitted model in parameter space: theta holds ln(value) of each term's parameters in Term order (GM, GM2: ln
+// sigma, ln correlation time; LP: ln of the filter's time constant), its Allan variance, the bounds that keep every term
 // finite, and the start values.
 #include <cmath>
 #include <vector>
@@ -11,35 +11,32 @@
 namespace imutk::noise::detail {
 
 struct Layout {
-  std::vector<Term> terms;  // in all_terms order
-  double tau0 = 0.0;        // sample interval [s], for LP
+  std::vector<Term> terms;  // in Term order
+  double tau0 = 0.0;        // sample interval [s], for a filter
 
-  [[nodiscard]] static int width(Term term) { return term == Term::GM || term == Term::GM2 ? 2 : 1; }
+  [[nodiscard]] static int width(Term term) { return static_cast<int>(info(term).parameters.size()); }
   [[nodiscard]] int parameters() const;
   [[nodiscard]] int offset(Term term) const;  // index of the term's first parameter, -1 when absent
   [[nodiscard]] bool contains(Term term) const { return offset(term) >= 0; }
+  [[nodiscard]] bool has_role(FitRole role) const;
+  // A correlated term's grid slot: 1 for the second correlated term of the layout (the longer time), else 0.
+  [[nodiscard]] int correlated_slot(Term term) const;
 };
 
+// The sum of the layout's terms (their entries' fit_variance); a filter adds nothing of its own but shapes the term
+// it filters.
 template <typename T>
 T model_variance(const Layout& layout, const T* theta, double tau) {
-  using std::exp;
-  T sum(0.0);
+  FitVarianceContext<T> context{layout.tau0, nullptr};
   int k = 0;
-  const int lp = layout.offset(Term::LP);
   for (Term term : layout.terms) {
-    const T squared = exp(2.0 * theta[k]);
-    switch (term) {
-      case Term::Q: sum += 3.0 * squared / (tau * tau); break;
-      case Term::N:
-        sum += lp >= 0 ? filtered_white_variance(exp(theta[k]), exp(theta[lp]), tau, layout.tau0) : squared / tau;
-        break;
-      case Term::B: sum += bias_instability_avar_per_b2 * squared; break;
-      case Term::K: sum += squared * (tau / 3.0); break;
-      case Term::R: sum += squared * (tau * tau / 2.0); break;
-      case Term::GM:
-      case Term::GM2: sum += squared * gauss_markov_shape(tau * exp(-theta[k + 1])); break;
-      case Term::LP: break;
-    }
+    if (info(term).role == FitRole::filter) context.filter_theta = theta + k;
+    k += Layout::width(term);
+  }
+  T sum(0.0);
+  k = 0;
+  for (Term term : layout.terms) {
+    if (info(term).variance) sum += fit_variance(term, theta + k, tau, context);
     k += Layout::width(term);
   }
   return sum;

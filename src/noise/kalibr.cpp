@@ -14,14 +14,15 @@ namespace imutk::noise {
 namespace {
 
 // The channel's density from its fitted term, or else its upper bound (with a note); throws when neither exists.
-double density(const ChannelNoise& c, const std::optional<Estimate>& term, const std::optional<UpperBound>& bound,
-               const char* name, double (*to_kalibr)(double, ChannelKind), std::vector<std::string>& notes) {
-  if (term) return to_kalibr(term->value, c.kind);
+double density(const ChannelNoise& c, Term term, const char* name, std::vector<std::string>& notes) {
+  if (const auto value = c.fit.model.get(term)) return kalibr_density(value->value, c.kind);
+  const auto found = c.upper_bounds.find(term);
+  const UpperBound* bound = found == c.upper_bounds.end() ? nullptr : &found->second;
   if (!bound) throw InputError(c.channel + ": no " + name + " in the fit and no curve to bound it: cannot write a complete imu.yaml");
   notes.push_back(c.channel + ": " + name + " not resolved by the data; written as its one-sided " +
                   format_number(100.0 * bound->level) + " % upper bound " + format_number(bound->value) + " " +
                   bound->units + " (tightest at tau " + format_number(bound->tau) + " s)");
-  return to_kalibr(bound->value, c.kind);
+  return kalibr_density(bound->value, c.kind);
 }
 
 }  // namespace
@@ -37,8 +38,8 @@ KalibrDensities kalibr_densities(const std::vector<ChannelNoise>& channels) {
     (is_g ? gyro : accel) = true;
     double& n = is_g ? d.gyroscope_noise_density : d.accelerometer_noise_density;
     double& k = is_g ? d.gyroscope_random_walk : d.accelerometer_random_walk;
-    n = std::max(n, density(c, c.fit.model.N, c.N_upper_bound, "white noise N", kalibr_noise_density, d.notes));
-    k = std::max(k, density(c, c.fit.model.K, c.K_upper_bound, "rate random walk K", kalibr_random_walk, d.notes));
+    n = std::max(n, density(c, Term::N, "white noise N", d.notes));
+    k = std::max(k, density(c, Term::K, "rate random walk K", d.notes));
   }
   if (!gyro || !accel)
     throw InputError(std::string("Kalibr imu.yaml needs gyro and accelerometer channels; this log has no ") +

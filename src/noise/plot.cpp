@@ -50,66 +50,14 @@ figure::Series model_series(const NoiseModel& model, const std::vector<double>& 
   return s;
 }
 
-// The model with only one of its terms.
+// The model with only one of its terms, and the filter that shapes it (N with its LP).
 NoiseModel only(const NoiseModel& model, Term term) {
   NoiseModel one;
   one.units = model.units;
-  switch (term) {
-    case Term::Q: one.Q = model.Q; break;
-    case Term::N:
-      one.N = model.N;
-      one.low_pass = model.low_pass;
-      break;
-    case Term::B: one.B = model.B; break;
-    case Term::K: one.K = model.K; break;
-    case Term::R: one.R = model.R; break;
-    case Term::GM: one.gauss_markov = model.gauss_markov; break;
-    case Term::GM2: one.gauss_markov2 = model.gauss_markov2; break;
-    case Term::LP: break;  // drawn with N
-  }
+  one.sample_interval = model.sample_interval;
+  for (const auto& [t, parameters] : model.terms)
+    if (t == term || info(t).shapes == term) one.terms[t] = parameters;
   return one;
-}
-
-const std::optional<Estimate>* only_estimate_slot(const NoiseModel& model, Term term) {
-  switch (term) {
-    case Term::Q: return &model.Q;
-    case Term::N: return &model.N;
-    case Term::B: return &model.B;
-    case Term::K: return &model.K;
-    case Term::R: return &model.R;
-    case Term::GM:
-    case Term::GM2:
-    case Term::LP: break;
-  }
-  return nullptr;
-}
-
-bool has(const NoiseModel& model, Term term) {
-  switch (term) {
-    case Term::Q: return model.Q.has_value();
-    case Term::N: return model.N.has_value();
-    case Term::B: return model.B.has_value();
-    case Term::K: return model.K.has_value();
-    case Term::R: return model.R.has_value();
-    case Term::GM: return model.gauss_markov.has_value();
-    case Term::GM2: return model.gauss_markov2.has_value();
-    case Term::LP: return false;  // drawn with N
-  }
-  return false;
-}
-
-std::string term_label(Term term) {
-  switch (term) {
-    case Term::Q: return "Q (quantization, -1)";
-    case Term::N: return "N (white, -1/2; low-passed with LP)";
-    case Term::B: return "B (bias instability, 0)";
-    case Term::K: return "K (rate random walk, +1/2)";
-    case Term::R: return "R (ramp, +1)";
-    case Term::GM: return "Gauss-Markov";
-    case Term::GM2: return "Gauss-Markov 2";
-    case Term::LP: return "";
-  }
-  return "";
 }
 
 std::string deviation_name(const allan::AllanCurve& curve) {
@@ -152,26 +100,31 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
     const std::string fit_label = prefix + "fit (" + format_number(first, digits::measured) + " to " +
                                   format_number(std::max(first, last), digits::measured) + " s)";
     // The fitted values, written beside the plot.
-    for (Term term : all_terms) {
-      const std::optional<Estimate>* slot = only_estimate_slot(noise.fit.model, term);
-      if (slot == nullptr || !slot->has_value()) continue;  // GM, GM2 and LP are written below or with N
-      const Estimate& e = **slot;
-      panel.notes.push_back(prefix + std::string(to_string(term)) + " = " + format_number(e.value, digits::measured) +
+    // One-parameter terms with their sigma, then the terms of several parameters (a filter is drawn with its term).
+    for (const auto& [term, parameters] : noise.fit.model.terms) {
+      const TermInfo& entry = info(term);
+      if (entry.role == FitRole::filter || parameters.size() != 1) continue;
+      const Estimate& e = parameters[0];
+      panel.notes.push_back(prefix + std::string(entry.name) + " = " + format_number(e.value, digits::measured) +
                             (e.sigma > 0.0 ? " \u00b1 " + format_number(e.sigma, digits::label) : std::string()) + " " +
                             (curve.units.empty() ? "(units not given)" : native_units(term, curve.units)));
     }
-    for (const auto& [name, process] : {std::pair{"GM", &noise.fit.model.gauss_markov},
-                                        std::pair{"GM2", &noise.fit.model.gauss_markov2}})
-      if (*process)
-        panel.notes.push_back(
-            prefix + name + " sigma = " + format_number((*process)->sigma.value, digits::measured) + " " + curve.units +
-            ", tau_c = " + format_number((*process)->correlation_time.value, digits::measured) + " s");
+    for (const auto& [term, parameters] : noise.fit.model.terms) {
+      const TermInfo& entry = info(term);
+      if (entry.role == FitRole::filter || parameters.size() == 1) continue;
+      std::string note = prefix + std::string(entry.name);
+      for (std::size_t p = 0; p < parameters.size(); ++p)
+        note += (p == 0 ? " " : ", ") + std::string(entry.parameters[p].label) + " = " +
+                format_number(parameters[p].value, digits::measured) + " " + native_units(term, curve.units, p);
+      panel.notes.push_back(note);
+    }
     panel.series.push_back(model_series(noise.fit.model, taus, fit_label, figure::Style::line, base));
     if (options.one_panel_per_channel && options.asymptotes) {
       int color = 1;
-      for (Term term : all_terms) {
-        if (!has(noise.fit.model, term)) continue;
-        figure::Series s = model_series(only(noise.fit.model, term), taus, term_label(term), figure::Style::dashed, ++color);
+      for (const auto& [term, parameters] : noise.fit.model.terms) {
+        if (info(term).role == FitRole::filter) continue;  // drawn with the term it shapes
+        figure::Series s = model_series(only(noise.fit.model, term), taus, std::string(info(term).label),
+                                        figure::Style::dashed, ++color);
         // Keep asymptotes to the plotted range of the data (a decade below its minimum) so they do not dominate.
         double floor = curve.points.front().dev;
         for (const auto& p : curve.points) floor = std::min(floor, p.dev > 0 ? p.dev : floor);

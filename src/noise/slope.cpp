@@ -32,13 +32,6 @@ LocalSlope local_slope(const std::vector<allan::AllanPoint>& points, std::size_t
   return {std::log(points[b].dev / points[a].dev) / span, std::sqrt(sa * sa + sb * sb) / span};
 }
 
-struct Line {
-  Term term;
-  double slope;
-  double read_tau;
-  double coefficient;  // dev on the line at read_tau = coefficient * value
-};
-
 }  // namespace
 
 // One function: each term read from the one list of local slopes in turn, so the readings stay comparable.
@@ -59,31 +52,16 @@ SlopeResult slope_method(const allan::AllanCurve& curve, const SlopeOptions& opt
   std::vector<LocalSlope> slopes;
   for (std::size_t i = 0; i < points.size(); ++i) slopes.push_back(local_slope(points, i));
 
-  auto store = [&](Term term, const Estimate& estimate) {
-    switch (term) {
-      case Term::Q: result.model.Q = estimate; break;
-      case Term::N: result.model.N = estimate; break;
-      case Term::B: result.model.B = estimate; break;
-      case Term::K: result.model.K = estimate; break;
-      case Term::R: result.model.R = estimate; break;
-      case Term::GM:
-      case Term::GM2:
-      case Term::LP: break;
-    }
-  };
-
-  const double b_coefficient = std::sqrt(bias_instability_avar_per_b2);  // 0.664
-  const Line lines[] = {{Term::Q, -1.0, std::sqrt(3.0), 1.0},
-                        {Term::N, -0.5, 1.0, 1.0},
-                        {Term::K, 0.5, 3.0, 1.0},
-                        {Term::R, 1.0, std::sqrt(2.0), 1.0}};
-  for (const Line& line : lines) {
+  // The terms read on their lines (entries with a slope line), in table order.
+  for (const TermInfo& entry : term_table()) {
+    if (!entry.slope_line) continue;
+    const SlopeLine& line = *entry.slope_line;
     std::optional<std::size_t> best;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (slopes[i].sigma > options.max_slope_sigma) continue;
       if (!best || std::abs(slopes[i].slope - line.slope) < std::abs(slopes[*best].slope - line.slope)) best = i;
     }
-    const std::string name(to_string(line.term));
+    const std::string name(entry.name);
     if (!best || std::abs(slopes[*best].slope - line.slope) > options.tolerance) {
       result.notes.push_back(name + ": no point with a local slope within " + std::to_string(options.tolerance) +
                              " of " + std::to_string(line.slope));
@@ -91,24 +69,29 @@ SlopeResult slope_method(const allan::AllanCurve& curve, const SlopeOptions& opt
     }
     const allan::AllanPoint& p = points[*best];
     const double read_dev = p.dev * std::pow(line.read_tau / p.tau, line.slope);
-    const double value = read_dev / line.coefficient;
-    store(line.term, Estimate{value, value * log_sigma(p), native_units(line.term, curve.units)});
-    result.readings.push_back({line.term, p.tau, p.dev, slopes[*best].slope, line.read_tau, read_dev});
+    const double value = read_dev;  // the line's deviation at read_tau is the value (slope.hpp)
+    result.model.set(entry.id, {Estimate{value, value * log_sigma(p), native_units(entry.id, curve.units)}});
+    result.readings.push_back({entry.id, p.tau, p.dev, slopes[*best].slope, line.read_tau, read_dev});
   }
 
+  // The flat terms read at the curve's minimum (B).
   std::size_t minimum = 0;
   for (std::size_t i = 1; i < points.size(); ++i)
     if (points[i].dev < points[minimum].dev) minimum = i;
-  if (minimum == 0 || minimum + 1 == points.size()) {
-    result.notes.push_back(std::string("B: the smallest deviation is at the ") +
-                           (minimum == 0 ? "shortest" : "longest") + " tau, so the curve shows no flat minimum");
-  } else if (std::abs(slopes[minimum].slope) > options.tolerance) {
-    result.notes.push_back("B: the local slope at the minimum is not flat");
-  } else {
-    const allan::AllanPoint& p = points[minimum];
-    const double value = p.dev / b_coefficient;
-    store(Term::B, Estimate{value, value * log_sigma(p), native_units(Term::B, curve.units)});
-    result.readings.push_back({Term::B, p.tau, p.dev, slopes[minimum].slope, p.tau, p.dev});
+  const double one = 1.0;
+  for (const TermInfo& entry : term_table()) {
+    if (!entry.slope_at_minimum) continue;
+    if (minimum == 0 || minimum + 1 == points.size()) {
+      result.notes.push_back(std::string(entry.name) + ": the smallest deviation is at the " +
+                             (minimum == 0 ? "shortest" : "longest") + " tau, so the curve shows no flat minimum");
+    } else if (std::abs(slopes[minimum].slope) > options.tolerance) {
+      result.notes.push_back(std::string(entry.name) + ": the local slope at the minimum is not flat");
+    } else {
+      const allan::AllanPoint& p = points[minimum];
+      const double value = p.dev / std::sqrt(entry.variance(&one, p.tau, {}));  // B: min / 0.664
+      result.model.set(entry.id, {Estimate{value, value * log_sigma(p), native_units(entry.id, curve.units)}});
+      result.readings.push_back({entry.id, p.tau, p.dev, slopes[minimum].slope, p.tau, p.dev});
+    }
   }
   return result;
 }

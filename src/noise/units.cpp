@@ -30,9 +30,6 @@ std::string normalise(std::string_view units) {
   return text;
 }
 
-constexpr double seconds_per_hour = 3600.0;
-
-
 // Factors from the channel units to deg/s and rad/s (gyro) or to m/s^2 and ug (accelerometer).
 struct Scales {
   double primary;    // deg/s or m/s^2 per channel unit
@@ -78,52 +75,17 @@ std::string_view to_string(ChannelKind kind) {
 std::vector<Estimate> convert(Term term, const Estimate& e, ChannelKind kind) {
   if (kind == ChannelKind::unknown) return {};
   const Scales s = scales(kind);
-  const double sqrt_hour = 60.0;  // sqrt(3600 s)
-  const double hour_1_5 = seconds_per_hour * sqrt_hour;
-  if (is_gyro(kind)) {
-    switch (term) {
-      case Term::Q: return {scaled(e, s.primary, "deg"), scaled(e, s.secondary, "rad")};
-      case Term::N:
-        return {scaled(e, s.primary * sqrt_hour, "deg/sqrt(h)"), scaled(e, s.primary, "deg/s/sqrt(Hz)"),
-                scaled(e, s.secondary, "rad/s/sqrt(Hz)")};
-      case Term::B:
-      case Term::GM:
-      case Term::GM2:
-        return {scaled(e, s.primary * seconds_per_hour, "deg/h"), scaled(e, s.primary, "deg/s"),
-                scaled(e, s.secondary, "rad/s")};
-      case Term::K:
-        return {scaled(e, s.primary * hour_1_5, "deg/h/sqrt(h)"), scaled(e, s.primary, "deg/s^2/sqrt(Hz)"),
-                scaled(e, s.secondary, "rad/s^2/sqrt(Hz)")};
-      case Term::R:
-        return {scaled(e, s.primary * seconds_per_hour * seconds_per_hour, "deg/h^2"),
-                scaled(e, s.primary, "deg/s^2"), scaled(e, s.secondary, "rad/s^2")};
-      case Term::LP: return {};
-    }
-  }
-  switch (term) {
-    case Term::Q: return {scaled(e, s.primary, "m/s")};
-    case Term::N:
-      return {scaled(e, s.primary * sqrt_hour, "m/s/sqrt(h)"), scaled(e, s.primary, "m/s^2/sqrt(Hz)"),
-              scaled(e, s.secondary, "ug/sqrt(Hz)")};
-    case Term::B:
-    case Term::GM:
-    case Term::GM2:
-      return {scaled(e, s.secondary, "ug"), scaled(e, s.primary, "m/s^2"), scaled(e, s.secondary * 1e-3, "mg")};
-    case Term::K:
-      return {scaled(e, s.primary * hour_1_5, "m/s/h/sqrt(h)"), scaled(e, s.primary, "m/s^3/sqrt(Hz)"),
-              scaled(e, s.secondary, "ug/sqrt(s)")};
-    case Term::R: return {scaled(e, s.primary, "m/s^3"), scaled(e, s.secondary, "ug/s")};
-    case Term::LP: return {};
-  }
-  return {};
+  std::vector<Estimate> out;
+  for (const DatasheetUnit& unit : is_gyro(kind) ? info(term).gyro_units : info(term).accel_units)
+    out.push_back(scaled(e, (unit.scale == Scale::primary ? s.primary : s.secondary) * unit.a * unit.b,
+                         std::string(unit.units)));
+  return out;
 }
 
-double kalibr_noise_density(double n_native, ChannelKind kind) {
+double kalibr_density(double native, ChannelKind kind) {
   if (kind == ChannelKind::unknown) throw UsageError("Kalibr densities need a gyro (deg/s, rad/s) or accelerometer (m/s^2, g) channel");
   const Scales s = scales(kind);
-  return n_native * (is_gyro(kind) ? s.secondary : s.primary);
+  return native * (is_gyro(kind) ? s.secondary : s.primary);
 }
-
-double kalibr_random_walk(double k_native, ChannelKind kind) { return kalibr_noise_density(k_native, kind); }
 
 }  // namespace imutk::noise

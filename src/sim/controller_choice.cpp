@@ -4,6 +4,18 @@
 
 namespace imutk::sim {
 
+std::vector<std::string> controller_names() {
+  std::vector<std::string> names;
+  for (ControllerKind kind : controller_kinds) names.push_back(to_string(kind));
+  return names;
+}
+
+std::string controller_names_text() {
+  std::string text;
+  for (const std::string& name : controller_names()) text += (text.empty() ? "" : " | ") + name;
+  return text;
+}
+
 ControllerSpec make_controller(const ControllerChoice& choice, const Plant& plant,
                                const kalman::FilterConstants<double>& filter) {
   ControllerSpec controller;

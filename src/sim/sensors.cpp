@@ -36,10 +36,11 @@ double gauss_markov_sigma_for_bias_instability(double bias_instability) {
 
 GyroNoise gyro_noise_from_fit(const noise::NoiseModel& fit, GyroNoise base) {
   const double scale = kalman::gyro_to_dps(fit.units);
-  if (!fit.N) throw InputError("noise fit of channel '" + fit.channel + "' has no N (white rate noise) term");
-  base.white_density = fit.N->value * scale;
-  base.bias_instability = fit.B ? fit.B->value * scale : 0.0;
-  base.rate_random_walk = fit.K ? fit.K->value * scale : 0.0;
+  const auto n = fit.get(noise::Term::N), b = fit.get(noise::Term::B), k = fit.get(noise::Term::K);
+  if (!n) throw InputError("noise fit of channel '" + fit.channel + "' has no N (white rate noise) term");
+  base.white_density = n->value * scale;
+  base.bias_instability = b ? b->value * scale : 0.0;
+  base.rate_random_walk = k ? k->value * scale : 0.0;
   if (!(base.white_density > 0.0) || base.bias_instability < 0.0 || base.rate_random_walk < 0.0) {
     throw InputError("noise fit of channel '" + fit.channel + "' has non-physical N, B or K");
   }

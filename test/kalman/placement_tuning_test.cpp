@@ -9,8 +9,8 @@ noise::NoiseModel gyro() {
   noise::NoiseModel model;
   model.channel = "gx";
   model.units = "deg/s";
-  model.N = Estimate{0.005, 0.0001, "deg/s*sqrt(s)"};
-  model.K = Estimate{0.0005, 0.0001, "deg/s/sqrt(s)"};
+  model.set(noise::Term::N, {Estimate{0.005, 0.0001, "deg/s*sqrt(s)"}});
+  model.set(noise::Term::K, {Estimate{0.0005, 0.0001, "deg/s/sqrt(s)"}});
   return model;
 }
 

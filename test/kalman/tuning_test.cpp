@@ -18,8 +18,8 @@ noise::NoiseModel gyro_fit(double n, double n_sigma, double k, double k_sigma, c
   noise::NoiseModel model;
   model.channel = "gx";
   model.units = units;
-  model.N = noise::Estimate{n, n_sigma, units + "*sqrt(s)"};
-  if (k > 0.0) model.K = noise::Estimate{k, k_sigma, units + "/sqrt(s)"};
+  model.set(noise::Term::N, {noise::Estimate{n, n_sigma, units + "*sqrt(s)"}});
+  if (k > 0.0) model.set(noise::Term::K, {noise::Estimate{k, k_sigma, units + "/sqrt(s)"}});
   return model;
 }
 
@@ -67,7 +67,7 @@ TEST(Tuning, ConstantsFromNoiseTermsWithUnits) {
 
 TEST(Tuning, GaussMarkovEquivalentOfBiasInstability) {
   noise::NoiseModel gyro = gyro_fit(0.005, 0.0, 0.0, 0.0);
-  gyro.B = noise::Estimate{0.004, 0.0004, "deg/s"};
+  gyro.set(noise::Term::B, {noise::Estimate{0.004, 0.0004, "deg/s"}});
   const KalmanTuning t = tune(gyro, angle_std(0.42));
   EXPECT_EQ(t.q_bias_basis, "Gauss-Markov equivalent of bias instability B (no usable K)");
   // Independent check on the analytic Allan variance of a first-order Gauss-Markov process:
@@ -96,7 +96,7 @@ TEST(Tuning, GaussMarkovEquivalentOfBiasInstability) {
   const KalmanTuning given = tune(gyro, angle_std(0.42), options);
   EXPECT_NEAR(given.constants.q_bias, 2.0 * std::pow(floor / 0.61736, 2) / 100.0, 1e-12);
   // A K that the fit could not resolve (sigma >= value) gives way to B.
-  gyro.K = noise::Estimate{1e-5, 2e-5, "deg/s/sqrt(s)"};
+  gyro.set(noise::Term::K, {noise::Estimate{1e-5, 2e-5, "deg/s/sqrt(s)"}});
   EXPECT_EQ(tune(gyro, angle_std(0.42)).q_bias_basis, t.q_bias_basis);
 }
 
@@ -108,7 +108,8 @@ TEST(Tuning, MeasurementVariancePropagatedThroughAtan2MatchesSimulation) {
   ay.channel = "ay";
   az.channel = "az";
   ay.units = az.units = "g";
-  ay.N = az.N = noise::Estimate{n_a, 0.0, "g*sqrt(s)"};
+  ay.set(noise::Term::N, {noise::Estimate{n_a, 0.0, "g*sqrt(s)"}});
+  az.set(noise::Term::N, {noise::Estimate{n_a, 0.0, "g*sqrt(s)"}});
   AngleMeasurement m;
   m.accel_first = ay;
   m.accel_second = az;
@@ -132,7 +133,7 @@ TEST(Tuning, MeasurementVariancePropagatedThroughAtan2MatchesSimulation) {
   EXPECT_EQ(t.r_measure_basis, "accelerometer white noise through atan2");
   // In m/s^2 the same noise gives the same R.
   ay.units = az.units = "m/s^2";
-  ay.N->value = az.N->value = n_a * 9.80665;
+  for (noise::NoiseModel* axis : {&ay, &az}) axis->terms.at(noise::Term::N)[0].value = n_a * 9.80665;
   m.accel_first = ay;
   m.accel_second = az;
   EXPECT_NEAR(tune(gyro_fit(0.005, 0.0, 5e-4, 1e-4), m, options).constants.r_measure, t.constants.r_measure, 1e-12);
@@ -191,7 +192,7 @@ TEST(Tuning, RejectsBadInputs) {
   EXPECT_THROW(tune(gyro_fit(0.005, 0.0, 5e-4, 0.0), angle_std(-1.0)), InputError);
   EXPECT_THROW(tune(gyro_fit(0.005, 0.0, 5e-4, 0.0, "m/s^2"), angle_std(0.4)), InputError);
   noise::NoiseModel no_n = gyro_fit(0.005, 0.0, 5e-4, 0.0);
-  no_n.N.reset();
+  no_n.erase(noise::Term::N);
   EXPECT_THROW(tune(no_n, angle_std(0.4)), InputError);
   EXPECT_THROW(tune(gyro_fit(0.005, 0.0, 0.0, 0.0), angle_std(0.4)), InputError);  // no K, B or Gauss-Markov
   EXPECT_THROW(tune(gyro_fit(0.005, 0.0, 5e-4, 0.0), AngleMeasurement{}), UsageError);

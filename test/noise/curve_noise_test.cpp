@@ -33,8 +33,8 @@ TEST(CurveNoise, AnalysesTheAllanCurvesOnlyAndWritesTheirFiles) {
   ASSERT_EQ(analyses.size(), 3u);
   EXPECT_TRUE(analyses[0] && analyses[2]);
   EXPECT_FALSE(analyses[1]);  // MDEV: no IEEE 952 fit
-  ASSERT_TRUE(analyses[0]->fit.model.N);
-  EXPECT_NEAR(analyses[0]->fit.model.N->value, 0.005, 0.0005);  // sigma 0.05 at 100 Hz
+  ASSERT_TRUE(analyses[0]->fit.model.get(Term::N));
+  EXPECT_NEAR(analyses[0]->fit.model.get(Term::N)->value, 0.005, 0.0005);  // sigma 0.05 at 100 Hz
   const std::string table = curve_noise_table(analyses);
   EXPECT_EQ(table.front(), '\n');
   EXPECT_NE(table.find("gx"), std::string::npos);

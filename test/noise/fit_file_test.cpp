@@ -30,13 +30,13 @@ TEST(FitFile, ParsesTheNoiseFit) {
   ASSERT_EQ(models.size(), 2u);
   const auto& gx = find_channel(models, "gx", "fit.json");
   EXPECT_EQ(gx.units, "deg/s");
-  ASSERT_TRUE(gx.N && gx.B && gx.K);
-  EXPECT_DOUBLE_EQ(gx.N->value, 0.005);
-  EXPECT_DOUBLE_EQ(gx.K->sigma, 0.0001);
-  EXPECT_EQ(gx.N->units, "deg/s*sqrt(s)");
-  EXPECT_FALSE(gx.Q || gx.R);
+  ASSERT_TRUE(gx.get(Term::N) && gx.get(Term::B) && gx.get(Term::K));
+  EXPECT_DOUBLE_EQ(gx.get(Term::N)->value, 0.005);
+  EXPECT_DOUBLE_EQ(gx.get(Term::K)->sigma, 0.0001);
+  EXPECT_EQ(gx.get(Term::N)->units, "deg/s*sqrt(s)");
+  EXPECT_FALSE(gx.get(Term::Q) || gx.get(Term::R));
   const auto& ay = find_channel(models, "ay", "fit.json");
-  EXPECT_FALSE(ay.K);
+  EXPECT_FALSE(ay.get(Term::K));
   try {
     find_channel(models, "gz", "fit.json");
     FAIL();
@@ -169,17 +169,17 @@ TEST(FitFile, RoundTripsTheModelsItWrites) {
   for (std::size_t i = 0; i < read.size(); ++i) {
     EXPECT_EQ(read[i].channel, written[i].channel);
     EXPECT_EQ(read[i].units, written[i].units);
-    for (const auto& [a, b] : {std::pair{&read[i].Q, &written[i].Q}, {&read[i].N, &written[i].N}, {&read[i].B, &written[i].B},
-                               {&read[i].K, &written[i].K}, {&read[i].R, &written[i].R}}) {
-      ASSERT_EQ(a->has_value(), b->has_value());
-      if (!*a) continue;
-      EXPECT_DOUBLE_EQ((*a)->value, (*b)->value);
-      EXPECT_DOUBLE_EQ((*a)->sigma, (*b)->sigma);
-      EXPECT_EQ((*a)->units, (*b)->units);
+    for (Term term : {Term::Q, Term::N, Term::B, Term::K, Term::R}) {
+      const std::optional<Estimate> a = read[i].get(term), b = written[i].get(term);
+      ASSERT_EQ(a.has_value(), b.has_value());
+      if (!a) continue;
+      EXPECT_DOUBLE_EQ(a->value, b->value);
+      EXPECT_DOUBLE_EQ(a->sigma, b->sigma);
+      EXPECT_EQ(a->units, b->units);
     }
   }
-  ASSERT_TRUE(read[0].N);
-  EXPECT_NEAR(read[0].N->value, 0.005, 0.0005);
+  ASSERT_TRUE(read[0].get(Term::N));
+  EXPECT_NEAR(read[0].get(Term::N)->value, 0.005, 0.0005);
 }
 
 TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
@@ -192,17 +192,18 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
   NoiseModel& m = noise.fit.model;
   m.channel = "gx";
   m.units = "deg/s";
-  m.N = Estimate{0.004, 0.0001, "deg/s*sqrt(s)"};
-  m.gauss_markov = GaussMarkov{{0.002, 0.0002, "deg/s"}, {3.5, 0.4, "s"}};
-  m.gauss_markov2 = GaussMarkov{{0.001, 0.0003, "deg/s"}, {250.0, 60.0, "s"}};
-  m.low_pass = LowPass{{42.0, 1.5, "Hz"}, 0.005};
+  m.set(Term::N, {Estimate{0.004, 0.0001, "deg/s*sqrt(s)"}});
+  m.set(Term::GM, {{0.002, 0.0002, "deg/s"}, {3.5, 0.4, "s"}});
+  m.set(Term::GM2, {{0.001, 0.0003, "deg/s"}, {250.0, 60.0, "s"}});
+  m.set(Term::LP, {{42.0, 1.5, "Hz"}});
+  m.sample_interval = 0.005;
   FitSummary& s = noise.fit.summary;
   s.good = false;
   s.p_value = 2.5e-6;
   s.reduced_chi2 = 8.4;
   s.terms_tried = TermSet::real_sensor();
   s.dropped = {{Term::Q, DropReason::not_supported, "chi^2 rises by 0.3"}, {Term::R, DropReason::vanished, "went to 0"}};
-  noise.K_upper_bound = UpperBound{3e-4, 120.0, 0.95, "deg/s/sqrt(s)"};
+  noise.upper_bounds[Term::K] = UpperBound{3e-4, 120.0, 0.95, "deg/s/sqrt(s)"};
   noise.allan_minimum = AllanMinimum{0.0015, 40.0, 0.0012, 0.0019, 25.0, "deg/s", "taus with >= 8 averages"};
   FitFile file;
   file.input.rate_hz = 200.0;
@@ -215,16 +216,16 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
   const auto models = read_fit_file(text, "issue10.json").models;
   ASSERT_EQ(models.size(), 1u);
   const NoiseModel& read = models.front();
-  ASSERT_TRUE(read.N && read.gauss_markov && read.gauss_markov2 && read.low_pass);
-  EXPECT_FALSE(read.Q || read.B || read.K || read.R);
-  EXPECT_DOUBLE_EQ(read.gauss_markov2->sigma.value, 0.001);
-  EXPECT_DOUBLE_EQ(read.gauss_markov2->correlation_time.value, 250.0);
-  EXPECT_DOUBLE_EQ(read.gauss_markov2->correlation_time.sigma, 60.0);
-  EXPECT_DOUBLE_EQ(read.gauss_markov->correlation_time.value, 3.5);
-  EXPECT_DOUBLE_EQ(read.low_pass->bandwidth.value, 42.0);
-  EXPECT_DOUBLE_EQ(read.low_pass->bandwidth.sigma, 1.5);
-  EXPECT_EQ(read.low_pass->bandwidth.units, "Hz");
-  EXPECT_DOUBLE_EQ(read.low_pass->sample_interval, 0.005);
+  ASSERT_TRUE(read.has(Term::N) && read.has(Term::GM) && read.has(Term::GM2) && read.has(Term::LP));
+  EXPECT_FALSE(read.has(Term::Q) || read.has(Term::B) || read.has(Term::K) || read.has(Term::R));
+  EXPECT_DOUBLE_EQ(read.get(Term::GM2)->value, 0.001);
+  EXPECT_DOUBLE_EQ(read.get(Term::GM2, parameter::correlation_time)->value, 250.0);
+  EXPECT_DOUBLE_EQ(read.get(Term::GM2, parameter::correlation_time)->sigma, 60.0);
+  EXPECT_DOUBLE_EQ(read.get(Term::GM, parameter::correlation_time)->value, 3.5);
+  EXPECT_DOUBLE_EQ(read.get(Term::LP)->value, 42.0);
+  EXPECT_DOUBLE_EQ(read.get(Term::LP)->sigma, 1.5);
+  EXPECT_EQ(read.get(Term::LP)->units, "Hz");
+  EXPECT_DOUBLE_EQ(read.sample_interval, 0.005);
 
   const NoiseFitContext context = read_fit_file(text, "issue10.json").context;
   ASSERT_TRUE(context.log_rate_hz);
@@ -243,11 +244,11 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
   EXPECT_EQ(c.dropped[1].term, Term::R);
   EXPECT_EQ(c.dropped[1].why, DropReason::vanished);
   EXPECT_EQ(c.dropped[1].reason, "went to 0");
-  EXPECT_FALSE(c.N_upper_bound);
-  ASSERT_TRUE(c.K_upper_bound);
-  EXPECT_DOUBLE_EQ(c.K_upper_bound->value, 3e-4);
-  EXPECT_DOUBLE_EQ(c.K_upper_bound->tau, 120.0);
-  EXPECT_EQ(c.K_upper_bound->units, "deg/s/sqrt(s)");
+  EXPECT_FALSE(c.upper_bounds.count(Term::N));
+  ASSERT_TRUE(c.upper_bounds.count(Term::K));
+  EXPECT_DOUBLE_EQ(c.upper_bounds.at(Term::K).value, 3e-4);
+  EXPECT_DOUBLE_EQ(c.upper_bounds.at(Term::K).tau, 120.0);
+  EXPECT_EQ(c.upper_bounds.at(Term::K).units, "deg/s/sqrt(s)");
   ASSERT_TRUE(c.allan_minimum);
   EXPECT_DOUBLE_EQ(c.allan_minimum->value, 0.0015);
   EXPECT_DOUBLE_EQ(c.allan_minimum->tau, 40.0);
@@ -271,8 +272,8 @@ TEST(FitFile, AFileOfThePreviousReleaseStillReads) {
   ASSERT_EQ(models.size(), 6u);
   const NoiseModel& gx = find_channel(models, "gx", path);
   EXPECT_EQ(gx.units, "deg/s");
-  ASSERT_TRUE(gx.N);
-  EXPECT_GT(gx.N->value, 0.0);
+  ASSERT_TRUE(gx.get(Term::N));
+  EXPECT_GT(gx.get(Term::N)->value, 0.0);
 }
 
 TEST(FitFile, RefusesANewerSchemaAndDuplicateKeys) {

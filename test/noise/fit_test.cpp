@@ -18,11 +18,11 @@ NoiseModel gyro(std::optional<double> q, std::optional<double> n, std::optional<
   NoiseModel model;
   model.channel = "gx";
   model.units = "deg/s";
-  if (q) model.Q = value(*q);
-  if (n) model.N = value(*n);
-  if (b) model.B = value(*b);
-  if (k) model.K = value(*k);
-  if (r) model.R = value(*r);
+  if (q) model.set(Term::Q, {value(*q)});
+  if (n) model.set(Term::N, {value(*n)});
+  if (b) model.set(Term::B, {value(*b)});
+  if (k) model.set(Term::K, {value(*k)});
+  if (r) model.set(Term::R, {value(*r)});
   return model;
 }
 
@@ -30,31 +30,31 @@ TEST(NoiseFit, RecoversExactModelCurve) {
   const NoiseModel truth = gyro(std::nullopt, 0.01, 0.004, 2e-4);
   const FitResult result = fit(model_curve(truth, 200.0, 43200.0));
   ASSERT_TRUE(result.summary.converged) << result.summary.termination;
-  ASSERT_TRUE(result.model.N && result.model.B && result.model.K);
-  EXPECT_FALSE(result.model.Q);
-  EXPECT_FALSE(result.model.R);
+  ASSERT_TRUE(result.model.get(Term::N) && result.model.get(Term::B) && result.model.get(Term::K));
+  EXPECT_FALSE(result.model.get(Term::Q));
+  EXPECT_FALSE(result.model.get(Term::R));
   // The exact curve is read through the chi-squared bias correction, which is exact in expectation, not per point:
   // the remaining bias is a small fraction of the 1-sigma widths.
-  EXPECT_NEAR(result.model.N->value / 0.01, 1.0, 0.01);
-  EXPECT_NEAR(result.model.B->value / 0.004, 1.0, 0.05);
-  EXPECT_NEAR(result.model.K->value / 2e-4, 1.0, 0.1);
-  EXPECT_EQ(result.model.N->units, "deg/s*sqrt(s)");
-  EXPECT_GT(result.model.N->sigma, 0.0);
+  EXPECT_NEAR(result.model.get(Term::N)->value / 0.01, 1.0, 0.01);
+  EXPECT_NEAR(result.model.get(Term::B)->value / 0.004, 1.0, 0.05);
+  EXPECT_NEAR(result.model.get(Term::K)->value / 2e-4, 1.0, 0.1);
+  EXPECT_EQ(result.model.get(Term::N)->units, "deg/s*sqrt(s)");
+  EXPECT_GT(result.model.get(Term::N)->sigma, 0.0);
 }
 
 TEST(NoiseFit, PureWhiteKeepsOnlyN) {
   std::mt19937_64 rng(7);
   const FitResult result = fit(model_curve(gyro(std::nullopt, 0.01, std::nullopt, std::nullopt), 200.0, 43200.0, &rng));
-  EXPECT_TRUE(result.model.N);
-  EXPECT_FALSE(result.model.Q || result.model.B || result.model.K || result.model.R);
+  EXPECT_TRUE(result.model.get(Term::N));
+  EXPECT_FALSE(result.model.get(Term::Q) || result.model.get(Term::B) || result.model.get(Term::K) || result.model.get(Term::R));
   EXPECT_EQ(result.summary.dropped.size(), 4u);  // Q, B, K, R by the test (terms not tried are not "dropped")
 }
 
 TEST(NoiseFit, PureRandomWalkKeepsOnlyK) {
   std::mt19937_64 rng(8);
   const FitResult result = fit(model_curve(gyro(std::nullopt, std::nullopt, std::nullopt, 1e-3), 200.0, 43200.0, &rng));
-  EXPECT_TRUE(result.model.K);
-  EXPECT_FALSE(result.model.Q || result.model.N || result.model.B || result.model.R);
+  EXPECT_TRUE(result.model.get(Term::K));
+  EXPECT_FALSE(result.model.get(Term::Q) || result.model.get(Term::N) || result.model.get(Term::B) || result.model.get(Term::R));
 }
 
 // Calibration of the reported sigmas on independent chi-squared scatter (1 h at 200 Hz, every term visible): each
@@ -67,7 +67,7 @@ TEST(NoiseFit, SigmasAreCalibratedOnIndependentScatter) {
   for (int seed = 0; seed < runs; ++seed) {
     std::mt19937_64 rng(1000 + seed);
     const FitResult r = fit(model_curve(truth, 200.0, 3600.0, &rng));
-    const std::optional<Estimate> estimates[] = {r.model.Q, r.model.N, r.model.B, r.model.K};
+    const std::optional<Estimate> estimates[] = {r.model.get(Term::Q), r.model.get(Term::N), r.model.get(Term::B), r.model.get(Term::K)};
     bool all = true;
     for (int j = 0; j < 4; ++j) {
       const bool in = estimates[j] && std::abs(estimates[j]->value - true_values[j]) <= 2.0 * estimates[j]->sigma;
@@ -87,21 +87,21 @@ TEST(NoiseFit, FitRangeAndTermSetAreHonoured) {
   options.tau_max = 10.0;
   options.terms = parse_terms("N");
   const FitResult result = fit(model_curve(truth, 200.0, 43200.0), options);
-  EXPECT_TRUE(result.model.N);
-  EXPECT_FALSE(result.model.B || result.model.K);
+  EXPECT_TRUE(result.model.get(Term::N));
+  EXPECT_FALSE(result.model.get(Term::B) || result.model.get(Term::K));
   EXPECT_EQ(result.summary.points, 11);  // 5 ms .. 5.12 s
-  EXPECT_GT(result.model.N->value, 0.01);  // flicker leaks into a white-only fit
+  EXPECT_GT(result.model.get(Term::N)->value, 0.01);  // flicker leaks into a white-only fit
 }
 
 TEST(NoiseFit, GaussMarkovTermIsRecovered) {
   NoiseModel truth = gyro(std::nullopt, 0.01, std::nullopt, std::nullopt);
-  truth.gauss_markov = GaussMarkov{value(0.005), value(100.0, "s")};
+  truth.set(Term::GM, {value(0.005), value(100.0, "s")});
   FitOptions options;
   options.terms = parse_terms("N,GM");
   const FitResult result = fit(model_curve(truth, 200.0, 43200.0), options);
-  ASSERT_TRUE(result.model.gauss_markov);
-  EXPECT_NEAR(result.model.gauss_markov->sigma.value / 0.005, 1.0, 0.1);
-  EXPECT_NEAR(result.model.gauss_markov->correlation_time.value / 100.0, 1.0, 0.2);
+  ASSERT_TRUE(result.model.has(Term::GM));
+  EXPECT_NEAR(result.model.get(Term::GM)->value / 0.005, 1.0, 0.1);
+  EXPECT_NEAR(result.model.get(Term::GM, parameter::correlation_time)->value / 100.0, 1.0, 0.2);
 }
 
 TEST(NoiseFit, BadFitsAreReported) {

@@ -53,10 +53,10 @@ TEST(NoiseModel, AllanVarianceSumsPresentTermsOnly) {
   NoiseModel model;
   model.units = "deg/s";
   EXPECT_EQ(allan_variance(model, 1.0), 0.0);
-  model.N = Estimate{0.01, 0, ""};
-  model.K = Estimate{0.001, 0, ""};
+  model.set(Term::N, {Estimate{0.01, 0, ""}});
+  model.set(Term::K, {Estimate{0.001, 0, ""}});
   EXPECT_DOUBLE_EQ(allan_variance(model, 4.0), 1e-4 / 4.0 + 1e-6 * 4.0 / 3.0);
-  model.gauss_markov = GaussMarkov{{0.1, 0, ""}, {10.0, 0, "s"}};
+  model.set(Term::GM, {{0.1, 0, ""}, {10.0, 0, "s"}});
   EXPECT_NEAR(allan_variance(model, 10.0), 1e-4 / 10.0 + 1e-6 * 10.0 / 3.0 + 0.01 * shape_reference(1.0), 1e-15);
 }
 
@@ -91,8 +91,9 @@ TEST(NoiseModel, FilteredWhiteVarianceMatchesTheDirectSumAndTendsToWhite) {
     EXPECT_NEAR(filtered_white_variance(n, time_constant, 1e5 * tau0, tau0) / (n * n / (1e5 * tau0)), 1.0, 1e-3);
   }
   NoiseModel model;
-  model.N = Estimate{n, 0.0, "deg/s*sqrt(s)"};
-  model.low_pass = LowPass{Estimate{5.0, 0.0, "Hz"}, tau0};
+  model.set(Term::N, {Estimate{n, 0.0, "deg/s*sqrt(s)"}});
+  model.set(Term::LP, {Estimate{5.0, 0.0, "Hz"}});
+  model.sample_interval = tau0;
   EXPECT_LT(allan_variance(model, tau0), n * n / tau0);  // the filter lowers the first tau
   EXPECT_THROW((void)parse_terms("LP"), UsageError);     // a filter needs the white noise it shapes
   EXPECT_EQ(to_string(parse_terms("gm2,lp,n")), "N,GM2,LP");

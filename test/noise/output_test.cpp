@@ -52,16 +52,16 @@ TEST(NoiseUnits, AccelerometerDatasheetUnits) {
   EXPECT_NEAR(find(convert(Term::B, {1e-5, 0, ""}, ChannelKind::accel_g), "ug")->value, 10.0, 1e-9);
   EXPECT_NEAR(find(convert(Term::K, {2e-5, 0, ""}, ChannelKind::accel_ms2), "m/s^3/sqrt(Hz)")->value, 2e-5, 1e-18);
   EXPECT_TRUE(convert(Term::N, {1, 0, ""}, ChannelKind::unknown).empty());
-  EXPECT_THROW((void)kalibr_noise_density(1.0, ChannelKind::unknown), UsageError);
+  EXPECT_THROW((void)kalibr_density(1.0, ChannelKind::unknown), UsageError);
 }
 
 ChannelNoise analysed(const std::string& units, std::optional<double> k = 2e-4) {
   NoiseModel truth;
   truth.channel = "gx";
   truth.units = units;
-  truth.N = test::value(0.01, units);
-  truth.B = test::value(0.004, units);
-  if (k) truth.K = test::value(*k, units);
+  truth.set(Term::N, {test::value(0.01, units)});
+  truth.set(Term::B, {test::value(0.004, units)});
+  if (k) truth.set(Term::K, {test::value(*k, units)});
   allan::AllanCurve curve = test::model_curve(truth, 200.0, 43200.0);
   return analyse(curve);
 }
@@ -106,18 +106,18 @@ TEST(NoiseKalibr, YamlHasDensitiesInKalibrUnits) {
   NoiseModel gyro_x, gyro_y, accel;
   gyro_x.channel = "gx";
   gyro_x.units = "deg/s";
-  gyro_x.N = test::value(0.01);
-  gyro_x.K = test::value(1e-4);
+  gyro_x.set(Term::N, {test::value(0.01)});
+  gyro_x.set(Term::K, {test::value(1e-4)});
   gyro_y = gyro_x;
   gyro_y.channel = "gy";
-  gyro_y.N = test::value(0.02);
+  gyro_y.set(Term::N, {test::value(0.02)});
   accel.channel = "ax";
   accel.units = "m/s^2";
-  accel.N = test::value(0.002, "m/s^2");
+  accel.set(Term::N, {test::value(0.002, "m/s^2")});
   std::vector<ChannelNoise> channels{channel(gyro_x), channel(gyro_y), channel(accel)};
   // The accelerometer has no K: without a bound the file cannot be complete, so it is refused.
   EXPECT_THROW((void)kalibr_densities(channels), InputError);
-  channels[2].K_upper_bound = UpperBound{3e-4, 1000.0, 0.95, "m/s^2/sqrt(s)"};
+  channels[2].upper_bounds[Term::K] = UpperBound{3e-4, 1000.0, 0.95, "m/s^2/sqrt(s)"};
   const KalibrDensities d = kalibr_densities(channels);
   const YAML::Node yaml = YAML::Load(kalibr_yaml(d, {"/imu0", 199.99999997}));
   const double deg = std::numbers::pi / 180.0;
@@ -147,9 +147,9 @@ TEST(NoiseFigure, PanelHasDataFitAsymptotesAndReadOffs) {
   NoiseModel truth;
   truth.channel = "gx";
   truth.units = "deg/s";
-  truth.N = test::value(0.01);
-  truth.B = test::value(0.004);
-  truth.K = test::value(2e-4);
+  truth.set(Term::N, {test::value(0.01)});
+  truth.set(Term::B, {test::value(0.004)});
+  truth.set(Term::K, {test::value(2e-4)});
   const allan::AllanCurve curve = test::model_curve(truth, 200.0, 43200.0);
   const ChannelNoise noise = analyse(curve);
   const figure::Figure fig = noise_figure({curve}, {noise});

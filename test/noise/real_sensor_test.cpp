@@ -41,10 +41,11 @@ TEST(RealSensorFit, LowPassBandwidthAndWhiteDensityAreRecoveredFromAGeneratedLog
   gx.white = 0.01;
   gx.white_bandwidth_hz = 5.0;  // a 100 Hz sensor with a 5 Hz digital low-pass
   const FitResult r = fit(generated_oadev(gx, 100.0, 7200.0, 11), FitOptions::real_sensor());
-  ASSERT_TRUE(r.model.N && r.model.low_pass) << r.summary.reduced_chi2;
-  EXPECT_NEAR(r.model.N->value / 0.01, 1.0, 0.03);
-  EXPECT_NEAR(r.model.low_pass->bandwidth.value / 5.0, 1.0, 0.1);
-  EXPECT_LE(std::abs(r.model.low_pass->bandwidth.value - 5.0), 3.0 * r.model.low_pass->bandwidth.sigma);
+  ASSERT_TRUE(r.model.get(Term::N) && r.model.has(Term::LP)) << r.summary.reduced_chi2;
+  EXPECT_NEAR(r.model.get(Term::N)->value / 0.01, 1.0, 0.03);
+  const Estimate bandwidth = *r.model.get(Term::LP);
+  EXPECT_NEAR(bandwidth.value / 5.0, 1.0, 0.1);
+  EXPECT_LE(std::abs(bandwidth.value - 5.0), 3.0 * bandwidth.sigma);
   EXPECT_TRUE(r.summary.good) << r.summary.reduced_chi2;
   EXPECT_FALSE(r.summary.tau_min) << r.summary.tau_min_reason;  // the model bends; no need to cut points
 }
@@ -56,10 +57,10 @@ TEST(RealSensorFit, UnfilteredWhiteNoiseGetsNoMarkovProcessAndNoVisibleFilter) {
   gx.white = 0.01;
   for (std::uint64_t seed : {12u, 14u, 15u}) {
     const FitResult r = fit(generated_oadev(gx, 100.0, 7200.0, seed), FitOptions::real_sensor());
-    ASSERT_TRUE(r.model.N);
-    EXPECT_FALSE(r.model.gauss_markov || r.model.gauss_markov2) << seed;
-    EXPECT_NEAR(r.model.N->value / 0.01, 1.0, 0.03) << seed;
-    const double first = allan_variance(r.model, 0.01) / (r.model.N->value * r.model.N->value / 0.01);
+    ASSERT_TRUE(r.model.get(Term::N));
+    EXPECT_FALSE(r.model.has(Term::GM) || r.model.has(Term::GM2)) << seed;
+    EXPECT_NEAR(r.model.get(Term::N)->value / 0.01, 1.0, 0.03) << seed;
+    const double first = allan_variance(r.model, 0.01) / (r.model.get(Term::N)->value * r.model.get(Term::N)->value / 0.01);
     EXPECT_GT(first, 0.98) << seed;
   }
 }
@@ -70,12 +71,11 @@ TEST(RealSensorFit, GaussMarkovProcessIsRecoveredFromAGeneratedLog) {
   gx.gauss_markov_sigma = 0.01;
   gx.gauss_markov_tau = 20.0;
   const FitResult r = fit(generated_oadev(gx, 100.0, 6.0 * 3600.0, 13), FitOptions::real_sensor());
-  ASSERT_TRUE(r.model.N && r.model.gauss_markov) << r.summary.reduced_chi2;
-  EXPECT_NEAR(r.model.N->value / 0.01, 1.0, 0.03);
-  const GaussMarkov& gm = *r.model.gauss_markov;
-  EXPECT_LE(std::abs(gm.sigma.value - 0.01), 3.0 * gm.sigma.sigma) << gm.sigma.value << " +- " << gm.sigma.sigma;
-  EXPECT_LE(std::abs(gm.correlation_time.value - 20.0), 3.0 * gm.correlation_time.sigma)
-      << gm.correlation_time.value << " +- " << gm.correlation_time.sigma;
+  ASSERT_TRUE(r.model.get(Term::N) && r.model.has(Term::GM)) << r.summary.reduced_chi2;
+  EXPECT_NEAR(r.model.get(Term::N)->value / 0.01, 1.0, 0.03);
+  const Estimate sigma = *r.model.get(Term::GM), time = *r.model.get(Term::GM, parameter::correlation_time);
+  EXPECT_LE(std::abs(sigma.value - 0.01), 3.0 * sigma.sigma) << sigma.value << " +- " << sigma.sigma;
+  EXPECT_LE(std::abs(time.value - 20.0), 3.0 * time.sigma) << time.value << " +- " << time.sigma;
   EXPECT_TRUE(r.summary.good) << r.summary.reduced_chi2;
 }
 
@@ -83,26 +83,27 @@ NoiseModel two_process_truth() {
   NoiseModel truth;
   truth.channel = "gx";
   truth.units = "deg/s";
-  truth.N = value(0.01);
-  truth.gauss_markov = GaussMarkov{value(0.01), value(2.0, "s")};
-  truth.gauss_markov2 = GaussMarkov{value(0.002), value(500.0, "s")};
+  truth.set(Term::N, {value(0.01)});
+  truth.set(Term::GM, {value(0.01), value(2.0, "s")});
+  truth.set(Term::GM2, {value(0.002), value(500.0, "s")});
   return truth;
 }
 
 TEST(RealSensorFit, TwoGaussMarkovProcessesAreSeparated) {
   const FitResult r = fit(test::model_curve(two_process_truth(), 100.0, 12.0 * 3600.0), FitOptions::real_sensor());
-  ASSERT_TRUE(r.model.gauss_markov && r.model.gauss_markov2);
-  EXPECT_NEAR(r.model.gauss_markov->correlation_time.value / 2.0, 1.0, 0.1);
-  EXPECT_NEAR(r.model.gauss_markov2->correlation_time.value / 500.0, 1.0, 0.2);
-  EXPECT_NEAR(r.model.gauss_markov->sigma.value / 0.01, 1.0, 0.05);
-  EXPECT_NEAR(r.model.gauss_markov2->sigma.value / 0.002, 1.0, 0.1);
+  ASSERT_TRUE(r.model.has(Term::GM) && r.model.has(Term::GM2));
+  EXPECT_NEAR(r.model.get(Term::GM, parameter::correlation_time)->value / 2.0, 1.0, 0.1);
+  EXPECT_NEAR(r.model.get(Term::GM2, parameter::correlation_time)->value / 500.0, 1.0, 0.2);
+  EXPECT_NEAR(r.model.get(Term::GM)->value / 0.01, 1.0, 0.05);
+  EXPECT_NEAR(r.model.get(Term::GM2)->value / 0.002, 1.0, 0.1);
 }
 
 // Each new parameter inside its reported 2 sigma in at least 90 % of 100 seeded curves (95 % for exact sigmas).
 TEST(RealSensorFit, SigmasOfTheNewTermsAreCalibrated) {
   NoiseModel truth = two_process_truth();
-  truth.gauss_markov2.reset();
-  truth.low_pass = LowPass{value(8.0, "Hz"), 0.01};
+  truth.erase(Term::GM2);
+  truth.set(Term::LP, {value(8.0, "Hz")});
+  truth.sample_interval = 0.01;
   FitOptions options;
   options.terms = parse_terms("N,LP,GM");
   options.eliminate = false;
@@ -111,9 +112,9 @@ TEST(RealSensorFit, SigmasOfTheNewTermsAreCalibrated) {
   for (int seed = 0; seed < runs; ++seed) {
     std::mt19937_64 rng(5000 + seed);
     const FitResult r = fit(test::model_curve(truth, 100.0, 3.0 * 3600.0, &rng), options);
-    ASSERT_TRUE(r.model.low_pass && r.model.gauss_markov);
-    const Estimate estimates[] = {r.model.low_pass->bandwidth, r.model.gauss_markov->sigma,
-                                  r.model.gauss_markov->correlation_time};
+    ASSERT_TRUE(r.model.has(Term::LP) && r.model.has(Term::GM));
+    const Estimate estimates[] = {*r.model.get(Term::LP), *r.model.get(Term::GM),
+                                  *r.model.get(Term::GM, parameter::correlation_time)};
     const double truths[] = {8.0, 0.01, 2.0};
     for (int j = 0; j < 3; ++j) inside[j] += std::abs(estimates[j].value - truths[j]) <= 2.0 * estimates[j].sigma;
   }

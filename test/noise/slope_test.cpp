@@ -13,16 +13,7 @@ NoiseModel single(Term term, double value) {
   model.channel = "gx";
   model.units = "deg/s";
   const Estimate e = test::value(value);
-  switch (term) {
-    case Term::Q: model.Q = e; break;
-    case Term::N: model.N = e; break;
-    case Term::B: model.B = e; break;
-    case Term::K: model.K = e; break;
-    case Term::R: model.R = e; break;
-    case Term::GM:
-    case Term::GM2:
-    case Term::LP: break;
-  }
+  model.set(term, {e});
   return model;
 }
 
@@ -32,8 +23,7 @@ TEST(SlopeMethod, ReadsEachTermOnItsOwnLine) {
     const SlopeResult r = slope_method(test::model_curve(single(term, value), 200.0, 3600.0));
     ASSERT_EQ(r.readings.size(), 1u) << to_string(term);
     EXPECT_EQ(r.readings.front().term, term);
-    const std::optional<Estimate> found[] = {r.model.Q, r.model.N, r.model.B, r.model.K, r.model.R};
-    const auto& estimate = found[static_cast<int>(term)];
+    const std::optional<Estimate> estimate = r.model.get(term);
     ASSERT_TRUE(estimate);
     EXPECT_NEAR(estimate->value / value, 1.0, 1e-9) << to_string(term);
     EXPECT_GT(estimate->sigma, 0.0);
@@ -43,26 +33,26 @@ TEST(SlopeMethod, ReadsEachTermOnItsOwnLine) {
 
 TEST(SlopeMethod, BiasInstabilityFromAnInteriorMinimum) {
   NoiseModel model = single(Term::N, 0.01);
-  model.B = test::value(0.004);
-  model.K = test::value(1e-4);
+  model.set(Term::B, {test::value(0.004)});
+  model.set(Term::K, {test::value(1e-4)});
   const SlopeResult r = slope_method(test::model_curve(model, 200.0, 43200.0));
-  ASSERT_TRUE(r.model.B);
+  ASSERT_TRUE(r.model.get(Term::B));
   // The minimum of the exact curve lies slightly above the flicker floor (white and walk still add there).
-  EXPECT_GT(r.model.B->value, 0.004);
-  EXPECT_LT(r.model.B->value, 0.004 * 1.15);
+  EXPECT_GT(r.model.get(Term::B)->value, 0.004);
+  EXPECT_LT(r.model.get(Term::B)->value, 0.004 * 1.15);
   // A falling curve has no minimum to read.
   const SlopeResult falling = slope_method(test::model_curve(single(Term::N, 0.01), 200.0, 3600.0));
-  EXPECT_FALSE(falling.model.B);
+  EXPECT_FALSE(falling.model.get(Term::B));
   EXPECT_FALSE(falling.notes.empty());
 }
 
 TEST(SlopeMethod, AbsentSlopesAreNotInvented) {
   // White plus flicker: no -1, +1/2 or +1 region.
   NoiseModel model = single(Term::N, 0.01);
-  model.B = test::value(0.004);
+  model.set(Term::B, {test::value(0.004)});
   const SlopeResult r = slope_method(test::model_curve(model, 200.0, 3600.0));
-  EXPECT_TRUE(r.model.N);
-  EXPECT_FALSE(r.model.Q || r.model.K || r.model.R);
+  EXPECT_TRUE(r.model.get(Term::N));
+  EXPECT_FALSE(r.model.get(Term::Q) || r.model.get(Term::K) || r.model.get(Term::R));
   allan::AllanCurve mdev = test::model_curve(model, 200.0, 3600.0);
   mdev.deviation = allan::Deviation::mdev;
   EXPECT_THROW((void)slope_method(mdev), UsageError);

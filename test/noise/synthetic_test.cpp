@@ -66,29 +66,29 @@ void expect_inside_2_sigma(const std::optional<Estimate>& e, double truth, const
 TEST(NoiseSynthetic, WhiteFlickerRandomWalkTwelveHours) {
   const FitResult r = fit(twelve_hour_curves().at("wbk"));
   ASSERT_TRUE(r.summary.converged) << r.summary.termination;
-  ASSERT_TRUE(r.model.N && r.model.B && r.model.K);
-  EXPECT_NEAR(r.model.N->value / 0.01, 1.0, 0.03);
-  EXPECT_NEAR(r.model.B->value / 0.005, 1.0, 0.25);
-  expect_inside_2_sigma(r.model.K, 3e-4, "K");
-  EXPECT_LT(r.model.K->sigma / r.model.K->value, 0.30);
-  EXPECT_FALSE(r.model.R);
+  ASSERT_TRUE(r.model.get(Term::N) && r.model.get(Term::B) && r.model.get(Term::K));
+  EXPECT_NEAR(r.model.get(Term::N)->value / 0.01, 1.0, 0.03);
+  EXPECT_NEAR(r.model.get(Term::B)->value / 0.005, 1.0, 0.25);
+  expect_inside_2_sigma(r.model.get(Term::K), 3e-4, "K");
+  EXPECT_LT(r.model.get(Term::K)->sigma / r.model.get(Term::K)->value, 0.30);
+  EXPECT_FALSE(r.model.get(Term::R));
 }
 
 TEST(NoiseSynthetic, WithQuantizationTwelveHours) {
   const FitResult r = fit(twelve_hour_curves().at("qwbk"));
   ASSERT_TRUE(r.summary.converged) << r.summary.termination;
-  ASSERT_TRUE(r.model.Q && r.model.N && r.model.B && r.model.K);
-  EXPECT_NEAR(r.model.Q->value / 2e-3, 1.0, 0.05);
-  EXPECT_NEAR(r.model.N->value / 0.01, 1.0, 0.03);
-  EXPECT_NEAR(r.model.B->value / 0.005, 1.0, 0.25);
-  expect_inside_2_sigma(r.model.K, 3e-4, "K");
+  ASSERT_TRUE(r.model.get(Term::Q) && r.model.get(Term::N) && r.model.get(Term::B) && r.model.get(Term::K));
+  EXPECT_NEAR(r.model.get(Term::Q)->value / 2e-3, 1.0, 0.05);
+  EXPECT_NEAR(r.model.get(Term::N)->value / 0.01, 1.0, 0.03);
+  EXPECT_NEAR(r.model.get(Term::B)->value / 0.005, 1.0, 0.25);
+  expect_inside_2_sigma(r.model.get(Term::K), 3e-4, "K");
 }
 
 TEST(NoiseSynthetic, PureWhiteKeepsOnlyN) {
   const FitResult r = fit(twelve_hour_curves().at("white"));
-  ASSERT_TRUE(r.model.N);
-  EXPECT_NEAR(r.model.N->value / 0.01, 1.0, 0.01);
-  EXPECT_FALSE(r.model.Q || r.model.B || r.model.K || r.model.R) << to_json(ChannelNoise{"", "", {}, r, {}, {}, {}}).dump();
+  ASSERT_TRUE(r.model.get(Term::N));
+  EXPECT_NEAR(r.model.get(Term::N)->value / 0.01, 1.0, 0.01);
+  EXPECT_FALSE(r.model.get(Term::Q) || r.model.get(Term::B) || r.model.get(Term::K) || r.model.get(Term::R)) << to_json(ChannelNoise{"", "", {}, r, {}, {}, {}}).dump();
 }
 
 // The generator's random walk is a sampled discrete walk, y_k = y_{k-1} + K sqrt(tau0) w_k, whose Allan variance is
@@ -98,24 +98,24 @@ TEST(NoiseSynthetic, PureWhiteKeepsOnlyN) {
 TEST(NoiseSynthetic, PureRandomWalkKeepsOnlyK) {
   const allan::AllanCurve& curve = twelve_hour_curves().at("walk");
   const FitResult whole = fit(curve);
-  ASSERT_TRUE(whole.model.K && whole.model.N);
-  EXPECT_NEAR(whole.model.N->value / (1e-3 / rate / std::sqrt(6.0)), 1.0, 0.01);
-  EXPECT_FALSE(whole.model.Q || whole.model.B || whole.model.R);
+  ASSERT_TRUE(whole.model.get(Term::K) && whole.model.get(Term::N));
+  EXPECT_NEAR(whole.model.get(Term::N)->value / (1e-3 / rate / std::sqrt(6.0)), 1.0, 0.01);
+  EXPECT_FALSE(whole.model.get(Term::Q) || whole.model.get(Term::B) || whole.model.get(Term::R));
 
   FitOptions from_one_second;
   from_one_second.tau_min = 1.0;
   const FitResult r = fit(curve, from_one_second);
-  ASSERT_TRUE(r.model.K);
-  expect_inside_2_sigma(r.model.K, 1e-3, "K");
-  EXPECT_FALSE(r.model.Q || r.model.N || r.model.B || r.model.R)
+  ASSERT_TRUE(r.model.get(Term::K));
+  expect_inside_2_sigma(r.model.get(Term::K), 1e-3, "K");
+  EXPECT_FALSE(r.model.get(Term::Q) || r.model.get(Term::N) || r.model.get(Term::B) || r.model.get(Term::R))
       << format_table({ChannelNoise{"walk", "deg/s", ChannelKind::gyro_deg, r, {}, {}, {}}});
 }
 
 TEST(NoiseSynthetic, SlopeMethodReadsTheWhiteAndFlickerTerms) {
   const SlopeResult s = slope_method(twelve_hour_curves().at("wbk"));
-  ASSERT_TRUE(s.model.N && s.model.B);
-  EXPECT_NEAR(s.model.N->value / 0.01, 1.0, 0.1);
-  EXPECT_NEAR(s.model.B->value / 0.005, 1.0, 0.3);
+  ASSERT_TRUE(s.model.get(Term::N) && s.model.get(Term::B));
+  EXPECT_NEAR(s.model.get(Term::N)->value / 0.01, 1.0, 0.1);
+  EXPECT_NEAR(s.model.get(Term::B)->value / 0.005, 1.0, 0.3);
 }
 
 // Calibration: 50 seeded 1-hour logs at 100 Hz (N, B and K all visible); each true value inside its reported
@@ -134,7 +134,7 @@ TEST(NoiseSynthetic, SigmasAreCalibratedOnFiftyShorterLogs) {
     auto in = [](const std::optional<Estimate>& e, double truth) {
       return e && std::abs(e->value - truth) <= 2.0 * e->sigma;
     };
-    const bool n = in(r.model.N, 0.01), b = in(r.model.B, 0.005), k = in(r.model.K, 1e-3);
+    const bool n = in(r.model.get(Term::N), 0.01), b = in(r.model.get(Term::B), 0.005), k = in(r.model.get(Term::K), 1e-3);
     inside_n += n;
     inside_b += b;
     inside_k += k;

@@ -4,3 +4,4 @@ imutk_add_test(sim_prediction_test SOURCES prediction_test.cpp DEPENDS imutk::si
 imutk_add_test(sim_drive_response_test SOURCES drive_response_test.cpp DEPENDS imutk::sim)
 imutk_add_test(sim_closed_loop_test SOURCES closed_loop_test.cpp DEPENDS imutk::sim)
 imutk_add_test(sim_balance_recommendation_test SOURCES balance_recommendation_test.cpp DEPENDS imutk::sim)
+imutk_add_test(sim_controller_choice_test SOURCES controller_choice_test.cpp DEPENDS imutk::sim)

@@ -127,13 +127,13 @@ TEST(Sensors, FitInRadiansIsConvertedToDegrees) {
   noise::NoiseModel fit;
   fit.channel = "gx";
   fit.units = "rad/s";
-  fit.N = noise::Estimate{1e-4, 0.0, ""};
-  fit.K = noise::Estimate{2e-5, 0.0, ""};
+  fit.set(noise::Term::N, {noise::Estimate{1e-4, 0.0, ""}});
+  fit.set(noise::Term::K, {noise::Estimate{2e-5, 0.0, ""}});
   const GyroNoise g = gyro_noise_from_fit(fit);
   EXPECT_NEAR(g.white_density, 1e-4 * 180.0 / std::numbers::pi, 1e-15);
   EXPECT_NEAR(g.rate_random_walk, 2e-5 * 180.0 / std::numbers::pi, 1e-15);
   EXPECT_EQ(g.bias_instability, 0.0);
-  fit.N.reset();
+  fit.erase(noise::Term::N);
   EXPECT_THROW(gyro_noise_from_fit(fit), InputError);
 }
 

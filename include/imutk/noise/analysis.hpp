@@ -32,6 +32,7 @@
 //   }
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -58,7 +59,8 @@ struct ChannelNoise {
   FitResult fit;
   SlopeResult slope;
   std::optional<AllanMinimum> allan_minimum;  // the datasheet's "bias stability"
-  std::optional<UpperBound> N_upper_bound, K_upper_bound;  // when the fit has no N / no K (upper_bound.hpp)
+  // For each term with a Kalibr key (N, K) that the fit lacks, its upper bound from the curve (upper_bound.hpp).
+  std::map<Term, UpperBound> upper_bounds;
   std::vector<DatasheetRow> datasheet;  // with ChannelNoiseOptions::datasheet
   std::optional<double> tau_min, tau_max;  // the fit range used
 };

@@ -12,6 +12,7 @@
 //                 "noise": {...}}]}        ("noise" with --fit on adev/oadev curves: analysis.hpp's to_json)
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -63,7 +64,7 @@ struct FitFileChannel {
   double p_value = 1.0, reduced_chi2 = 0.0;
   std::optional<TermSet> terms_tried;
   std::vector<DroppedTerm> dropped;
-  std::optional<UpperBound> N_upper_bound, K_upper_bound;
+  std::map<Term, UpperBound> upper_bounds;  // by term (N, K)
   std::optional<AllanMinimum> allan_minimum;
 };
 

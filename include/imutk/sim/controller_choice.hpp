@@ -5,7 +5,10 @@
 // it is"; the LQR and tuned PID designs are one option away (--controller lqr --rate 1000). The run count and
 // length defaults are MonteCarloOptions' (200 runs of 10 s). What was used is stated in BalancePrediction
 // (controller, options), its JSON and placement-compare's report text.
+#include <array>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "imutk/kalman/angle_filter.hpp"
 #include "imutk/sim/controller.hpp"
@@ -19,6 +22,12 @@ struct ControllerChoice {
   int delay_samples = 1;
   std::optional<double> kp, ki, kd;  // overrides: kp for thesis and pid, ki and kd for pid
 };
+
+// The controllers a user can choose, in the order the commands list them; their names are to_string(kind).
+inline constexpr std::array<ControllerKind, 3> controller_kinds{ControllerKind::thesis, ControllerKind::pid,
+                                                                ControllerKind::lqr};
+[[nodiscard]] std::vector<std::string> controller_names();           // {"thesis", "pid", "lqr"}
+[[nodiscard]] std::string controller_names_text();                   // "thesis | pid | lqr"
 
 // The controller for the plant: the thesis' gains, tune_pid's (for `filter`), or an LQR design.
 [[nodiscard]] ControllerSpec make_controller(const ControllerChoice& choice, const Plant& plant,
