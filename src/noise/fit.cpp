@@ -216,7 +216,6 @@ NoiseModel model_of(const Solution& s, const allan::AllanCurve& curve, double sc
   for (Term term : s.layout.terms) {
     const TermInfo& entry = info(term);
     const int k = s.layout.offset(term);
-    const std::string name(entry.name);
     if (entry.role == FitRole::filter) {
       // theta is ln of the time constant T; f_c = 1 / (2 pi T) has the same relative sigma as T.
       const Estimate time = estimate(s, k, "s", scale);
@@ -225,11 +224,8 @@ NoiseModel model_of(const Solution& s, const allan::AllanCurve& curve, double sc
       continue;
     }
     std::vector<Estimate> parameters;
-    for (std::size_t p = 0; p < entry.parameters.size(); ++p) {
+    for (std::size_t p = 0; p < entry.parameters.size(); ++p)
       parameters.push_back(estimate(s, k + static_cast<int>(p), native_units(term, curve.units, p), scale));
-      warn_if_uncertain(summary, p == 0 ? name : name + " " + std::string(entry.parameters[p].text),
-                        parameters.back(), cov);
-    }
     model.set(term, std::move(parameters));
   }
   // Correlated terms are interchangeable: the shortest correlation time goes to the first of them.
@@ -245,6 +241,24 @@ NoiseModel model_of(const Solution& s, const allan::AllanCurve& curve, double sc
     return a[parameter::correlation_time].value < b[parameter::correlation_time].value;
   });
   for (std::size_t i = 0; i < processes.size(); ++i) model.set(slots[i], std::move(processes[i]));
+  // Warnings name the terms as the model finally calls them.
+  for (const auto& [term, parameters] : model.terms) {
+    const TermInfo& entry = info(term);
+    if (entry.role == FitRole::filter) continue;
+    for (std::size_t p = 0; p < parameters.size(); ++p) {
+      std::string label(entry.name);  // appended, not "x" + ...: GCC 12's -Wrestrict misreads that here
+      if (p > 0) label.append(" ").append(entry.parameters[p].text);
+      warn_if_uncertain(summary, label, parameters[p], cov);
+    }
+  }
+  // A dropped correlated term takes a name the reordered model left free, so that no term is both kept and
+  // dropped (issue 19: GM listed as kept and as dropped when GM2 took its place).
+  std::vector<Term> free;
+  for (Term slot : slots)
+    if (!model.has(slot)) free.push_back(slot);
+  std::size_t next = 0;
+  for (DroppedTerm& d : summary.dropped)
+    if (info(d.term).role == FitRole::correlated && next < free.size()) d.term = free[next++];
   return model;
 }
 
@@ -264,14 +278,19 @@ void judge(FitSummary& summary, const FitOptions& options) {
                                "); the model does not describe this curve (try another fit range or term set)");
 }
 
+// A curve of one point has no shape to fit: even the simplest model (one term) leaves it no degree of freedom.
+constexpr std::size_t minimum_points = 2;
+
 FitResult fit_range(const allan::AllanCurve& curve, const FitOptions& options, std::optional<double> tau_min) {
   Context context;
   context.points = detail::prepare(curve, tau_min, options.tau_max);
-  if (context.points.empty()) {
+  if (context.points.size() < minimum_points) {
     for (const allan::AllanPoint& p : curve.points)
       if (p.dev > 0.0 && !(p.edf > 0.0))
         throw UsageError("the noise fit needs each point's edf: compute the curve with confidence bounds");
-    throw InputError(curve.channel + ": no Allan points with dev > 0 in the fit range");
+    throw InputError(curve.channel + ": too few points to fit " + std::to_string(options.terms.size()) + " terms: " +
+                     std::to_string(context.points.size()) + " Allan point(s) with dev > 0 in the fit range, at least " +
+                     std::to_string(minimum_points) + " needed (a longer log, or a wider --fit-range)");
   }
   context.whitening = detail::whitening_matrix(context.points, options.octave_correlation);
   context.options = &options;

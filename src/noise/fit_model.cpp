@@ -221,6 +221,9 @@ std::vector<double> start_values(const std::vector<Point>& points, const Layout&
         solve_linear(points, layout, c);
         if (c.cost < best.cost) best = c;
       }
+  // No candidate had a finite cost (a curve of a few points, where the linear solve breaks down): every term starts
+  // at zero, i.e. as below.
+  if (best.squared.empty()) best.squared.assign(layout.terms.size(), 0.0);
   // Terms the linear solve leaves at zero start where they contribute 1e-3 of the curve at most.
   std::vector<double> theta;
   for (std::size_t j = 0; j < layout.terms.size(); ++j) {

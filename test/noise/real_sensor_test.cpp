@@ -10,6 +10,7 @@
 #include "imutk/allan/deviation.hpp"
 #include "imutk/allan/estimators.hpp"
 #include "imutk/allan/taus.hpp"
+#include "imutk/core/error.hpp"
 #include "imutk/noise/fit.hpp"
 #include "imutk/synth/generator.hpp"
 
@@ -120,6 +121,62 @@ TEST(RealSensorFit, SigmasOfTheNewTermsAreCalibrated) {
   }
   const char* names[] = {"LP bandwidth", "GM sigma", "GM correlation time"};
   for (int j = 0; j < 3; ++j) EXPECT_GE(inside[j], 0.9 * runs) << names[j] << ": " << inside[j];
+}
+
+// Issue 19: any length of log gives a fit or "too few points to fit N terms", never a crash (16 to 127 samples used
+// to read a null pointer in the start values); constant and one-tau curves likewise.
+TEST(RealSensorFit, ShortAndDegenerateCurvesGiveAFitOrTooFewPoints) {
+  const auto fit_or_too_few = [](const allan::AllanCurve& curve, const std::string& what) {
+    try {
+      const FitResult r = fit(curve, FitOptions::real_sensor());
+      EXPECT_FALSE(r.model.terms.empty()) << what;
+      for (const auto& [term, parameters] : r.model.terms)
+        for (const Estimate& e : parameters) EXPECT_TRUE(std::isfinite(e.value) && e.value > 0.0) << what;
+      return true;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("too few points to fit 8 terms"), std::string::npos) << what << e.what();
+      return false;
+    }
+  };
+  synth::ChannelSpec gx;
+  gx.white = 0.01;
+  int fitted = 0;
+  for (double samples : {16.0, 17.0, 24.0, 40.0, 64.0, 100.0, 127.0, 128.0, 200.0})
+    fitted += fit_or_too_few(generated_oadev(gx, 100.0, samples / 100.0, 3), std::to_string(samples) + " samples");
+  EXPECT_GE(fitted, 8);  // a curve of two or more points is fitted
+  allan::AllanCurve constant = generated_oadev(gx, 100.0, 2.0, 4);
+  for (allan::AllanPoint& p : constant.points) p.dev = 0.0;
+  EXPECT_FALSE(fit_or_too_few(constant, "constant"));
+  allan::AllanCurve one = generated_oadev(gx, 100.0, 2.0, 5);
+  one.points.resize(1);
+  EXPECT_FALSE(fit_or_too_few(one, "one tau"));
+  one = generated_oadev(gx, 100.0, 2.0, 5);
+  one.points.resize(2);
+  EXPECT_TRUE(fit_or_too_few(one, "two taus"));
+}
+
+// Issue 19: one label per term. The correlated terms are renamed by correlation time after the fit; a dropped one
+// must take the name the kept one left, so that no term is both kept and dropped.
+TEST(RealSensorFit, EveryTriedTermIsEitherKeptOrDroppedNeverBoth) {
+  for (double correlation_time : {3.0, 60.0, 600.0}) {
+    NoiseModel truth;
+    truth.channel = "gx";
+    truth.units = "deg/s";
+    truth.set(Term::N, {value(0.01)});
+    truth.set(Term::GM, {value(0.003), value(correlation_time, "s")});
+    for (int seed = 0; seed < 3; ++seed) {
+      std::mt19937_64 rng(700 + seed);
+      const FitResult r = fit(test::model_curve(truth, 100.0, 6.0 * 3600.0, &rng), FitOptions::real_sensor());
+      for (const TermInfo& entry : term_table()) {
+        int labels = r.model.has(entry.id) ? 1 : 0;
+        for (const DroppedTerm& d : r.summary.dropped) labels += d.term == entry.id ? 1 : 0;
+        EXPECT_EQ(labels, 1) << entry.name << " (correlation time " << correlation_time << ", seed " << seed << ")";
+      }
+      for (const std::string& w : r.summary.warnings)
+        for (const DroppedTerm& d : r.summary.dropped)
+          EXPECT_NE(w.rfind(std::string(to_string(d.term)) + " ", 0), 0u) << "a warning about dropped " << w;
+    }
+  }
 }
 
 }  // namespace
