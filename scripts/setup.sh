@@ -10,7 +10,7 @@ packages=(
   chromium time python3 bc
   clang-14 libclang-rt-14-dev
   librosbag-storage-dev libsensor-msgs-dev pluginlib-dev librcpputils-dev libsqlite3-dev libzstd-dev liblz4-dev
-  zlib1g-dev libdeflate-dev libbz2-dev zstd python3-rosbag python3-sensor-msgs
+  zlib1g-dev libdeflate-dev libbz2-dev zstd python3-rosbag python3-sensor-msgs python3-yaml
 )
 # The MCAP test fixtures are written with npm's @mcap/core: Debian's nodejs and npm only where no node/npm is on
 # the machine (an image's own Node.js, e.g. NodeSource's, conflicts with Debian's npm package).

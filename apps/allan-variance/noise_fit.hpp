@@ -18,6 +18,7 @@
 #include "imutk/noise/analysis.hpp"
 #include "imutk/noise/curve_noise.hpp"
 #include "imutk/noise/datasheet.hpp"
+#include "imutk/noise/kalibr.hpp"
 
 namespace imutk::cli::noise_fit {
 
@@ -26,6 +27,7 @@ struct Options {
   std::string fit_range;  // "tmin:tmax", either side may be empty
   std::string terms = noise::to_string(noise::TermSet::real_sensor());
   bool strict = false;    // a poor fit exits 1
+  bool accept_poor_fit = false;  // --kalibr/--vins from a poor fit (else exit 3)
   std::string plot;       // FILE.svg|png|pdf
   std::string kalibr;     // FILE.yaml
   std::string vins;       // FILE.yaml
@@ -43,6 +45,8 @@ inline void add_options(CLI::App& app, Options& options) {
                      " (GM, GM2: first-order Gauss-Markov processes; LP: the sensor's first-order low-pass on N)")
       ->capture_default_str();
   app.add_flag("--strict", options.strict, "with --fit: exit 1 when a fit is poor (it is always warned about)");
+  app.add_flag("--accept-poor-fit", options.accept_poor_fit,
+               "with --kalibr/--vins: write the densities even from a poor fit (said beside each value); else exit 3");
   app.add_option("--plot", options.plot, "with --fit: figure of the deviations, fits and terms (.svg, .png or .pdf)");
   app.add_option("--kalibr", options.kalibr, "with --fit: write a Kalibr-style imu.yaml of the noise densities");
   app.add_option("--vins", options.vins, "with --fit: write a VINS-Mono style yaml (acc_n, acc_w, gyr_n, gyr_w)");
@@ -69,8 +73,8 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
                                                           const std::vector<allan::Deviation>& deviations) {
   if (!options.fit) {
     if (!options.plot.empty() || !options.kalibr.empty() || !options.vins.empty() || !options.fit_range.empty() ||
-        options.strict || !options.datasheet.empty())
-      throw UsageError("--plot, --kalibr, --vins, --datasheet, --strict and --fit-range need --fit");
+        options.strict || !options.datasheet.empty() || options.accept_poor_fit)
+      throw UsageError("--plot, --kalibr, --vins, --datasheet, --strict, --accept-poor-fit and --fit-range need --fit");
     return std::nullopt;
   }
   noise::ChannelNoiseOptions request;
@@ -92,6 +96,7 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
       throw UsageError("--fit-range '" + options.fit_range + "': tmin must be below tmax");
   }
   if (!options.plot.empty()) (void)figure::format_for(options.plot);
+  if (!options.kalibr.empty()) noise::check_rostopic(options.rostopic);
   bool allan_type = false;
   for (allan::Deviation d : deviations) allan_type = allan_type || d == allan::Deviation::adev || d == allan::Deviation::oadev;
   if (!allan_type) throw UsageError("--fit needs adev or oadev among --deviation (the IEEE 952 model is the Allan variance)");
@@ -113,7 +118,7 @@ inline void report_quality(const Options& options, const std::vector<std::option
 
 // The files --plot, --kalibr and --vins ask for.
 inline noise::CurveNoiseFiles files(const Options& options) {
-  return {options.plot, options.kalibr, options.vins, options.rostopic};
+  return {options.plot, options.kalibr, options.vins, options.rostopic, options.accept_poor_fit};
 }
 
 }  // namespace imutk::cli::noise_fit

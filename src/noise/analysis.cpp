@@ -38,11 +38,17 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
   noise.slope = slope_method(curve, options.slope);
   noise.fit = fit(curve, options.fit);
   noise.allan_minimum = allan_minimum(curve);
+  noise.tau_min = noise.fit.summary.tau_min ? noise.fit.summary.tau_min : options.fit.tau_min;
+  // Bounds from the fit range only: below a raised lower bound the sensor's filters shape the curve, and a white-noise
+  // bound read there would sit below what the data show at longer taus (issue 19: 0.000332 against a read-off of
+  // 0.000415).
+  allan::AllanCurve range = curve;
+  if (noise.tau_min)
+    std::erase_if(range.points, [&](const allan::AllanPoint& p) { return p.tau < *noise.tau_min * (1.0 - 1e-12); });
   for (const TermInfo& entry : term_table())
     if (!entry.kalibr_key.empty() && !noise.fit.model.has(entry.id))
-      if (const auto bound = term_upper_bound(curve, entry.id)) noise.upper_bounds[entry.id] = *bound;
+      if (const auto bound = term_upper_bound(range, entry.id)) noise.upper_bounds[entry.id] = *bound;
   if (options.datasheet) noise.datasheet = compare(*options.datasheet, noise);
-  noise.tau_min = noise.fit.summary.tau_min ? noise.fit.summary.tau_min : options.fit.tau_min;
   noise.tau_max = options.fit.tau_max;
   return noise;
 }

@@ -37,11 +37,12 @@ void write_curve_noise_files(const CurveNoiseFiles& files, const std::vector<all
       fitted_curves.push_back(curves[i]);
       fitted.push_back(*analyses[i]);
     }
+  std::optional<KalibrDensities> densities;
+  if (!files.kalibr.empty() || !files.vins.empty()) densities = kalibr_densities(fitted, files.accept_poor_fit);
   if (!files.plot.empty()) figure::save(noise_figure(fitted_curves, fitted), files.plot);
-  if (files.kalibr.empty() && files.vins.empty()) return;
-  const KalibrDensities densities = kalibr_densities(fitted);
-  if (!files.kalibr.empty()) write_kalibr_yaml(files.kalibr, densities, {files.rostopic, rate_hz});
-  if (!files.vins.empty()) write_vins_yaml(files.vins, densities);
+  if (!densities) return;
+  if (!files.kalibr.empty()) write_kalibr_yaml(files.kalibr, *densities, {files.rostopic, rate_hz});
+  if (!files.vins.empty()) write_vins_yaml(files.vins, *densities);
 }
 
 }  // namespace imutk::noise

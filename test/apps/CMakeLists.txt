@@ -34,3 +34,8 @@ target_link_libraries(recorded_inputs_test PRIVATE imutk::core nlohmann_json::nl
 gtest_discover_tests(recorded_inputs_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "IMUTK_BUILD_DIR=${PROJECT_BINARY_DIR}" FIXTURES_REQUIRED recorded_logs)
 add_dependencies(recorded_inputs_test allan-variance qr-tune placement-compare)
+
+# Channel names with YAML line breaks and control characters never reach the Kalibr/VINS yaml or the C header raw
+# (issue 21): PyYAML reads exactly the keys written.
+add_test(NAME noise.yaml_injection
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/test/apps/yaml_injection_check.py ${PROJECT_BINARY_DIR}/bin)

@@ -168,5 +168,83 @@ TEST(NoiseFigure, PanelHasDataFitAsymptotesAndReadOffs) {
   EXPECT_THROW((void)noise_figure({curve}, {}), UsageError);
 }
 
+std::string line_of(const std::string& text, const std::string& key) {
+  const auto at = text.find(key);
+  if (at == std::string::npos) return "";
+  return text.substr(at, text.find('\n', at) - at);
+}
+
+// Issue 19: every value says where it came from (fit or bound) and its axis's fit quality; a sensor with a poor fit
+// on any axis is refused unless accepted, and then each of its values says so.
+TEST(NoiseKalibr, ValuesCarryTheirEvidenceAndPoorFitsAreRefusedUnlessAccepted) {
+  NoiseModel gyro_x, accel;
+  gyro_x.channel = "gx";
+  gyro_x.units = "deg/s";
+  gyro_x.set(Term::N, {test::value(0.01)});
+  gyro_x.set(Term::K, {test::value(1e-4)});
+  accel.channel = "ax";
+  accel.units = "m/s^2";
+  accel.set(Term::N, {test::value(0.002, "m/s^2")});
+  std::vector<ChannelNoise> channels{channel(gyro_x), channel(accel)};
+  channels[1].upper_bounds[Term::K] = UpperBound{3e-4, 1000.0, 0.95, "m/s^2/sqrt(s)"};
+  channels[0].fit.summary.good = false;
+  channels[0].fit.summary.reduced_chi2 = 869.0;
+  channels[0].fit.summary.p_value = 0.0;
+  EXPECT_THROW((void)kalibr_densities(channels), InputError);
+  const KalibrDensities d = kalibr_densities(channels, true);
+  EXPECT_EQ(d.at("accelerometer_random_walk").source, DensitySource::bound);
+  EXPECT_EQ(d.at("gyroscope_noise_density").source, DensitySource::fit);
+  const std::string yaml = kalibr_yaml(d, {"/imu0", 200.0}), vins = vins_yaml(d);
+  for (const auto& [key, vins_key] : {std::pair{"accelerometer_noise_density:", "acc_n:"},
+                                      {"accelerometer_random_walk:", "acc_w:"},
+                                      {"gyroscope_noise_density:", "gyr_n:"},
+                                      {"gyroscope_random_walk:", "gyr_w:"}}) {
+    for (const std::string& line : {line_of(yaml, key), line_of(vins, vins_key)}) {
+      EXPECT_TRUE(line.find("from the fit of") != std::string::npos || line.find("upper bound") != std::string::npos)
+          << line;
+      EXPECT_NE(line.find("reduced chi^2"), std::string::npos) << line;
+      const bool gyro = std::string(key).rfind("gyro", 0) == 0;
+      EXPECT_EQ(line.find("POOR FIT ACCEPTED") != std::string::npos, gyro) << line;
+    }
+  }
+  EXPECT_NE(line_of(yaml, "accelerometer_random_walk:").find("upper bound from the curve of ax"), std::string::npos);
+  EXPECT_NO_THROW((void)kalibr_densities({channels[1], channel(gyro_x)}));  // a good gyro fit passes
+}
+
+// Issue 21: user text in a comment never breaks a line for a YAML or C reader, nor makes it refuse the file.
+TEST(NoiseKalibr, CommentTextHasNoLineBreakOrControlCharacter) {
+  EXPECT_EQ(file_comment_text("a\u2028b\x01" "c\xc2\x85" "d\xff" "e\u2029f\r\ng"), "a_b_c_d_e_f__g");
+  EXPECT_EQ(file_comment_text(std::string("g\0x", 3)), "g_x");
+  EXPECT_EQ(file_comment_text("gx \xc2\xb0/s \xe2\x88\x9a \xf0\x9f\x98\x80"), "gx \xc2\xb0/s \xe2\x88\x9a \xf0\x9f\x98\x80");
+  EXPECT_EQ(file_comment_text("\xc0\xaf\xed\xa0\x80"), "_____");  // overlong '/', a surrogate
+  EXPECT_THROW(check_rostopic("/imu0\nx: 1"), UsageError);
+  EXPECT_THROW(check_rostopic(""), UsageError);
+  EXPECT_NO_THROW(check_rostopic("/cam0/imu_0"));
+}
+
+// Issue 19: a bound written into a file is not contradicted by the data. White noise through the sensor's filter
+// lies below N/sqrt(tau) at the first taus; read from the fit range (here from 5 s) the white-noise bound is not
+// below N, which the filtered first taus would have put it under.
+TEST(NoiseUpperBound, WhiteNoiseBoundComesFromTheFitRangeNotTheFilteredTaus) {
+  const double n = 0.01;
+  NoiseModel truth;
+  truth.channel = "gx";
+  truth.units = "deg/s";
+  truth.set(Term::N, {test::value(n)});
+  truth.set(Term::LP, {test::value(3.0, "Hz")});
+  truth.sample_interval = 0.01;
+  truth.set(Term::K, {test::value(1e-4)});
+  const allan::AllanCurve curve = test::model_curve(truth, 100.0, 3600.0);
+  ChannelNoiseOptions options;
+  options.fit.terms = parse_terms("B,K");  // no N: its bound is what a file would get
+  options.fit.tau_min = 5.0;
+  const ChannelNoise noise = analyse(curve, options);
+  ASSERT_TRUE(noise.upper_bounds.count(Term::N));
+  EXPECT_GE(noise.upper_bounds.at(Term::N).value, n);
+  EXPECT_GE(noise.upper_bounds.at(Term::N).tau, 5.0);
+  ASSERT_TRUE(term_upper_bound(curve, Term::N));
+  EXPECT_LT(term_upper_bound(curve, Term::N)->value, n);  // what the whole curve would have given
+}
+
 }  // namespace
 }  // namespace imutk::noise

@@ -25,10 +25,13 @@ struct CurveNoiseFiles {
   std::string kalibr;  // Kalibr imu.yaml
   std::string vins;    // VINS-Mono yaml
   std::string rostopic = "/imu0";  // written to the Kalibr file
+  bool accept_poor_fit = false;    // write the yaml files from poor fits too (they say so beside each value)
 };
 
 // Writes the figure and the yaml files asked for from the curves that have an analysis (analyses as curve_noise
-// returns them); `rate_hz` is the log's, for Kalibr's update_rate. Throws as figure::save and write_kalibr_yaml.
+// returns them); `rate_hz` is the log's, for Kalibr's update_rate. The densities are found before anything is written, so
+// a refusal (kalibr_densities: a poor fit, a channel of unknown units) leaves no file. Throws as figure::save,
+// kalibr_densities and write_kalibr_yaml.
 void write_curve_noise_files(const CurveNoiseFiles& files, const std::vector<allan::AllanCurve>& curves,
                              const std::vector<std::optional<ChannelNoise>>& analyses, double rate_hz);
 
