@@ -21,6 +21,7 @@
 #include "imutk/kalman/log_replay.hpp"
 #include "imutk/kalman/placement_tuning.hpp"
 #include "imutk/kalman/replay_figure.hpp"
+#include "imutk/kalman/tilt.hpp"
 #include "imutk/kalman/tuning_io.hpp"
 #include "imutk/noise/fit_file.hpp"
 #include "imutk/report/placement_report.hpp"
@@ -35,7 +36,10 @@ kalman::TuningOptions tuning_options(const Options& o) {
   kalman::TuningOptions t;
   t.rate_hz = *o.rate_hz;
   if (o.accel_bandwidth_hz) t.accel_noise_bandwidth_hz = *o.accel_bandwidth_hz;
-  t.tilt_deg = o.tilt_deg;
+  if (o.tilt_deg) {
+    t.tilt_deg = *o.tilt_deg;
+    t.tilt_source = "--tilt";
+  }
   t.bias_correlation_time_s = o.bias_correlation_time_s;
   t.q_bias_override = o.replay_options.q_bias;
   return t;
@@ -53,9 +57,22 @@ const imutk::noise::NoiseModel& gyro_model(const std::vector<imutk::noise::Noise
                           " channels: choose the gyro with --gyro-channel");
 }
 
-void write_header_file(const Options& o, const std::vector<kalman::HeaderEntry>& entries, const std::string& source) {
+// A poor fit of a channel the constants rest on is exit 3 unless accepted (then warned, and said in the header).
+void require_good_fits(const Options& o, const imutk::noise::NoiseFitContext& context, const std::string& path,
+                       const std::vector<std::string>& channels) {
+  for (const std::string& poor : context.poor_fits(channels)) {
+    if (!o.accept_poor_fit)
+      throw imutk::InputError(path + ": the noise fit of " + poor +
+                              " is poor and the constants would rest on it; give --accept-poor-fit to write them anyway");
+    std::fprintf(stderr, "qr-tune: warning: %s: the noise fit of %s is poor; the tuning inherits it (accepted)\n",
+                 path.c_str(), poor.c_str());
+  }
+}
+
+void write_header_file(const Options& o, const std::vector<kalman::HeaderEntry>& entries, const std::string& source,
+                       const std::string& gyro_fit, const std::string& accel_fit = "") {
   if (o.header.empty()) return;
-  imutk::write_file_atomically(o.header, kalman::firmware_header(entries, {source, "", "KALMAN"}));
+  imutk::write_file_atomically(o.header, kalman::firmware_header(entries, {source, "", "KALMAN", gyro_fit, accel_fit}));
 }
 
 void emit(const Options& o, const json& document, const std::string& table) {
@@ -87,9 +104,22 @@ void run_noise(const Options& o) {
   if (!measurement.angle_std_deg && !measurement.accel_first)
     throw imutk::UsageError("give --angle-std or --accel-channels for R_measure");
   kalman::TuningOptions options = tuning_options(o);
-  for (const std::string& poor : fit.context.poor_fits())
-    std::fprintf(stderr, "qr-tune: warning: %s: the noise fit of %s is poor; the tuning inherits it\n", o.noise.c_str(),
-                 poor.c_str());
+  std::vector<std::string> used{gyro.channel};
+  if (measurement.accel_first) used.insert(used.end(), o.accel_channels.begin(), o.accel_channels.end());
+  require_good_fits(o, fit.context, o.noise, used);
+  std::string accel_fit;
+  if (measurement.accel_first) {
+    accel_fit = fit.context.quality(o.accel_channels[0]) + "; " + fit.context.quality(o.accel_channels[1]);
+    if (!o.tilt_deg) {
+      const auto tilt = kalman::mean_tilt_deg(fit.input.channels, fit.input.channel_means, o.accel_channels[0],
+                                              o.accel_channels[1]);
+      if (tilt) options.tilt_deg = *tilt;
+      options.tilt_source = tilt ? "the log's own: atan2 of the mean " + o.accel_channels[0] + ", " + o.accel_channels[1]
+                                 : "default; the noise fit holds no channel means (an older file): give --tilt";
+    }
+    std::fprintf(stderr, "qr-tune: R_measure at tilt %s deg (%s)\n", imutk::format_number(options.tilt_deg).c_str(),
+                 options.tilt_source.c_str());
+  }
   if (measurement.accel_first && !o.accel_bandwidth_hz) {
     const auto bandwidth = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, fit.context.log_rate_hz);
     if (bandwidth) options.accel_noise_bandwidth_hz = *bandwidth;
@@ -114,7 +144,7 @@ void run_noise(const Options& o) {
   }
   source += ", " + imutk::format_number(*o.rate_hz) + " Hz loop";
   file.source = source;
-  write_header_file(o, {{"KALMAN", "", tuning}}, source);
+  write_header_file(o, {{"KALMAN", "", tuning}}, source, fit.context.quality(gyro.channel), accel_fit);
   emit(o, kalman::to_json(file), table.str());
 }
 
@@ -124,11 +154,12 @@ void run_placements(const Options& o) {
   const auto groups = imutk::report::read_placement_results(imutk::read_file(o.placements), o.placements).groups;
   const imutk::noise::NoiseFitFile fit = read_fit(o.gyro_noise);
   const auto& gyro = gyro_model(fit.models, o, o.gyro_noise);
+  require_good_fits(o, fit.context, o.gyro_noise, {gyro.channel});
   kalman::TuningFile file;
   file.groups = kalman::tune_placements(groups, gyro, tuning_options(o));
   file.source = o.placements + " (pooled_std per group), gyro " + gyro.channel + " from " + o.gyro_noise + ", " +
                 imutk::format_number(*o.rate_hz) + " Hz loop";
-  write_header_file(o, kalman::placement_header_entries(file.groups), file.source);
+  write_header_file(o, kalman::placement_header_entries(file.groups), file.source, fit.context.quality(gyro.channel));
   emit(o, kalman::to_json(file), kalman::format_placement_tunings(file.groups));
 }
 

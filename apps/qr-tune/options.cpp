@@ -33,9 +33,13 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--accel-bandwidth", o.accel_bandwidth_hz,
                  "one-sided noise bandwidth of the accelerometer samples [Hz] (default: from the fit's LP term, "
                  "else the log's rate/2; the MPU-6050 DLPF's 260 Hz only when the fit has no rate)");
-  app.add_option("--tilt", o.tilt_deg, "operating tilt for the atan2 propagation [deg]")->capture_default_str();
+  app.add_option("--tilt", o.tilt_deg,
+                 "operating tilt for the atan2 propagation [deg] (default: the log's own, atan2 of the mean "
+                 "accelerometer channels in the noise fit)");
   app.add_option("--bias-correlation-time", o.bias_correlation_time_s,
                  "correlation time [s] of the Gauss-Markov equivalent of B (when the fit has no usable K)");
+  app.add_flag("--accept-poor-fit", o.accept_poor_fit,
+               "write constants from a poor noise fit (said in the header beside each); else exit 3");
   app.add_option("--header", o.header, "write a C header with the constants and the setter calls");
   app.add_option("--format", o.format, "table or json")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
   app.add_option("-o,--output", o.output, "output file (default: standard output)");

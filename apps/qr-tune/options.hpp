@@ -26,9 +26,10 @@ struct Options {
   // shared
   std::optional<double> rate_hz;
   std::optional<double> accel_bandwidth_hz;  // default: from the data (see run_noise)
-  double tilt_deg = 45.0;
+  std::optional<double> tilt_deg;  // default: the log's own tilt (run_noise)
   std::optional<double> bias_correlation_time_s;
   std::string header, format = "table", output;
+  bool accept_poor_fit = false;  // constants from a poor noise fit (else exit 3)
   bool quiet = false;
 };
 

@@ -22,6 +22,18 @@ std::vector<double> accel_tilt_deg(const std::vector<double>& first, const std::
   return tilt;
 }
 
+std::optional<double> mean_tilt_deg(const std::vector<std::string>& channels, const std::vector<double>& means,
+                                    const std::string& first, const std::string& second) {
+  const auto mean = [&](const std::string& name) -> std::optional<double> {
+    for (std::size_t i = 0; i < channels.size() && i < means.size(); ++i)
+      if (channels[i] == name) return means[i];
+    return std::nullopt;
+  };
+  const auto a = mean(first), b = mean(second);
+  if (!a || !b) return std::nullopt;
+  return accel_tilt_deg(*a, *b);
+}
+
 double tilt_variance_deg2(double std_first_g, double std_second_g, double tilt_deg) {
   const double c = std::cos(tilt_deg / deg_per_rad);
   const double s = std::sin(tilt_deg / deg_per_rad);

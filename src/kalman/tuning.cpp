@@ -155,7 +155,8 @@ void derive_r_measure(const AngleMeasurement& measurement, const TuningOptions& 
   out.r_measure_basis = "accelerometer white noise through atan2";
   steps.push_back({"R_measure",
                    "(cos^2(theta) sigma_" + axes[0]->channel + "^2 + sin^2(theta) sigma_" + axes[1]->channel +
-                       "^2) (180/pi)^2, theta = " + format_number(options.tilt_deg) + " deg" +
+                       "^2) (180/pi)^2, theta = " + format_number(options.tilt_deg) + " deg (" + options.tilt_source +
+                       ")" +
                        (bandwidth >= 0.5 * options.rate_hz ? "; samples independent at the loop rate"
                                                            : "; WARNING: bandwidth below the loop's Nyquist, "
                                                              "samples correlated"),

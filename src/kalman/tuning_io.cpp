@@ -10,6 +10,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/core/json_input.hpp"
 #include "imutk/core/number_format.hpp"
+#include "imutk/noise/kalibr.hpp"
 
 namespace imutk::kalman {
 namespace {
@@ -66,8 +67,10 @@ KalmanTuning tuning_from(const Node& node) {
 
 // User text (file names, channel names, labels) inside a // comment of the header: a line break or a backslash
 // (line continuation) would carry the rest into code, and "/*" or "*/" would open or close block comments around it,
-// so those are replaced; everything else (UTF-8 included) is kept.
+// so those are replaced, as is everything a text reader takes as a line break or refuses (noise::file_comment_text:
+// NUL, C1 controls, U+2028, invalid UTF-8); everything else (UTF-8 included) is kept.
 std::string comment_text(std::string text) {
+  text = noise::file_comment_text(text);
   for (std::size_t i = 0; i < text.size(); ++i) {
     const auto byte = static_cast<unsigned char>(text[i]);
     if (byte < 0x20 || byte == 0x7f || byte == '\\') text[i] = '_';
@@ -240,6 +243,11 @@ std::string firmware_header(const std::vector<HeaderEntry>& entries, const Heade
       << "// Source: " << comment_text(info.source) << "\n"
       << "// Units: angle in deg, rate in deg/s, dt in s (the library's getAngle(newAngle, newRate, dt)).\n"
       << "#ifndef " << guard << "\n#define " << guard << "\n";
+  const std::string gyro = comment_text(info.gyro_fit), accel = comment_text(info.accel_fit);
+  // Where a constant came from and the quality of the fit behind it, beside the constant.
+  const auto evidence = [](const std::string& basis, const std::string& fit) {
+    return "; from " + comment_text(basis) + (fit.empty() ? std::string() : ", fit of " + fit);
+  };
   for (const auto& entry : entries) {
     const KalmanTuning& t = entry.tuning;
     const std::string& p = entry.prefix;
@@ -254,10 +262,13 @@ std::string firmware_header(const std::vector<HeaderEntry>& entries, const Heade
         << format_number(t.steady_state.bandwidth_hz) << " Hz.\n"
         << "// The library defaults (0.001, 0.003, 0.03) would give an angle error std of "
         << format_number(t.defaults_comparison.angle_error_std) << " deg on this sensor.\n"
-        << "#define " << p << "_Q_ANGLE " << constant(t.constants.q_angle) << "f   // deg^2/s: gyro angle random walk\n"
-        << "#define " << p << "_Q_BIAS " << constant(t.constants.q_bias) << "f    // (deg/s)^2/s: gyro bias drift\n"
+        << "#define " << p << "_Q_ANGLE " << constant(t.constants.q_angle) << "f   // deg^2/s: gyro angle random walk"
+        << evidence("N", gyro) << "\n"
+        << "#define " << p << "_Q_BIAS " << constant(t.constants.q_bias) << "f    // (deg/s)^2/s: gyro bias drift"
+        << evidence(t.q_bias_basis, t.q_bias_basis == "given" ? "" : gyro) << "\n"
         << "#define " << p << "_R_MEASURE " << constant(t.constants.r_measure)
-        << "f // deg^2: accelerometer-angle variance per sample\n"
+        << "f // deg^2: accelerometer-angle variance per sample"
+        << evidence(t.r_measure_basis, t.r_measure_basis == "measured angle std" ? "" : accel) << "\n"
         << "// Apply to a Kalman object, e.g. in setup():  " << p << "_APPLY(kalmanX);\n"
         << "#define " << p << "_APPLY(filter)             \\\n"
         << "  do {                                    \\\n"

@@ -1,5 +1,7 @@
 #include "imutk/noise/fit_file.hpp"
 
+#include <algorithm>
+
 #include "imutk/core/error.hpp"
 #include "imutk/core/json_input.hpp"
 #include "imutk/core/number_format.hpp"
@@ -38,6 +40,7 @@ Json input_json(const FitFileInput& input) {
           {"segment_first_sample", timing.segment_first_sample},
           {"segment_samples", timing.segment_samples},
           {"channels", input.channels},
+          {"channel_means", input.channel_means},
           {"skipped_columns", input.skipped_columns},
           {"recording", recording_json(input)},
           {"read_s", input.read_s},
@@ -172,6 +175,7 @@ FitFileInput input_from(const Node& input) {
   timing.segment_first_sample = count("segment_first_sample");
   timing.segment_samples = count("segment_samples");
   if (const auto channels = input.find("channels")) out.channels = channels->get<std::vector<std::string>>();
+  if (const auto means = input.find("channel_means")) out.channel_means = means->get<std::vector<double>>();
   if (const auto skipped = input.find("skipped_columns"))
     out.skipped_columns = skipped->get<std::vector<std::string>>();
   if (const auto recording = input.find("recording"))
@@ -216,7 +220,12 @@ FitFileInput describe_input(const std::string& path, const io::ImuLog& log, doub
   input.rate_hz = log.rate_hz;
   input.duration_s = log.duration_s();
   input.timing = log.timing;
-  for (const auto& channel : log.channels) input.channels.push_back(channel.name);
+  for (const auto& channel : log.channels) {
+    input.channels.push_back(channel.name);
+    double sum = 0.0;
+    for (double x : channel.samples) sum += x;
+    input.channel_means.push_back(channel.samples.empty() ? 0.0 : sum / static_cast<double>(channel.samples.size()));
+  }
   input.skipped_columns = log.skipped_columns;
   input.recording = log.recording;
   input.read_s = read_s;
@@ -249,13 +258,22 @@ NoiseFitFile read_fit_file(std::string_view text, const std::string& source) {
   });
 }
 
-std::vector<std::string> NoiseFitContext::poor_fits() const {
+std::vector<std::string> NoiseFitContext::poor_fits(const std::vector<std::string>& names) const {
   std::vector<std::string> out;
   for (const FitFileChannel& channel : channels) {
     if (channel.good) continue;
+    if (!names.empty() && std::find(names.begin(), names.end(), channel.channel) == names.end()) continue;
     out.push_back(channel.channel + " (reduced chi^2 " + format_number(channel.reduced_chi2) + ")");
   }
   return out;
+}
+
+std::string NoiseFitContext::quality(const std::string& channel) const {
+  for (const FitFileChannel& c : channels)
+    if (c.channel == channel)
+      return channel + ": " + (c.good ? "good" : "POOR") + " fit (reduced chi^2 " +
+             format_number(c.reduced_chi2, digits::measured) + ", p = " + format_number(c.p_value, digits::measured) + ")";
+  return channel + ": fit quality not stated";
 }
 
 const NoiseModel& find_channel(const std::vector<NoiseModel>& models, const std::string& channel,

@@ -43,6 +43,19 @@ TEST(Tilt, SeriesThroughHalfATurnIsUnwrapped) {
   EXPECT_NEAR(accel_tilt_deg(0.0, -1.0), 180.0, 1e-12);  // one sample alone stays in (-180, 180]
 }
 
+// Issue 19: R_measure at the log's own tilt, from the accelerometer channels' means in the noise fit (a log that sits
+// at 180 deg is not propagated at 45).
+TEST(Tuning, LogTiltComesFromTheChannelMeans) {
+  const std::vector<std::string> channels{"gx", "ay", "az"};
+  EXPECT_NEAR(*mean_tilt_deg(channels, {0.1, 0.0, -1.0}, "ay", "az"), 180.0, 1e-12);
+  EXPECT_NEAR(*mean_tilt_deg(channels, {0.1, 0.5, 0.5}, "ay", "az"), 45.0, 1e-12);
+  EXPECT_FALSE(mean_tilt_deg(channels, {0.1, 0.5, 0.5}, "ay", "ax"));
+  EXPECT_FALSE(mean_tilt_deg(channels, {}, "ay", "az"));  // a file written before the means
+  // At 180 deg the angle moves with the first axis alone (d theta = cos theta da1 - sin theta da2), not the 45 deg mix.
+  EXPECT_NEAR(tilt_variance_deg2(0.01, 0.002, 180.0), std::pow(0.01 * 180.0 / std::numbers::pi, 2), 1e-9);
+  EXPECT_GT(tilt_variance_deg2(0.01, 0.002, 180.0) / tilt_variance_deg2(0.01, 0.002, 45.0), 1.9);
+}
+
 TEST(Tuning, ConstantsFromNoiseTermsWithUnits) {
   const KalmanTuning t = tune(gyro_fit(0.005, 0.0001, 5e-4, 1e-4), angle_std(0.42));
   EXPECT_DOUBLE_EQ(t.constants.q_angle, 0.005 * 0.005);

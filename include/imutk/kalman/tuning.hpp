@@ -40,6 +40,7 @@ struct TuningOptions {
   SensorScales scales;
   double accel_noise_bandwidth_hz = 260.0;  // one-sided noise bandwidth of the accelerometer samples (MPU DLPF)
   double tilt_deg = 45.0;                  // operating tilt for the atan2 propagation (the cube on its edge)
+  std::string tilt_source = "default: the cube on its edge";  // where tilt_deg came from, said in the derivation
   // Correlation time of the Gauss-Markov equivalent of B; default: the Allan peak of that process (1.89 T) put
   // where the gyro's white noise meets its bias-instability floor, T = N^2 / (0.4413 B^2) / 1.8926.
   std::optional<double> bias_correlation_time_s;

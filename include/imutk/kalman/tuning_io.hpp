@@ -47,6 +47,9 @@ struct HeaderInfo {
   std::string source;        // what the constants came from (files, options)
   std::string date;          // ISO date of generation; empty: today (UTC)
   std::string prefix = "KALMAN";  // macro prefix
+  // The fit quality behind the constants, written beside each (issue 19): the gyro's (Q_angle, Q_bias) and, when
+  // R_measure comes from accelerometer fits, theirs; e.g. "gx: good fit (reduced chi^2 1.1, p = 0.41)".
+  std::string gyro_fit, accel_fit;
 };
 
 // One set of constants in a header: macros <prefix>_Q_ANGLE, ... and <prefix>_APPLY(filter).

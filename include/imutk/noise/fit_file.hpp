@@ -4,7 +4,8 @@
 //   {"schema_version": 1,
 //    "input": {"path", "samples", "rate_hz", "duration_s", "gaps", "has_time", "median_step_s", "min_step_s",
 //              "max_step_s", "jitter_rms_s", "longest_gap_samples", "longest_gap_s", "non_increasing",
-//              "segment_first_sample", "segment_samples", "channels": [...], "skipped_columns": [...],
+//              "segment_first_sample", "segment_samples", "channels": [...], "channel_means": [...],
+//              "skipped_columns": [...],
 //              "recording": null | {"format", "topic", "message_type", "messages", "time_source", "rate_hz", "note"},
 //              "read_s", "compute_s"},
 //    "results": [{"channel", "units", "deviation", "data_type", "confidence", "noise_id",
@@ -34,6 +35,7 @@ struct FitFileInput {
   double rate_hz = 0.0, duration_s = 0.0;
   io::TimingReport timing;
   std::vector<std::string> channels, skipped_columns;
+  std::vector<double> channel_means;  // per channel (channels' order), of the samples analysed; empty in old files
   std::optional<io::RecordingSource> recording;  // ROS / MCAP / ULog logs; written as null otherwise
   double read_s = 0.0, compute_s = 0.0;
 };
@@ -71,8 +73,10 @@ struct FitFileChannel {
 struct NoiseFitContext {
   std::optional<double> log_rate_hz;   // input.rate_hz when positive
   std::vector<FitFileChannel> channels;  // one per result
-  // The channels whose fit is poor with their reduced chi^2: "gx (reduced chi^2 8.4)".
-  [[nodiscard]] std::vector<std::string> poor_fits() const;
+  // The channels whose fit is poor with their reduced chi^2: "gx (reduced chi^2 8.4)"; among `names` when given.
+  [[nodiscard]] std::vector<std::string> poor_fits(const std::vector<std::string>& names = {}) const;
+  // The channel's fit quality as the files write it: "gx: good fit (reduced chi^2 1.1, p = 0.41)".
+  [[nodiscard]] std::string quality(const std::string& channel) const;
 };
 
 // One result's curve as written (channel, units, deviation, data type, points; rate_hz is the input's).
