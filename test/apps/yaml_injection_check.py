@@ -42,7 +42,7 @@ with tempfile.TemporaryDirectory() as folder:
         assert bad not in vins_text, repr(bad)
     header = os.path.join(folder, "tuning.h")
     run = subprocess.run([os.path.join(bin_dir, "qr-tune"), "--noise", fit, "--gyro-channel", evil, "--angle-std",
-                          "0.4", "--rate", "50", "--header", header, "--accept-poor-fit"],
+                          "0.4", "--rate", "50", "--q-bias", "1e-6", "--header", header, "--accept-poor-fit"],
                          capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
     with open(header, "rb") as f:
