@@ -251,14 +251,17 @@ NoiseModel model_of(const Solution& s, const allan::AllanCurve& curve, double sc
       warn_if_uncertain(summary, label, parameters[p], cov);
     }
   }
-  // A dropped correlated term takes a name the reordered model left free, so that no term is both kept and
-  // dropped (issue 19: GM listed as kept and as dropped when GM2 took its place).
+  // A dropped correlated term whose name the reordered model now uses takes a name left free, so that no term is
+  // both kept and dropped (issue 19: GM listed as kept and as dropped when GM2 took its place).
+  const auto named_dropped = [&](Term slot) {
+    return std::any_of(summary.dropped.begin(), summary.dropped.end(), [&](const DroppedTerm& d) { return d.term == slot; });
+  };
   std::vector<Term> free;
   for (Term slot : slots)
-    if (!model.has(slot)) free.push_back(slot);
+    if (!model.has(slot) && !named_dropped(slot)) free.push_back(slot);
   std::size_t next = 0;
   for (DroppedTerm& d : summary.dropped)
-    if (info(d.term).role == FitRole::correlated && next < free.size()) d.term = free[next++];
+    if (info(d.term).role == FitRole::correlated && model.has(d.term) && next < free.size()) d.term = free[next++];
   return model;
 }
 
