@@ -97,7 +97,8 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--sim-gyro-noise", o.simulate.gyro_noise,
                  "the study's gyro for --simulate: FIT.json[:CHANNEL] (allan-variance --fit) or N=..,B=..,K=.. in deg/s "
                  "units (default: the manifest's \"gyro_noise\")");
-  app.add_option("--sim-controller", o.simulate.controller, "thesis | pid | lqr, or a list (thesis,lqr), for --simulate")
+  app.add_option("--sim-controller", o.simulate.controller,
+                 imutk::sim::controller_names_text() + ", or a list (thesis,lqr), for --simulate")
       ->capture_default_str();
   app.add_option("--sim-rate", o.simulate.rate, "control rate for --simulate, Hz (one, or one per controller)")
       ->capture_default_str();

@@ -1,5 +1,7 @@
 #include "imutk/noise/fit_file.hpp"
 
+#include <algorithm>
+
 #include "imutk/core/error.hpp"
 #include "imutk/core/json_input.hpp"
 #include "imutk/core/number_format.hpp"
@@ -38,6 +40,7 @@ Json input_json(const FitFileInput& input) {
           {"segment_first_sample", timing.segment_first_sample},
           {"segment_samples", timing.segment_samples},
           {"channels", input.channels},
+          {"channel_means", input.channel_means},
           {"skipped_columns", input.skipped_columns},
           {"recording", recording_json(input)},
           {"read_s", input.read_s},
@@ -76,12 +79,8 @@ Estimate estimate(const Node& node) {
   return e;
 }
 
-std::optional<Estimate> optional_term(const Node& fit, const char* key) {
-  const auto term = fit.find(key);
-  if (!term) return std::nullopt;
-  return estimate(*term);
-}
-
+// The fit's terms by their entries: a one-parameter term is its estimate, one of several an object of them by key
+// (a filter also carries the sample interval it was fitted at); an entry's legacy name is read too ("gauss_markov").
 NoiseModel model(const Node& result) {
   NoiseModel model;
   model.channel = result.at("channel").string();
@@ -90,28 +89,23 @@ NoiseModel model(const Node& result) {
   model.units = result.has("units") ? result.at("units").string() : noise.at("units").string();
   const Node fit = noise.at("fit");
   if (!fit.value().is_object()) fit.fail("must be an object");
-  model.Q = optional_term(fit, "Q");
-  model.N = optional_term(fit, "N");
-  model.B = optional_term(fit, "B");
-  model.K = optional_term(fit, "K");
-  model.R = optional_term(fit, "R");
-  for (const char* key : {"GM", "gauss_markov"}) {
-    const auto gm = fit.find(key);
-    if (!gm) continue;
-    model.gauss_markov = GaussMarkov{estimate(gm->at("sigma")), estimate(gm->at("correlation_time"))};
-    break;
+  for (const TermInfo& entry : term_table()) {
+    std::optional<Node> term;
+    for (std::string_view key : {entry.name, entry.legacy_name})
+      if (!term && !key.empty()) term = fit.find(std::string(key).c_str());
+    if (!term) continue;
+    std::vector<Estimate> parameters;
+    for (const ParameterInfo& p : entry.parameters)
+      parameters.push_back(estimate(p.key.empty() ? *term : term->at(std::string(p.key).c_str())));
+    if (entry.role == FitRole::filter) model.sample_interval = term->number_or("sample_interval", 0.0);
+    model.set(entry.id, std::move(parameters));
   }
-  if (const auto gm2 = fit.find("GM2"))
-    model.gauss_markov2 = GaussMarkov{estimate(gm2->at("sigma")), estimate(gm2->at("correlation_time"))};
-  if (const auto lp = fit.find("LP"))
-    model.low_pass = LowPass{estimate(lp->at("bandwidth")), lp->number_or("sample_interval", 0.0)};
   return model;
 }
 
-Term term_named(const Node& node) {
+Term term_from(const Node& node) {
   const std::string name = node.string();
-  for (const Term term : all_terms)
-    if (to_string(term) == name) return term;
+  if (const auto term = term_named(name)) return *term;
   node.fail("is no noise term: '" + name + "'");
 }
 
@@ -143,16 +137,15 @@ FitFileChannel channel_summary(const Node& result, const Node& noise) {
   if (const auto dropped = fit.find("dropped"))
     for (std::size_t i = 0; i < dropped->size(); ++i) {
       const Node d = (*dropped)[i];
-      DroppedTerm term{term_named(d.at("term")), DropReason::not_supported, d.string_or("reason", "")};
+      DroppedTerm term{term_from(d.at("term")), DropReason::not_supported, d.string_or("reason", "")};
       const std::string why = d.string_or("why", "not_supported");
       if (why != "not_supported" && why != "vanished") d.at("why").fail("must be \"not_supported\" or \"vanished\"");
       if (why == "vanished") term.why = DropReason::vanished;
       out.dropped.push_back(std::move(term));
     }
-  if (const auto bounds = noise.find("upper_bounds")) {
-    out.N_upper_bound = upper_bound(*bounds, "N");
-    out.K_upper_bound = upper_bound(*bounds, "K");
-  }
+  if (const auto bounds = noise.find("upper_bounds"))
+    for (const TermInfo& entry : term_table())
+      if (const auto bound = upper_bound(*bounds, std::string(entry.name).c_str())) out.upper_bounds[entry.id] = *bound;
   if (const auto minimum = noise.find("allan_minimum"))
     out.allan_minimum = AllanMinimum{minimum->at("value").number(), minimum->at("tau").number(),
                                      minimum->at("lo").number(),    minimum->at("hi").number(),
@@ -182,6 +175,7 @@ FitFileInput input_from(const Node& input) {
   timing.segment_first_sample = count("segment_first_sample");
   timing.segment_samples = count("segment_samples");
   if (const auto channels = input.find("channels")) out.channels = channels->get<std::vector<std::string>>();
+  if (const auto means = input.find("channel_means")) out.channel_means = means->get<std::vector<double>>();
   if (const auto skipped = input.find("skipped_columns"))
     out.skipped_columns = skipped->get<std::vector<std::string>>();
   if (const auto recording = input.find("recording"))
@@ -226,7 +220,12 @@ FitFileInput describe_input(const std::string& path, const io::ImuLog& log, doub
   input.rate_hz = log.rate_hz;
   input.duration_s = log.duration_s();
   input.timing = log.timing;
-  for (const auto& channel : log.channels) input.channels.push_back(channel.name);
+  for (const auto& channel : log.channels) {
+    input.channels.push_back(channel.name);
+    double sum = 0.0;
+    for (double x : channel.samples) sum += x;
+    input.channel_means.push_back(channel.samples.empty() ? 0.0 : sum / static_cast<double>(channel.samples.size()));
+  }
   input.skipped_columns = log.skipped_columns;
   input.recording = log.recording;
   input.read_s = read_s;
@@ -259,13 +258,22 @@ NoiseFitFile read_fit_file(std::string_view text, const std::string& source) {
   });
 }
 
-std::vector<std::string> NoiseFitContext::poor_fits() const {
+std::vector<std::string> NoiseFitContext::poor_fits(const std::vector<std::string>& names) const {
   std::vector<std::string> out;
   for (const FitFileChannel& channel : channels) {
     if (channel.good) continue;
+    if (!names.empty() && std::find(names.begin(), names.end(), channel.channel) == names.end()) continue;
     out.push_back(channel.channel + " (reduced chi^2 " + format_number(channel.reduced_chi2) + ")");
   }
   return out;
+}
+
+std::string NoiseFitContext::quality(const std::string& channel) const {
+  for (const FitFileChannel& c : channels)
+    if (c.channel == channel)
+      return channel + ": " + (c.good ? "good" : "POOR") + " fit (reduced chi^2 " +
+             format_number(c.reduced_chi2, digits::measured) + ", p = " + format_number(c.p_value, digits::measured) + ")";
+  return channel + ": fit quality not stated";
 }
 
 const NoiseModel& find_channel(const std::vector<NoiseModel>& models, const std::string& channel,

@@ -62,7 +62,7 @@ GyroNoiseChoice choose_gyro_noise(const std::string& text, const std::filesystem
     chosen = &noise::find_channel(models, channel, path.string());
   } else {
     for (const noise::NoiseModel& m : models) {
-      if (chosen || !m.N) continue;
+      if (chosen || !m.has(noise::Term::N)) continue;
       try {
         (void)kalman::gyro_to_dps(m.units);
         chosen = &m;

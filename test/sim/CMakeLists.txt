@@ -7,3 +7,4 @@ imutk_add_test(sim_balance_recommendation_test SOURCES balance_recommendation_te
 imutk_add_test(sim_lever_arm_test SOURCES lever_arm_test.cpp DEPENDS imutk::sim)
 imutk_add_test(sim_vibration_field_test SOURCES vibration_field_test.cpp DEPENDS imutk::sim)
 imutk_add_test(sim_placement_map_test SOURCES placement_map_test.cpp DEPENDS imutk::sim)
+imutk_add_test(sim_controller_choice_test SOURCES controller_choice_test.cpp DEPENDS imutk::sim)
