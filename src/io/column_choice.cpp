@@ -13,8 +13,19 @@ std::size_t find(const ColumnTable& table, const std::string& name) {
   return found == table.names.end() ? no_column : static_cast<std::size_t>(found - table.names.begin());
 }
 
+// The problem, and the names to choose from: the first 20 of them (a header of 100 000 names is no help in one
+// line), none when the file does not look like a log (its first line is then not shown).
 [[noreturn]] void fail_unknown(const ColumnTable& table, const std::string& problem) {
-  throw InputError(table.source, 0, 0, problem + "; the " + table.noun + "s are: " + join_names(table.names));
+  constexpr std::size_t shown = 20;
+  if (!table.looks_like_log)
+    throw InputError(table.source, 0, 0,
+                     problem + "; no number in the first data row: not a delimited numeric log (its " + table.noun +
+                         " names are not shown)");
+  std::vector<std::string> names(table.names.begin(),
+                                 table.names.begin() + static_cast<std::ptrdiff_t>(std::min(shown, table.names.size())));
+  std::string list = join_names(names);
+  if (table.names.size() > shown) list += " and " + std::to_string(table.names.size() - shown) + " more";
+  throw InputError(table.source, 0, 0, problem + "; the " + table.noun + "s are: " + list);
 }
 
 void choose_time(const ColumnTable& table, const ReadOptions& options, ColumnChoice& choice) {

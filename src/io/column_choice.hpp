@@ -24,6 +24,9 @@ struct ColumnTable {
   // Time may come from outside the table (a MATLAB time variable): a --time-column that names no column is then
   // handed back in ColumnChoice::time_elsewhere instead of refused.
   bool time_may_be_elsewhere = false;
+  // False when the first data row holds no number: the file may be anything (a manifest naming /etc/shadow), so
+  // errors say what is wrong without quoting its names.
+  bool looks_like_log = true;
 };
 
 struct ColumnChoice {

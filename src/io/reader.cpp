@@ -7,7 +7,10 @@
 #include <memory>
 #include <string_view>
 
+#include "compressed_text.hpp"
 #include "imutk/core/error.hpp"
+#include "input_stream.hpp"
+#include "text_stream.hpp"
 
 namespace imutk::io {
 namespace {
@@ -22,16 +25,7 @@ std::string lower_extension(const std::filesystem::path& path) {
 }
 
 // The format from the first bytes (the way GDAL drivers and FFmpeg demuxers probe), else from the extension.
-Format probe(const std::filesystem::path& path) {
-  if (path == "-") return Format::text;
-  if (std::filesystem::is_directory(path) && std::filesystem::exists(path / "metadata.yaml"))
-    return Format::ros2_sqlite;
-  std::array<char, 16> head{};
-  std::size_t got = 0;
-  if (const std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-      file)
-    got = std::fread(head.data(), 1, head.size(), file.get());
-  const std::string_view bytes(head.data(), got);
+Format probe_bytes(std::string_view bytes, const std::filesystem::path& path) {
   const auto starts = [&](std::string_view magic) { return bytes.substr(0, magic.size()) == magic; };
   if (starts("#ROSBAG V2.0")) return Format::ros1_bag;
   if (starts({"\x89MCAP0\r\n", 8})) return Format::mcap;
@@ -49,9 +43,34 @@ Format probe(const std::filesystem::path& path) {
   return Format::text;
 }
 
+Format probe(const std::filesystem::path& path) {
+  if (std::filesystem::is_directory(path) && std::filesystem::exists(path / "metadata.yaml"))
+    return Format::ros2_sqlite;
+  std::array<char, 16> head{};
+  std::size_t got = 0;
+  if (const std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+      file)
+    got = std::fread(head.data(), 1, head.size(), file.get());
+  return probe_bytes(std::string_view(head.data(), got), path);
+}
+
+// Standard input, a FIFO, `<(cat log.csv)` or a /proc file: opened once and probed from the bytes read ahead.
+// Text and compressed text stream; the binary formats are read at offsets, which such an input cannot give.
+ImuLog read_stream_log(const std::filesystem::path& path, const ReadOptions& options) {
+  detail::InputStream input(path);
+  switch (probe_bytes(input.peek(16), path)) {
+    case Format::compressed_text: return detail::read_compressed_stream(input, options);
+    case Format::text: return detail::read_text_stream(input, options);
+    default:
+      throw IoError("cannot read '" + input.name() + "': a pipe or special file holding a recorded log or MAT " +
+                    "file, which is read at offsets; save it to a file first");
+  }
+}
+
 }  // namespace
 
 ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options) {
+  if (detail::is_stream_input(path)) return read_stream_log(path, options);
   const Format format = probe(path);
   if (format != Format::text && format != Format::ros2_sqlite && !std::filesystem::is_regular_file(path))
     throw IoError("cannot open '" + path.string() + "': " +

@@ -99,38 +99,56 @@ bool is_number(std::string_view field) {
   return end == field.data() + field.size() && !field.empty();
 }
 
-// Splits a preamble line into trimmed fields; delimiters inside [...] do not split (units with spaces).
+// A field quoted per RFC 4180 ("..." with "" for a quote inside) without its quotes when it holds no doubled quote
+// (a quoted number, "1.5"); otherwise the field as it is.
+std::string_view unquoted(std::string_view field) {
+  if (field.size() >= 2 && field.front() == '"' && field.back() == '"' &&
+      field.substr(1, field.size() - 2).find('"') == std::string_view::npos)
+    return field.substr(1, field.size() - 2);
+  return field;
+}
+
+// The end of the quoted field opening at `open` (just past its closing quote; "" inside is one quote), or nullptr
+// when the line ends first (a quoted line break is not supported: rows are counted by lines).
+inline const char* quoted_end(const char* open, const char* stop) {
+  for (const char* p = open + 1; p < stop && *p != '\n'; ++p)
+    if (*p == '"') {
+      if (p + 1 < stop && p[1] == '"') ++p;
+      else return p + 1;
+    }
+  return nullptr;
+}
+
+// Splits a preamble line into trimmed fields; delimiters inside [...] (units with spaces) or inside a quoted field
+// (RFC 4180) do not split. Quotes stay in the field (split_column_name and unquoted() remove them).
 std::vector<std::string_view> split_fields(std::string_view line, char delimiter) {
   std::vector<std::string_view> fields;
-  std::size_t i = 0;
+  const char* p = line.data();
+  const char* const stop = p + line.size();
   const auto trim = [](std::string_view f) {
     while (!f.empty() && is_blank(f.front())) f.remove_prefix(1);
     while (!f.empty() && is_blank(f.back())) f.remove_suffix(1);
     return f;
   };
-  if (delimiter == whitespace) {
-    while (i < line.size()) {
-      while (i < line.size() && is_blank(line[i])) ++i;
-      if (i == line.size()) break;
-      const std::size_t start = i;
-      int depth = 0;
-      while (i < line.size() && (depth > 0 || !is_blank(line[i]))) {
-        depth += line[i] == '[' ? 1 : line[i] == ']' ? -1 : 0;
-        ++i;
+  const auto splits = [&](char c) { return delimiter == whitespace ? is_blank(c) : c == delimiter; };
+  for (;;) {
+    while (p < stop && is_blank(*p) && (delimiter == whitespace || !splits(*p))) ++p;
+    if (p == stop && delimiter == whitespace) break;
+    const char* start = p;
+    int depth = 0;
+    while (p < stop && (depth > 0 || !splits(*p))) {
+      if (*p == '"' && p == start) {
+        const char* end = quoted_end(p, stop);
+        p = end != nullptr ? end : stop;  // an unterminated quote runs to the line's end
+        continue;
       }
-      fields.push_back(line.substr(start, i - start));
+      depth += *p == '[' ? 1 : *p == ']' ? -1 : 0;
+      ++p;
     }
-    return fields;
-  }
-  std::size_t start = 0;
-  int depth = 0;
-  for (; i <= line.size(); ++i) {
-    if (i == line.size() || (line[i] == delimiter && depth == 0)) {
-      fields.push_back(trim(line.substr(start, i - start)));
-      start = i + 1;
-    } else {
-      depth += line[i] == '[' ? 1 : line[i] == ']' ? -1 : 0;
-    }
+    fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(p - start))));
+    if (p == stop) break;
+    ++p;  // the delimiter
+    if (delimiter == whitespace && p == stop) break;
   }
   return fields;
 }
@@ -232,19 +250,24 @@ class RowParser {
       if (field == layout_.columns) return ragged(line, failure);
       const char* start = p;
       double* target = layout_.target[field];
+      // A quoted number ("1.5", RFC 4180) is read inside its quotes; a quoted text field is skipped whole.
+      const bool quoted = p < stop && *p == '"';
+      const auto closed = [&](const char* end) { return end != nullptr && (!quoted || (end < stop && *end == '"')); };
       if (field == layout_.time_field) {
         double relative = 0;
-        p = parse_time(p, stop, layout_.origin, relative);
-        if (p == nullptr || !separates(p) || !std::isfinite(relative))
+        p = parse_time(p + quoted, stop, layout_.origin, relative);
+        if (!closed(p) || !separates(p += quoted) || !std::isfinite(relative))
           return bad_number(start, stop, line, field, failure);
         layout_.time_target[row] = relative * layout_.seconds_per_unit;
         if (target != nullptr) target[row] = relative * layout_.seconds_per_unit * layout_.scale[field];
       } else if (target != nullptr) {
         double value = 0;
-        p = parse_double(p, stop, value);
-        if (p == nullptr || !separates(p) || !std::isfinite(value)) return bad_number(start, stop, line, field, failure);
+        p = parse_double(p + quoted, stop, value);
+        if (!closed(p) || !separates(p += quoted) || !std::isfinite(value))
+          return bad_number(start, stop, line, field, failure);
         target[row] = value * layout_.scale[field];
       } else {
+        if (quoted && (p = quoted_end(p, stop)) == nullptr) return unterminated(line, field, failure);
         while (!separates(p)) ++p;
       }
       p = skip_blanks(p);
@@ -268,13 +291,21 @@ class RowParser {
     while (stop < end && *stop != layout_.delimiter && !(layout_.delimiter == whitespace && is_blank(*stop))) ++stop;
     std::string_view text(start, static_cast<std::size_t>(stop - start));
     while (!text.empty() && is_blank(text.back())) text.remove_suffix(1);
-    const bool number = is_number(text);  // then it parsed as NaN or infinity
+    const bool number = is_number(unquoted(text));  // then it parsed as NaN or infinity
     failure.line = line;
     failure.column = field + 1;
     const std::string where = "column " + std::to_string(field + 1) + " (" + (*layout_.names)[field] + "): ";
     if (text.empty()) failure.problem = where + "empty field, expected a number";
     else if (number) failure.problem = where + quoted(text) + " is not a finite number";
     else failure.problem = where + quoted(text) + " is not a number";
+    return nullptr;
+  }
+
+  const char* unterminated(std::size_t line, std::size_t field, Failure& failure) const {
+    failure.line = line;
+    failure.column = field + 1;
+    failure.problem = "column " + std::to_string(field + 1) + " (" + (*layout_.names)[field] +
+                      "): a quoted field without its closing quote on this line";
     return nullptr;
   }
 
@@ -438,7 +469,8 @@ class TextParser {
     const Line& reference = lines.size() > 1 ? lines[1] : lines[0];
     layout_.delimiter = detect_delimiter(reference.text);
     const auto first = split_fields(lines[0].text, layout_.delimiter);
-    const bool header_line = !std::all_of(first.begin(), first.end(), is_number);
+    const bool header_line =
+        !std::all_of(first.begin(), first.end(), [](std::string_view field) { return is_number(unquoted(field)); });
 
     if (first.size() > max_columns)
       fail(lines[0].number, 0, std::to_string(first.size()) + " columns, more than the " + std::to_string(max_columns) +
@@ -494,8 +526,10 @@ class TextParser {
     table_.names_stated = header_line_ > 0;
     table_.header_line = header_line_;
     const auto fields = split_fields(first_row_, layout_.delimiter);
+    table_.looks_like_log =
+        std::any_of(fields.begin(), fields.end(), [](std::string_view field) { return is_number(unquoted(field)); });
     const auto is_text_column = [&](std::size_t i) {
-      return header_line_ > 0 && i < fields.size() && !fields[i].empty() && !is_number(fields[i]);
+      return header_line_ > 0 && i < fields.size() && !fields[i].empty() && !is_number(unquoted(fields[i]));
     };
     detail::ColumnChoice choice = detail::choose_columns(table_, options_, is_text_column);
     time_ = choice.time;
@@ -505,7 +539,7 @@ class TextParser {
     layout_.time_field = time_;
     layout_.seconds_per_unit =
         detail::seconds_per(detail::time_column_unit(table_, time_, table_.names[time_], options_));
-    if (time_ < fields.size()) set_time_origin(fields[time_]);
+    if (time_ < fields.size()) set_time_origin(unquoted(fields[time_]));
   }
 
   // Times are stored relative to the first row's, subtracted as integers where they are integers.
@@ -879,10 +913,26 @@ ImuLog parse_text_stream(TextStream& stream, const std::string& source, const Re
   return TextParser(unused, source, options).parse(stream);
 }
 
+ImuLog read_text_stream(InputStream& input, const ReadOptions& options) {
+  class Plain final : public TextStream {
+   public:
+    explicit Plain(InputStream& input) : input_(input) {}
+    std::size_t read(char* out, std::size_t room) override { return input_.read(out, room); }
+    [[nodiscard]] std::uint64_t stated_size() const override { return input_.regular_size(); }
+
+   private:
+    InputStream& input_;
+  } stream(input);
+  return parse_text_stream(stream, input.name(), options);
+}
+
 }  // namespace detail
 
 ImuLog read_text(const std::filesystem::path& path, const ReadOptions& options) {
-  if (path == "-") return parse_text(detail::read_stream(stdin, "standard input"), "-", options);
+  if (detail::is_stream_input(path)) {  // stdin, a FIFO, a /proc file: read once in order, never by its size
+    detail::InputStream input(path);
+    return detail::read_text_stream(input, options);
+  }
   const detail::TextSource file(path);
   return TextParser(file, path.string(), options).parse();
 }

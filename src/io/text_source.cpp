@@ -45,19 +45,4 @@ std::string_view TextSource::read(std::size_t offset, std::size_t length, std::v
   return {buffer.data(), length};
 }
 
-std::string read_stream(std::FILE* stream, const std::string& source) {
-  std::string content;
-  std::size_t used = 0;
-  content.resize(1 << 20);
-  for (;;) {
-    const std::size_t got = std::fread(content.data() + used, 1, content.size() - used, stream);
-    used += got;
-    if (used < content.size()) break;
-    content.resize(content.size() * 2);
-  }
-  if (std::ferror(stream)) throw IoError("cannot read " + source + ": " + std::strerror(errno));
-  content.resize(used);
-  return content;
-}
-
 }  // namespace imutk::io::detail

@@ -33,7 +33,4 @@ class TextSource {
   std::size_t size_ = 0;
 };
 
-// Reads a stream (standard input) to its end; throws IoError naming `source` on a read error.
-[[nodiscard]] std::string read_stream(std::FILE* stream, const std::string& source);
-
 }  // namespace imutk::io::detail

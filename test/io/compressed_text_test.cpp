@@ -69,6 +69,25 @@ struct Files {
   }
 };
 
+// gzip's own reading: members one after another are one text (a line may continue across them), and bytes after
+// the last member that start no other (tape padding) are ignored. The decoder is now zlib's inflate over the
+// already-open input (a pipe cannot be reopened by gzopen), so this is checked against the plain text.
+TEST(CompressedText, GzipMembersFollowOneAnother) {
+  test::TempDir dir;
+  const std::string text = long_log();
+  const std::size_t cut = text.size() / 3 + 7;  // inside a line
+  write_gzip(dir / "a.gz", text.substr(0, cut));
+  write_gzip(dir / "b.gz", text.substr(cut));
+  std::ifstream a(dir / "a.gz", std::ios::binary), b(dir / "b.gz", std::ios::binary);
+  std::ostringstream joined;
+  joined << a.rdbuf() << b.rdbuf() << std::string(16, '\0');
+  write(dir / "two.csv.gz", joined.str());
+  write(dir / "plain.csv", text);
+  const ImuLog plain = read_log(dir / "plain.csv"), log = read_log(dir / "two.csv.gz");
+  ASSERT_EQ(log.samples(), plain.samples());
+  for (std::size_t c = 0; c < plain.channels.size(); ++c) EXPECT_EQ(log.channels[c].samples, plain.channels[c].samples);
+}
+
 TEST(CompressedText, LongLogsGiveThePlainTextsNumbers) {
   const Files files(long_log());
   const ImuLog plain = read_log(files.plain);

@@ -39,15 +39,5 @@ TEST(TextSource, MissingFileOrFolderIsIoError) {
   EXPECT_THROW(TextSource(dir.path()), IoError);
 }
 
-TEST(TextSource, ReadsStreamToEnd) {
-  test::TempDir dir;
-  const std::string content(3 << 20, '7');
-  std::ofstream(dir / "s.txt", std::ios::binary) << content;
-  std::FILE* stream = std::fopen((dir / "s.txt").c_str(), "rb");
-  ASSERT_NE(stream, nullptr);
-  EXPECT_EQ(read_stream(stream, "s"), content);
-  std::fclose(stream);
-}
-
 }  // namespace
 }  // namespace imutk::io::detail
