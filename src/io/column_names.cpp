@@ -41,9 +41,32 @@ SuffixedName split_unit_suffix(std::string_view name) {
 
 std::string_view trim_text(std::string_view text) { return trim(text); }
 
-ColumnName split_column_name(std::string_view field) {
-  field = trim(field);
-  if (field.size() >= 2 && field.front() == '"' && field.back() == '"') field = trim(field.substr(1, field.size() - 2));
+namespace {
+
+// A field quoted per RFC 4180: the text between its quotes with each "" read as one quote, then whatever follows
+// the closing quote; a quote that is never closed runs to the end. Unquoted fields are returned as they are.
+std::string unquote(std::string_view field) {
+  if (field.empty() || field.front() != '"') return std::string(field);
+  std::string text;
+  std::size_t i = 1;
+  for (; i < field.size(); ++i) {
+    if (field[i] != '"') {
+      text += field[i];
+    } else if (i + 1 < field.size() && field[i + 1] == '"') {
+      text += '"';
+      ++i;
+    } else {
+      break;
+    }
+  }
+  return i < field.size() ? text.append(field.substr(i + 1)) : text;
+}
+
+}  // namespace
+
+ColumnName split_column_name(std::string_view quoted_field) {
+  const std::string unquoted = unquote(trim(quoted_field));
+  std::string_view field = trim(unquoted);
   if (!field.empty() && field.front() == '#') field = trim(field.substr(1));
   ColumnName column;
   const auto open = field.find('[');

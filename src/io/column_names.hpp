@@ -14,7 +14,8 @@ struct ColumnName {
   std::string units;  // the text inside [...], trimmed; empty when absent
 };
 
-// "#timestamp [ns]" -> {"timestamp", "ns"}; "\"gx\"" -> {"gx", ""}.
+// "#timestamp [ns]" -> {"timestamp", "ns"}; "\"gx\"" -> {"gx", ""}; quoted per RFC 4180: "\"c,d\"" -> {"c,d", ""},
+// "\"a\"\"b\"" -> {"a\"b", ""}.
 [[nodiscard]] ColumnName split_column_name(std::string_view field);
 
 // t, time, timestamp (optionally with a _s/_ms/_us/_ns suffix), times, sec, secs, seconds; case-insensitive.

@@ -15,19 +15,28 @@ namespace {
 
 constexpr std::size_t rows_per_block = 1 << 14;
 
+// Brackets would be read back as units and a line break as a new row; commas and quotes are quoted (RFC 4180).
 void check_label(const std::string& text, const std::string& what) {
-  if (text.find_first_of(",[]\"\r\n") != std::string::npos)
-    throw UsageError(what + " '" + text + "' cannot be written to CSV: it holds a comma, bracket, quote or line break");
+  if (text.find_first_of("[]\r\n") != std::string::npos)
+    throw UsageError(what + " '" + text + "' cannot be written to CSV: it holds a bracket or line break");
+}
+
+// "name [units]", quoted per RFC 4180 ("" for a quote inside) when it holds a comma or a quote.
+std::string header_field(const Channel& channel) {
+  check_label(channel.name, "channel name");
+  check_label(channel.units, "unit");
+  const std::string field = channel.name + (channel.units.empty() ? "" : " [" + channel.units + "]");
+  if (field.find_first_of(",\"") == std::string::npos) return field;
+  std::string quoted = "\"";
+  for (const char c : field) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + '"';
 }
 
 std::string header(const ImuLog& log, bool time) {
   std::string line = time ? "time [s]" : "";
   for (const auto& channel : log.channels) {
-    check_label(channel.name, "channel name");
-    check_label(channel.units, "unit");
     if (!line.empty()) line += ',';
-    line += channel.name;
-    if (!channel.units.empty()) line += " [" + channel.units + "]";
+    line += header_field(channel);
   }
   return line + '\n';
 }

@@ -19,6 +19,18 @@ TEST(ColumnNames, SplitsBracketedUnits) {
   EXPECT_EQ(plain.units, "");
 }
 
+// Issue 21: `"c,d"` gave the channels `"c` and `d"`, and `"a""b"` kept both quotes.
+TEST(ColumnNames, QuotedFieldsFollowRfc4180) {
+  EXPECT_EQ(split_column_name("\"c,d\"").name, "c,d");
+  EXPECT_EQ(split_column_name("\"a\"\"b\"").name, "a\"b");
+  EXPECT_EQ(split_column_name("\"\"\"\"").name, "\"");
+  const auto units = split_column_name("\"gyro, x [deg/s]\"");
+  EXPECT_EQ(units.name, "gyro, x");
+  EXPECT_EQ(units.units, "deg/s");
+  EXPECT_EQ(split_column_name("a\"b").name, "a\"b");     // a quote inside an unquoted field is text
+  EXPECT_EQ(split_column_name("\"open").name, "open");  // never closed: runs to the end
+}
+
 TEST(ColumnNames, RecognisesTimeNames) {
   for (const char* name : {"t", "time", "Time", "TIMESTAMP", "time_s", "time_ms", "t_us", "timestamp_ns", "seconds"})
     EXPECT_TRUE(is_time_name(name)) << name;

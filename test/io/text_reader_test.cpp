@@ -39,6 +39,30 @@ InputError input_error(const std::string& text, const ReadOptions& options = sma
   return InputError("none");
 }
 
+// Issue 21: quoted header fields per RFC 4180 (a delimiter inside quotes does not split, "" is one quote), and
+// quoted data fields: numbers read inside their quotes, a text column holding the delimiter skipped whole.
+TEST(TextReader, QuotedFieldsFollowRfc4180) {
+  const ImuLog log = parse_text(csv_rows(50, "t,\"c,d\",\"a\"\"b\"\n"), "f.csv", small());
+  ASSERT_EQ(log.channels.size(), 2U);
+  EXPECT_EQ(log.channels[0].name, "c,d");
+  EXPECT_EQ(log.channels[1].name, "a\"b");
+  EXPECT_EQ(log.channels[1].samples[3], -1.5);
+  std::ostringstream quoted;
+  quoted << "t;\"g;x [deg/s]\";note\n";
+  for (int i = 0; i < 40; ++i) quoted << '"' << i * 0.01 << "\";\"" << i << "\";\"said \"\"a;b\"\"\"\n";
+  const ImuLog semicolons = parse_text(quoted.str(), "q.csv", small());
+  ASSERT_EQ(semicolons.channels.size(), 1U);
+  EXPECT_EQ(semicolons.channels[0].name, "g;x");
+  EXPECT_EQ(semicolons.channels[0].units, "deg/s");
+  EXPECT_EQ(semicolons.channels[0].samples[39], 39.0);
+  EXPECT_NEAR(semicolons.rate_hz, 100.0, 1e-6);
+  EXPECT_EQ(semicolons.skipped_columns.size(), 1U);
+  // A quote left open in a data row is named, not read as a shorter row.
+  const InputError open = input_error("t,gx,note\n0,1,\"x\n0.01,2,y\n0.02,3,z\n");
+  EXPECT_EQ(open.line(), 2U);
+  EXPECT_NE(std::string(open.what()).find("closing quote"), std::string::npos) << open.what();
+}
+
 TEST(TextReader, CommaHeaderWithTimeColumn) {
   const auto log = parse_text(csv_rows(50), "f.csv", small());
   EXPECT_EQ(log.source, "f.csv");

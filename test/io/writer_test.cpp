@@ -58,6 +58,26 @@ TEST(Writer, ReadBackGivesIdenticalDoubles) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / ("log.csv.tmp." + std::to_string(::getpid()))));
 }
 
+// Issue 21: names with a delimiter or a quote are written quoted per RFC 4180 and read back as they were.
+TEST(Writer, NamesWithCommasAndQuotesRoundTrip) {
+  ImuLog log = random_log(20, 5);
+  log.channels[0].name = "c,d";
+  log.channels[1].name = "a\"b";
+  log.channels[1].units = "m/s,2";
+  std::ostringstream out;
+  write_csv(log, out);
+  EXPECT_EQ(out.str().substr(0, out.str().find('\n')), "time [s],\"c,d [deg/s]\",\"a\"\"b [m/s,2]\",raw");
+  ReadOptions options;
+  options.min_samples = 2;
+  const ImuLog back = parse_text(out.str(), "s", options);
+  ASSERT_EQ(back.channels.size(), 3U);
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ(back.channels[c].name, log.channels[c].name);
+    EXPECT_EQ(back.channels[c].units, log.channels[c].units);
+    EXPECT_EQ(back.channels[c].samples, log.channels[c].samples);
+  }
+}
+
 TEST(Writer, ExtremeValuesRoundTrip) {
   ImuLog log;
   log.channels = {{"x", "", {0.0, -0.0, std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),
@@ -81,7 +101,7 @@ TEST(Writer, RejectsInconsistentLogsAndUnwritableNames) {
   EXPECT_THROW(write_csv(log, dir / "a.csv"), UsageError);
   EXPECT_FALSE(std::filesystem::exists(dir / "a.csv"));
   log = random_log(10, 3);
-  log.channels[0].name = "g,x";
+  log.channels[0].name = "g\nx";
   EXPECT_THROW(write_csv(log, dir / "b.csv"), UsageError);
   log.channels[0].name = "gx";
   log.channels[0].units = "deg]";

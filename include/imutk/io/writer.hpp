@@ -15,7 +15,8 @@ struct WriteOptions {
 };
 
 // Writes atomically (temporary file, then rename); throws IoError when writing fails, UsageError when channel
-// lengths differ from each other or from time_s, or a name or unit holds a comma, bracket, quote or line break.
+// lengths differ from each other or from time_s, or a name or unit holds a bracket or line break (one holding a
+// comma or quote is written quoted per RFC 4180).
 void write_csv(const ImuLog& log, const std::filesystem::path& path, const WriteOptions& options = {});
 // The same content to a stream (e.g. standard output); throws IoError when the stream fails.
 void write_csv(const ImuLog& log, std::ostream& out, const WriteOptions& options = {});
