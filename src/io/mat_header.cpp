@@ -3,23 +3,34 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
+
+#include <zlib.h>
 
 #include "imutk/core/error.hpp"
 
 namespace imutk::io::detail {
 namespace {
 
+// Where V5Walk reads: the file, or a compressed variable's inflated bytes.
+class ByteSource {
+ public:
+  virtual ~ByteSource() = default;
+  [[nodiscard]] virtual std::uint64_t size() const = 0;
+  // `length` bytes at `offset`, which the caller has checked lie inside.
+  virtual std::string at(std::uint64_t offset, std::size_t length) = 0;
+};
+
 // Reads pieces of the file at given offsets (headers only: the data is never loaded).
-class Bytes {
+class Bytes final : public ByteSource {
  public:
   Bytes(const std::filesystem::path& path, std::string source) : in_(path, std::ios::binary), source_(std::move(source)) {
     std::error_code error;
     size_ = std::filesystem::file_size(path, error);
     if (!in_ || error) throw IoError("cannot read " + source_);
   }
-  [[nodiscard]] std::uint64_t size() const { return size_; }
-  // `length` bytes at `offset`, which the caller has checked lie inside the file.
-  std::string at(std::uint64_t offset, std::size_t length) {
+  [[nodiscard]] std::uint64_t size() const override { return size_; }
+  std::string at(std::uint64_t offset, std::size_t length) override {
     std::string bytes(length, '\0');
     in_.seekg(static_cast<std::streamoff>(offset));
     if (!in_.read(bytes.data(), static_cast<std::streamsize>(length))) throw IoError("cannot read " + source_);
@@ -30,6 +41,99 @@ class Bytes {
   std::ifstream in_;
   std::string source_;
   std::uint64_t size_ = 0;
+};
+
+// The inflated bytes of a miCOMPRESSED element (zlib), read forward only, as the walk reads: each read starts at
+// or after the previous one. matio inflates such a variable and then trusts the sizes inside it, so they are
+// checked against its true inflated length, counted first by inflating it once to nowhere. Neither pass holds more
+// than a read's bytes.
+class Inflated final : public ByteSource {
+ public:
+  Inflated(ByteSource& file, std::uint64_t offset, std::uint64_t length, const std::string& source)
+      : file_(file), offset_(offset), length_(length), source_(source) {
+    start();
+    std::string discard;
+    while (more(discard)) {
+    }
+    size_ = produced_;
+    start();
+  }
+  Inflated(const Inflated&) = delete;
+  Inflated& operator=(const Inflated&) = delete;
+  ~Inflated() override { inflateEnd(&z_); }
+
+  [[nodiscard]] std::uint64_t size() const override { return size_; }
+  std::string at(std::uint64_t offset, std::size_t length) override {
+    if (offset < window_start_) throw std::logic_error("Inflated::at read backwards");
+    if (offset > window_start_ + window_.size()) {  // skip what lies between
+      std::string discard;
+      while (produced_ < offset && more(discard)) {
+      }
+      const std::uint64_t kept = produced_ > offset ? produced_ - offset : 0;
+      window_ = discard.substr(discard.size() - static_cast<std::size_t>(std::min<std::uint64_t>(discard.size(), kept)));
+      window_start_ = produced_ - window_.size();
+    } else {
+      window_.erase(0, static_cast<std::size_t>(offset - window_start_));
+      window_start_ = offset;
+    }
+    while (window_.size() < length && more(window_)) {
+    }
+    if (window_start_ != offset || window_.size() < length)  // the walk checked the offset against size()
+      throw std::logic_error("Inflated::at read past the inflated bytes");
+    return window_.substr(0, length);
+  }
+
+ private:
+  static constexpr std::size_t piece = std::size_t{64} << 10;
+  ByteSource& file_;
+  std::uint64_t offset_, length_;
+  const std::string& source_;
+  z_stream z_{};
+  bool initialised_ = false, ended_ = false;
+  std::uint64_t read_ = 0, produced_ = 0, size_ = 0;
+  std::string input_, window_;
+  std::uint64_t window_start_ = 0;
+
+  void start() {
+    if (initialised_) inflateEnd(&z_);
+    z_ = z_stream{};
+    if (inflateInit(&z_) != Z_OK) throw std::bad_alloc();
+    initialised_ = true;
+    ended_ = false;
+    read_ = produced_ = 0;
+    window_.clear();
+    window_start_ = 0;
+  }
+
+  // Appends up to one piece of inflated bytes to `out` (replacing it when it is the discard buffer's turn);
+  // false once the stream has ended. A stream that is corrupt or ends early is the file's damage.
+  bool more(std::string& out) {
+    if (ended_) return false;
+    if (z_.avail_in == 0) {
+      if (read_ == length_) {
+        ended_ = true;  // matio reports a stream cut short; the sizes checked are those of what does inflate
+        return false;
+      }
+      input_ = file_.at(offset_ + read_, static_cast<std::size_t>(std::min<std::uint64_t>(piece, length_ - read_)));
+      read_ += input_.size();
+      z_.next_in = reinterpret_cast<Bytef*>(input_.data());
+      z_.avail_in = static_cast<uInt>(input_.size());
+    }
+    if (&out != &window_) out.clear();
+    const std::size_t had = out.size();
+    out.resize(had + piece);
+    z_.next_out = reinterpret_cast<Bytef*>(out.data() + had);
+    z_.avail_out = static_cast<uInt>(piece);
+    const int status = inflate(&z_, Z_NO_FLUSH);
+    out.resize(had + piece - z_.avail_out);
+    produced_ += piece - z_.avail_out;
+    if (status == Z_STREAM_END) ended_ = true;
+    else if (status != Z_OK && status != Z_BUF_ERROR)
+      throw InputError(source_, 0, 0, "the .mat file is truncated or damaged: a compressed variable at byte " +
+                                          std::to_string(offset_ - 8) + " does not inflate" +
+                                          (z_.msg != nullptr ? std::string(": ") + z_.msg : std::string()));
+    return true;
+  }
 };
 
 std::uint32_t word(const std::string& bytes, std::size_t at, bool big_endian) {
@@ -52,7 +156,7 @@ bool valid_v4_type(std::uint32_t type, bool big_endian, unsigned& precision) {
   return m == (big_endian ? 1u : 0u) && o == 0 && p <= 5 && t <= 2;
 }
 
-void check_v4(Bytes& file, const std::string& source) {
+void check_v4(ByteSource& file, const std::string& source) {
   const auto fail = [&](std::size_t matrix, const std::string& problem) {
     throw InputError(source, 0, 0,
                      std::string("not a MATLAB .mat file: as a v4 file, matrix ")
@@ -101,13 +205,24 @@ struct Element {
 
 class V5Walk {
  public:
-  V5Walk(Bytes& file, bool big_endian, const std::string& source)
+  V5Walk(ByteSource& file, bool big_endian, const std::string& source)
       : file_(file), big_endian_(big_endian), source_(source) {}
 
+  // Every top-level variable, and the one inside each compressed element (inflated: its sizes bounded by what it
+  // inflates to, not by the file).
   void check() {
     for (std::uint64_t offset = 128; offset < file_.size();) {
       const Element element = at(offset, file_.size());
       if (element.type == matrix_type) check_matrix(element, 1);
+      if (element.type == compressed_type && element.end > element.data) {
+        Inflated inflated(file_, element.data, element.end - element.data, source_);
+        V5Walk inner(inflated, big_endian_, source_);
+        for (std::uint64_t at_inner = 0; at_inner < inflated.size();) {
+          const Element variable = inner.at(at_inner, inflated.size());
+          if (variable.type == matrix_type) inner.check_matrix(variable, 1);
+          at_inner = variable.end;
+        }
+      }
       offset = element.end;
     }
   }
@@ -133,7 +248,8 @@ class V5Walk {
     const std::uint64_t stored = first == compressed_type ? bytes : (bytes + 7) / 8 * 8;
     if (stored > limit - offset - 8)
       fail("a data element at byte " + std::to_string(offset) + " needs " + std::to_string(stored) +
-           " bytes, more than " + (limit == file_.size() ? "the file holds" : "the variable holding it"));
+           " bytes, more than " + (limit != file_.size() ? "the variable holding it" : compressed() ? "the compressed "
+           "variable inflates to" : "the file holds"));
     return {first, offset + 8, offset + 8 + stored};
   }
 
@@ -159,7 +275,9 @@ class V5Walk {
     }
   }
 
-  Bytes& file_;
+  [[nodiscard]] bool compressed() const { return dynamic_cast<const Inflated*>(&file_) != nullptr; }
+
+  ByteSource& file_;
   bool big_endian_;
   const std::string& source_;
 };
