@@ -122,6 +122,15 @@ struct Block {
   }
 };
 
+// Whether a zstd frame can decompress to `size` bytes: the size its header states, or, when the header states none
+// (streamed compression), no more than 32768 times its bytes (a 128 KiB RLE block takes at least 4 bytes: RFC 8878,
+// 3.1.1.2). The decompression then checks the size exactly.
+bool zstd_size_fits(std::string_view frame, std::uint64_t size) {
+  const unsigned long long stated = ZSTD_getFrameContentSize(frame.data(), frame.size());
+  if (stated == ZSTD_CONTENTSIZE_UNKNOWN) return size / 32768 <= frame.size();
+  return stated == size;
+}
+
 // Decompresses and checks chunks; one per task, so that its decompression contexts are reused.
 class ChunkPreparer {
  public:
@@ -152,11 +161,11 @@ class ChunkPreparer {
     const auto uncompressed_crc = record.number<std::uint32_t>("chunk uncompressed CRC");
     const std::string_view compression = record.prefixed<std::uint32_t>("chunk compression");
     const std::string_view compressed = record.prefixed<std::uint64_t>("chunk records");
-    // A corrupt size must not allocate gigabytes: zstd frames state their size, and no chunk exceeds 4 GiB.
+    // A corrupt size must not allocate gigabytes: no chunk exceeds 4 GiB, and a zstd frame states its size, or,
+    // written by a streaming compressor (rosbag2 does), cannot expand beyond what its smallest blocks allow.
     if (uncompressed_size > (std::uint64_t{1} << 32) ||
         (compression.empty() && compressed.size() != uncompressed_size) ||
-        (compression == "zstd" &&
-         ZSTD_getFrameContentSize(compressed.data(), compressed.size()) != uncompressed_size))
+        (compression == "zstd" && !zstd_size_fits(compressed, uncompressed_size)))
       record.fail("chunk uncompressed size " + std::to_string(uncompressed_size) + " does not match its data");
     std::string_view records = compressed;
     if (!compression.empty()) {

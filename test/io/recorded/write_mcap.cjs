@@ -1,5 +1,7 @@
 // Writes MCAP files with the reference writer (@mcap/core) from the CDR messages make_logs.py prepared:
-// uncompressed chunks, zstd chunks (@foxglove/wasm-zstd) and lz4 frame chunks (lz4js), plus an unchunked file.
+// uncompressed chunks, zstd chunks (@foxglove/wasm-zstd; and the zstd tool reading a pipe, which writes frames
+// without their content size, as rosbag2's streaming compressor does) and lz4 frame chunks (lz4js), plus an
+// unchunked file.
 // Usage: node write_mcap.cjs NODE_MODULES_DIR INPUT.bin OUT_PREFIX
 const path = require("path");
 const fs = require("fs");
@@ -7,6 +9,7 @@ const modules = path.resolve(process.argv[2]);
 const { McapWriter } = require(path.join(modules, "@mcap/core"));
 const zstd = require(path.join(modules, "@foxglove/wasm-zstd"));
 const lz4 = require(path.join(modules, "lz4js"));
+const { execFileSync } = require("child_process");
 
 function parse(buffer) {
   let at = 0;
@@ -54,5 +57,7 @@ async function write(file, input, options) {
   await write(prefix + "_none.mcap", input, {});
   await write(prefix + "_unchunked.mcap", input, { useChunks: false });
   await write(prefix + "_zstd.mcap", input, { compressChunk: (data) => ({ compression: "zstd", compressedData: zstd.compress(data, 3) }) });
+  await write(prefix + "_zstd_streamed.mcap", input, {
+    compressChunk: (data) => ({ compression: "zstd", compressedData: execFileSync("zstd", ["-q", "-c"], { input: Buffer.from(data) }) }) });
   await write(prefix + "_lz4.mcap", input, { compressChunk: (data) => ({ compression: "lz4", compressedData: lz4.compress(data) }) });
 })().catch((error) => { console.error(error); process.exit(1); });
