@@ -27,20 +27,20 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
   } catch (const CLI::CallForVersion& version) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
-    std::cerr << name << ": error: " << error.what() << "\n" << "Run with --help for usage.\n";
+    std::cerr << name << ": error: " << error.what() << " (run with --help for usage)\n";
     return static_cast<int>(ExitCode::usage);
   }
   try {
     body();
     return static_cast<int>(ExitCode::ok);
   } catch (const Error& error) {
-    std::cerr << "\n" << name << ": error: " << error.what() << "\n";
+    std::cerr << name << ": error: " << error.what() << "\n";
     return static_cast<int>(error.exit_code());
   } catch (const std::bad_alloc&) {
-    std::cerr << "\n" << name << ": error: out of memory\n";
+    std::cerr << name << ": error: out of memory\n";
     return static_cast<int>(ExitCode::failure);
   } catch (const std::exception& error) {
-    std::cerr << "\n" << name << ": error: " << error.what() << "\n";
+    std::cerr << name << ": error: " << error.what() << "\n";
     return static_cast<int>(ExitCode::failure);
   }
 }

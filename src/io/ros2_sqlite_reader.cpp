@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,6 +16,7 @@
 #include "imu_collector.hpp"
 #include "mcap_reader.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/io/contained_path.hpp"
 #include "imutk/io/reader.hpp"
 #include "ros2_imu.hpp"
 #include "sqlite_read_ahead.hpp"
@@ -31,7 +33,7 @@ struct Bag {
   std::map<std::string, std::size_t> messages;  // per topic, from metadata.yaml (absent: unknown)
 };
 
-Bag bag_files(const std::filesystem::path& path) {
+Bag bag_files(const std::filesystem::path& path, bool allow_outside) {
   if (!std::filesystem::is_directory(path)) return {"sqlite3", {path}, {}};
   const auto metadata = path / "metadata.yaml";
   if (!std::filesystem::exists(metadata))
@@ -40,7 +42,14 @@ Bag bag_files(const std::filesystem::path& path) {
   try {
     const YAML::Node info = YAML::LoadFile(metadata.string())["rosbag2_bagfile_information"];
     bag.storage = info["storage_identifier"].as<std::string>();
-    for (const auto& file : info["relative_file_paths"]) bag.files.push_back(path / file.as<std::string>());
+    for (const auto& file : info["relative_file_paths"]) {
+      const std::string name = file.as<std::string>();
+      bag.files.push_back(path / name);
+      if (!allow_outside && !lies_inside(bag.files.back(), path))
+        throw InputError(metadata.string(), file.Mark().line + 1, file.Mark().column + 1,
+                         "relative_file_paths: '" + name + "' lies outside the bag's folder (pass " +
+                             "--allow-outside-paths to read it)");
+    }
     for (const auto& topic : info["topics_with_message_count"])
       bag.messages[topic["topic_metadata"]["name"].as<std::string>()] = topic["message_count"].as<std::size_t>();
   } catch (const YAML::Exception& error) {
@@ -51,10 +60,38 @@ Bag bag_files(const std::filesystem::path& path) {
   return bag;
 }
 
+// A file cut short at its end. SQLite reads the missing pages as zeros and returns the rows it still finds, so the
+// database header is checked first (SQLite file format, 1.3): the page count at byte 28, valid when the change
+// counter at byte 24 equals the one at byte 92, must fit in the file, and the file must be whole pages. A write-ahead
+// log beside the file may hold pages the file does not yet have; SQLite reads it then, so the count is not checked.
+void check_not_truncated(const std::filesystem::path& path) {
+  unsigned char header[100] = {};
+  std::error_code error;
+  const std::uint64_t size = std::filesystem::file_size(path, error);
+  std::ifstream in(path, std::ios::binary);
+  if (error || !in.read(reinterpret_cast<char*>(header), sizeof header)) return;  // SQLite names what is wrong
+  const auto number = [&](std::size_t at, std::size_t bytes) {
+    std::uint64_t value = 0;
+    for (std::size_t i = 0; i < bytes; ++i) value = value << 8 | header[at + i];
+    return value;
+  };
+  const std::uint64_t page = number(16, 2) == 1 ? 65536 : number(16, 2), pages = number(28, 4);
+  if (page < 512 || (page & (page - 1)) != 0) return;  // not a database header: SQLite refuses it
+  const std::string where = path.string();
+  if (size % page != 0)
+    throw InputError(where, 0, 0, "truncated or damaged ROS 2 sqlite3 bag: " + std::to_string(size) +
+                                      " bytes is not a whole number of its " + std::to_string(page) + "-byte pages");
+  if (std::filesystem::exists(where + "-wal", error)) return;
+  if (pages > 0 && number(24, 4) == number(92, 4) && pages > size / page)
+    throw InputError(where, 0, 0, "truncated ROS 2 sqlite3 bag: its header counts " + std::to_string(pages) +
+                                      " pages of " + std::to_string(page) + " bytes, the file holds " +
+                                      std::to_string(size / page));
+}
+
 class SqliteBag {
  public:
   SqliteBag(const std::filesystem::path& path, detail::ImuCollector& collector)
-      : path_(path.string()), db_(open(path_), &sqlite3_close), collector_(collector) {}
+      : path_(path.string()), db_((check_not_truncated(path), open(path_)), &sqlite3_close), collector_(collector) {}
 
   // `messages`: per-topic counts from the bag's metadata, used to reserve the columns once.
   void read(const std::map<std::string, std::size_t>& messages, std::uint64_t bag_bytes) {
@@ -155,7 +192,7 @@ class SqliteBag {
 }  // namespace
 
 ImuLog read_ros2_sqlite(const std::filesystem::path& path, const ReadOptions& options) {
-  Bag bag = bag_files(path);
+  Bag bag = bag_files(path, options.allow_outside_paths);
   if (bag.storage != "sqlite3" && bag.storage != "mcap")
     throw InputError(path.string(), 0, 0, "unsupported rosbag2 storage '" + bag.storage + "'");
   std::uint64_t bag_bytes = 0;

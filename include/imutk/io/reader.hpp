@@ -44,6 +44,7 @@ struct ReadOptions {
   std::string topic;                       // ROS bags: the sensor_msgs/Imu topic (empty: the only one there is)
   std::string message;                     // ULog: "name[:instance]", e.g. sensor_combined, sensor_gyro:1
   TimeSource time_source = TimeSource::header;  // recorded messages; all-zero header stamps fall back to receive
+  bool allow_outside_paths = false;        // ROS 2 bag folder: metadata.yaml may name files outside the folder
   bool keep_time = true;                   // false: ImuLog::time_s is freed once timing has been analysed
   ProgressCallback progress;
 };
