@@ -13,12 +13,15 @@ void add_recording_options(CLI::App& app, RecordingFlags& flags) {
                  "recorded messages: header (sample stamps; receive time if they are all zero) or receive")
       ->check(CLI::IsMember({"header", "receive"}))
       ->capture_default_str();
+  app.add_flag("--allow-outside-paths", flags.allow_outside_paths,
+               "ROS 2 bag folder: read files its metadata.yaml names outside the folder (refused by default)");
 }
 
 void apply_recording_options(const RecordingFlags& flags, io::ReadOptions& read) {
   read.topic = flags.topic;
   read.message = flags.message;
   read.time_source = io::parse_time_source(flags.time_source);
+  read.allow_outside_paths = flags.allow_outside_paths;
 }
 
 void print_recording_note(const io::ImuLog& log, std::string_view command) {

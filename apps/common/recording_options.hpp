@@ -1,6 +1,6 @@
 #pragma once
 // The options every command that reads a log offers for recorded-message logs (ROS bags, MCAP, ULog): which
-// topic or message, and which time stamps.
+// topic or message, which time stamps, and whether a bag folder may name files outside it.
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -15,6 +15,7 @@ struct RecordingFlags {
   std::string topic;
   std::string message;
   std::string time_source = "header";
+  bool allow_outside_paths = false;
 };
 
 void add_recording_options(CLI::App& app, RecordingFlags& flags);

@@ -58,7 +58,7 @@ struct SimulateOptions {
 struct Options {
   std::string manifest_path, out_dir, formats = "html,md,json", criterion_text = "std";
   double confidence = 0.95;
-  bool quiet = false, demo = false;
+  bool quiet = false, demo = false, allow_outside_paths = false;
   SimulateOptions simulate;
   std::vector<std::string> excluded;
 };
@@ -73,6 +73,8 @@ void add_options(CLI::App& app, Options& o) {
                "generate a synthetic placement data set (6 groups x 6 recordings, shaped like the founding study's) under "
                "OUTDIR/data and report on it");
   app.add_flag("-q,--quiet", o.quiet, "no progress bar, no summary");
+  app.add_flag("--allow-outside-paths", o.allow_outside_paths,
+               "read recordings the manifest names outside its folder (refused by default)");
   app.add_flag("--simulate", o.simulate.enabled, "add a 'Predicted balance performance' section (balance simulation)");
   app.add_option("--sim-plant", o.simulate.plant, "plant for --simulate")->capture_default_str();
   app.add_option("--sim-controller", o.simulate.controller, "thesis | pid | lqr for --simulate")
@@ -125,7 +127,7 @@ int main(int argc, char** argv) {
     const imutk::stats::Criterion criterion = imutk::stats::parse_criterion(o.criterion_text);
     if (criterion.kind == imutk::stats::CriterionKind::balance && !o.simulate.enabled)
       throw imutk::UsageError("--criterion balance ranks the placements by the balance simulation: add --simulate");
-    imutk::stats::Manifest manifest = imutk::stats::read_manifest(o.manifest_path);
+    imutk::stats::Manifest manifest = imutk::stats::read_manifest(o.manifest_path, o.allow_outside_paths);
     imutk::stats::exclude_recordings(manifest, o.excluded);
     if (o.simulate.enabled) imutk::report::require_angle_in_degrees(manifest.signal_units);
     if (!manifest.migration.empty())

@@ -11,6 +11,7 @@
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/io/contained_path.hpp"
 
 namespace imutk::stats {
 namespace {
@@ -522,14 +523,24 @@ Manifest parse_manifest(std::string_view json_text, const std::filesystem::path&
   return manifest;
 }
 
-Manifest read_manifest(const std::filesystem::path& path) {
+Manifest read_manifest(const std::filesystem::path& path, bool allow_outside_paths) {
   if (!std::filesystem::is_regular_file(path)) throw IoError("cannot open manifest " + path.string());
   Manifest manifest = parse_manifest(read_file(path), path);
+  manifest.allow_outside_paths = allow_outside_paths;
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   for (const auto& group : manifest.groups)
-    for (const auto& recording : group.recordings)
-      if (!std::filesystem::is_regular_file(recording.path))
+    for (const auto& recording : group.recordings) {
+      // Checked before the file is touched: a manifest from elsewhere must not read what lies outside its folder.
+      if (!allow_outside_paths && !io::lies_inside(recording.path, folder))
+        throw InputError(path.string(), 0, 0,
+                         recording.where + ".file: \"" + recording.file + "\" lies outside the manifest's folder " +
+                             "(pass --allow-outside-paths to read it)");
+      const bool bag_folder = std::filesystem::is_directory(recording.path) &&
+                              std::filesystem::exists(recording.path / "metadata.yaml");
+      if (!bag_folder && !std::filesystem::is_regular_file(recording.path))
         throw InputError(path.string(), 0, 0,
                          recording.where + ".file: no such file " + recording.path.string());
+    }
   return manifest;
 }
 

@@ -76,6 +76,7 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
     fail(manifest, entry.where, "names only gyro/accel channels; the placement comparison needs the \"value\" signal");
   io::ReadOptions options;
   options.rate_hz = entry.rate_hz;
+  options.allow_outside_paths = manifest.allow_outside_paths;
   Recording recording;
   recording.where = entry.where;
   recording.source = recording_source(entry);

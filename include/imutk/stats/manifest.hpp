@@ -96,14 +96,16 @@ struct Manifest {
   std::vector<std::string> paired;   // factors compared at the same placement; from "paired", else every factor
                                      // with two or more levels at some placement
   std::string migration;             // non-empty when legacy keys were read: what they were read as
+  bool allow_outside_paths = false;  // recordings (and bag folders' files) may lie outside the manifest's folder
 };
 
 // Parses and validates the JSON; `path` names the manifest in errors and is the base for relative file paths.
 // Does not touch the recordings' files.
 Manifest parse_manifest(std::string_view json_text, const std::filesystem::path& path);
 
-// Reads the file, parses it and checks that every recording's file exists (InputError naming ".file" if not).
-Manifest read_manifest(const std::filesystem::path& path);
+// Reads the file, parses it and checks that every recording's file exists and, unless `allow_outside_paths`, lies
+// inside the manifest's folder (`..` and symbolic links resolved); InputError naming ".file" if not.
+Manifest read_manifest(const std::filesystem::path& path, bool allow_outside_paths = false);
 
 // Leaves recordings out: each item is an entry ("groups[1].recordings[0]") or a source ("a2.csv",
 // "dadots.mat:sparvektor1"), optionally followed by "=reason". UsageError for an item that names no recording or
