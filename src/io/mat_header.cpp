@@ -58,9 +58,6 @@ class Inflated final : public ByteSource {
     size_ = produced_;
     start();
   }
-  Inflated(const Inflated&) = delete;
-  Inflated& operator=(const Inflated&) = delete;
-  ~Inflated() override { inflateEnd(&z_); }
 
   [[nodiscard]] std::uint64_t size() const override { return size_; }
   std::string at(std::uint64_t offset, std::size_t length) override {
@@ -88,17 +85,30 @@ class Inflated final : public ByteSource {
   ByteSource& file_;
   std::uint64_t offset_, length_;
   const std::string& source_;
-  z_stream z_{};
-  bool initialised_ = false, ended_ = false;
+  // zlib's state, ended by its own destructor, so that a throw from the counting pass in the constructor (a
+  // corrupt stream) does not leak it.
+  struct Stream {
+    z_stream z{};
+    bool live = false;
+    Stream() = default;
+    Stream(const Stream&) = delete;
+    Stream& operator=(const Stream&) = delete;
+    ~Stream() {
+      if (live) inflateEnd(&z);
+    }
+  } stream_;
+  z_stream& z_ = stream_.z;
+  bool ended_ = false;
   std::uint64_t read_ = 0, produced_ = 0, size_ = 0;
   std::string input_, window_;
   std::uint64_t window_start_ = 0;
 
   void start() {
-    if (initialised_) inflateEnd(&z_);
+    if (stream_.live) inflateEnd(&z_);
+    stream_.live = false;
     z_ = z_stream{};
     if (inflateInit(&z_) != Z_OK) throw std::bad_alloc();
-    initialised_ = true;
+    stream_.live = true;
     ended_ = false;
     read_ = produced_ = 0;
     window_.clear();
