@@ -403,6 +403,41 @@ TEST(MatHeader, ImplausibleHeadersNameWhatIsWrong) {
   EXPECT_NE(problem(v5 + std::string(600, '\0')).find("v7.3 header without the HDF5 file"), std::string::npos);
 }
 
+// Issue 21: matio inflates a compressed variable and trusts the sizes inside it. A 170-byte file whose compressed
+// cell array claims 46341 x 46341 cells made it allocate 17 GB (the fuzz reproducer); a compressed matrix written by
+// matio itself must still read as its uncompressed twin.
+TEST(MatHeader, CompressedVariablesAreCheckedInflated) {
+  const std::filesystem::path reproducer =
+      test::project_root() / "test" / "fuzz" / "regressions" / "mat" / "v5-compressed-cell-17GB.mat";
+  const std::string message = mat_error(reproducer).what();
+  EXPECT_NE(message.find("dimensions need more elements than its bytes can hold"), std::string::npos) << message;
+  test::TempDir dir;
+  const std::vector<double> data = time_value_rows(3000);
+  for (const matio_compression compression : {MAT_COMPRESSION_NONE, MAT_COMPRESSION_ZLIB}) {
+    mat_t* mat = Mat_CreateVer((dir / (std::to_string(compression) + ".mat")).c_str(), nullptr, MAT_FT_MAT5);
+    ASSERT_NE(mat, nullptr);
+    std::size_t dims[2] = {2, 3000};
+    matvar_t* var = Mat_VarCreate("v", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, const_cast<double*>(data.data()), 0);
+    ASSERT_EQ(Mat_VarWrite(mat, var, compression), 0);
+    Mat_VarFree(var);
+    Mat_Close(mat);
+  }
+  ReadOptions options = small();
+  options.channel_names = {"time", "value"};
+  options.mat_layout = MatLayout::rows;
+  options.time_column = "time";
+  const ImuLog plain = read_mat(dir / (std::to_string(MAT_COMPRESSION_NONE) + ".mat"), options);
+  const ImuLog compressed = read_mat(dir / (std::to_string(MAT_COMPRESSION_ZLIB) + ".mat"), options);
+  EXPECT_LT(std::filesystem::file_size(dir / (std::to_string(MAT_COMPRESSION_ZLIB) + ".mat")),
+            std::filesystem::file_size(dir / (std::to_string(MAT_COMPRESSION_NONE) + ".mat")));
+  ASSERT_EQ(compressed.channels.size(), 1U);
+  EXPECT_EQ(compressed.channels[0].samples, plain.channels[0].samples);
+  // The compressed file cut inside its deflate stream is damaged, not read short.
+  const auto size = std::filesystem::file_size(dir / (std::to_string(MAT_COMPRESSION_ZLIB) + ".mat"));
+  std::filesystem::resize_file(dir / (std::to_string(MAT_COMPRESSION_ZLIB) + ".mat"), size - size / 3);
+  EXPECT_THROW((void)read_mat(dir / (std::to_string(MAT_COMPRESSION_ZLIB) + ".mat"), options), InputError);
+}
+
 TEST(MatHeader, WellFormedV4FileStillReads) {
   test::TempDir dir;
   const std::vector<double> data = time_value_rows(50);
