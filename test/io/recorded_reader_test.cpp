@@ -72,8 +72,26 @@ TEST_P(EveryFormat, GivesTheNumbersOfTheCsvAndTheHeaderRate) {
 
 INSTANTIATE_TEST_SUITE_P(Recorded, EveryFormat,
                          testing::Values("imu_none.bag", "imu_bz2.bag", "imu_lz4.bag", "imu.db3", "imu_bag",
-                                         "imu_split_db3", "imu_none.mcap", "imu_zstd.mcap", "imu_lz4.mcap",
+                                         "imu_split_db3", "imu_none.mcap", "imu_zstd.mcap", "imu_zstd_streamed.mcap", "imu_lz4.mcap",
                                          "imu_unchunked.mcap", "imu_split_mcap", "imu.csv.gz", "imu.csv.zst"));
+
+// Issue 21: rosbag2 compresses MCAP chunks with zstd's streaming API, whose frames carry no content size; such a
+// file was refused ("chunk uncompressed size does not match its data"). The fixture's frames must lack it.
+TEST(McapReader, ZstdFramesWithoutContentSizeAreRead) {
+  const fs::path path = recorded("imu_zstd_streamed.mcap");
+  REQUIRE_FIXTURE(path);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t frames = 0;
+  for (auto at = bytes.find("\x28\xb5\x2f\xfd"); at != std::string::npos && at + 4 < bytes.size();
+       at = bytes.find("\x28\xb5\x2f\xfd", at + 4), ++frames) {
+    const auto descriptor = static_cast<unsigned char>(bytes[at + 4]);  // RFC 8878, 3.1.1.1.1
+    EXPECT_EQ(descriptor >> 6, 0) << "frame at byte " << at << " states a content size";
+    EXPECT_EQ(descriptor & 0x20, 0) << "frame at byte " << at << " is single-segment (states its size)";
+  }
+  EXPECT_GE(frames, 2U);
+  expect_same_numbers(read_log(path), read_log(recorded("imu.csv")));
+}
 
 TEST(RecordedReader, ReceiveTimeGivesTheLoggerRate) {
   for (const char* name : {"imu_lz4.bag", "imu.db3", "imu_zstd.mcap"}) {
@@ -222,6 +240,52 @@ TEST(RecordedReader, TruncatedFilesAreBadInput) {
       }
     }
   }
+}
+
+// Issue 21: a db3 with its last 2786 bytes cut (or its last page) was read as 297 of 300 samples, exit 0; SQLite
+// reads the missing pages as zeros. Its header's page count says the file is short.
+TEST(RecordedReader, ADb3CutAtItsEndIsBadInput) {
+  const fs::path path = recorded("imu.db3");
+  REQUIRE_FIXTURE(path);
+  test::TempDir dir;
+  const std::uint64_t size = fs::file_size(path);
+  for (const std::uint64_t cut : {std::uint64_t{2786}, std::uint64_t{4096}}) {
+    const fs::path truncated = dir / ("cut" + std::to_string(cut) + ".db3");
+    fs::copy_file(path, truncated);
+    fs::resize_file(truncated, size - cut);
+    try {
+      (void)read_log(truncated);
+      ADD_FAILURE() << "imu.db3 without its last " << cut << " bytes was read";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("truncated"), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find(truncated.string()), std::string::npos) << error.what();
+    }
+  }
+}
+
+// Issue 21: metadata.yaml's relative_file_paths must stay inside the bag's folder unless the user allows it.
+TEST(RecordedReader, ABagFolderNamingFilesOutsideItIsRefusedUnlessAllowed) {
+  const fs::path bag = recorded("imu_bag");
+  REQUIRE_FIXTURE(bag);
+  test::TempDir dir;
+  fs::copy(bag, dir / "bag");
+  fs::rename(dir / "bag" / "imu_bag_0.db3", dir / "elsewhere.db3");
+  std::ifstream in(dir / "bag" / "metadata.yaml");
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = yaml.find("imu_bag_0.db3");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, std::string("imu_bag_0.db3").size(), "../elsewhere.db3");
+  std::ofstream(dir / "bag" / "metadata.yaml") << yaml;
+  try {
+    (void)read_log(dir / "bag");
+    ADD_FAILURE() << "a bag folder naming ../elsewhere.db3 was read";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("'../elsewhere.db3' lies outside the bag's folder"), std::string::npos)
+        << error.what();
+  }
+  ReadOptions options;
+  options.allow_outside_paths = true;
+  EXPECT_EQ(read_log(dir / "bag", options).recording->messages, 2000U);
 }
 
 // A split bag is one recording; a bad file in it is named, and so is a file metadata.yaml lists but is missing.
