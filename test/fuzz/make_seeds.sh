@@ -25,6 +25,8 @@ head -n 60 "$csv" | tr ',' ' ' >"$out/text_log/mpu6050-spaces.txt"
 { echo "time_ms,gx"; for i in $(seq 0 40); do echo "$((i * 10)),$((i % 9)).5"; done; } >"$out/text_log/time-ms.csv"
 "$bin/imu-synth" --preset mpu6050-6axis --rate 100 --duration 2 --seed 3 --quiet -o "$work/synth.csv"
 head -n 80 "$work/synth.csv" >"$out/text_log/imu-synth.csv"
+{ echo 't,"c,d","a""b",note'; for i in $(seq 0 40); do echo "\"0.$((i + 10))\",$((i % 9)),-$((i % 4)),\"x, \"\"y\"\"\""; done; } \
+  >"$out/text_log/rfc4180-quoted.csv"
 
 python3 - "$out/mat" <<'PY'
 # MAT-File Format (MathWorks): v4 = per matrix a 20-byte header (MOPT type, rows, cols, imagf, name length), the
@@ -47,6 +49,9 @@ matrix = (element(6, struct.pack("<II", 6, 0)) + element(5, struct.pack("<ii", r
           + element(9, struct.pack("<%dd" % len(data), *data)))
 header = b"MATLAB 5.0 MAT-file, written by imutk make_seeds.sh".ljust(116, b" ") + b"\0" * 8 + struct.pack("<H", 0x0100) + b"IM"
 open(out + "/v5-double.mat", "wb").write(header + struct.pack("<II", 14, len(matrix)) + matrix)
+import zlib  # the same variable as a miCOMPRESSED element, whose inflated sizes the check walks (issue 21)
+inflated = zlib.compress(struct.pack("<II", 14, len(matrix)) + matrix)
+open(out + "/v5-compressed.mat", "wb").write(header + struct.pack("<II", 15, len(inflated)) + inflated)
 PY
 
 "$bin/placement-compare" --demo -o "$work/demo" --quiet >/dev/null

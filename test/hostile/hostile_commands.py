@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Hostile files and option values against every command (issue 13's acceptance rule, run by ctest).
 
-Each case must end within 10 s with exit 0-4 (no signal), print at most three lines on standard error, leave no
+Each case must end within 10 s with exit 0-4 (no signal), print at most three lines on standard error (a failure's
+error line first: no blank line before it), leave no
 output file (nor temporary) when it fails, fail when the request is impossible, and any C header it writes must
 compile with no user text turned into code (gcc -fsyntax-only, and #error / injected text only inside comments).
 Usage: hostile_commands.py BIN_DIR   (the folder with allan-variance, balance-sim, imu-synth, placement-compare,
 qr-tune). Prints one line per failed case and a summary; exit 1 when any case failed.
 """
-import json, os, shutil, subprocess, sys, tempfile
+import json, os, shutil, subprocess, sys, tempfile, threading
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BIN = os.path.abspath(sys.argv[1])
@@ -32,9 +33,11 @@ def rows(n, step=0.01, value=lambda i: "%.6f" % ((i * 7919 % 1000) / 1000.0 - 0.
     return "".join("%r,%s\n" % (i * step, value(i)) for i in range(n))
 
 
-def run(name, argv, outputs=(), must_fail=False, header=None, exits=None, names=None, prefix=()):
+def run(name, argv, outputs=(), must_fail=False, header=None, exits=None, names=None, prefix=(), stdin=None,
+        secret=None):
     """Runs one case; outputs: files that must not exist when it fails; exits: the exit codes allowed (else 0-4);
-    names: text standard error must hold (the file at fault); prefix: a command to run it under (prlimit)."""
+    names: text standard error must hold (the file at fault); prefix: a command to run it under (prlimit);
+    stdin: bytes given on standard input; secret: text of the input that standard error must not show."""
     global cases
     cases += 1
     out_dir = os.path.join(work, "out-%d" % cases)
@@ -44,7 +47,7 @@ def run(name, argv, outputs=(), must_fail=False, header=None, exits=None, names=
     header = header.replace("@OUT", out_dir) if header else None
     try:
         p = subprocess.run(list(prefix) + [os.path.join(BIN, argv[0])] + argv[1:], capture_output=True,
-                           timeout=TIMEOUT, cwd=work)
+                           timeout=TIMEOUT, cwd=work, input=stdin, stdin=None if stdin is not None else subprocess.DEVNULL)
     except subprocess.TimeoutExpired:
         failures.append("%s: did not end within %g s" % (name, TIMEOUT))
         return
@@ -61,6 +64,10 @@ def run(name, argv, outputs=(), must_fail=False, header=None, exits=None, names=
         problems.append("exit %d, expected %s" % (p.returncode, " or ".join(map(str, exits))))
     if names is not None and p.returncode != 0 and names not in err:
         problems.append("the message does not name %s" % names)
+    if p.returncode != 0 and (err.startswith("\n") or "\n\n" in err):
+        problems.append("a blank line on standard error (the error must be the first line)")
+    if secret is not None and secret in err:
+        problems.append("standard error shows the input's content (%s)" % secret)
     if p.returncode != 0:
         left = [o for o in outputs if os.path.exists(o)]
         left += [os.path.join(out_dir, f) for f in os.listdir(out_dir) if ".tmp." in f]
@@ -126,6 +133,7 @@ mats["sqlite.db3"] = b"SQLite format 3\0" + b"\x00\x10" + b"\xff" * 300
 mats["ulog.ulg"] = b"ULog\x01\x12\x35\x01" + b"\xff" * 300
 mats["gzip.csv.gz"] = b"\x1f\x8b\x08\x00" + b"\xff" * 300
 mats["zstd.csv.zst"] = b"\x28\xb5\x2f\xfd" + b"\xff" * 300
+mats["csv-quote-open.csv"] = b'time,gx,note\n0,1,"open\n0.01,2,x\n'  # an unclosed quote in a data row
 
 
 # ROS 1 bags whose records lie to rosbag_storage: a chunk header length of 2.3 GB (the fuzzer's out-of-memory
@@ -172,6 +180,75 @@ if os.environ.get("IMUTK_HOSTILE_SANITIZED") != "1" and shutil.which("prlimit"):
             run("allan-variance %s under prlimit --as=%d MB" % (os.path.basename(f), megabytes),
                 ["allan-variance", f, "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"], exits=(0, 1, 3, 4),
                 names="error:", prefix=["prlimit", "--as=%d" % (megabytes * 1000000)])
+
+# ---- issue 21: inputs read once in order, a db3 cut at its end, compressed MAT sizes, paths outside -------------
+# A FIFO was opened, probed, closed and opened again (blocking forever); a pipe's or /proc file's size reads 0.
+def fifo(name, data):
+    f = path(name)
+    os.mkfifo(f)
+    threading.Thread(target=lambda: open(f, "wb").write(data), daemon=True).start()
+    return f
+
+
+good_text = open(good, "rb").read()
+import gzip as gzip_module
+run("allan-variance FIFO", ["allan-variance", fifo("log.fifo", good_text), "--quiet", "-o", "@OUT/a.txt"], exits=(0,))
+run("allan-variance FIFO of gzip text", ["allan-variance", fifo("gz.fifo", gzip_module.compress(good_text)), "--quiet",
+                                         "-o", "@OUT/a.txt"], exits=(0,))
+run("allan-variance FIFO of an MCAP file", ["allan-variance", fifo("mcap.fifo", b"\x89MCAP0\r\n" + b"\0" * 300),
+                                            "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"], must_fail=True, exits=(4,))
+for stdin_name in ("-", "/dev/stdin", "/proc/self/fd/0"):
+    run("allan-variance " + stdin_name + " from a pipe", ["allan-variance", stdin_name, "--quiet", "-o", "@OUT/a.txt"],
+        exits=(0,), stdin=good_text)
+zstd_text = subprocess.run(["zstd", "-q", "-c"], input=good_text, capture_output=True).stdout
+run("allan-variance - of streamed zstd text", ["allan-variance", "-", "--quiet", "-o", "@OUT/a.txt"], exits=(0,),
+    stdin=zstd_text)
+run("allan-variance <(cat log.csv)", ["allan-variance", good], exits=(0,),
+    prefix=["bash", "-c", '"$0" <(cat "$1") --quiet -o /dev/null'])
+run("allan-variance empty pipe", ["allan-variance", "-", "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"],
+    must_fail=True, exits=(3,), stdin=b"")
+
+# A ROS 2 bag of 300 IMU messages (make_logs.py's writer) without its last 2786 bytes: was read as 297, exit 0.
+sys.path.insert(0, os.path.join(ROOT, "test", "io", "recorded"))
+import make_logs
+bag_dir = path("bag300")
+os.makedirs(bag_dir)
+make_logs.write_db3(os.path.join(bag_dir, "imu300.db3"), [("/imu", "sensor_msgs/msg/Imu", [
+    (t, make_logs.cdr_imu(t, row)) for t, row in zip(make_logs.stamps(300, 5_000_000), make_logs.samples(300))])])
+whole_db3 = open(os.path.join(bag_dir, "imu300.db3"), "rb").read()
+run("allan-variance db3 without its last 2786 bytes", ["allan-variance", write("cut.db3", whole_db3[:-2786]),
+                                                       "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"], must_fail=True,
+    exits=(3,), names="truncated")
+run("allan-variance db3 of 300 messages", ["allan-variance", os.path.join(bag_dir, "imu300.db3"), "--quiet", "-o",
+                                           "@OUT/a.txt"], exits=(0,))
+
+# A 170-byte v5 file whose compressed cell array claims 46341 x 46341 cells: matio allocated them (17 GB).
+run("allan-variance compressed MAT cell of 2e9 cells", ["allan-variance", os.path.join(
+    ROOT, "test", "fuzz", "regressions", "mat", "v5-compressed-cell-17GB.mat"), "--quiet", "-o", "@OUT/a.txt"],
+    ["@OUT/a.txt"], must_fail=True, exits=(3,))
+
+# A manifest naming a file outside its folder: refused unless allowed; a file that is no log never shows its text.
+secret = "SECRETHASH0123456789"
+write("fake-shadow", "root:$y$j9T$%s:19000:0:99999:7:::\ndaemon:*:19000:0:99999:7:::\n" % secret)
+os.makedirs(path("study/sub"))
+outside = write("study/sub/m.json", json.dumps({"name": "x", "groups": [
+    {"position": p, "motor": "enabled", "recordings": [{"file": "../../fake-shadow", "value_column": "gx"}] * 2}
+    for p in "AB"]}))
+run("placement-compare manifest naming ../../fake-shadow", ["placement-compare", outside, "-o", "@OUT/r", "--quiet"],
+    ["@OUT/r"], must_fail=True, exits=(3,), names="outside", secret=secret)
+run("placement-compare --allow-outside-paths, not a log", ["placement-compare", outside, "-o", "@OUT/r", "--quiet",
+                                                           "--allow-outside-paths"], ["@OUT/r"], must_fail=True,
+    exits=(3,), secret=secret)
+run("allan-variance a file that is no log", ["allan-variance", path("fake-shadow"), "--quiet", "--columns", "gx"],
+    must_fail=True, exits=(3,), secret=secret)
+os.makedirs(path("bag-outside"))
+with open(path("bag-outside/metadata.yaml"), "w") as f:
+    f.write("rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: sqlite3\n"
+            "  relative_file_paths:\n    - ../bag300/imu300.db3\n")
+run("allan-variance bag folder naming ../bag300/imu300.db3", ["allan-variance", path("bag-outside"), "--quiet"],
+    must_fail=True, exits=(3,), names="outside")
+run("allan-variance --allow-outside-paths bag folder", ["allan-variance", path("bag-outside"), "--quiet",
+                                                        "--allow-outside-paths", "-o", "@OUT/a.txt"], exits=(0,))
 
 # ---- option values ------------------------------------------------------------------------------------------
 for opts in (["--taus", "1e300"], ["--taus", "log:0"], ["--taus", "nan"], ["--rate", "nan"], ["--rate", "1e300"],
