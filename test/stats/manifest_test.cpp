@@ -149,6 +149,38 @@ TEST(Manifest, MissingFileNamesTheEntry) {
   EXPECT_THROW(read_manifest(dir / "absent.json"), IoError);
 }
 
+// Issue 21: a manifest recording "../../../../../etc/shadow" was read. Every recording must lie inside the
+// manifest's folder, `..`, absolute paths and symbolic links resolved first, unless the user allows it.
+TEST(Manifest, RecordingsOutsideTheFolderAreRefusedUnlessAllowed) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir / "study" / "sub");
+  for (const char* name : {"study/d.mat", "study/a1.csv", "study/sub/a2.csv", "outside.csv"})
+    std::ofstream(dir / name) << "t,angle\n";
+  const auto refusal = [&](const std::string& manifest) {
+    std::ofstream(dir / "study" / "m.json") << manifest;
+    try {
+      (void)read_manifest(dir / "study" / "m.json");
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(refusal(two_groups()), "");
+  const std::string up = refusal(replaced(two_groups(), "sub/a2.csv", "../outside.csv"));
+  EXPECT_NE(up.find("groups[1].recordings[1].file: \"../outside.csv\" lies outside the manifest's folder"),
+            std::string::npos) << up;
+  EXPECT_NE(up.find("--allow-outside-paths"), std::string::npos) << up;
+  EXPECT_NE(refusal(replaced(two_groups(), "sub/a2.csv", (dir / "outside.csv").string())).find("outside"),
+            std::string::npos);
+  EXPECT_EQ(refusal(replaced(two_groups(), "sub/a2.csv", (dir / "study" / "sub" / "a2.csv").string())), "");
+  EXPECT_EQ(refusal(replaced(two_groups(), "sub/a2.csv", "sub/../sub/a2.csv")), "");
+  std::filesystem::create_symlink(dir / "outside.csv", dir / "study" / "link.csv");
+  EXPECT_NE(refusal(replaced(two_groups(), "sub/a2.csv", "link.csv")).find("outside"), std::string::npos);
+  std::ofstream(dir / "study" / "m.json") << replaced(two_groups(), "sub/a2.csv", "../outside.csv");
+  EXPECT_EQ(read_manifest(dir / "study" / "m.json", true).groups[1].recordings[1].path,
+            dir / "study" / "../outside.csv");
+}
+
 TEST(Manifest, Slug) {
   EXPECT_EQ(slug("Reaction-wheel cube: stationary IMU angle"), "reaction-wheel-cube-stationary-imu-angle");
   EXPECT_EQ(slug("  ::  "), "placements");
