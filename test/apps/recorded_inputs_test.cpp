@@ -106,8 +106,13 @@ TEST(RecordedInputs, PlacementManifestsTakeRecordedLogs) {
                                 << R"({"position": "B", "motor": "enabled", "recordings": [)"
                                 << entry("imu.ulg", "accel_x") << ","
                                 << entry("imu_two.db3", "gyro_z", R"(, "topic": "/imu2")") << "]}]}";
-  const auto r = test::run_command(command("placement-compare") + " " + test::shell_quote(dir / "m.json") + " -q -o " +
-                                   test::shell_quote(dir / "out"));
+  // The fixtures lie outside the manifest's folder: refused (issue 21) unless the user allows it.
+  const std::string run = command("placement-compare") + " " + test::shell_quote(dir / "m.json") + " -q -o " +
+                          test::shell_quote(dir / "out");
+  const auto refused = test::run_command(run);
+  EXPECT_EQ(refused.exit_code, 3);
+  EXPECT_NE(refused.err.find("lies outside the manifest's folder"), std::string::npos) << refused.err;
+  const auto r = test::run_command(run + " --allow-outside-paths");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json results = json::parse(std::ifstream(dir / "out" / "results.json"));
   EXPECT_NE(results.dump().find("imu_two.db3"), std::string::npos);
