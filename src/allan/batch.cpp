@@ -5,9 +5,12 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <utility>
+#include <vector>
 
 #include "imutk/allan/estimators.hpp"
 #include "imutk/allan/phase.hpp"
+#include "imutk/allan/segmented.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
@@ -22,8 +25,10 @@ struct Job {
   std::vector<long> factors;
 };
 
+// The phase length of the longest segment, which bounds the averaging factors.
 std::size_t phase_length(const ChannelInput& channel) {
-  return channel.type == DataType::rate ? channel.samples.size() + 1 : channel.samples.size();
+  const std::size_t longest = longest_segment(channel.samples.size(), channel.breaks);
+  return channel.type == DataType::rate ? longest + 1 : longest;
 }
 
 // One job per (channel, deviation), channel-major, with its averaging factors; everything that can be refused is
@@ -71,7 +76,11 @@ std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, c
     const Job& job = jobs[index];
     const ChannelInput& channel = channels[job.channel];
     std::span<const double> x = channel.samples;
-    if (channel.type == DataType::rate) {
+    std::vector<std::span<const double>> segments;
+    if (!channel.breaks.empty()) {
+      segments = segment_phases(channel.samples, channel.breaks, channel.rate_hz, channel.type, phases[worker]);
+      phase_channel[worker] = channels.size();  // the array no longer holds a whole channel's phase
+    } else if (channel.type == DataType::rate) {
       if (phase_channel[worker] != job.channel) {
         rate_to_phase(channel.samples, channel.rate_hz, phases[worker]);
         phase_channel[worker] = job.channel;
@@ -91,7 +100,11 @@ std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, c
       };
     }
     AllanCurve curve =
-        compute_from_phase(x, channel.rate_hz, channel.type, job.deviation, job.factors, options.deviation, on_point);
+        segments.empty()
+            ? compute_from_phase(x, channel.rate_hz, channel.type, job.deviation, job.factors, options.deviation,
+                                 on_point)
+            : compute_segmented(segments, channel.rate_hz, channel.type, job.deviation, job.factors,
+                                options.deviation, on_point);
     curve.channel = channel.name;
     curve.units = channel.units;
     results[index] = std::move(curve);

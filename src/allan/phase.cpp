@@ -54,19 +54,24 @@ double compensated_mean(std::span<const double> values) {
 }
 
 namespace {
-template <class Array>
-void integrate(std::span<const double> rate, double rate_hz, Array& phase) {
+// phase must hold rate.size() + 1 elements.
+void integrate_into(std::span<const double> rate, double rate_hz, double* phase) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
     throw UsageError("sample rate must be positive and finite, got " + std::to_string(rate_hz) + " Hz");
   const double mean = compensated_mean(rate);
   const double tau0 = 1.0 / rate_hz;
-  phase.resize(rate.size() + 1);
   phase[0] = 0.0;
   CompensatedSum angle;
   for (std::size_t k = 0; k < rate.size(); ++k) {
     angle.add(rate[k] - mean);
     phase[k + 1] = angle.value() * tau0;
   }
+}
+
+template <class Array>
+void integrate(std::span<const double> rate, double rate_hz, Array& phase) {
+  phase.resize(rate.size() + 1);
+  integrate_into(rate, rate_hz, phase.data());
 }
 
 }  // namespace
@@ -76,6 +81,13 @@ void rate_to_phase(std::span<const double> rate, double rate_hz, std::vector<dou
 }
 
 void rate_to_phase(std::span<const double> rate, double rate_hz, PhaseArray& phase) { integrate(rate, rate_hz, phase); }
+
+void rate_to_phase(std::span<const double> rate, double rate_hz, std::span<double> phase) {
+  if (phase.size() != rate.size() + 1)
+    throw UsageError("rate_to_phase: room for " + std::to_string(phase.size()) + " phase samples, " +
+                     std::to_string(rate.size() + 1) + " needed");
+  integrate_into(rate, rate_hz, phase.data());
+}
 
 void* allocate_large(std::size_t bytes) {
   constexpr std::size_t huge_page = std::size_t{2} << 20;

@@ -1,7 +1,8 @@
 #pragma once
 // Several deviations for many channels of one log, on a small pool of threads over (channel, deviation) jobs.
-// Memory: one phase array per worker (rate channels are integrated into it; angle channels are used in place),
-// so the extra memory is threads x (samples + 1) doubles, whatever the number of channels.
+// Memory: one phase array per worker (rate channels are integrated into it, each segment between gaps on its own;
+// angle channels are used in place), so the extra memory is threads x (samples + segments) doubles, whatever the
+// number of channels.
 #include <cstddef>
 #include <span>
 #include <string>
@@ -19,6 +20,10 @@ struct ChannelInput {
   std::span<const double> samples;  // not owned; must outlive the call
   double rate_hz = 0.0;
   DataType type = DataType::rate;
+  // Sample indices k where a gap lies between samples k-1 and k (io::ImuLog::breaks), ascending; not owned. The
+  // continuous segments between them are analysed as one record without differences across the gaps
+  // (allan/segmented.hpp). Empty: one continuous run.
+  std::span<const std::size_t> breaks;
 };
 
 // The largest sample magnitude compute_all accepts: squares of differences of larger values overflow.

@@ -45,6 +45,9 @@ using PhaseArray = std::vector<double, LargeArrayAllocator<double>>;
 void rate_to_phase(std::span<const double> rate, double rate_hz, std::vector<double>& phase);
 void rate_to_phase(std::span<const double> rate, double rate_hz, PhaseArray& phase);
 [[nodiscard]] std::vector<double> rate_to_phase(std::span<const double> rate, double rate_hz);
+// Into room already made: phase.size() must be rate.size() + 1 (UsageError otherwise). A log with gaps integrates
+// each continuous segment into its own part of one array (allan/segmented.hpp).
+void rate_to_phase(std::span<const double> rate, double rate_hz, std::span<double> phase);
 
 // Mean of the samples by compensated summation.
 [[nodiscard]] double compensated_mean(std::span<const double> values);
