@@ -27,8 +27,11 @@ void check_rate(const std::string& source, double derived_hz, double given_hz, d
                          " Hz) by more than 1 %; fix the rate, the time unit, or choose no time column");
 }
 
-[[noreturn]] void fail_on_break(const DecodedLog& log, const TimingReport& timing, const SampleLine& line_of_sample) {
-  const std::size_t i = first_break(log.time_s, timing.median_step_s);
+// The first break, or with keep_gaps the first non-increasing step (gaps are then no error).
+[[noreturn]] void fail_on_break(const DecodedLog& log, const TimingReport& timing, const SampleLine& line_of_sample,
+                                bool keep_gaps) {
+  const std::size_t i =
+      keep_gaps ? first_non_increasing(log.time_s) : first_break(log.time_s, timing.median_step_s);
   const double before = log.time_s[i], after = log.time_s[i + 1];
   const double step = after - before;
   std::string problem;
@@ -42,8 +45,8 @@ void check_rate(const std::string& source, double derived_hz, double given_hz, d
               format_number(timing.median_step_s) + " s)";
   }
   problem += "; the log has " + std::to_string(timing.gaps) + " gap(s) and " + std::to_string(timing.non_increasing) +
-             " non-increasing step(s); accept gaps to analyse the longest continuous segment (" +
-             std::to_string(timing.segment_samples) + " samples)";
+             " non-increasing step(s); its longest continuous segment has " + std::to_string(timing.segment_samples) +
+             " samples";
   fail_at(log.source, line_of_sample, i + 1, problem);
 }
 
@@ -112,6 +115,8 @@ ImuLog finish_log(DecodedLog decoded, const ReadOptions& options, const SampleLi
   bool cut = false;
   if (!decoded.time_s.empty()) {
     log.timing = analyse_timing(decoded.time_s);
+    const double time_of_segment =
+        decoded.time_s[std::min(log.timing.segment_first_sample, decoded.time_s.size() - 1)];
     if (n >= 2) {
       if (!(log.timing.median_step_s > 0.0))
         fail_at(decoded.source, line_of_sample, first_break(decoded.time_s, 0.0) + 1,
@@ -120,9 +125,15 @@ ImuLog finish_log(DecodedLog decoded, const ReadOptions& options, const SampleLi
       if (options.rate_hz) check_rate(decoded.source, derived_hz, *options.rate_hz, log.timing.median_step_s);
       log.rate_hz = options.rate_hz.value_or(derived_hz);
       if (log.timing.gaps > 0 || log.timing.non_increasing > 0) {
-        if (!options.accept_gaps) fail_on_break(decoded, log.timing, line_of_sample);
-        keep_segment(decoded, log.timing.segment_first_sample, log.timing.segment_samples);
-        cut = true;
+        if (options.accept_gaps) {
+          keep_segment(decoded, log.timing.segment_first_sample, log.timing.segment_samples);
+          decoded.time_origin_s += time_of_segment;
+          cut = true;
+        } else if (options.keep_gaps && log.timing.non_increasing == 0) {
+          for (const Gap& gap : log.timing.gap_list) log.breaks.push_back(gap.sample);
+        } else {
+          fail_on_break(decoded, log.timing, line_of_sample, options.keep_gaps);
+        }
       }
     } else {
       log.rate_hz = options.rate_hz.value_or(0.0);
@@ -140,6 +151,11 @@ ImuLog finish_log(DecodedLog decoded, const ReadOptions& options, const SampleLi
                          " samples; at least " + std::to_string(needed) + " are needed");
 
   check_rate_range(decoded, log.rate_hz);
+  if (!decoded.time_s.empty()) {
+    log.has_times = true;
+    log.first_time_s = decoded.time_origin_s + decoded.time_s.front();
+    log.last_time_s = decoded.time_origin_s + decoded.time_s.back();
+  }
   if (!options.keep_time) std::vector<double>().swap(decoded.time_s);
   log.time_s = std::move(decoded.time_s);
   log.channels = std::move(decoded.channels);

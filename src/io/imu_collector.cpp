@@ -150,6 +150,8 @@ ImuLog ImuCollector::finish() {
   DecodedLog decoded;
   decoded.source = source_;
   decoded.time_s = std::move(stamps_zero ? series.fallback_time_ : series.time_);
+  decoded.time_origin_s =
+      static_cast<double>(stamps_zero || series.use_receive_ ? series.first_receive_ns_ : series.first_header_ns_) * 1e-9;
   for (std::size_t k = 0; k < series.kept_.size(); ++k) {
     const std::size_t c = series.kept_[k];
     Channel channel{imu_channel_names[c], imu_channel_units[c], std::move(series.values_[k])};

@@ -244,6 +244,7 @@ class MatReader {
       time_label = "time variable '" + name + "'";
       time_unit = detail::time_column_unit(table, detail::no_column, name, options_);
     }
+    if (!time.empty()) decoded_.time_origin_s = time.front() * detail::seconds_per(time_unit);
     to_seconds_from_start(time, time_label, detail::seconds_per(time_unit));
 
     for (const std::size_t c : choice.channels) {

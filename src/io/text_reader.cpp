@@ -506,6 +506,8 @@ class TextParser {
     layout_.seconds_per_unit =
         detail::seconds_per(detail::time_column_unit(table_, time_, table_.names[time_], options_));
     if (time_ < fields.size()) set_time_origin(fields[time_]);
+    decoded_.time_origin_s =
+        (static_cast<double>(layout_.origin.whole) + layout_.origin.rest) * layout_.seconds_per_unit;
   }
 
   // Times are stored relative to the first row's, subtracted as integers where they are integers.

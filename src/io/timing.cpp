@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "imutk/core/number_format.hpp"
+
 namespace imutk::io {
 namespace {
 
@@ -87,12 +89,16 @@ TimingReport analyse_timing(std::span<const double> time_s) {
     } else if (median > 0.0 && step > gap_step) {
       ++report.gaps;
       broken = true;
+      // Saturated: a step of 1e300 median steps does not fit any integer.
+      const double missing = std::round(step / median) - 1.0;
+      const Gap gap{i + 1, time_s[i] - time_s[0], step - median,
+                    missing < 1e18 ? static_cast<std::size_t>(missing) : std::size_t{1000000000000000000}};
+      report.gap_list.push_back(gap);
+      report.total_gap_s += gap.length_s;
       if (step > longest_gap_step) {
         longest_gap_step = step;
-        // Saturated: a step of 1e300 median steps does not fit any integer.
-        const double missing = std::round(step / median) - 1.0;
-        report.longest_gap_samples = missing < 1e18 ? static_cast<std::size_t>(missing) : std::size_t{1000000000000000000};
-        report.longest_gap_s = step - median;
+        report.longest_gap_samples = gap.missing_samples;
+        report.longest_gap_s = gap.length_s;
       }
     } else {
       jitter_sum += (step - median) * (step - median);
@@ -116,6 +122,26 @@ std::size_t first_break(std::span<const double> time_s, double median_step_s) {
     const double step = time_s[i + 1] - time_s[i];
     if (!(step > 0.0) || (median_step_s > 0.0 && step > gap_step)) return i;
   }
+  return time_s.size();
+}
+
+std::string describe_gaps(const TimingReport& timing, std::size_t listed) {
+  if (timing.gaps == 0) return "no gaps";
+  double missing = 0.0;
+  for (const Gap& gap : timing.gap_list) missing += static_cast<double>(gap.missing_samples);
+  std::string out = std::to_string(timing.gaps) + (timing.gaps == 1 ? " gap, " : " gaps, ") +
+                    format_number(timing.total_gap_s) + " s in all (" + format_number(missing) +
+                    " missing samples), the longest " + format_number(timing.longest_gap_s) + " s; after";
+  for (std::size_t i = 0; i < timing.gap_list.size() && i < listed; ++i)
+    out += (i == 0 ? " " : ", ") + format_number(timing.gap_list[i].at_s) + " s (" +
+           format_number(timing.gap_list[i].length_s) + " s)";
+  if (timing.gap_list.size() > listed) out += ", ...";
+  return out;
+}
+
+std::size_t first_non_increasing(std::span<const double> time_s) {
+  for (std::size_t i = 0; i + 1 < time_s.size(); ++i)
+    if (!(time_s[i + 1] - time_s[i] > 0.0)) return i;
   return time_s.size();
 }
 

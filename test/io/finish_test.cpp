@@ -74,6 +74,61 @@ TEST(Finish, GapIsErrorNamingLineUnlessAccepted) {
   EXPECT_EQ(cut.timing.segment_samples, 60u);
 }
 
+// Issue 21: gaps kept (allan-variance's default) keep every sample, say where the gaps are, and report them; a
+// backwards step is still an error naming its line, and without keep_gaps a gap still is (--strict-gaps).
+TEST(Finish, KeptGapsKeepEverySampleAndListTheGaps) {
+  auto log = decoded(100, 0.5);
+  for (std::size_t i = 30; i < 100; ++i) log.time_s[i] += 2.0;  // 4 samples missing before sample 30
+  for (std::size_t i = 80; i < 100; ++i) log.time_s[i] += 10.0;  // 20 before sample 80
+  log.time_origin_s = 1.7e9;                                     // an epoch stamp
+  ReadOptions options;
+  options.keep_gaps = true;
+  const auto kept = finish_log(log, options, {});
+  EXPECT_EQ(kept.samples(), 100u);
+  EXPECT_EQ(kept.breaks, (std::vector<std::size_t>{30, 80}));
+  ASSERT_EQ(kept.timing.gap_list.size(), 2u);
+  EXPECT_EQ(kept.timing.gap_list[0].sample, 30u);
+  EXPECT_DOUBLE_EQ(kept.timing.gap_list[0].at_s, 14.5);
+  EXPECT_DOUBLE_EQ(kept.timing.gap_list[0].length_s, 2.0);
+  EXPECT_EQ(kept.timing.gap_list[0].missing_samples, 4u);
+  EXPECT_EQ(kept.timing.gap_list[1].missing_samples, 20u);
+  EXPECT_DOUBLE_EQ(kept.timing.total_gap_s, 12.0);
+  EXPECT_DOUBLE_EQ(kept.timing.longest_gap_s, 10.0);
+  EXPECT_TRUE(kept.has_times);
+  EXPECT_DOUBLE_EQ(kept.first_time_s, 1.7e9);
+  EXPECT_DOUBLE_EQ(kept.last_time_s, 1.7e9 + 99 * 0.5 + 12.0);
+  EXPECT_DOUBLE_EQ(kept.duration_s(), 99 * 0.5 + 12.0) << "last - first, gaps included";
+
+  EXPECT_THROW((void)finish_log(log, {}, {}), InputError);  // strict: today's refusal
+  log.time_s[50] = log.time_s[49];                            // a duplicate stamp is no gap
+  try {
+    (void)finish_log(log, options, [](std::size_t sample) { return sample + 2; });
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.line(), 52u) << error.what();  // the duplicate, not the gap before it
+    EXPECT_NE(error.problem().find("duplicate timestamp"), std::string::npos) << error.what();
+  }
+}
+
+TEST(Finish, DurationIsLastMinusFirstAndTimesOfACutSegmentAreItsOwn) {
+  const auto plain = finish_log(decoded(40, 0.01), {}, {});
+  EXPECT_NEAR(plain.duration_s(), 0.39, 1e-12) << "not 40 x 0.01";
+  auto log = decoded(100, 1.0);
+  for (std::size_t i = 30; i < 100; ++i) log.time_s[i] += 10.0;
+  log.time_origin_s = 500.0;
+  ReadOptions options;
+  options.accept_gaps = true;
+  const auto cut = finish_log(log, options, {});
+  EXPECT_DOUBLE_EQ(cut.first_time_s, 540.0);
+  EXPECT_DOUBLE_EQ(cut.last_time_s, 609.0);
+  auto untimed = decoded(20, 1.0);
+  untimed.time_s.clear();
+  options.rate_hz = 10.0;
+  const auto no_time = finish_log(untimed, options, {});
+  EXPECT_FALSE(no_time.has_times);
+  EXPECT_DOUBLE_EQ(no_time.duration_s(), 2.0);
+}
+
 TEST(Finish, AcceptedGapKeepsLaterSegmentRebased) {
   auto log = decoded(100, 1.0);
   for (std::size_t i = 30; i < 100; ++i) log.time_s[i] += 10.0;

@@ -13,6 +13,14 @@ struct Channel {
   std::vector<double> samples;  // physical values (scale already applied)
 };
 
+// One gap in the time column: a step longer than gap_threshold_steps median steps (io/timing.hpp).
+struct Gap {
+  std::size_t sample = 0;          // the first sample after the gap (0-based, in the log as read)
+  double at_s = 0.0;               // time of the last sample before it, from the first sample
+  double length_s = 0.0;           // time without samples: step - median step
+  std::size_t missing_samples = 0; // round(step / median) - 1 (saturated at 1e18)
+};
+
 // What the time column (if any) says about sampling, over the whole log as read (before any segment was cut).
 // Steps are in seconds.
 struct TimingReport {
@@ -25,6 +33,8 @@ struct TimingReport {
   std::size_t gaps = 0;            // steps longer than 1.5 median steps
   std::size_t longest_gap_samples = 0;  // missing samples in the longest gap: round(step / median) - 1
   double longest_gap_s = 0.0;      // time without samples in the longest gap: step - median
+  std::vector<Gap> gap_list;       // every gap, in time order (gaps of them)
+  double total_gap_s = 0.0;        // sum of the gaps' length_s
   std::size_t non_increasing = 0;  // duplicate or backwards timestamps
   // When gaps were accepted, the analysed segment [first_sample, first_sample + samples) of the original.
   std::size_t segment_first_sample = 0;
@@ -47,11 +57,22 @@ struct ImuLog {
   std::vector<double> time_s;    // seconds from the first sample; empty when the log has no time column
   std::vector<Channel> channels;
   TimingReport timing;
+  // The log's own time stamps of the first and last sample analysed, in seconds (absolute where the log counts from
+  // an epoch: ROS stamps, ULog boot time, a CSV's numbers); has_times false without a time column.
+  bool has_times = false;
+  double first_time_s = 0.0, last_time_s = 0.0;
+  // Gaps kept in the samples (ReadOptions::keep_gaps): the sample indices k where a gap lies between samples k-1
+  // and k, ascending. Empty: the samples are one continuous run. allan::compute_all skips the differences across them.
+  std::vector<std::size_t> breaks;
   std::vector<std::string> skipped_columns;  // text columns left out by default (non-numeric in the first row)
   std::optional<RecordingSource> recording;  // set by the readers of recorded messages
 
   [[nodiscard]] std::size_t samples() const noexcept { return channels.empty() ? 0 : channels.front().samples.size(); }
-  [[nodiscard]] double duration_s() const noexcept { return rate_hz > 0 ? static_cast<double>(samples()) / rate_hz : 0.0; }
+  // last - first time stamp where there are time stamps (gaps included), else samples / rate.
+  [[nodiscard]] double duration_s() const noexcept {
+    if (has_times) return last_time_s - first_time_s;
+    return rate_hz > 0 ? static_cast<double>(samples()) / rate_hz : 0.0;
+  }
   // The channel with this name, or nullptr.
   [[nodiscard]] const Channel* find(const std::string& name) const noexcept {
     for (const auto& channel : channels)

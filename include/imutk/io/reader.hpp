@@ -38,8 +38,11 @@ struct ReadOptions {
   std::string units;                       // unit string given to every channel (else from the header, else empty)
   std::map<std::string, std::string> channel_units;  // per-channel unit strings, override `units` and the header;
                                                      // a name that is not a channel read is a UsageError
-  bool accept_gaps = false;                // gaps/backwards steps: false = InputError naming the line,
-                                           // true = keep the longest continuous segment and report the rest
+  bool accept_gaps = false;                // gaps/backwards steps: false = InputError naming the line (but see
+                                           // keep_gaps), true = keep the longest continuous segment, report the rest
+  bool keep_gaps = false;                  // true: gaps do not fail, every sample is kept and ImuLog::breaks says
+                                           // where the gaps are (for gap-aware analysis); backwards or duplicate
+                                           // steps still do (accept_gaps takes precedence)
   std::size_t min_samples = 16;            // fewer valid samples is an InputError
   std::string topic;                       // ROS bags: the sensor_msgs/Imu topic (empty: the only one there is)
   std::string message;                     // ULog: "name[:instance]", e.g. sensor_combined, sensor_gyro:1

@@ -291,6 +291,9 @@ def main():
         header_us = [(t - T0_NS) // 1000 + 10_000_000 for t in header_ns]
         write_ulog(out("imu.ulg"), rows32, header_us)
         write_ulog(out("imu_gyros.ulg"), rows32, header_us, gyro_instances=2)
+        # Issue 21's PX4 case: sensor_combined with 8 dropouts (3 to 10 samples missing, after samples 200k - 1).
+        kept = [i for i in range(count) if not any(200 * k <= i < 200 * k + 2 + k for k in range(1, 9))]
+        write_ulog(out("imu_gaps.ulg"), [rows32[i] for i in kept], [header_us[i] for i in kept])
         write_csv(out("imu_ulog.csv"), [t * 1000 for t in header_us], rows32)
 
 
