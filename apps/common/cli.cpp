@@ -106,6 +106,7 @@ void require_output_folder(const std::string& path) {
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
     throw IoError("cannot write '" + path + "': folder '" + parent.string() + "' does not exist");
+  remove_stale_temporaries_beside(path);  // what killed runs left beside this output (core/atomic_file.hpp)
 }
 
 void require_report_folder(const std::filesystem::path& folder) {
@@ -119,6 +120,10 @@ void require_report_folder(const std::filesystem::path& folder) {
     throw IoError("cannot write the report to '" + folder.string() + "': '" + existing.string() + "' is not a folder");
   if (::access(existing.c_str(), W_OK) != 0)
     throw IoError("cannot write the report to '" + folder.string() + "': '" + existing.string() + "' is not writable");
+  // What killed runs left: staged report folders beside it, temporaries of earlier releases inside it.
+  const std::filesystem::path named = folder.has_filename() ? folder : folder.parent_path();  // "out/" is "out"
+  remove_stale_temporaries(named.has_parent_path() ? named.parent_path() : std::filesystem::path("."));
+  remove_stale_temporaries(folder);
 }
 
 void write_output(const std::string& path, std::string_view content) {

@@ -40,11 +40,13 @@ void require_positive(std::initializer_list<std::pair<const char*, std::optional
 ProgressCallback progress_bar(bool quiet);
 
 // Throws IoError before any work when `path` (a file, or "-"/empty for standard output) cannot be written where
-// asked: it is a folder, or its folder does not exist (commands do not create folders silently).
+// asked: it is a folder, or its folder does not exist (commands do not create folders silently). Then removes the
+// temporaries that killed runs left in that folder (remove_stale_temporaries_beside, core/atomic_file.hpp).
 void require_output_folder(const std::string& path);
 
 // Throws IoError before any work when the report folder `folder` could not be made: a file of that name exists,
-// or the nearest existing ancestor is a file or not writable (report writers create the folder itself).
+// or the nearest existing ancestor is a file or not writable (report writers create the folder itself). Then removes
+// the temporaries of killed runs beside the folder and in it.
 void require_report_folder(const std::filesystem::path& folder);
 
 // Writes `content` to standard output when path is "-" or empty, else atomically to the file.

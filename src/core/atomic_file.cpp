@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <system_error>
 
@@ -14,23 +15,15 @@
 namespace imutk {
 namespace {
 
-// Removes "<name>.tmp.<pid>" files beside `path` left by a run of the same output that was killed: those whose
-// process no longer exists (a live one may be writing it now).
-void remove_stale_temporaries(const std::filesystem::path& path) {
-  const std::string prefix = path.filename().string() + ".tmp.";
-  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (!name.starts_with(prefix) || name.size() == prefix.size() || name.size() > prefix.size() + 10) continue;
-    const std::string digits = name.substr(prefix.size());
-    if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
-    const long pid = std::stol(digits);
-    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
-      std::error_code ignored;
-      std::filesystem::remove(it->path(), ignored);
-    }
-  }
+// Whether `name` is "<anything>.tmp.<pid>" with pid a process that no longer exists (a live one may be writing it).
+bool left_by_dead_process(const std::string& name) {
+  const auto dot = name.rfind(".tmp.");
+  if (dot == std::string::npos || dot == 0) return false;
+  const std::string digits = name.substr(dot + 5);
+  if (digits.empty() || digits.size() > 10 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+  const long pid = std::stol(digits);
+  if (pid > std::numeric_limits<pid_t>::max()) return true;  // beyond every process id
+  return pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH);
 }
 
 std::string describe_file_type(std::filesystem::file_type type) {
@@ -77,6 +70,31 @@ bool is_stream_target(const std::filesystem::path& path) {
 
 }  // namespace
 
+void remove_stale_temporaries(const std::filesystem::path& folder) {
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!left_by_dead_process(it->path().filename().string())) continue;
+    std::error_code ignored;
+    const auto status = it->symlink_status(ignored);
+    if (std::filesystem::is_regular_file(status))
+      std::filesystem::remove(it->path(), ignored);
+    else if (std::filesystem::is_directory(status) &&
+             std::filesystem::is_regular_file(it->path() / staging_marker, ignored))
+      std::filesystem::remove_all(it->path(), ignored);
+  }
+}
+
+void remove_stale_temporaries_beside(const std::filesystem::path& output) {
+  if (output.empty() || output == "-" || is_stream_target(output)) return;
+  std::filesystem::path target;
+  try {
+    target = resolve_links(output);
+  } catch (const IoError&) {
+    return;  // the write itself reports the link
+  }
+  remove_stale_temporaries(target.has_parent_path() ? target.parent_path() : std::filesystem::path("."));
+}
+
 void check_output_target(const std::filesystem::path& path) {
   if (is_stream_target(path)) return;
   std::error_code ec;
@@ -102,7 +120,7 @@ AtomicFile::AtomicFile(std::filesystem::path path) : requested_(std::move(path))
     std::filesystem::create_directories(path_.parent_path(), ec);
     if (ec) throw IoError("cannot create folder " + path_.parent_path().string() + ": " + ec.message());
   }
-  remove_stale_temporaries(path_);
+  remove_stale_temporaries(path_.has_parent_path() ? path_.parent_path() : std::filesystem::path("."));
   temporary_ = path_;
   temporary_ += ".tmp." + std::to_string(::getpid());
   out_.open(temporary_, std::ios::binary | std::ios::trunc);

@@ -43,21 +43,44 @@ TEST(AtomicFile, UnwritableFolderIsAnIoError) {
 }
 
 
-// Finding 17 of issue 13: a run killed while writing left "<out>.tmp.<pid>" for ever. The next write of the same
-// output removes temporaries whose process is gone, and leaves those of a live process (this one) alone.
-TEST(AtomicFile, StaleTemporariesOfTheSameOutputAreRemoved) {
+// Finding 17 of issue 13 and issue 21: a run killed while writing left "<out>.tmp.<pid>" for ever. Any write into the
+// folder, and every command at start-up (remove_stale_temporaries_beside, apps/common), removes the temporaries
+// whose process is gone, of any output, and leaves those of a live process (here init's) and other files alone.
+// A file written as a killed run leaves it (not through AtomicFile, whose writes clean the folder).
+void leave(const std::filesystem::path& path, const std::string& content) {
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << content;
+}
+
+TEST(AtomicFile, StaleTemporariesOfDeadProcessesAreRemoved) {
   test::TempDir dir;
   const auto target = dir / "out.json";
   // A pid above the kernel's limit (4194304 at most) belongs to no process.
   const auto stale = dir / "out.json.tmp.99999999";
-  const auto other = dir / "other.json.tmp.99999999";
-  for (const auto& path : {stale, other}) write_file_atomically(path, "half");
-  std::filesystem::copy_file(stale, dir / "out.json.tmp.1");  // pid 1 (init) is alive
+  const auto other = dir / "other.csv.tmp.99999999";
+  for (const auto& path : {stale, other}) leave(path, "half");
+  leave(dir / "out.json.tmp.1", "half");  // pid 1 (init) is alive
+  leave(dir / "notes.tmp.txt", "mine");
   write_file_atomically(target, "{}");
   EXPECT_FALSE(std::filesystem::exists(stale));
-  EXPECT_TRUE(std::filesystem::exists(other)) << "another output's temporary is not ours to remove";
+  EXPECT_FALSE(std::filesystem::exists(other));
   EXPECT_TRUE(std::filesystem::exists(dir / "out.json.tmp.1")) << "a live process's temporary stays";
+  EXPECT_TRUE(std::filesystem::exists(dir / "notes.tmp.txt"));
   EXPECT_EQ(read_file(target), "{}");
+}
+
+TEST(AtomicFile, StartUpCleaningRemovesFilesAndMarkedStagingFoldersOnly) {
+  test::TempDir dir;
+  leave(dir / "out.csv.tmp.99999999", std::string(1000, 'x'));
+  leave(dir / "report.tmp.99999999" / staging_marker, "");
+  leave(dir / "report.tmp.99999999" / "results.json", "{}");
+  leave(dir / "photos.tmp.99999999" / "a.jpg", "mine");  // a folder without the marker
+  remove_stale_temporaries_beside(dir / "new-output.json");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.csv.tmp.99999999"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "report.tmp.99999999"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "photos.tmp.99999999" / "a.jpg"));
+  remove_stale_temporaries_beside("/dev/null");  // a device's folder is not cleaned (nothing to check but no throw)
+  remove_stale_temporaries_beside("-");
 }
 
 // Finding 18: reading a folder said "malformed JSON" further on; it is an I/O error naming the folder.

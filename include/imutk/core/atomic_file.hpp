@@ -38,6 +38,20 @@ class AtomicFile {
 // socket. A missing file, a regular file, a character device and a FIFO pass. Commands call it before any work.
 void check_output_target(const std::filesystem::path& path);
 
+// A folder built under a temporary name ("<name>.tmp.<pid>", report/writer.hpp) holds a file of this name, so that
+// only such folders are removed as stale temporaries, never a user's folder that happens to be named alike.
+inline constexpr const char* staging_marker = ".imutk-staging";
+
+// Removes from `folder` the temporaries of killed runs: every regular file "<name>.tmp.<pid>", and every folder of
+// that name holding staging_marker, whose process pid no longer exists. Those of live processes stay. Errors are
+// ignored (a temporary that cannot be removed is no reason to refuse the work). AtomicFile calls it for its target's
+// folder; commands call it at start-up for each output (apps/common).
+void remove_stale_temporaries(const std::filesystem::path& folder);
+
+// remove_stale_temporaries on the folder the output lands in (its links followed); nothing for "-", a character
+// device or a FIFO.
+void remove_stale_temporaries_beside(const std::filesystem::path& output);
+
 // Writes the whole content atomically (creating parent folders as needed).
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
