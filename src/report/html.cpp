@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "imutk/core/error.hpp"
+#include "one_line_text.hpp"
 
 namespace imutk::report {
 namespace {
@@ -77,10 +78,12 @@ void append_block(std::string& out, const Block& block, const ProgressCallback& 
 
 }  // namespace
 
+// User text first becomes one line of valid UTF-8 without control characters (one_line_text.hpp): NUL and the other
+// controls are parse errors in HTML, and U+2028/U+2029/U+0085 break lines in browsers and text tools.
 std::string html_escape(const std::string& text) {
   std::string out;
   out.reserve(text.size());
-  for (const char c : text) {
+  for (const char c : one_line_text(text)) {
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;

@@ -2,6 +2,8 @@
 
 #include <string_view>
 
+#include "one_line_text.hpp"
+
 namespace imutk::report {
 namespace {
 
@@ -14,15 +16,12 @@ void put(std::string& out, const Parts&... parts) {
 
 // The document's text is plain text (names and labels come from the user's manifest): every character Markdown
 // would read as markup is backslash-escaped (CommonMark 2.4), <, > and & become entities so that no raw HTML
-// survives, and line breaks, which would end a table row or start a heading or list, become spaces.
+// survives, and line breaks of every kind (U+2028 and NEL too), which would end a table row or start a heading or
+// list, become spaces; control characters become visible \xNN and invalid UTF-8 U+FFFD (one_line_text.hpp).
 std::string plain(const std::string& text) {
   std::string out;
   out.reserve(text.size());
-  for (const char c : text) {
-    if (c == '\n' || c == '\r') {
-      out += ' ';
-      continue;
-    }
+  for (const char c : one_line_text(text)) {
     if (c == '<') out += "&lt;";
     else if (c == '>') out += "&gt;";
     else if (c == '&') out += "&amp;";

@@ -1,4 +1,4 @@
-imutk_add_test(report_test SOURCES report_test.cpp results_json_test.cpp DEPENDS imutk::report)
+imutk_add_test(report_test SOURCES report_test.cpp results_json_test.cpp one_line_text_test.cpp writer_test.cpp DEPENDS imutk::report)
 
 # The HTML report in a real browser: generate the demo report with its balance prediction, then check it in
 # headless Chromium (scripts/check_report_browser.sh exits 77, a skip, when Chromium is absent outside CI).
