@@ -23,6 +23,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/option_text.hpp"
+#include "imutk/io/timing.hpp"
 #include "imutk/noise/fit_file.hpp"
 
 namespace {
@@ -49,6 +50,7 @@ struct Options {
   std::string output = "-";
   bool quiet = false;
   bool accept_gaps = false;
+  bool strict_gaps = false;
   imutk::cli::RecordingFlags recording;  // --topic, --message, --time-source
   imutk::cli::noise_fit::Options noise;  // --fit, --fit-range, --terms, --plot, --kalibr (issue 3)
 };
@@ -86,8 +88,11 @@ void add_options(CLI::App& app, Options& options) {
       ->capture_default_str();
   app.add_option("-o,--output", options.output, "output file, written atomically (default: standard output)");
   app.add_flag("-q,--quiet", options.quiet, "no progress display");
-  app.add_flag("--accept-gaps", options.accept_gaps,
-               "analyse the longest continuous segment instead of failing on gaps or backwards time steps");
+  auto* accept = app.add_flag("--accept-gaps", options.accept_gaps,
+                              "analyse only the longest continuous segment (also past backwards time steps)");
+  app.add_flag("--strict-gaps", options.strict_gaps,
+               "fail on a gap in the time column (default: analyse all the data, no difference across a gap)")
+      ->excludes(accept);
   imutk::cli::add_recording_options(app, options.recording);
   imutk::cli::noise_fit::add_options(app, options.noise);
 }
@@ -116,6 +121,7 @@ Request make_request(const Options& options) {
   io::parse_scale(options.scale, request.read);
   io::parse_units(options.units, request.read);
   request.read.accept_gaps = options.accept_gaps;
+  request.read.keep_gaps = !options.strict_gaps;  // gaps are analysed around (allan/segmented.hpp)
   imutk::cli::apply_recording_options(options.recording, request.read);
   request.read.keep_time = false;  // timing is analysed while reading; the column itself is not needed after
   request.data_type = allan::parse_data_type(options.data_type);
@@ -162,7 +168,8 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   start = std::chrono::steady_clock::now();
   std::vector<allan::ChannelInput> channels;
   for (const auto& channel : analysis.log.channels)
-    channels.push_back({channel.name, channel.units, channel.samples, analysis.log.rate_hz, request.data_type});
+    channels.push_back(
+        {channel.name, channel.units, channel.samples, analysis.log.rate_hz, request.data_type, analysis.log.breaks});
   allan::BatchOptions batch;
   batch.deviations = request.deviations;
   batch.taus = request.taus;
@@ -196,6 +203,8 @@ std::string format_table(const Options& options, const Analysis& analysis) {
                 log.samples(), log.rate_hz, log.duration_s(), log.timing.gaps, options.confidence,
                 options.noise_id.c_str());
   out += "# " + options.log + line;
+  if (log.timing.gaps > 0)
+    out += std::string("# ") + (log.breaks.empty() ? "" : "analysed across ") + io::describe_gaps(log.timing) + "\n";
   return out + allan::format_table(analysis.curves) + imutk::noise::curve_noise_table(analysis.noise);
 }
 

@@ -20,13 +20,29 @@ Json recording_json(const FitFileInput& input) {
           {"note", recording.note}};
 }
 
+// The first max_listed_gaps gaps (the count is "gaps"): where each is and how long.
+Json gap_list_json(const io::TimingReport& timing) {
+  Json list = Json::array();
+  for (std::size_t i = 0; i < timing.gap_list.size() && i < max_listed_gaps; ++i) {
+    const io::Gap& gap = timing.gap_list[i];
+    list.push_back({{"sample", gap.sample}, {"at_s", gap.at_s}, {"length_s", gap.length_s},
+                    {"missing_samples", gap.missing_samples}});
+  }
+  return list;
+}
+
 Json input_json(const FitFileInput& input) {
   const io::TimingReport& timing = input.timing;
   return {{"path", input.path},
           {"samples", input.samples},
           {"rate_hz", input.rate_hz},
           {"duration_s", input.duration_s},
+          {"first_time_s", input.has_times ? Json(input.first_time_s) : Json(nullptr)},
+          {"last_time_s", input.has_times ? Json(input.last_time_s) : Json(nullptr)},
           {"gaps", timing.gaps},
+          {"total_gap_s", timing.total_gap_s},
+          {"gap_list", gap_list_json(timing)},
+          {"gaps_analysed_across", input.gaps_analysed_across},
           {"has_time", timing.has_time},
           {"median_step_s", timing.median_step_s},
           {"min_step_s", timing.min_step_s},
@@ -171,6 +187,20 @@ FitFileInput input_from(const Node& input) {
   out.rate_hz = input.number_or("rate_hz", 0.0);
   out.duration_s = input.number_or("duration_s", 0.0);
   timing.gaps = count("gaps");
+  timing.total_gap_s = input.number_or("total_gap_s", 0.0);
+  if (const auto list = input.find("gap_list"))
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const Node gap = (*list)[i];
+      timing.gap_list.push_back({static_cast<std::size_t>(gap.at("sample").number()), gap.at("at_s").number(),
+                                 gap.at("length_s").number(),
+                                 static_cast<std::size_t>(gap.at("missing_samples").number())});
+    }
+  if (const auto first = input.find("first_time_s")) {
+    out.has_times = true;
+    out.first_time_s = first->number();
+    out.last_time_s = input.at("last_time_s").number();
+  }
+  if (const auto across = input.find("gaps_analysed_across")) out.gaps_analysed_across = across->boolean();
   if (const auto has_time = input.find("has_time")) timing.has_time = has_time->boolean();
   timing.median_step_s = input.number_or("median_step_s", 0.0);
   timing.min_step_s = input.number_or("min_step_s", 0.0);
@@ -225,6 +255,10 @@ FitFileInput describe_input(const std::string& path, const io::ImuLog& log, doub
   input.samples = log.samples();
   input.rate_hz = log.rate_hz;
   input.duration_s = log.duration_s();
+  input.has_times = log.has_times;
+  input.first_time_s = log.first_time_s;
+  input.last_time_s = log.last_time_s;
+  input.gaps_analysed_across = !log.breaks.empty();
   input.timing = log.timing;
   for (const auto& channel : log.channels) input.channels.push_back(channel.name);
   input.skipped_columns = log.skipped_columns;

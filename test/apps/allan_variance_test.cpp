@@ -199,23 +199,76 @@ TEST(AllanVarianceCommand, OutputsOntoADeviceOrASymlinkKeepWhatTheyAre) {
   EXPECT_TRUE(std::filesystem::is_socket(dir / "sock"));
 }
 
-TEST(AllanVarianceCommand, GapsAreErrorsUnlessAccepted) {
+// Issue 21: a log with gaps is analysed whole by default (no difference across a gap), the gaps are in the table
+// and the JSON; --strict-gaps keeps the refusal, --accept-gaps the longest segment.
+TEST(AllanVarianceCommand, GapsAreAnalysedAcrossUnlessStrict) {
   test::TempDir dir;
   std::ofstream csv(dir / "gap.csv");
   csv << "time,gx\n";
   for (int i = 0; i < 400; ++i)
-    if (i < 100 || i >= 110) csv << i * 0.01 << "," << std::sin(i * 1.7) << "\n";
+    if (i < 100 || i >= 110) csv << 1000 + i * 0.01 << "," << std::sin(i * 1.7) << "\n";
   csv.close();
-  const auto refused = test::run_command(allan_variance() + " " + test::shell_quote(dir / "gap.csv"));
+  const std::string log = test::shell_quote(dir / "gap.csv");
+  const auto refused = test::run_command(allan_variance() + " " + log + " --strict-gaps");
   EXPECT_EQ(refused.exit_code, 3);
   EXPECT_NE(refused.err.find("gap.csv"), std::string::npos) << refused.err;
-  const auto accepted =
-      test::run_command(allan_variance() + " " + test::shell_quote(dir / "gap.csv") + " --accept-gaps --format json");
+  const auto table = test::run_command(allan_variance() + " " + log);
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_NE(table.out.find("390 samples"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("# analysed across 1 gap, 0.1 s in all (10 missing samples), the longest 0.1 s; after 0.99 s"),
+            std::string::npos)
+      << table.out;
+  const auto analysed = test::run_command(allan_variance() + " " + log + " --format json");
+  ASSERT_EQ(analysed.exit_code, 0) << analysed.err;
+  const json whole = json::parse(analysed.out);
+  EXPECT_EQ(whole["input"]["samples"], 390);
+  EXPECT_EQ(whole["input"]["gaps"], 1);
+  EXPECT_EQ(whole["input"]["gaps_analysed_across"], true);
+  EXPECT_NEAR(whole["input"]["first_time_s"].get<double>(), 1000.0, 1e-9);
+  EXPECT_NEAR(whole["input"]["last_time_s"].get<double>(), 1003.99, 1e-9);
+  EXPECT_NEAR(whole["input"]["duration_s"].get<double>(), 3.99, 1e-9);
+  EXPECT_NEAR(whole["input"]["total_gap_s"].get<double>(), 0.1, 1e-9);
+  ASSERT_EQ(whole["input"]["gap_list"].size(), 1u);
+  EXPECT_EQ(whole["input"]["gap_list"][0]["sample"], 100);
+  EXPECT_NEAR(whole["input"]["gap_list"][0]["at_s"].get<double>(), 0.99, 1e-9);
+  EXPECT_EQ(whole["input"]["gap_list"][0]["missing_samples"], 10);
+  // At m = 1 the terms are those of the two segments alone: (101 - 2) + (291 - 2).
+  EXPECT_EQ(whole["results"][0]["points"][0]["n"], 99 + 289);
+
+  const auto accepted = test::run_command(allan_variance() + " " + log + " --accept-gaps --format json");
   ASSERT_EQ(accepted.exit_code, 0) << accepted.err;
   const json document = json::parse(accepted.out);
   EXPECT_EQ(document["input"]["gaps"], 1);
   EXPECT_EQ(document["input"]["samples"], 290);  // the longest continuous segment
   EXPECT_EQ(document["input"]["longest_gap_samples"], 10);
+  EXPECT_EQ(document["input"]["gaps_analysed_across"], false);
+  EXPECT_NEAR(document["input"]["first_time_s"].get<double>(), 1001.1, 1e-9);
+  const auto both = test::run_command(allan_variance() + " " + log + " --accept-gaps --strict-gaps");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+}
+
+// Issue 21: a SIGKILL mid-write leaves "<out>.tmp.<pid>"; any command that writes into that folder removes it at
+// start-up, not only the next write of the same output (here allan-variance -o another file; it also runs before
+// the log is read, so a run that then fails cleans up too).
+TEST(AllanVarianceCommand, StartUpRemovesTheTemporaryOfAKilledRun) {
+  test::TempDir dir;
+  const std::string out = test::shell_quote(dir / "big.csv");
+  // Waits until the writer's temporary appears, then kills it.
+  const auto killed = test::run_command(
+      "(" + imu_synth() + " -o " + out + " --duration 3h --rate 200 --quiet & pid=$!; for i in $(seq 600); do "
+      "ls " + test::shell_quote(dir.path()) + " | grep -q 'big.csv.tmp.' && break; sleep 0.05; done; "
+      "kill -9 $pid; wait $pid; true)");
+  ASSERT_EQ(killed.exit_code, 0) << killed.err;
+  std::vector<std::filesystem::path> left;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) left.push_back(entry.path());
+  ASSERT_EQ(left.size(), 1u) << "the killed writer left its temporary";
+  EXPECT_NE(left[0].filename().string().find("big.csv.tmp."), std::string::npos) << left[0];
+  EXPECT_FALSE(std::filesystem::exists(dir / "big.csv"));
+  const auto failed = test::run_command(allan_variance() + " /nonexistent/log.csv -o " +
+                                        test::shell_quote(dir / "other.txt"));
+  EXPECT_NE(failed.exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(left[0])) << "removed at start-up by a command writing another output";
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
 struct BadInput {

@@ -51,6 +51,30 @@ TEST(RecordedInputs, AllanVarianceJsonNamesTheRecordingAndMatchesTheCsv) {
   }
 }
 
+// Issue 21's reproducer: a PX4 log whose sensor_combined has 8 dropouts was refused (exit 3); it is analysed whole,
+// no difference across a dropout, with the gaps in the JSON; --strict-gaps keeps the refusal.
+TEST(RecordedInputs, AUlogWithDropoutsIsAnalysedAcrossThem) {
+  const fs::path log = recorded("imu_gaps.ulg");
+  REQUIRE_FIXTURE(log);
+  const auto r = test::run_command(command("allan-variance") + " " + test::shell_quote(log) +
+                                   " --columns gyro_x --format json -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json input = json::parse(r.out)["input"];
+  EXPECT_EQ(input["samples"], 2000 - (3 + 4 + 5 + 6 + 7 + 8 + 9 + 10));
+  EXPECT_EQ(input["gaps"], 8);
+  ASSERT_EQ(input["gap_list"].size(), 8u);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_EQ(input["gap_list"][k]["missing_samples"], 3 + k) << k;
+    EXPECT_NEAR(input["gap_list"][k]["at_s"].get<double>(), (200.0 * (k + 1) - 1) / 200.0, 1e-6) << k;
+  }
+  EXPECT_NEAR(input["first_time_s"].get<double>(), 10.0, 1e-9);
+  EXPECT_NEAR(input["duration_s"].get<double>(), 1999 / 200.0, 1e-6) << "last - first, the dropouts included";
+  EXPECT_EQ(input["gaps_analysed_across"], true);
+  const auto strict = test::run_command(command("allan-variance") + " " + test::shell_quote(log) + " --strict-gaps -q");
+  EXPECT_EQ(strict.exit_code, 3) << strict.err;
+  EXPECT_NE(strict.err.find("gap"), std::string::npos) << strict.err;
+}
+
 TEST(RecordedInputs, AllanVarianceExitCodesAndNothingWritten) {
   test::TempDir dir;
   const fs::path out = dir / "out.json";

@@ -105,9 +105,12 @@ texts = {
 for name, data in texts.items():
     f = write(name, data)
     run("allan-variance " + name, ["allan-variance", f, "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"],
-        must_fail=name not in ("injection.csv", "utf8.csv", "newline-name.csv"))
+        must_fail=name not in ("injection.csv", "utf8.csv", "newline-name.csv", "gap-1e300.csv"))
     run("allan-variance --format json " + name, ["allan-variance", f, "--format", "json", "--quiet", "-o", "@OUT/a.json"],
-        ["@OUT/a.json"], must_fail=name not in ("injection.csv", "utf8.csv", "newline-name.csv"))
+        ["@OUT/a.json"], must_fail=name not in ("injection.csv", "utf8.csv", "newline-name.csv", "gap-1e300.csv"))
+# Issue 21: gaps are analysed across by default (the 1e300 s one too: 20 samples before it); --strict-gaps refuses.
+run("allan-variance --strict-gaps gap-1e300.csv", ["allan-variance", path("gap-1e300.csv"), "--strict-gaps", "--quiet",
+                                                   "-o", "@OUT/a.txt"], ["@OUT/a.txt"], must_fail=True)
 run("allan-variance csv injection", ["allan-variance", path("injection.csv"), "--format", "csv", "-o", "@OUT/a.csv"])
 
 mats = {}

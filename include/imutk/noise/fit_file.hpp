@@ -2,7 +2,11 @@
 // The allan-variance JSON (with --fit, the "noise fit" file that qr-tune and balance-sim read): its one writer and
 // its one reader. Layout (schema_version 1; a file without schema_version is version 1, core/json_input.hpp):
 //   {"schema_version": 1,
-//    "input": {"path", "samples", "rate_hz", "duration_s", "gaps", "has_time", "median_step_s", "min_step_s",
+//    "input": {"path", "samples", "rate_hz", "duration_s" (last - first time stamp, else samples / rate),
+//              "first_time_s", "last_time_s" (the log's own stamps, null without time), "gaps", "total_gap_s",
+//              "gap_list": [{"sample", "at_s", "length_s", "missing_samples"}] (the first 1000),
+//              "gaps_analysed_across" (true: the curves skip the differences across the gaps), "has_time",
+//              "median_step_s", "min_step_s",
 //              "max_step_s", "jitter_rms_s", "longest_gap_samples", "longest_gap_s", "non_increasing",
 //              "segment_first_sample", "segment_samples", "channels": [...], "skipped_columns": [...],
 //              "recording": null | {"format", "topic", "message_type", "messages", "time_source", "rate_hz", "note"},
@@ -25,12 +29,17 @@
 namespace imutk::noise {
 
 inline constexpr int fit_file_schema_version = 1;
+// input.gap_list lists at most this many gaps (input.gaps counts them all).
+inline constexpr std::size_t max_listed_gaps = 1000;
 
 // What the file says about the log the curves came from.
 struct FitFileInput {
   std::string path;
   std::size_t samples = 0;
   double rate_hz = 0.0, duration_s = 0.0;
+  bool has_times = false;                 // first_time_s and last_time_s are the log's stamps
+  double first_time_s = 0.0, last_time_s = 0.0;
+  bool gaps_analysed_across = false;      // the log's gaps were kept and skipped by the estimators
   io::TimingReport timing;
   std::vector<std::string> channels, skipped_columns;
   std::optional<io::RecordingSource> recording;  // ROS / MCAP / ULog logs; written as null otherwise
