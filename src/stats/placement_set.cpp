@@ -76,6 +76,7 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
     fail(manifest, entry.where, "names only gyro/accel channels; the placement comparison needs the \"value\" signal");
   io::ReadOptions options;
   options.rate_hz = entry.rate_hz;
+  options.keep_gaps = true;  // analysed across (the OADEV) and flagged as clock gaps (quality.hpp)
   Recording recording;
   recording.where = entry.where;
   recording.source = recording_source(entry);
@@ -109,6 +110,7 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
   recording.rate_hz = log.rate_hz;
   recording.time_s = log.time_s;
   recording.values = channel->samples;
+  recording.breaks = log.breaks;
   return recording;
 }
 

@@ -2,6 +2,7 @@
 
 #include "imutk/stats/descriptive.hpp"
 #include "imutk/stats/drift.hpp"
+#include "imutk/allan/segmented.hpp"
 
 namespace imutk::stats {
 
@@ -35,8 +36,10 @@ RecordingStats compute_recording_stats(const Recording& recording, const Recordi
   // The angle is treated as frequency-type data: OADEV of the samples themselves, how the angle's noise averages.
   allan::DeviationOptions deviation;
   deviation.confidence = options.oadev_confidence;
-  out.oadev = allan::compute(recording.values, recording.rate_hz, allan::DataType::rate, allan::Deviation::oadev,
-                             octave_factors(d.n), deviation);
+  // Across gaps in the time no difference is taken (allan/segmented.hpp); without gaps this is allan::compute.
+  out.oadev = allan::compute_segmented(recording.values, recording.breaks, recording.rate_hz, allan::DataType::rate,
+                                       allan::Deviation::oadev,
+                                       octave_factors(allan::longest_segment(d.n, recording.breaks)), deviation);
   return out;
 }
 

@@ -14,6 +14,7 @@ struct Recording {
   double rate_hz = 0.0;
   std::vector<double> time_s;  // seconds from the first sample (empty when the recording has no time)
   std::vector<double> values;  // the signal
+  std::vector<std::size_t> breaks;  // samples after a gap in the time (io::ImuLog::breaks); empty: continuous
 };
 
 // A recording the manifest or --exclude leaves out, and why.
