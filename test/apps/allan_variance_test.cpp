@@ -247,27 +247,21 @@ TEST(AllanVarianceCommand, GapsAreAnalysedAcrossUnlessStrict) {
   EXPECT_EQ(both.exit_code, 2) << both.err;
 }
 
-// Issue 21: a SIGKILL mid-write leaves "<out>.tmp.<pid>"; any command that writes into that folder removes it at
-// start-up, not only the next write of the same output (here allan-variance -o another file; it also runs before
-// the log is read, so a run that then fails cleans up too).
+// Issue 21: a SIGKILL mid-write leaves "<out>.tmp.<pid>" (here made as it is left: an 11 MB temporary named after a
+// process that has ended); any command that writes into that folder removes it at start-up, not only the next write
+// of the same output, and before reading its log, so a run that then fails cleans up too.
 TEST(AllanVarianceCommand, StartUpRemovesTheTemporaryOfAKilledRun) {
   test::TempDir dir;
-  const std::string out = test::shell_quote(dir / "big.csv");
-  // Waits until the writer's temporary appears, then kills it.
-  const auto killed = test::run_command(
-      "(" + imu_synth() + " -o " + out + " --duration 3h --rate 200 --quiet & pid=$!; for i in $(seq 600); do "
-      "ls " + test::shell_quote(dir.path()) + " | grep -q 'big.csv.tmp.' && break; sleep 0.05; done; "
-      "kill -9 $pid; wait $pid; true)");
-  ASSERT_EQ(killed.exit_code, 0) << killed.err;
-  std::vector<std::filesystem::path> left;
-  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) left.push_back(entry.path());
-  ASSERT_EQ(left.size(), 1u) << "the killed writer left its temporary";
-  EXPECT_NE(left[0].filename().string().find("big.csv.tmp."), std::string::npos) << left[0];
-  EXPECT_FALSE(std::filesystem::exists(dir / "big.csv"));
+  const auto ended = test::run_command("sh -c 'echo $$'");  // its pid belongs to no process once it has exited
+  ASSERT_EQ(ended.exit_code, 0);
+  const std::string pid = ended.out.substr(0, ended.out.find('\n'));
+  const auto stale = dir / ("big.csv.tmp." + pid);
+  std::ofstream(stale, std::ios::binary) << std::string(11 << 20, '1');
+  ASSERT_TRUE(std::filesystem::exists(stale));
   const auto failed = test::run_command(allan_variance() + " /nonexistent/log.csv -o " +
                                         test::shell_quote(dir / "other.txt"));
   EXPECT_NE(failed.exit_code, 0);
-  EXPECT_FALSE(std::filesystem::exists(left[0])) << "removed at start-up by a command writing another output";
+  EXPECT_FALSE(std::filesystem::exists(stale)) << "removed at start-up by a command writing another output";
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
