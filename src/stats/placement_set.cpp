@@ -77,6 +77,7 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
   io::ReadOptions options;
   options.rate_hz = entry.rate_hz;
   options.allow_outside_paths = manifest.allow_outside_paths;
+  options.keep_gaps = true;  // analysed across (the OADEV) and flagged as clock gaps (quality.hpp)
   Recording recording;
   recording.where = entry.where;
   recording.source = recording_source(entry);
@@ -110,6 +111,7 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
   recording.rate_hz = log.rate_hz;
   recording.time_s = log.time_s;
   recording.values = channel->samples;
+  recording.breaks = log.breaks;
   return recording;
 }
 
