@@ -170,7 +170,7 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   analysis.curves = allan::compute_all(channels, batch, [&](double fraction, std::string_view stage) {
     imutk::report_progress(progress, 0.4 + 0.6 * fraction, stage);
   });
-  if (request.noise) analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise);
+  if (request.noise) analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise, channels);
   analysis.compute_s = seconds_since(start);
   return analysis;
 }

@@ -1,5 +1,6 @@
 #include "imutk/noise/analysis.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -39,18 +40,80 @@ std::string allan_minimum_line(const ChannelNoise& noise) {
   return text;
 }
 
+// The spectral view in the table: the PSD with its band at each decade, and every line. (Streams, not "text" +
+// string: GCC 12's -Wrestrict misreads that.)
+std::string spectrum_lines(const ChannelNoise& noise) {
+  if (!noise.spectrum) return "";
+  const Spectrum& sp = *noise.spectrum;
+  std::ostringstream out;
+  out << "  spectrum: Welch PSD [" << sp.units << "], " << sp.segments << " segments of " << sp.segment << " (bins "
+      << format_number(sp.resolution_hz, digits::measured) << " Hz, edf " << format_number(sp.edf, digits::ratio)
+      << "), " << format_number(100.0 * sp.confidence, digits::ratio) << " % band\n   ";
+  for (double decade = 1e-3; decade < sp.rate_hz; decade *= 10.0) {
+    const Spectrum::Band* nearest = nullptr;
+    for (const Spectrum::Band& b : sp.view)
+      if (!nearest || std::abs(std::log(b.frequency / decade)) < std::abs(std::log(nearest->frequency / decade)))
+        nearest = &b;
+    if (!nearest || std::abs(std::log(nearest->frequency / decade)) > 0.2) continue;
+    out << " " << format_number(nearest->frequency, digits::ratio) << " Hz: "
+        << format_number(nearest->psd, digits::measured) << " [" << format_number(nearest->lo, digits::ratio) << ", "
+        << format_number(nearest->hi, digits::ratio) << "];";
+  }
+  out << "\n";
+  if (sp.lines.empty())
+    out << "  lines: none above the local floor (false-alarm probability " << format_number(sp.false_alarm, digits::ratio)
+        << " per channel, " << sp.bins_tested << " bins tested)\n";
+  for (const SpectralLine& l : sp.lines)
+    out << "  line " << format_number(l.frequency, digits::measured) << " Hz: amplitude "
+        << format_number(l.amplitude, digits::measured) << " " << noise.units << ", "
+        << format_number(l.ratio, digits::ratio) << "x the local floor (p = " << format_number(l.p_value, digits::ratio)
+        << ")\n";
+  return out.str();
+}
+
+// The candidate term sets when the choice among them is uncertain, and the unresolved terms with their intervals.
+std::string model_average_lines(const ChannelNoise& noise) {
+  const FitSummary& s = noise.fit.summary;
+  std::ostringstream out;
+  for (const TermInclusion& t : s.inclusion)
+    if (t.upper)
+      out << "  unresolved " << to_string(t.term) << ": between 0 and " << format_number(*t.upper, digits::measured)
+          << " " << native_units(t.term, noise.units) << " (in term sets of weight "
+          << format_number(t.weight, digits::ratio) << ")\n";
+  if (!s.terms_uncertain) return out.str();
+  out << "  term sets (BIC weight):";
+  for (std::size_t i = 0; i < s.candidates.size() && i < 4; ++i) {
+    out << (i ? "; " : " ") << to_string(s.candidates[i].terms);
+    if (!s.candidates[i].lines.empty()) out << " + " << s.candidates[i].lines.size() << " line(s)";
+    out << " " << format_number(s.candidates[i].weight, digits::ratio);
+  }
+  out << "\n";
+  return out.str();
+}
+
 }  // namespace
 
-ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options) {
+ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options,
+                     std::span<const double> samples) {
   ChannelNoise noise;
   noise.channel = curve.channel;
   noise.units = curve.units;
   noise.kind = detect_kind(curve.units);
   noise.slope = slope_method(curve, options.slope);
-  noise.fit = fit(curve, options.fit);
+  if (curve.data_type == allan::DataType::rate && samples.size() >= minimum_spectrum_samples && curve.rate_hz > 0.0)
+    noise.spectrum = welch_spectrum(samples, curve.rate_hz, curve.units, options.spectrum);
+  FitOptions fit_options = options.fit;
+  if (noise.spectrum && options.model_lines)
+    for (const SpectralLine& line : noise.spectrum->lines) fit_options.lines.push_back(line.frequency);
+  noise.fit = fit(curve, fit_options);
   noise.allan_minimum = allan_minimum(curve);
   if (!noise.fit.model.N) noise.N_upper_bound = term_upper_bound(curve, Term::N);
   if (!noise.fit.model.K) noise.K_upper_bound = term_upper_bound(curve, Term::K);
+  if (!noise.fit.model.B && noise.fit.summary.terms_tried.contains(Term::B)) {
+    bool unresolved = false;
+    for (const TermInclusion& t : noise.fit.summary.inclusion) unresolved = unresolved || (t.term == Term::B && t.upper);
+    if (!unresolved) noise.B_upper_bound = term_upper_bound(curve, Term::B);
+  }
   if (options.datasheet) noise.datasheet = compare(*options.datasheet, noise);
   noise.tau_min = noise.fit.summary.tau_min ? noise.fit.summary.tau_min : options.fit.tau_min;
   noise.tau_max = options.fit.tau_max;
@@ -91,6 +154,12 @@ nlohmann::json to_json(const ChannelNoise& noise) {
     if (model.low_pass)
       out["LP"] = {{"bandwidth", to_json(model.low_pass->bandwidth)},
                    {"sample_interval", model.low_pass->sample_interval}};
+    if (!model.sinusoids.empty()) {
+      json lines = json::array();
+      for (const Sinusoid& line : model.sinusoids)
+        lines.push_back({{"amplitude", to_json(line.amplitude)}, {"frequency_hz", line.frequency}});
+      out["SIN"] = lines;
+    }
   };
   const FitSummary& s = noise.fit.summary;
   json fit = json::object();
@@ -114,8 +183,25 @@ nlohmann::json to_json(const ChannelNoise& noise) {
     dropped.push_back({{"term", std::string(to_string(d.term))},
                        {"why", d.why == DropReason::vanished ? "vanished" : "not_supported"},
                        {"reason", d.reason}});
+  json candidates = json::array();
+  for (const CandidateModel& c : s.candidates)
+    candidates.push_back({{"terms", to_string(c.terms)}, {"lines_hz", c.lines}, {"weight", c.weight},
+                          {"chi2", c.chi2}, {"parameters", c.parameters}});
+  json inclusion = json::object();
+  for (const TermInclusion& t : s.inclusion) {
+    json entry = {{"weight", t.weight}, {"in_model", t.in_model}};
+    if (t.upper) entry["unresolved_upper"] = *t.upper;
+    inclusion[std::string(to_string(t.term))] = entry;
+  }
+  fit["model_average"] = {{"terms_uncertain", s.terms_uncertain}, {"candidates", candidates}, {"inclusion", inclusion}};
   fit["terms_tried"] = to_string(s.terms_tried);
   fit["dropped"] = dropped;
+  json dropped_lines = json::array();
+  for (const DroppedLine& d : s.dropped_lines)
+    dropped_lines.push_back({{"frequency_hz", d.frequency},
+                             {"why", d.why == DropReason::vanished ? "vanished" : "not_supported"},
+                             {"reason", d.reason}});
+  fit["dropped_lines"] = dropped_lines;
   fit["warnings"] = s.warnings;
 
   json slope = json::object();
@@ -157,9 +243,11 @@ nlohmann::json to_json(const ChannelNoise& noise) {
     if (b) bounds[key] = {{"value", b->value}, {"units", b->units}, {"level", b->level}, {"tau", b->tau}};
   };
   bound(noise.N_upper_bound, "N");
+  bound(noise.B_upper_bound, "B");
   bound(noise.K_upper_bound, "K");
   if (!bounds.empty()) out["upper_bounds"] = bounds;
   if (!noise.datasheet.empty()) out["datasheet"] = to_json(noise.datasheet);
+  if (noise.spectrum) out["spectrum"] = to_json(*noise.spectrum);
   if (noise.kind != ChannelKind::unknown) {
     const std::string prefix = is_gyro(noise.kind) ? "gyroscope" : "accelerometer";
     json kalibr = json::object();
@@ -213,8 +301,14 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
     }
     if (f.low_pass)
       out << "  LP   sensor low-pass on N: bandwidth " << with_sigma(f.low_pass->bandwidth) << " Hz (first order)\n";
-    out << allan_minimum_line(noise) << format_datasheet(noise.datasheet);
+    for (const Sinusoid& sine : f.sinusoids)
+      out << "  SIN  sinusoid at " << format_number(sine.frequency, digits::measured)
+          << " Hz (from the spectrum): amplitude " << with_sigma(sine.amplitude) << " " << noise.units << "\n";
+    out << allan_minimum_line(noise) << spectrum_lines(noise) << format_datasheet(noise.datasheet);
     for (const DroppedTerm& d : s.dropped) out << "  dropped " << to_string(d.term) << ": " << d.reason << "\n";
+    for (const DroppedLine& d : s.dropped_lines)
+      out << "  dropped the line at " << format_number(d.frequency, digits::measured) << " Hz: " << d.reason << "\n";
+    out << model_average_lines(noise);
     for (const std::string& w : s.warnings) out << "  warning: " << w << "\n";
   }
   return out.str();

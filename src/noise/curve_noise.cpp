@@ -7,11 +7,15 @@
 namespace imutk::noise {
 
 std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
-                                                     const ChannelNoiseOptions& options) {
+                                                     const ChannelNoiseOptions& options,
+                                                     std::span<const allan::ChannelInput> channels) {
   std::vector<std::optional<ChannelNoise>> out;
   for (const allan::AllanCurve& curve : curves) {
+    std::span<const double> samples;
+    for (const allan::ChannelInput& channel : channels)
+      if (channel.name == curve.channel) samples = channel.samples;
     if (curve.deviation == allan::Deviation::adev || curve.deviation == allan::Deviation::oadev)
-      out.push_back(analyse(curve, options));
+      out.push_back(analyse(curve, options, samples));
     else
       out.push_back(std::nullopt);
   }

@@ -7,6 +7,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 
+#include "fit_average.hpp"
 #include "fit_model.hpp"
 #include "fit_points.hpp"
 #include "imutk/core/error.hpp"
@@ -48,12 +49,20 @@ struct LogResidual {
   }
 };
 
+// A term set solved during the selection: a candidate of the model average.
+struct Visited {
+  Layout layout;
+  std::vector<double> theta;
+  double chi2 = 0.0;
+};
+
 // What every solve of one fit range shares.
 struct Context {
   std::vector<Point> points;
   Eigen::MatrixXd whitening;
   const FitOptions* options = nullptr;
   int solves = 0;
+  std::vector<Visited> visited;
   [[nodiscard]] int n() const { return static_cast<int>(points.size()); }
 };
 
@@ -65,9 +74,15 @@ struct Solution {
   std::optional<Eigen::MatrixXd> covariance;  // of theta, unscaled
 };
 
-std::optional<Eigen::MatrixXd> covariance_of(ceres::Problem& problem, const double* theta, int parameters) {
+// A candidate of the model average may hold a term that has all but vanished: its covariance is then the
+// pseudo-inverse (the undetermined direction dropped, which Ceres does without logging to standard error).
+enum class CovarianceKind { full, pseudo_inverse };
+
+std::optional<Eigen::MatrixXd> covariance_of(ceres::Problem& problem, const double* theta, int parameters,
+                                             CovarianceKind kind) {
   ceres::Covariance::Options options;
   options.algorithm_type = ceres::DENSE_SVD;
+  if (kind == CovarianceKind::pseudo_inverse) options.null_space_rank = -1;
   options.num_threads = 1;
   ceres::Covariance covariance(options);
   const std::vector<std::pair<const double*, const double*>> blocks{{theta, theta}};
@@ -78,7 +93,8 @@ std::optional<Eigen::MatrixXd> covariance_of(ceres::Problem& problem, const doub
 }
 
 // Solves from the solution's theta in place.
-void solve(Context& context, Solution& solution, bool with_covariance) {
+void solve(Context& context, Solution& solution, bool with_covariance,
+           CovarianceKind kind = CovarianceKind::full) {
   const int parameters = solution.layout.parameters();
   const Bounds bounds = detail::make_bounds(context.points, solution.layout);
   auto* cost = new ceres::DynamicAutoDiffCostFunction<LogResidual, 8>(
@@ -102,9 +118,10 @@ void solve(Context& context, Solution& solution, bool with_covariance) {
   ceres::Solve(options, &problem, &solution.summary);
   ++context.solves;
   solution.chi2 = 2.0 * solution.summary.final_cost;  // Ceres' cost is half the sum of squares
+  if (solution.summary.IsSolutionUsable()) context.visited.push_back({solution.layout, solution.theta, solution.chi2});
   solution.covariance.reset();
   if (with_covariance && solution.summary.IsSolutionUsable())
-    solution.covariance = covariance_of(problem, solution.theta.data(), parameters);
+    solution.covariance = covariance_of(problem, solution.theta.data(), parameters, kind);
 }
 
 // The solution's layout and theta without `term` (N takes its filter LP with it), not yet solved.
@@ -121,7 +138,26 @@ Solution without(const Solution& solution, Term term) {
     }
     k += width;
   }
+  fewer.layout.lines = solution.layout.lines;
+  fewer.theta.insert(fewer.theta.end(), solution.theta.begin() + static_cast<long>(k), solution.theta.end());
   return fewer;
+}
+
+// The same without sinusoid `line`.
+Solution without_line(const Solution& solution, std::size_t line) {
+  Solution fewer = solution;
+  const std::size_t k = static_cast<std::size_t>(solution.layout.parameters()) - solution.layout.lines.size() + line;
+  fewer.layout.lines.erase(fewer.layout.lines.begin() + static_cast<long>(line));
+  fewer.theta.erase(fewer.theta.begin() + static_cast<long>(k));
+  fewer.covariance.reset();
+  return fewer;
+}
+
+std::optional<std::size_t> first_vanished_line(const Context& context, const Solution& solution) {
+  const Bounds bounds = detail::make_bounds(context.points, solution.layout);
+  for (std::size_t l = 0; l < solution.layout.lines.size(); ++l)
+    if (detail::line_vanished(solution.layout, bounds, solution.theta, l)) return l;
+  return std::nullopt;
 }
 
 std::optional<Term> first_vanished(const Context& context, const Solution& solution) {
@@ -141,6 +177,7 @@ double keep_threshold(const Context& context, int k) {
 struct Weakest {
   Solution solution;  // the best fit without it
   Term term = Term::Q;
+  std::optional<std::size_t> line;  // a sinusoid rather than a term
   double rise = 0.0, threshold = 0.0;
 };
 
@@ -149,11 +186,18 @@ std::optional<Weakest> weakest_term(Context& context, const Solution& current) {
   std::optional<Weakest> best;
   for (Term term : current.layout.terms) {
     if (term == Term::LP && current.layout.terms.size() == 2) continue;  // N alone stays N
-    Weakest candidate{without(current, term), term, 0.0, 0.0};
+    Weakest candidate{without(current, term), term, std::nullopt, 0.0, 0.0};
     if (candidate.solution.layout.terms.empty()) continue;
     solve(context, candidate.solution, false);
     candidate.rise = candidate.solution.chi2 - current.chi2;
     candidate.threshold = keep_threshold(context, current.layout.parameters() - candidate.solution.layout.parameters());
+    if (!best || candidate.rise - candidate.threshold < best->rise - best->threshold) best = std::move(candidate);
+  }
+  for (std::size_t l = 0; l < current.layout.lines.size(); ++l) {
+    Weakest candidate{without_line(current, l), Term::Q, l, 0.0, 0.0};
+    solve(context, candidate.solution, false);
+    candidate.rise = candidate.solution.chi2 - current.chi2;
+    candidate.threshold = keep_threshold(context, 1);
     if (!best || candidate.rise - candidate.threshold < best->rise - best->threshold) best = std::move(candidate);
   }
   return best;
@@ -161,9 +205,17 @@ std::optional<Weakest> weakest_term(Context& context, const Solution& current) {
 
 // The one drop-a-term loop: vanished terms always go; with `eliminate`, so does the weakest term while the data do
 // not support it.
-Solution select_terms(Context& context, Solution current, std::vector<DroppedTerm>& dropped) {
+Solution select_terms(Context& context, Solution current, std::vector<DroppedTerm>& dropped,
+                      std::vector<DroppedLine>& dropped_lines) {
   solve(context, current, false);
   for (;;) {
+    if (const std::optional<std::size_t> gone = first_vanished_line(context, current)) {
+      dropped_lines.push_back({current.layout.lines[*gone], DropReason::vanished,
+                               "vanished: the fit left it under 1e-4 of the curve at every tau"});
+      current = without_line(current, *gone);
+      solve(context, current, false);
+      continue;
+    }
     if (const std::optional<Term> gone = first_vanished(context, current)) {
       dropped.push_back({*gone, DropReason::vanished, "vanished: the fit left it under 1e-4 of the curve at every tau"});
       current = without(current, *gone);
@@ -174,6 +226,15 @@ Solution select_terms(Context& context, Solution current, std::vector<DroppedTer
     std::optional<Weakest> candidate = weakest_term(context, current);
     if (!candidate || !(candidate->rise < candidate->threshold)) break;
     Weakest& weakest = *candidate;
+    const std::string support = "not supported by the data: removing it raises chi^2 by " +
+                                format_number(weakest.rise, digits::measured) + " < " +
+                                format_number(weakest.threshold, digits::measured) +
+                                " (likelihood-ratio/BIC threshold)";
+    if (weakest.line) {
+      dropped_lines.push_back({current.layout.lines[*weakest.line], DropReason::not_supported, support});
+      current = std::move(weakest.solution);
+      continue;
+    }
     dropped.push_back({weakest.term, DropReason::not_supported,
                        "not supported by the data: removing it raises chi^2 by " +
                            format_number(weakest.rise, digits::measured) + " < " +
@@ -233,11 +294,73 @@ NoiseModel model_of(const Solution& s, const allan::AllanCurve& curve, double sc
       }
     }
   }
+  for (std::size_t l = 0; l < s.layout.lines.size(); ++l) {
+    const int k = s.layout.parameters() - static_cast<int>(s.layout.lines.size()) + static_cast<int>(l);
+    const Estimate amplitude = estimate(s, k, curve.units, scale);
+    warn_if_uncertain(summary, "the sinusoid at " + format_number(s.layout.lines[l], digits::measured) + " Hz",
+                      amplitude, cov);
+    model.sinusoids.push_back({amplitude, s.layout.lines[l], s.layout.tau0});
+  }
   if (model.gauss_markov && model.gauss_markov2 &&
       model.gauss_markov->correlation_time.value > model.gauss_markov2->correlation_time.value)
     std::swap(model.gauss_markov, model.gauss_markov2);
   if (!model.gauss_markov && model.gauss_markov2) std::swap(model.gauss_markov, model.gauss_markov2);
   return model;
+}
+
+// The term set as the model average compares them: one Gauss-Markov process is GM whichever slot it was fitted in.
+TermSet canonical(const Layout& layout) {
+  TermSet set = TermSet::none();
+  for (Term t : layout.terms) set.insert(t);
+  if (set.contains(Term::GM2) && !set.contains(Term::GM)) {
+    set.erase(Term::GM2);
+    set.insert(Term::GM);
+  }
+  return set;
+}
+
+// The model average over the term sets the selection solved (fit_average.hpp): BIC weights with chi^2 divided by
+// the largest candidate's overdispersion; candidates of weight >= 1e-3 are solved again for their covariance.
+void weigh_candidates(Context& context, const allan::AllanCurve& curve, FitResult& result) {
+  // Copies: the solves below add to context.visited.
+  std::vector<Visited> best;
+  std::vector<std::pair<TermSet, std::vector<double>>> sets;
+  for (const Visited& v : context.visited) {
+    const std::pair<TermSet, std::vector<double>> set{canonical(v.layout), v.layout.lines};
+    const auto at = static_cast<std::size_t>(std::find(sets.begin(), sets.end(), set) - sets.begin());
+    if (at == sets.size()) {
+      sets.push_back(set);
+      best.push_back(v);
+    } else if (v.chi2 < best[at].chi2) {
+      best[at] = v;
+    }
+  }
+  if (best.empty()) return;
+  const double n = context.n();
+  std::size_t largest = 0;
+  for (std::size_t i = 0; i < best.size(); ++i)
+    if (best[i].layout.parameters() > best[largest].layout.parameters()) largest = i;
+  const int largest_dof = context.n() - best[largest].layout.parameters();
+  const double overdispersion = largest_dof > 0 ? std::max(1.0, best[largest].chi2 / largest_dof) : 1.0;
+  std::vector<double> weight;
+  for (const Visited& v : best) weight.push_back(v.chi2 / overdispersion + v.layout.parameters() * std::log(n));
+  const double lowest = *std::min_element(weight.begin(), weight.end());
+  double total = 0.0;
+  for (double& w : weight) total += (w = std::exp(-(w - lowest) / 2.0));
+  std::vector<detail::WeightedModel> models;
+  for (std::size_t i = 0; i < best.size(); ++i) {
+    if (weight[i] / total < 1e-3) continue;
+    Solution candidate;
+    candidate.layout = best[i].layout;
+    candidate.theta = best[i].theta;
+    solve(context, candidate, true, CovarianceKind::pseudo_inverse);
+    const int dof = context.n() - candidate.layout.parameters();
+    FitSummary scratch;
+    const double scale = dof > 0 ? std::max(1.0, candidate.chi2 / dof) : 1.0;
+    models.push_back({model_of(candidate, curve, scale, scratch), sets[i].first, sets[i].second, weight[i] / total,
+                      candidate.chi2, candidate.layout.parameters()});
+  }
+  detail::apply_model_average(models, context.options->terms, result.model, result.summary);
 }
 
 // Quality of the final model: p-value of its chi^2 and the warnings a reader needs.
@@ -274,9 +397,10 @@ FitResult fit_range(const allan::AllanCurve& curve, const FitOptions& options, s
   start.layout.tau0 = curve.rate_hz > 0.0 ? 1.0 / curve.rate_hz : context.points.front().tau;
   for (Term term : all_terms)
     if (options.terms.contains(term)) start.layout.terms.push_back(term);
+  start.layout.lines = options.lines;
   start.theta = detail::start_values(context.points, start.layout,
                                      detail::make_bounds(context.points, start.layout));
-  const Solution final = select_terms(context, std::move(start), summary.dropped);
+  const Solution final = select_terms(context, std::move(start), summary.dropped, summary.dropped_lines);
 
   summary.terms_tried = options.terms;
   summary.solves = context.solves;
@@ -293,6 +417,7 @@ FitResult fit_range(const allan::AllanCurve& curve, const FitOptions& options, s
     summary.warnings.push_back("the covariance could not be computed (the terms are not separately determined by "
                                "this curve); sigmas are reported as 0");
   result.model = model_of(final, curve, summary.covariance_scale, summary);
+  weigh_candidates(context, curve, result);
   judge(summary, options);
   return result;
 }
@@ -334,6 +459,9 @@ FitResult fit(const allan::AllanCurve& curve, const FitOptions& options) {
     if (static_cast<int>(all.size() - first) < parameters + 4) break;
     FitResult raised = fit_range(curve, options, all[first].tau);
     if (!raised.summary.good) continue;
+    // Issue 19: a shorter curve that no longer shows the white noise is no better description of the sensor (a
+    // periodic line made the fit shed N this way); the bound may only rise while N stays.
+    if (result.model.N && !raised.model.N) break;
     raised.summary.tau_min = all[first].tau;
     raised.summary.tau_min_reason =
         "automatic lower bound: the fit from " + format_number(all.front().tau, digits::measured) +

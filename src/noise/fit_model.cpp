@@ -44,6 +44,13 @@ double strongest_ratio(const std::vector<Point>& points, Term term, double time,
   return ratio;
 }
 
+// The same for a unit sinusoid at `frequency`.
+double strongest_line_ratio(const std::vector<Point>& points, double frequency, double tau0) {
+  double ratio = 0.0;
+  for (const Point& p : points) ratio = std::max(ratio, sinusoid_variance(1.0, frequency, p.tau, tau0) / p.avar);
+  return ratio;
+}
+
 // Lawson-Hanson non-negative least squares (Lawson & Hanson, Solving Least Squares Problems, 1974, ch. 23) on
 // column-normalised a.
 Eigen::VectorXd non_negative_least_squares(Eigen::MatrixXd a, const Eigen::VectorXd& b) {
@@ -119,7 +126,8 @@ struct Candidate {
 void solve_linear(const std::vector<Point>& points, const Layout& layout, Candidate& c) {
   const Eigen::Index n = static_cast<Eigen::Index>(points.size());
   const Eigen::Index t = static_cast<Eigen::Index>(layout.terms.size());
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, t);
+  const Eigen::Index columns = t + static_cast<Eigen::Index>(layout.lines.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, columns);
   Eigen::VectorXd b(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Point& p = points[static_cast<std::size_t>(i)];
@@ -130,6 +138,8 @@ void solve_linear(const std::vector<Point>& points, const Layout& layout, Candid
       const double time = term == Term::N ? c.filter : term == Term::GM2 ? c.gm2 : c.gm;
       a(i, j) = w * unit_variance(term, p.tau, time, layout.tau0);
     }
+    for (std::size_t l = 0; l < layout.lines.size(); ++l)
+      a(i, t + static_cast<Eigen::Index>(l)) = w * sinusoid_variance(1.0, layout.lines[l], p.tau, layout.tau0);
     b(i) = w * p.avar;
   }
   const Eigen::VectorXd x = non_negative_least_squares(a, b);
@@ -142,7 +152,7 @@ void solve_linear(const std::vector<Point>& points, const Layout& layout, Candid
 int Layout::parameters() const {
   int count = 0;
   for (Term term : terms) count += width(term);
-  return count;
+  return count + static_cast<int>(lines.size());
 }
 
 int Layout::offset(Term term) const {
@@ -174,6 +184,11 @@ Bounds make_bounds(const std::vector<Point>& points, const Layout& layout) {
       bounds.upper.push_back(0.5 * std::log(dominant_multiple / ratio));
     }
   }
+  for (double frequency : layout.lines) {
+    const double ratio = strongest_line_ratio(points, frequency, layout.tau0);
+    bounds.lower.push_back(0.5 * std::log(vanished_fraction / ratio));
+    bounds.upper.push_back(0.5 * std::log(dominant_multiple / ratio));
+  }
   return bounds;
 }
 
@@ -181,6 +196,11 @@ bool vanished(const Layout& layout, const Bounds& bounds, const std::vector<doub
   const int k = layout.offset(term);
   if (term == Term::LP) return theta[static_cast<std::size_t>(k)] < std::log(2.0 * fastest_filter * layout.tau0);
   return theta[static_cast<std::size_t>(k)] < bounds.lower[static_cast<std::size_t>(k)] + 0.5 * std::log(1e4);
+}
+
+bool line_vanished(const Layout& layout, const Bounds& bounds, const std::vector<double>& theta, std::size_t line) {
+  const auto k = static_cast<std::size_t>(layout.parameters() - static_cast<int>(layout.lines.size())) + line;
+  return theta[k] < bounds.lower[k] + 0.5 * std::log(1e4);
 }
 
 std::vector<double> start_values(const std::vector<Point>& points, const Layout& layout, const Bounds& bounds) {
@@ -212,6 +232,14 @@ std::vector<double> start_values(const std::vector<Point>& points, const Layout&
     theta.push_back(std::clamp(0.5 * std::log(squared), bounds.lower[k], bounds.upper[k]));
     if (term == Term::GM || term == Term::GM2)
       theta.push_back(std::clamp(std::log(time), bounds.lower[k + 1], bounds.upper[k + 1]));
+  }
+  for (std::size_t l = 0; l < layout.lines.size(); ++l) {
+    const std::size_t k = theta.size();
+    const std::size_t column = layout.terms.size() + l;
+    const double squared = column < best.squared.size() ? best.squared[column] : 0.0;
+    const double start =
+        squared > 0.0 ? squared : 1e-3 / strongest_line_ratio(points, layout.lines[l], layout.tau0);
+    theta.push_back(std::clamp(0.5 * std::log(start), bounds.lower[k], bounds.upper[k]));
   }
   return theta;
 }

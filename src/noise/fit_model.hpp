@@ -11,8 +11,9 @@
 namespace imutk::noise::detail {
 
 struct Layout {
-  std::vector<Term> terms;  // in all_terms order
-  double tau0 = 0.0;        // sample interval [s], for LP
+  std::vector<Term> terms;    // in all_terms order
+  std::vector<double> lines;  // frequencies [Hz] of the sinusoids, whose ln amplitudes follow the terms' theta
+  double tau0 = 0.0;          // sample interval [s], for LP and the sinusoids
 
   [[nodiscard]] static int width(Term term) { return term == Term::GM || term == Term::GM2 ? 2 : 1; }
   [[nodiscard]] int parameters() const;
@@ -42,6 +43,10 @@ T model_variance(const Layout& layout, const T* theta, double tau) {
     }
     k += Layout::width(term);
   }
+  for (double frequency : layout.lines) {
+    sum += sinusoid_variance(exp(2.0 * theta[k]), frequency, tau, layout.tau0);
+    ++k;
+  }
   return sum;
 }
 
@@ -53,6 +58,9 @@ struct Bounds {
   std::vector<double> lower, upper;
 };
 Bounds make_bounds(const std::vector<Point>& points, const Layout& layout);
+
+// Whether sinusoid `line` (index into layout.lines) has left the curve (amplitude under 1e-4 of it at every tau).
+bool line_vanished(const Layout& layout, const Bounds& bounds, const std::vector<double>& theta, std::size_t line);
 
 // Whether the parameter at `offset` of `term` has left the curve: an amplitude under 1e-4 of the curve at every tau,
 // or a filter time constant under tau0/10 (its effect on the first tau is then below 1e-4).

@@ -107,6 +107,8 @@ double allan_variance(const NoiseModel& model, double tau) {
     sum += term_variance(Term::GM, model.gauss_markov->sigma.value, tau, model.gauss_markov->correlation_time.value);
   if (model.gauss_markov2)
     sum += term_variance(Term::GM2, model.gauss_markov2->sigma.value, tau, model.gauss_markov2->correlation_time.value);
+  for (const Sinusoid& line : model.sinusoids)
+    sum += sinusoid_variance(line.amplitude.value * line.amplitude.value, line.frequency, tau, line.sample_interval);
   return sum;
 }
 

@@ -112,6 +112,21 @@ std::string term_label(Term term) {
   return "";
 }
 
+// Keeps a term's curve to the plotted range of the data (a decade below its minimum) so it does not dominate.
+figure::Series clipped_to_data(const figure::Series& s, const allan::AllanCurve& curve) {
+  double floor = curve.points.front().dev;
+  for (const auto& p : curve.points) floor = std::min(floor, p.dev > 0 ? p.dev : floor);
+  figure::Series clipped = s;
+  clipped.x.clear();
+  clipped.y.clear();
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    if (s.y[i] >= floor / 10.0) {
+      clipped.x.push_back(s.x[i]);
+      clipped.y.push_back(s.y[i]);
+    }
+  return clipped;
+}
+
 std::string deviation_name(const allan::AllanCurve& curve) {
   std::string name = allan::to_string(curve.deviation);
   for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -127,6 +142,7 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
     throw UsageError("noise figure: need one analysis per curve (got " + std::to_string(curves.size()) + " curves, " +
                      std::to_string(analyses.size()) + " analyses)");
   figure::Figure fig;
+  bool with_spectra = false;
   for (std::size_t c = 0; c < curves.size(); ++c) {
     const allan::AllanCurve& curve = curves[c];
     const ChannelNoise& noise = analyses[c];
@@ -166,23 +182,28 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
         panel.notes.push_back(
             prefix + name + " sigma = " + format_number((*process)->sigma.value, digits::measured) + " " + curve.units +
             ", tau_c = " + format_number((*process)->correlation_time.value, digits::measured) + " s");
+    for (const Sinusoid& line : noise.fit.model.sinusoids)
+      panel.notes.push_back(prefix + "SIN " + format_number(line.frequency, digits::measured) + " Hz = " +
+                            format_number(line.amplitude.value, digits::measured) +
+                            (line.amplitude.sigma > 0.0 ? " \u00b1 " + format_number(line.amplitude.sigma, digits::label)
+                                                        : std::string()) +
+                            " " + curve.units);
     panel.series.push_back(model_series(noise.fit.model, taus, fit_label, figure::Style::line, base));
     if (options.one_panel_per_channel && options.asymptotes) {
       int color = 1;
       for (Term term : all_terms) {
         if (!has(noise.fit.model, term)) continue;
-        figure::Series s = model_series(only(noise.fit.model, term), taus, term_label(term), figure::Style::dashed, ++color);
-        // Keep asymptotes to the plotted range of the data (a decade below its minimum) so they do not dominate.
-        double floor = curve.points.front().dev;
-        for (const auto& p : curve.points) floor = std::min(floor, p.dev > 0 ? p.dev : floor);
-        figure::Series clipped = s;
-        clipped.x.clear();
-        clipped.y.clear();
-        for (std::size_t i = 0; i < s.x.size(); ++i)
-          if (s.y[i] >= floor / 10.0) {
-            clipped.x.push_back(s.x[i]);
-            clipped.y.push_back(s.y[i]);
-          }
+        const figure::Series clipped = clipped_to_data(
+            model_series(only(noise.fit.model, term), taus, term_label(term), figure::Style::dashed, ++color), curve);
+        if (clipped.x.size() >= 2) panel.series.push_back(clipped);
+      }
+      for (const Sinusoid& line : noise.fit.model.sinusoids) {
+        NoiseModel alone;
+        alone.sinusoids = {line};
+        const figure::Series clipped = clipped_to_data(
+            model_series(alone, taus, "sinusoid " + format_number(line.frequency, digits::label) + " Hz",
+                         figure::Style::dotted, ++color),
+            curve);
         if (clipped.x.size() >= 2) panel.series.push_back(clipped);
       }
     }
@@ -197,10 +218,15 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
       }
       panel.series.push_back(s);
     }
+    if (options.one_panel_per_channel && noise.spectrum) {
+      fig.panels.push_back(spectrum_panel(*noise.spectrum, curve.channel));
+      with_spectra = true;
+    }
   }
   if (fig.panels.empty()) throw UsageError("noise figure: the curves have no points");
   // Several channels: a grid of two columns, not a tall stack; wide enough for the legend and the fitted values.
-  fig.columns = fig.panels.size() >= 3 ? 2 : 1;
+  // With spectra, each row is one channel: its Allan panel, then its PSD.
+  fig.columns = fig.panels.size() >= 3 || with_spectra ? 2 : 1;
   fig.width_px = fig.columns == 1 ? 1100 : 1900;
   fig.height_px = 560;
   return fig;

@@ -62,9 +62,11 @@ ChannelSpec parse_channel_spec(std::string_view text) {
     else if (key == "gm2_tau") target = &channel.gauss_markov2_tau;
     else if (key == "white_bw") target = &channel.white_bandwidth_hz;
     else if (key == "lsb") target = &channel.lsb;
+    else if (key == "sine") target = &channel.sine;
+    else if (key == "sine_hz") target = &channel.sine_hz;
     else
       throw UsageError(quoted + ": unknown key '" + key +
-                       "' (known: units, bias, white|N, flicker|B, rw|K, quant|Q, ramp|R, gm_sigma, gm_tau, gm2_sigma, gm2_tau, white_bw, lsb)");
+                       "' (known: units, bias, white|N, flicker|B, rw|K, quant|Q, ramp|R, gm_sigma, gm_tau, gm2_sigma, gm2_tau, white_bw, lsb, sine, sine_hz)");
     if (!parse_number(value_text, *target))
       throw UsageError(quoted + ": " + key + "='" + std::string(value_text) + "' is not a finite number");
     if (key != "bias" && key != "ramp" && key != "R" && *target < 0.0)

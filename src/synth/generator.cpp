@@ -23,7 +23,8 @@ enum Term : std::uint64_t {
   random_walk_term,
   gauss_markov_term,
   flicker_term,
-  gauss_markov2_term
+  gauss_markov2_term,
+  sine_term
 };
 
 void require_term(const ChannelSpec& channel, const char* term, double value) {
@@ -51,6 +52,12 @@ void add_filtered_white(std::vector<double>& y, double white, double bandwidth_h
     value += state;
     state = phi * state + innovation * normal(random);
   }
+}
+
+void add_sine(std::vector<double>& y, double amplitude, double frequency_hz, double rate_hz, std::mt19937_64 random) {
+  const double phase = std::uniform_real_distribution<double>(0.0, 2.0 * std::numbers::pi)(random);
+  const double step = 2.0 * std::numbers::pi * frequency_hz / rate_hz;
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] += amplitude * std::sin(step * static_cast<double>(i) + phase);
 }
 
 void add_quantization(std::vector<double>& y, double quantization, double rate_hz, std::mt19937_64 random) {
@@ -124,6 +131,10 @@ void validate(const LogSpec& spec) {
     require_term(channel, "gauss_markov2_sigma", channel.gauss_markov2_sigma);
     require_term(channel, "gauss_markov2_tau", channel.gauss_markov2_tau);
     require_term(channel, "white_bandwidth_hz", channel.white_bandwidth_hz);
+    require_term(channel, "sine", channel.sine);
+    require_term(channel, "sine_hz", channel.sine_hz);
+    if (channel.sine > 0.0 && !(channel.sine_hz > 0.0 && channel.sine_hz < spec.rate_hz / 2.0))
+      throw UsageError("channel '" + channel.name + "': a sinusoid needs 0 < sine_hz < half the sample rate");
     if ((channel.gauss_markov_sigma > 0.0 && channel.gauss_markov_tau <= 0.0) ||
         (channel.gauss_markov2_sigma > 0.0 && channel.gauss_markov2_tau <= 0.0))
       throw UsageError("channel '" + channel.name + "': a Gauss-Markov term needs a correlation time > 0");
@@ -148,6 +159,7 @@ std::vector<double> generate_channel(const ChannelSpec& channel, double rate_hz,
     add_gauss_markov(y, channel.gauss_markov2_sigma, channel.gauss_markov2_tau, rate_hz, stream(gauss_markov2_term));
   if (channel.flicker > 0.0)
     add_flicker(y, rate_hz, channel.flicker, stream(flicker_term)(), default_flicker_band(rate_hz, samples));
+  if (channel.sine > 0.0) add_sine(y, channel.sine, channel.sine_hz, rate_hz, stream(sine_term));
   if (channel.lsb > 0.0)
     for (double& value : y) value = std::nearbyint(value / channel.lsb) * channel.lsb;
   return y;

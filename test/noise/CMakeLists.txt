@@ -1,3 +1,5 @@
 imutk_add_test(noise_test SOURCES model_test.cpp fit_test.cpp slope_test.cpp output_test.cpp fit_file_test.cpp curve_noise_test.cpp
                DEPENDS imutk::noise)
-imutk_add_test(noise_synthetic_test SOURCES synthetic_test.cpp real_sensor_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
+imutk_add_test(noise_synthetic_test SOURCES synthetic_test.cpp real_sensor_test.cpp spectrum_test.cpp line_fit_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
+# Issue 19's coverage study (about a minute in Release; a short variant under the sanitizers).
+imutk_add_test(noise_coverage_study_test SOURCES coverage_study_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)

@@ -11,6 +11,10 @@
 //                                  a term the fit dropped or was not asked for is ABSENT, never zero)
 //       "GM", "GM2": {"sigma": {"value", "sigma", "units"}, "correlation_time": {"value", "sigma", "units": "s"}},
 //       "LP": {"bandwidth": {"value", "sigma", "units": "Hz"}, "sample_interval": s},
+//       "SIN": [{"amplitude": {"value", "sigma", "units"}, "frequency_hz": f}]  (the spectrum's lines, modelled),
+//       "dropped_lines": [{"frequency_hz", "why", "reason"}],
+//       "model_average": {"terms_uncertain": bool, "candidates": [{"terms", "lines_hz", "weight", "chi2",
+//                         "parameters"}], "inclusion": {"B": {"weight", "in_model", "unresolved_upper"}}},
 //       "quality": "good" | "poor", "p_value": p, "tau_min_reason": "..." (when the lower bound was raised),
 //       "reduced_chi2": x, "chi2": x, "points": n, "parameters": p, "converged": bool, "iterations": i,
 //       "solves": j, "termination": "...", "covariance_scale": c, "tau_min": s, "tau_max": s,
@@ -19,7 +23,7 @@
 //     },
 //     "allan_minimum": {...} (see to_json(AllanMinimum)),
 //     "datasheet": [{"quantity", "units", "datasheet", "measured", "lo", "hi", "met"}]  (with --datasheet),
-//     "upper_bounds": {"K": {"value", "units", "level": 0.95, "tau"}}  (for N or K when the fit lacks it),
+//     "upper_bounds": {"K": {"value", "units", "level": 0.95, "tau"}}  (for N, B or K when the fit lacks it),
 //     "slope": {
 //       "Q" | "N" | "B" | "K" | "R": {"value", "sigma", "units"}  (present only where that slope appears),
 //       "readings": [{"term", "tau", "dev", "local_slope", "read_tau", "read_dev"}], "notes": ["..."]
@@ -29,9 +33,11 @@
 //       "GM": {...sigma in datasheet units..., "correlation_time_s": {"value", "sigma"}}
 //     },
 //     "kalibr": {"gyroscope_noise_density": x, "gyroscope_random_walk": y}   (or accelerometer_*; present terms only)
+//     "spectrum": {...}  (when the samples were given: spectrum.hpp's to_json, Welch PSD bands and lines)
 //   }
 #include <nlohmann/json.hpp>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,6 +46,7 @@
 #include "imutk/noise/datasheet.hpp"
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/slope.hpp"
+#include "imutk/noise/spectrum.hpp"
 #include "imutk/noise/units.hpp"
 #include "imutk/noise/upper_bound.hpp"
 
@@ -49,6 +56,8 @@ struct ChannelNoiseOptions {
   FitOptions fit;
   SlopeOptions slope;
   std::optional<DatasheetSpec> datasheet;  // compare each channel with it
+  SpectrumOptions spectrum;                // with the samples: the Welch PSD and its lines
+  bool model_lines = true;                 // each line found becomes a sinusoid of the fit (FitOptions::lines)
 };
 
 struct ChannelNoise {
@@ -59,12 +68,16 @@ struct ChannelNoise {
   SlopeResult slope;
   std::optional<AllanMinimum> allan_minimum;  // the datasheet's "bias stability"
   std::optional<UpperBound> N_upper_bound, K_upper_bound;  // when the fit has no N / no K (upper_bound.hpp)
+  std::optional<UpperBound> B_upper_bound;  // when the fit has no B and the model average leaves it no interval
   std::vector<DatasheetRow> datasheet;  // with ChannelNoiseOptions::datasheet
   std::optional<double> tau_min, tau_max;  // the fit range used
+  std::optional<Spectrum> spectrum;        // when the samples were given (and there are enough of them)
 };
 
-// Slope method and fit of one ADEV/OADEV curve; exceptions as fit() and slope_method().
-ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {});
+// Slope method and fit of one ADEV/OADEV curve; exceptions as fit() and slope_method(). With the curve's rate
+// samples (at least 64), also the channel's Welch spectrum, whose lines the fit then models (fit.hpp).
+ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {},
+                     std::span<const double> samples = {});
 
 [[nodiscard]] nlohmann::json to_json(const Estimate& estimate);
 // {"value", "tau", "lo", "hi", "units", "averages", "rule", "B_equivalent" (= value / 0.664),

@@ -6,15 +6,18 @@
 #include <string>
 #include <vector>
 
+#include "imutk/allan/batch.hpp"
 #include "imutk/allan/deviation.hpp"
 #include "imutk/noise/analysis.hpp"
 
 namespace imutk::noise {
 
-// One entry per curve, in order: the analysis of an adev/oadev curve, nullopt for the other deviations.
-// Exceptions as analyse().
+// One entry per curve, in order: the analysis of an adev/oadev curve, nullopt for the other deviations. A curve
+// whose channel is among `channels` (by name) gets its spectrum and lines from those samples. Exceptions as
+// analyse().
 [[nodiscard]] std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
-                                                                   const ChannelNoiseOptions& options);
+                                                                   const ChannelNoiseOptions& options,
+                                                                   std::span<const allan::ChannelInput> channels = {});
 
 // format_table of the analysed curves after a blank line; empty when none was analysed.
 [[nodiscard]] std::string curve_noise_table(const std::vector<std::optional<ChannelNoise>>& analyses);

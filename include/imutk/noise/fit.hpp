@@ -19,7 +19,8 @@
 //  - Real sensors (issue 10): LP (the sensor's low-pass on N), GM and GM2 describe the bent first taus and the
 //    correlated bias bumps that no power-law term does. When the final fit is still poor and
 //    `raise_tau_min_when_poor` is set, the lower fit bound is raised one point at a time (up to
-//    `max_automatic_tau_min`) until the fit is good; the bound and why are reported in the Summary.
+//    `max_automatic_tau_min`) until the fit is good, but never past the point where N would leave the model (a
+//    line or bump the model lacks must not cost the white noise); the bound and why are reported in the Summary.
 //  - Correlation between points: points of an overlapping Allan curve share data, so their estimates are
 //    correlated (for white FM the squared second differences at m and 2m correlate 1/2 pointwise: the 2m difference
 //    is (d1 + 2 d2 + d3)/2 of the m differences). The fit is a generalised least squares with the correlation model
@@ -29,6 +30,11 @@
 //    noise type at each tau); the calibration tests on generated logs check the resulting sigmas.
 //  - Uncertainties: Ceres' covariance of the log-parameters (1 sigma), mapped by the delta method (sigma_p = p
 //    sigma_ln), multiplied by max(1, reduced chi^2) when the scatter exceeds what the edf predicts.
+//  - Periodic lines (issue 19): each frequency in `lines` (found in the channel's spectrum) adds a sinusoid whose
+//    amplitude is fitted (model.hpp's sinusoid_variance; the frequency stays the spectrum's: the Allan variance of a
+//    sinusoid oscillates in f, so it cannot locate one); a line is dropped or vanishes like a term of one parameter.
+//  - Overlapping terms (issue 19): every term set solved is weighed (fit_average.hpp); kept terms' sigmas include
+//    the spread of the candidate sets, and a term whose inclusion is uncertain is said so (terms_uncertain).
 //  - Problems are reported in the Summary, never hidden: too few points, non-convergence, a covariance that cannot be
 //    computed, a term whose sigma exceeds its value, a poor reduced chi^2.
 #include <optional>
@@ -43,6 +49,7 @@ namespace imutk::noise {
 struct FitOptions {
   std::optional<double> tau_min, tau_max;  // fit range [s] (inclusive); default: the whole curve
   TermSet terms = TermSet::power_law();     // terms to try
+  std::vector<double> lines;                // frequencies [Hz] of periodic lines (spectrum.hpp): a sinusoid each
   bool eliminate = true;                    // drop terms the data does not support (rule above)
   double keep_level = 0.95;                 // likelihood-ratio test level for keeping a term
   bool scale_by_reduced_chi2 = true;        // covariance *= max(1, reduced chi^2)
@@ -64,6 +71,31 @@ struct DroppedTerm {
   std::string reason;  // readable, with the numbers
 };
 
+// A spectral line (FitOptions::lines) the fit did not keep.
+struct DroppedLine {
+  double frequency = 0.0;  // [Hz]
+  DropReason why = DropReason::not_supported;
+  std::string reason;
+};
+
+// One candidate term set of the model average (fit_average.hpp) and its weight.
+struct CandidateModel {
+  TermSet terms;
+  std::vector<double> lines;  // its sinusoids' frequencies [Hz]
+  double chi2 = 0.0;
+  int parameters = 0;
+  double weight = 0.0;
+};
+
+// How strongly the data ask for a term tried: the summed weight of the candidates that have it. A term the
+// selected model lacks whose inclusion is at least 0.05 is unresolved, with the interval [0, upper].
+struct TermInclusion {
+  Term term = Term::Q;
+  double weight = 0.0;
+  bool in_model = false;
+  std::optional<double> upper;  // unresolved terms: the largest value + 2 sigma among the candidates that have it
+};
+
 struct FitSummary {
   bool converged = false;          // the final Ceres solve reported convergence
   int iterations = 0;              // of the final solve
@@ -80,6 +112,10 @@ struct FitSummary {
   std::optional<double> tau_min;   // the lower fit bound used, when the automatic rule raised it
   std::string tau_min_reason;      // why (empty when it was not raised)
   std::vector<DroppedTerm> dropped;  // terms of terms_tried that the final model lacks, and why
+  std::vector<DroppedLine> dropped_lines;  // lines of FitOptions::lines that the final model lacks
+  std::vector<CandidateModel> candidates;  // the model average's term sets of weight >= 1e-3, heaviest first
+  std::vector<TermInclusion> inclusion;    // per term tried
+  bool terms_uncertain = false;            // some term's inclusion lies between 0.05 and 0.95
   std::vector<std::string> warnings;
 };
 

@@ -10,10 +10,12 @@
 //    (time constant T = 1/(2 pi f_c)) ahead of sampling at tau0, which makes the first taus fall slower than
 //    tau^-1/2 (or even rise). N stays the white-noise density the filter lets through at long taus.
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "imutk/core/vocabulary.hpp"
 
@@ -36,6 +38,14 @@ struct LowPass {
   double sample_interval = 0.0;  // tau0 of the samples the filter feeds [s]
 };
 
+// A periodic disturbance (issue 19): a sinusoid of amplitude Omega_0 [u] at a frequency the spectrum found
+// (spectrum.hpp); only its amplitude is fitted to the Allan curve.
+struct Sinusoid {
+  Estimate amplitude;
+  double frequency = 0.0;        // [Hz]
+  double sample_interval = 0.0;  // tau0 of the samples [s]
+};
+
 // Terms absent from the model (not supported by the data, or not requested) are std::nullopt, never zero.
 struct NoiseModel {
   std::string channel;
@@ -44,6 +54,7 @@ struct NoiseModel {
   std::optional<GaussMarkov> gauss_markov;   // the shorter correlation time of the two
   std::optional<GaussMarkov> gauss_markov2;  // the longer one
   std::optional<LowPass> low_pass;           // shapes N; only with N
+  std::vector<Sinusoid> sinusoids;           // periodic lines, strongest first
 };
 
 // The terms of the model: the power-law terms in the order of increasing slope, then the Gauss-Markov processes and
@@ -100,6 +111,19 @@ class TermSet {
 // (the structure-function identity behind the Gauss-Markov formula, model.hpp), computed without cancellation.
 template <typename T>
 T filtered_white_variance(const T& n, const T& time_constant, double tau, double tau0);
+
+// Allan variance [u^2] of a sinusoid of amplitude a at frequency f [Hz] sampled every tau0, at tau = m tau0. IEEE
+// Std 952-1997 Annex C gives a^2 (sin^2(pi f tau) / (pi f tau))^2 for the continuous average; the average of m
+// samples has the gain sin(pi f tau) / (m sin(pi f tau0)) instead of sin(pi f tau) / (pi f tau), so
+//   AVAR = a^2 sin^4(pi f tau) / (m sin(pi f tau0))^2,
+// which is the Annex's formula as tau0 -> 0 and exact for sampled data (a line near Nyquist).
+template <typename T>
+T sinusoid_variance(const T& squared_amplitude, double frequency, double tau, double tau0) {
+  const double x = std::numbers::pi * frequency * tau;
+  const double s = std::sin(x);
+  const double gain = tau0 > 0.0 ? (tau / tau0) * std::sin(std::numbers::pi * frequency * tau0) : x;
+  return squared_amplitude * (s * s * s * s / (gain * gain));
+}
 
 // The filter's time constant T = 1 / (2 pi f_c) [s].
 [[nodiscard]] double low_pass_time_constant(const LowPass& filter);

@@ -13,7 +13,7 @@ namespace imutk::synth {
 
 // Keys (all optional; values in the channel's units u and seconds):
 //   units=TEXT  bias=u  white|N=u*sqrt(s)  flicker|B=u  rw|random_walk|K=u/sqrt(s)  quant|quantization|Q=u*s
-//   ramp|R=u/s  gm_sigma=u  gm_tau=s  lsb=u
+//   ramp|R=u/s  gm_sigma=u  gm_tau=s  lsb=u  sine=u sine_hz=Hz (a sinusoid)
 // Throws UsageError naming the spec and the offending key or value.
 [[nodiscard]] ChannelSpec parse_channel_spec(std::string_view text);
 

@@ -10,6 +10,8 @@
 //   b_i, b_{i+1} = b_i + random_walk * sqrt(dt) * w       (K: AVAR K^2 tau / 3; b_0 = 0)
 //   a first-order Gauss-Markov process of std sigma and correlation time tau_c, started stationary
 //   flicker noise with ADEV floor sqrt(2 ln 2 / pi) * B = 0.664 B (see flicker.hpp)
+//   sine * sin(2 pi sine_hz t_i + phi), phi uniform from its own stream (a periodic disturbance, IEEE 952 Annex C:
+//   AVAR sine^2 (sin^2(pi f tau) / (pi f tau))^2)
 // and is then rounded to a multiple of lsb when lsb > 0. Every term of every channel draws from its own random
 // stream derived from (seed, channel index, term), so adding a channel or a term leaves the others unchanged.
 // The flicker band follows the log length, so a longer log is not an extension of a shorter one.
@@ -41,6 +43,8 @@ struct ChannelSpec {
   // sensor's own filter does): an AR(1) sequence with phi = exp(-2 pi f_c / rate) whose long-tau density stays
   // `white` (noise::filtered_white_variance gives its exact Allan variance).
   double white_bandwidth_hz = 0.0;
+  double sine = 0.0;           // amplitude [u] of a sinusoid
+  double sine_hz = 0.0;        // and its frequency [Hz]
   double lsb = 0.0;            // when > 0, each output sample is rounded to a multiple of lsb
 };
 

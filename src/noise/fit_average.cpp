@@ -1,0 +1,69 @@
+#include "fit_average.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imutk/core/number_format.hpp"
+#include "imutk/noise/term_report.hpp"
+
+namespace imutk::noise::detail {
+namespace {
+
+constexpr double uncertain_low = 0.05, uncertain_high = 0.95;
+
+// The spread of the candidates' values of one parameter around the selected one: sum_i w_i (v_i - v)^2 over all
+// candidates (absent: 0) for an amplitude, over the candidates that have it (renormalised) otherwise.
+double spread(const std::vector<WeightedModel>& models, Term term, std::size_t parameter, double selected) {
+  const bool amplitude = parameter == 0 && term != Term::LP;
+  double sum = 0.0, weight = 0.0;
+  for (const WeightedModel& m : models) {
+    const Estimate* e = term_estimate(m.model, term, parameter);
+    if (!e && !amplitude) continue;
+    const double v = e ? e->value : 0.0;
+    sum += m.weight * (v - selected) * (v - selected);
+    weight += m.weight;
+  }
+  return weight > 0.0 ? sum / weight : 0.0;
+}
+
+}  // namespace
+
+void apply_model_average(const std::vector<WeightedModel>& models, const TermSet& tried, NoiseModel& selected,
+                         FitSummary& summary) {
+  double total = 0.0;
+  for (const WeightedModel& m : models) total += m.weight;
+  if (!(total > 0.0)) return;
+  std::vector<WeightedModel> normalised = models;
+  for (WeightedModel& m : normalised) m.weight /= total;
+  std::sort(normalised.begin(), normalised.end(),
+            [](const WeightedModel& a, const WeightedModel& b) { return a.weight > b.weight; });
+  for (const WeightedModel& m : normalised) summary.candidates.push_back({m.terms, m.lines, m.chi2, m.parameters, m.weight});
+
+  std::string uncertain;
+  for (Term term : all_terms) {
+    if (!tried.contains(term)) continue;
+    TermInclusion inclusion{term, 0.0, term_estimate(selected, term) != nullptr, std::nullopt};
+    double upper = 0.0;
+    for (const WeightedModel& m : normalised)
+      if (const Estimate* e = term_estimate(m.model, term)) {
+        inclusion.weight += m.weight;
+        upper = std::max(upper, e->value + 2.0 * e->sigma);
+      }
+    for (std::size_t p = 0; p < parameter_count(term) && inclusion.in_model; ++p) {
+      Estimate& e = *term_estimate(selected, term, p);
+      e.sigma = std::sqrt(e.sigma * e.sigma + spread(normalised, term, p, e.value));
+    }
+    if (!inclusion.in_model && inclusion.weight >= uncertain_low && term != Term::LP) inclusion.upper = upper;
+    if (inclusion.weight > uncertain_low && inclusion.weight < uncertain_high) {
+      summary.terms_uncertain = true;
+      uncertain += (uncertain.empty() ? "" : ", ") + std::string(to_string(term)) + " " +
+                   format_number(inclusion.weight, digits::ratio) + (inclusion.in_model ? " (kept)" : " (unresolved)");
+    }
+    summary.inclusion.push_back(inclusion);
+  }
+  if (summary.terms_uncertain)
+    summary.warnings.push_back("the choice of terms is uncertain (inclusion weights: " + uncertain +
+                               "); the sigmas include the spread of the candidate term sets");
+}
+
+}  // namespace imutk::noise::detail

@@ -1,0 +1,214 @@
+#include "imutk/noise/spectrum.hpp"
+
+#include <unsupported/Eigen/FFT>
+
+#include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "imutk/core/error.hpp"
+
+namespace imutk::noise {
+namespace {
+
+constexpr std::size_t smallest_segment = minimum_spectrum_samples, largest_segment = 16384;
+constexpr int lobe = 2;       // Hann main lobe half-width in bins
+constexpr int peak_span = 4;  // a line's peak is the largest bin over +-peak_span
+constexpr double bands_per_decade = 20.0;
+constexpr double adjacent_bin_correlation = 0.25;
+
+std::size_t default_segment(std::size_t samples) {
+  std::size_t segment = smallest_segment;
+  while (segment * 2 <= samples / 8 && segment * 2 <= largest_segment) segment *= 2;
+  return segment;
+}
+
+std::vector<double> hann(std::size_t length) {
+  std::vector<double> w(length);
+  for (std::size_t t = 0; t < length; ++t)
+    w[t] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(t) / static_cast<double>(length));
+  return w;
+}
+
+// Percival & Walden eq. 292b for half-overlapping segments (only neighbours overlap).
+double welch_edf(const std::vector<double>& window, int segments) {
+  const std::size_t shift = window.size() / 2;
+  double energy = 0.0, overlap = 0.0;
+  for (std::size_t t = 0; t < window.size(); ++t) {
+    energy += window[t] * window[t];
+    if (t + shift < window.size()) overlap += window[t] * window[t + shift];
+  }
+  const double rho = overlap / energy, k = segments;
+  return 2.0 * k / (1.0 + 2.0 * (1.0 - 1.0 / k) * rho * rho);
+}
+
+// Averaged periodogram of bins 1 .. segment/2 [u^2/Hz]; sets the spectrum's segment count.
+std::vector<double> averaged_periodogram(std::span<const double> samples, double rate_hz, std::size_t segment,
+                                         const std::vector<double>& window, int& segments) {
+  double energy = 0.0;
+  for (double w : window) energy += w * w;
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  std::vector<double> buffer(segment), sum(segment / 2, 0.0);
+  std::vector<std::complex<double>> out;
+  segments = 0;
+  for (std::size_t start = 0; start + segment <= samples.size(); start += segment / 2) {
+    double mean = 0.0;
+    for (std::size_t t = 0; t < segment; ++t) mean += samples[start + t];
+    mean /= static_cast<double>(segment);
+    for (std::size_t t = 0; t < segment; ++t) buffer[t] = (samples[start + t] - mean) * window[t];
+    fft.fwd(out, buffer);
+    for (std::size_t k = 1; k <= segment / 2; ++k) sum[k - 1] += std::norm(out[k]);
+    ++segments;
+  }
+  // One-sided: twice the two-sided density, except at the Nyquist bin, which has no mirror.
+  for (std::size_t k = 0; k < sum.size(); ++k)
+    sum[k] *= (k + 1 == segment / 2 ? 1.0 : 2.0) / (rate_hz * energy * segments);
+  return sum;
+}
+
+// Running median over +-half bins, shrunk symmetrically at the edges; 0 where fewer than `least` bins each side.
+std::vector<double> local_floor(const std::vector<double>& psd, int half, int least, double median_of_unit) {
+  const int n = static_cast<int>(psd.size());
+  std::vector<double> floor(psd.size(), 0.0), window;
+  for (int k = 0; k < n; ++k) {
+    const int h = std::min({half, k, n - 1 - k});
+    if (h < least) continue;
+    window.assign(psd.begin() + (k - h), psd.begin() + (k + h + 1));
+    std::nth_element(window.begin(), window.begin() + h, window.end());
+    floor[static_cast<std::size_t>(k)] = window[static_cast<std::size_t>(h)] / median_of_unit;
+  }
+  return floor;
+}
+
+std::vector<SpectralLine> find_lines(const Spectrum& s, const SpectrumOptions& options, int& tested) {
+  const boost::math::chi_squared chi2(s.edf);
+  const int n = static_cast<int>(s.psd.size());
+  tested = 0;
+  for (double f : s.floor) tested += f > 0.0;
+  std::vector<SpectralLine> lines;
+  if (tested == 0) return lines;
+  const double level = options.false_alarm / tested;
+  const double threshold = boost::math::quantile(boost::math::complement(chi2, level)) / s.edf;
+  for (int k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (!(s.floor[i] > 0.0) || s.psd[i] < threshold * s.floor[i]) continue;
+    bool peak = true;
+    for (int j = std::max(0, k - peak_span); j <= std::min(n - 1, k + peak_span) && peak; ++j)
+      peak = j == k || s.psd[static_cast<std::size_t>(j)] < s.psd[i] || (s.psd[static_cast<std::size_t>(j)] == s.psd[i] && j > k);
+    if (!peak) continue;
+    SpectralLine line;
+    line.ratio = s.psd[i] / s.floor[i];
+    line.p_value = std::min(1.0, tested * boost::math::cdf(boost::math::complement(chi2, line.ratio * s.edf)));
+    double weighted = 0.0;
+    for (int j = std::max(0, k - lobe); j <= std::min(n - 1, k + lobe); ++j) {
+      const auto b = static_cast<std::size_t>(j);
+      const double excess = std::max(0.0, s.psd[b] - s.floor[i]);
+      line.power += excess * s.resolution_hz;
+      weighted += excess * s.frequency[b];
+    }
+    line.frequency = weighted / (line.power / s.resolution_hz);
+    line.amplitude = std::sqrt(2.0 * line.power);
+    lines.push_back(line);
+  }
+  std::sort(lines.begin(), lines.end(), [](const SpectralLine& a, const SpectralLine& b) { return a.ratio > b.ratio; });
+  if (lines.size() > static_cast<std::size_t>(options.max_lines)) lines.resize(static_cast<std::size_t>(options.max_lines));
+  return lines;
+}
+
+std::vector<Spectrum::Band> bands(const Spectrum& s) {
+  const double alpha = 1.0 - s.confidence;
+  std::vector<Spectrum::Band> out;
+  const double step = std::pow(10.0, 1.0 / bands_per_decade);
+  std::size_t first = 0;
+  while (first < s.psd.size()) {
+    std::size_t last = first + 1;
+    while (last < s.psd.size() && s.frequency[last] < s.frequency[first] * step) ++last;
+    Spectrum::Band band;
+    band.bins = static_cast<int>(last - first);
+    const double b = band.bins;
+    double sum = 0.0;
+    for (std::size_t k = first; k < last; ++k) sum += s.psd[k];
+    band.psd = sum / b;
+    band.frequency = std::sqrt(s.frequency[first] * s.frequency[last - 1]);
+    band.edf = s.edf * b / (1.0 + 2.0 * adjacent_bin_correlation * (b - 1.0) / b);
+    const boost::math::chi_squared chi2(band.edf);
+    band.lo = band.psd * band.edf / boost::math::quantile(chi2, 1.0 - alpha / 2.0);
+    band.hi = band.psd * band.edf / boost::math::quantile(chi2, alpha / 2.0);
+    out.push_back(band);
+    first = last;
+  }
+  return out;
+}
+
+void validate(double rate_hz, const SpectrumOptions& options) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw UsageError("spectrum: the sample rate must be positive");
+  if (options.segment != 0 && (options.segment < smallest_segment || (options.segment & (options.segment - 1)) != 0))
+    throw UsageError("spectrum: the segment length must be a power of two of at least 64");
+  if (!(options.confidence > 0.0 && options.confidence < 1.0)) throw UsageError("spectrum: confidence must be in (0, 1)");
+  if (!(options.false_alarm > 0.0 && options.false_alarm < 1.0))
+    throw UsageError("spectrum: the false-alarm probability must be in (0, 1)");
+  if (options.min_floor_half_width < 1 || options.floor_half_width < options.min_floor_half_width)
+    throw UsageError("spectrum: floor half-widths must satisfy 1 <= min <= half width");
+  if (options.max_lines < 0) throw UsageError("spectrum: max_lines must not be negative");
+}
+
+}  // namespace
+
+Spectrum welch_spectrum(std::span<const double> samples, double rate_hz, const std::string& units,
+                        const SpectrumOptions& options) {
+  validate(rate_hz, options);
+  if (samples.size() < smallest_segment)
+    throw InputError("spectrum: " + std::to_string(samples.size()) + " samples, at least 64 are needed");
+  Spectrum s;
+  s.units = units + "^2/Hz";
+  s.rate_hz = rate_hz;
+  s.confidence = options.confidence;
+  s.false_alarm = options.false_alarm;
+  s.segment = options.segment != 0 ? std::min(options.segment, std::max(smallest_segment, samples.size()))
+                                   : default_segment(samples.size());
+  while (s.segment > samples.size()) s.segment /= 2;
+  const std::vector<double> window = hann(s.segment);
+  s.psd = averaged_periodogram(samples, rate_hz, s.segment, window, s.segments);
+  s.edf = welch_edf(window, s.segments);
+  s.resolution_hz = rate_hz / static_cast<double>(s.segment);
+  const boost::math::chi_squared chi2(s.edf);
+  const double alpha = 1.0 - options.confidence;
+  const double lower = s.edf / boost::math::quantile(chi2, 1.0 - alpha / 2.0);
+  const double upper = s.edf / boost::math::quantile(chi2, alpha / 2.0);
+  for (std::size_t k = 0; k < s.psd.size(); ++k) {
+    s.frequency.push_back(static_cast<double>(k + 1) * s.resolution_hz);
+    s.lo.push_back(s.psd[k] * lower);
+    s.hi.push_back(s.psd[k] * upper);
+  }
+  s.floor = local_floor(s.psd, options.floor_half_width, options.min_floor_half_width,
+                        boost::math::median(chi2) / s.edf);
+  s.lines = find_lines(s, options, s.bins_tested);
+  s.view = bands(s);
+  return s;
+}
+
+nlohmann::json to_json(const Spectrum& s) {
+  nlohmann::json bands = {{"frequency", nlohmann::json::array()}, {"psd", nlohmann::json::array()},
+                          {"lo", nlohmann::json::array()},        {"hi", nlohmann::json::array()},
+                          {"edf", nlohmann::json::array()}};
+  for (const Spectrum::Band& b : s.view) {
+    bands["frequency"].push_back(b.frequency);
+    bands["psd"].push_back(b.psd);
+    bands["lo"].push_back(b.lo);
+    bands["hi"].push_back(b.hi);
+    bands["edf"].push_back(b.edf);
+  }
+  nlohmann::json lines = nlohmann::json::array();
+  for (const SpectralLine& l : s.lines)
+    lines.push_back({{"frequency", l.frequency}, {"amplitude", l.amplitude}, {"power", l.power}, {"ratio", l.ratio},
+                     {"p_value", l.p_value}});
+  return {{"units", s.units},           {"rate_hz", s.rate_hz},         {"segment", s.segment},
+          {"segments", s.segments},     {"edf", s.edf},                 {"confidence", s.confidence},
+          {"resolution_hz", s.resolution_hz}, {"false_alarm", s.false_alarm}, {"bins_tested", s.bins_tested},
+          {"bands", bands},             {"lines", lines}};
+}
+
+}  // namespace imutk::noise

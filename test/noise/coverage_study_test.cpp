@@ -1,0 +1,113 @@
+// Issue 19's coverage study: the generated channel whose terms overlap (white noise through a 30 Hz first-order
+// low-pass, flicker B 0.006, K 6e-4, one Gauss-Markov term sigma 0.01 / 30 s; 100 Hz, 10 000 s; N 0.01, which the
+// issue leaves open), over seeds, with and without a 0.56 Hz sinusoid. Per term with non-zero truth: how often it
+// is reported (a value with sigma, or an interval), and how often what is reported holds the truth (within 2 sigma,
+// or inside the interval). Targets: reported >= 80 %, covered >= 85 %. The table is printed for the README.
+// 24 seeds in the Release build; 4 under the sanitizers, where each seed costs ~10x (the assertions then only check
+// that the study runs).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "imutk/allan/deviation.hpp"
+#include "imutk/allan/estimators.hpp"
+#include "imutk/allan/taus.hpp"
+#include "imutk/noise/term_report.hpp"
+#include "imutk/synth/generator.hpp"
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define IMUTK_STUDY_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define IMUTK_STUDY_SANITIZED 1
+#endif
+
+namespace imutk::noise {
+namespace {
+
+#ifdef IMUTK_STUDY_SANITIZED
+constexpr int seeds = 4;
+#else
+constexpr int seeds = 24;
+#endif
+
+constexpr double rate = 100.0, duration = 10000.0;
+
+struct Tally {
+  int reported = 0, covered = 0;
+};
+
+synth::ChannelSpec overlapping_channel(double sine) {
+  synth::ChannelSpec c;
+  c.name = "g";
+  c.units = "deg/s";
+  c.white = 0.01;
+  c.white_bandwidth_hz = 30.0;
+  c.flicker = 0.006;
+  c.random_walk = 6e-4;
+  c.gauss_markov_sigma = 0.01;
+  c.gauss_markov_tau = 30.0;
+  c.sine = sine;
+  c.sine_hz = 0.56;
+  return c;
+}
+
+ChannelNoise analyse_seed(const synth::ChannelSpec& spec, std::uint64_t seed) {
+  const std::vector<double> y =
+      synth::generate_channel(spec, rate, static_cast<std::size_t>(rate * duration), seed, 0);
+  const long max_m = allan::max_averaging_factor(allan::Deviation::oadev, y.size() + 1);
+  const std::vector<long> factors = allan::averaging_factors("octave", rate, max_m, y.size());
+  allan::AllanCurve curve = allan::compute(y, rate, allan::DataType::rate, allan::Deviation::oadev, factors);
+  curve.channel = spec.name;
+  curve.units = spec.units;
+  ChannelNoiseOptions options;
+  options.fit = FitOptions::real_sensor();
+  return analyse(curve, options, y);
+}
+
+void count(Tally& tally, const std::optional<ReportedValue>& reported, double truth) {
+  if (!reported) return;
+  ++tally.reported;
+  tally.covered += reported->lo <= truth && truth <= reported->hi;
+}
+
+std::map<std::string, Tally> study(double sine) {
+  const synth::ChannelSpec spec = overlapping_channel(sine);
+  std::map<std::string, Tally> tallies;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const ChannelNoise noise = analyse_seed(spec, static_cast<std::uint64_t>(seed));
+    count(tallies["N"], reported_value(noise, Term::N), spec.white);
+    count(tallies["B"], reported_value(noise, Term::B), spec.flicker);
+    count(tallies["K"], reported_value(noise, Term::K), spec.random_walk);
+    count(tallies["GM sigma"], reported_value(noise, Term::GM), spec.gauss_markov_sigma);
+    count(tallies["GM tau_c"], reported_value(noise, Term::GM, 1), spec.gauss_markov_tau);
+    count(tallies["LP f_c"], reported_value(noise, Term::LP), spec.white_bandwidth_hz);
+  }
+  return tallies;
+}
+
+void check(const std::map<std::string, Tally>& tallies, const char* title) {
+  std::printf("coverage study, %s, %d seeds:\n  %-9s %-10s %s\n", title, seeds, "term", "reported", "covered");
+  for (const auto& [term, t] : tallies)
+    std::printf("  %-9s %-10.0f %.0f\n", term.c_str(), 100.0 * t.reported / seeds,
+                t.reported ? 100.0 * t.covered / t.reported : 0.0);
+#ifndef IMUTK_STUDY_SANITIZED
+  for (const auto& [term, t] : tallies) {
+    EXPECT_GE(t.reported, 0.8 * seeds) << title << ": " << term;
+    EXPECT_GE(t.covered, 0.85 * t.reported) << title << ": " << term;
+  }
+#endif
+}
+
+TEST(CoverageStudy, OverlappingProcesses) { check(study(0.0), "white/30 Hz + B + K + GM"); }
+
+// The issue's sinusoid at 0.56 Hz: PSD about 70x the floor there.
+TEST(CoverageStudy, OverlappingProcessesWithLine) { check(study(0.016), "the same with a 0.56 Hz line"); }
+
+}  // namespace
+}  // namespace imutk::noise
