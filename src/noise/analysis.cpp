@@ -79,7 +79,8 @@ std::string model_average_lines(const ChannelNoise& noise) {
     if (t.upper)
       out << "  unresolved " << to_string(t.term) << ": between 0 and " << format_number(*t.upper, digits::measured)
           << " " << native_units(t.term, noise.units) << " (in term sets of weight "
-          << format_number(t.weight, digits::ratio) << ")\n";
+          << format_number(t.weight, digits::ratio) << (t.reason.empty() ? "" : "; the selection left it out, ")
+          << t.reason << ")\n";
   if (!s.terms_uncertain) return out.str();
   out << "  term sets (BIC weight):";
   for (std::size_t i = 0; i < s.candidates.size() && i < 4; ++i) {
@@ -191,6 +192,7 @@ nlohmann::json to_json(const ChannelNoise& noise) {
   for (const TermInclusion& t : s.inclusion) {
     json entry = {{"weight", t.weight}, {"in_model", t.in_model}};
     if (t.upper) entry["unresolved_upper"] = *t.upper;
+    if (!t.reason.empty()) entry["reason"] = t.reason;
     inclusion[std::string(to_string(t.term))] = entry;
   }
   fit["model_average"] = {{"terms_uncertain", s.terms_uncertain}, {"candidates", candidates}, {"inclusion", inclusion}};

@@ -53,7 +53,16 @@ void apply_model_average(const std::vector<WeightedModel>& models, const TermSet
       Estimate& e = *term_estimate(selected, term, p);
       e.sigma = std::sqrt(e.sigma * e.sigma + spread(normalised, term, p, e.value));
     }
-    if (!inclusion.in_model && inclusion.weight >= uncertain_low && term != Term::LP) inclusion.upper = upper;
+    if (!inclusion.in_model && inclusion.weight >= uncertain_low && term != Term::LP) {
+      inclusion.upper = upper;
+      // One label per term: an unresolved term is not also "dropped".
+      const auto at = std::find_if(summary.dropped.begin(), summary.dropped.end(),
+                                   [&](const DroppedTerm& d) { return d.term == term; });
+      if (at != summary.dropped.end()) {
+        inclusion.reason = at->reason;
+        summary.dropped.erase(at);
+      }
+    }
     if (inclusion.weight > uncertain_low && inclusion.weight < uncertain_high) {
       summary.terms_uncertain = true;
       uncertain += (uncertain.empty() ? "" : ", ") + std::string(to_string(term)) + " " +

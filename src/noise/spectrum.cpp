@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
+#include <cctype>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -163,7 +164,9 @@ Spectrum welch_spectrum(std::span<const double> samples, double rate_hz, const s
   if (samples.size() < smallest_segment)
     throw InputError("spectrum: " + std::to_string(samples.size()) + " samples, at least 64 are needed");
   Spectrum s;
-  s.units = units + "^2/Hz";
+  // "(m/s^2)^2/Hz": a compound unit is squared whole.
+  const bool simple = std::all_of(units.begin(), units.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)); });
+  s.units = (simple ? units : "(" + units + ")") + "^2/Hz";
   s.rate_hz = rate_hz;
   s.confidence = options.confidence;
   s.false_alarm = options.false_alarm;

@@ -37,7 +37,7 @@ TEST(Spectrum, WhiteNoiseLevelAndBandCoverage) {
   EXPECT_NEAR(mean / (2 * n * n), 1.0, 0.02);
   const double coverage = static_cast<double>(inside) / static_cast<double>(s.psd.size());
   EXPECT_NEAR(coverage, 0.95, 0.02);
-  EXPECT_EQ(s.units, "deg/s^2/Hz");
+  EXPECT_EQ(s.units, "(deg/s)^2/Hz");
   // The bands' bounds hold the truth as often.
   int bands_inside = 0;
   for (const Spectrum::Band& b : s.view) bands_inside += b.lo <= 2 * n * n && 2 * n * n <= b.hi;

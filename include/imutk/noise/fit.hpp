@@ -94,6 +94,7 @@ struct TermInclusion {
   double weight = 0.0;
   bool in_model = false;
   std::optional<double> upper;  // unresolved terms: the largest value + 2 sigma among the candidates that have it
+  std::string reason;           // unresolved terms: why the selection left it out (it is then not in `dropped`)
 };
 
 struct FitSummary {
@@ -111,7 +112,8 @@ struct FitSummary {
   TermSet terms_tried;             // the candidate set (FitOptions::terms)
   std::optional<double> tau_min;   // the lower fit bound used, when the automatic rule raised it
   std::string tau_min_reason;      // why (empty when it was not raised)
-  std::vector<DroppedTerm> dropped;  // terms of terms_tried that the final model lacks, and why
+  std::vector<DroppedTerm> dropped;  // terms of terms_tried that the final model lacks, and why (unresolved ones: in
+                                     // `inclusion`, one label per term)
   std::vector<DroppedLine> dropped_lines;  // lines of FitOptions::lines that the final model lacks
   std::vector<CandidateModel> candidates;  // the model average's term sets of weight >= 1e-3, heaviest first
   std::vector<TermInclusion> inclusion;    // per term tried

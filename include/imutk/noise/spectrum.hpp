@@ -50,7 +50,7 @@ struct SpectralLine {
 };
 
 struct Spectrum {
-  std::string units;                  // "u^2/Hz"
+  std::string units;                  // "u^2/Hz", "(m/s^2)^2/Hz"
   double rate_hz = 0.0;
   std::size_t segment = 0;            // samples per segment
   int segments = 0;                   // averaged
