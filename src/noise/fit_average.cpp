@@ -14,7 +14,7 @@ constexpr double uncertain_low = 0.05, uncertain_high = 0.95;
 // The spread of the candidates' values of one parameter around the selected one: sum_i w_i (v_i - v)^2 over all
 // candidates (absent: 0) for an amplitude, over the candidates that have it (renormalised) otherwise.
 double spread(const std::vector<WeightedModel>& models, Term term, std::size_t parameter, double selected) {
-  const bool amplitude = parameter == 0 && term != Term::LP;
+  const bool amplitude = parameter == 0 && info(term).role != FitRole::filter;
   double sum = 0.0, weight = 0.0;
   for (const WeightedModel& m : models) {
     const Estimate* e = term_estimate(m.model, term, parameter);
@@ -40,7 +40,8 @@ void apply_model_average(const std::vector<WeightedModel>& models, const TermSet
   for (const WeightedModel& m : normalised) summary.candidates.push_back({m.terms, m.lines, m.chi2, m.parameters, m.weight});
 
   std::string uncertain;
-  for (Term term : all_terms) {
+  for (const TermInfo& entry : term_table()) {
+    const Term term = entry.id;
     if (!tried.contains(term)) continue;
     TermInclusion inclusion{term, 0.0, term_estimate(selected, term) != nullptr, std::nullopt};
     double upper = 0.0;
@@ -53,7 +54,7 @@ void apply_model_average(const std::vector<WeightedModel>& models, const TermSet
       Estimate& e = *term_estimate(selected, term, p);
       e.sigma = std::sqrt(e.sigma * e.sigma + spread(normalised, term, p, e.value));
     }
-    if (!inclusion.in_model && inclusion.weight >= uncertain_low && term != Term::LP) {
+    if (!inclusion.in_model && inclusion.weight >= uncertain_low && entry.role != FitRole::filter) {
       inclusion.upper = upper;
       // One label per term: an unresolved term is not also "dropped".
       const auto at = std::find_if(summary.dropped.begin(), summary.dropped.end(),

@@ -89,8 +89,8 @@ void count(Tally& tally, const std::optional<ReportedValue>& reported, double tr
 
 std::string selected_set(const ChannelNoise& noise) {
   TermSet set = TermSet::none();
-  for (Term term : all_terms)
-    if (term_estimate(noise.fit.model, term)) set.insert(term);
+  for (const TermInfo& entry : term_table())
+    if (noise.fit.model.has(entry.id)) set.insert(entry.id);
   return to_string(set) + (noise.fit.model.sinusoids.empty() ? "" : "+SIN");
 }
 

@@ -67,10 +67,11 @@ TEST(LineModel, LineIsModelledAndNKept) {
     const FitSummary& s = noise.fit.summary;
     EXPECT_TRUE(s.good) << seed << ": reduced chi^2 " << s.reduced_chi2;
     EXPECT_FALSE(s.tau_min) << seed << ": " << s.tau_min_reason;
-    ASSERT_TRUE(noise.fit.model.N) << seed;
-    EXPECT_LE(std::abs(noise.fit.model.N->value - c.white), 2.0 * noise.fit.model.N->sigma) << seed;
-    ASSERT_TRUE(noise.slope.model.N) << seed;
-    EXPECT_NEAR(noise.fit.model.N->value / noise.slope.model.N->value, 1.0, 0.05) << seed;
+    const std::optional<Estimate> n = noise.fit.model.get(Term::N), read = noise.slope.model.get(Term::N);
+    ASSERT_TRUE(n) << seed;
+    EXPECT_LE(std::abs(n->value - c.white), 2.0 * n->sigma) << seed;
+    ASSERT_TRUE(read) << seed;
+    EXPECT_NEAR(n->value / read->value, 1.0, 0.05) << seed;
     ASSERT_EQ(noise.fit.model.sinusoids.size(), 1u) << seed;
     const Estimate& a = noise.fit.model.sinusoids[0].amplitude;
     EXPECT_LE(std::abs(a.value - c.sine), 2.0 * a.sigma + 0.05 * c.sine) << seed << ": " << a.value << " +- " << a.sigma;

@@ -14,7 +14,7 @@
 //       "SIN": [{"amplitude": {"value", "sigma", "units"}, "frequency_hz": f}]  (the spectrum's lines, modelled),
 //       "dropped_lines": [{"frequency_hz", "why", "reason"}],
 //       "model_average": {"terms_uncertain": bool, "candidates": [{"terms", "lines_hz", "weight", "chi2",
-//                         "parameters"}], "inclusion": {"B": {"weight", "in_model", "unresolved_upper"}}},
+//                         "parameters"}], "inclusion": {"B": {"weight", "in_model", "unresolved_upper", "reason"}}},
 //       "quality": "good" | "poor", "p_value": p, "tau_min_reason": "..." (when the lower bound was raised),
 //       "reduced_chi2": x, "chi2": x, "points": n, "parameters": p, "converged": bool, "iterations": i,
 //       "solves": j, "termination": "...", "covariance_scale": c, "tau_min": s, "tau_max": s,
@@ -23,7 +23,7 @@
 //     },
 //     "allan_minimum": {...} (see to_json(AllanMinimum)),
 //     "datasheet": [{"quantity", "units", "datasheet", "measured", "lo", "hi", "met"}]  (with --datasheet),
-//     "upper_bounds": {"K": {"value", "units", "level": 0.95, "tau"}}  (for N, B or K when the fit lacks it),
+//     "upper_bounds": {"K": {"value", "units", "level": 0.95, "tau"}}  (for N, K or B when the fit lacks it),
 //     "slope": {
 //       "Q" | "N" | "B" | "K" | "R": {"value", "sigma", "units"}  (present only where that slope appears),
 //       "readings": [{"term", "tau", "dev", "local_slope", "read_tau", "read_dev"}], "notes": ["..."]
@@ -32,11 +32,12 @@
 //       "N": {"deg/sqrt(h)": {"value", "sigma"}, "deg/s/sqrt(Hz)": {...}, "rad/s/sqrt(Hz)": {...}}, ...,
 //       "GM": {...sigma in datasheet units..., "correlation_time_s": {"value", "sigma"}}
 //     },
-//     "kalibr": {"gyroscope_noise_density": x, "gyroscope_random_walk": y}   (or accelerometer_*; present terms only)
 //     "spectrum": {...}  (when the samples were given: spectrum.hpp's to_json, Welch PSD bands and lines)
+//     "kalibr": {"gyroscope_noise_density": x, "gyroscope_random_walk": y}   (or accelerometer_*; present terms only)
 //   }
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -67,8 +68,8 @@ struct ChannelNoise {
   FitResult fit;
   SlopeResult slope;
   std::optional<AllanMinimum> allan_minimum;  // the datasheet's "bias stability"
-  std::optional<UpperBound> N_upper_bound, K_upper_bound;  // when the fit has no N / no K (upper_bound.hpp)
-  std::optional<UpperBound> B_upper_bound;  // when the fit has no B and the model average leaves it no interval
+  // For each term with a Kalibr key (N, K) that the fit lacks, its upper bound from the curve (upper_bound.hpp).
+  std::map<Term, UpperBound> upper_bounds;
   std::vector<DatasheetRow> datasheet;  // with ChannelNoiseOptions::datasheet
   std::optional<double> tau_min, tau_max;  // the fit range used
   std::optional<Spectrum> spectrum;        // when the samples were given (and there are enough of them)
