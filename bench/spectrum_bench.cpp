@@ -35,8 +35,8 @@ const Channel& million_sample_channel() {
     const long max_m = allan::max_averaging_factor(allan::Deviation::oadev, c.samples.size() + 1);
     const std::vector<long> factors = allan::averaging_factors("octave", 100.0, max_m, c.samples.size());
     c.curve = allan::compute(c.samples, 100.0, allan::DataType::rate, allan::Deviation::oadev, factors);
-    c.curve.channel = "g";
-    c.curve.units = "deg/s";
+    c.curve.channel = spec.name;  // assigned from strings, not literals: GCC 12's -Wrestrict misreads those here
+    c.curve.units = spec.units;
     return c;
   }();
   return channel;
@@ -55,7 +55,7 @@ void BM_FitWithModelAverage(benchmark::State& state) {
   for (auto _ : state) {
     const noise::FitResult r = noise::fit(c.curve, options);
     solves = r.summary.solves;
-    benchmark::DoNotOptimize(r.model.N);
+    benchmark::DoNotOptimize(r.model.terms.size());
   }
   state.counters["solves"] = solves;
 }
@@ -65,7 +65,7 @@ void BM_ChannelNoiseAnalysis(benchmark::State& state) {
   const Channel& c = million_sample_channel();
   noise::ChannelNoiseOptions options;
   options.fit = noise::FitOptions::real_sensor();
-  for (auto _ : state) benchmark::DoNotOptimize(noise::analyse(c.curve, options, c.samples).fit.model.N);
+  for (auto _ : state) benchmark::DoNotOptimize(noise::analyse(c.curve, options, c.samples).fit.model.terms.size());
 }
 BENCHMARK(BM_ChannelNoiseAnalysis)->Unit(benchmark::kMillisecond);
 
