@@ -49,6 +49,8 @@ double allan_variance(const NoiseModel& model, double tau) {
     for (const Estimate& p : parameters) values.push_back(p.value);
     sum += entry.variance(values.data(), tau, context);
   }
+  for (const Sinusoid& line : model.sinusoids)
+    sum += sinusoid_variance(line.amplitude.value * line.amplitude.value, line.frequency, tau, line.sample_interval);
   return sum;
 }
 

@@ -47,7 +47,13 @@ TEST(NoiseFit, PureWhiteKeepsOnlyN) {
   const FitResult result = fit(model_curve(gyro(std::nullopt, 0.01, std::nullopt, std::nullopt), 200.0, 43200.0, &rng));
   EXPECT_TRUE(result.model.get(Term::N));
   EXPECT_FALSE(result.model.get(Term::Q) || result.model.get(Term::B) || result.model.get(Term::K) || result.model.get(Term::R));
-  EXPECT_EQ(result.summary.dropped.size(), 4u);  // Q, B, K, R by the test (terms not tried are not "dropped")
+  // Q, B, K, R each with one label: dropped, or unresolved when candidate sets of some weight hold it (the model
+  // average, fit_average.hpp); terms not tried have neither.
+  std::size_t unresolved = 0;
+  for (const TermInclusion& t : result.summary.inclusion) unresolved += t.upper.has_value();
+  EXPECT_EQ(result.summary.dropped.size() + unresolved, 4u);
+  for (const TermInclusion& t : result.summary.inclusion)
+    for (const DroppedTerm& d : result.summary.dropped) EXPECT_FALSE(t.upper && t.term == d.term) << to_string(d.term);
 }
 
 TEST(NoiseFit, PureRandomWalkKeepsOnlyK) {

@@ -11,6 +11,10 @@
 //                                  a term the fit dropped or was not asked for is ABSENT, never zero)
 //       "GM", "GM2": {"sigma": {"value", "sigma", "units"}, "correlation_time": {"value", "sigma", "units": "s"}},
 //       "LP": {"bandwidth": {"value", "sigma", "units": "Hz"}, "sample_interval": s},
+//       "SIN": [{"amplitude": {"value", "sigma", "units"}, "frequency_hz": f}]  (the spectrum's lines, modelled),
+//       "dropped_lines": [{"frequency_hz", "why", "reason"}],
+//       "model_average": {"terms_uncertain": bool, "candidates": [{"terms", "lines_hz", "weight", "chi2",
+//                         "parameters"}], "inclusion": {"B": {"weight", "in_model", "unresolved_upper", "reason"}}},
 //       "quality": "good" | "poor", "p_value": p, "tau_min_reason": "..." (when the lower bound was raised),
 //       "reduced_chi2": x, "chi2": x, "points": n, "parameters": p, "converged": bool, "iterations": i,
 //       "solves": j, "termination": "...", "covariance_scale": c, "tau_min": s, "tau_max": s,
@@ -19,7 +23,7 @@
 //     },
 //     "allan_minimum": {...} (see to_json(AllanMinimum)),
 //     "datasheet": [{"quantity", "units", "datasheet", "measured", "lo", "hi", "met"}]  (with --datasheet),
-//     "upper_bounds": {"K": {"value", "units", "level": 0.95, "tau"}}  (for N or K when the fit lacks it),
+//     "upper_bounds": {"K": {"value", "units", "level": 0.95, "tau"}}  (for N, K or B when the fit lacks it),
 //     "slope": {
 //       "Q" | "N" | "B" | "K" | "R": {"value", "sigma", "units"}  (present only where that slope appears),
 //       "readings": [{"term", "tau", "dev", "local_slope", "read_tau", "read_dev"}], "notes": ["..."]
@@ -28,11 +32,13 @@
 //       "N": {"deg/sqrt(h)": {"value", "sigma"}, "deg/s/sqrt(Hz)": {...}, "rad/s/sqrt(Hz)": {...}}, ...,
 //       "GM": {...sigma in datasheet units..., "correlation_time_s": {"value", "sigma"}}
 //     },
+//     "spectrum": {...}  (when the samples were given: spectrum.hpp's to_json, Welch PSD bands and lines)
 //     "kalibr": {"gyroscope_noise_density": x, "gyroscope_random_walk": y}   (or accelerometer_*; present terms only)
 //   }
 #include <nlohmann/json.hpp>
 
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,6 +47,7 @@
 #include "imutk/noise/datasheet.hpp"
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/slope.hpp"
+#include "imutk/noise/spectrum.hpp"
 #include "imutk/noise/units.hpp"
 #include "imutk/noise/upper_bound.hpp"
 
@@ -50,6 +57,8 @@ struct ChannelNoiseOptions {
   FitOptions fit;
   SlopeOptions slope;
   std::optional<DatasheetSpec> datasheet;  // compare each channel with it
+  SpectrumOptions spectrum;                // with the samples: the Welch PSD and its lines
+  bool model_lines = true;                 // each line found becomes a sinusoid of the fit (FitOptions::lines)
 };
 
 struct ChannelNoise {
@@ -63,10 +72,13 @@ struct ChannelNoise {
   std::map<Term, UpperBound> upper_bounds;
   std::vector<DatasheetRow> datasheet;  // with ChannelNoiseOptions::datasheet
   std::optional<double> tau_min, tau_max;  // the fit range used
+  std::optional<Spectrum> spectrum;        // when the samples were given (and there are enough of them)
 };
 
-// Slope method and fit of one ADEV/OADEV curve; exceptions as fit() and slope_method().
-ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {});
+// Slope method and fit of one ADEV/OADEV curve; exceptions as fit() and slope_method(). With the curve's rate
+// samples (at least 64), also the channel's Welch spectrum, whose lines the fit then models (fit.hpp).
+ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {},
+                     std::span<const double> samples = {});
 
 [[nodiscard]] nlohmann::json to_json(const Estimate& estimate);
 // {"value", "tau", "lo", "hi", "units", "averages", "rule", "B_equivalent" (= value / 0.664),

@@ -5,7 +5,9 @@
 // own low-pass LP on its white noise N. All values are in the channel's own units u (for example deg/s) and
 // seconds. What each term is, its parameters and units, is its entry in term_entries.hpp (the table terms.hpp
 // reads); the model holds the present terms' values by Term.
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +20,15 @@ namespace imutk::noise {
 
 using imutk::Estimate;
 
+// A periodic disturbance (issue 19): a sinusoid of amplitude Omega_0 [u] at a frequency the spectrum found
+// (spectrum.hpp); only its amplitude is fitted to the Allan curve. Not a table entry: a channel has as many as its
+// spectrum shows, each with its own frequency.
+struct Sinusoid {
+  Estimate amplitude;
+  double frequency = 0.0;        // [Hz]
+  double sample_interval = 0.0;  // tau0 of the samples [s]
+};
+
 // Terms absent from the model (not supported by the data, or not requested) are absent, never zero.
 struct NoiseModel {
   std::string channel;
@@ -25,6 +36,7 @@ struct NoiseModel {
   // Each present term's parameters, in its entry's order (terms.hpp: GM: sigma, correlation time; LP: bandwidth).
   std::map<Term, std::vector<Estimate>> terms;
   double sample_interval = 0.0;  // tau0 of the samples a filter term (LP) feeds [s]
+  std::vector<Sinusoid> sinusoids;  // periodic lines, strongest first
 
   [[nodiscard]] bool has(Term term) const { return terms.count(term) != 0; }
   // The term's parameter, std::nullopt when the term is absent.
@@ -46,6 +58,19 @@ struct NoiseModel {
 // cancellation. Defined in detail/gauss_markov_shape.hpp.
 template <typename T>
 T filtered_white_variance(const T& n, const T& time_constant, double tau, double tau0);
+
+// Allan variance [u^2] of a sinusoid of squared amplitude a2 at frequency f [Hz] sampled every tau0, at
+// tau = m tau0. IEEE Std 952-1997 Annex C gives a^2 (sin^2(pi f tau) / (pi f tau))^2 for the continuous average;
+// the average of m samples has the gain sin(pi f tau) / (m sin(pi f tau0)) instead of sin(pi f tau) / (pi f tau), so
+//   AVAR = a^2 sin^4(pi f tau) / (m sin(pi f tau0))^2,
+// which is the Annex's formula as tau0 -> 0 and exact for sampled data (a line near Nyquist).
+template <typename T>
+T sinusoid_variance(const T& squared_amplitude, double frequency, double tau, double tau0) {
+  const double x = std::numbers::pi * frequency * tau;
+  const double s = std::sin(x);
+  const double gain = tau0 > 0.0 ? (tau / tau0) * std::sin(std::numbers::pi * frequency * tau0) : x;
+  return squared_amplitude * (s * s * s * s / (gain * gain));
+}
 
 // A filter's time constant T = 1 / (2 pi f_c) [s] from its bandwidth f_c [Hz].
 [[nodiscard]] double filter_time_constant(double bandwidth_hz);
