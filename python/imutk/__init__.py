@@ -64,18 +64,21 @@ def analyse(log, deviations=("oadev",), data_type="rate", taus="octave", confide
                                   fit_range, _threads(threads), **read_keywords))
 
 
-def placement_study(manifest, confidence=0.95, criterion="std", exclude=(), simulate=False, plant=DEFAULT_PLANT,
-                    controller="thesis", rate=50.0, delay=1, runs=200, duration=10.0, threads=0, out_dir=None,
+def placement_study(manifest, confidence=0.95, criterion="std", exclude=(), simulate=False, plant=None,
+                    gyro_noise=None, controller="thesis", rate=50.0, delay=1, runs=200, duration=10.0, threads=0, out_dir=None,
                     formats="html,md,json"):
     """What ``placement-compare MANIFEST`` computes: its results.json document as a ``Record``.
 
-    ``simulate=True`` adds the balance prediction (``plant``, ``controller``, ``rate``, ``delay``, ``runs``,
-    ``duration`` as ``--sim-*``); ``out_dir`` also writes the report there (``formats``: html, md, json), and the
+    ``simulate=True`` adds the balance prediction (``plant``, ``gyro_noise``, ``controller``, ``rate``, ``delay``,
+    ``runs``, ``duration`` as ``--sim-*``; without ``plant`` and ``gyro_noise`` the manifest's entries, else
+    ``UsageError``); ``out_dir`` also writes the report there (``formats``: html, md, json), and the
     files written are in the record's ``written`` attribute.
     """
     import os
     results, written = _core.placement_study(os.fspath(manifest), _positive("confidence", confidence), criterion,
-                                             _names(exclude), bool(simulate), os.fspath(plant), controller,
+                                             _names(exclude), bool(simulate),
+                                             "" if plant is None else os.fspath(plant),
+                                             "" if gyro_noise is None else str(gyro_noise), controller,
                                              _positive("rate", rate), int(delay), int(runs),
                                              _positive("duration", duration), _threads(threads),
                                              None if out_dir is None else os.fspath(out_dir), formats)

@@ -41,7 +41,7 @@ const noise::NoiseModel& gyro_channel(const std::vector<noise::NoiseModel>& mode
   for (const noise::NoiseModel& m : models) {
     try {
       (void)kalman::gyro_to_dps(m.units);
-      if (m.N) return m;
+      if (m.has(noise::Term::N)) return m;
     } catch (const InputError&) {
     }
   }
