@@ -97,10 +97,10 @@ py::object analyse(const py::handle& log_or_path, const std::vector<std::string>
     const auto start = std::chrono::steady_clock::now();
     std::vector<allan::ChannelInput> channels;
     for (const auto& channel : log.channels)
-      channels.push_back({channel.name, channel.units, channel.samples, log.rate_hz, request.data_type});
+      channels.push_back({channel.name, channel.units, channel.samples, log.rate_hz, request.data_type, log.breaks});
     const auto curves = allan::compute_all(channels, request.batch);
     std::vector<std::optional<noise::ChannelNoise>> analyses;
-    if (request.noise) analyses = noise::curve_noise(curves, *request.noise);
+    if (request.noise) analyses = noise::curve_noise(curves, *request.noise, channels);
     const double compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     file.input = noise::describe_input(log.source, log, handle.read_s, compute_s);
     file.confidence = confidence;

@@ -264,7 +264,8 @@ void warn_if_uncertain(FitSummary& summary, const std::string& name, const Estim
 }
 
 // The model's terms from the solution, with sigmas scaled by `scale`; the correlated terms ordered by correlation
-// time (GM the shorter).
+// time (GM the shorter). Kept whole: the table's terms, the spectrum's sinusoids and the renaming of the correlated
+// pair are one pass over the solution's parameters, in the layout's order.
 NoiseModel model_of(const Solution& s, const allan::AllanCurve& curve, double scale, FitSummary& summary) {
   NoiseModel model;
   model.channel = curve.channel;

@@ -170,6 +170,8 @@ TEST(RealSensorFit, EveryTriedTermIsEitherKeptOrDroppedNeverBoth) {
       for (const TermInfo& entry : term_table()) {
         int labels = r.model.has(entry.id) ? 1 : 0;
         for (const DroppedTerm& d : r.summary.dropped) labels += d.term == entry.id ? 1 : 0;
+        // The model average's third label (issue 19 item 2): unresolved, with its interval.
+        for (const TermInclusion& t : r.summary.inclusion) labels += t.term == entry.id && t.upper ? 1 : 0;
         EXPECT_EQ(labels, 1) << entry.name << " (correlation time " << correlation_time << ", seed " << seed << ")";
       }
       for (const std::string& w : r.summary.warnings)
