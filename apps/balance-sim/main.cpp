@@ -11,6 +11,7 @@
 #include "imutk/kalman/units.hpp"
 #include "imutk/noise/fit_file.hpp"
 #include "imutk/report/placement_report.hpp"
+#include "imutk/sim/gyro_noise_choice.hpp"
 #include "imutk/sim/controller_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/prediction_report.hpp"
@@ -19,20 +20,6 @@
 namespace {
 
 using namespace imutk;
-
-// The gyro channel of a noise fit: the named one, else the first whose units are a rate.
-const noise::NoiseModel& gyro_channel(const std::vector<noise::NoiseModel>& models, const std::string& name,
-                                      const std::string& source) {
-  if (!name.empty()) return noise::find_channel(models, name, source);
-  for (const noise::NoiseModel& m : models) {
-    try {
-      (void)kalman::gyro_to_dps(m.units);
-      if (m.has(noise::Term::N)) return m;
-    } catch (const InputError&) {
-    }
-  }
-  throw InputError(source, 0, 0, "no channel with rate units and an N term; name one with --channel");
-}
 
 // Every flag, with balance-sim's defaults (sim/controller_choice.hpp, sim/monte_carlo.hpp, sim/sensors.hpp).
 struct Options {
@@ -112,7 +99,7 @@ int main(int argc, char** argv) {
     sensors.accel.wheel_acceleration_coupling = o.coupling;
     if (!o.noise_path.empty()) {
       const auto models = noise::read_fit_file(read_file(o.noise_path), o.noise_path).models;
-      sensors.gyro = sim::gyro_noise_from_fit(gyro_channel(models, o.channel, o.noise_path), sensors.gyro);
+      sensors.gyro = sim::gyro_noise_from_fit(sim::gyro_channel(models, o.channel, o.noise_path, "name one with --channel"), sensors.gyro);
     }
     std::vector<sim::PlacementScenario> placements =
         o.placements_path.empty()

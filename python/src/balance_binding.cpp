@@ -13,6 +13,7 @@
 #include "imutk/noise/fit_file.hpp"
 #include "imutk/report/placement_report.hpp"
 #include "imutk/sim/controller_choice.hpp"
+#include "imutk/sim/gyro_noise_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/plant_parameters.hpp"
 #include "imutk/sim/prediction_report.hpp"
@@ -33,20 +34,6 @@ struct Setup {
   bool double_filter = false;
   std::optional<double> kp, ki, kd, q_angle, q_bias, r_measure;
 };
-
-// balance-sim's choice: the named channel, else the first with rate units and an N term.
-const noise::NoiseModel& gyro_channel(const std::vector<noise::NoiseModel>& models,
-                                      const std::optional<std::string>& name, const std::string& source) {
-  if (name) return noise::find_channel(models, *name, source);
-  for (const noise::NoiseModel& m : models) {
-    try {
-      (void)kalman::gyro_to_dps(m.units);
-      if (m.has(noise::Term::N)) return m;
-    } catch (const InputError&) {
-    }
-  }
-  throw InputError(source, 0, 0, "no channel with rate units and an N term; name one with channel=");
-}
 
 // The Monte Carlo itself, with no Python object touched (it runs without the GIL).
 nlohmann::json predict(const Setup& setup, std::vector<sim::PlacementScenario>& scenarios) {
@@ -78,7 +65,7 @@ py::object simulate_balance(const Setup& setup, const py::object& noise_fit, con
     std::string source;
     const std::string text = json_text(noise_fit, "noise", source);
     const auto models = noise::read_fit_file(text, source).models;
-    sensors.gyro = sim::gyro_noise_from_fit(gyro_channel(models, channel, source), sensors.gyro);
+    sensors.gyro = sim::gyro_noise_from_fit(sim::gyro_channel(models, channel.value_or(""), source, "name one with channel="), sensors.gyro);
   }
   std::vector<sim::PlacementScenario> scenarios;
   if (placements.is_none()) {

@@ -57,22 +57,21 @@ GyroNoiseChoice choose_gyro_noise(const std::string& text, const std::filesystem
     throw UsageError("gyro noise: no noise-fit file " + path.string() +
                      " (give FIT.json[:CHANNEL] from allan-variance --fit, or N=..,B=..,K=.. in deg/s units)");
   const std::vector<noise::NoiseModel> models = noise::read_fit_file(read_file(path), path.string()).models;
-  const noise::NoiseModel* chosen = nullptr;
-  if (!channel.empty()) {
-    chosen = &noise::find_channel(models, channel, path.string());
-  } else {
-    for (const noise::NoiseModel& m : models) {
-      if (chosen || !m.has(noise::Term::N)) continue;
-      try {
-        (void)kalman::gyro_to_dps(m.units);
-        chosen = &m;
-      } catch (const InputError&) {  // not a rate channel
-      }
-    }
-    if (!chosen)
-      throw InputError(path.string(), 0, 0, "no channel with rate units and an N term; name one as FIT.json:CHANNEL");
-  }
+  const noise::NoiseModel* chosen = &gyro_channel(models, channel, path.string(), "name one as FIT.json:CHANNEL");
   return {gyro_noise_from_fit(*chosen), "noise fit " + path.string() + ", channel " + chosen->channel};
+}
+
+const noise::NoiseModel& gyro_channel(const std::vector<noise::NoiseModel>& models, const std::string& name,
+                                      const std::string& source, const std::string& how_to_name) {
+  if (!name.empty()) return noise::find_channel(models, name, source);
+  for (const noise::NoiseModel& m : models) {
+    try {
+      (void)kalman::gyro_to_dps(m.units);
+      if (m.has(noise::Term::N)) return m;
+    } catch (const InputError&) {  // not a rate channel
+    }
+  }
+  throw InputError(source, 0, 0, "no channel with rate units and an N term; " + how_to_name);
 }
 
 std::string describe(const GyroNoise& g) {

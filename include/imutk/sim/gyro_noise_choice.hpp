@@ -5,7 +5,9 @@
 // B deg/s, K deg/s/sqrt(s); terms not given are 0).
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "imutk/noise/model.hpp"
 #include "imutk/sim/sensors.hpp"
 
 namespace imutk::sim {
@@ -21,5 +23,11 @@ struct GyroNoiseChoice {
 
 // "N 0.00905 deg/sqrt(s), B 0.00395 deg/s, K 0.014 deg/s/sqrt(s)".
 [[nodiscard]] std::string describe(const GyroNoise& noise);
+
+// The gyro channel of a noise fit: the named one, else the first with rate units and an N term. `how_to_name` ends
+// the error when there is none ("name one with --channel").
+[[nodiscard]] const noise::NoiseModel& gyro_channel(const std::vector<noise::NoiseModel>& models,
+                                                    const std::string& name, const std::string& source,
+                                                    const std::string& how_to_name);
 
 }  // namespace imutk::sim
