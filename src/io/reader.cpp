@@ -10,6 +10,7 @@
 #include "compressed_text.hpp"
 #include "imutk/core/error.hpp"
 #include "input_stream.hpp"
+#include "spool.hpp"
 #include "text_stream.hpp"
 
 namespace imutk::io {
@@ -54,27 +55,7 @@ Format probe(const std::filesystem::path& path) {
   return probe_bytes(std::string_view(head.data(), got), path);
 }
 
-// Standard input, a FIFO, `<(cat log.csv)` or a /proc file: opened once and probed from the bytes read ahead.
-// Text and compressed text stream; the binary formats are read at offsets, which such an input cannot give.
-ImuLog read_stream_log(const std::filesystem::path& path, const ReadOptions& options) {
-  detail::InputStream input(path);
-  switch (probe_bytes(input.peek(16), path)) {
-    case Format::compressed_text: return detail::read_compressed_stream(input, options);
-    case Format::text: return detail::read_text_stream(input, options);
-    default:
-      throw IoError("cannot read '" + input.name() + "': a pipe or special file holding a recorded log or MAT " +
-                    "file, which is read at offsets; save it to a file first");
-  }
-}
-
-}  // namespace
-
-ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options) {
-  if (detail::is_stream_input(path)) return read_stream_log(path, options);
-  const Format format = probe(path);
-  if (format != Format::text && format != Format::ros2_sqlite && !std::filesystem::is_regular_file(path))
-    throw IoError("cannot open '" + path.string() + "': " +
-                  (std::filesystem::is_directory(path) ? "it is a folder" : "no such file"));
+ImuLog read_format(Format format, const std::filesystem::path& path, const ReadOptions& options) {
   switch (format) {
     case Format::mat: return read_mat(path, options);
     case Format::ros1_bag: return read_ros1_bag(path, options);
@@ -85,6 +66,30 @@ ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options) {
     case Format::text: break;
   }
   return read_text(path, options);
+}
+
+// Standard input, a FIFO, `<(cat log.csv)` or a /proc file: opened once and probed from the bytes read ahead.
+// Text and compressed text stream; the formats read at offsets are spooled first (spool.hpp).
+ImuLog read_stream_log(const std::filesystem::path& path, const ReadOptions& options) {
+  detail::InputStream input(path);
+  const Format format = probe_bytes(input.peek(16), path);
+  if (format == Format::compressed_text) return detail::read_compressed_stream(input, options);
+  if (format == Format::text) return detail::read_text_stream(input, options);
+  const detail::Spool spool(input, detail::spool_memory_limit, format == Format::ros2_sqlite);
+  return detail::read_spooled(spool, input.name(), [&](const std::filesystem::path& copy) {
+    return read_format(format, copy, options);
+  });
+}
+
+}  // namespace
+
+ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options) {
+  if (detail::is_stream_input(path)) return read_stream_log(path, options);
+  const Format format = probe(path);
+  if (format != Format::text && format != Format::ros2_sqlite && !std::filesystem::is_regular_file(path))
+    throw IoError("cannot open '" + path.string() + "': " +
+                  (std::filesystem::is_directory(path) ? "it is a folder" : "no such file"));
+  return read_format(format, path, options);
 }
 
 TimeSource parse_time_source(const std::string& text) {

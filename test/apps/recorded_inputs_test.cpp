@@ -52,29 +52,95 @@ TEST(RecordedInputs, AllanVarianceJsonNamesTheRecordingAndMatchesTheCsv) {
 }
 
 // Issue 21's reproducer: a PX4 log whose sensor_combined has 8 dropouts was refused (exit 3); it is to be analysed
-// whole, no difference across a dropout, with the gaps in the JSON; --strict-gaps keeps the refusal.
-// DISABLED: still open. Text logs with gaps are analysed across them (AllanVarianceCommand tests), but this ULog is
-// still refused with "gap in the time column" after the two issue-21 branches were merged; not yet diagnosed.
-TEST(RecordedInputs, DISABLED_AUlogWithDropoutsIsAnalysedAcrossThem) {
-  const fs::path log = recorded("imu_gaps.ulg");
-  REQUIRE_FIXTURE(log);
-  const auto r = test::run_command(command("allan-variance") + " " + test::shell_quote(log) +
-                                   " --columns gyro_x --format json -q");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const json input = json::parse(r.out)["input"];
-  EXPECT_EQ(input["samples"], 2000 - (3 + 4 + 5 + 6 + 7 + 8 + 9 + 10));
-  EXPECT_EQ(input["gaps"], 8);
-  ASSERT_EQ(input["gap_list"].size(), 8u);
-  for (int k = 0; k < 8; ++k) {
-    EXPECT_EQ(input["gap_list"][k]["missing_samples"], 3 + k) << k;
-    EXPECT_NEAR(input["gap_list"][k]["at_s"].get<double>(), (200.0 * (k + 1) - 1) / 200.0, 1e-6) << k;
+// whole, no difference across a dropout, with the gaps in the JSON; --strict-gaps keeps the refusal. The same
+// dropouts in a ROS 2 .db3, a ROS 1 bag and an MCAP file are analysed the same way.
+TEST(RecordedInputs, LogsWithDropoutsAreAnalysedAcrossThem) {
+  json first_double;
+  for (const char* name : {"imu_gaps.ulg", "imu_gaps.db3", "imu_gaps.bag", "imu_gaps_zstd.mcap"}) {
+    SCOPED_TRACE(name);
+    const fs::path log = recorded(name);
+    REQUIRE_FIXTURE(log);
+    const auto r = test::run_command(command("allan-variance") + " " + test::shell_quote(log) +
+                                     " --columns gyro_x --format json -q");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json document = json::parse(r.out);
+    const json& input = document["input"];
+    EXPECT_EQ(input["samples"], 2000 - (3 + 4 + 5 + 6 + 7 + 8 + 9 + 10));
+    EXPECT_EQ(input["gaps"], 8);
+    ASSERT_EQ(input["gap_list"].size(), 8u);
+    for (int k = 0; k < 8; ++k) {
+      EXPECT_EQ(input["gap_list"][k]["missing_samples"], 3 + k) << k;
+      EXPECT_NEAR(input["gap_list"][k]["at_s"].get<double>(), (200.0 * (k + 1) - 1) / 200.0, 1e-6) << k;
+    }
+    // The ULog's logger clock starts at 10 s; the ROS stamps at the fixture's T0 (make_logs.py).
+    const bool ulog = std::string(name).find(".ulg") != std::string::npos;
+    EXPECT_NEAR(input["first_time_s"].get<double>(), ulog ? 10.0 : 1'700'000'000.123456789, 1e-6);
+    EXPECT_NEAR(input["duration_s"].get<double>(), 1999 / 200.0, 1e-6) << "last - first, the dropouts included";
+    EXPECT_EQ(input["gaps_analysed_across"], true);
+    if (!ulog) {  // float64 samples: the three give the same deviations (the ULog holds float32)
+      if (first_double.is_null()) first_double = document["results"];
+      EXPECT_EQ(document["results"], first_double);
+    }
+    const auto strict = test::run_command(command("allan-variance") + " " + test::shell_quote(log) + " --strict-gaps -q");
+    EXPECT_EQ(strict.exit_code, 3) << strict.err;
+    EXPECT_NE(strict.err.find("gap"), std::string::npos) << strict.err;
   }
-  EXPECT_NEAR(input["first_time_s"].get<double>(), 10.0, 1e-9);
-  EXPECT_NEAR(input["duration_s"].get<double>(), 1999 / 200.0, 1e-6) << "last - first, the dropouts included";
-  EXPECT_EQ(input["gaps_analysed_across"], true);
-  const auto strict = test::run_command(command("allan-variance") + " " + test::shell_quote(log) + " --strict-gaps -q");
-  EXPECT_EQ(strict.exit_code, 3) << strict.err;
-  EXPECT_NE(strict.err.find("gap"), std::string::npos) << strict.err;
+}
+
+// Issue 21: binary logs on a pipe (`cat log.ulg | allan-variance -`) were refused; they are spooled (io/spool.hpp)
+// and read as the file: the same JSON but for the path, errors name "-", no spool file is left in $TMPDIR.
+TEST(RecordedInputs, BinaryLogsOnAPipeAreReadAsTheFile) {
+  test::TempDir spool;
+  const auto run = [&](const std::string& input, const std::string& extra = "") {
+    return test::run_command("TMPDIR=" + test::shell_quote(spool.path()) + " " + input + " " +
+                             command("allan-variance") + " " + extra + " --columns gyro_x --format json -q");
+  };
+  std::size_t read = 0;
+  for (const char* name : {"imu.ulg", "imu_zstd.mcap", "imu.db3", "imu_lz4.bag", "imu_gaps.bag"}) {
+    SCOPED_TRACE(name);
+    const fs::path log = recorded(name);
+    REQUIRE_FIXTURE(log);
+    const auto file = run("", test::shell_quote(log));
+    const auto piped = run("cat " + test::shell_quote(log) + " |", "-");
+    ASSERT_EQ(piped.exit_code, 0) << piped.err;
+    json a = json::parse(file.out), b = json::parse(piped.out);
+    EXPECT_EQ(b["input"]["path"], "-");
+    EXPECT_EQ(a["results"], b["results"]);
+    for (json* d : {&a, &b})
+      for (const char* key : {"path", "read_s", "compute_s"}) (*d)["input"].erase(key);
+    EXPECT_EQ(a["input"], b["input"]);
+    // A FIFO-like path (process substitution) takes the same way.
+    const auto substituted = test::run_command("bash -c " + test::shell_quote(
+        command("allan-variance") + " <(cat " + test::shell_quote(log) + ") --columns gyro_x --format json -q"));
+    ASSERT_EQ(substituted.exit_code, 0) << substituted.err;
+    EXPECT_EQ(json::parse(substituted.out)["results"], a["results"]);
+    ++read;
+  }
+  EXPECT_EQ(read, 5u);
+
+  // A cut bag on a pipe: exit 3 naming "-", not the spool's /proc or $TMPDIR path.
+  std::ifstream in(recorded("imu_lz4.bag"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(spool / "cut.bag", std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  const auto cut = run("cat " + test::shell_quote(spool / "cut.bag") + " |", "-");
+  EXPECT_EQ(cut.exit_code, 3) << cut.err;
+  EXPECT_EQ(cut.err.rfind("allan-variance: error: -:", 0), 0u) << cut.err;
+  EXPECT_EQ(cut.err.find("/proc/"), std::string::npos) << cut.err;
+  EXPECT_EQ(cut.err.find("imutk-spool"), std::string::npos) << cut.err;
+  fs::remove(spool / "cut.bag");
+  EXPECT_TRUE(fs::is_empty(spool.path())) << "a spool file was left in $TMPDIR";
+}
+
+// The thesis's MAT file on a pipe (larger than a pipe buffer, read by matio at offsets): the file's results.
+TEST(RecordedInputs, AMatFileOnAPipeIsReadAsTheFile) {
+  IMUTK_REQUIRE_SHARED(mat, "thesis/Gyroreadings.mat");
+  const std::string options = " --variable GyroData --scale 0.00875 --units deg/s --rate 95 --format json -q";
+  const auto file = test::run_command(command("allan-variance") + " " + test::shell_quote(mat) + options);
+  const auto piped = test::run_command("cat " + test::shell_quote(mat) + " | " + command("allan-variance") + " -" + options);
+  ASSERT_EQ(file.exit_code, 0) << file.err;
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(json::parse(file.out)["results"], json::parse(piped.out)["results"]);
+  EXPECT_EQ(json::parse(piped.out)["input"]["samples"], json::parse(file.out)["input"]["samples"]);
 }
 
 TEST(RecordedInputs, AllanVarianceExitCodesAndNothingWritten) {

@@ -140,16 +140,19 @@ TEST(InputStream, PeekedBytesAreHandedBackFirst) {
   EXPECT_THROW(detail::InputStream(dir / "absent"), IoError);
 }
 
-TEST(InputStream, BinaryFormatOnAPipeIsRefusedNotHung) {
+// A binary format on a FIFO is spooled (spool.hpp) and read as a file: a bad one is that format's error, naming
+// the FIFO, not the spool's path.
+TEST(InputStream, BinaryFormatOnAPipeIsSpooledNotHung) {
   test::TempDir dir;
   const fs::path fifo = dir / "bag";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const FifoWriter writer(fifo, std::string("\x89MCAP0\r\n", 8) + std::string(100, '\0'));
   try {
     (void)read_log(fifo);
-    FAIL() << "an MCAP file on a FIFO was accepted";
-  } catch (const IoError& error) {
-    EXPECT_NE(std::string(error.what()).find("save it to a file first"), std::string::npos) << error.what();
+    FAIL() << "a broken MCAP file on a FIFO was accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), fifo.string()) << error.what();
+    EXPECT_EQ(std::string(error.what()).find("/proc/"), std::string::npos) << error.what();
   }
 }
 

@@ -231,6 +231,11 @@ def float32(rows):
     return [[struct.unpack("<f", struct.pack("<f", v))[0] for v in row] for row in rows]
 
 
+def dropped(count):
+    """Issue 21's PX4 case: the samples kept when 8 dropouts (3 to 10 samples) follow samples 200k - 1, k = 1..8."""
+    return [i for i in range(count) if not any(200 * k <= i < 200 * k + 2 + k for k in range(1, 9))]
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("out")
@@ -280,6 +285,13 @@ def main():
         write_mcap_input(out("imu_two_mcap_input.bin"), two)
         zero = [(r, cdr_imu(0, row)) for r, row in zip(receive_ns, rows)]
         write_db3(out("imu_zero_stamps.db3"), [("/imu", "sensor_msgs/msg/Imu", zero)])
+        # The ULog's dropouts (below) in every recorded format: analysed across them the same way.
+        kept = dropped(count)
+        gaps = [("/imu", "sensor_msgs/msg/Imu", [imu[i] for i in kept])]
+        write_db3(out("imu_gaps.db3"), gaps)
+        write_mcap_input(out("imu_gaps_mcap_input.bin"), gaps)
+        write_ros1(out("imu_gaps.bag"), "lz4", [("/imu", [header_ns[i] for i in kept], [receive_ns[i] for i in kept],
+                                                  [rows[i] for i in kept])])
 
     for compression in ["none", "bz2", "lz4"]:
         write_ros1(out("imu_%s.bag" % compression), compression, [("/imu", header_ns, receive_ns, rows)])
@@ -291,8 +303,8 @@ def main():
         header_us = [(t - T0_NS) // 1000 + 10_000_000 for t in header_ns]
         write_ulog(out("imu.ulg"), rows32, header_us)
         write_ulog(out("imu_gyros.ulg"), rows32, header_us, gyro_instances=2)
-        # Issue 21's PX4 case: sensor_combined with 8 dropouts (3 to 10 samples missing, after samples 200k - 1).
-        kept = [i for i in range(count) if not any(200 * k <= i < 200 * k + 2 + k for k in range(1, 9))]
+        # Issue 21's PX4 case: sensor_combined with 8 dropouts.
+        kept = dropped(count)
         write_ulog(out("imu_gaps.ulg"), [rows32[i] for i in kept], [header_us[i] for i in kept])
         write_csv(out("imu_ulog.csv"), [t * 1000 for t in header_us], rows32)
 
