@@ -24,8 +24,8 @@ from .records import Analysis, Curve, Record
 __version__ = _core.__version__
 DEFAULT_PLANT = _core.data_dir + "/plants/thesis-text.json"
 
-_READ_KEYWORDS = ("columns", "variable", "time_column", "time_unit", "rate", "scale", "units", "accept_gaps", "topic",
-                  "message", "time_source")
+_READ_KEYWORDS = ("columns", "variable", "time_column", "time_unit", "rate", "scale", "units", "accept_gaps",
+                  "strict_gaps", "topic", "message", "time_source")
 
 
 def _threads(threads):

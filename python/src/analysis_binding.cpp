@@ -1,6 +1,7 @@
 // imutk.analyse: what `allan-variance LOG --format json [--fit]` computes, from a path or a Log, returned as the
 // same document (noise/fit_file.hpp's to_json, so the values are the JSON's to the last digit). The GIL is released
-// while the library reads and computes; `threads` is the worker count of allan::compute_all (0: every core).
+// while the library reads and computes; `threads` is the worker count of the read, allan::compute_all and the noise
+// analysis (0: every core).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "json_value.hpp"
 #include "log_binding.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/parallel.hpp"
 #include "imutk/allan/batch.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/noise/curve_noise.hpp"
@@ -87,13 +89,14 @@ py::object analyse(const py::handle& log_or_path, const std::vector<std::string>
   const Request request =
       make_request(deviations, data_type, taus, confidence, noise_id, fit, terms, fit_range, threads);
   py::object keep_alive;
-  const LogHandle& handle = log_argument(log_or_path, read_keywords, keep_alive);
+  const LogHandle& handle = log_argument(log_or_path, read_keywords, threads, keep_alive);
   const io::ImuLog& log = handle.log;
   if (!(log.rate_hz > 0.0))
     throw UsageError("'" + log.source + "' has no time column to derive the sample rate from: give rate=HZ");
   noise::FitFile file;
   {
     py::gil_scoped_release release;
+    const DefaultThreads scope(threads);  // the noise analysis' loops too, not only compute_all's
     const auto start = std::chrono::steady_clock::now();
     std::vector<allan::ChannelInput> channels;
     for (const auto& channel : log.channels)

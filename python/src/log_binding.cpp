@@ -10,6 +10,8 @@
 #include "json_value.hpp"
 #include "numpy_io.hpp"
 #include "read_options.hpp"
+#include "imutk/core/error.hpp"
+#include "imutk/core/parallel.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/noise/fit_file.hpp"
 
@@ -18,11 +20,20 @@ namespace py = pybind11;
 namespace imutk::python {
 namespace {
 
-std::shared_ptr<LogHandle> read(const py::object& path, const py::dict& keywords) {
+// threads= as the other calls take it: a non-negative int (0: every core); a bool is no count.
+std::size_t thread_count(const py::object& threads) {
+  if (!py::isinstance<py::int_>(threads) || py::isinstance<py::bool_>(threads) || threads.cast<long long>() < 0)
+    throw UsageError("read_log: threads must be a non-negative integer (0: every core), got " +
+                     py::repr(threads).cast<std::string>());
+  return threads.cast<std::size_t>();
+}
+
+std::shared_ptr<LogHandle> read(const py::object& path, const py::dict& keywords, std::size_t threads) {
   const std::string name = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
   const io::ReadOptions options = read_options(keywords);
   auto handle = std::make_shared<LogHandle>();
   py::gil_scoped_release release;
+  const DefaultThreads scope(threads);  // the readers' parallel loops (text parsing) take this many workers
   const auto start = std::chrono::steady_clock::now();
   handle->log = io::read_log(name, options);
   handle->read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -78,12 +89,13 @@ py::object metadata(const LogHandle& handle) {
 
 }  // namespace
 
-const LogHandle& log_argument(const py::handle& log_or_path, const py::dict& read_keywords, py::object& keep_alive) {
+const LogHandle& log_argument(const py::handle& log_or_path, const py::dict& read_keywords, std::size_t threads,
+                              py::object& keep_alive) {
   if (py::isinstance<LogHandle>(log_or_path)) {
     if (!read_keywords.empty()) throw UsageError("reading options were given with a Log that is already read");
     keep_alive = py::reinterpret_borrow<py::object>(log_or_path);
   } else {
-    keep_alive = py::cast(read(py::reinterpret_borrow<py::object>(log_or_path), read_keywords));
+    keep_alive = py::cast(read(py::reinterpret_borrow<py::object>(log_or_path), read_keywords, threads));
   }
   return keep_alive.cast<const LogHandle&>();
 }
@@ -134,10 +146,16 @@ void register_log(py::module_& module) {
                std::to_string(h.log.samples()) + " samples at " + std::to_string(h.log.rate_hz) + " Hz>";
       });
   module.def(
-      "read_log", [](const py::object& path, const py::kwargs& keywords) { return read(path, keywords); },
-      py::arg("path"),
-             "Reads any log the commands read (text, .gz/.zst, MAT, ROS 1/2 bags, MCAP, ULog) into a Log. Keywords: "
-             "columns, variable, time_column, time_unit, rate, scale, units, accept_gaps, topic, message, time_source.");
+      "read_log",
+      [](const py::object& path, const py::object& threads, const py::kwargs& keywords) {
+        return read(path, keywords, thread_count(threads));
+      },
+      py::arg("path"), py::arg("threads") = 0,
+      "Reads any log the commands read (text, .gz/.zst, MAT, ROS 1/2 bags, MCAP, ULog; binary ones on a pipe are "
+      "spooled) into a Log, with the GIL released. threads: the reader's workers (0: every core; MCAP's "
+      "decompression pipeline always runs two). Keywords: columns, variable, time_column, time_unit, rate, scale, "
+      "units, accept_gaps, strict_gaps (default False: gaps are kept and analysed across, as allan-variance), topic, "
+      "message, time_source.");
 }
 
 }  // namespace imutk::python

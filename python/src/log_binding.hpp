@@ -3,6 +3,8 @@
 // vectors (read-only, no copy; each view keeps the Log alive).
 #include <pybind11/pybind11.h>
 
+#include <cstddef>
+
 #include "imutk/io/log.hpp"
 
 namespace imutk::python {
@@ -12,8 +14,9 @@ struct LogHandle {
   double read_s = 0.0;  // time read_log took, as the commands' JSON reports it
 };
 
-// A Log from a path (read with the keyword arguments, read_options.hpp) or a Log itself (returned as is).
+// A Log from a path (read with the keyword arguments, read_options.hpp, on `threads` workers, 0: every core) or
+// a Log itself (returned as is).
 [[nodiscard]] const LogHandle& log_argument(const pybind11::handle& log_or_path, const pybind11::dict& read_keywords,
-                                            pybind11::object& keep_alive);
+                                            std::size_t threads, pybind11::object& keep_alive);
 
 }  // namespace imutk::python

@@ -12,8 +12,8 @@ namespace py = pybind11;
 namespace imutk::python {
 namespace {
 
-constexpr const char* accepted = "columns, variable, time_column, time_unit, rate, scale, units, accept_gaps, topic, "
-                                 "message, time_source";
+constexpr const char* accepted = "columns, variable, time_column, time_unit, rate, scale, units, accept_gaps, "
+                                 "strict_gaps, topic, message, time_source";
 
 template <class T>
 T cast(const py::handle& value, const std::string& key, const char* expected) {
@@ -35,6 +35,7 @@ double positive(const py::handle& value, const std::string& key) {
 
 io::ReadOptions read_options(const py::dict& keywords) {
   io::ReadOptions read;
+  read.keep_gaps = true;  // as allan-variance: a log with gaps is kept whole and analysed across them
   for (const auto& [name, value] : keywords) {
     const auto key = name.cast<std::string>();
     if (value.is_none()) continue;
@@ -67,6 +68,8 @@ io::ReadOptions read_options(const py::dict& keywords) {
         read.units = cast<std::string>(value, key, "a unit string or a dict of channel: unit");
     } else if (key == "accept_gaps") {
       read.accept_gaps = cast<bool>(value, key, "True or False");
+    } else if (key == "strict_gaps") {
+      read.keep_gaps = !cast<bool>(value, key, "True or False");  // --strict-gaps: a gap is an InputError
     } else if (key == "topic") {
       read.topic = cast<std::string>(value, key, "a string");
     } else if (key == "message") {

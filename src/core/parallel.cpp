@@ -8,9 +8,19 @@
 #include <vector>
 
 namespace imutk {
+namespace {
+
+thread_local std::size_t default_threads = 0;
+
+}  // namespace
+
+DefaultThreads::DefaultThreads(std::size_t threads) noexcept : previous_(default_threads) { default_threads = threads; }
+
+DefaultThreads::~DefaultThreads() { default_threads = previous_; }
 
 std::size_t worker_count(std::size_t items, std::size_t requested) {
-  const std::size_t wanted = requested != 0 ? requested : std::thread::hardware_concurrency();
+  const std::size_t wanted =
+      requested != 0 ? requested : default_threads != 0 ? default_threads : std::thread::hardware_concurrency();
   return std::clamp<std::size_t>(wanted, 1, std::max<std::size_t>(items, 1));
 }
 
@@ -20,7 +30,9 @@ void parallel_for(std::size_t items, const std::function<void(std::size_t, std::
   std::atomic<bool> failed{false};
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  const std::size_t inherited = default_threads;  // nested loops in the workers keep the caller's default
   const auto work = [&](std::size_t worker) {
+    const DefaultThreads scope(inherited);
     try {
       for (std::size_t i = next++; i < items && !failed.load(std::memory_order_relaxed); i = next++) task(i, worker);
     } catch (...) {

@@ -49,5 +49,32 @@ TEST(Parallel, AThrowingTaskReachesTheCaller) {
   EXPECT_NO_THROW(parallel_for(0, [](std::size_t, std::size_t) { throw std::runtime_error("never"); }));
 }
 
+// threads= of the Python binding: a scope's default caps the loops that ask for 0, in its workers too, and ends
+// with the scope; an explicit count still wins.
+TEST(Parallel, DefaultThreadsCapsTheLoopsOfItsScope) {
+  const std::size_t all = worker_count(1000);
+  {
+    const DefaultThreads one(1);
+    EXPECT_EQ(worker_count(1000), 1u);
+    EXPECT_EQ(worker_count(1000, 3), 3u);
+    std::atomic<std::size_t> highest_worker{0};
+    parallel_for(200, [&](std::size_t, std::size_t worker) {
+      if (worker > highest_worker) highest_worker = worker;
+    });
+    EXPECT_EQ(highest_worker.load(), 0u);
+    {
+      const DefaultThreads two(2);
+      std::atomic<std::size_t> nested_default{0};
+      parallel_for(4, [&](std::size_t, std::size_t) { nested_default = worker_count(1000); }, 2);
+      EXPECT_EQ(nested_default.load(), 2u) << "a worker's own loops inherit the caller's default";
+    }
+    EXPECT_EQ(worker_count(1000), 1u);
+    std::size_t other_thread = 0;
+    std::thread([&] { other_thread = worker_count(1000); }).join();
+    EXPECT_EQ(other_thread, all) << "the default belongs to the calling thread";
+  }
+  EXPECT_EQ(worker_count(1000), all);
+}
+
 }  // namespace
 }  // namespace imutk

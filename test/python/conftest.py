@@ -77,6 +77,12 @@ def without_timings(document):
     return document
 
 
+def same_document(python, command):
+    """The Python document equals the command's JSON in every value and key, timings aside."""
+    python, command = without_timings(python), without_timings(command)
+    assert json.dumps(python, sort_keys=True) == json.dumps(command, sort_keys=True)
+
+
 def numbers(document, skip=()):
     """Every number of a JSON document by its path (keys in `skip` left out, wherever they are): two documents with
     equal numbers agree to the last printed digit, whatever their text fields (sources, descriptions) say."""

@@ -1,17 +1,11 @@
 """imutk.analyse is allan-variance: on the same log and options its document equals the command's JSON in every
 value (to the last printed digit: JSON prints doubles to round trip), with and without the noise fit."""
-import json
 
 import numpy as np
 import pytest
 
 import imutk
-from conftest import command_json, shared, without_timings
-
-
-def same_document(python, command):
-    python, command = without_timings(python), without_timings(command)
-    assert json.dumps(python, sort_keys=True) == json.dumps(command, sort_keys=True)
+from conftest import command_json, same_document, shared
 
 
 def test_deviations_and_fit_equal_the_commands_json(synth_log):

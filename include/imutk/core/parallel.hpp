@@ -8,8 +8,23 @@
 
 namespace imutk {
 
-// Workers for `items` tasks: `requested` (0: std::thread::hardware_concurrency()), at least 1, at most `items`.
+// Workers for `items` tasks: `requested` (0: the calling thread's default, below), at least 1, at most `items`.
 [[nodiscard]] std::size_t worker_count(std::size_t items, std::size_t requested = 0);
+
+// While it lives, the worker count of the loops that ask for 0 (every reader's and the library's own defaults)
+// started from the calling thread and from their workers: a caller that is itself one of many parallel tasks (a
+// Python thread, a Dask task; the Python binding's threads=) caps the library to its share, as OpenMP's per-thread
+// nthreads-var does. 0: std::thread::hardware_concurrency(). Scopes nest; the previous default is restored.
+class DefaultThreads {
+ public:
+  explicit DefaultThreads(std::size_t threads) noexcept;
+  ~DefaultThreads();
+  DefaultThreads(const DefaultThreads&) = delete;
+  DefaultThreads& operator=(const DefaultThreads&) = delete;
+
+ private:
+  std::size_t previous_;
+};
 
 // Runs task(index, worker) for every index < items on worker_count(items, threads) threads, the calling thread
 // being worker 0; worker numbers let tasks reuse per-worker buffers. Indices are handed out in increasing order.
