@@ -7,9 +7,15 @@
     table.write_csv("fleet.csv"); table.write_html("fleet.html")
 
 ``logs`` is a folder (every log file in it, sorted; ``pattern`` narrows it) or a list of paths; each log is one task
-running ``summarise_log`` (``imutk.analyse`` with the given options, ``threads=1`` so that a worker's threads are its
-parallelism). A log that fails is a row with its error class, exit code and message, not a failed job. Without a
-client the logs are analysed one after another in this process (the serial baseline).
+running ``summarise_log`` (``imutk.analyse`` with the given options). A log that fails is a row with its error class,
+exit code and message, not a failed job. Without a client the logs are analysed one after another in this process
+(the serial baseline).
+
+Threads: a task runs the library on ``threads=1`` (the read, the deviations and the fit; ``threads=k`` overrides
+it), so the cluster's parallelism is its worker count: one worker process with one thread per core
+(``LocalCluster(n_workers=cores, threads_per_worker=1)``, or ``dask worker --nworkers cores --nthreads 1``). Per task
+the cluster adds its scheduling and the transfer of the rows (about 1 kB per log): 8 ms per task measured
+(bench/python_fleet_bench.py), against 0.15 to 0.4 s per 2-minute 6-axis log analysed with the fit.
 """
 import csv
 import html

@@ -51,3 +51,18 @@ def test_a_list_of_logs_and_bad_arguments(fleet_folder, tmp_path):
         imutk.fleet.analyse_logs(tmp_path)  # no logs in it
     with pytest.raises(imutk.UsageError):
         table.write_html(tmp_path / "absent" / "fleet.html")
+
+
+def test_a_task_runs_the_library_on_one_thread(fleet_folder, monkeypatch):
+    """The cluster's workers are the parallelism: each task asks the library for one thread, unless told."""
+    asked = []
+    real = imutk.analyse
+
+    def spy(path, **options):
+        asked.append(options["threads"])
+        return real(path, **options)
+
+    monkeypatch.setattr(imutk, "analyse", spy)
+    imutk.fleet.analyse_logs([fleet_folder / "robot1.csv"])
+    imutk.fleet.analyse_logs([fleet_folder / "robot1.csv"], threads=2)
+    assert asked == [1, 2]
