@@ -403,6 +403,18 @@ TEST(MatHeader, ImplausibleHeadersNameWhatIsWrong) {
   EXPECT_NE(problem(v5 + std::string(600, '\0')).find("v7.3 header without the HDF5 file"), std::string::npos);
 }
 
+// Issue 21's 1792-byte v5 file, remade from its description (regressions/mat/issue21-1792-bytes-matrix-100GB.mat,
+// every element's size consistent with the file): a 115000 x 115000 double matrix holding 200 values. matio
+// (1.5.23, Debian 12) asks for 105 800 003 584 bytes reading it (measured with strace); the header check refuses
+// its dimensions first.
+TEST(MatHeader, TheIssuesHundredGigabyteMatrixIsRefusedBeforeMatio) {
+  const std::filesystem::path reproducer =
+      test::project_root() / "test" / "fuzz" / "regressions" / "mat" / "issue21-1792-bytes-matrix-100GB.mat";
+  ASSERT_EQ(std::filesystem::file_size(reproducer), 1792U);
+  const std::string message = mat_error(reproducer).what();
+  EXPECT_NE(message.find("dimensions need more elements than its bytes can hold"), std::string::npos) << message;
+}
+
 // Issue 21: matio inflates a compressed variable and trusts the sizes inside it. A 170-byte file whose compressed
 // cell array claims 46341 x 46341 cells made it allocate 17 GB (the fuzz reproducer); a compressed matrix written by
 // matio itself must still read as its uncompressed twin.
