@@ -205,6 +205,9 @@ std::string format_table(const Options& options, const Analysis& analysis) {
   out += "# " + options.log + line;
   if (log.timing.gaps > 0)
     out += std::string("# ") + (log.breaks.empty() ? "" : "analysed across ") + io::describe_gaps(log.timing) + "\n";
+  if (!log.breaks.empty())  // the figures of test/allan/segmented_coverage_test.cpp (README, "Gaps")
+    out += "# bounds across gaps take the segments as independent: for flicker FM they are narrower than the spread "
+           "(simulated, 4 gaps: 68.3 % bounds covered 66-73 %, 73-74 % without gaps)\n";
   return out + allan::format_table(analysis.curves) + imutk::noise::curve_noise_table(analysis.noise);
 }
 

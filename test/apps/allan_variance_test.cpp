@@ -218,6 +218,7 @@ TEST(AllanVarianceCommand, GapsAreAnalysedAcrossUnlessStrict) {
   EXPECT_NE(table.out.find("# analysed across 1 gap, 0.1 s in all (10 missing samples), the longest 0.1 s; after 0.99 s"),
             std::string::npos)
       << table.out;
+  EXPECT_NE(table.out.find("# bounds across gaps take the segments as independent"), std::string::npos) << table.out;
   const auto analysed = test::run_command(allan_variance() + " " + log + " --format json");
   ASSERT_EQ(analysed.exit_code, 0) << analysed.err;
   const json whole = json::parse(analysed.out);
