@@ -101,7 +101,7 @@ TEST_F(SpoolTest, ErrorsNameTheInputNotTheSpool) {
   const Spool spool(stream, spool_memory_limit, true);
   const std::string path = spool.path().string();
   const auto fails = [&](auto error) {
-    return [error, path](const fs::path&) -> ImuLog { throw error; };
+    return [error](const fs::path&) -> ImuLog { throw error; };
   };
   try {
     (void)read_spooled(spool, "-", fails(InputError(path, 0, 0, "truncated: " + path + " ends early")));
