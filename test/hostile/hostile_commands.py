@@ -198,8 +198,9 @@ import gzip as gzip_module
 run("allan-variance FIFO", ["allan-variance", fifo("log.fifo", good_text), "--quiet", "-o", "@OUT/a.txt"], exits=(0,))
 run("allan-variance FIFO of gzip text", ["allan-variance", fifo("gz.fifo", gzip_module.compress(good_text)), "--quiet",
                                          "-o", "@OUT/a.txt"], exits=(0,))
+# A binary log on a FIFO is spooled and read as the file (issue 21): this broken one is bad data, not hung.
 run("allan-variance FIFO of an MCAP file", ["allan-variance", fifo("mcap.fifo", b"\x89MCAP0\r\n" + b"\0" * 300),
-                                            "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"], must_fail=True, exits=(4,))
+                                            "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"], must_fail=True, exits=(3,))
 for stdin_name in ("-", "/dev/stdin", "/proc/self/fd/0"):
     run("allan-variance " + stdin_name + " from a pipe", ["allan-variance", stdin_name, "--quiet", "-o", "@OUT/a.txt"],
         exits=(0,), stdin=good_text)
