@@ -1,12 +1,14 @@
 """imutk.read_log: every format through the library's one entry point, channels as numpy views without copies,
 units and the recording metadata as the commands' JSON reports them, and the documented exceptions."""
 import gc
+import os
+import threading
 
 import numpy as np
 import pytest
 
 import imutk
-from conftest import command_json, shared, without_timings
+from conftest import command, command_json, shared, without_timings
 
 
 def test_channels_are_the_files_values_as_read_only_views(white_log):
@@ -92,3 +94,32 @@ def test_thesis_mat_file():
     expected = command_json("allan-variance", path, "--variable", "GyroData", "--scale", "0.00875", "--units", "deg/s",
                             "--rate", "95")
     assert without_timings({"input": log.metadata}) == without_timings({"input": expected["input"]})
+
+
+def test_threads_is_the_readers_worker_count(tmp_path):
+    """threads=1 starts no worker thread, threads=2 one beside the caller: the process's OS threads, sampled by a
+    watcher thread while the text reader parses a 30 MB log (the GIL is released, so the watcher keeps sampling)."""
+    path = tmp_path / "long.csv"
+    command("imu-synth", "-o", path, "--rate", 200, "--duration", "20min", "--seed", 4, "--preset", "mpu6050-6axis",
+            "--quiet")
+
+    def most_threads(threads):
+        seen, stop = [0], threading.Event()
+
+        def watch():
+            while not stop.is_set():
+                seen[0] = max(seen[0], len(os.listdir("/proc/self/task")))
+
+        watcher = threading.Thread(target=watch)
+        watcher.start()
+        while seen[0] == 0:
+            pass
+        baseline = seen[0]  # this thread, the watcher and whatever the interpreter runs already
+        for _ in range(3):
+            imutk.read_log(path, threads=threads)
+        stop.set()
+        watcher.join()
+        return seen[0] - baseline
+
+    assert most_threads(1) == 0
+    assert most_threads(2) == 1
