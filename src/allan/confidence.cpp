@@ -1,6 +1,11 @@
 #include "imutk/allan/confidence.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <string_view>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <limits>
@@ -8,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "imutk/allan/estimators.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::allan {
@@ -211,322 +215,75 @@ double totdev_edf(int alpha, long m, std::size_t phase_samples) {
   return std::max(b * record_over_tau - c, 1.0);
 }
 
+namespace {
+
+// The last results of a pure function, per thread, in a small direct-mapped table: the channels of a wide log share
+// their length and mostly their noise type, so each (edf, confidence) and each (alpha, m, N) recurs across them,
+// and Boost's chi-squared quantile and the edf sums cost microseconds each (100 000 columns x 20 taus: seconds).
+template <class Key, class Value>
+class RecentResults {
+ public:
+  template <class Compute>
+  Value get(const Key& key, Compute compute) {
+    Entry& entry = entries_[std::hash<std::string_view>{}(
+                                std::string_view(reinterpret_cast<const char*>(&key), sizeof(Key))) %
+                            entries_.size()];
+    if (!entry.filled || std::memcmp(&entry.key, &key, sizeof(Key)) != 0) {
+      entry.value = compute();
+      entry.key = key;
+      entry.filled = true;
+    }
+    return entry.value;
+  }
+
+ private:
+  struct Entry {
+    Key key{};
+    Value value{};
+    bool filled = false;
+  };
+  std::array<Entry, 256> entries_{};
+};
+
+// Keys compared as bytes: no padding inside.
+struct EdfKey {
+  std::int64_t m = 0;
+  std::uint64_t phase_samples = 0;
+  std::int32_t alpha = 0;
+  std::int32_t deviation = 0;
+};
+struct QuantileKey {
+  double edf = 0.0;
+  double confidence = 0.0;
+};
+struct Quantiles {
+  double upper = 0.0;  // chi2(1 - p; edf)
+  double lower = 0.0;  // chi2(p; edf)
+};
+
+}  // namespace
+
 double equivalent_dof(Deviation deviation, int alpha, long m, std::size_t phase_samples) {
-  if (deviation == Deviation::totdev) return totdev_edf(alpha, m, phase_samples);
-  const EstimatorShape shape = estimator_shape(deviation);
-  return greenhall_edf(alpha, shape.d, m, phase_samples, shape.modified, shape.overlapping);
+  thread_local RecentResults<EdfKey, double> recent;
+  const EdfKey key{m, phase_samples, alpha, static_cast<std::int32_t>(deviation)};
+  return recent.get(key, [&] {
+    if (deviation == Deviation::totdev) return totdev_edf(alpha, m, phase_samples);
+    const EstimatorShape shape = estimator_shape(deviation);
+    return greenhall_edf(alpha, shape.d, m, phase_samples, shape.modified, shape.overlapping);
+  });
 }
 
 Interval chi_squared_bounds(double deviation, double edf, double confidence) {
   if (!(confidence > 0.0 && confidence < 1.0))
     throw UsageError("confidence level must be between 0 and 1, got " + std::to_string(confidence));
   if (!(edf > 0.0) || !std::isfinite(edf)) throw ComputationError("edf must be positive, got " + std::to_string(edf));
-  const boost::math::chi_squared_distribution<double> chi2(edf);
-  const double p = 0.5 * (1.0 - confidence);
-  return {deviation * std::sqrt(edf / boost::math::quantile(chi2, 1.0 - p)),
-          deviation * std::sqrt(edf / boost::math::quantile(chi2, p))};
-}
-
-namespace {
-
-// The series the lag-1 method looks at, z_k at factor m: every m-th phase sample (angle data) or the m-sample
-// phase differences, i.e. m-averages of the rate times tau (rate data).
-#define IMUTK_WIDE_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
-
-// Pass 1 of the lag-1 method: sums of u^q (q = 0..4) and z u^q (q = 0..2), u = k * scale - 1, for the least-squares
-// trend. z_k is x[k s] (angle) or x[(k+1) s] - x[k s] (rate). The index runs in 32-bit chunks so that its conversion
-// to double vectorises; the unit stride has its own loop so that it uses plain vector loads.
-IMUTK_WIDE_KERNEL void trend_sums(const double* x, std::size_t s, std::size_t count, double scale, bool angle,
-                                  double out[8]) {
-  double u0 = 0, u1 = 0, u2 = 0, u3 = 0, u4 = 0, z0 = 0, z1 = 0, z2 = 0;
-  const double* next = angle ? x : x + s;
-  const double weight = angle ? 0.0 : 1.0;
-  constexpr std::size_t chunk = std::size_t{1} << 24;
-  for (std::size_t base = 0; base < count; base += chunk) {
-    const int n = static_cast<int>(std::min(chunk, count - base));
-    const double start = static_cast<double>(base) * scale - 1.0;
-    const double* a = next + base * s;
-    const double* b = x + base * s;
-    const std::size_t stride = s;
-#define IMUTK_TREND_BODY(INDEX)                        \
-  const double u = start + static_cast<double>(k) * scale; \
-  const double v = a[INDEX] - weight * b[INDEX];         \
-  const double uu = u * u;                               \
-  u0 += 1.0;                                             \
-  u1 += u;                                               \
-  u2 += uu;                                              \
-  u3 += uu * u;                                          \
-  u4 += uu * uu;                                         \
-  z0 += v;                                               \
-  z1 += u * v;                                           \
-  z2 += uu * v;
-    if (stride == 1) {
-#pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2)
-      for (int k = 0; k < n; ++k) {
-        IMUTK_TREND_BODY(k)
-      }
-    } else {
-#pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2)
-      for (int k = 0; k < n; ++k) {
-        IMUTK_TREND_BODY(static_cast<std::size_t>(k) * stride)
-      }
-    }
-#undef IMUTK_TREND_BODY
-  }
-  const double values[8] = {u0, u1, u2, u3, u4, z0, z1, z2};
-  for (int i = 0; i < 8; ++i) out[i] = values[i];
-}
-
-// Pass 2 at d = 0 (the usual stop for white noise): sum r, sum r^2 and sum r_{k-1} r_k over k = 1..count-1 of the
-// residual r_k = z_k - (c0 + c1 u + c2 u^2), recomputing r_{k-1} so that the loop vectorises.
-IMUTK_WIDE_KERNEL void residual_moments(const double* x, std::size_t s, std::size_t count, double scale, bool angle,
-                                        double c0, double c1, double c2, double out[3]) {
-  const double* next = angle ? x : x + s;
-  const double weight = angle ? 0.0 : 1.0;
-  double sum = 0.0, squares = 0.0, lag1 = 0.0;
-  constexpr std::size_t chunk = std::size_t{1} << 24;
-  for (std::size_t base = 1; base < count; base += chunk) {
-    const int n = static_cast<int>(std::min(chunk, count - base));
-    const double start = static_cast<double>(base) * scale - 1.0;
-    const double* a = next + base * s;
-    const double* b = x + base * s;
-    const std::size_t stride = s;
-#define IMUTK_MOMENT_BODY(INDEX, BEFORE)                                     \
-  const double u = start + static_cast<double>(k) * scale;                   \
-  const double w = u - scale;                                                \
-  const double r = a[INDEX] - weight * b[INDEX] - (c0 + u * (c1 + u * c2));  \
-  const double q = a[BEFORE] - weight * b[BEFORE] - (c0 + w * (c1 + w * c2)); \
-  sum += r;                                                                  \
-  squares += r * r;                                                          \
-  lag1 += q * r;
-    if (stride == 1) {
-#pragma omp simd reduction(+ : sum, squares, lag1)
-      for (int k = 0; k < n; ++k) {
-        IMUTK_MOMENT_BODY(k, k - 1)
-      }
-    } else {
-#pragma omp simd reduction(+ : sum, squares, lag1)
-      for (int k = 0; k < n; ++k) {
-        const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(k) * static_cast<std::ptrdiff_t>(stride);
-        IMUTK_MOMENT_BODY(i, i - static_cast<std::ptrdiff_t>(stride))
-      }
-    }
-#undef IMUTK_MOMENT_BODY
-  }
-  out[0] = sum;
-  out[1] = squares;
-  out[2] = lag1;
-}
-
-template <bool Angle>
-struct Series {
-  const double* x;
-  std::size_t stride;
-  [[nodiscard]] double operator()(std::size_t k) const {
-    if constexpr (Angle) return x[k * stride];
-    else return x[(k + 1) * stride] - x[k * stride];
-  }
-};
-
-// Moments of one differenced residual series w_k (k = d .. count-1).
-struct Moments {
-  double sum = 0.0;
-  double squares = 0.0;
-  double lag1 = 0.0;  // sum of w_{k-1} w_k
-  double first = 0.0;
-  double last = 0.0;
-  double n = 0.0;
-};
-
-// delta = r1 / (1 + r1) with r1 the lag-1 autocorrelation about the mean.
-double delta_of(const Moments& mo) {
-  const double mean = mo.sum / mo.n;
-  const double denominator = mo.squares - mo.n * mean * mean;
-  const double numerator = mo.lag1 - mean * (2.0 * mo.sum - mo.first - mo.last) + (mo.n - 1.0) * mean * mean;
-  const double r1 = denominator > 0.0 ? numerator / denominator : 0.0;
-  return r1 / (1.0 + r1);
-}
-
-// D-th difference of the residual series ending at k.
-template <int D, typename Residual>
-double difference(const Residual& r, std::size_t k) {
-  if constexpr (D == 0) return r(k);
-  else if constexpr (D == 1) return r(k) - r(k - 1);
-  else if constexpr (D == 2) return r(k) - 2.0 * r(k - 1) + r(k - 2);
-  else return r(k) - 3.0 * r(k - 1) + 3.0 * r(k - 2) - r(k - 3);
-}
-
-template <int D, typename Residual>
-Moments difference_moments(const Residual& r, std::size_t count) {
-  constexpr std::size_t begin = D;
-  Moments mo;
-  mo.first = difference<D>(r, begin);
-  mo.last = difference<D>(r, count - 1);
-  mo.n = static_cast<double>(count - begin);
-  double sum = mo.first, squares = mo.first * mo.first, lag1 = 0.0;
-  double previous = mo.first;
-  // Carrying the previous term halves the work; the three sums are independent chains.
-  for (std::size_t k = begin + 1; k < count; ++k) {
-    const double w = difference<D>(r, k);
-    sum += w;
-    squares += w * w;
-    lag1 += w * previous;
-    previous = w;
-  }
-  mo.sum = sum;
-  mo.squares = squares;
-  mo.lag1 = lag1;
-  return mo;
-}
-
-template <bool Angle>
-NoiseIdentification lag1_series(const Series<Angle> z, std::size_t count, int d_max) {
-  // Pass 1: least-squares fit of degree 2 (phase) or 1 (rate) in u = k * scale - 1, u in [-1, 1]; the basis
-  // moments sum u^q are accumulated alongside (vectorised reductions).
-  constexpr int degree = Angle ? 2 : 1;
-  constexpr int size = degree + 1;
-  const double scale = 2.0 / static_cast<double>(count - 1);
-  double t[8];
-  trend_sums(z.x, z.stride, count, scale, Angle, t);
-  const double u0 = t[0], u1 = t[1], u2 = t[2], u3 = t[3], u4 = t[4], z0 = t[5], z1 = t[6], z2 = t[7];
-  double normal[3][4] = {{u0, u1, u2, z0}, {u1, u2, u3, z1}, {u2, u3, u4, z2}};
-  for (int p = 0; p < size; ++p)
-    for (int r = p + 1; r < size; ++r) {
-      const double f = normal[r][p] / normal[p][p];
-      for (int c = p; c < size; ++c) normal[r][c] -= f * normal[p][c];
-      normal[r][3] -= f * normal[p][3];
-    }
-  double fit[3] = {};
-  for (int r = size - 1; r >= 0; --r) {
-    double sum = normal[r][3];
-    for (int c = r + 1; c < size; ++c) sum -= normal[r][c] * fit[c];
-    fit[r] = sum / normal[r][r];
-  }
-  const double c0 = fit[0], c1 = fit[1], c2 = fit[2];
-  auto residual = [&](std::size_t k) {
-    const double u = static_cast<double>(k) * scale - 1.0;
-    return z(k) - (c0 + u * (c1 + u * c2));
-  };
-  // Pass 2, one order at a time, an order only when the previous one says "difference again": order 0 (where white
-  // noise stops) in a vectorised kernel; the d-th difference of the residual for d >= 1 carried term to term.
-  for (int d = 0;; ++d) {
-    Moments mo;
-    switch (d) {
-      case 0: {
-        mo.first = residual(0);
-        mo.last = residual(count - 1);
-        mo.n = static_cast<double>(count);
-        double m3[3];
-        residual_moments(z.x, z.stride, count, scale, Angle, c0, c1, c2, m3);
-        mo.sum = m3[0] + mo.first;
-        mo.squares = m3[1] + mo.first * mo.first;
-        mo.lag1 = m3[2];
-        break;
-      }
-      case 1: mo = difference_moments<1>(residual, count); break;
-      case 2: mo = difference_moments<2>(residual, count); break;
-      default: mo = difference_moments<3>(residual, count); break;
-    }
-    const double delta = delta_of(mo);
-    if (delta < 0.25 || d >= d_max) {
-      const double shift = Angle ? 2.0 : 0.0;
-      const double p = -2.0 * (delta + d) + shift;
-      const int alpha = -static_cast<int>(std::lround(2.0 * delta)) - 2 * d + static_cast<int>(shift);
-      return {alpha, NoiseMethod::lag1_autocorrelation, p};
-    }
-  }
-}
-
-}  // namespace
-
-NoiseIdentification lag1_noise_id(std::span<const double> phase, long m, DataType type, int d_max) {
-  if (d_max < 0 || d_max > 3) throw UsageError("lag-1 noise identification: d_max must be 0 .. 3");
-  const std::size_t stride = static_cast<std::size_t>(m);
-  const std::size_t intervals = (phase.size() - 1) / stride;
-  const bool angle = type == DataType::angle;
-  const std::size_t count = angle ? intervals + 1 : intervals;
-  if (count < static_cast<std::size_t>(d_max) + 3)
-    throw InputError("lag-1 noise identification needs at least " + std::to_string(d_max + 3) + " points");
-  if (angle) return lag1_series(Series<true>{phase.data(), stride}, count, d_max);
-  return lag1_series(Series<false>{phase.data(), stride}, count, d_max);
-}
-
-NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long n, int min_alpha) {
-  const std::size_t stride = static_cast<std::size_t>(m);
-  const std::size_t count = (phase.size() - 1) / stride;
-  if (count < 2 || n < 2) throw InputError("B1 noise identification needs at least two averages");
-  // Both variances are of the phase differences over m samples; the common 1/tau^2 cancels in the ratio.
-  double mean = 0.0;
-  for (std::size_t k = 0; k < count; ++k) mean += phase[(k + 1) * stride] - phase[k * stride];
-  mean /= static_cast<double>(count);
-  double squares = 0.0;
-  double allan = 0.0;
-  double before = 0.0;
-  for (std::size_t k = 0; k < count; ++k) {
-    const double y = phase[(k + 1) * stride] - phase[k * stride];
-    squares += (y - mean) * (y - mean);
-    if (k > 0) allan += (y - before) * (y - before);
-    before = y;
-  }
-  const double c = static_cast<double>(count);
-  const double b1 = (squares / (c - 1.0)) / (allan / (2.0 * (c - 1.0)));
-
-  // Expected B1(n, mu) = n (1 - n^mu) / (2 (n - 1) (1 - 2^mu)) for the Allan-variance tau exponent mu (Barnes).
-  const double nd = static_cast<double>(n);
-  auto expected = [nd](int mu) {
-    switch (mu) {
-      case -1: return 1.0;
-      case 0: return nd * std::log(nd) / (2.0 * (nd - 1.0) * std::log(2.0));
-      case 1: return nd / 2.0;
-      case 2: return nd * (nd + 1.0) / 6.0;
-      default: break;
-    }
-    return nd * (1.0 - std::pow(nd, mu)) / (2.0 * (nd - 1.0) * (1.0 - std::pow(2.0, mu)));
-  };
-  // mu by alpha: +2, +1 -> -2; 0 -> -1; -1 -> 0; -2 -> 1; -3 -> 2; -4 -> 3. Nearest expectation, boundaries at the
-  // geometric mean of neighbours.
-  auto mu_of = [](int alpha) { return alpha >= 1 ? -2 : -alpha - 1; };
-  int best = 1;  // stands for the phase-noise pair, mu = -2
-  for (int alpha = 0; alpha >= min_alpha; --alpha) {
-    if (b1 > std::sqrt(expected(mu_of(alpha)) * expected(mu_of(alpha + 1)))) best = alpha;
-    else break;
-  }
-  if (best == 1) {
-    // R(n) = Mod var / Allan var: expected 1/m for white PM and, with f_h = 1/(2 tau0), for flicker PM
-    // [3 ln(256/27) / (8 pi^2)] / [(1.038 + 3 ln(pi m)) / (4 pi^2)] (SP 1065, section 5.2.4).
-    const double md = static_cast<double>(m);
-    const double pi2 = std::numbers::pi * std::numbers::pi;
-    const double white = 1.0 / md;
-    const double flicker = (3.0 * std::log(256.0 / 27.0) / (8.0 * pi2)) / ((1.038 + 3.0 * std::log(std::numbers::pi * md)) / (4.0 * pi2));
-    const double tau0 = 1.0;  // cancels in the ratio
-    const double modified =
-        3 * m <= static_cast<long>(phase.size()) ? mdev_kernel(phase, m, tau0).variance : 0.0;
-    const double ratio = modified / oadev_kernel(phase, m, tau0).variance;
-    best = ratio < std::sqrt(white * flicker) ? 2 : 1;
-  }
-  return {best, NoiseMethod::b1_ratio, static_cast<double>(best)};
-}
-
-NoiseIdentification identify_noise(std::span<const double> phase, DataType type, Deviation deviation, long m,
-                                   long terms, std::optional<int> previous_alpha, NoiseIdRule rule,
-                                   std::optional<int> reliable_alpha) {
-  const EstimatorShape shape = estimator_shape(deviation);
-  const long averages = non_overlapping_averages(phase.size(), m);
-  const long b1_minimum = shape.overlapping ? b1_min_averages : b1_min_averages_non_overlapping;
-  const int min_alpha = 2 - 2 * shape.d;
-  NoiseIdentification id;
-  if (averages >= lag1_min_averages)
-    id = lag1_noise_id(phase, m, type, shape.d);
-  else if (averages >= b1_minimum)
-    id = b1_noise_id(phase, m, rule == NoiseIdRule::stable32 ? terms : averages, min_alpha);
-  else if (previous_alpha)
-    id = {*previous_alpha, NoiseMethod::carried, static_cast<double>(*previous_alpha)};
-  if (rule == NoiseIdRule::monotone && averages < monotone_below_averages && reliable_alpha &&
-      id.alpha > *reliable_alpha)
-    id = {*reliable_alpha, NoiseMethod::carried, static_cast<double>(*reliable_alpha)};
-  // The edf exists for alpha + 2d > 1 only; the lag-1 estimate can overshoot at the ends of the range.
-  id.alpha = std::clamp(id.alpha, min_alpha, 2);
-  return id;
+  thread_local RecentResults<QuantileKey, Quantiles> recent;
+  const Quantiles q = recent.get(QuantileKey{edf, confidence}, [&] {
+    const boost::math::chi_squared_distribution<double> chi2(edf);
+    const double p = 0.5 * (1.0 - confidence);
+    return Quantiles{boost::math::quantile(chi2, 1.0 - p), boost::math::quantile(chi2, p)};
+  });
+  return {deviation * std::sqrt(edf / q.upper), deviation * std::sqrt(edf / q.lower)};
 }
 
 }  // namespace imutk::allan

@@ -1,7 +1,6 @@
 // Delimited text logs, in two passes over line-aligned chunks of about 1 MB: pass 1 (sequential, a vectorised
 // newline count) sizes every column once; pass 2 parses the chunks on all cores, each read with pread into a
 // small per-thread buffer and parsed while it is in the CPU cache, straight into its rows of the final columns.
-#include <fast_float/fast_float.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,13 +23,31 @@
 #include "imutk/core/error.hpp"
 #include "imutk/core/parallel.hpp"
 #include "imutk/io/reader.hpp"
+#include "parse_number.hpp"
 #include "text_source.hpp"
 #include "text_stream.hpp"
+#include "text_tokens.hpp"
 
 namespace imutk::io {
 namespace {
 
 using detail::join_names;
+using detail::content_end;
+using detail::count_empty_lines;
+using detail::count_newlines;
+using detail::default_name;
+using detail::detect_delimiter;
+using detail::is_blank;
+using detail::is_data_line;
+using detail::is_number;
+using detail::Line;
+using detail::line_end;
+using detail::parse_double;
+using detail::quoted;
+using detail::quoted_end;
+using detail::split_fields;
+using detail::unquoted;
+using detail::whitespace;
 
 constexpr std::size_t chunk_bytes = std::size_t{1} << 20;
 // Streamed text is read in blocks of this many bytes, two at a time (one parsed, one being read).
@@ -41,137 +58,6 @@ constexpr std::size_t max_preamble_bytes = std::size_t{64} << 20;
 // More columns than any logger writes; the limit keeps a runaway header from costing minutes.
 constexpr std::size_t max_columns = 100000;
 using detail::no_column;
-constexpr char whitespace = ' ';  // the delimiter value meaning "runs of spaces or tabs"
-
-struct Line {
-  std::string_view text;  // without the line break
-  std::size_t number = 0;  // 1-based
-};
-
-inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
-
-// End of the line starting at p (the '\n' or stop) and its content end (without a trailing '\r').
-inline const char* line_end(const char* p, const char* stop) {
-  const void* newline = std::memchr(p, '\n', static_cast<std::size_t>(stop - p));
-  return newline != nullptr ? static_cast<const char*>(newline) : stop;
-}
-inline const char* content_end(const char* p, const char* end) { return end > p && end[-1] == '\r' ? end - 1 : end; }
-
-// A data row is any line that is neither blank nor a '#' comment.
-inline bool is_data_line(const char* p, const char* end) {
-  while (p < end && is_blank(*p)) ++p;
-  return p < end && *p != '#' && *p != '\r';
-}
-
-// Plain decimals as loggers print them ("-0.001234"), with at most 19 digits and no exponent, take Clinger's
-// exact fast path: an integer mantissa below 2^53 divided by an exactly representable 10^k is one correctly
-// rounded IEEE division, so the result equals the correctly rounded decimal. Everything else goes to fast_float.
-// A leading '+' is accepted. Returns the end of the number or nullptr.
-inline const char* parse_double(const char* p, const char* end, double& value) {
-  static constexpr double powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
-                                             1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19};
-  if (p < end && *p == '+' && p + 1 < end && *(p + 1) != '-' && *(p + 1) != '+') ++p;
-  const char* q = p;
-  const bool negative = q < end && *q == '-';
-  q += negative;
-  std::uint64_t mantissa = 0;
-  const char* digits = q;
-  while (q < end && static_cast<unsigned>(*q - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*q++ - '0');
-  std::ptrdiff_t count = q - digits, fraction = 0;
-  if (q < end && *q == '.') {
-    const char* first = ++q;
-    while (q < end && static_cast<unsigned>(*q - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*q++ - '0');
-    fraction = q - first;
-    count += fraction;
-  }
-  if (count > 0 && count <= 19 && mantissa <= (std::uint64_t{1} << 53) && !(q < end && (*q == 'e' || *q == 'E'))) {
-    const double magnitude = static_cast<double>(mantissa) / powers_of_ten[fraction];
-    value = negative ? -magnitude : magnitude;
-    return q;
-  }
-  const auto result = fast_float::from_chars(p, end, value);
-  return result.ec == std::errc() ? result.ptr : nullptr;
-}
-
-bool is_number(std::string_view field) {
-  double value = 0;
-  const char* end = parse_double(field.data(), field.data() + field.size(), value);
-  return end == field.data() + field.size() && !field.empty();
-}
-
-// A field quoted per RFC 4180 ("..." with "" for a quote inside) without its quotes when it holds no doubled quote
-// (a quoted number, "1.5"); otherwise the field as it is.
-std::string_view unquoted(std::string_view field) {
-  if (field.size() >= 2 && field.front() == '"' && field.back() == '"' &&
-      field.substr(1, field.size() - 2).find('"') == std::string_view::npos)
-    return field.substr(1, field.size() - 2);
-  return field;
-}
-
-// The end of the quoted field opening at `open` (just past its closing quote; "" inside is one quote), or nullptr
-// when the line ends first (a quoted line break is not supported: rows are counted by lines).
-inline const char* quoted_end(const char* open, const char* stop) {
-  for (const char* p = open + 1; p < stop && *p != '\n'; ++p)
-    if (*p == '"') {
-      if (p + 1 < stop && p[1] == '"') ++p;
-      else return p + 1;
-    }
-  return nullptr;
-}
-
-// Splits a preamble line into trimmed fields; delimiters inside [...] (units with spaces) or inside a quoted field
-// (RFC 4180) do not split. Quotes stay in the field (split_column_name and unquoted() remove them).
-std::vector<std::string_view> split_fields(std::string_view line, char delimiter) {
-  std::vector<std::string_view> fields;
-  const char* p = line.data();
-  const char* const stop = p + line.size();
-  const auto trim = [](std::string_view f) {
-    while (!f.empty() && is_blank(f.front())) f.remove_prefix(1);
-    while (!f.empty() && is_blank(f.back())) f.remove_suffix(1);
-    return f;
-  };
-  const auto splits = [&](char c) { return delimiter == whitespace ? is_blank(c) : c == delimiter; };
-  for (;;) {
-    while (p < stop && is_blank(*p) && (delimiter == whitespace || !splits(*p))) ++p;
-    if (p == stop && delimiter == whitespace) break;
-    const char* start = p;
-    int depth = 0;
-    while (p < stop && (depth > 0 || !splits(*p))) {
-      if (*p == '"' && p == start) {
-        const char* end = quoted_end(p, stop);
-        p = end != nullptr ? end : stop;  // an unterminated quote runs to the line's end
-        continue;
-      }
-      depth += *p == '[' ? 1 : *p == ']' ? -1 : 0;
-      ++p;
-    }
-    fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(p - start))));
-    if (p == stop) break;
-    ++p;  // the delimiter
-    if (delimiter == whitespace && p == stop) break;
-  }
-  return fields;
-}
-
-// Tab, then semicolon, then comma, when present in the reference line; otherwise runs of whitespace.
-char detect_delimiter(std::string_view line) {
-  for (const char candidate : {'\t', ';', ','})
-    if (line.find(candidate) != std::string_view::npos) return candidate;
-  return whitespace;
-}
-
-// c1, c2, ... for columns without a name.
-std::string default_name(std::size_t index) {
-  std::string name(1, 'c');
-  return name.append(std::to_string(index + 1));
-}
-
-std::string quoted(std::string_view text) {
-  constexpr std::size_t longest = 40;
-  std::string out(1, '"');
-  out.append(text.substr(0, longest)).append(text.size() > longest ? "...\"" : "\"");
-  return out;
-}
 
 // The decoded time of one row, relative to the first row's time, in the file's unit. Integer timestamps
 // (nanoseconds since an epoch) are subtracted as integers so that no precision is lost.
@@ -327,43 +213,6 @@ class RowParser {
 
   const RowLayout& layout_;
 };
-
-// '\n' in [p, p + n), 16 bytes at a time (GCC vector extensions: SSE2 on x86-64, NEON on ARM).
-std::size_t count_newlines(const char* p, std::size_t n) {
-  using Bytes = unsigned char __attribute__((vector_size(16)));
-  std::size_t count = 0, i = 0;
-  while (n - i >= 16) {
-    Bytes sums{};
-    for (int block = 0; block < 255 && n - i >= 16; ++block, i += 16) {
-      Bytes bytes;
-      std::memcpy(&bytes, p + i, 16);
-      sums -= reinterpret_cast<Bytes>(bytes == '\n');  // true lanes are all ones, i.e. -1
-    }
-    for (int lane = 0; lane < 16; ++lane) count += sums[lane];
-  }
-  for (; i < n; ++i) count += p[i] == '\n';
-  return count;
-}
-
-// Lines of [p, p + n) (which starts at a line start) that begin with '\n' or '\r': blank lines, never data rows.
-// Counted 16 bytes at a time like count_newlines, so that a file of blank lines reserves no rows for them.
-std::size_t count_empty_lines(const char* p, std::size_t n) {
-  if (n == 0) return 0;
-  using Bytes = unsigned char __attribute__((vector_size(16)));
-  std::size_t count = p[0] == '\n' || p[0] == '\r' ? 1 : 0, i = 0;
-  while (n - i >= 17) {
-    Bytes sums{};
-    for (int block = 0; block < 255 && n - i >= 17; ++block, i += 16) {
-      Bytes here, next;
-      std::memcpy(&here, p + i, 16);
-      std::memcpy(&next, p + i + 1, 16);
-      sums -= reinterpret_cast<Bytes>((here == '\n') & ((next == '\n') | (next == '\r')));
-    }
-    for (int lane = 0; lane < 16; ++lane) count += sums[lane];
-  }
-  for (; i + 1 < n; ++i) count += p[i] == '\n' && (p[i + 1] == '\n' || p[i + 1] == '\r');
-  return count;
-}
 
 // A zero-filled column of exactly `rows` doubles, backed by huge pages where the kernel allows (fewer faults).
 std::vector<double> allocate_column(std::size_t rows) {

@@ -1,0 +1,78 @@
+#pragma once
+// Decimal numbers of delimited text, the reader's hottest code: inline, so that the row parser keeps them in its
+// loop.
+#include <fast_float/fast_float.h>
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <string_view>
+#include <system_error>
+
+namespace imutk::io::detail {
+
+// Appends the run of decimal digits at p (up to `end`) to `mantissa` (mantissa * 10^digits + run); returns the end
+// of the run. Eight bytes at a time where eight can be read: the digits are found by a bitmask and converted with
+// three multiplications (SWAR), so that "001234" costs one step instead of six dependent ones. Exact: the same
+// mantissa as the digit-by-digit loop, modulo 2^64 (callers refuse runs of more than 19 digits).
+inline const char* append_digits(const char* p, const char* end, std::uint64_t& mantissa) {
+  static constexpr std::uint64_t powers[] = {1,      10,      100,      1000,      10000,
+                                             100000, 1000000, 10000000, 100000000};
+  while (end - p >= 8) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, p, 8);
+    // Bytes '0'..'9' become 0..9; every other byte has its high bit set in `other`.
+    const std::uint64_t values = word - 0x3030303030303030ULL;
+    const std::uint64_t other = (values | (values + 0x7676767676767676ULL)) & 0x8080808080808080ULL;
+    const int digits = other == 0 ? 8 : std::countr_zero(other) / 8;
+    if (digits == 0) return p;
+    // The digits moved to the high bytes (the first digit the most significant), zeros in front of them.
+    std::uint64_t v = digits == 8 ? values : values << (8 * (8 - digits));
+    v = (v * 10) + (v >> 8);
+    v = static_cast<std::uint32_t>((((v & 0x000000FF000000FFULL) * 0x000F424000000064ULL) +
+                                    (((v >> 16) & 0x000000FF000000FFULL) * 0x0000271000000001ULL)) >> 32);
+    mantissa = mantissa * powers[digits] + v;
+    p += digits;
+    if (digits < 8) return p;
+  }
+  while (p < end && static_cast<unsigned>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*p++ - '0');
+  return p;
+}
+
+// Plain decimals as loggers print them ("-0.001234"), with at most 19 digits and no exponent, take Clinger's
+// exact fast path: an integer mantissa below 2^53 divided by an exactly representable 10^k is one correctly
+// rounded IEEE division, so the result equals the correctly rounded decimal. Everything else goes to fast_float.
+// A leading '+' is accepted. Returns the end of the number or nullptr.
+inline const char* parse_double(const char* p, const char* end, double& value) {
+  static constexpr double powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
+                                             1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19};
+  if (p < end && *p == '+' && p + 1 < end && *(p + 1) != '-' && *(p + 1) != '+') ++p;
+  const char* q = p;
+  const bool negative = q < end && *q == '-';
+  q += negative;
+  std::uint64_t mantissa = 0;
+  const char* digits = q;
+  q = append_digits(q, end, mantissa);
+  std::ptrdiff_t count = q - digits, fraction = 0;
+  if (q < end && *q == '.') {
+    const char* first = ++q;
+    q = append_digits(q, end, mantissa);
+    fraction = q - first;
+    count += fraction;
+  }
+  if (count > 0 && count <= 19 && mantissa <= (std::uint64_t{1} << 53) && !(q < end && (*q == 'e' || *q == 'E'))) {
+    const double magnitude = static_cast<double>(mantissa) / powers_of_ten[fraction];
+    value = negative ? -magnitude : magnitude;
+    return q;
+  }
+  const auto result = fast_float::from_chars(p, end, value);
+  return result.ec == std::errc() ? result.ptr : nullptr;
+}
+
+inline bool is_number(std::string_view field) {
+  double value = 0;
+  const char* end = parse_double(field.data(), field.data() + field.size(), value);
+  return end == field.data() + field.size() && !field.empty();
+}
+
+}  // namespace imutk::io::detail
