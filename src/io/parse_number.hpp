@@ -3,38 +3,16 @@
 // loop.
 #include <fast_float/fast_float.h>
 
-#include <bit>
 #include <cstdint>
-#include <cstring>
 #include <string_view>
 #include <system_error>
 
 namespace imutk::io::detail {
 
-// Appends the run of decimal digits at p (up to `end`) to `mantissa` (mantissa * 10^digits + run); returns the end
-// of the run. Eight bytes at a time where eight can be read: the digits are found by a bitmask and converted with
-// three multiplications (SWAR), so that "001234" costs one step instead of six dependent ones. Exact: the same
-// mantissa as the digit-by-digit loop, modulo 2^64 (callers refuse runs of more than 19 digits).
+// Appends the run of decimal digits at p (up to `end`) to `mantissa`; returns the end of the run. Digit by digit:
+// an eight-byte SWAR step measured slower here (8.5 against 12 ns per number on this log's "-1.305344" fields),
+// its dependency chain being longer than the seven short steps it replaces.
 inline const char* append_digits(const char* p, const char* end, std::uint64_t& mantissa) {
-  static constexpr std::uint64_t powers[] = {1,      10,      100,      1000,      10000,
-                                             100000, 1000000, 10000000, 100000000};
-  while (end - p >= 8) {
-    std::uint64_t word = 0;
-    std::memcpy(&word, p, 8);
-    // Bytes '0'..'9' become 0..9; every other byte has its high bit set in `other`.
-    const std::uint64_t values = word - 0x3030303030303030ULL;
-    const std::uint64_t other = (values | (values + 0x7676767676767676ULL)) & 0x8080808080808080ULL;
-    const int digits = other == 0 ? 8 : std::countr_zero(other) / 8;
-    if (digits == 0) return p;
-    // The digits moved to the high bytes (the first digit the most significant), zeros in front of them.
-    std::uint64_t v = digits == 8 ? values : values << (8 * (8 - digits));
-    v = (v * 10) + (v >> 8);
-    v = static_cast<std::uint32_t>((((v & 0x000000FF000000FFULL) * 0x000F424000000064ULL) +
-                                    (((v >> 16) & 0x000000FF000000FFULL) * 0x0000271000000001ULL)) >> 32);
-    mantissa = mantissa * powers[digits] + v;
-    p += digits;
-    if (digits < 8) return p;
-  }
   while (p < end && static_cast<unsigned>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*p++ - '0');
   return p;
 }

@@ -118,6 +118,7 @@ class RowParser {
   // returns the start of the next line; on a problem fills `failure` and returns nullptr. The line's end is
   // found while parsing, so the text is read once.
   const char* parse(const char* p, const char* stop, std::size_t row, std::size_t line, Failure& failure) const {
+    if (const char* next = parse_plain(p, stop, row)) return next;
     const char delimiter = layout_.delimiter;
     const bool tab = delimiter == '\t';
     const auto skip_blanks = [&](const char* q) {
@@ -170,6 +171,42 @@ class RowParser {
   }
 
  private:
+  // The row as loggers write it, every field a number read into a column, fields separated by the delimiter alone:
+  // one tight loop, the fields written as parse() writes them. nullptr at anything else (blanks, quotes, skipped
+  // columns, a bad field), and parse() reads the row again from its start, with its messages.
+  const char* parse_plain(const char* p, const char* stop, std::size_t row) const {
+    const char delimiter = layout_.delimiter;
+    if (delimiter == whitespace) return nullptr;
+    double* const* targets = layout_.target.data();
+    const double* scales = layout_.scale.data();
+    const std::size_t last = layout_.columns - 1;
+    for (std::size_t field = 0;; ++field) {
+      double* target = targets[field];
+      const char* end = nullptr;
+      if (field == layout_.time_field) {
+        double relative = 0;
+        end = parse_time(p, stop, layout_.origin, relative);
+        if (end == nullptr || !std::isfinite(relative)) return nullptr;
+        layout_.time_target[row] = relative * layout_.seconds_per_unit;
+        if (target != nullptr) target[row] = relative * layout_.seconds_per_unit * scales[field];
+      } else {
+        double value = 0;
+        if (target == nullptr || (end = parse_double(p, stop, value)) == nullptr || !std::isfinite(value))
+          return nullptr;
+        target[row] = value * scales[field];
+      }
+      if (field < last) {
+        if (end == stop || *end != delimiter) return nullptr;
+        p = end + 1;
+        continue;
+      }
+      if (end == stop) return stop;
+      if (*end == '\n') return end + 1;
+      if (*end == '\r' && (end + 1 == stop || end[1] == '\n')) return end + 1 == stop ? stop : end + 2;
+      return nullptr;
+    }
+  }
+
   const char* bad_number(const char* start, const char* text_end, std::size_t line, std::size_t field,
                          Failure& failure) const {
     const char* end = content_end(start, line_end(start, text_end));
