@@ -2,8 +2,10 @@
 # Whole-command benchmark: generates (imu-synth) a 12-hour, 200 Hz, 6-axis log and times
 #   allan-variance LOG --taus octave --format json -o OUT
 # with /usr/bin/time -v over a few runs (wall time, peak RSS), plus the command's own read/compute split.
-#   and again with --fit (the default noise fit; target: adds at most 0.5 s).
-# Targets on the project's 2-core machine: under 1.5 s and under 600 MB.
+#   and again with --fit (the default noise fit; target: adds at most 0.3 s).
+# Targets on the project's 2-core machine, idle (issue 25): at most 0.7 s and 450 MB.
+# Regression guard: the figures are divided by the ones recorded in the README (its "bench_allan:" marker).
+# Baseline: bench/numpy_oadev.py on the same log, once (NUMPY=0 to skip), labelled as numpy-only.
 # Usage: scripts/bench_allan.sh [LOG] [BUILD_DIR]    LOG: reused if it exists, else generated there
 #        (default: a temporary folder, removed afterwards). RUNS=5 to change the number of runs.
 set -euo pipefail
@@ -49,7 +51,15 @@ sorted=$(printf '%s\n' "${walls[@]}" | sort -n)
 best=$(head -1 <<<"$sorted")
 median=$(sed -n "$(((runs + 1) / 2))p" <<<"$sorted")
 echo
-echo "summary over $runs runs: best $best s, median $median s, peak RSS $((rss_max / 1024)) MB (targets: < 1.5 s, < 600 MB)"
+echo "summary over $runs runs: best $best s, median $median s, peak RSS $((rss_max / 1024)) MB (targets: <= 0.7 s, <= 450 MB)"
+# The README's recorded figures: <!-- bench_allan: best_s=B median_s=M rss_mb=R load=L -->
+recorded=$(grep -o 'bench_allan: best_s=[0-9.]* median_s=[0-9.]* rss_mb=[0-9]*' README.md | head -1 || true)
+if [[ -n $recorded ]]; then
+  read -r rec_best rec_median rec_rss < <(sed 's/.*best_s=\([0-9.]*\) median_s=\([0-9.]*\) rss_mb=\([0-9]*\)/\1 \2 \3/' <<<"$recorded")
+  echo "ratio to the README's figures (best $rec_best s, median $rec_median s, $rec_rss MB): best $(echo "scale=2; $best / $rec_best" | bc)x, median $(echo "scale=2; $median / $rec_median" | bc)x, RSS $(echo "scale=2; $rss_max / 1024 / $rec_rss" | bc)x (above 1: slower or larger, or a loaded machine)"
+else
+  echo "ratio to the README's figures: no 'bench_allan:' marker in README.md"
+fi
 python3 - "$work/out.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -57,7 +67,7 @@ i = d["input"]
 points = sum(len(r["points"]) for r in d["results"])
 print(f"input: {i['samples']} samples x {len(d['results'])} channels at {i['rate_hz']:.6g} Hz; {points} OADEV points")
 PY
-# The default noise fit (issue 10 target: adds at most 0.5 s): the same command with --fit, compute time compared.
+# The default noise fit (issue 25 target: adds at most 0.3 s): the same command with --fit, compute time compared.
 fit_computes=()
 for run in $(seq 1 "$runs"); do
   "$bin/allan-variance" "$log" --taus octave --format json --quiet --fit -o "$work/fit.json" 2>/dev/null || true
@@ -65,5 +75,15 @@ for run in $(seq 1 "$runs"); do
 done
 plain_compute=$(python3 -c 'import json,sys; print("%.3f" % json.load(open(sys.argv[1]))["input"]["compute_s"])' "$work/out.json")
 echo "with --fit (default terms): compute ${fit_computes[*]} s vs ${plain_compute} s without (last plain run)"
+if [[ ${NUMPY:-1} != 0 ]]; then
+  python=$(cat "$build/python/interpreter.txt" 2>/dev/null || echo python3)
+  if "$python" -c 'import numpy' 2>/dev/null; then
+    /usr/bin/time -f '%e %M' -o "$work/numpy_time.txt" "$python" bench/numpy_oadev.py "$log" 2>/dev/null >"$work/numpy.txt"
+    read -r numpy_wall numpy_kb <"$work/numpy_time.txt"
+    echo "baseline (numpy only, no bounds or noise identification; pandas + AllanTools are not installable here): $(cat "$work/numpy.txt"); wall $numpy_wall s, peak RSS $((numpy_kb / 1024)) MB; the command's best is $(echo "scale=1; $numpy_wall / $best" | bc)x faster"
+  else
+    echo "baseline: skipped ($python has no numpy)"
+  fi
+fi
 echo "machine: $(nproc) cores, load average now: $(cut -d' ' -f1-3 /proc/loadavg) (other work on the machine inflates wall times)"
 lscpu | head -n 12
