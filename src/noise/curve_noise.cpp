@@ -1,5 +1,8 @@
 #include "imutk/noise/curve_noise.hpp"
 
+#include <exception>
+
+#include "imutk/core/parallel.hpp"
 #include "imutk/figure/figure.hpp"
 #include "imutk/noise/kalibr.hpp"
 #include "imutk/noise/plot.hpp"
@@ -9,16 +12,24 @@ namespace imutk::noise {
 std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
                                                      const ChannelNoiseOptions& options,
                                                      std::span<const allan::ChannelInput> channels) {
-  std::vector<std::optional<ChannelNoise>> out;
-  for (const allan::AllanCurve& curve : curves) {
+  // The channels on all cores (the spectrum for line detection is most of a fit's time); a failure is reported as
+  // the sequential loop would, the first curve's in order.
+  std::vector<std::optional<ChannelNoise>> out(curves.size());
+  std::vector<std::exception_ptr> failures(curves.size());
+  parallel_for(curves.size(), [&](std::size_t i, std::size_t) {
+    const allan::AllanCurve& curve = curves[i];
+    if (curve.deviation != allan::Deviation::adev && curve.deviation != allan::Deviation::oadev) return;
     std::span<const double> samples;
     for (const allan::ChannelInput& channel : channels)
       if (channel.name == curve.channel) samples = channel.samples;
-    if (curve.deviation == allan::Deviation::adev || curve.deviation == allan::Deviation::oadev)
-      out.push_back(analyse(curve, options, samples));
-    else
-      out.push_back(std::nullopt);
-  }
+    try {
+      out[i] = analyse(curve, options, samples);
+    } catch (...) {
+      failures[i] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
   return out;
 }
 
