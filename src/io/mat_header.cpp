@@ -1,9 +1,16 @@
 #include "mat_header.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
+#include <system_error>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <zlib.h>
 
@@ -294,7 +301,55 @@ class V5Walk {
 
 }  // namespace
 
+namespace {
+
+// The contents that passed in this process, by size and hash: a placement study reads dozens of variables from one
+// compressed MAT file, and the check inflates every variable of it each time (the thesis study: 36 recordings from
+// dadots.mat, 0.9 s of its 1 s). Keyed by the bytes, not the path, so that a file rewritten in place (a fuzzer's
+// scratch file) is checked again; files above cached_below are checked every time (hashing them costs a read).
+constexpr std::uintmax_t cached_below = std::uintmax_t{64} << 20;
+
+class PassedContents {
+ public:
+  using Key = std::pair<std::size_t, std::size_t>;  // size, hash
+  static std::optional<Key> key(const std::filesystem::path& path) {
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (error || size >= cached_below) return std::nullopt;
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes(static_cast<std::size_t>(size), '\0');
+    if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) return std::nullopt;
+    return Key{bytes.size(), std::hash<std::string>{}(bytes)};
+  }
+  bool contains(const Key& key) {
+    const std::lock_guard lock(mutex_);
+    return std::find(keys_.begin(), keys_.end(), key) != keys_.end();
+  }
+  void add(const Key& key) {
+    const std::lock_guard lock(mutex_);
+    if (keys_.size() < 64) keys_.push_back(key);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<Key> keys_;
+};
+
+PassedContents& passed_contents() {
+  static PassedContents contents;
+  return contents;
+}
+
+}  // namespace
+
 void check_mat_header(const std::filesystem::path& path, const std::string& source) {
+  const auto key = PassedContents::key(path);
+  if (key && passed_contents().contains(*key)) return;
+  check_mat_structure(path, source);
+  if (key) passed_contents().add(*key);
+}
+
+void check_mat_structure(const std::filesystem::path& path, const std::string& source) {
   Bytes file(path, source);
   if (file.size() == 0) throw InputError(source, 0, 0, "empty file (not a MATLAB .mat file)");
   if (file.size() >= 128) {

@@ -11,6 +11,9 @@ namespace imutk::io::detail {
 //    128-byte header with the "IM"/"MI" endian indicator, and for v7.3 the HDF5 signature at byte 512;
 //  - v4 (no file header): a sequence of matrices whose 20-byte headers (type MOPT, rows, columns, imaginary flag,
 //    name length) are valid and whose names and data all fit in the file, ending exactly at its end.
+// Contents that passed (below 64 MiB) are not checked again in this process.
 void check_mat_header(const std::filesystem::path& path, const std::string& source);
+// The check itself, every time.
+void check_mat_structure(const std::filesystem::path& path, const std::string& source);
 
 }  // namespace imutk::io::detail

@@ -17,6 +17,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/synth/flicker.hpp"
 #include "reference_data.hpp"
+#include "sanitized_build.hpp"
 #include "shared_data.hpp"
 
 namespace imutk::allan {
@@ -198,7 +199,13 @@ double true_oadev(const CoverageCase& c, double m) {
 // The coverage studies: rate logs of 2^16 samples, OADEV at octave factors up to 4096 and at 6553 (10 averages),
 // coverage read at m = 2048, 4096, 6553 (32, 16, 10 averages) over 150 seeds from 5000.
 constexpr std::size_t kCoverageSamples = std::size_t{1} << 16;
-constexpr int kCoverageSeeds = 150;
+// 150 seeds in Release; 40 under the sanitizers (the band below widens with the count, to 7.4 %).
+constexpr int kCoverageSeeds = test::sanitized_build ? 40 : 150;
+// Stable32's rule is only recorded, not asserted: the sanitizer build leaves it out.
+std::vector<NoiseIdRule> studied_rules() {
+  if (test::sanitized_build) return {NoiseIdRule::monotone};
+  return {NoiseIdRule::monotone, NoiseIdRule::stable32};
+}
 constexpr double kNominal = 0.683;
 constexpr std::size_t kChecked[3] = {11, 12, 13};
 const double kCoverageBand = 3.0 * std::sqrt(kNominal * (1.0 - kNominal) / kCoverageSeeds);
@@ -254,7 +261,7 @@ TEST(Confidence, MonotoneRuleBoundsCoverTheTrueDeviation) {
     SCOPED_TRACE(c.name);
     const auto make_log = [&](std::uint64_t seed) { return white_plus_walk(c, kCoverageSamples, seed); };
     const auto truth = [&](std::size_t i) { return true_oadev(c, static_cast<double>(factors[i])); };
-    for (const NoiseIdRule rule : {NoiseIdRule::monotone, NoiseIdRule::stable32}) {
+    for (const NoiseIdRule rule : studied_rules()) {
       const auto check_curve = [&](const AllanCurve& curve) {
         ASSERT_EQ(curve.points.size(), factors.size());
         if (rule != NoiseIdRule::monotone) return;
@@ -291,14 +298,14 @@ TEST(Confidence, MonotoneRuleBoundsOnFlickerFmAreNotTooNarrow) {
     return y;
   };
   std::vector<double> truth(factors.size(), 0.0);
-  const int truth_logs = 300;
+  const int truth_logs = test::sanitized_build ? 100 : 300;  // standard error of the truth ~1 % (1.7 % sanitized)
   for (int s = 0; s < truth_logs; ++s) {
     const AllanCurve c = compute(flicker_log(100000 + static_cast<std::uint64_t>(s)), 1.0, DataType::rate,
                                  Deviation::oadev, factors, {0.683, false, NoiseIdRule::monotone});
     for (std::size_t i = 0; i < factors.size(); ++i) truth[i] += c.points[i].dev * c.points[i].dev / truth_logs;
   }
   const auto true_deviation = [&](std::size_t i) { return std::sqrt(truth[i]); };
-  for (const NoiseIdRule rule : {NoiseIdRule::monotone, NoiseIdRule::stable32}) {
+  for (const NoiseIdRule rule : studied_rules()) {
     const std::array<double, 3> fractions = coverage(flicker_log, true_deviation, rule, [](const AllanCurve&) {});
     record_coverage("flicker FM", rule, fractions);
     if (rule != NoiseIdRule::monotone) continue;
