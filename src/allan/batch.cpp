@@ -5,7 +5,6 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
-#include <span>
 #include <utility>
 #include <vector>
 
@@ -32,22 +31,6 @@ std::size_t phase_length(const ChannelInput& channel) {
   return channel.type == DataType::rate ? longest + 1 : longest;
 }
 
-// The first sample whose square the estimators cannot form (beyond max_abs_value, or NaN), or the size: blocks of
-// branch-free comparisons (vectorised), the index searched for only in a block that fails. The check reads every
-// sample of every channel before any work, on one thread, so its speed is the command's.
-std::size_t first_unsquarable(std::span<const double> x) {
-  constexpr std::size_t block = 4096;
-  for (std::size_t begin = 0; begin < x.size(); begin += block) {
-    const std::size_t end = std::min(begin + block, x.size());
-    bool bad = false;
-    for (std::size_t i = begin; i < end; ++i) bad |= !(std::abs(x[i]) <= max_abs_value);
-    if (bad)
-      for (std::size_t i = begin; i < end; ++i)
-        if (!(std::abs(x[i]) <= max_abs_value)) return i;
-  }
-  return x.size();
-}
-
 // One job per (channel, deviation), channel-major, with its averaging factors; everything that can be refused is
 // refused here, before any work.
 std::vector<Job> plan_jobs(const std::vector<ChannelInput>& channels, const BatchOptions& options) {
@@ -58,10 +41,11 @@ std::vector<Job> plan_jobs(const std::vector<ChannelInput>& channels, const Batc
     if (!(channel.rate_hz > 0.0) || !std::isfinite(channel.rate_hz))
       throw UsageError("channel " + channel.name + ": sample rate must be positive and finite");
     // Squares of differences of larger values overflow: every deviation would be inf, printed as null.
-    if (const std::size_t i = first_unsquarable(channel.samples); i < channel.samples.size())
-      throw InputError("channel " + channel.name + ": sample " + std::to_string(i + 1) + " (" +
-                       format_number(channel.samples[i]) +
-                       ") is beyond the +-1e100 the deviations can square; rescale it (--scale)");
+    for (std::size_t i = 0; i < channel.samples.size(); ++i)
+      if (!(std::abs(channel.samples[i]) <= max_abs_value))
+        throw InputError("channel " + channel.name + ": sample " + std::to_string(i + 1) + " (" +
+                         format_number(channel.samples[i]) +
+                         ") is beyond the +-1e100 the deviations can square; rescale it (--scale)");
     for (const Deviation deviation : options.deviations) {
       const long max_m = max_averaging_factor(deviation, phase_length(channel));
       if (max_m < 1)
