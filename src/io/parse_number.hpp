@@ -17,11 +17,17 @@ inline const char* append_digits(const char* p, const char* end, std::uint64_t& 
   return p;
 }
 
+// Any other number (exponents, more than 19 digits, inf and nan): fast_float, out of the row parser's loop.
+[[gnu::noinline, gnu::cold]] inline const char* parse_double_in_general(const char* p, const char* end, double& value) {
+  const auto result = fast_float::from_chars(p, end, value);
+  return result.ec == std::errc() ? result.ptr : nullptr;
+}
+
 // Plain decimals as loggers print them ("-0.001234"), with at most 19 digits and no exponent, take Clinger's
 // exact fast path: an integer mantissa below 2^53 divided by an exactly representable 10^k is one correctly
 // rounded IEEE division, so the result equals the correctly rounded decimal. Everything else goes to fast_float.
 // A leading '+' is accepted. Returns the end of the number or nullptr.
-inline const char* parse_double(const char* p, const char* end, double& value) {
+[[gnu::always_inline]] inline const char* parse_double(const char* p, const char* end, double& value) {
   static constexpr double powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
                                              1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19};
   if (p < end && *p == '+' && p + 1 < end && *(p + 1) != '-' && *(p + 1) != '+') ++p;
@@ -43,8 +49,7 @@ inline const char* parse_double(const char* p, const char* end, double& value) {
     value = negative ? -magnitude : magnitude;
     return q;
   }
-  const auto result = fast_float::from_chars(p, end, value);
-  return result.ec == std::errc() ? result.ptr : nullptr;
+  return parse_double_in_general(p, end, value);
 }
 
 inline bool is_number(std::string_view field) {
