@@ -25,7 +25,7 @@ namespace imutk::cli::noise_fit {
 struct Options {
   bool fit = false;
   std::string fit_range;  // "tmin:tmax", either side may be empty
-  std::string terms = noise::to_string(noise::TermSet::real_sensor());
+  std::string terms = noise::to_string(noise::TermSet::real_sensor()) + "," + std::string(noise::sinusoid_term_name);
   bool strict = false;    // a poor fit exits 1
   bool accept_poor_fit = false;  // --kalibr/--vins from a poor fit (else exit 3)
   std::string plot;       // FILE.svg|png|pdf
@@ -42,7 +42,8 @@ inline void add_options(CLI::App& app, Options& options) {
   app.add_option("--fit-range", options.fit_range, "fit only taus in tmin:tmax seconds (either may be empty)");
   app.add_option("--terms", options.terms,
                  "terms to try: any of " + noise::term_names(",") +
-                     " (GM, GM2: first-order Gauss-Markov processes; LP: the sensor's first-order low-pass on N)")
+                     " (GM, GM2: first-order Gauss-Markov processes; LP: the sensor's first-order low-pass on N) and SIN (a "
+                     "sinusoid per line of the channel's spectrum; without SIN the lines are shown, not modelled)")
       ->capture_default_str();
   app.add_flag("--strict", options.strict, "with --fit: exit 1 when a fit is poor (it is always warned about)");
   app.add_flag("--accept-poor-fit", options.accept_poor_fit,
@@ -84,7 +85,9 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
     request.datasheet = noise::parse_datasheet(read_file(options.datasheet), options.datasheet);
   }
   request.fit = noise::FitOptions::real_sensor();
-  request.fit.terms = noise::parse_terms(options.terms);
+  const noise::TermChoice terms = noise::parse_term_choice(options.terms);
+  request.fit.terms = terms.terms;
+  request.model_lines = terms.sinusoids;
   if (!options.fit_range.empty()) {
     const auto colon = options.fit_range.find(':');
     if (colon == std::string::npos) throw UsageError("--fit-range '" + options.fit_range + "': expected tmin:tmax");

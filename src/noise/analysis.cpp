@@ -156,7 +156,8 @@ nlohmann::json to_json(const ChannelNoise& noise) {
     if (!model.sinusoids.empty()) {
       json lines = json::array();
       for (const Sinusoid& line : model.sinusoids)
-        lines.push_back({{"amplitude", to_json(line.amplitude)}, {"frequency_hz", line.frequency}});
+        lines.push_back({{"amplitude", to_json(line.amplitude)}, {"frequency_hz", line.frequency},
+                         {"sample_interval", line.sample_interval}});
       out["SIN"] = lines;
     }
   };

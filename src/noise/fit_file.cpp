@@ -116,6 +116,17 @@ NoiseModel model(const Node& result) {
     if (entry.role == FitRole::filter) model.sample_interval = term->number_or("sample_interval", 0.0);
     model.set(entry.id, std::move(parameters));
   }
+  // The sinusoids (SIN: not a table entry, one object per line; files of the previous release lack sample_interval,
+  // which then leaves the continuous-average form of its variance).
+  if (const auto lines = fit.find(std::string(sinusoid_term_name).c_str()))
+    for (std::size_t i = 0; i < lines->size(); ++i) {
+      const Node line = (*lines)[i];
+      const double frequency = line.at("frequency_hz").number();
+      if (!(frequency > 0.0)) line.at("frequency_hz").fail("must be a positive frequency");
+      const double interval = line.number_or("sample_interval", 0.0);
+      if (interval < 0.0) line.at("sample_interval").fail("must not be negative");
+      model.sinusoids.push_back({estimate(line.at("amplitude")), frequency, interval});
+    }
   return model;
 }
 

@@ -92,6 +92,31 @@ TermSet parse_terms(std::string_view text) {
   return terms;
 }
 
+TermChoice parse_term_choice(std::string_view text) {
+  TermChoice choice;
+  std::string rest;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find(',', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view item = text.substr(start, end - start);
+    std::string name;
+    for (char c : item)
+      if (!std::isspace(static_cast<unsigned char>(c))) name += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (name == sinusoid_term_name) {
+      choice.sinusoids = true;
+    } else {
+      if (!rest.empty()) rest += ',';
+      rest += item;
+    }
+    start = end + 1;
+  }
+  if (choice.sinusoids && rest.empty())
+    throw UsageError("noise term SIN (the spectrum's lines) needs other terms beside it, e.g. N,B,K,SIN");
+  choice.terms = parse_terms(rest);
+  return choice;
+}
+
 std::string to_string(TermSet terms) {
   std::string text;
   for (const TermInfo& entry : term_table())

@@ -171,6 +171,35 @@ TEST(AllanVarianceFit, TableRangeAndTerms) {
   EXPECT_EQ(fit.at("terms_tried"), "N");
 }
 
+// SIN in --terms (issue 19): the default list has it, so the spectrum's line is a sinusoid of the fit; a list
+// without it still shows the line in the spectrum but does not model it; SIN alone is a usage error.
+TEST(AllanVarianceFit, SinInTermsModelsTheLinesOrNot) {
+  imutk::test::TempDir dir;
+  imutk::synth::ChannelSpec gx;
+  gx.white = 0.004;
+  gx.sine = 0.01;  // about 100x the floor of a 16384-sample bin
+  gx.sine_hz = 0.56;
+  const std::vector<double> y = imutk::synth::generate_channel(gx, 100.0, 300000, 5, 0);
+  std::string text = "gx\n";
+  char line[32];
+  for (double v : y) {
+    std::snprintf(line, sizeof line, "%.9g\n", v);
+    text += line;
+  }
+  imutk::write_file_atomically(dir / "line.csv", text);
+  const std::string base = command() + " " + (dir / "line.csv").string() + " --rate 100 --units deg/s --fit --format json -q";
+  for (const std::string terms : {"", " --terms N,K,SIN", " --terms N,K"}) {
+    const auto r = run_command(base + terms);
+    ASSERT_EQ(r.exit_code, 0) << terms << ": " << r.err;
+    const auto noise = nlohmann::json::parse(r.out).at("results").at(0).at("noise");
+    ASSERT_EQ(noise.at("spectrum").at("lines").size(), 1u) << terms;
+    const bool modelled = terms != " --terms N,K";
+    ASSERT_EQ(noise.at("fit").contains("SIN"), modelled) << terms;
+    if (modelled) EXPECT_NEAR(noise.at("fit").at("SIN").at(0).at("amplitude").at("value").get<double>(), 0.01, 0.001);
+  }
+  EXPECT_EQ(run_command(base + " --terms SIN").exit_code, 2);
+}
+
 TEST(AllanVarianceFit, UsageErrors) {
   imutk::test::TempDir dir;
   const auto log = write_log(dir).string();

@@ -292,5 +292,42 @@ TEST(FitFile, RefusesANewerSchemaAndDuplicateKeys) {
   }
 }
 
+TEST(FitFile, ReadsTheSinusoidsBack) {
+  // SIN (issue 19): each line's amplitude with its sigma, frequency and sample interval, so the model read back has
+  // the Allan variance the writer's model had, at the taus where the sampled form differs from the continuous one.
+  ChannelNoise noise;
+  noise.channel = "ax";
+  noise.units = "m/s^2";
+  noise.kind = detect_kind(noise.units);
+  NoiseModel& m = noise.fit.model;
+  m.channel = "ax";
+  m.units = "m/s^2";
+  m.set(Term::N, {Estimate{0.004, 0.0001, "m/s^2*sqrt(s)"}});
+  m.sinusoids = {{{0.0064, 0.00003, "m/s^2"}, 0.56, 0.01}, {{0.002, 0.0004, "m/s^2"}, 21.3, 0.01}};
+  FitFile file;
+  allan::AllanCurve curve;
+  curve.channel = "ax";
+  curve.units = "m/s^2";
+  file.results.push_back({curve, "monotone", noise});
+  const NoiseModel read = read_fit_file(to_json(file).dump(2), "sin.json").models.at(0);
+  ASSERT_EQ(read.sinusoids.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_DOUBLE_EQ(read.sinusoids[i].amplitude.value, m.sinusoids[i].amplitude.value);
+    EXPECT_DOUBLE_EQ(read.sinusoids[i].amplitude.sigma, m.sinusoids[i].amplitude.sigma);
+    EXPECT_EQ(read.sinusoids[i].amplitude.units, "m/s^2");
+    EXPECT_DOUBLE_EQ(read.sinusoids[i].frequency, m.sinusoids[i].frequency);
+    EXPECT_DOUBLE_EQ(read.sinusoids[i].sample_interval, 0.01);
+  }
+  for (double tau : {0.01, 0.03, 0.9, 1.7, 40.0}) EXPECT_DOUBLE_EQ(allan_variance(read, tau), allan_variance(m, tau));
+
+  try {
+    (void)read_fit_file(R"json({"results": [{"channel": "ax", "units": "m/s^2", "noise": {"fit": {"SIN": [
+      {"amplitude": {"value": 0.01}, "frequency_hz": -0.5}]}}}]})json", "neg.json").models;
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frequency_hz"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace imutk::noise

@@ -93,5 +93,17 @@ TEST(TermTable, ModelRefusesTheWrongNumberOfParameters) {
   EXPECT_FALSE(model.get(Term::K));
 }
 
+TEST(TermTable, SinIsChosenInATermListOrLeftOut) {
+  const TermChoice with = parse_term_choice("n, b,sin ,K");
+  EXPECT_TRUE(with.sinusoids);
+  EXPECT_EQ(to_string(with.terms), "N,B,K");
+  const TermChoice without = parse_term_choice("N,B,K");
+  EXPECT_FALSE(without.sinusoids);
+  EXPECT_EQ(to_string(without.terms), "N,B,K");
+  EXPECT_THROW((void)parse_term_choice("SIN"), UsageError);
+  EXPECT_THROW((void)parse_term_choice("N,SINE"), UsageError);
+  EXPECT_THROW((void)parse_terms("N,SIN"), UsageError);  // the table's list has no SIN (fit files' terms_tried)
+}
+
 }  // namespace
 }  // namespace imutk::noise

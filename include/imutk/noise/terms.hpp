@@ -117,4 +117,14 @@ class TermSet {
 [[nodiscard]] std::string to_string(TermSet terms);  // "Q,N,B"
 [[nodiscard]] std::string term_names(std::string_view separator);  // every name: "Q, N, B, K, R, GM, GM2, LP"
 
+// SIN in a --terms list: the spectrum's lines become sinusoids of the fit (model.hpp's Sinusoid). Not a table entry,
+// since a channel has as many as its spectrum shows, each with its own frequency; a list without SIN models none.
+inline constexpr std::string_view sinusoid_term_name = "SIN";
+struct TermChoice {
+  TermSet terms;
+  bool sinusoids = false;
+};
+// parse_terms' list that may also name SIN; throws UsageError as it does, and for SIN alone.
+[[nodiscard]] TermChoice parse_term_choice(std::string_view text);
+
 }  // namespace imutk::noise
