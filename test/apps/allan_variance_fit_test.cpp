@@ -195,7 +195,9 @@ TEST(AllanVarianceFit, SinInTermsModelsTheLinesOrNot) {
     ASSERT_EQ(noise.at("spectrum").at("lines").size(), 1u) << terms;
     const bool modelled = terms != " --terms N,K";
     ASSERT_EQ(noise.at("fit").contains("SIN"), modelled) << terms;
-    if (modelled) EXPECT_NEAR(noise.at("fit").at("SIN").at(0).at("amplitude").at("value").get<double>(), 0.01, 0.001);
+    if (modelled) {
+      EXPECT_NEAR(noise.at("fit").at("SIN").at(0).at("amplitude").at("value").get<double>(), 0.01, 0.001);
+    }
   }
   EXPECT_EQ(run_command(base + " --terms SIN").exit_code, 2);
 }
