@@ -10,6 +10,7 @@ find_package(Boost 1.74 REQUIRED)          # header-only Boost.Math (chi-squared
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # real-input FFTs of the Welch spectrum (noise)
 # Recorded-message logs: ROS 2 sqlite3 bags, MCAP chunks (zstd, lz4 frames), compressed text.
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libceres-dev libsundials-dev libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libmatio-dev libcli11-dev libfast-float-dev libyaml-cpp-dev libboost-dev
-  libplplot-dev plplot-driver-cairo
+  libplplot-dev plplot-driver-cairo libfftw3-dev
   chromium time python3 bc
   clang-14 libclang-rt-14-dev
   librosbag-storage-dev libsensor-msgs-dev pluginlib-dev librcpputils-dev libsqlite3-dev libzstd-dev liblz4-dev

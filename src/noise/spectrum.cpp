@@ -1,12 +1,13 @@
 #include "imutk/noise/spectrum.hpp"
 
-#include <unsupported/Eigen/FFT>
+#include <fftw3.h>
 
 #include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cctype>
 #include <cmath>
-#include <complex>
+#include <mutex>
+#include <new>
 #include <numbers>
 
 #include "imutk/core/error.hpp"
@@ -45,23 +46,61 @@ double welch_edf(const std::vector<double>& window, int segments) {
   return 2.0 * k / (1.0 + 2.0 * (1.0 - 1.0 / k) * rho * rho);
 }
 
-// Averaged periodogram of bins 1 .. segment/2 [u^2/Hz]; sets the spectrum's segment count.
+// FFTW's planner is not thread-safe (channels are analysed in parallel); executing a plan is. FFTW_ESTIMATE
+// chooses the plan without timing, so the same input gives the same spectrum on every run.
+class RealTransform {
+ public:
+  explicit RealTransform(std::size_t length)
+      : in_(fftw_alloc_real(length)), out_(fftw_alloc_complex(length / 2 + 1)) {
+    if (!in_ || !out_) throw std::bad_alloc();
+    const std::lock_guard<std::mutex> lock(planner_mutex());
+    plan_ = fftw_plan_dft_r2c_1d(static_cast<int>(length), in_, out_, FFTW_ESTIMATE);
+    if (!plan_) throw ComputationError("spectrum: FFTW could not plan a transform of " + std::to_string(length));
+  }
+  ~RealTransform() {
+    {
+      const std::lock_guard<std::mutex> lock(planner_mutex());
+      if (plan_) fftw_destroy_plan(plan_);
+    }
+    fftw_free(out_);
+    fftw_free(in_);
+  }
+  RealTransform(const RealTransform&) = delete;
+  RealTransform& operator=(const RealTransform&) = delete;
+  [[nodiscard]] double* input() { return in_; }
+  [[nodiscard]] const fftw_complex* execute() {
+    fftw_execute(plan_);
+    return out_;
+  }
+
+ private:
+  static std::mutex& planner_mutex() {
+    static std::mutex mutex;
+    return mutex;
+  }
+  double* in_;
+  fftw_complex* out_;
+  fftw_plan plan_ = nullptr;
+};
+
+// Averaged periodogram of bins 1 .. segment/2 [u^2/Hz]; sets the spectrum's segment count. A real-input transform
+// (FFTW r2c) with one plan and one buffer for all segments.
 std::vector<double> averaged_periodogram(std::span<const double> samples, double rate_hz, std::size_t segment,
                                          const std::vector<double>& window, int& segments) {
   double energy = 0.0;
   for (double w : window) energy += w * w;
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  std::vector<double> buffer(segment), sum(segment / 2, 0.0);
-  std::vector<std::complex<double>> out;
+  RealTransform fft(segment);
+  double* buffer = fft.input();
+  std::vector<double> sum(segment / 2, 0.0);
   segments = 0;
   for (std::size_t start = 0; start + segment <= samples.size(); start += segment / 2) {
+    const double* x = samples.data() + start;
     double mean = 0.0;
-    for (std::size_t t = 0; t < segment; ++t) mean += samples[start + t];
+    for (std::size_t t = 0; t < segment; ++t) mean += x[t];
     mean /= static_cast<double>(segment);
-    for (std::size_t t = 0; t < segment; ++t) buffer[t] = (samples[start + t] - mean) * window[t];
-    fft.fwd(out, buffer);
-    for (std::size_t k = 1; k <= segment / 2; ++k) sum[k - 1] += std::norm(out[k]);
+    for (std::size_t t = 0; t < segment; ++t) buffer[t] = (x[t] - mean) * window[t];
+    const fftw_complex* out = fft.execute();
+    for (std::size_t k = 1; k <= segment / 2; ++k) sum[k - 1] += out[k][0] * out[k][0] + out[k][1] * out[k][1];
     ++segments;
   }
   // One-sided: twice the two-sided density, except at the Nyquist bin, which has no mirror.
@@ -71,15 +110,28 @@ std::vector<double> averaged_periodogram(std::span<const double> samples, double
 }
 
 // Running median over +-half bins, shrunk symmetrically at the edges; 0 where fewer than `least` bins each side.
+// Where the window has its full width it slides: a sorted copy loses the bin that leaves and takes the one that
+// enters (O(half) per bin instead of a selection over the whole window).
 std::vector<double> local_floor(const std::vector<double>& psd, int half, int least, double median_of_unit) {
   const int n = static_cast<int>(psd.size());
   std::vector<double> floor(psd.size(), 0.0), window;
+  auto at = [&](int k) { return psd[static_cast<std::size_t>(k)]; };
   for (int k = 0; k < n; ++k) {
     const int h = std::min({half, k, n - 1 - k});
     if (h < least) continue;
-    window.assign(psd.begin() + (k - h), psd.begin() + (k + h + 1));
-    std::nth_element(window.begin(), window.begin() + h, window.end());
-    floor[static_cast<std::size_t>(k)] = window[static_cast<std::size_t>(h)] / median_of_unit;
+    if (h == half && !window.empty()) {  // slide the sorted full window by one bin
+      window.erase(std::lower_bound(window.begin(), window.end(), at(k - half - 1)));
+      window.insert(std::upper_bound(window.begin(), window.end(), at(k + half)), at(k + half));
+    } else {
+      window.assign(psd.begin() + (k - h), psd.begin() + (k + h + 1));
+      std::sort(window.begin(), window.end());
+      if (h < half) {
+        floor[static_cast<std::size_t>(k)] = window[static_cast<std::size_t>(h)] / median_of_unit;
+        window.clear();
+        continue;
+      }
+    }
+    floor[static_cast<std::size_t>(k)] = window[static_cast<std::size_t>(half)] / median_of_unit;
   }
   return floor;
 }
