@@ -32,6 +32,7 @@ imutk_add_fuzz_target(noise_fit SOURCE noise_fit_fuzz.cpp DEPENDS imutk::noise i
 imutk_add_fuzz_target(placement_results SOURCE placement_results_fuzz.cpp DEPENDS imutk::report
                       DICTIONARY json.dict)
 imutk_add_fuzz_target(plant SOURCE plant_fuzz.cpp DEPENDS imutk::sim DICTIONARY json.dict)
+imutk_add_fuzz_target(positions SOURCE positions_fuzz.cpp DEPENDS imutk::sim DICTIONARY json.dict)
 imutk_add_fuzz_target(kalman_tuning SOURCE kalman_tuning_fuzz.cpp DEPENDS imutk::kalman imutk::noise DICTIONARY json.dict)
 # Recorded-message logs and compressed text (issue 11).
 imutk_add_fuzz_target(mcap SOURCE mcap_fuzz.cpp DEPENDS imutk::io)

@@ -5,13 +5,14 @@
 # mat: small v4 and v5 files (written here by their format specs) holding a 3x40 matrix;
 # manifest, placement_results: placement-compare --demo's manifest and results.json;
 # noise_fit, kalman_tuning: allan-variance --fit JSON of a short imu-synth log; plant: data/plants/*.json;
+# positions: data/thesis/positions.json;
 # mcap, ulog, ros2_sqlite, ros1_bag, compressed_text: 20-message logs from test/io/recorded/make_logs.py.
 set -euo pipefail
 build=${1:?usage: make_seeds.sh BUILD_DIR OUT_DIR}
 out=${2:?usage: make_seeds.sh BUILD_DIR OUT_DIR}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=$build/bin
-mkdir -p "$out"/{text_log,mat,manifest,noise_fit,placement_results,plant,kalman_tuning}
+mkdir -p "$out"/{text_log,mat,manifest,noise_fit,placement_results,plant,kalman_tuning,positions}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -76,6 +77,7 @@ JSON
 "$bin/allan-variance" "$work/fit.csv" --columns gx,ax --fit --quiet --format json -o "$out/noise_fit/fit.json"
 cp "$out/noise_fit/fit.json" "$out/kalman_tuning/fit.json"
 cp "$root"/data/plants/*.json "$out/plant/"
+cp "$root"/data/thesis/positions.json "$out/positions/"
 
 # Recorded-message logs (issue 11), 20 messages each, from the real writers (test/io/recorded/make_logs.py; MCAP
 # through @mcap/core when the test fixtures' npm packages are installed under BUILD_DIR/test-data-tools).
