@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli.hpp"
 #include "imutk/core/atomic_file.hpp"
@@ -32,6 +33,7 @@ struct Options {
   int runs = sim::MonteCarloOptions{}.runs, threads = 0, delay = sim::ControllerChoice{}.delay_samples;
   std::uint64_t seed = sim::MonteCarloOptions{}.seed;
   std::optional<double> kp, ki, kd, q_angle, q_bias, r_measure;
+  std::vector<double> imu_position;  // x, y [m] in the body frame (sim/lever_arm.hpp)
   bool quiet = false, double_filter = false;
 };
 
@@ -57,6 +59,11 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--max-initial-angle", o.max_angle, "initial tilt uniform in +-this, deg")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--sensor-rate", o.sensor_rate, "IMU sample rate, Hz")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--imu-position", o.imu_position,
+                 "x,y [m]: the IMU's position in the body frame (origin on the pivot edge, y through the centre of "
+                 "mass at upright); its accelerometer then reads the specific force there (lever arm). Default: no "
+                 "kinematics, the accelerometer angle is the true tilt plus noise")
+      ->delimiter(',')->expected(2);
   app.add_option("--vibration-coupling", o.coupling, "accelerometer angle error per wheel acceleration, deg/(rad/s^2)")
       ->capture_default_str();
   app.add_option("--delay", o.delay, "computation delay, samples")->check(CLI::Range(0, 10))->capture_default_str();
@@ -97,6 +104,10 @@ int main(int argc, char** argv) {
     sim::SensorNoise sensors;
     sensors.rate_hz = o.sensor_rate;
     sensors.accel.wheel_acceleration_coupling = o.coupling;
+    if (!o.imu_position.empty()) {
+      cli::require_finite({{"--imu-position x", o.imu_position[0]}, {"--imu-position y", o.imu_position[1]}});
+      sensors.position = sim::LeverArm{o.imu_position[0], o.imu_position[1]};
+    }
     if (!o.noise_path.empty()) {
       const auto models = noise::read_fit_file(read_file(o.noise_path), o.noise_path).models;
       sensors.gyro = sim::gyro_noise_from_fit(sim::gyro_channel(models, o.channel, o.noise_path, "name one with --channel"), sensors.gyro);

@@ -115,6 +115,13 @@ std::string format_table(const BalancePrediction& p) {
                 to_string(p.controller.kind).c_str(), p.controller.rate_hz, p.options.runs, p.options.duration,
                 p.options.max_initial_angle_deg);
   s += line;
+  // Only with kinematics (one position for every placement, balance-sim --imu-position): the table says where.
+  if (!p.groups.empty() && p.groups.front().scenario.sensors.position) {
+    const LeverArm& arm = *p.groups.front().scenario.sensors.position;
+    std::snprintf(line, sizeof line, "IMU at x %.4g m, y %.4g m from the pivot (the accelerometer reads the specific "
+                  "force there)\n\n", arm.x, arm.y);
+    s += line;
+  }
   int name_width = 14;  // the first column fits the longest group name ("E (motor disabled)")
   for (const GroupPrediction& g : p.groups) name_width = std::max(name_width, static_cast<int>(group_name(g).size()));
   std::snprintf(line, sizeof line, "%-*s %6s %8s %17s %9s %9s %9s %8s %9s %6s %6s\n", name_width, "placement", "acc sd", "success",

@@ -2,6 +2,7 @@
 // explanation, the plot, and the exit codes for bad options and bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -66,6 +67,40 @@ TEST(BalanceSim, TableExplainsWhyTheThesisLoopFalls) {
   EXPECT_NE(r.out.find("UNSTABLE"), std::string::npos);
   EXPECT_NE(r.out.find("shutdown current"), std::string::npos);
   EXPECT_NE(r.out.find("CVODE:"), std::string::npos);
+}
+
+// --imu-position: at the pivot the accelerometer reads the true tilt, so the prediction equals the one without
+// kinematics; far from it (0.5 m up, 0.2 m aside) the lever arm's tilt error changes what the LQR loop achieves.
+TEST(BalanceSim, ImuPositionPutsTheAccelerometerOnTheLeverArm) {
+  const std::string base = balance_sim() + " --plant " + plant() + " --controller lqr --rate 1000 --runs 6 "
+                           "--duration 1 --format json -q";
+  const auto plain = test::run_command(base), pivot = test::run_command(base + " --imu-position 0,0"),
+             far = test::run_command(base + " --imu-position 0.2,0.5");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(pivot.exit_code, 0) << pivot.err;
+  ASSERT_EQ(far.exit_code, 0) << far.err;
+  const json a = json::parse(plain.out).at("groups"), b = json::parse(pivot.out).at("groups"),
+             c = json::parse(far.out).at("groups");
+  ASSERT_EQ(a.size(), b.size());
+  bool differs = false;
+  for (std::size_t g = 0; g < a.size(); ++g) {
+    EXPECT_FALSE(a[g].contains("lever_arm_m"));
+    EXPECT_EQ(b[g].at("lever_arm_m"), json::array({0.0, 0.0}));
+    EXPECT_EQ(c[g].at("lever_arm_m"), json::array({0.2, 0.5}));
+    // atan2 of the pivot's specific force is the tilt to rounding.
+    EXPECT_NEAR(a[g].at("rms_angle_deg").get<double>(), b[g].at("rms_angle_deg").get<double>(),
+                1e-9 * a[g].at("rms_angle_deg").get<double>()) << g;
+    EXPECT_EQ(a[g].at("success_rate"), b[g].at("success_rate")) << g;
+    differs = differs || std::abs(a[g].at("rms_angle_deg").get<double>() - c[g].at("rms_angle_deg").get<double>()) >
+                             0.01 * a[g].at("rms_angle_deg").get<double>();
+  }
+  EXPECT_TRUE(differs);
+  const auto table = test::run_command(balance_sim() + " --plant " + plant() + " --controller lqr --rate 1000 --runs 2 "
+                                       "--duration 0.5 --imu-position 0.05,0.1 -q");
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_NE(table.out.find("IMU at x 0.05 m, y 0.1 m from the pivot"), std::string::npos) << table.out;
+  for (const char* bad : {" --imu-position 0.1", " --imu-position a,b", " --imu-position 0.1,0.2,0.3"})
+    EXPECT_EQ(test::run_command(base + bad).exit_code, 2) << bad;
 }
 
 TEST(BalanceSim, ExitCodes) {
