@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "imutk/core/error.hpp"
 #include "imutk/report/format.hpp"
 #include "imutk/report/placement_report.hpp"
 #include "imutk/sim/prediction_report.hpp"
+#include "imutk/sim/recording_gyro_noise.hpp"
 #include "map_section.hpp"
 
 namespace imutk::report {
@@ -122,10 +124,11 @@ SimulationSource simulation_source(const stats::Manifest& manifest, const std::s
     throw UsageError("--simulate: no plant file " + source.plant.string());
   if (!gyro_option.empty()) source.gyro = sim::choose_gyro_noise(gyro_option);
   else if (!manifest.gyro_noise.empty()) source.gyro = sim::choose_gyro_noise(manifest.gyro_noise, base);
+  else if (auto fitted = sim::gyro_noise_from_recordings(manifest)) source.gyro = std::move(*fitted);
   else
     throw UsageError("--simulate needs the study's own gyro noise: give --sim-gyro-noise FIT.json[:CHANNEL] "
-                     "(allan-variance --fit of the study's gyro) or N=..,B=..,K=.. (deg/s units), or a \"gyro_noise\" "
-                     "entry in the manifest");
+                     "(allan-variance --fit of the study's gyro) or N=..,B=..,K=.. (deg/s units), a \"gyro_noise\" "
+                     "entry in the manifest, or recordings that name their \"gyro\" channels");
   return source;
 }
 

@@ -34,8 +34,9 @@ struct PlacementSimulation {
 };
 
 // Where --simulate's robot and gyro noise come from: the command line's (non-empty options), else the manifest's
-// "plant" and "gyro_noise" entries (resolved against the manifest's folder). The thesis plant is never assumed:
-// without either, UsageError saying what to give.
+// "plant" and "gyro_noise" entries (resolved against the manifest's folder), else for the gyro a fit of the first gyro
+// channel the recordings name (sim/recording_gyro_noise.hpp). The thesis plant is never assumed: without either,
+// UsageError saying what to give.
 struct SimulationSource {
   std::filesystem::path plant;
   sim::GyroNoiseChoice gyro;
