@@ -71,7 +71,9 @@ std::vector<std::string> answer(const sim::PlacementMap& map, const MapMerit& me
               interval_text(g->rms_difference_ci, 1, 4) + " (runs up at both)";
     gain += ", time up " + (g->time_to_fall_difference_s >= 0 ? std::string("+") : std::string()) +
             fixed(g->time_to_fall_difference_s, 3) + " s " + interval_text(g->time_to_fall_difference_ci, 1, 3) +
-            " (paired bootstrap, " + fixed(100 * map.options.monte_carlo.confidence, 0) + " %). The field puts the "
+            " (paired bootstrap, " + fixed(100 * map.options.monte_carlo.confidence, 0) + " %, each resample at one of " +
+            std::to_string(g->field_levels) + " equal-probability levels of the field's noise at the optimum). The "
+            "field puts the "
             "optimum's noise at " + fixed(std::exp(g->log_noise_ratio.value), 2) + " times " + g->reference +
             "'s position's (1-sigma factor " + fixed(std::exp(g->log_noise_ratio.sigma), 2) + "); at the top of its "
             "noise interval the optimum gives " + score_text(g->optimum_at_upper_noise) + ".";
@@ -133,7 +135,8 @@ Json map_json(const sim::PlacementMap& map, const sim::VibrationField& field) {
               {"time_up_difference_ci", {g->time_to_fall_difference_ci.lo, g->time_to_fall_difference_ci.hi}},
               {"noise_ratio", std::exp(g->log_noise_ratio.value)},
               {"noise_ratio_log_sigma", g->log_noise_ratio.sigma},
-              {"optimum_at_upper_noise_stayed_up", g->optimum_at_upper_noise.stayed_up}};
+              {"optimum_at_upper_noise_stayed_up", g->optimum_at_upper_noise.stayed_up},
+              {"field_levels", g->field_levels}};
     gain["rms_difference_deg"] = g->rms_difference_deg ? Json(*g->rms_difference_deg) : Json();
     gain["rms_difference_ci"] = g->rms_difference_deg ? Json::array({g->rms_difference_ci.lo, g->rms_difference_ci.hi})
                                                       : Json();

@@ -11,6 +11,11 @@
 namespace imutk::sim {
 namespace {
 
+// The field's noise at the optimum as five equal-probability levels of its predictive log-normal: the standard
+// normal quantiles at the middles of the fifths (0.1, 0.3, 0.5, 0.7, 0.9); 0 is the median, the grid point itself.
+constexpr std::array<double, 5> field_level_quantiles{-1.2815515655446004, -0.5244005127080407, 0.0,
+                                                      0.5244005127080407, 1.2815515655446004};
+
 double distance(const std::array<double, 2>& a, const std::array<double, 2>& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1]);
 }
@@ -78,8 +83,13 @@ void locate_best(const std::vector<GroupPrediction>& groups, PlacementMap& map) 
 }
 
 // The optimum against the reference on the same runs, with paired bootstrap intervals of the differences.
-MapGain gain_over(const GroupPrediction& optimum, const GroupPrediction& reference, const GroupPrediction& upper,
-                  const PlacementMap& map, const VibrationField& field, const MeasuredPlacement& ref) {
+// `levels` are the optimum simulated at the field's equal-probability noise levels (field_levels below, the median
+// the grid point itself): each bootstrap resample draws one, so the intervals carry the field's uncertainty at the
+// optimum beside the Monte Carlo's.
+MapGain gain_over(const std::vector<const GroupPrediction*>& levels, const GroupPrediction& reference,
+                  const GroupPrediction& upper, const PlacementMap& map, const VibrationField& field,
+                  const MeasuredPlacement& ref) {
+  const GroupPrediction& optimum = *levels[levels.size() / 2];
   const std::size_t runs = optimum.outcomes.size();
   const std::vector<std::size_t> all = every_run(runs);
   MapGain g;
@@ -88,29 +98,32 @@ MapGain gain_over(const GroupPrediction& optimum, const GroupPrediction& referen
   g.optimum = balance_score(optimum.outcomes, all);
   g.at_reference = balance_score(reference.outcomes, all);
   g.optimum_at_upper_noise = balance_score(upper.outcomes, all);
-  const auto differences = [&](const std::vector<std::size_t>& indices, double& success, std::optional<double>& rms,
-                               double& fall) {
-    const BalanceScore o = balance_score(optimum.outcomes, indices), r = balance_score(reference.outcomes, indices);
+  const auto differences = [&](const GroupPrediction& at, const std::vector<std::size_t>& indices, double& success,
+                               std::optional<double>& rms, double& fall) {
+    const BalanceScore o = balance_score(at.outcomes, indices), r = balance_score(reference.outcomes, indices);
     success = (static_cast<double>(o.stayed_up) - static_cast<double>(r.stayed_up)) / static_cast<double>(o.runs);
     double sum = 0.0;
     std::size_t both = 0;
     for (const std::size_t i : indices)
-      if (optimum.outcomes[i].stayed_up && reference.outcomes[i].stayed_up) {
-        sum += reference.outcomes[i].rms_angle_deg - optimum.outcomes[i].rms_angle_deg;
+      if (at.outcomes[i].stayed_up && reference.outcomes[i].stayed_up) {
+        sum += reference.outcomes[i].rms_angle_deg - at.outcomes[i].rms_angle_deg;
         ++both;
       }
     rms = both > 0 ? std::optional<double>(sum / static_cast<double>(both)) : std::nullopt;
-    fall = mean_time_up(optimum.outcomes, indices) - mean_time_up(reference.outcomes, indices);
+    fall = mean_time_up(at.outcomes, indices) - mean_time_up(reference.outcomes, indices);
   };
-  differences(all, g.success_difference, g.rms_difference_deg, g.time_to_fall_difference_s);
+  differences(optimum, all, g.success_difference, g.rms_difference_deg, g.time_to_fall_difference_s);
+  g.field_levels = static_cast<int>(levels.size());
   std::vector<double> success, rms, fall;
   std::vector<std::size_t> indices(runs);
   std::mt19937_64 engine(map.options.bootstrap_seed + 1);
+  std::uniform_int_distribution<std::size_t> level(0, levels.size() - 1);
   for (std::size_t b = 0; b < map.options.resamples; ++b) {
     for (auto& i : indices) i = stats::resample_index(engine, runs);
+    const GroupPrediction& at = *levels[level(engine)];
     double s = 0.0, f = 0.0;
     std::optional<double> r;
-    differences(indices, s, r, f);
+    differences(at, indices, s, r, f);
     success.push_back(s);
     fall.push_back(f);
     if (r) rms.push_back(*r);
@@ -121,6 +134,26 @@ MapGain gain_over(const GroupPrediction& optimum, const GroupPrediction& referen
   g.time_to_fall_difference_ci = percentile(fall, confidence);
   g.log_noise_ratio = field.log_ratio(map.points[map.best].position, ref.position);
   return g;
+}
+
+// The optimum simulated again at the top of its noise interval and at the field's other equal-probability levels,
+// then its gain over measured placement m (prediction.groups holds the grid, then the measured placements).
+MapGain optimum_against(const Plant& plant, const ControllerSpec& controller, const VibrationField& field,
+                        const SensorNoise& base, const BalancePrediction& prediction,
+                        const std::vector<MeasuredPlacement>& measured, std::size_t m, PlacementMap& map,
+                        const ProgressCallback& progress) {
+  const MapPoint& best = map.points[map.best];
+  std::vector<PlacementScenario> again{scenario_at("optimum, upper noise", best.position, best.noise.interval.hi, base)};
+  for (std::size_t k = 0; k < field_level_quantiles.size(); ++k)
+    if (field_level_quantiles[k] != 0.0)
+      again.push_back(scenario_at("optimum, field level " + std::to_string(k + 1), best.position,
+                                  best.noise.std_deg * std::exp(field_level_quantiles[k] * best.noise.log_sd), base));
+  const BalancePrediction extra = predict_balance(plant, controller, again, map.options.monte_carlo, progress);
+  map.runs_simulated += again.size() * static_cast<std::size_t>(map.options.monte_carlo.runs);
+  std::vector<const GroupPrediction*> levels;
+  for (std::size_t k = 0, next = 1; k < field_level_quantiles.size(); ++k)
+    levels.push_back(field_level_quantiles[k] == 0.0 ? &prediction.groups[map.best] : &extra.groups[next++]);
+  return gain_over(levels, prediction.groups[map.points.size() + m], extra.groups.front(), map, field, measured[m]);
 }
 
 void check_map(const Plant& plant, const PlacementMapOptions& o, const std::vector<MeasuredPlacement>& measured) {
@@ -180,16 +213,9 @@ PlacementMap map_placements(const Plant& plant, const ControllerSpec& controller
   }
   locate_best(prediction.groups, map);
   map.runs_simulated = scenarios.size() * all.size();
-  for (std::size_t m = 0; m < measured.size() && !o.reference.empty(); ++m) {
-    if (measured[m].name != o.reference) continue;
-    const MapPoint& best = map.points[map.best];
-    const BalancePrediction upper = predict_balance(
-        plant, controller, {scenario_at("optimum, upper noise", best.position, best.noise.interval.hi, base)},
-        map.options.monte_carlo, stage(0.97, 1.0));
-    map.runs_simulated += all.size();
-    map.gain = gain_over(prediction.groups[map.best], prediction.groups[map.points.size() + m], upper.groups.front(),
-                         map, field, measured[m]);
-  }
+  for (std::size_t m = 0; m < measured.size() && !o.reference.empty(); ++m)
+    if (measured[m].name == o.reference)
+      map.gain = optimum_against(plant, controller, field, base, prediction, measured, m, map, stage(0.97, 1.0));
   map.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return map;
 }

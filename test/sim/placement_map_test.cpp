@@ -60,7 +60,10 @@ TEST(PlacementMap, WithTheSameNoiseEverywhereTheLeverArmPutsTheOptimumNearThePiv
   EXPECT_GT(map.gain->success_difference_ci.lo, 0.5);
   EXPECT_FALSE(map.gain->rms_difference_deg);  // no run stayed up at both
   EXPECT_NEAR(map.gain->distance_m, std::hypot(best.position[0], best.position[1] - 0.22), 1e-12);
-  EXPECT_EQ(map.runs_simulated, (9u + 4u + 1u) * 12u);
+  // The grid, the four measured placements, the optimum at the top of its noise interval and at the field's four
+  // other levels, which the gain's resamples draw from.
+  EXPECT_EQ(map.gain->field_levels, 5);
+  EXPECT_EQ(map.runs_simulated, (9u + 4u + 1u + 4u) * 12u);
 }
 
 TEST(PlacementMap, RefusesAPlantWithoutCrossSectionAndAnUnknownReference) {

@@ -9,9 +9,11 @@
 // The best point is the one the balance metric (balance_score.hpp) ranks first. How sure: a paired bootstrap over
 // the runs gives the share of resamples in which it ranks first, and the best region, the points it does not
 // outrank in at least 1 - alpha/2 of them (as balance_recommendation.hpp tells placements apart). The Monte Carlo
-// intervals take the field's median noise as given; the field's own uncertainty is reported beside them (its
-// interval at each point, whether the point is an extrapolation) and, for the gain over the reference placement,
-// carried through once more by simulating the optimum at the upper end of its noise interval.
+// intervals at the grid points take the field's median noise as given; the field's own uncertainty is reported
+// beside them (its interval at each point, whether the point is an extrapolation). For the gain over the reference
+// placement it is carried into the intervals: the optimum is also simulated at four more equal-probability levels of
+// the field's predictive distribution there (quantiles 0.1, 0.3, 0.7, 0.9 beside the median) and each paired
+// bootstrap resample draws one of the five levels; the optimum at the top of its noise interval is reported too.
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -67,6 +69,7 @@ struct MapGain {
   double time_to_fall_difference_s = 0.0;    // optimum - reference, mean over runs of the time up
   Interval time_to_fall_difference_ci;
   Estimate log_noise_ratio;                  // field: log(std at optimum / std at reference position)
+  int field_levels = 0;                      // the optimum's noise levels the intervals draw from (above)
 };
 
 struct PlacementMap {
