@@ -26,6 +26,19 @@ double spread(const std::vector<WeightedModel>& models, Term term, std::size_t p
   return weight > 0.0 ? sum / weight : 0.0;
 }
 
+// The same for the amplitude of the selected sinusoid at `frequency` (0 in candidates without that line).
+double line_spread(const std::vector<WeightedModel>& models, double frequency, double selected) {
+  double sum = 0.0, weight = 0.0;
+  for (const WeightedModel& m : models) {
+    const auto line = std::find_if(m.model.sinusoids.begin(), m.model.sinusoids.end(),
+                                   [&](const Sinusoid& s) { return s.frequency == frequency; });
+    const double v = line != m.model.sinusoids.end() ? line->amplitude.value : 0.0;
+    sum += m.weight * (v - selected) * (v - selected);
+    weight += m.weight;
+  }
+  return weight > 0.0 ? sum / weight : 0.0;
+}
+
 }  // namespace
 
 void apply_model_average(const std::vector<WeightedModel>& models, const TermSet& tried, NoiseModel& selected,
@@ -71,6 +84,10 @@ void apply_model_average(const std::vector<WeightedModel>& models, const TermSet
     }
     summary.inclusion.push_back(inclusion);
   }
+  // A line's amplitude is averaged as a term's (its frequency is the spectrum's in every candidate).
+  for (Sinusoid& line : selected.sinusoids)
+    line.amplitude.sigma = std::sqrt(line.amplitude.sigma * line.amplitude.sigma +
+                                     line_spread(normalised, line.frequency, line.amplitude.value));
   if (summary.terms_uncertain)
     summary.warnings.push_back("the choice of terms is uncertain (inclusion weights: " + uncertain +
                                "); the sigmas include the spread of the candidate term sets");

@@ -7,7 +7,8 @@
 // spread of the candidates around it,
 //   sigma^2 = sigma_selected^2 + sum_i w_i (v_i - v_selected)^2      (v_i = 0 where candidate i lacks the term)
 // (Buckland, Burnham & Augustin, Biometrics 53, 1997: the unconditional variance), a correlation time or filter
-// bandwidth the same way over the candidates that have the term. A term's inclusion weight is the sum of the
+// bandwidth the same way over the candidates that have the term, a sinusoid's amplitude as a term's (0 in candidates
+// without that line). A term's inclusion weight is the sum of the
 // weights of the candidates that have it; between 0.05 and 0.95 the choice is uncertain and said so, and a term
 // the selected model lacks is then "unresolved" with the interval [0, largest v_i + 2 sigma_i] of the candidates
 // that have it.

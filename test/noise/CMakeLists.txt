@@ -1,4 +1,4 @@
-imutk_add_test(noise_test SOURCES terms_test.cpp model_test.cpp fit_test.cpp slope_test.cpp output_test.cpp fit_file_test.cpp curve_noise_test.cpp
+imutk_add_test(noise_test SOURCES terms_test.cpp fit_average_test.cpp model_test.cpp fit_test.cpp slope_test.cpp output_test.cpp fit_file_test.cpp curve_noise_test.cpp
                DEPENDS imutk::noise)
 imutk_add_test(noise_synthetic_test SOURCES synthetic_test.cpp real_sensor_test.cpp spectrum_test.cpp line_fit_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
 # Issue 19's coverage study (about a minute in Release; a short variant under the sanitizers).
