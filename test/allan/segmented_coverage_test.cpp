@@ -18,23 +18,12 @@
 #include "imutk/allan/segmented.hpp"
 #include "imutk/synth/flicker.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define IMUTK_STUDY_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define IMUTK_STUDY_SANITIZED 1
-#endif
+#include "sanitized_build.hpp"
 
 namespace imutk::allan {
 namespace {
 
-#ifdef IMUTK_STUDY_SANITIZED
-constexpr int seeds = 24, truth_logs = 24;
-#else
-constexpr int seeds = 200, truth_logs = 200;
-#endif
+constexpr int seeds = test::sanitized_build ? 24 : 200, truth_logs = seeds;
 
 constexpr std::size_t kept = std::size_t{1} << 16, dropout = 64, gaps = 4;
 constexpr std::array<long, 3> factors = {512, 1024, 2048};
@@ -116,19 +105,19 @@ TEST(SegmentedCoverage, FlickerFmAcrossFiveSegments) {
     RecordProperty("m=" + std::to_string(factors[i]) + " coverage across gaps / without",
                    std::to_string(gapped[i].coverage()) + " / " + std::to_string(continuous[i].coverage()));
   }
-#ifndef IMUTK_STUDY_SANITIZED
-  // What the README states. The pooled variance is unbiased across the gaps (its mean is the truth within three
-  // standard errors of the two means, from the spread observed), and the 68.3 % bounds keep their coverage
-  // within three binomial standard errors (9.9 %), although the edf reported exceeds the observed one at the
-  // longest factors (the segments of flicker FM are correlated, the combination takes them as independent).
-  const double band = 3.0 * std::sqrt(nominal * (1.0 - nominal) / seeds);
-  for (std::size_t i = 0; i < factors.size(); ++i) {
-    const double standard_error = std::sqrt(2.0 / (gapped[i].observed_edf() * seeds) +
-                                            2.0 / (continuous[i].observed_edf() * truth_logs));
-    EXPECT_NEAR(gapped[i].variance / truth[i], 1.0, 3.0 * standard_error) << "m = " << factors[i];
-    EXPECT_GE(gapped[i].coverage(), nominal - band) << "m = " << factors[i];
+  if (!test::sanitized_build) {
+    // What the README states. The pooled variance is unbiased across the gaps (its mean is the truth within three
+    // standard errors of the two means, from the spread observed), and the 68.3 % bounds keep their coverage
+    // within three binomial standard errors (9.9 %), although the edf reported exceeds the observed one at the
+    // longest factors (the segments of flicker FM are correlated, the combination takes them as independent).
+    const double band = 3.0 * std::sqrt(nominal * (1.0 - nominal) / seeds);
+    for (std::size_t i = 0; i < factors.size(); ++i) {
+      const double standard_error = std::sqrt(2.0 / (gapped[i].observed_edf() * seeds) +
+                                              2.0 / (continuous[i].observed_edf() * truth_logs));
+      EXPECT_NEAR(gapped[i].variance / truth[i], 1.0, 3.0 * standard_error) << "m = " << factors[i];
+      EXPECT_GE(gapped[i].coverage(), nominal - band) << "m = " << factors[i];
+    }
   }
-#endif
 }
 
 }  // namespace

@@ -18,23 +18,12 @@
 #include "imutk/noise/term_report.hpp"
 #include "imutk/synth/generator.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define IMUTK_STUDY_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define IMUTK_STUDY_SANITIZED 1
-#endif
+#include "sanitized_build.hpp"
 
 namespace imutk::noise {
 namespace {
 
-#ifdef IMUTK_STUDY_SANITIZED
-constexpr int seeds = 4;
-#else
-constexpr int seeds = 24;
-#endif
+constexpr int seeds = test::sanitized_build ? 4 : 24;
 
 constexpr double rate = 100.0, duration = 10000.0;
 
@@ -143,12 +132,12 @@ void check(double sine, const char* title) {
   // A line never costs the short taus.
   EXPECT_EQ(selection.raised, 0) << title;
   EXPECT_EQ(selection.lines_found, sine > 0.0 ? seeds : 0) << title;
-#ifndef IMUTK_STUDY_SANITIZED
-  for (const auto& [term, t] : tallies) {
-    EXPECT_GE(t.reported, 0.8 * seeds) << title << ": " << term;
-    EXPECT_GE(t.covered, 0.85 * t.reported) << title << ": " << term;
+  if (!test::sanitized_build) {
+    for (const auto& [term, t] : tallies) {
+      EXPECT_GE(t.reported, 0.8 * seeds) << title << ": " << term;
+      EXPECT_GE(t.covered, 0.85 * t.reported) << title << ": " << term;
+    }
   }
-#endif
 }
 
 TEST(CoverageStudy, OverlappingProcesses) { check(0.0, "white/30 Hz + B + K + GM"); }
