@@ -51,6 +51,8 @@ double strongest_line_ratio(const std::vector<Point>& points, double frequency, 
   return ratio;
 }
 
+}  // namespace
+
 // Lawson-Hanson non-negative least squares (Lawson & Hanson, Solving Least Squares Problems, 1974, ch. 23) on
 // column-normalised a.
 Eigen::VectorXd non_negative_least_squares(Eigen::MatrixXd a, const Eigen::VectorXd& b) {
@@ -98,6 +100,8 @@ Eigen::VectorXd non_negative_least_squares(Eigen::MatrixXd a, const Eigen::Vecto
   for (Eigen::Index j = 0; j < n; ++j) x(j) /= norms(j) > 0.0 ? norms(j) : 1.0;
   return x;
 }
+
+namespace {
 
 // The times each nonlinear parameter is scanned over: correlation times two per decade over the fitted taus (the
 // second correlated term's only above the first's), the filter from none to 16 tau0.

@@ -2,6 +2,8 @@
 // The fitted model in parameter space: theta holds ln(value) of each term's parameters in Term order (GM, GM2: ln
 // sigma, ln correlation time; LP: ln of the filter's time constant), its Allan variance, the bounds that keep every term
 // finite, and the start values.
+#include <Eigen/Core>
+
 #include <cmath>
 #include <vector>
 
@@ -9,6 +11,9 @@
 #include "imutk/noise/model.hpp"
 
 namespace imutk::noise::detail {
+
+// Lawson-Hanson non-negative least squares min |a x - b|, x >= 0 (also the GMWM's start values, gmwm.cpp).
+Eigen::VectorXd non_negative_least_squares(Eigen::MatrixXd a, const Eigen::VectorXd& b);
 
 struct Layout {
   std::vector<Term> terms;    // in Term order

@@ -3,3 +3,5 @@ imutk_add_test(noise_test SOURCES terms_test.cpp model_test.cpp fit_test.cpp slo
 imutk_add_test(noise_synthetic_test SOURCES synthetic_test.cpp real_sensor_test.cpp spectrum_test.cpp line_fit_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
 # Issue 19's coverage study (about a minute in Release; a short variant under the sanitizers).
 imutk_add_test(noise_coverage_study_test SOURCES coverage_study_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
+# Issue 20: the GMWM (wavelet-variance processes, estimator, WVIC selection).
+imutk_add_test(noise_gmwm_test SOURCES gmwm_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)

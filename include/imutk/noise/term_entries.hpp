@@ -151,14 +151,14 @@ struct RateRamp {
 // A first-order Gauss-Markov process (autocovariance sigma^2 exp(-|t|/T)): sigma [u], correlation time T [s], with
 // the exact Allan variance sigma^2 (T/tau)^2 [2 tau/T - 3 + 4 exp(-tau/T) - exp(-2 tau/T)] (IEEE Std 952-1997
 // Annex C.8); it tends to K^2 tau/3 with K^2 = 2 sigma^2/T for tau << T and to N^2/tau with N^2 = 2 sigma^2 T for
-// tau >> T. Two of them (GM the shorter correlation time, GM2 the longer).
+// tau >> T. Three of them (GM the shortest correlation time, GM2 the next, GM3 the longest; GM3 only in the GMWM).
 template <Term Id>
 struct GaussMarkovProcess {
   static constexpr Term id = Id;
   static TermInfo info() {
-    const bool first = Id == Term::GM;
-    return {id, first ? "GM" : "GM2", first ? "gauss_markov" : "", "a first-order Gauss-Markov process",
-            first ? "Gauss-Markov" : "Gauss-Markov 2",
+    const bool first = Id == Term::GM, second = Id == Term::GM2;
+    return {id, first ? "GM" : second ? "GM2" : "GM3", first ? "gauss_markov" : "", "a first-order Gauss-Markov process",
+            first ? "Gauss-Markov" : second ? "Gauss-Markov 2" : "Gauss-Markov 3",
             {{"sigma", "sigma", "", UnitRule::u, ""},
              {"correlation_time", "tau_c", "correlation time", UnitRule::seconds, "correlation_time_s"}},
             FitRole::correlated, std::nullopt, std::nullopt, false, std::nullopt, false,
@@ -197,7 +197,7 @@ struct LowPassFilter {
 using TermEntries =
     std::tuple<entries::Quantization, entries::WhiteNoise, entries::BiasInstability, entries::RateRandomWalk,
                entries::RateRamp, entries::GaussMarkovProcess<Term::GM>, entries::GaussMarkovProcess<Term::GM2>,
-               entries::LowPassFilter>;
+               entries::LowPassFilter, entries::GaussMarkovProcess<Term::GM3>>;
 static_assert(std::tuple_size_v<TermEntries> == term_count);
 
 // The term's Allan variance from the fit's log-parameters (the entry's fit_variance).

@@ -13,8 +13,10 @@ namespace imutk::noise {
 
 // The ids of the entries, in the table's order: the power-law terms in the order of increasing slope, then the
 // Gauss-Markov processes and the low-pass filter of N. A new term is an id here and its entry in term_entries.hpp.
-enum class Term : std::uint8_t { Q, N, B, K, R, GM, GM2, LP };
-inline constexpr std::size_t term_count = 8;
+// GM3 (issue 20) is last so that the Allan fit's order and default set stay as they were; it is the GMWM's third
+// AR(1) process (noise/gmwm.hpp) and not in real_sensor().
+enum class Term : std::uint8_t { Q, N, B, K, R, GM, GM2, LP, GM3 };
+inline constexpr std::size_t term_count = 9;
 
 // Units of a parameter for a channel in units u.
 enum class UnitRule { u_s, u_sqrt_s, u, u_per_sqrt_s, u_per_s, seconds, hertz };
@@ -90,12 +92,16 @@ inline constexpr std::size_t amplitude = 0, correlation_time = 1;
 }
 
 // A set of terms. The library default is the IEEE 952 power-law set "Q,N,B,K,R"; real_sensor() adds what real
-// sensors have (LP, GM, GM2) and is the command's default.
+// sensors have (LP, GM, GM2) and is the command's default; all() adds GMWM's GM3.
 class TermSet {
  public:
   TermSet();  // power_law()
   static TermSet power_law();
-  static TermSet real_sensor() { return all(); }
+  static TermSet real_sensor() {
+    TermSet set = all();
+    set.erase(Term::GM3);
+    return set;
+  }
   static constexpr TermSet all() { return TermSet((1u << term_count) - 1u); }
   static constexpr TermSet none() { return TermSet(0u); }
   [[nodiscard]] constexpr bool contains(Term term) const { return (bits_ >> index(term)) & 1u; }

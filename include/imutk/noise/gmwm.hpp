@@ -1,0 +1,71 @@
+#pragma once
+// The Generalized Method of Wavelet Moments (S. Guerrier, J. Skaloud, Y. Stebler and M.-P. Victoria-Feser,
+// "Wavelet-variance-based estimation for composite stochastic processes", JASA 108 (2013) 1021-1030) for one model,
+// a sum of the processes of gmwm_process.hpp:
+//   theta_hat = argmin (nu_hat - nu(theta))' Omega (nu_hat - nu(theta)),
+// nu_hat the Haar wavelet variance (allan/wavelet_variance.hpp), nu(theta) the model's exact one, solved with Ceres
+// on theta = ln of the parameters (positive by construction). Omega = V^-1, V the estimator's covariance; as the
+// residuals are whitened by V's Cholesky factor the objective is chi^2 with levels - parameters degrees of freedom
+// when the model holds.
+//  - V: first the diagonal 2 nu_hat^4 / eta (the chi-square bounds' own variance), then the Gaussian asymptotic
+//    covariance (wavelet_variance.hpp) of the model fitted with it, full across levels: the paper's two-step
+//    efficient estimator (any positive definite Omega is consistent; V^-1 is the efficient one).
+//  - Uncertainty: the asymptotic covariance of the efficient GMWM, (D' V^-1 D)^-1 with D = d nu / d theta (Ceres'
+//    covariance of the whitened problem), mapped by the delta method (sigma_p = p sigma_ln), times max(1, reduced
+//    chi^2) when the wavelet variance scatters more than V says. The simulation study (test/noise/gmwm_study_test.cpp,
+//    bench/gmwm_study.cpp) measures its coverage.
+//  - Start values: the model is linear in each process's variance for fixed correlation times, so a non-negative
+//    least-squares fit of the power-law terms and a dictionary of AR(1) processes (two correlation times per octave)
+//    finds where the AR(1) processes sit; the k strongest groups start the k AR(1) terms (a second start spreads them
+//    evenly) and the better solution is kept.
+//  - Identifiability: a correlation time lies within [tau0, 2 tau_last] (20 tau0 upwards when the model has LP, whose
+//    time constant lies within [tau0/20, 20 tau0]); AR(1) terms are named GM, GM2, GM3 by increasing correlation time.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "imutk/allan/wavelet_variance.hpp"
+#include "imutk/noise/model.hpp"
+
+namespace imutk::noise {
+
+// Omega's square root: the whitening matrix W (lower triangular, levels x levels, row-major) with W' W = V^-1.
+struct GmwmWeights {
+  std::vector<double> whitening;
+  std::size_t levels = 0;
+};
+
+// W from the diagonal variance 2 nu_hat^4 / eta of each level.
+[[nodiscard]] GmwmWeights diagonal_weights(const allan::WaveletVariance& wv);
+// W from the Gaussian asymptotic covariance of the wavelet variance under `model`. A drift R counts as the random
+// walk of the same wavelet variance at the last level: a deterministic ramp would leave the long levels with no
+// variance of their own, overweight them, and so prefer a drift to a random walk there. Throws ComputationError when
+// the covariance is not positive definite.
+[[nodiscard]] GmwmWeights model_weights(const allan::WaveletVariance& wv, const NoiseModel& model);
+
+struct GmwmOptions {
+  TermSet terms;             // the model's processes (gmwm_terms() subset; LP needs N)
+  int max_iterations = 200;  // Ceres iterations per solve
+  bool scale_by_reduced_chi2 = true;  // covariance *= max(1, reduced chi^2)
+  bool covariance = true;    // false: no sigmas (the selection's candidates need none)
+};
+
+struct GmwmFit {
+  NoiseModel model;               // every term of options.terms, value +- 1 sigma in the channel's units
+  double objective = 0.0;         // the whitened sum of squares (chi^2 when the model holds)
+  int levels = 0, parameters = 0;
+  bool converged = false;
+  int iterations = 0;
+  std::string termination;        // Ceres' message of the kept solve
+  bool covariance_ok = false;     // false: sigmas are 0, the covariance was singular
+  double covariance_scale = 1.0;
+  std::vector<double> fitted;     // the model's wavelet variance per level
+};
+
+// Fits one model with the given weights; `channel` and `units` name the result. Throws UsageError for an empty or
+// non-GMWM term set, InputError when there are fewer levels than parameters + 1.
+[[nodiscard]] GmwmFit gmwm_estimate(const allan::WaveletVariance& wv, const GmwmOptions& options,
+                                    const GmwmWeights& weights, const std::string& channel = "",
+                                    const std::string& units = "");
+
+}  // namespace imutk::noise

@@ -1,0 +1,73 @@
+#pragma once
+// The processes of the GMWM (noise/gmwm.hpp) and their exact Haar wavelet variance nu^2(tau_j) at the scale
+// tau_j = m tau0, m = 2^(j-1), for samples taken every tau0 (S. Guerrier, J. Skaloud, Y. Stebler and
+// M.-P. Victoria-Feser, JASA 108 (2013), with their WN, QN, RW, DR and AR(1); written here in the noise table's
+// terms and units so that the results are today's N, Q, K, R, GM...):
+//   N  white noise, density N [u sqrt(s)] (sample variance N^2/tau0):          nu^2 = N^2 / (2 tau)
+//   Q  quantization, Q [u s] (rate = difference of white angle noise / tau0):  nu^2 = 3 Q^2 / (2 tau^2)
+//   K  random walk, K [u/sqrt(s)] (increment variance gamma^2 = K^2 tau0):     nu^2 = gamma^2 (4 m^2 + 2) / (24 m)
+//   R  drift (a ramp), R [u/s]:                                                 nu^2 = R^2 tau^2 / 4
+//   GM, GM2, GM3  AR(1) = the first-order Gauss-Markov process sampled: sigma [u] and correlation time T [s],
+//      phi = exp(-tau0/T): nu^2 = s^2 [4 D(m) - D(2m)] / (4 m^2), D(m) = Var(sum of m samples)/s^2 (model.hpp),
+//   LP the sensor's first-order low-pass on N (time constant T): N becomes an AR(1) whose long-tau density is N.
+// Every one is half its Allan variance (allan/wavelet_variance.hpp), and each has a spectrum for the covariance of
+// the wavelet variance: S(f) per cycle per sample, f in (0, 1/2] (a drift has none: it is not random).
+// B (flicker) has no finite-parameter process and is not a GMWM term.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "imutk/core/error.hpp"
+#include "imutk/noise/model.hpp"
+
+namespace imutk::noise {
+
+// The GMWM's terms: Q, N, K, R, GM, GM2, GM3 and LP (the set the command tries with --method gmwm).
+[[nodiscard]] TermSet gmwm_terms();
+
+// The wavelet variance [u^2] of an AR(1) of variance s2 and a = tau0/T at m = tau/tau0 (D from model.hpp's identity,
+// without cancellation in 1 - phi).
+template <typename T>
+T ar1_wavelet_variance(const T& s2, const T& a, double m) {
+  using std::exp;
+  using std::expm1;
+  const T phi = exp(-a);
+  const T u = -expm1(-a);  // 1 - phi
+  const auto d = [&](double mm) {
+    return mm + 2.0 * phi * (detail::shifted_exponential(T(mm) * a) - mm * detail::shifted_exponential(a)) / (u * u);
+  };
+  return s2 * (4.0 * d(m) - d(2.0 * m)) / (4.0 * m * m);
+}
+
+// One term's wavelet variance at tau from theta = ln of its parameters (GM: ln sigma, ln T); `filter_theta` is ln of
+// LP's time constant when the model has it (it shapes N). A filter has none of its own (0). B throws UsageError.
+template <typename T>
+T gmwm_term_variance(Term term, const T* theta, double tau, double tau0, const T* filter_theta) {
+  using std::exp;
+  using std::expm1;
+  const double m = tau / tau0;
+  switch (term) {
+    case Term::Q: return 1.5 * exp(2.0 * theta[0]) / (tau * tau);
+    case Term::N: {
+      if (!filter_theta) return 0.5 * exp(2.0 * theta[0]) / tau;
+      const T a = tau0 * exp(-*filter_theta);
+      const T u = -expm1(-a);
+      return ar1_wavelet_variance(T(exp(2.0 * theta[0]) * u / (tau0 * (2.0 - u))), a, m);
+    }
+    case Term::K: return exp(2.0 * theta[0]) * tau0 * (4.0 * m * m + 2.0) / (24.0 * m);
+    case Term::R: return 0.25 * exp(2.0 * theta[0]) * (tau * tau);
+    case Term::GM:
+    case Term::GM2:
+    case Term::GM3: return ar1_wavelet_variance(T(exp(2.0 * theta[0])), T(tau0 * exp(-theta[1])), m);
+    case Term::LP: return T(0.0);
+    case Term::B: break;
+  }
+  throw UsageError("the GMWM has no process for " + std::string(to_string(term)) + " (flicker is not one)");
+}
+
+// The model's terms by value (NoiseModel, LP as its bandwidth): each term's wavelet variance at each tau, and the
+// model's spectrum at f [cycles per sample]. Throws UsageError for a term that is not a GMWM term.
+[[nodiscard]] double gmwm_variance(const NoiseModel& model, Term term, double tau);
+[[nodiscard]] double gmwm_spectrum(const NoiseModel& model, double f);
+
+}  // namespace imutk::noise

@@ -1,0 +1,53 @@
+#pragma once
+// Model selection for the GMWM by the Wavelet Variance Information Criterion that Guerrier and co-authors proposed
+// with the GMWM (as issue 20 asks; the derivation here is the AIC argument on the GMWM objective): the expected
+// prediction error of a candidate's
+// wavelet variance, estimated as the GMWM objective plus the optimism 2 tr(Omega Cov(nu_hat, nu(theta_hat))). With
+// the efficient Omega = V^-1 the optimism is 2 p (p the candidate's parameters; the trace of the projection
+// D (D' V^-1 D)^-1 D' V^-1), so WVIC = objective + 2 p, an AIC on the wavelet moments. Every candidate is weighed
+// with the same Omega, that of the largest candidate's fit (so that objectives are comparable); the selected model
+// is then refitted with Omega from itself, the two-step estimator of gmwm.hpp, and reported.
+// Candidates: every subset of the requested power-law processes (Q, N, K, R; LP as an option of N) with 0 to the
+// requested number of AR(1) processes (GM, GM2, GM3).
+#include <span>
+#include <string>
+#include <vector>
+
+#include "imutk/allan/wavelet_variance.hpp"
+#include "imutk/core/progress.hpp"
+#include "imutk/noise/fit.hpp"
+#include "imutk/noise/gmwm.hpp"
+
+namespace imutk::noise {
+
+struct GmwmSelectionOptions {
+  TermSet terms;                // the largest model (default gmwm_terms(): Q, N, K, R, GM, GM2, GM3, LP)
+  bool select = true;           // false: fit `terms` as they are
+  double poor_p_value = 1e-3;   // a fit whose chi^2 p-value is below this is "poor"
+  allan::WaveletVarianceOptions wavelet;
+  GmwmOptions estimate;         // its terms are set per candidate
+  GmwmSelectionOptions();
+};
+
+struct GmwmCandidate {
+  TermSet terms;
+  int parameters = 0;
+  double objective = 0.0;
+  double wvic = 0.0;
+  bool converged = false;
+};
+
+struct GmwmSelection {
+  allan::WaveletVariance wavelet;          // nu_hat with its bounds
+  GmwmFit selected;                        // refitted with its own Omega
+  std::vector<GmwmCandidate> candidates;   // ascending WVIC (the selected first); one entry with select = false
+  FitResult result;                        // the same model as fit.hpp's result (tables, JSON, Kalibr...)
+};
+
+// Wavelet variance, candidates and selection of one rate channel (`samples` at `rate_hz`). Throws as
+// haar_wavelet_variance and gmwm_estimate; UsageError when no candidate can be fitted to so few levels.
+[[nodiscard]] GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const std::string& channel,
+                                        const std::string& units, const GmwmSelectionOptions& options = {},
+                                        const ProgressCallback& progress = {});
+
+}  // namespace imutk::noise

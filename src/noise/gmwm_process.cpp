@@ -1,0 +1,71 @@
+#include "imutk/noise/gmwm_process.hpp"
+
+#include <numbers>
+
+namespace imutk::noise {
+namespace {
+
+// theta of a present term: ln of its parameters (LP: ln of its time constant).
+std::vector<double> log_parameters(const NoiseModel& model, Term term) {
+  std::vector<double> theta;
+  for (const Estimate& e : model.terms.at(term)) theta.push_back(std::log(e.value));
+  if (term == Term::LP) theta[0] = std::log(filter_time_constant(model.terms.at(term)[0].value));
+  return theta;
+}
+
+double ar1_spectrum(double variance, double phi, double f) {
+  return variance * (1.0 - phi * phi) / (1.0 - 2.0 * phi * std::cos(2.0 * std::numbers::pi * f) + phi * phi);
+}
+
+}  // namespace
+
+TermSet gmwm_terms() {
+  TermSet set = TermSet::all();
+  set.erase(Term::B);
+  return set;
+}
+
+double gmwm_variance(const NoiseModel& model, Term term, double tau) {
+  if (!model.has(term)) return 0.0;
+  const std::vector<double> theta = log_parameters(model, term);
+  std::vector<double> filter;
+  if (term == Term::N && model.has(Term::LP)) filter = log_parameters(model, Term::LP);
+  return gmwm_term_variance(term, theta.data(), tau, model.sample_interval, filter.empty() ? nullptr : filter.data());
+}
+
+double gmwm_spectrum(const NoiseModel& model, double f) {
+  const double tau0 = model.sample_interval;
+  double s = 0.0;
+  for (const auto& [term, values] : model.terms) {
+    const double v = values[0].value;
+    switch (term) {
+      case Term::Q: {
+        const double g = 2.0 * std::sin(std::numbers::pi * f) * v / tau0;
+        s += g * g;
+        break;
+      }
+      case Term::N:
+        if (model.has(Term::LP)) {
+          const double phi = std::exp(-tau0 / filter_time_constant(model.terms.at(Term::LP)[0].value));
+          s += ar1_spectrum(v * v * (1.0 - phi) / (tau0 * (1.0 + phi)), phi, f);
+        } else {
+          s += v * v / tau0;
+        }
+        break;
+      case Term::K: {
+        const double g = 2.0 * std::sin(std::numbers::pi * f);
+        s += v * v * tau0 / (g * g);
+        break;
+      }
+      case Term::GM:
+      case Term::GM2:
+      case Term::GM3: s += ar1_spectrum(v * v, std::exp(-tau0 / values[1].value), f); break;
+      case Term::R:
+      case Term::LP: break;
+      case Term::B: throw UsageError("the GMWM has no process for B (flicker is not one)");
+    }
+  }
+  return s;
+}
+
+}  // namespace imutk::noise

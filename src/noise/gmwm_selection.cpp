@@ -1,0 +1,129 @@
+#include "imutk/noise/gmwm_selection.hpp"
+
+#include <boost/math/distributions/chi_squared.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "imutk/core/error.hpp"
+#include "imutk/noise/gmwm_process.hpp"
+
+namespace imutk::noise {
+namespace {
+
+const Term ar1_names[] = {Term::GM, Term::GM2, Term::GM3};
+
+// Every candidate of the largest set `terms`, the largest first.
+std::vector<TermSet> candidate_sets(TermSet terms) {
+  std::vector<Term> power;
+  for (Term t : {Term::Q, Term::N, Term::K, Term::R})
+    if (terms.contains(t)) power.push_back(t);
+  int ar1 = 0;
+  for (Term t : ar1_names) ar1 += terms.contains(t) ? 1 : 0;
+  const bool filter = terms.contains(Term::LP) && terms.contains(Term::N);
+  std::vector<TermSet> sets;
+  for (unsigned mask = (1u << power.size()); mask-- > 0;)
+    for (int k = ar1; k >= 0; --k)
+      for (int lp = filter ? 1 : 0; lp >= 0; --lp) {
+        TermSet s = TermSet::none();
+        for (std::size_t i = 0; i < power.size(); ++i)
+          if ((mask >> i) & 1u) s.insert(power[i]);
+        if (lp && !s.contains(Term::N)) continue;
+        if (lp) s.insert(Term::LP);
+        for (int i = 0; i < k; ++i) s.insert(ar1_names[i]);
+        if (!s.empty()) sets.push_back(s);
+      }
+  return sets;
+}
+
+int parameter_count(TermSet set) {
+  int p = 0;
+  for (const TermInfo& entry : term_table())
+    if (set.contains(entry.id)) p += static_cast<int>(entry.parameters.size());
+  return p;
+}
+
+// The GMWM result in the Allan fit's shape, so that every output of allan-variance --fit reads it unchanged.
+FitResult as_fit_result(const GmwmSelection& s, const GmwmSelectionOptions& options, TermSet tried) {
+  FitResult r;
+  r.model = s.selected.model;
+  FitSummary& m = r.summary;
+  m.converged = s.selected.converged;
+  m.iterations = s.selected.iterations;
+  m.solves = static_cast<int>(s.candidates.size()) + 2;
+  m.termination = s.selected.termination;
+  m.points = s.selected.levels;
+  m.parameters = s.selected.parameters;
+  m.chi2 = s.selected.objective;
+  const int dof = m.points - m.parameters;
+  m.reduced_chi2 = dof > 0 ? m.chi2 / dof : 0.0;
+  m.covariance_scale = s.selected.covariance_scale;
+  m.p_value = dof > 0 ? boost::math::cdf(boost::math::complement(boost::math::chi_squared_distribution<double>(dof), m.chi2)) : 1.0;
+  m.good = m.p_value >= options.poor_p_value;
+  m.terms_tried = tried;
+  m.tau_min = std::nullopt;
+  for (const TermInfo& entry : term_table())
+    if (tried.contains(entry.id) && !r.model.has(entry.id))
+      m.dropped.push_back({entry.id, DropReason::not_supported,
+                           "not selected: the candidate with it has a larger WVIC (the GMWM's criterion)"});
+  const double best = s.candidates.front().wvic;
+  double total = 0.0;
+  for (const GmwmCandidate& c : s.candidates) total += std::exp(-0.5 * (c.wvic - best));
+  for (const GmwmCandidate& c : s.candidates) {
+    const double weight = std::exp(-0.5 * (c.wvic - best)) / total;  // Akaike weights of the WVIC
+    if (weight >= 1e-3) m.candidates.push_back({c.terms, {}, c.objective, c.parameters, weight});
+  }
+  if (!s.selected.converged) m.warnings.push_back("GMWM: Ceres did not converge: " + s.selected.termination);
+  if (!s.selected.covariance_ok) m.warnings.push_back("GMWM: the covariance of the parameters could not be computed");
+  for (const auto& [term, values] : r.model.terms)
+    for (const Estimate& e : values)
+      if (e.sigma > e.value) {
+        m.warnings.push_back(std::string(to_string(term)) + ": its sigma exceeds its value");
+        break;
+      }
+  if (!m.good)
+    m.warnings.push_back("poor GMWM fit: chi^2 " + std::to_string(m.chi2) + " on " + std::to_string(dof) +
+                         " degrees of freedom; the model misses part of the wavelet variance");
+  return r;
+}
+
+}  // namespace
+
+GmwmSelectionOptions::GmwmSelectionOptions() : terms(gmwm_terms()) {}
+
+// One function: the steps of the header's procedure in order (weights, candidates, selection, refit, result).
+GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const std::string& channel,
+                          const std::string& units, const GmwmSelectionOptions& options,
+                          const ProgressCallback& progress) {
+  GmwmSelection out;
+  out.wavelet = allan::haar_wavelet_variance(samples, rate_hz, options.wavelet);
+  const int levels = static_cast<int>(out.wavelet.levels.size());
+  std::vector<TermSet> sets = options.select ? candidate_sets(options.terms) : std::vector<TermSet>{options.terms};
+  std::erase_if(sets, [&](TermSet s) { return parameter_count(s) >= levels; });
+  if (sets.empty())
+    throw InputError("GMWM: " + std::to_string(levels) + " wavelet-variance levels are too few for any candidate model");
+  GmwmOptions estimate = options.estimate;
+  // Omega shared by the candidates: from the largest one fitted with the diagonal weights.
+  estimate.terms = sets.front();
+  const GmwmFit largest = gmwm_estimate(out.wavelet, estimate, diagonal_weights(out.wavelet), channel, units);
+  const GmwmWeights shared = model_weights(out.wavelet, largest.model);
+  std::size_t done = 0;
+  estimate.covariance = false;
+  for (TermSet set : sets) {
+    estimate.terms = set;
+    const GmwmFit fit = gmwm_estimate(out.wavelet, estimate, shared, channel, units);
+    out.candidates.push_back({set, fit.parameters, fit.objective, fit.objective + 2.0 * fit.parameters, fit.converged});
+    report_progress(progress, static_cast<double>(++done) / static_cast<double>(sets.size()), "GMWM selection");
+  }
+  std::stable_sort(out.candidates.begin(), out.candidates.end(),
+                   [](const GmwmCandidate& a, const GmwmCandidate& b) { return a.wvic < b.wvic; });
+  // The selected model, refitted with Omega from its own first fit.
+  estimate.terms = out.candidates.front().terms;
+  estimate.covariance = options.estimate.covariance;
+  const GmwmFit first = gmwm_estimate(out.wavelet, estimate, shared, channel, units);
+  out.selected = gmwm_estimate(out.wavelet, estimate, model_weights(out.wavelet, first.model), channel, units);
+  out.result = as_fit_result(out, options, options.terms);
+  return out;
+}
+
+}  // namespace imutk::noise

@@ -1,0 +1,108 @@
+// The Haar wavelet variance: its identity with the overlapping Allan variance, its bounds and its Gaussian
+// covariance against the scatter of repeated white-noise and random-walk logs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "imutk/allan/deviation.hpp"
+#include "imutk/allan/wavelet_variance.hpp"
+#include "imutk/core/error.hpp"
+#include "imutk/synth/normal.hpp"
+
+namespace imutk::allan {
+namespace {
+
+std::vector<double> white(std::size_t n, std::uint64_t seed, double walk = 0.0) {
+  std::mt19937_64 random(seed);
+  const synth::ZigguratNormal normal;
+  std::vector<double> x(n);
+  double w = 0.0;
+  for (double& v : x) {
+    w += walk * normal(random);
+    v = normal(random) + w;
+  }
+  return x;
+}
+
+TEST(WaveletVariance, IsHalfTheOverlappingAllanVarianceAtEveryLevel) {
+  const std::vector<double> x = white(5000, 3, 0.05);
+  const WaveletVariance wv = haar_wavelet_variance(x, 100.0);
+  ASSERT_GE(wv.levels.size(), 9u);
+  std::vector<long> factors;
+  for (const WaveletLevel& l : wv.levels) factors.push_back(l.width / 2);
+  DeviationOptions options;
+  options.bounds = false;
+  const AllanCurve oadev = compute(x, 100.0, DataType::rate, Deviation::oadev, factors, options);
+  ASSERT_EQ(oadev.points.size(), wv.levels.size());
+  for (std::size_t j = 0; j < wv.levels.size(); ++j) {
+    EXPECT_DOUBLE_EQ(wv.levels[j].tau, oadev.points[j].tau);
+    EXPECT_NEAR(wv.levels[j].variance, 0.5 * oadev.points[j].dev * oadev.points[j].dev, 1e-11 * wv.levels[j].variance)
+        << "level " << wv.levels[j].level;
+    EXPECT_EQ(wv.levels[j].coefficients, 5000 - wv.levels[j].width + 1);
+    EXPECT_LT(wv.levels[j].lo, wv.levels[j].variance);
+    EXPECT_GT(wv.levels[j].hi, wv.levels[j].variance);
+  }
+  // The last level keeps at least two filter widths of coefficients, and the next would not.
+  EXPECT_GE(wv.levels.back().coefficients, 2 * wv.levels.back().width);
+  EXPECT_LT(5000 - 2 * wv.levels.back().width + 1, 4 * wv.levels.back().width);
+}
+
+TEST(WaveletVariance, SquaredGainIsTheHaarFiltersAndIntegratesWhiteNoise) {
+  // White noise of unit variance: nu^2 = int |H_j|^2 df = 1 / 2^j.
+  for (long m : {1L, 4L, 64L}) {
+    double sum = 0.0;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) sum += haar_squared_gain(m, (i + 0.5) / (2.0 * n)) / (2.0 * n);
+    EXPECT_NEAR(2.0 * sum, 1.0 / (2.0 * m), 1e-6) << m;
+  }
+}
+
+// The covariance against 400 repeated logs (relative standard error of a variance estimate from 400 draws: 7 %).
+TEST(WaveletVariance, GaussianCovarianceMatchesTheScatterOfRepeatedLogs) {
+  for (const double walk : {0.0, 0.02}) {
+    const std::size_t n = 4096, repeats = 400;
+    std::vector<std::vector<double>> estimates;
+    WaveletVariance shape;
+    for (std::size_t r = 0; r < repeats; ++r) {
+      shape = haar_wavelet_variance(white(n, 100 + r, walk), 1.0);
+      std::vector<double> row;
+      for (const WaveletLevel& l : shape.levels) row.push_back(l.variance);
+      estimates.push_back(row);
+    }
+    const std::vector<double> v = gaussian_covariance(shape, [&](double f) {
+      const double s = 2.0 * std::sin(std::numbers::pi * f);
+      return 1.0 + walk * walk / (s * s);
+    });
+    const std::size_t levels = shape.levels.size();
+    const auto moment = [&](std::size_t j, std::size_t k) {
+      double mj = 0.0, mk = 0.0, c = 0.0;
+      for (const auto& e : estimates) mj += e[j], mk += e[k];
+      mj /= repeats, mk /= repeats;
+      for (const auto& e : estimates) c += (e[j] - mj) * (e[k] - mk);
+      return c / (repeats - 1);
+    };
+    for (std::size_t j = 0; j + 3 < levels; ++j) {
+      EXPECT_NEAR(moment(j, j) / v[j * levels + j], 1.0, 0.25) << "walk " << walk << " level " << j + 1;
+      const double rho_sample = moment(j, j + 1) / std::sqrt(moment(j, j) * moment(j + 1, j + 1));
+      const double rho = v[j * levels + j + 1] / std::sqrt(v[j * levels + j] * v[(j + 1) * levels + j + 1]);
+      EXPECT_NEAR(rho_sample, rho, 0.12) << "walk " << walk << " levels " << j + 1 << "," << j + 2;
+    }
+  }
+}
+
+TEST(WaveletVariance, RefusesBadInput) {
+  const std::vector<double> x = white(100, 1);
+  EXPECT_THROW((void)haar_wavelet_variance(x, 0.0), UsageError);
+  WaveletVarianceOptions bad;
+  bad.confidence = 1.0;
+  EXPECT_THROW((void)haar_wavelet_variance(x, 1.0, bad), UsageError);
+  EXPECT_THROW((void)haar_wavelet_variance(std::vector<double>(5, 1.0), 1.0), InputError);
+  std::vector<double> y = x;
+  y[7] = std::nan("");
+  EXPECT_THROW((void)haar_wavelet_variance(y, 1.0), InputError);
+}
+
+}  // namespace
+}  // namespace imutk::allan

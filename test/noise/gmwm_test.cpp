@@ -1,0 +1,125 @@
+// The GMWM (issue 20): each process's exact wavelet variance against the integral of its spectrum through the Haar
+// filter (two independent derivations), the estimator on long generated logs, the selection, and its refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "composite_process.hpp"
+#include "imutk/core/error.hpp"
+#include "imutk/noise/gmwm.hpp"
+#include "imutk/noise/gmwm_process.hpp"
+#include "imutk/noise/gmwm_selection.hpp"
+
+namespace imutk::noise {
+namespace {
+
+constexpr double tau0 = 0.01;
+
+NoiseModel one_term(Term term, std::vector<Estimate> values) {
+  NoiseModel m;
+  m.sample_interval = tau0;
+  m.set(term, std::move(values));
+  return m;
+}
+
+// nu^2 = int_{-1/2}^{1/2} |H_j|^2 S df on a fine grid.
+double integrated(const NoiseModel& model, long m) {
+  const int n = 1 << 20;
+  double sum = 0.0;
+  // log-spaced in f: the random walk's spectrum is steep at 0.
+  const double low = 1e-9, ratio = std::pow(0.5 / low, 1.0 / n);
+  double f0 = 0.0, f = low;
+  for (int i = 0; i < n; ++i, f *= ratio) {
+    const double mid = std::sqrt(f * f * ratio);
+    sum += 2.0 * allan::haar_squared_gain(m, mid) * gmwm_spectrum(model, mid) * (f * ratio - f0);
+    f0 = f * ratio;
+  }
+  return sum;
+}
+
+TEST(GmwmProcess, WaveletVarianceIsTheSpectrumThroughTheHaarFilter) {
+  NoiseModel lp = one_term(Term::N, {{0.01, 0, ""}});
+  lp.set(Term::LP, {{15.0, 0, ""}});
+  const std::vector<std::pair<std::string, NoiseModel>> models{
+      {"N", one_term(Term::N, {{0.01, 0, ""}})},
+      {"Q", one_term(Term::Q, {{2e-4, 0, ""}})},
+      {"K", one_term(Term::K, {{3e-4, 0, ""}})},
+      {"GM short", one_term(Term::GM, {{0.01, 0, ""}, {0.05, 0, ""}})},
+      {"GM3 long", one_term(Term::GM3, {{0.003, 0, ""}, {200.0, 0, ""}})},
+      {"N through LP", lp}};
+  for (const auto& [name, model] : models)
+    for (long m : {1L, 2L, 16L, 256L, 4096L}) {
+      const Term term = model.terms.begin()->first;
+      const double exact = gmwm_variance(model, term, m * tau0);
+      EXPECT_NEAR(integrated(model, m) / exact, 1.0, 2e-3) << name << " m " << m;
+    }
+  // Drift: a ramp R tau0 t has W = R tau / 2 at every t.
+  const NoiseModel drift = one_term(Term::R, {{1e-3, 0, ""}});
+  EXPECT_DOUBLE_EQ(gmwm_variance(drift, Term::R, 2.0), 1e-6 * 4.0 / 4.0);
+  EXPECT_THROW((void)gmwm_variance(one_term(Term::B, {{0.01, 0, ""}}), Term::B, 1.0), UsageError);
+}
+
+TEST(GmwmProcess, AllanVarianceOfTheGaussMarkovTermIsTwiceTheWaveletVarianceForSlowProcesses) {
+  // The noise table's GM variance is the continuous-time average; sampled at tau0 << T it is the AR(1)'s.
+  const NoiseModel gm = one_term(Term::GM, {{0.01, 0, ""}, {50.0, 0, ""}});
+  for (double tau : {1.0, 10.0, 100.0})
+    EXPECT_NEAR(allan_variance(gm, tau) / (2.0 * gmwm_variance(gm, Term::GM, tau)), 1.0, 2e-3) << tau;
+}
+
+test::CompositeSpec three_ar1() {
+  test::CompositeSpec s;
+  s.white = 0.005;
+  s.walk = 2e-5;
+  s.ar1 = {{0.002, 0.5}, {0.001, 20.0}, {0.0008, 300.0}};
+  return s;
+}
+
+TEST(Gmwm, RecoversThreeGaussMarkovProcessesWhiteNoiseAndRandomWalk) {
+  const test::CompositeSpec spec = three_ar1();
+  const std::vector<double> x = test::simulate(spec, 1'000'000, 11);
+  GmwmSelectionOptions options;
+  options.select = false;
+  options.terms = TermSet::none();
+  for (Term t : {Term::N, Term::K, Term::GM, Term::GM2, Term::GM3}) options.terms.insert(t);
+  const GmwmSelection s = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
+  const NoiseModel truth = spec.model();
+  EXPECT_TRUE(s.selected.converged);
+  for (const auto& [term, values] : truth.terms)
+    for (std::size_t p = 0; p < values.size(); ++p) {
+      const Estimate e = *s.selected.model.get(term, p);
+      EXPECT_GT(e.sigma, 0.0);
+      EXPECT_LT(std::abs(e.value - values[p].value), 3.0 * e.sigma)
+          << to_string(term) << "[" << p << "] " << e.value << " +- " << e.sigma << " truth " << values[p].value;
+    }
+  EXPECT_GT(s.result.summary.p_value, 1e-3);
+}
+
+TEST(Gmwm, SelectsTheTrueModelWhenItsTermsShowClearly) {
+  test::CompositeSpec spec;
+  spec.white = 0.005;
+  spec.walk = 2e-4;
+  spec.ar1 = {{0.003, 2.0}};
+  const std::vector<double> x = test::simulate(spec, 400'000, 5);
+  GmwmSelectionOptions options;
+  options.terms = TermSet::none();
+  for (Term t : {Term::Q, Term::N, Term::K, Term::R, Term::GM, Term::GM2}) options.terms.insert(t);
+  const GmwmSelection s = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
+  EXPECT_EQ(to_string(s.candidates.front().terms), "N,K,GM");
+  // Q, R and GM2 are listed as not selected, and each candidate's WVIC is its objective + 2p.
+  EXPECT_EQ(s.result.summary.dropped.size(), 3u);
+  for (const GmwmCandidate& c : s.candidates) EXPECT_DOUBLE_EQ(c.wvic, c.objective + 2.0 * c.parameters);
+  EXPECT_EQ(s.candidates.size(), 16u * 3u - 1u);
+}
+
+TEST(Gmwm, RefusesWhatItCannotFit) {
+  const std::vector<double> x = test::simulate(three_ar1(), 2000, 1);
+  GmwmSelectionOptions options;
+  options.terms = parse_terms("N,B");
+  options.select = false;
+  EXPECT_THROW((void)gmwm_select(x, 100.0, "g", "deg/s", options), UsageError);
+  options.terms = parse_terms("N,K,GM,GM2,GM3");
+  EXPECT_THROW((void)gmwm_select(std::span(x).first(40), 100.0, "g", "deg/s", options), InputError);
+}
+
+}  // namespace
+}  // namespace imutk::noise
