@@ -18,12 +18,14 @@
 #include "imutk/noise/analysis.hpp"
 #include "imutk/noise/curve_noise.hpp"
 #include "imutk/noise/datasheet.hpp"
+#include "imutk/noise/gmwm_process.hpp"
 #include "imutk/noise/kalibr.hpp"
 
 namespace imutk::cli::noise_fit {
 
 struct Options {
   bool fit = false;
+  std::string method = "allan";  // allan | gmwm (issue 20)
   std::string fit_range;  // "tmin:tmax", either side may be empty
   std::string terms = noise::to_string(noise::TermSet::real_sensor());
   bool strict = false;    // a poor fit exits 1
@@ -39,6 +41,11 @@ inline void add_options(CLI::App& app, Options& options) {
   app.add_flag("--fit", options.fit,
                "fit the noise model (IEEE 952 Q, N, B, K, R plus the sensor low-pass LP and Gauss-Markov GM, GM2) to each "
                "adev/oadev result, dropping unsupported terms, and read the slope method");
+  app.add_option("--method", options.method,
+                 "with --fit: allan (the fit to the Allan curve) or gmwm (the GMWM on the wavelet variance, with WVIC "
+                 "model selection over Q, N, K, R, LP and up to three Gauss-Markov GM, GM2, GM3; see README)")
+      ->check(CLI::IsMember({"allan", "gmwm"}))
+      ->capture_default_str();
   app.add_option("--fit-range", options.fit_range, "fit only taus in tmin:tmax seconds (either may be empty)");
   app.add_option("--terms", options.terms,
                  "terms to try: any of " + noise::term_names(",") +
@@ -73,8 +80,9 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
                                                           const std::vector<allan::Deviation>& deviations) {
   if (!options.fit) {
     if (!options.plot.empty() || !options.kalibr.empty() || !options.vins.empty() || !options.fit_range.empty() ||
-        options.strict || !options.datasheet.empty() || options.accept_poor_fit)
-      throw UsageError("--plot, --kalibr, --vins, --datasheet, --strict, --accept-poor-fit and --fit-range need --fit");
+        options.strict || !options.datasheet.empty() || options.accept_poor_fit || options.method != "allan")
+      throw UsageError(
+          "--plot, --kalibr, --vins, --datasheet, --strict, --accept-poor-fit, --method and --fit-range need --fit");
     return std::nullopt;
   }
   noise::ChannelNoiseOptions request;
@@ -85,6 +93,16 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
   }
   request.fit = noise::FitOptions::real_sensor();
   request.fit.terms = noise::parse_terms(options.terms);
+  request.method = noise::parse_fit_method(options.method);
+  if (request.method == noise::FitMethod::allan && request.fit.terms.contains(noise::Term::GM3))
+    throw UsageError("--terms: GM3 is for --method gmwm (the Allan fit has up to two Gauss-Markov terms)");
+  if (request.method == noise::FitMethod::gmwm) {
+    const bool default_terms = options.terms == noise::to_string(noise::TermSet::real_sensor());
+    request.gmwm.terms = default_terms ? noise::gmwm_terms() : request.fit.terms;
+    if (request.gmwm.terms.contains(noise::Term::B))
+      throw UsageError("--method gmwm: B (flicker) has no GMWM process; leave it out of --terms");
+    if (!options.fit_range.empty()) throw UsageError("--fit-range is for --method allan (the GMWM uses every level)");
+  }
   if (!options.fit_range.empty()) {
     const auto colon = options.fit_range.find(':');
     if (colon == std::string::npos) throw UsageError("--fit-range '" + options.fit_range + "': expected tmin:tmax");

@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
+#include "imutk/noise/gmwm_report.hpp"
 
 namespace imutk::noise {
 namespace {
@@ -83,6 +85,12 @@ std::string model_average_lines(const ChannelNoise& noise) {
 
 }  // namespace
 
+FitMethod parse_fit_method(const std::string& name) {
+  if (name == "allan") return FitMethod::allan;
+  if (name == "gmwm") return FitMethod::gmwm;
+  throw UsageError("unknown fit method '" + name + "' (expected allan or gmwm)");
+}
+
 ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options,
                      std::span<const double> samples) {
   ChannelNoise noise;
@@ -95,7 +103,14 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
   FitOptions fit_options = options.fit;
   if (noise.spectrum && options.model_lines)
     for (const SpectralLine& line : noise.spectrum->lines) fit_options.lines.push_back(line.frequency);
-  noise.fit = fit(curve, fit_options);
+  if (options.method == FitMethod::gmwm) {
+    if (samples.empty() || !(curve.rate_hz > 0.0) || curve.data_type != allan::DataType::rate)
+      throw UsageError("the GMWM needs the rate samples of channel '" + curve.channel + "'");
+    noise.gmwm = gmwm_select(samples, curve.rate_hz, curve.channel, curve.units, options.gmwm);
+    noise.fit = noise.gmwm->result;
+  } else {
+    noise.fit = fit(curve, fit_options);
+  }
   noise.allan_minimum = allan_minimum(curve);
   noise.tau_min = noise.fit.summary.tau_min ? noise.fit.summary.tau_min : options.fit.tau_min;
   // Bounds from the fit range only: below a raised lower bound the sensor's filters shape the curve, and a white-noise
@@ -203,6 +218,8 @@ nlohmann::json to_json(const ChannelNoise& noise) {
                              {"reason", d.reason}});
   fit["dropped_lines"] = dropped_lines;
   fit["warnings"] = s.warnings;
+  fit["method"] = noise.gmwm ? "gmwm" : "allan";
+  if (noise.gmwm) fit["gmwm"] = to_json(*noise.gmwm);
 
   json slope = json::object();
   terms(noise.slope.model, slope);
@@ -255,7 +272,8 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
   std::ostringstream out;
   for (const ChannelNoise& noise : channels) {
     const FitSummary& s = noise.fit.summary;
-    out << "noise model " << noise.channel << " [" << noise.units << "]: fit of " << s.points << " points, "
+    out << "noise model " << noise.channel << " [" << noise.units << "]: " << (noise.gmwm ? "GMWM on " : "fit of ") << s.points
+        << (noise.gmwm ? " levels, " : " points, ")
         << s.parameters << " parameters, reduced chi^2 " << format_number(s.reduced_chi2, digits::measured)
         << " (p = " << format_number(s.p_value, digits::measured) << "): " << (s.good ? "good fit" : "POOR FIT")
         << "\n";
@@ -299,6 +317,7 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
     for (const DroppedLine& d : s.dropped_lines)
       out << "  dropped the line at " << format_number(d.frequency, digits::measured) << " Hz: " << d.reason << "\n";
     out << model_average_lines(noise);
+    if (noise.gmwm) out << gmwm_lines(*noise.gmwm);
     for (const std::string& w : s.warnings) out << "  warning: " << w << "\n";
   }
   return out.str();

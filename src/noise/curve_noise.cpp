@@ -1,6 +1,7 @@
 #include "imutk/noise/curve_noise.hpp"
 
 #include "imutk/figure/figure.hpp"
+#include "imutk/noise/gmwm_report.hpp"
 #include "imutk/noise/kalibr.hpp"
 #include "imutk/noise/plot.hpp"
 
@@ -32,6 +33,12 @@ std::string curve_noise_table(const std::vector<std::optional<ChannelNoise>>& an
   return table;
 }
 
+std::filesystem::path wavelet_figure_path(const std::filesystem::path& plot) {
+  std::filesystem::path out = plot;
+  out.replace_filename(plot.stem().string() + "-wavelet" + plot.extension().string());
+  return out;
+}
+
 void write_curve_noise_files(const CurveNoiseFiles& files, const std::vector<allan::AllanCurve>& curves,
                              const std::vector<std::optional<ChannelNoise>>& analyses, double rate_hz) {
   std::vector<allan::AllanCurve> fitted_curves;
@@ -44,6 +51,15 @@ void write_curve_noise_files(const CurveNoiseFiles& files, const std::vector<all
   std::optional<KalibrDensities> densities;
   if (!files.kalibr.empty() || !files.vins.empty()) densities = kalibr_densities(fitted, files.accept_poor_fit);
   if (!files.plot.empty()) figure::save(noise_figure(fitted_curves, fitted), files.plot);
+  std::vector<std::string> gmwm_channels;
+  std::vector<const GmwmSelection*> gmwm;
+  for (const ChannelNoise& a : fitted)
+    if (a.gmwm) {
+      gmwm_channels.push_back(a.channel);
+      gmwm.push_back(&*a.gmwm);
+    }
+  if (!files.plot.empty() && !gmwm.empty())
+    figure::save(wavelet_variance_figure(gmwm_channels, gmwm), wavelet_figure_path(files.plot));
   if (!densities) return;
   if (!files.kalibr.empty()) write_kalibr_yaml(files.kalibr, *densities, {files.rostopic, rate_hz});
   if (!files.vins.empty()) write_vins_yaml(files.vins, *densities);

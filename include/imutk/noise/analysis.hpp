@@ -16,6 +16,7 @@
 //       "model_average": {"terms_uncertain": bool, "candidates": [{"terms", "lines_hz", "weight", "chi2",
 //                         "parameters"}], "inclusion": {"B": {"weight", "in_model", "unresolved_upper", "reason"}}},
 //       "quality": "good" | "poor", "p_value": p, "tau_min_reason": "..." (when the lower bound was raised),
+//       "method": "allan" | "gmwm", "gmwm": {...} (gmwm_report.hpp; with --method gmwm),
 //       "reduced_chi2": x, "chi2": x, "points": n, "parameters": p, "converged": bool, "iterations": i,
 //       "solves": j, "termination": "...", "covariance_scale": c, "tau_min": s, "tau_max": s,
 //       "terms_tried": "Q,N,B,K,R", "dropped": [{"term": "R", "why": "not_supported" | "vanished",
@@ -46,6 +47,7 @@
 #include "imutk/noise/allan_minimum.hpp"
 #include "imutk/noise/datasheet.hpp"
 #include "imutk/noise/fit.hpp"
+#include "imutk/noise/gmwm_selection.hpp"
 #include "imutk/noise/slope.hpp"
 #include "imutk/noise/spectrum.hpp"
 #include "imutk/noise/units.hpp"
@@ -53,8 +55,15 @@
 
 namespace imutk::noise {
 
+// Which estimator makes the model (issue 20): the fit to the Allan curve (fit.hpp) or the GMWM on the samples'
+// wavelet variance with WVIC selection (gmwm_selection.hpp).
+enum class FitMethod { allan, gmwm };
+[[nodiscard]] FitMethod parse_fit_method(const std::string& name);  // "allan" | "gmwm"; UsageError otherwise
+
 struct ChannelNoiseOptions {
   FitOptions fit;
+  FitMethod method = FitMethod::allan;
+  GmwmSelectionOptions gmwm;               // with FitMethod::gmwm
   SlopeOptions slope;
   std::optional<DatasheetSpec> datasheet;  // compare each channel with it
   SpectrumOptions spectrum;                // with the samples: the Welch PSD and its lines
@@ -73,10 +82,12 @@ struct ChannelNoise {
   std::vector<DatasheetRow> datasheet;  // with ChannelNoiseOptions::datasheet
   std::optional<double> tau_min, tau_max;  // the fit range used
   std::optional<Spectrum> spectrum;        // when the samples were given (and there are enough of them)
+  std::optional<GmwmSelection> gmwm;       // FitMethod::gmwm: its wavelet variance and candidates (fit is its model)
 };
 
 // Slope method and fit of one ADEV/OADEV curve; exceptions as fit() and slope_method(). With the curve's rate
-// samples (at least 64), also the channel's Welch spectrum, whose lines the fit then models (fit.hpp).
+// samples (at least 64), also the channel's Welch spectrum, whose lines the fit then models (fit.hpp). With
+// FitMethod::gmwm the model is the GMWM's on the samples (UsageError without them; its lines are not modelled).
 ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {},
                      std::span<const double> samples = {});
 

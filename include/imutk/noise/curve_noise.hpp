@@ -2,6 +2,7 @@
 // The noise analysis of a set of deviation curves, as allan-variance --fit runs it: every ADEV/OADEV curve is
 // analysed (the IEEE 952 model is the Allan variance), the other deviations are passed over; then the table, the
 // figure and the Kalibr / VINS files of the analysed ones.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,7 +32,10 @@ struct CurveNoiseFiles {
   bool accept_poor_fit = false;    // write the yaml files from poor fits too (they say so beside each value)
 };
 
-// Writes the figure and the yaml files asked for from the curves that have an analysis (analyses as curve_noise
+// The GMWM's wavelet-variance figure beside the plot: fig.svg -> fig-wavelet.svg.
+[[nodiscard]] std::filesystem::path wavelet_figure_path(const std::filesystem::path& plot);
+
+// Writes the figure (and, for GMWM analyses, the wavelet-variance figure at wavelet_figure_path) and the yaml files asked for from the curves that have an analysis (analyses as curve_noise
 // returns them); `rate_hz` is the log's, for Kalibr's update_rate. The densities are found before anything is written, so
 // a refusal (kalibr_densities: a poor fit, a channel of unknown units) leaves no file. Throws as figure::save,
 // kalibr_densities and write_kalibr_yaml.

@@ -1,0 +1,106 @@
+#include "imutk/noise/gmwm_report.hpp"
+
+#include <sstream>
+
+#include "imutk/core/number_format.hpp"
+#include "imutk/noise/gmwm_process.hpp"
+
+namespace imutk::noise {
+namespace {
+
+constexpr std::size_t listed_runners_up = 3;
+
+// Each process of the model by itself (N with its LP), per level.
+std::vector<std::pair<Term, std::vector<double>>> processes(const GmwmSelection& s) {
+  std::vector<std::pair<Term, std::vector<double>>> out;
+  for (const auto& [term, values] : s.selected.model.terms) {
+    if (info(term).role == FitRole::filter) continue;
+    std::vector<double> nu;
+    for (const allan::WaveletLevel& l : s.wavelet.levels) nu.push_back(gmwm_variance(s.selected.model, term, l.tau));
+    out.emplace_back(term, nu);
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const GmwmSelection& s) {
+  using nlohmann::json;
+  json levels = json::array();
+  for (std::size_t j = 0; j < s.wavelet.levels.size(); ++j) {
+    const allan::WaveletLevel& l = s.wavelet.levels[j];
+    levels.push_back({{"level", l.level}, {"tau", l.tau}, {"variance", l.variance}, {"lo", l.lo}, {"hi", l.hi},
+                      {"edf", l.edf}, {"fitted", j < s.selected.fitted.size() ? s.selected.fitted[j] : 0.0}});
+  }
+  json candidates = json::array();
+  for (const GmwmCandidate& c : s.candidates)
+    candidates.push_back({{"terms", to_string(c.terms)}, {"wvic", c.wvic}, {"objective", c.objective},
+                          {"parameters", c.parameters}, {"converged", c.converged}});
+  json by_process = json::object();
+  for (const auto& [term, nu] : processes(s)) by_process[std::string(to_string(term))] = nu;
+  return {{"criterion", "WVIC"}, {"levels", levels}, {"candidates", candidates}, {"processes", by_process}};
+}
+
+std::string gmwm_lines(const GmwmSelection& s) {
+  std::ostringstream out;
+  const double best = s.candidates.front().wvic;
+  out << "  GMWM on " << s.wavelet.levels.size() << " Haar wavelet-variance levels (tau "
+      << format_number(s.wavelet.levels.front().tau, digits::measured) << " to "
+      << format_number(s.wavelet.levels.back().tau, digits::measured) << " s): "
+      << to_string(s.candidates.front().terms) << " selected by WVIC " << format_number(best, digits::measured)
+      << " among " << s.candidates.size() << " candidates";
+  for (std::size_t i = 1; i < s.candidates.size() && i <= listed_runners_up; ++i)
+    out << (i == 1 ? "; next: " : ", ") << to_string(s.candidates[i].terms) << " +"
+        << format_number(s.candidates[i].wvic - best, digits::ratio);
+  out << "\n";
+  return out.str();
+}
+
+figure::Figure wavelet_variance_figure(const std::vector<std::string>& channels,
+                                       const std::vector<const GmwmSelection*>& selections) {
+  figure::Figure f;
+  f.height_px = 520;
+  for (std::size_t c = 0; c < selections.size(); ++c) {
+    const GmwmSelection& s = *selections[c];
+    figure::Panel p;
+    p.title = "Haar wavelet variance of " + channels[c] + " and the GMWM model " + to_string(s.candidates.front().terms);
+    p.x_label = "scale tau [s]";
+    p.y_label = "wavelet variance nu^2 [" + s.selected.model.units + "^2]";
+    p.log_x = p.log_y = true;
+    figure::Series data{"nu^2 with its chi-square bounds", {}, {}, {}, {},
+                        figure::Style::points, 0, 0};
+    figure::Series fitted{"GMWM model", {}, {}, {}, {}, figure::Style::line, 1, -1};
+    for (std::size_t j = 0; j < s.wavelet.levels.size(); ++j) {
+      const allan::WaveletLevel& l = s.wavelet.levels[j];
+      data.x.push_back(l.tau);
+      data.y.push_back(l.variance);
+      data.y_lo.push_back(l.lo);
+      data.y_hi.push_back(l.hi);
+      fitted.x.push_back(l.tau);
+      fitted.y.push_back(s.selected.fitted[j]);
+    }
+    p.series = {data, fitted};
+    int color = 2;
+    for (const auto& [term, nu] : processes(s)) {
+      figure::Series one{std::string(to_string(term)) + (term == Term::N && s.selected.model.has(Term::LP) ? " (with LP)" : ""),
+                         {}, {}, {}, {}, figure::Style::dashed, color++, -1};
+      for (std::size_t j = 0; j < nu.size(); ++j)
+        if (nu[j] > 0.0) {
+          one.x.push_back(s.wavelet.levels[j].tau);
+          one.y.push_back(nu[j]);
+        }
+      if (!one.x.empty()) p.series.push_back(one);
+    }
+    for (const auto& [term, values] : s.selected.model.terms) {
+      std::string note = std::string(to_string(term)) + " ";
+      for (std::size_t i = 0; i < values.size(); ++i)
+        note += (i ? ", " : "") + format_number(values[i].value, digits::measured) + " +- " +
+                format_number(values[i].sigma, digits::measured) + " " + values[i].units;
+      p.notes.push_back(note);
+    }
+    f.panels.push_back(p);
+  }
+  return f;
+}
+
+}  // namespace imutk::noise
