@@ -8,3 +8,5 @@ foreach(source ${bench_sources})
 endforeach()
 # The recorded-log benchmark writes its own MCAP and sqlite3 files.
 target_link_libraries(recorded_bench PRIVATE PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::ZLIB)
+# The GMWM bench shares the generated composite logs of the tests.
+target_include_directories(gmwm_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/support)

@@ -223,8 +223,25 @@ std::vector<double> start_values(const Layout& layout, const allan::WaveletVaria
 struct Solution {
   std::vector<double> theta;
   ceres::Solver::Summary summary;
-  std::optional<RowMatrix> covariance;
+  std::optional<RowMatrix> covariance;  // of theta; a vanished term's rows and columns are 0
+  std::vector<bool> vanished;           // per layout term: its amplitude ended on its lower bound
 };
+
+constexpr double on_bound = 1e-3;  // ln units: an amplitude this close to its lower bound has vanished
+
+// Which terms vanished, and the Jacobian's columns of the others (a vanished term's direction is undetermined).
+std::vector<int> free_parameters(const Layout& layout, const Bounds& bounds, Solution& s) {
+  std::vector<int> free;
+  s.vanished.assign(layout.terms.size(), false);
+  for (std::size_t i = 0; i < layout.terms.size(); ++i) {
+    const auto k = static_cast<std::size_t>(layout.offsets[i]);
+    const int width = static_cast<int>(info(layout.terms[i]).parameters.size());
+    s.vanished[i] = layout.terms[i] != Term::LP && s.theta[k] <= bounds.lower[k] + on_bound;
+    if (!s.vanished[i])
+      for (int w = 0; w < width; ++w) free.push_back(layout.offsets[i] + w);
+  }
+  return free;
+}
 
 Solution solve(const allan::WaveletVariance& wv, const GmwmWeights& weights, const Layout& layout,
                const Bounds& bounds, std::vector<double> theta, int max_iterations, bool with_covariance) {
@@ -250,20 +267,28 @@ Solution solve(const allan::WaveletVariance& wv, const GmwmWeights& weights, con
   options.num_threads = 1;
   ceres::Solve(options, &problem, &s.summary);
   if (!s.summary.IsSolutionUsable() || !with_covariance) return s;
-  // (J' J)^-1 of the whitened residuals, refused when J' J is singular to working precision (a term that has
-  // vanished leaves its direction undetermined); computed here rather than by ceres::Covariance, which logs.
+  // (J' J)^-1 of the whitened residuals over the terms that did not vanish, refused when J' J is singular to working
+  // precision; computed here rather than by ceres::Covariance, which logs.
+  const std::vector<int> free = free_parameters(layout, bounds, s);
   ceres::CRSMatrix crs;
   double final_cost = 0.0;
   if (!problem.Evaluate(ceres::Problem::EvaluateOptions(), &final_cost, nullptr, nullptr, &crs)) return s;
-  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  Eigen::MatrixXd full = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
   for (int r = 0; r < crs.num_rows; ++r)
     for (int i = crs.rows[static_cast<std::size_t>(r)]; i < crs.rows[static_cast<std::size_t>(r) + 1]; ++i)
-      jacobian(r, crs.cols[static_cast<std::size_t>(i)]) = crs.values[static_cast<std::size_t>(i)];
+      full(r, crs.cols[static_cast<std::size_t>(i)]) = crs.values[static_cast<std::size_t>(i)];
+  Eigen::MatrixXd jacobian(crs.num_rows, static_cast<Eigen::Index>(free.size()));
+  for (std::size_t c = 0; c < free.size(); ++c) jacobian.col(static_cast<Eigen::Index>(c)) = full.col(free[c]);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd singular = svd.singularValues();
   if (singular.size() == 0 || !(singular(singular.size() - 1) > 1e-7 * singular(0))) return s;
   const Eigen::MatrixXd v = svd.matrixV() * singular.cwiseInverse().asDiagonal();
-  s.covariance = RowMatrix(v * v.transpose());
+  const Eigen::MatrixXd c = v * v.transpose();
+  RowMatrix covariance = RowMatrix::Zero(layout.parameters, layout.parameters);
+  for (std::size_t a = 0; a < free.size(); ++a)
+    for (std::size_t b = 0; b < free.size(); ++b)
+      covariance(free[a], free[b]) = c(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+  s.covariance = covariance;
   return s;
 }
 
@@ -281,9 +306,10 @@ GmwmWeights whitening_of(const Eigen::MatrixXd& v) {
 }
 
 // The fitted theta as the model: values with delta-method sigmas; AR(1) terms renamed by increasing time.
-NoiseModel to_model(const Layout& layout, const std::vector<double>& theta, const std::optional<RowMatrix>& covariance,
-                    double scale, const allan::WaveletVariance& wv, const std::string& channel,
-                    const std::string& units) {
+NoiseModel to_model(const Layout& layout, const Solution& solution, double scale, const allan::WaveletVariance& wv,
+                    const std::string& channel, const std::string& units) {
+  const std::vector<double>& theta = solution.theta;
+  const std::optional<RowMatrix>& covariance = solution.covariance;
   NoiseModel model;
   model.channel = channel;
   model.units = units;
@@ -296,6 +322,7 @@ NoiseModel to_model(const Layout& layout, const std::vector<double>& theta, cons
     const Term term = layout.terms[i];
     const int k = layout.offsets[i];
     const double value = std::exp(theta[static_cast<std::size_t>(k)]);
+    if (i < solution.vanished.size() && solution.vanished[i]) continue;
     if (term == Term::LP) {
       const double bandwidth = 1.0 / (2.0 * std::numbers::pi * value);  // f_c = 1/(2 pi T): same relative sigma
       model.set(term, {Estimate{bandwidth, bandwidth * sigma_ln(k), native_units(term, units)}});
@@ -379,7 +406,10 @@ GmwmFit gmwm_estimate(const allan::WaveletVariance& wv, const GmwmOptions& optio
   fit.covariance_ok = best.covariance.has_value();
   const int dof = fit.levels - fit.parameters;
   fit.covariance_scale = options.scale_by_reduced_chi2 ? std::max(1.0, fit.objective / dof) : 1.0;
-  fit.model = to_model(layout, best.theta, best.covariance, fit.covariance_scale, wv, channel, units);
+  fit.model = to_model(layout, best, fit.covariance_scale, wv, channel, units);
+  for (std::size_t i = 0; i < best.vanished.size(); ++i)
+    if (best.vanished[i]) fit.vanished.push_back(layout.terms[i]);
+  if (!fit.model.has(Term::N)) fit.model.erase(Term::LP);  // a filter leaves with the term it shapes
   for (const allan::WaveletLevel& level : wv.levels)
     fit.fitted.push_back(model_variance(layout, best.theta.data(), level.tau, wv.tau0));
   return fit;

@@ -62,10 +62,17 @@ FitResult as_fit_result(const GmwmSelection& s, const GmwmSelectionOptions& opti
   m.good = m.p_value >= options.poor_p_value;
   m.terms_tried = tried;
   m.tau_min = std::nullopt;
+  const auto& vanished = s.selected.vanished;
   for (const TermInfo& entry : term_table())
-    if (tried.contains(entry.id) && !r.model.has(entry.id))
-      m.dropped.push_back({entry.id, DropReason::not_supported,
-                           "not selected: the candidate with it has a larger WVIC (the GMWM's criterion)"});
+    if (tried.contains(entry.id) && !r.model.has(entry.id)) {
+      if (std::find(vanished.begin(), vanished.end(), entry.id) != vanished.end() ||
+          (entry.shapes && std::find(vanished.begin(), vanished.end(), *entry.shapes) != vanished.end()))
+        m.dropped.push_back({entry.id, DropReason::vanished,
+                             "vanished: the GMWM left it on its lower bound (under 1e-8 of the wavelet variance)"});
+      else
+        m.dropped.push_back({entry.id, DropReason::not_supported,
+                             "not selected: the candidate with it has a larger WVIC (the GMWM's criterion)"});
+    }
   const double best = s.candidates.front().wvic;
   double total = 0.0;
   for (const GmwmCandidate& c : s.candidates) total += std::exp(-0.5 * (c.wvic - best));

@@ -5,3 +5,5 @@ imutk_add_test(noise_synthetic_test SOURCES synthetic_test.cpp real_sensor_test.
 imutk_add_test(noise_coverage_study_test SOURCES coverage_study_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
 # Issue 20: the GMWM (wavelet-variance processes, estimator, WVIC selection).
 imutk_add_test(noise_gmwm_test SOURCES gmwm_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
+# Issue 20's GMWM study beside the Allan fit (about 30 s in Release; a short variant under the sanitizers).
+imutk_add_test(noise_gmwm_study_test SOURCES gmwm_study_test.cpp DEPENDS imutk::noise imutk::allan)

@@ -51,7 +51,8 @@ struct GmwmOptions {
 };
 
 struct GmwmFit {
-  NoiseModel model;               // every term of options.terms, value +- 1 sigma in the channel's units
+  NoiseModel model;               // the terms of options.terms that did not vanish, value +- 1 sigma (channel's units)
+  std::vector<Term> vanished;     // terms whose amplitude ended on its lower bound (1e-8 of nu_hat): left out
   double objective = 0.0;         // the whitened sum of squares (chi^2 when the model holds)
   int levels = 0, parameters = 0;
   bool converged = false;
