@@ -57,14 +57,16 @@ void study() {
   for (std::size_t n : {std::size_t{10'000}, std::size_t{100'000}, std::size_t{1'000'000}}) {
     std::printf("3 AR(1) + WN + RW, %zu samples, %d seeds: parameter, reported, 2-sigma cover, rms relative error\n", n,
                 seeds);
+    std::vector<noise::NoiseModel> fits;
+    for (int seed = 1; seed <= seeds; ++seed)
+      fits.push_back(
+          noise::gmwm_select(test::simulate(spec, n, static_cast<std::uint64_t>(seed)), 100.0, "g", "", options)
+              .selected.model);
     for (const auto& [term, values] : truth.terms)
       for (std::size_t p = 0; p < values.size(); ++p) {
         int reported = 0, covered = 0;
         double squares = 0.0;
-        for (int seed = 1; seed <= seeds; ++seed) {
-          const noise::NoiseModel m =
-              noise::gmwm_select(test::simulate(spec, n, static_cast<std::uint64_t>(seed)), 100.0, "g", "", options)
-                  .selected.model;
+        for (const noise::NoiseModel& m : fits) {
           const auto e = m.get(term, p);
           if (!e) continue;
           ++reported;

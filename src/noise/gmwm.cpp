@@ -80,13 +80,12 @@ double unit_variance(Term term, const allan::WaveletVariance& wv, std::size_t j,
   return gmwm_term_variance(term, theta, wv.levels[j].tau, wv.tau0, static_cast<const double*>(nullptr));
 }
 
-double shortest_correlation(const Layout& layout, double tau0) {
-  return layout.filter >= 0 ? slowest_filter * tau0 : tau0;
-}
+// Shorter correlations are the filter's (LP on N: the same AR(1)) to describe, in every candidate alike.
+double shortest_correlation(double tau0) { return slowest_filter * tau0; }
 
 Bounds make_bounds(const Layout& layout, const allan::WaveletVariance& wv) {
   Bounds b;
-  const double t_low = shortest_correlation(layout, wv.tau0);
+  const double t_low = shortest_correlation(wv.tau0);
   const double t_high = std::max(t_low * 2.0, longest_correlation * wv.levels.back().tau);
   for (std::size_t i = 0; i < layout.terms.size(); ++i) {
     const Term term = layout.terms[i];

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/noise/gmwm_process.hpp"
 
 namespace imutk::noise {
@@ -94,16 +95,11 @@ FitResult as_fit_result(const GmwmSelection& s, const GmwmSelectionOptions& opti
   return r;
 }
 
-}  // namespace
-
-GmwmSelectionOptions::GmwmSelectionOptions() : terms(gmwm_terms()) {}
-
 // One function: the steps of the header's procedure in order (weights, candidates, selection, refit, result).
-GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const std::string& channel,
-                          const std::string& units, const GmwmSelectionOptions& options,
-                          const ProgressCallback& progress) {
+GmwmSelection select_on(const allan::WaveletVariance& wv, const std::string& channel, const std::string& units,
+                        const GmwmSelectionOptions& options, const ProgressCallback& progress) {
   GmwmSelection out;
-  out.wavelet = allan::haar_wavelet_variance(samples, rate_hz, options.wavelet);
+  out.wavelet = wv;
   const int levels = static_cast<int>(out.wavelet.levels.size());
   std::vector<TermSet> sets = options.select ? candidate_sets(options.terms) : std::vector<TermSet>{options.terms};
   std::erase_if(sets, [&](TermSet s) { return parameter_count(s) >= levels; });
@@ -130,6 +126,35 @@ GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const
   const GmwmFit first = gmwm_estimate(out.wavelet, estimate, shared, channel, units);
   out.selected = gmwm_estimate(out.wavelet, estimate, model_weights(out.wavelet, first.model), channel, units);
   out.result = as_fit_result(out, options, options.terms);
+  return out;
+}
+
+}  // namespace
+
+GmwmSelectionOptions::GmwmSelectionOptions() : terms(gmwm_terms()) {}
+
+GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const std::string& channel,
+                          const std::string& units, const GmwmSelectionOptions& options,
+                          const ProgressCallback& progress) {
+  allan::WaveletVariance wv = allan::haar_wavelet_variance(samples, rate_hz, options.wavelet);
+  GmwmSelection out = select_on(wv, channel, units, options, progress);
+  const double first_tau = wv.levels.front().tau;
+  const double first_p = out.result.summary.p_value;
+  // A poor fit: the first levels may be shaped by filters the model lacks (as the Allan fit's automatic bound).
+  while (options.raise_first_level_when_poor && !out.result.summary.good && wv.levels.size() > 4 &&
+         wv.levels[1].tau <= options.max_automatic_tau_min) {
+    wv.levels.erase(wv.levels.begin());
+    GmwmSelection next = select_on(wv, channel, units, options, progress);
+    const bool better = next.result.summary.p_value > out.result.summary.p_value;
+    if (!better && !next.result.summary.good) continue;
+    out = std::move(next);
+    out.result.summary.tau_min = wv.levels.front().tau;
+    out.result.summary.tau_min_reason =
+        "automatic first level: the GMWM from " + format_number(first_tau, digits::measured) + " s was poor (p = " +
+        format_number(first_p, digits::measured) + "); from " + format_number(wv.levels.front().tau, digits::measured) +
+        " s p = " + format_number(out.result.summary.p_value, digits::measured) +
+        " (the sensor's filters shape the shorter scales)";
+  }
   return out;
 }
 

@@ -18,8 +18,9 @@
 //    least-squares fit of the power-law terms and a dictionary of AR(1) processes (two correlation times per octave)
 //    finds where the AR(1) processes sit; the k strongest groups start the k AR(1) terms (a second start spreads them
 //    evenly) and the better solution is kept.
-//  - Identifiability: a correlation time lies within [tau0, 2 tau_last] (20 tau0 upwards when the model has LP, whose
-//    time constant lies within [tau0/20, 20 tau0]); AR(1) terms are named GM, GM2, GM3 by increasing correlation time.
+//  - Identifiability: a correlation time lies within [20 tau0, 2 tau_last]; shorter ones are LP's (the low-passed N
+//    is the same AR(1)), whose time constant lies within [tau0/20, 20 tau0]. AR(1) terms are named GM, GM2, GM3 by
+//    increasing correlation time.
 #include <optional>
 #include <string>
 #include <vector>

@@ -24,6 +24,11 @@ struct GmwmSelectionOptions {
   TermSet terms;                // the largest model (default gmwm_terms(): Q, N, K, R, GM, GM2, GM3, LP)
   bool select = true;           // false: fit `terms` as they are
   double poor_p_value = 1e-3;   // a fit whose chi^2 p-value is below this is "poor"
+  // A poor fit is redone without its first level, one at a time while the next first scale is at most
+  // max_automatic_tau_min [s] (the sensor's filters shape the shortest scales), and the better one kept; reported as
+  // the summary's tau_min and tau_min_reason.
+  bool raise_first_level_when_poor = true;
+  double max_automatic_tau_min = 1.0;
   allan::WaveletVarianceOptions wavelet;
   GmwmOptions estimate;         // its terms are set per candidate
   GmwmSelectionOptions();
