@@ -140,6 +140,7 @@ Eigen::VectorXd relative_nnls(const allan::WaveletVariance& wv, const std::vecto
 
 // The start: power-law amplitudes and AR(1) (variance, time) pairs from the NNLS over the dictionary (`spread`:
 // AR(1) times evenly spread instead of at the dictionary's strongest groups).
+// Kept whole: the dictionary solve, the grouping of its atoms and the final solve share the column layout.
 std::vector<double> start_values(const Layout& layout, const allan::WaveletVariance& wv, const Bounds& bounds,
                                  bool spread) {
   std::vector<Term> columns;

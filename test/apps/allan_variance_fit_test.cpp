@@ -197,3 +197,35 @@ TEST(AllanVarianceFit, ThesisGyroFromRawCounts) {
 }
 
 }  // namespace
+
+namespace {
+
+// --method gmwm (issue 20): the same JSON shape with the GMWM's own object, the wavelet figure beside --plot, the
+// Kalibr file from its model, and its refusals (B, --fit-range, GM3 with the Allan fit, --method without --fit).
+TEST(AllanVarianceFit, GmwmMethodFillsTheSameOutputs) {
+  imutk::test::TempDir dir;
+  const auto log = write_imu_log(dir);
+  const auto json_path = dir / "fit.json", plot = dir / "fig.svg", yaml = dir / "imu.yaml";
+  const auto run = run_command(command() + " " + log.string() + " --rate 100 --fit --method gmwm -q --format json -o " +
+                               json_path.string() + " --plot " + plot.string() + " --vins " + yaml.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::ifstream in(json_path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const auto& fit = j["results"][0]["noise"]["fit"];
+  EXPECT_EQ(fit["method"], "gmwm");
+  ASSERT_TRUE(fit.contains("N"));
+  EXPECT_NEAR(fit["N"]["value"].get<double>(), 0.01, 4.0 * fit["N"]["sigma"].get<double>());
+  EXPECT_EQ(fit["gmwm"]["criterion"], "WVIC");
+  EXPECT_EQ(fit["gmwm"]["levels"].size(), static_cast<std::size_t>(fit["points"].get<int>()));
+  EXPECT_GT(fit["gmwm"]["candidates"].size(), 10u);
+  EXPECT_TRUE(std::filesystem::exists(plot));
+  EXPECT_TRUE(std::filesystem::exists(dir / "fig-wavelet.svg"));
+  EXPECT_TRUE(std::filesystem::exists(yaml));
+  for (const std::string bad : {" --fit --method gmwm --terms N,B", " --fit --method gmwm --fit-range 1:10",
+                                " --fit --terms N,GM3", " --method gmwm"}) {
+    const auto refused = run_command(command() + " " + log.string() + " --rate 100 -q" + bad);
+    EXPECT_EQ(refused.exit_code, 2) << bad << ": " << refused.err;
+  }
+}
+
+}  // namespace
