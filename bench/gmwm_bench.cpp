@@ -1,7 +1,7 @@
 // The GMWM's speed (issue 20, item 6) and its long-log study (item 5): a 10^6-sample channel of 3 AR(1) + WN + RW
-// fitted as that model (target < 1 s) and with WVIC selection over the candidates (target < 5 s); a 12 h 6-axis
-// log at 100 Hz, selection on every channel (target < 30 s); and, with IMUTK_GMWM_STUDY set, the 10^6-sample
-// coverage and consistency figures the README records (printed to standard output).
+// (AR(1) at 0.5, 5 and 60 s) fitted as that model (target < 1 s) and with WVIC selection over the candidates
+// (target < 5 s); a 12 h 6-axis log at 100 Hz, selection on every channel (target < 30 s); and, with
+// IMUTK_GMWM_STUDY set, the coverage and consistency figures at 10^4, 10^5 and 10^6 samples the README records.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -19,7 +19,7 @@ test::CompositeSpec three_ar1() {
   test::CompositeSpec s;
   s.white = 0.005;
   s.walk = 1e-4;
-  s.ar1 = {{0.003, 0.2}, {0.002, 5.0}, {0.0015, 60.0}};
+  s.ar1 = {{0.003, 0.5}, {0.002, 5.0}, {0.0015, 60.0}};
   return s;
 }
 

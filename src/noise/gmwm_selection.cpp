@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
@@ -140,8 +141,13 @@ GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const
   GmwmSelection out = select_on(wv, channel, units, options, progress);
   const double first_tau = wv.levels.front().tau;
   const double first_p = out.result.summary.p_value;
-  // A poor fit: the first levels may be shaped by filters the model lacks (as the Allan fit's automatic bound).
-  while (options.raise_first_level_when_poor && !out.result.summary.good && wv.levels.size() > 4 &&
+  // A poor fit: the first levels may be shaped by filters the model lacks (as the Allan fit's automatic bound), while
+  // some candidate keeps more levels than parameters.
+  int fewest = std::numeric_limits<int>::max();
+  for (TermSet set : options.select ? candidate_sets(options.terms) : std::vector<TermSet>{options.terms})
+    fewest = std::min(fewest, parameter_count(set));
+  while (options.raise_first_level_when_poor && !out.result.summary.good &&
+         static_cast<int>(wv.levels.size()) - 1 > fewest &&
          wv.levels[1].tau <= options.max_automatic_tau_min) {
     wv.levels.erase(wv.levels.begin());
     GmwmSelection next = select_on(wv, channel, units, options, progress);

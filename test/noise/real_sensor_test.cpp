@@ -168,6 +168,7 @@ TEST(RealSensorFit, EveryTriedTermIsEitherKeptOrDroppedNeverBoth) {
       std::mt19937_64 rng(700 + seed);
       const FitResult r = fit(test::model_curve(truth, 100.0, 6.0 * 3600.0, &rng), FitOptions::real_sensor());
       for (const TermInfo& entry : term_table()) {
+        if (!r.summary.terms_tried.contains(entry.id)) continue;  // GM3 (the GMWM's) is not in real_sensor()
         int labels = r.model.has(entry.id) ? 1 : 0;
         for (const DroppedTerm& d : r.summary.dropped) labels += d.term == entry.id ? 1 : 0;
         // The model average's third label (issue 19 item 2): unresolved, with its interval.
