@@ -3,3 +3,7 @@ imutk_add_test(noise_test SOURCES terms_test.cpp fit_average_test.cpp model_test
 imutk_add_test(noise_synthetic_test SOURCES synthetic_test.cpp real_sensor_test.cpp spectrum_test.cpp line_fit_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
 # Issue 19's coverage study (about a minute in Release; a short variant under the sanitizers).
 imutk_add_test(noise_coverage_study_test SOURCES coverage_study_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
+# Issue 20: the GMWM (wavelet-variance processes, estimator, WVIC selection).
+imutk_add_test(noise_gmwm_test SOURCES gmwm_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
+# Issue 20's GMWM study beside the Allan fit (about 30 s in Release; a short variant under the sanitizers).
+imutk_add_test(noise_gmwm_study_test SOURCES gmwm_study_test.cpp DEPENDS imutk::noise imutk::allan)
