@@ -3,7 +3,7 @@
 namespace imutk {
 
 std::string qualified_name(const GroupId& group) {
-  std::string conditions = group.motor.empty() ? "" : "motor " + group.motor;
+  std::string conditions;
   for (const GroupCondition& c : group.conditions)
     conditions += (conditions.empty() ? "" : ", ") + c.factor + " " + c.level;
   return conditions.empty() ? group.position : group.position + " (" + conditions + ")";

@@ -47,7 +47,6 @@ std::vector<HeaderEntry> placement_header_entries(const std::vector<PlacementTun
     // levels are not repeated in every macro.
     const GroupId& first = tunings.front().group;
     std::string name = "KALMAN_" + group.position;
-    if (!group.motor.empty() && group.motor != first.motor) name += "_MOTOR_" + group.motor;
     for (const GroupCondition& c : group.conditions)
       if (std::find(first.conditions.begin(), first.conditions.end(), c) == first.conditions.end())
         name += "_" + c.factor + "_" + c.level;

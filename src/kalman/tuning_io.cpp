@@ -98,7 +98,6 @@ nlohmann::json to_json(const TuningFile& file) {
       json entry = to_json(g.tuning);
       entry["name"] = qualified_name(g.group);
       entry["position"] = g.group.position;
-      entry["motor"] = g.group.motor;
       entry["label"] = g.group.label;
       if (!g.group.conditions.empty()) {
         json conditions = json::object();
@@ -117,13 +116,16 @@ nlohmann::json to_json(const TuningFile& file) {
 
 TuningFile read_tuning_file(std::string_view text, const std::string& source) {
   return json_input::read(text, source, [](const Node& root) {
-    (void)json_input::schema_version(root, tuning_file_schema_version, "Kalman tuning");
+    const int version = json_input::schema_version(root, tuning_file_schema_version, "Kalman tuning");
     TuningFile file;
     file.source = root.string_or("source", "");
     if (const auto groups = root.find("groups")) {
       for (std::size_t i = 0; i < groups->size(); ++i) {
         const Node g = (*groups)[i];
-        GroupId group{g.at("position").string(), g.string_or("motor", ""), g.string_or("label", ""), {}};
+        GroupId group{g.at("position").string(), g.string_or("label", ""), {}};
+        // Version 1 kept the motor state in its own key, first in the name; it is the condition it always was.
+        if (const std::string motor = version < 2 ? g.string_or("motor", "") : ""; !motor.empty())
+          group.conditions.push_back({"motor", motor});
         if (const auto conditions = g.find("conditions"))
           for (const auto& [factor, level] : conditions->value().items())
             group.conditions.push_back({factor, conditions->at(factor).string()});

@@ -80,8 +80,9 @@ std::optional<Interval> interval_at(const json_input::Node& group, const char* k
 // carries, those not at their reference level. The reference is the factor's first level in "design" (files from
 // placement-compare) or else the first group's level: files of the previous release and hand-written ones give
 // the motor state of every group in "motor" and name only the other states ("E (motor disabled)").
-GroupId group_id(const json_input::Node& group, const json_input::Node& root, const json_input::Node& first) {
-  GroupId id{group.has("placement") ? group.at("placement").string() : group.at("position").string(), "",
+GroupId group_id(const json_input::Node& group, const json_input::Node& root, const json_input::Node& first,
+                 int version) {
+  GroupId id{group.has("placement") ? group.at("placement").string() : group.at("position").string(),
              group.string_or("label", ""), {}};
   const auto design = root.find("design");
   const auto conditions = group.find("conditions");
@@ -92,11 +93,11 @@ GroupId group_id(const json_input::Node& group, const json_input::Node& root, co
       const std::string name = factor.at("name").string();
       const auto level = conditions->find(name);
       if (!level || level->string() == factor.at("levels")[0].string()) continue;
-      if (name == "motor") id.motor = level->string();
-      else id.conditions.push_back({name, level->string()});
+      id.conditions.push_back({name, level->string()});
     }
-  } else if (const std::string motor = group.string_or("motor", ""); motor != first.string_or("motor", "")) {
-    id.motor = motor;
+  } else if (const std::string motor = version < 2 ? group.string_or("motor", "") : "";
+             motor != (version < 2 ? first.string_or("motor", "") : "")) {
+    id.conditions.push_back({"motor", motor});  // the legacy key, migrated to the condition it is
   }
   return id;
 }
@@ -105,7 +106,7 @@ GroupId group_id(const json_input::Node& group, const json_input::Node& root, co
 
 PlacementResults read_placement_results(std::string_view text, const std::string& source) {
   return json_input::read(text, source, [](const json_input::Node& root) {
-    (void)json_input::schema_version(root, placement_results_schema_version, "placement results");
+    const int version = json_input::schema_version(root, placement_results_schema_version, "placement results");
     PlacementResults out;
     out.confidence = root.number_or("confidence", 0.95);
     if (!(out.confidence > 0.0 && out.confidence < 1.0)) root.at("confidence").fail("must be in (0, 1)");
@@ -114,7 +115,7 @@ PlacementResults read_placement_results(std::string_view text, const std::string
     for (std::size_t i = 0; i < groups.size(); ++i) {
       const json_input::Node group = groups[i];
       PlacementNoise noise;
-      noise.group = group_id(group, root, groups[0]);
+      noise.group = group_id(group, root, groups[0], version);
       noise.angle_std.value = group.at("pooled_std").number();
       noise.angle_std.units = "deg";
       const double value = noise.angle_std.value;

@@ -1,6 +1,6 @@
 #include "imutk/sim/monte_carlo.hpp"
 
-#include "imutk/core/thesis_table.hpp"
+#include "imutk/stats/thesis_table.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -150,10 +150,11 @@ RunOptions run_options(const MonteCarloOptions& o, std::size_t r, const kalman::
 
 std::vector<PlacementScenario> thesis_table_4_1_scenarios(const SensorNoise& base) {
   std::vector<PlacementScenario> out;
-  // Named as the study names them: the motor state only where it is not the first row's (the reference level).
-  const std::string reference_motor = thesis_table_4_1.front().motor;
-  for (const PublishedPlacement& r : thesis_table_4_1) {
-    PlacementScenario s{{r.position, r.motor == reference_motor ? "" : r.motor, r.label}, base, {}};
+  // Named as the study names them: the condition only where it is not the first row's (the reference level).
+  const std::string reference = stats::thesis_table_4_1.front().condition.level;
+  for (const stats::PublishedPlacement& r : stats::thesis_table_4_1) {
+    PlacementScenario s{{r.position, r.label, {}}, base, {}};
+    if (r.condition.level != reference) s.group.conditions.push_back({r.condition.factor, r.condition.level});
     s.sensors.accel.angle_std = r.std_deg;
     out.push_back(s);
   }

@@ -17,7 +17,7 @@ double distance(const std::array<double, 2>& a, const std::array<double, 2>& b) 
 
 PlacementScenario scenario_at(const std::string& name, const std::array<double, 2>& position, double std_deg,
                               const SensorNoise& base) {
-  PlacementScenario s{{name, "", ""}, base, {}};
+  PlacementScenario s{{name, "", {}}, base, {}};
   s.sensors.accel.angle_std = std_deg;
   s.sensors.position = LeverArm{position[0], position[1]};
   return s;

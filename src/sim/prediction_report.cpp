@@ -25,7 +25,6 @@ json group_json(const GroupPrediction& g) {
   for (const GroupCondition& c : g.scenario.group.conditions) conditions.push_back({{"factor", c.factor}, {"level", c.level}});
   json out{{"name", qualified_name(g.scenario.group)},
               {"position", g.scenario.group.position},
-              {"motor", g.scenario.group.motor},
               {"conditions", conditions},
               {"label", g.scenario.group.label},
               {"accel_angle_std_deg", g.scenario.sensors.accel.angle_std},

@@ -11,7 +11,7 @@
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
-#include "imutk/core/thesis_table.hpp"
+#include "imutk/stats/thesis_table.hpp"
 #include "imutk/synth/generator.hpp"
 
 namespace imutk::stats {
@@ -61,7 +61,7 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
     nlohmann::ordered_json entry;
     entry["placement"] = group.position;
     entry["description"] = group.label;
-    entry["conditions"] = {{"motor", group.motor}};
+    entry["conditions"] = {{group.condition.factor, group.condition.level}};
     entry["recordings"] = nlohmann::ordered_json::array();
     for (int k = 1; k <= kRecordingsPerGroup; ++k) {
       report_progress(progress, done / 36.0, "generating demo data");
@@ -89,7 +89,8 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
         std::snprintf(line, sizeof line, "%.6f,%.6f\n", t, angle[i]);
         csv += line;
       }
-      std::string name = std::string(group.position) + "_motor_" + group.motor + "_" + std::to_string(k) + ".csv";
+      std::string name = std::string(group.position) + "_" + group.condition.factor + "_" +
+                         group.condition.level + "_" + std::to_string(k) + ".csv";
       for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
       write_file_atomically(dir / name, csv);
       entry["recordings"].push_back({{"file", name}, {"time_column", "t"}, {"value_column", "angle"}});

@@ -118,12 +118,11 @@ Recording load(const Manifest& manifest, const RecordingEntry& entry) {
 }  // namespace
 
 GroupId group_id(const Manifest& manifest, const GroupEntry& group) {
-  GroupId id{group.placement, "", group.description, {}};
+  GroupId id{group.placement, group.description, {}};
   for (std::size_t f = 0; f < group.conditions.size() && f < manifest.factors.size(); ++f) {
     const Condition& c = group.conditions[f];
     if (c.level == manifest.factors[f].levels.front()) continue;
-    if (c.factor == "motor") id.motor = c.level;
-    else id.conditions.push_back(c);
+    id.conditions.push_back(c);
   }
   return id;
 }

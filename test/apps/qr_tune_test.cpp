@@ -108,7 +108,9 @@ TEST(QrTune, PlacementCompareResultsGiveEachGroupOneName) {
   EXPECT_EQ(groups[0]["name"], "A");
   EXPECT_EQ(groups[5]["name"], "E (motor disabled)");
   EXPECT_EQ(groups[5]["position"], "E");
-  EXPECT_EQ(groups[5]["motor"], "disabled");
+  EXPECT_EQ(groups[5]["conditions"], json({{"motor", "disabled"}}));  // schema 2: the motor is a condition
+  EXPECT_FALSE(groups[5].contains("motor"));
+  EXPECT_FALSE(groups[0].contains("conditions"));
   std::string source;
   for (const json& step : groups[5]["derivation"])
     if (step["quantity"] == "sigma_angle") source = step["expression"];

@@ -15,8 +15,8 @@ noise::NoiseModel gyro() {
 }
 
 TEST(PlacementTuning, OneTuningPerGroupWithItsPooledStdAsRMeasure) {
-  const std::vector<PlacementNoise> groups = {{{"A", "enabled", "top"}, {0.2, 0.01, "deg"}},
-                                              {{"E", "disabled", "base"}, {0.5, 0.02, "deg"}}};
+  const std::vector<PlacementNoise> groups = {{{"A", "top", {{"motor", "enabled"}}}, {0.2, 0.01, "deg"}},
+                                              {{"E", "base", {{"motor", "disabled"}}}, {0.5, 0.02, "deg"}}};
   TuningOptions options;
   options.rate_hz = 50.0;
   const auto tunings = tune_placements(groups, gyro(), options);
@@ -42,13 +42,13 @@ TEST(PlacementTuning, OneTuningPerGroupWithItsPooledStdAsRMeasure) {
 }
 
 // The groups of a placement-compare study carry only the conditions not at their first level, any factor: the
-// name, the source of R_measure and the macro prefix all come from qualified_name's parts, with no empty motor.
+// name, the source of R_measure and the macro prefix all come from qualified_name's parts; the motor is one of them.
 TEST(PlacementTuning, GroupsOfAStudyAreNamedOnceWithTheirConditions) {
   TuningOptions options;
   options.rate_hz = 50.0;
-  const std::vector<PlacementNoise> groups = {{{"arm", "", "on the arm", {}}, {0.2, 0.01, "deg"}},
-                                              {{"arm", "", "on the arm", {{"mount", "screw"}}}, {0.3, 0.01, "deg"}},
-                                              {{"E", "disabled", "", {}}, {0.1, 0.01, "deg"}}};
+  const std::vector<PlacementNoise> groups = {{{"arm", "on the arm", {}}, {0.2, 0.01, "deg"}},
+                                              {{"arm", "on the arm", {{"mount", "screw"}}}, {0.3, 0.01, "deg"}},
+                                              {{"E", "", {{"motor", "disabled"}}}, {0.1, 0.01, "deg"}}};
   const auto tunings = tune_placements(groups, gyro(), options);
   const auto entries = placement_header_entries(tunings);
   EXPECT_EQ(entries[0].prefix, "KALMAN_ARM");
@@ -65,7 +65,7 @@ TEST(PlacementTuning, GroupsOfAStudyAreNamedOnceWithTheirConditions) {
 TEST(PlacementTuning, PrefixKeepsOnlyLettersAndDigitsWithSingleUnderscores) {
   TuningOptions options;
   options.rate_hz = 50.0;
-  const auto tunings = tune_placements({{{"E (motor disabled)", "", ""}, {0.3, 0.0, "deg"}}}, gyro(), options);
+  const auto tunings = tune_placements({{{"E (motor disabled)", "", {}}, {0.3, 0.0, "deg"}}}, gyro(), options);
   EXPECT_EQ(placement_header_entries(tunings).front().prefix, "KALMAN_E_MOTOR_DISABLED");
 }
 

@@ -62,16 +62,18 @@ TEST(TuningIo, TuningFileRoundTrips) {
 
   TuningFile groups;
   groups.source = "results.json";
-  groups.groups.push_back({{"E", "disabled", "near the motor"}, 0.11, *single.single});
-  groups.groups.push_back({{"arm", "", "on the arm", {{"mount", "screw"}}}, 0.3, *single.single});
+  groups.groups.push_back({{"E", "near the motor", {{"motor", "disabled"}}}, 0.11, *single.single});
+  groups.groups.push_back({{"arm", "on the arm", {}}, 0.3, *single.single});
   const nlohmann::json written_groups = to_json(groups);
   EXPECT_EQ(written_groups["groups"][0]["name"], "E (motor disabled)");
-  EXPECT_FALSE(written_groups["groups"][0].contains("conditions"));
-  EXPECT_EQ(written_groups["groups"][1]["name"], "arm (mount screw)");
+  EXPECT_EQ(written_groups["groups"][0]["conditions"], nlohmann::json({{"motor", "disabled"}}));
+  EXPECT_FALSE(written_groups["groups"][0].contains("motor"));
+  EXPECT_FALSE(written_groups["groups"][1].contains("conditions"));
+  EXPECT_EQ(written_groups["groups"][1]["name"], "arm");
   const TuningFile read_groups = read_tuning_file(written_groups.dump(), "g.json");
   ASSERT_EQ(read_groups.groups.size(), 2u);
-  EXPECT_EQ(read_groups.groups[0].group.motor, "disabled");
-  EXPECT_EQ(read_groups.groups[1].group.conditions, (std::vector<GroupCondition>{{"mount", "screw"}}));
+  EXPECT_EQ(read_groups.groups[0].group.conditions, (std::vector<GroupCondition>{{"motor", "disabled"}}));
+  EXPECT_TRUE(read_groups.groups[1].group.conditions.empty());
   EXPECT_EQ(to_json(read_groups), written_groups);
 }
 
@@ -84,7 +86,26 @@ TEST(TuningIo, TuningFilesOfThePreviousReleaseStillRead) {
   EXPECT_EQ(single.single->r_measure_basis, "measured angle std");
   const std::string groups_path = "test/data/previous_release/placement_tuning.json";
   const TuningFile groups = read_tuning_file(read_file(groups_path), groups_path);
-  EXPECT_EQ(groups.groups.size(), 6u);
+  ASSERT_EQ(groups.groups.size(), 6u);
+  // Its "motor" key becomes the condition it is: every group's level, named only where it differs.
+  EXPECT_EQ(groups.groups[0].group.conditions, (std::vector<GroupCondition>{{"motor", "enabled"}}));
+  EXPECT_EQ(groups.groups[5].group.conditions, (std::vector<GroupCondition>{{"motor", "disabled"}}));
+  EXPECT_FALSE(to_json(groups)["groups"][5].contains("motor"));
+}
+
+TEST(TuningIo, TheSchemaVersion1ThesisTuningStillReads) {
+  // qr-tune --placements at commit 3c538fc (test/data/schema_v1/README.md): "motor" is "" at the reference level.
+  const std::string path = "test/data/schema_v1/thesis_tuning.json";
+  const TuningFile file = read_tuning_file(read_file(path), path);
+  ASSERT_EQ(file.groups.size(), 6u);
+  EXPECT_TRUE(file.groups[0].group.conditions.empty());
+  EXPECT_EQ(file.groups[5].group.conditions, (std::vector<GroupCondition>{{"motor", "disabled"}}));
+  EXPECT_EQ(qualified_name(file.groups[5].group), "E (motor disabled)");
+  // Written again, it is version 2: the motor state among the conditions, no "motor" key.
+  const nlohmann::json again = to_json(file);
+  EXPECT_EQ(again["schema_version"], 2);
+  EXPECT_EQ(again["groups"][5]["conditions"], nlohmann::json({{"motor", "disabled"}}));
+  EXPECT_FALSE(again["groups"][5].contains("motor"));
 }
 
 TEST(TuningIo, ReaderNamesTheKeyAndRefusesNewerVersions) {

@@ -276,6 +276,17 @@ TEST(FitFile, AFileOfThePreviousReleaseStillReads) {
   EXPECT_GT(gx.get(Term::N)->value, 0.0);
 }
 
+TEST(FitFile, TheSchemaVersion1FileOfTheThesisGyroStillReads) {
+  // Written by commit 3c538fc on ../shared/thesis/Gyroreadings.mat (test/data/schema_v1/README.md).
+  const std::string path = "test/data/schema_v1/gyro_noise_fit.json";
+  const auto models = read_fit_file(read_file(path), path).models;
+  ASSERT_EQ(models.size(), 1u);
+  const NoiseModel& gyro = find_channel(models, "GyroData", path);
+  EXPECT_EQ(gyro.units, "deg/s");
+  ASSERT_TRUE(gyro.get(Term::N));
+  EXPECT_NEAR(gyro.get(Term::N)->value, 0.02195, 5e-5);  // README: N 0.02195 deg/s*sqrt(s) on this log
+}
+
 TEST(FitFile, RefusesANewerSchemaAndDuplicateKeys) {
   try {
     (void)read_fit_file(R"json({"schema_version": 2, "results": []})json", "new.json").models;

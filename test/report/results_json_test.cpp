@@ -35,6 +35,16 @@ TEST(ResultsJson, SigmaComesFromTheBootstrapIntervalWhenPresent) {
   EXPECT_NEAR(groups[0].angle_std.sigma, 0.4 / (2.0 * 1.644854), 1e-6);
 }
 
+TEST(ResultsJson, TheSchemaVersion1ThesisResultsStillRead) {
+  // placement-compare on ../shared/thesis/placements.json at commit 3c538fc (test/data/schema_v1/README.md).
+  const std::string path = "test/data/schema_v1/thesis_results.json";
+  const PlacementResults results = read_placement_results(read_file(path), path);
+  ASSERT_EQ(results.groups.size(), 6u);
+  EXPECT_EQ(qualified_name(results.groups[0].group), "A");
+  EXPECT_EQ(results.groups[5].group.conditions, (std::vector<GroupCondition>{{"motor", "disabled"}}));
+  EXPECT_EQ(qualified_name(results.groups[5].group), "E (motor disabled)");
+}
+
 TEST(ResultsJson, AFileOfThePreviousReleaseStillReads) {
   // reports/demo/results.json as written by placement-compare --demo before schema_version existed.
   const std::string path = "test/data/previous_release/results.json";
@@ -47,7 +57,8 @@ TEST(ResultsJson, AFileOfThePreviousReleaseStillReads) {
 }
 
 // One naming rule: the placement with the conditions not at their reference level (the design's first level, or
-// without a design the first group's motor state), the motor apart from the other factors.
+// without a design the first group's motor state), in the design's factor order; the motor is a factor like any
+// other.
 TEST(ResultsJson, GroupsAreNamedByTheConditionsNotAtTheirReferenceLevel) {
   const auto study = read_placement_results(
       R"json({"design": {"factors": [{"name": "mount", "levels": ["foam", "screw"]},
@@ -60,10 +71,8 @@ TEST(ResultsJson, GroupsAreNamedByTheConditionsNotAtTheirReferenceLevel) {
   EXPECT_EQ(qualified_name(study[0].group), "c");
   const GroupId& second = study[1].group;
   EXPECT_EQ(second.position, "c");
-  EXPECT_EQ(second.motor, "disabled");
-  ASSERT_EQ(second.conditions.size(), 1u);
-  EXPECT_EQ(second.conditions[0], (GroupCondition{"mount", "screw"}));
-  EXPECT_EQ(qualified_name(second), "c (motor disabled, mount screw)");
+  EXPECT_EQ(second.conditions, (std::vector<GroupCondition>{{"mount", "screw"}, {"motor", "disabled"}}));
+  EXPECT_EQ(qualified_name(second), "c (mount screw, motor disabled)");
 
   const auto by_hand = read_placement_results(
       R"json({"groups": [{"position": "A", "motor": "enabled", "pooled_std": 0.9},

@@ -17,7 +17,7 @@ using imutk::sim::RunOutcome;
 GroupPrediction placement(const std::string& name, int runs, double up_share, double time_to_fall, double rms,
                           double jitter, std::uint64_t seed) {
   GroupPrediction g;
-  g.scenario.group = {name, "", ""};
+  g.scenario.group = {name, "", {}};
   std::mt19937_64 engine(seed);
   std::uniform_real_distribution<double> u(-jitter, jitter);
   for (int r = 0; r < runs; ++r) {

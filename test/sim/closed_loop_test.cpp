@@ -87,13 +87,13 @@ TEST(ClosedLoop, RunsBeyondTheLimitsAreRefusedNamingThem) {
   sensors.rate_hz = 1e12;
   MonteCarloOptions mc;
   mc.runs = 1;
-  EXPECT_THROW((void)predict_balance(plant, controller, {PlacementScenario{{"A", "enabled", ""}, sensors, {}}}, mc),
+  EXPECT_THROW((void)predict_balance(plant, controller, {PlacementScenario{{"A", "", {}}, sensors, {}}}, mc),
                UsageError);
   // So does a request beyond the total budget (here 2^31 runs), naming the limit and the option that lifts it.
   sensors.rate_hz = 1000.0;
   mc.runs = 2147483647;
   try {
-    (void)predict_balance(plant, controller, {PlacementScenario{{"A", "enabled", ""}, sensors, {}}}, mc);
+    (void)predict_balance(plant, controller, {PlacementScenario{{"A", "", {}}, sensors, {}}}, mc);
     ADD_FAILURE() << "no error";
   } catch (const UsageError& error) {
     EXPECT_NE(std::string(error.what()).find("more than the limit of 2000000000; use fewer runs"), std::string::npos)

@@ -30,17 +30,15 @@ struct GroupCondition {
 // One placement group: the placement, and the conditions its name carries. A study names a group by the
 // conditions that are not at their reference level (a placement-compare study: the factor's first level in the
 // manifest; a file without a design: the first group's level), so "A" and "E (motor disabled)" in the thesis
-// study. The motor state, the founding study's one condition, has its own field; other factors are in
-// `conditions`.
+// study, whose motor state is an ordinary condition like any other factor.
 struct GroupId {
   std::string position;  // the placement: "A" .. "E", "arm"
-  std::string motor;     // the motor state when the name carries it ("disabled"); empty when it does not
   std::string label;     // free description
-  std::vector<GroupCondition> conditions;  // the other conditions the name carries, in the study's factor order
+  std::vector<GroupCondition> conditions;  // the conditions the name carries, in the study's factor order
 };
 
 // The name a group goes by in tables, figures, comparisons, headers and reports: its placement followed by the
-// conditions the name carries, the motor state first ("A", "E (motor disabled)", "P (mount tape, temperature 40)").
+// conditions the name carries ("A", "E (motor disabled)", "P (mount tape, temperature 40)").
 // The only place a group's display name is built.
 [[nodiscard]] std::string qualified_name(const GroupId& group);
 

@@ -12,12 +12,13 @@
 
 namespace imutk::kalman {
 
-// qr-tune's JSON (the "Kalman tuning" file) is written and read here only. schema_version 1 (a file without it is
-// version 1, core/json_input.hpp). With --noise: to_json(tuning) plus "source" and, when both an angle std and
+// qr-tune's JSON (the "Kalman tuning" file) is written and read here only. schema_version 2 (a file without it is
+// version 1, core/json_input.hpp; version 1 had a "motor" key, read as the condition "motor"). With --noise:
+// to_json(tuning) plus "source" and, when both an angle std and
 // accelerometer fits were given, "R_measure_from_accelerometers"; with --placements: {"source", "groups": [to_json
-// (tuning) plus "name" (qualified_name, not read back), "position", "motor", "label", "conditions" (when the name
-// carries conditions other than the motor's), "pooled_std"]}.
-inline constexpr int tuning_file_schema_version = 1;
+// (tuning) plus "name" (qualified_name, not read back), "position", "label", "conditions" (when the name
+// carries conditions), "pooled_std"]}.
+inline constexpr int tuning_file_schema_version = 2;
 
 struct PlacementTuning {
   GroupId group;

@@ -11,8 +11,8 @@
 
 namespace imutk::sim {
 
-// {"plant", "controller", "analysis", "monte_carlo", "groups": [{"name", "position", "motor" (when the name carries
-//  it), "conditions" [{"factor", "level"}], "label", "runs",
+// {"plant", "controller", "analysis", "monte_carlo", "groups": [{"name", "position", "conditions" [{"factor",
+//  "level"}] (the motor state among them; the key "motor" of earlier files is gone), "label", "runs",
 //  "success_rate", "success_ci", "time_to_fall": {...}, "rms_angle_deg", "peak_angle_deg", "rms_current_a",
 //  "peak_wheel_rpm", "saturation_fraction", ...}], "comparison", "solver", "wall_seconds"}
 nlohmann::json to_json(const BalancePrediction& prediction);
