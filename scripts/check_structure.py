@@ -6,6 +6,7 @@
 - no domain value is compared as a string ("enabled"/"disabled" motor states);
 - only io opens log files (matio, SQLite, compressed streams, rosbag);
 - no library function over 60 lines without a reason at its top (scripts/long_functions.py);
+- the layer order: a library module includes headers of, and links to, lower layers only (LAYERS below);
 - the Python extension (python/src) is held to the same thread and file rules as the library (it calls the
   library, which starts the threads and opens the logs), and of the Python package (python/imutk) only fleet.py
   reaches for parallelism, through Dask (no module starts threads or processes itself).
@@ -46,6 +47,30 @@ for path in sources:
         breaches.append(name + ": opens a log file (io is the only module that does)")
     if string_state.search(text):
         breaches.append(name + ': compares a motor state as a string (use the vocabulary type)')
+
+# The layers as the CMake targets have them (DESIGN.md's sketch puts kalman, stats and sim side by side; sim in fact
+# sits above kalman and stats, since it simulates the tuned filter at each placement). A module may use modules of
+# lower layers only, so no arrow runs back up and two modules of one layer stay independent.
+LAYERS = {"core": 0, "io": 1, "figure": 1, "allan": 2, "synth": 2, "noise": 3, "stats": 3, "kalman": 4, "sim": 5,
+          "report": 6}
+included = re.compile(r'^\s*#\s*include\s+"imutk/(\w+)/', re.MULTILINE)
+for folder in ("src", "include/imutk"):
+    for path in sorted((root / folder).rglob("*")):
+        if path.suffix not in (".cpp", ".hpp"):
+            continue
+        module = path.relative_to(root / folder).parts[0]
+        if module not in LAYERS:
+            breaches.append("%s: module '%s' has no layer (add it to LAYERS)" % (path.relative_to(root), module))
+            continue
+        for used in sorted(set(included.findall(path.read_text(encoding="utf-8"))) - {module}):
+            if LAYERS.get(used, 99) >= LAYERS[module]:
+                breaches.append("%s: %s (layer %d) includes %s (layer %s): against the layer order" %
+                                (path.relative_to(root), module, LAYERS[module], used, LAYERS.get(used, "none")))
+for cmake in sorted((root / "src").glob("*/CMakeLists.txt")):
+    module = cmake.parent.name
+    for used in sorted(set(re.findall(r"imutk::(\w+)", cmake.read_text(encoding="utf-8"))) - {module}):
+        if module in LAYERS and LAYERS.get(used, 99) >= LAYERS[module]:
+            breaches.append("%s: %s links to %s: against the layer order" % (cmake.relative_to(root), module, used))
 
 python_parallelism = re.compile(r"^\s*(import|from)\s+(threading|multiprocessing|concurrent|subprocess|dask|distributed)\b",
                                 re.MULTILINE)

@@ -8,7 +8,7 @@ packages=(
   nlohmann-json3-dev libmatio-dev libcli11-dev libfast-float-dev libyaml-cpp-dev libboost-dev
   libplplot-dev plplot-driver-cairo
   chromium time python3 bc
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14
   librosbag-storage-dev libsensor-msgs-dev pluginlib-dev librcpputils-dev libsqlite3-dev libzstd-dev liblz4-dev
   zlib1g-dev libdeflate-dev libbz2-dev zstd python3-rosbag python3-sensor-msgs python3-yaml
   pybind11-dev python3-dev python3-numpy python3-pytest python3-dask python3-distributed

@@ -15,6 +15,8 @@ bash scripts/build.sh
 status=0
 ctest --test-dir build --output-on-failure -j "$(nproc)" || status=$?
 echo "test: release build and suite done in $(($(date +%s) - start)) s (ctest exit $status)"
+# clang-format and clang-tidy on what this change touches (against the merge base, or the last commit).
+bash scripts/check_style.sh build || status=1
 # The Python API (python/, test/python/) with the interpreter its module was built for. pytest's exit 5 (no tests
 # collected) is a failure here, not a pass.
 if [[ -f build/python/interpreter.txt ]]; then
