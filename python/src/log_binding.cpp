@@ -107,7 +107,7 @@ void register_log(py::module_& module) {
       .def_property_readonly("units",
                              [](const LogHandle& h) {
                                py::dict units;
-                               for (const auto& c : h.log.channels) units[py::str(c.name)] = c.units;
+                               for (const auto& c : h.log.channels) units[py::str(c.name)] = c.units.text();
                                return units;
                              })
       .def_property_readonly(

@@ -106,7 +106,7 @@ std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, c
             : compute_segmented(segments, channel.rate_hz, channel.type, job.deviation, job.factors,
                                 options.deviation, on_point);
     curve.channel = channel.name;
-    curve.units = channel.units;
+    curve.units = channel.units.text();
     results[index] = std::move(curve);
   }, workers);
   return results;

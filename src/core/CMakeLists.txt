@@ -1,3 +1,3 @@
-imutk_add_module(core SOURCES error.cpp atomic_file.cpp json_input.cpp vocabulary.cpp parallel.cpp number_format.cpp
+imutk_add_module(core SOURCES error.cpp atomic_file.cpp json_input.cpp vocabulary.cpp unit.cpp parallel.cpp number_format.cpp
                  DEPENDS nlohmann_json::nlohmann_json
                  PRIVATE_DEPENDS Threads::Threads)

@@ -24,8 +24,8 @@ void check_label(const std::string& text, const std::string& what) {
 // "name [units]", quoted per RFC 4180 ("" for a quote inside) when it holds a comma or a quote.
 std::string header_field(const Channel& channel) {
   check_label(channel.name, "channel name");
-  check_label(channel.units, "unit");
-  const std::string field = channel.name + (channel.units.empty() ? "" : " [" + channel.units + "]");
+  check_label(channel.units.text(), "unit");
+  const std::string field = channel.name + (channel.units.empty() ? "" : " [" + channel.units.text() + "]");
   if (field.find_first_of(",\"") == std::string::npos) return field;
   std::string quoted = "\"";
   for (const char c : field) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);

@@ -22,7 +22,7 @@ std::string allan_minimum_line(const ChannelNoise& noise) {
                      " " + a.units + " [" + format_number(a.lo, digits::measured) + ", " +
                      format_number(a.hi, digits::measured) + "] at tau " + format_number(a.tau, digits::measured) +
                      " s";
-  for (const Estimate& e : convert(Term::B, Estimate{a.value, 0.0, a.units}, noise.kind))
+  for (const Estimate& e : convert(Term::B, Estimate{a.value, 0.0, a.units}, noise.units))
     text += ", " + format_number(e.value, digits::measured) + " " + e.units;
   text += "; B = minimum/0.664 = " + format_number(a.value / flicker_floor_factor, digits::measured) + " " + a.units +
           "\n    (" + a.rule + ")\n";
@@ -67,7 +67,7 @@ std::string model_average_lines(const ChannelNoise& noise) {
   for (const TermInclusion& t : s.inclusion)
     if (t.upper)
       out << "  unresolved " << to_string(t.term) << ": between 0 and " << format_number(*t.upper, digits::measured)
-          << " " << native_units(t.term, noise.units) << " (in term sets of weight "
+          << " " << native_units(t.term, noise.units.text()) << " (in term sets of weight "
           << format_number(t.weight, digits::ratio) << (t.reason.empty() ? "" : "; the selection left it out, ")
           << t.reason << ")\n";
   if (!s.terms_uncertain) return out.str();
@@ -88,7 +88,6 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
   ChannelNoise noise;
   noise.channel = curve.channel;
   noise.units = curve.units;
-  noise.kind = detect_kind(curve.units);
   noise.slope = slope_method(curve, options.slope);
   if (curve.data_type == allan::DataType::rate && samples.size() >= minimum_spectrum_samples && curve.rate_hz > 0.0)
     noise.spectrum = welch_spectrum(samples, curve.rate_hz, curve.units, options.spectrum);
@@ -119,7 +118,7 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
   return noise;
 }
 
-nlohmann::json to_json(const AllanMinimum& minimum, ChannelKind kind) {
+nlohmann::json to_json(const AllanMinimum& minimum, const Unit& kind) {
   nlohmann::json out = {{"value", minimum.value}, {"tau", minimum.tau},        {"lo", minimum.lo},
                         {"hi", minimum.hi},       {"units", minimum.units},    {"averages", minimum.averages},
                         {"rule", minimum.rule},   {"B_equivalent", minimum.value / flicker_floor_factor}};
@@ -218,7 +217,7 @@ nlohmann::json to_json(const ChannelNoise& noise) {
   // Each term's first parameter in datasheet units, its other parameters beside them under their converted keys.
   for (const auto& [term, parameters] : m.terms) {
     json entry = json::object();
-    for (const Estimate& e : convert(term, parameters[0], noise.kind))
+    for (const Estimate& e : convert(term, parameters[0], noise.units))
       entry[e.units] = {{"value", e.value}, {"sigma", e.sigma}};
     if (entry.empty()) continue;
     for (std::size_t p = 1; p < parameters.size(); ++p)
@@ -227,24 +226,24 @@ nlohmann::json to_json(const ChannelNoise& noise) {
     converted[std::string(to_string(term))] = entry;
   }
 
-  json out = {{"units", noise.units}, {"kind", std::string(to_string(noise.kind))},
+  json out = {{"units", noise.units.text()}, {"kind", std::string(kind_name(noise.units))},
               {"fit", fit}, {"slope", slope}, {"converted", converted}};
-  if (noise.allan_minimum) out["allan_minimum"] = to_json(*noise.allan_minimum, noise.kind);
+  if (noise.allan_minimum) out["allan_minimum"] = to_json(*noise.allan_minimum, noise.units);
   json bounds = json::object();
   for (const auto& [term, b] : noise.upper_bounds)
     bounds[std::string(to_string(term))] = {{"value", b.value}, {"units", b.units}, {"level", b.level}, {"tau", b.tau}};
   if (!bounds.empty()) out["upper_bounds"] = bounds;
   if (!noise.datasheet.empty()) out["datasheet"] = to_json(noise.datasheet);
   if (noise.spectrum) out["spectrum"] = to_json(*noise.spectrum);
-  if (noise.kind != ChannelKind::unknown) {
-    const std::string prefix = is_gyro(noise.kind) ? "gyroscope" : "accelerometer";
+  if (is_gyro(noise.units) || is_accelerometer(noise.units)) {
+    const std::string prefix = is_gyro(noise.units) ? "gyroscope" : "accelerometer";
     json kalibr = json::object();
     for (const TermInfo& entry : term_table()) {
       if (entry.kalibr_key.empty()) continue;
       const std::string key = prefix + "_" + std::string(entry.kalibr_key);
-      if (const auto value = m.get(entry.id)) kalibr[key] = kalibr_density(value->value, noise.kind);
+      if (const auto value = m.get(entry.id)) kalibr[key] = kalibr_density(value->value, noise.units);
       else if (const auto bound = noise.upper_bounds.find(entry.id); bound != noise.upper_bounds.end())
-        kalibr[key + "_upper_bound"] = kalibr_density(bound->second.value, noise.kind);
+        kalibr[key + "_upper_bound"] = kalibr_density(bound->second.value, noise.units);
     }
     out["kalibr"] = kalibr;
   }
@@ -273,23 +272,23 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
       if (entry.role == FitRole::filter) {
         if (fitted)
           out << "  " << entry.name << std::string(entry.name.size() < 4 ? 4 - entry.name.size() : 0, ' ') << " "
-              << entry.parameters[0].text << " " << with_sigma(*fitted) << " " << native_units(entry.id, noise.units)
+              << entry.parameters[0].text << " " << with_sigma(*fitted) << " " << native_units(entry.id, noise.units.text())
               << entry.table_note << "\n";
         continue;
       }
       if (!fitted && !read) continue;
       std::string datasheet;
       if (fitted)
-        for (const Estimate& e : convert(entry.id, *fitted, noise.kind))
+        for (const Estimate& e : convert(entry.id, *fitted, noise.units))
           datasheet += (datasheet.empty() ? "" : ", ") + format_number(e.value, digits::measured) + " " + e.units;
       std::snprintf(line, sizeof line, "  %-4s %-26s %-26s %-18s %s\n", std::string(entry.name).c_str(),
                     fitted ? with_sigma(*fitted).c_str() : "-", read ? with_sigma(*read).c_str() : "-",
-                    native_units(entry.id, noise.units).c_str(), datasheet.c_str());
+                    native_units(entry.id, noise.units.text()).c_str(), datasheet.c_str());
       out << line;
       for (std::size_t p = 1; p < entry.parameters.size(); ++p)
         if (const std::optional<Estimate> more = f.get(entry.id, p))
           out << "  " << entry.name << " " << entry.parameters[p].text << " " << with_sigma(*more) << " "
-              << native_units(entry.id, noise.units, p) << "\n";
+              << native_units(entry.id, noise.units.text(), p) << "\n";
     }
     for (const Sinusoid& sine : f.sinusoids)
       out << "  SIN  sinusoid at " << format_number(sine.frequency, digits::measured)

@@ -17,7 +17,7 @@ double positive(const nlohmann::json& value, const std::string& key, const std::
 }
 
 // The converted value in `units` of a native estimate, when the channel's kind has that unit.
-std::optional<Estimate> in_units(Term term, const Estimate& e, ChannelKind kind, const std::string& units) {
+std::optional<Estimate> in_units(Term term, const Estimate& e, const Unit& kind, const std::string& units) {
   for (const Estimate& c : convert(term, e, kind))
     if (c.units == units) return c;
   return std::nullopt;
@@ -46,20 +46,20 @@ DatasheetSpec parse_datasheet(std::string_view text, const std::string& source) 
 
 std::vector<DatasheetRow> compare(const DatasheetSpec& spec, const ChannelNoise& c) {
   std::vector<DatasheetRow> rows;
-  if (c.kind == ChannelKind::unknown) return rows;
-  const bool gyro = is_gyro(c.kind);
+  if (!is_gyro(c.units) && !is_accelerometer(c.units)) return rows;
+  const bool gyro = is_gyro(c.units);
   const std::optional<double> white = gyro ? spec.gyro_arw : spec.accel_vrw;
   const std::optional<double> stability = gyro ? spec.gyro_bias_stability : spec.accel_bias_stability;
   const std::string white_units = gyro ? "deg/sqrt(h)" : "m/s/sqrt(h)", stability_units = gyro ? "deg/h" : "ug";
   if (white && c.fit.model.has(Term::N))
-    if (const auto n = in_units(Term::N, *c.fit.model.get(Term::N), c.kind, white_units))
+    if (const auto n = in_units(Term::N, *c.fit.model.get(Term::N), c.units, white_units))
       rows.push_back({c.channel, gyro ? "ARW" : "VRW", white_units, *white, n->value, n->value - n->sigma,
                       n->value + n->sigma, n->value <= *white});
   if (stability && c.allan_minimum) {
     const AllanMinimum& a = *c.allan_minimum;
-    const auto value = in_units(Term::B, {a.value, 0.0, a.units}, c.kind, stability_units);
-    const auto lo = in_units(Term::B, {a.lo, 0.0, a.units}, c.kind, stability_units);
-    const auto hi = in_units(Term::B, {a.hi, 0.0, a.units}, c.kind, stability_units);
+    const auto value = in_units(Term::B, {a.value, 0.0, a.units}, c.units, stability_units);
+    const auto lo = in_units(Term::B, {a.lo, 0.0, a.units}, c.units, stability_units);
+    const auto hi = in_units(Term::B, {a.hi, 0.0, a.units}, c.units, stability_units);
     if (value && lo && hi)
       rows.push_back({c.channel, "bias stability (Allan minimum)", stability_units, *stability, value->value,
                       lo->value, hi->value, value->value <= *stability});

@@ -33,7 +33,7 @@ Density axis_density(const ChannelNoise& c, const TermInfo& entry, std::vector<s
   d.channel = c.channel;
   const std::string name = file_comment_text(c.channel);
   if (const auto value = c.fit.model.get(entry.id)) {
-    d.value = kalibr_density(value->value, c.kind);
+    d.value = kalibr_density(value->value, c.units);
     d.evidence = "from the fit of " + name + ", " + quality(c);
     return d;
   }
@@ -42,7 +42,7 @@ Density axis_density(const ChannelNoise& c, const TermInfo& entry, std::vector<s
     throw InputError(c.channel + ": no " + std::string(entry.description) + " " + std::string(entry.name) +
                      " in the fit and no curve to bound it: cannot write a complete imu.yaml");
   const UpperBound& bound = found->second;
-  d.value = kalibr_density(bound.value, c.kind);
+  d.value = kalibr_density(bound.value, c.units);
   d.source = DensitySource::bound;
   d.evidence = "one-sided " + format_number(100.0 * bound.level) + " % upper bound from the curve of " + name + " (" +
                std::string(entry.name) + " not resolved by its " + quality(c) + ")";
@@ -105,10 +105,10 @@ const Density& KalibrDensities::at(std::string_view key) const {
 KalibrDensities kalibr_densities(const std::vector<ChannelNoise>& channels, bool accept_poor_fit) {
   bool gyro = false, accel = false;
   for (const ChannelNoise& c : channels) {
-    if (c.kind == ChannelKind::unknown)
-      throw InputError(c.channel + ": units '" + c.units + "' are neither a gyro's (deg/s, rad/s) nor an "
+    if (!is_gyro(c.units) && !is_accelerometer(c.units))
+      throw InputError(c.channel + ": units '" + c.units.text() + "' are neither a gyro's (deg/s, rad/s) nor an "
                        "accelerometer's (m/s^2, g): cannot write a Kalibr imu.yaml (give --units)");
-    (is_gyro(c.kind) ? gyro : accel) = true;
+    (is_gyro(c.units) ? gyro : accel) = true;
   }
   if (!gyro || !accel)
     throw InputError(std::string("Kalibr imu.yaml needs gyro and accelerometer channels; this log has no ") +
@@ -118,7 +118,7 @@ KalibrDensities kalibr_densities(const std::vector<ChannelNoise>& channels, bool
     const std::string sensor = sensor_is_gyro ? "gyroscope" : "accelerometer";
     std::string poor;
     for (const ChannelNoise& c : channels)
-      if (is_gyro(c.kind) == sensor_is_gyro && !c.fit.summary.good)
+      if (is_gyro(c.units) == sensor_is_gyro && !c.fit.summary.good)
         poor += (poor.empty() ? "" : ", ") + c.channel + " (reduced chi^2 " +
                 format_number(c.fit.summary.reduced_chi2, digits::measured) + ")";
     if (!poor.empty() && !accept_poor_fit)
@@ -129,7 +129,7 @@ KalibrDensities kalibr_densities(const std::vector<ChannelNoise>& channels, bool
       if (entry.kalibr_key.empty()) continue;
       std::optional<Density> best;
       for (const ChannelNoise& c : channels) {
-        if (is_gyro(c.kind) != sensor_is_gyro) continue;
+        if (is_gyro(c.units) != sensor_is_gyro) continue;
         Density candidate = axis_density(c, entry, d.notes);
         if (!best || candidate.value > best->value) best = std::move(candidate);
       }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/unit.hpp"
 
 namespace imutk::synth {
 namespace {
@@ -23,7 +24,6 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
-constexpr double standard_gravity = 9.80665;  // m/s^2 (CGPM 1901)
 
 }  // namespace
 

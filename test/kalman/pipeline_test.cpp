@@ -46,9 +46,9 @@ TEST(Pipeline, SyntheticLogToConstantsWithinTheStatedTolerances) {
     allan::AllanCurve curve = allan::compute(channel.samples, rate, allan::DataType::rate, allan::Deviation::oadev,
                                              factors);
     curve.channel = channel.name;
-    curve.units = channel.units;
+    curve.units = channel.units.text();
     document["results"].push_back(
-        {{"channel", channel.name}, {"units", channel.units}, {"noise", noise::to_json(noise::analyse(curve))}});
+        {{"channel", channel.name}, {"units", channel.units.text()}, {"noise", noise::to_json(noise::analyse(curve))}});
   }
   const auto models = noise::read_fit_file(document.dump(), "pipeline").models;
   AngleMeasurement measurement;

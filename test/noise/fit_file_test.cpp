@@ -188,7 +188,6 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
   ChannelNoise noise;
   noise.channel = "gx";
   noise.units = "deg/s";
-  noise.kind = detect_kind(noise.units);
   NoiseModel& m = noise.fit.model;
   m.channel = "gx";
   m.units = "deg/s";

@@ -21,38 +21,46 @@ const Estimate* find(const std::vector<Estimate>& list, const std::string& units
   return nullptr;
 }
 
-TEST(NoiseUnits, KindFromUnitString) {
-  EXPECT_EQ(detect_kind("deg/s"), ChannelKind::gyro_deg);
-  EXPECT_EQ(detect_kind("\xC2\xB0/s"), ChannelKind::gyro_deg);
-  EXPECT_EQ(detect_kind("rad s^-1"), ChannelKind::gyro_rad);
-  EXPECT_EQ(detect_kind("m s^-2"), ChannelKind::accel_ms2);
-  EXPECT_EQ(detect_kind("m/s\xC2\xB2"), ChannelKind::accel_ms2);
-  EXPECT_EQ(detect_kind("g"), ChannelKind::accel_g);
-  EXPECT_EQ(detect_kind("counts"), ChannelKind::unknown);
-  EXPECT_EQ(detect_kind(""), ChannelKind::unknown);
+TEST(NoiseUnits, KindFromUnit) {
+  EXPECT_EQ(kind_name(Unit("deg/s")), "gyro");
+  EXPECT_EQ(kind_name(Unit("\xC2\xB0/s")), "gyro");
+  EXPECT_EQ(kind_name(Unit("rad s^-1")), "gyro");
+  EXPECT_EQ(kind_name(Unit("deg/h")), "gyro");  // once known to the Kalman conversion only
+  EXPECT_EQ(kind_name(Unit("m s^-2")), "accelerometer");
+  EXPECT_EQ(kind_name(Unit("m/s\xC2\xB2")), "accelerometer");
+  EXPECT_EQ(kind_name(Unit("g")), "accelerometer");
+  EXPECT_EQ(kind_name(Unit("mg")), "accelerometer");  // likewise
+  EXPECT_EQ(kind_name(Unit("counts")), "unknown");     // no physical scale without the sensor's range
+  EXPECT_EQ(kind_name(Unit("")), "unknown");
+}
+
+TEST(NoiseUnits, MilliGAndDegreesPerHourConvertLikeTheirReferenceUnits) {
+  // B = 1 mg is 1000 ug; B = 3600 deg/h is 1 deg/s, so 3600 deg/h (datasheet unit) per deg/s.
+  EXPECT_NEAR(find(convert(Term::B, {1.0, 0, ""}, Unit("mg")), "ug")->value, 1000.0, 1e-9);
+  EXPECT_NEAR(find(convert(Term::B, {3600.0, 0, ""}, Unit("deg/h")), "deg/h")->value, 3600.0, 1e-9);
 }
 
 TEST(NoiseUnits, GyroDatasheetUnits) {
   // N = 0.01 deg/sqrt(s) is 0.6 deg/sqrt(h); B = 0.001 deg/s is 3.6 deg/h; K = 1e-4 deg/s^1.5 is 21.6 deg/h^1.5.
-  const auto n = convert(Term::N, {0.01, 0.001, ""}, ChannelKind::gyro_deg);
+  const auto n = convert(Term::N, {0.01, 0.001, ""}, Unit("deg/s"));
   EXPECT_NEAR(find(n, "deg/sqrt(h)")->value, 0.6, 1e-12);
   EXPECT_NEAR(find(n, "deg/sqrt(h)")->sigma, 0.06, 1e-12);
   EXPECT_NEAR(find(n, "rad/s/sqrt(Hz)")->value, 0.01 * std::numbers::pi / 180.0, 1e-15);
-  EXPECT_NEAR(find(convert(Term::B, {0.001, 0, ""}, ChannelKind::gyro_deg), "deg/h")->value, 3.6, 1e-12);
-  EXPECT_NEAR(find(convert(Term::K, {1e-4, 0, ""}, ChannelKind::gyro_deg), "deg/h/sqrt(h)")->value, 21.6, 1e-9);
+  EXPECT_NEAR(find(convert(Term::B, {0.001, 0, ""}, Unit("deg/s")), "deg/h")->value, 3.6, 1e-12);
+  EXPECT_NEAR(find(convert(Term::K, {1e-4, 0, ""}, Unit("deg/s")), "deg/h/sqrt(h)")->value, 21.6, 1e-9);
   // A rad/s channel converts to the same degrees.
   const double n_rad = 0.01 * std::numbers::pi / 180.0;
-  EXPECT_NEAR(find(convert(Term::N, {n_rad, 0, ""}, ChannelKind::gyro_rad), "deg/sqrt(h)")->value, 0.6, 1e-12);
+  EXPECT_NEAR(find(convert(Term::N, {n_rad, 0, ""}, Unit("rad/s")), "deg/sqrt(h)")->value, 0.6, 1e-12);
 }
 
 TEST(NoiseUnits, AccelerometerDatasheetUnits) {
   // VRW 0.001 m/s^2/sqrt(Hz) = 0.06 m/s/sqrt(h); B 9.80665e-5 m/s^2 = 10 ug; from g units the same.
-  EXPECT_NEAR(find(convert(Term::N, {0.001, 0, ""}, ChannelKind::accel_ms2), "m/s/sqrt(h)")->value, 0.06, 1e-12);
-  EXPECT_NEAR(find(convert(Term::B, {9.80665e-5, 0, ""}, ChannelKind::accel_ms2), "ug")->value, 10.0, 1e-9);
-  EXPECT_NEAR(find(convert(Term::B, {1e-5, 0, ""}, ChannelKind::accel_g), "ug")->value, 10.0, 1e-9);
-  EXPECT_NEAR(find(convert(Term::K, {2e-5, 0, ""}, ChannelKind::accel_ms2), "m/s^3/sqrt(Hz)")->value, 2e-5, 1e-18);
-  EXPECT_TRUE(convert(Term::N, {1, 0, ""}, ChannelKind::unknown).empty());
-  EXPECT_THROW((void)kalibr_density(1.0, ChannelKind::unknown), UsageError);
+  EXPECT_NEAR(find(convert(Term::N, {0.001, 0, ""}, Unit("m/s^2")), "m/s/sqrt(h)")->value, 0.06, 1e-12);
+  EXPECT_NEAR(find(convert(Term::B, {9.80665e-5, 0, ""}, Unit("m/s^2")), "ug")->value, 10.0, 1e-9);
+  EXPECT_NEAR(find(convert(Term::B, {1e-5, 0, ""}, Unit("g")), "ug")->value, 10.0, 1e-9);
+  EXPECT_NEAR(find(convert(Term::K, {2e-5, 0, ""}, Unit("m/s^2")), "m/s^3/sqrt(Hz)")->value, 2e-5, 1e-18);
+  EXPECT_TRUE(convert(Term::N, {1, 0, ""}, Unit("counts")).empty());
+  EXPECT_THROW((void)kalibr_density(1.0, Unit("counts")), UsageError);
 }
 
 ChannelNoise analysed(const std::string& units, std::optional<double> k = 2e-4) {
@@ -97,7 +105,6 @@ ChannelNoise channel(const NoiseModel& model) {
   ChannelNoise c;
   c.channel = model.channel;
   c.units = model.units;
-  c.kind = detect_kind(model.units);
   c.fit.model = model;
   return c;
 }

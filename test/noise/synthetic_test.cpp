@@ -36,7 +36,7 @@ allan::AllanCurve oadev(const io::Channel& channel, double rate_hz = rate, const
   allan::AllanCurve curve =
       allan::compute(channel.samples, rate_hz, allan::DataType::rate, allan::Deviation::oadev, factors);
   curve.channel = channel.name;
-  curve.units = channel.units;
+  curve.units = channel.units.text();
   return curve;
 }
 
@@ -88,7 +88,7 @@ TEST(NoiseSynthetic, PureWhiteKeepsOnlyN) {
   const FitResult r = fit(twelve_hour_curves().at("white"));
   ASSERT_TRUE(r.model.get(Term::N));
   EXPECT_NEAR(r.model.get(Term::N)->value / 0.01, 1.0, 0.01);
-  EXPECT_FALSE(r.model.get(Term::Q) || r.model.get(Term::B) || r.model.get(Term::K) || r.model.get(Term::R)) << to_json(ChannelNoise{"", "", {}, r, {}, {}, {}}).dump();
+  EXPECT_FALSE(r.model.get(Term::Q) || r.model.get(Term::B) || r.model.get(Term::K) || r.model.get(Term::R)) << to_json(ChannelNoise{"", "", r, {}, {}, {}}).dump();
 }
 
 // The generator's random walk is a sampled discrete walk, y_k = y_{k-1} + K sqrt(tau0) w_k, whose Allan variance is
@@ -108,7 +108,7 @@ TEST(NoiseSynthetic, PureRandomWalkKeepsOnlyK) {
   ASSERT_TRUE(r.model.get(Term::K));
   expect_inside_2_sigma(r.model.get(Term::K), 1e-3, "K");
   EXPECT_FALSE(r.model.get(Term::Q) || r.model.get(Term::N) || r.model.get(Term::B) || r.model.get(Term::R))
-      << format_table({ChannelNoise{"walk", "deg/s", ChannelKind::gyro_deg, r, {}, {}, {}}});
+      << format_table({ChannelNoise{"walk", "deg/s", r, {}, {}, {}}});
 }
 
 TEST(NoiseSynthetic, SlopeMethodReadsTheWhiteAndFlickerTerms) {

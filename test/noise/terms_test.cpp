@@ -74,8 +74,8 @@ TEST(TermTable, UnitsAndDatasheetUnitsCoverEveryParameter) {
     for (std::size_t p = 0; p < entry.parameters.size(); ++p)
       EXPECT_FALSE(native_units(entry.id, "deg/s", p).empty()) << entry.name << " " << p;
     const bool has_datasheet_units = entry.role != FitRole::filter;
-    EXPECT_EQ(!convert(entry.id, {1.0, 0.0, ""}, ChannelKind::gyro_deg).empty(), has_datasheet_units) << entry.name;
-    EXPECT_EQ(!convert(entry.id, {1.0, 0.0, ""}, ChannelKind::accel_g).empty(), has_datasheet_units) << entry.name;
+    EXPECT_EQ(!convert(entry.id, {1.0, 0.0, ""}, Unit("deg/s")).empty(), has_datasheet_units) << entry.name;
+    EXPECT_EQ(!convert(entry.id, {1.0, 0.0, ""}, Unit("g")).empty(), has_datasheet_units) << entry.name;
   }
   EXPECT_EQ(native_units(Term::GM, "deg/s", parameter::correlation_time), "s");
   EXPECT_EQ(native_units(Term::LP, "deg/s"), "Hz");

@@ -11,12 +11,13 @@
 #include "imutk/allan/deviation.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/progress.hpp"
+#include "imutk/core/unit.hpp"
 
 namespace imutk::allan {
 
 struct ChannelInput {
   std::string name;
-  std::string units;
+  Unit units;  // the channel's; its text becomes AllanCurve::units
   std::span<const double> samples;  // not owned; must outlive the call
   double rate_hz = 0.0;
   DataType type = DataType::rate;

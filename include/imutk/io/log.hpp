@@ -5,11 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "imutk/core/unit.hpp"
+
 namespace imutk::io {
 
 struct Channel {
   std::string name;             // column or variable name, without any bracketed unit
-  std::string units;            // e.g. "deg/s", "m/s^2", "counts"; empty when unknown
+  Unit units;                   // e.g. "deg/s", "m/s^2", "counts"; empty when unknown
   std::vector<double> samples;  // physical values (scale already applied)
 };
 

@@ -63,8 +63,7 @@ struct ChannelNoiseOptions {
 
 struct ChannelNoise {
   std::string channel;
-  std::string units;
-  ChannelKind kind = ChannelKind::unknown;
+  Unit units;  // the curve's, hence its kind (gyro, accelerometer) and conversions
   FitResult fit;
   SlopeResult slope;
   std::optional<AllanMinimum> allan_minimum;  // the datasheet's "bias stability"
@@ -83,7 +82,7 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
 [[nodiscard]] nlohmann::json to_json(const Estimate& estimate);
 // {"value", "tau", "lo", "hi", "units", "averages", "rule", "B_equivalent" (= value / 0.664),
 //  "datasheet": {"deg/h" | "ug" | ...: {"value", "lo", "hi"}}}
-[[nodiscard]] nlohmann::json to_json(const AllanMinimum& minimum, ChannelKind kind);
+[[nodiscard]] nlohmann::json to_json(const AllanMinimum& minimum, const Unit& units);
 [[nodiscard]] nlohmann::json to_json(const ChannelNoise& noise);
 
 // A readable table of every channel: fit and slope values with sigmas, datasheet units, dropped terms, warnings.
