@@ -76,10 +76,14 @@ std::ostream& operator<<(std::ostream& out, const Unit& units) { return out << u
 
 std::string_view to_string(Quantity quantity) {
   switch (quantity) {
-    case Quantity::angular_rate: return "gyro";
-    case Quantity::acceleration: return "accelerometer";
-    case Quantity::counts: return "counts";
-    case Quantity::unknown: break;
+    case Quantity::angular_rate:
+      return "gyro";
+    case Quantity::acceleration:
+      return "accelerometer";
+    case Quantity::counts:
+      return "counts";
+    case Quantity::unknown:
+      break;
   }
   return "unknown";
 }

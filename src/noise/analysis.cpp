@@ -226,8 +226,11 @@ nlohmann::json to_json(const ChannelNoise& noise) {
     converted[std::string(to_string(term))] = entry;
   }
 
-  json out = {{"units", noise.units.text()}, {"kind", std::string(kind_name(noise.units))},
-              {"fit", fit}, {"slope", slope}, {"converted", converted}};
+  json out = {{"units", noise.units.text()},
+              {"kind", std::string(kind_name(noise.units))},
+              {"fit", fit},
+              {"slope", slope},
+              {"converted", converted}};
   if (noise.allan_minimum) out["allan_minimum"] = to_json(*noise.allan_minimum, noise.units);
   json bounds = json::object();
   for (const auto& [term, b] : noise.upper_bounds)
@@ -241,7 +244,8 @@ nlohmann::json to_json(const ChannelNoise& noise) {
     for (const TermInfo& entry : term_table()) {
       if (entry.kalibr_key.empty()) continue;
       const std::string key = prefix + "_" + std::string(entry.kalibr_key);
-      if (const auto value = m.get(entry.id)) kalibr[key] = kalibr_density(value->value, noise.units);
+      if (const auto value = m.get(entry.id))
+        kalibr[key] = kalibr_density(value->value, noise.units);
       else if (const auto bound = noise.upper_bounds.find(entry.id); bound != noise.upper_bounds.end())
         kalibr[key + "_upper_bound"] = kalibr_density(bound->second.value, noise.units);
     }
@@ -272,8 +276,8 @@ std::string format_table(const std::vector<ChannelNoise>& channels) {
       if (entry.role == FitRole::filter) {
         if (fitted)
           out << "  " << entry.name << std::string(entry.name.size() < 4 ? 4 - entry.name.size() : 0, ' ') << " "
-              << entry.parameters[0].text << " " << with_sigma(*fitted) << " " << native_units(entry.id, noise.units.text())
-              << entry.table_note << "\n";
+              << entry.parameters[0].text << " " << with_sigma(*fitted) << " "
+              << native_units(entry.id, noise.units.text()) << entry.table_note << "\n";
         continue;
       }
       if (!fitted && !read) continue;

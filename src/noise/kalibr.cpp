@@ -106,7 +106,8 @@ KalibrDensities kalibr_densities(const std::vector<ChannelNoise>& channels, bool
   bool gyro = false, accel = false;
   for (const ChannelNoise& c : channels) {
     if (!is_gyro(c.units) && !is_accelerometer(c.units))
-      throw InputError(c.channel + ": units '" + c.units.text() + "' are neither a gyro's (deg/s, rad/s) nor an "
+      throw InputError(c.channel + ": units '" + c.units.text() +
+                       "' are neither a gyro's (deg/s, rad/s) nor an "
                        "accelerometer's (m/s^2, g): cannot write a Kalibr imu.yaml (give --units)");
     (is_gyro(c.units) ? gyro : accel) = true;
   }

@@ -83,7 +83,8 @@ std::optional<Interval> interval_at(const json_input::Node& group, const char* k
 GroupId group_id(const json_input::Node& group, const json_input::Node& root, const json_input::Node& first,
                  int version) {
   GroupId id{group.has("placement") ? group.at("placement").string() : group.at("position").string(),
-             group.string_or("label", ""), {}};
+             group.string_or("label", ""),
+             {}};
   const auto design = root.find("design");
   const auto conditions = group.find("conditions");
   if (design && conditions) {
@@ -119,7 +120,8 @@ PlacementResults read_placement_results(std::string_view text, const std::string
       noise.angle_std.value = group.at("pooled_std").number();
       noise.angle_std.units = "deg";
       const double value = noise.angle_std.value;
-      if (!(value > 0.0 && std::isfinite(value))) group.at("pooled_std").fail("must be a positive finite angle std (deg)");
+      if (!(value > 0.0 && std::isfinite(value)))
+        group.at("pooled_std").fail("must be a positive finite angle std (deg)");
       const auto chi_squared = interval_at(group, "pooled_std_ci");
       const auto bootstrap = interval_at(group, "pooled_std_bootstrap_ci");
       if (chi_squared && !(chi_squared->lo >= 0.0 && chi_squared->lo <= value && value <= chi_squared->hi &&
@@ -129,7 +131,8 @@ PlacementResults read_placement_results(std::string_view text, const std::string
       // it often does not), so only its order is checked.
       if (bootstrap && !(bootstrap->lo >= 0.0 && bootstrap->lo <= bootstrap->hi && std::isfinite(bootstrap->hi)))
         group.at("pooled_std_bootstrap_ci").fail("must be [low, high] with 0 <= low <= high, finite");
-      if (bootstrap || chi_squared) noise.angle_std.sigma = sigma_of(bootstrap ? *bootstrap : *chi_squared, out.confidence);
+      if (bootstrap || chi_squared)
+        noise.angle_std.sigma = sigma_of(bootstrap ? *bootstrap : *chi_squared, out.confidence);
       out.groups.push_back(std::move(noise));
     }
     return out;

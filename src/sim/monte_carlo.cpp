@@ -1,7 +1,5 @@
 #include "imutk/sim/monte_carlo.hpp"
 
-#include "imutk/stats/thesis_table.hpp"
-
 #include <algorithm>
 #include <atomic>
 #include <boost/math/distributions/beta.hpp>
@@ -13,8 +11,9 @@
 
 #include "imutk/core/angle.hpp"
 #include "imutk/core/error.hpp"
-#include "imutk/stats/descriptive.hpp"
 #include "imutk/core/parallel.hpp"
+#include "imutk/stats/descriptive.hpp"
+#include "imutk/stats/thesis_table.hpp"
 
 namespace imutk::sim {
 namespace {

@@ -24,22 +24,22 @@ json group_json(const GroupPrediction& g) {
   json conditions = json::array();
   for (const GroupCondition& c : g.scenario.group.conditions) conditions.push_back({{"factor", c.factor}, {"level", c.level}});
   json out{{"name", qualified_name(g.scenario.group)},
-              {"position", g.scenario.group.position},
-              {"conditions", conditions},
-              {"label", g.scenario.group.label},
-              {"accel_angle_std_deg", g.scenario.sensors.accel.angle_std},
-              {"runs", g.runs},
-              {"successes", g.successes},
-              {"success_rate", g.success_rate},
-              {"success_ci", {g.success_ci.lo, g.success_ci.hi}},
-              {"time_to_fall", fall},
-              {"rms_angle_deg", g.rms_angle_deg},
-              {"rms_angle_deg_std", g.rms_angle_deg_std},
-              {"peak_angle_deg", g.peak_angle_deg},
-              {"rms_current_a", g.rms_current_a},
-              {"peak_wheel_rpm", g.peak_wheel_rpm},
-              {"saturation_fraction", g.saturation_fraction},
-              {"shutdown_fraction", g.shutdown_fraction}};
+           {"position", g.scenario.group.position},
+           {"conditions", conditions},
+           {"label", g.scenario.group.label},
+           {"accel_angle_std_deg", g.scenario.sensors.accel.angle_std},
+           {"runs", g.runs},
+           {"successes", g.successes},
+           {"success_rate", g.success_rate},
+           {"success_ci", {g.success_ci.lo, g.success_ci.hi}},
+           {"time_to_fall", fall},
+           {"rms_angle_deg", g.rms_angle_deg},
+           {"rms_angle_deg_std", g.rms_angle_deg_std},
+           {"peak_angle_deg", g.peak_angle_deg},
+           {"rms_current_a", g.rms_current_a},
+           {"peak_wheel_rpm", g.peak_wheel_rpm},
+           {"saturation_fraction", g.saturation_fraction},
+           {"shutdown_fraction", g.shutdown_fraction}};
   // Only with kinematics, so that a prediction without positions writes what it wrote before them.
   if (const auto& arm = g.scenario.sensors.position) out["lever_arm_m"] = {arm->x, arm->y};
   return out;

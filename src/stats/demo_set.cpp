@@ -1,10 +1,9 @@
 #include "imutk/stats/demo_set.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 #include <string>
@@ -89,8 +88,8 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
         std::snprintf(line, sizeof line, "%.6f,%.6f\n", t, angle[i]);
         csv += line;
       }
-      std::string name = std::string(group.position) + "_" + group.condition.factor + "_" +
-                         group.condition.level + "_" + std::to_string(k) + ".csv";
+      std::string name = std::string(group.position) + "_" + group.condition.factor + "_" + group.condition.level +
+                         "_" + std::to_string(k) + ".csv";
       for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
       write_file_atomically(dir / name, csv);
       entry["recordings"].push_back({{"file", name}, {"time_column", "t"}, {"value_column", "angle"}});

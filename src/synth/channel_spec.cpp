@@ -24,7 +24,6 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
-
 }  // namespace
 
 ChannelSpec parse_channel_spec(std::string_view text) {

@@ -1,10 +1,10 @@
 // The one table of unit names: every spelling the readers meet, the factors to the reference units, and the
 // names that were once known to only one of the noise and Kalman conversions.
+#include "imutk/core/unit.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
-
-#include "imutk/core/unit.hpp"
 
 namespace imutk {
 namespace {

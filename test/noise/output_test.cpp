@@ -30,7 +30,7 @@ TEST(NoiseUnits, KindFromUnit) {
   EXPECT_EQ(kind_name(Unit("m/s\xC2\xB2")), "accelerometer");
   EXPECT_EQ(kind_name(Unit("g")), "accelerometer");
   EXPECT_EQ(kind_name(Unit("mg")), "accelerometer");  // likewise
-  EXPECT_EQ(kind_name(Unit("counts")), "unknown");     // no physical scale without the sensor's range
+  EXPECT_EQ(kind_name(Unit("counts")), "unknown");    // no physical scale without the sensor's range
   EXPECT_EQ(kind_name(Unit("")), "unknown");
 }
 

@@ -88,7 +88,8 @@ TEST(NoiseSynthetic, PureWhiteKeepsOnlyN) {
   const FitResult r = fit(twelve_hour_curves().at("white"));
   ASSERT_TRUE(r.model.get(Term::N));
   EXPECT_NEAR(r.model.get(Term::N)->value / 0.01, 1.0, 0.01);
-  EXPECT_FALSE(r.model.get(Term::Q) || r.model.get(Term::B) || r.model.get(Term::K) || r.model.get(Term::R)) << to_json(ChannelNoise{"", "", r, {}, {}, {}}).dump();
+  EXPECT_FALSE(r.model.get(Term::Q) || r.model.get(Term::B) || r.model.get(Term::K) || r.model.get(Term::R))
+      << to_json(ChannelNoise{"", "", r, {}, {}, {}}).dump();
 }
 
 // The generator's random walk is a sampled discrete walk, y_k = y_{k-1} + K sqrt(tau0) w_k, whose Allan variance is

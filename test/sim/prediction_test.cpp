@@ -72,8 +72,9 @@ TEST(Prediction, LqrAtOneKilohertzBalancesAndRanksPlacements) {
   EXPECT_GT(p.comparison->success_rate_difference_ci.hi, 0.0);
 
   const nlohmann::json j = to_json(p);  // const: at() does not insert
-  for (const char* key : {"name", "position", "conditions", "runs", "success_rate", "success_ci", "time_to_fall",
-                          "rms_angle_deg", "peak_angle_deg", "rms_current_a", "peak_wheel_rpm", "saturation_fraction"}) {
+  for (const char* key :
+       {"name", "position", "conditions", "runs", "success_rate", "success_ci", "time_to_fall", "rms_angle_deg",
+        "peak_angle_deg", "rms_current_a", "peak_wheel_rpm", "saturation_fraction"}) {
     EXPECT_TRUE(j.at("groups").at(0).contains(key)) << key;
   }
   EXPECT_FALSE(j.at("groups").at(0).contains("motor"));  // the motor state is one of the conditions

@@ -17,7 +17,7 @@ namespace imutk::allan {
 
 struct ChannelInput {
   std::string name;
-  Unit units;  // the channel's; its text becomes AllanCurve::units
+  Unit units;                       // the channel's; its text becomes AllanCurve::units
   std::span<const double> samples;  // not owned; must outlive the call
   double rate_hz = 0.0;
   DataType type = DataType::rate;

@@ -23,7 +23,7 @@ class Unit {
  public:
   Unit() = default;
   // Implicit on purpose: unit text comes from headers, options and files, and a Unit loses none of it.
-  Unit(std::string text);  // NOLINT(google-explicit-constructor)
+  Unit(std::string text);                              // NOLINT(google-explicit-constructor)
   Unit(const char* text) : Unit(std::string(text)) {}  // NOLINT(google-explicit-constructor)
 
   [[nodiscard]] const std::string& text() const noexcept { return text_; }

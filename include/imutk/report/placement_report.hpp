@@ -33,13 +33,14 @@ struct Provenance {
 std::vector<std::string> placement_findings(const stats::PlacementStats& stats);
 
 // results.json is written and read here only (schema_version 2; a file without schema_version is version 1,
-// core/json_input.hpp; version 1 could name a group's motor state in "motor", read as the condition "motor"): {"schema_version", "name", "signal", "design", "confidence", "recommendation": [...],
-// "groups": [...], "tests": {"across_placements": [...], "paired": [...]}, "findings", "provenance"} and, with
+// core/json_input.hpp; version 1 could name a group's motor state in "motor", read as the condition "motor"):
+// {"schema_version", "name", "signal", "design", "confidence", "recommendation": [...], "groups": [...], "tests":
+// {"across_placements": [...], "paired": [...]}, "findings", "provenance"} and, with
 // --simulate, "balance_prediction" (sim/prediction_report.hpp). Each recommendation: {"at", "criterion" (in words),
 // "criterion_key" ("std", "adev:TAU", "balance"), "best", "candidates": [{"group", "value", "probability_best" and,
 // for balance, "summary" and "measures": {"success_rate", "runs", "stayed_up", "rms_tilt_up_deg",
-// "mean_time_to_fall_s"}}], "indistinguishable_from_best", "indistinguishable_rule", "resamples", "resampled"} and, for balance, "ranking_rule".
-// Version 2 writes every condition, the motor's too, in "conditions" and no "motor" key.
+// "mean_time_to_fall_s"}}], "indistinguishable_from_best", "indistinguishable_rule", "resamples", "resampled"} and, for
+// balance, "ranking_rule". Version 2 writes every condition, the motor's too, in "conditions" and no "motor" key.
 inline constexpr int placement_results_schema_version = 2;
 nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const stats::PlacementStats& stats,
                                          const std::vector<stats::Recommendation>& recommendations,
