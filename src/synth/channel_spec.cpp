@@ -6,6 +6,7 @@
 #include <string>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/unit.hpp"
 
 namespace imutk::synth {
 namespace {
@@ -22,8 +23,6 @@ std::string_view trim(std::string_view text) {
   while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
   return text;
 }
-
-constexpr double standard_gravity = 9.80665;  // m/s^2 (CGPM 1901)
 
 }  // namespace
 

@@ -188,7 +188,6 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
   ChannelNoise noise;
   noise.channel = "gx";
   noise.units = "deg/s";
-  noise.kind = detect_kind(noise.units);
   NoiseModel& m = noise.fit.model;
   m.channel = "gx";
   m.units = "deg/s";
@@ -274,6 +273,17 @@ TEST(FitFile, AFileOfThePreviousReleaseStillReads) {
   EXPECT_EQ(gx.units, "deg/s");
   ASSERT_TRUE(gx.get(Term::N));
   EXPECT_GT(gx.get(Term::N)->value, 0.0);
+}
+
+TEST(FitFile, TheSchemaVersion1FileOfTheThesisGyroStillReads) {
+  // Written by commit 3c538fc on ../shared/thesis/Gyroreadings.mat (test/data/schema_v1/README.md).
+  const std::string path = "test/data/schema_v1/gyro_noise_fit.json";
+  const auto models = read_fit_file(read_file(path), path).models;
+  ASSERT_EQ(models.size(), 1u);
+  const NoiseModel& gyro = find_channel(models, "GyroData", path);
+  EXPECT_EQ(gyro.units, "deg/s");
+  ASSERT_TRUE(gyro.get(Term::N));
+  EXPECT_NEAR(gyro.get(Term::N)->value, 0.02195, 5e-5);  // README: N 0.02195 deg/s*sqrt(s) on this log
 }
 
 TEST(FitFile, RefusesANewerSchemaAndDuplicateKeys) {
