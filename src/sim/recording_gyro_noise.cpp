@@ -62,7 +62,7 @@ std::optional<GyroNoiseChoice> gyro_noise_from_recordings(const stats::Manifest&
   try {
     (void)kalman::gyro_to_dps(channel.units);
   } catch (const InputError&) {
-    fail("has no rate units (\"" + channel.units + "\"; name them in the file's header, e.g. " + channel.name +
+    fail("has no rate units (\"" + channel.units.text() + "\"; name them in the file's header, e.g. " + channel.name +
          " [deg/s], or give \"gyro_noise\")");
   }
   const long max_m = allan::max_averaging_factor(allan::Deviation::oadev, channel.samples.size() + 1);
@@ -70,7 +70,7 @@ std::optional<GyroNoiseChoice> gyro_noise_from_recordings(const stats::Manifest&
   allan::AllanCurve curve =
       allan::compute(channel.samples, log.rate_hz, allan::DataType::rate, allan::Deviation::oadev, factors);
   curve.channel = channel.name;
-  curve.units = channel.units;
+  curve.units = channel.units.text();
   noise::ChannelNoiseOptions options;
   options.fit = noise::FitOptions::real_sensor();
   const noise::ChannelNoise fitted = noise::analyse(curve, options, channel.samples);

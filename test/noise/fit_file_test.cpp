@@ -308,7 +308,6 @@ TEST(FitFile, ReadsTheSinusoidsBack) {
   ChannelNoise noise;
   noise.channel = "ax";
   noise.units = "m/s^2";
-  noise.kind = detect_kind(noise.units);
   NoiseModel& m = noise.fit.model;
   m.channel = "ax";
   m.units = "m/s^2";
