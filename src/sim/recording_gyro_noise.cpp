@@ -1,6 +1,5 @@
 #include "imutk/sim/recording_gyro_noise.hpp"
 
-#include <algorithm>
 #include <string>
 
 #include "imutk/allan/deviation.hpp"
@@ -11,6 +10,7 @@
 #include "imutk/io/reader.hpp"
 #include "imutk/kalman/units.hpp"
 #include "imutk/noise/analysis.hpp"
+#include "imutk/stats/recording_read_options.hpp"
 
 namespace imutk::sim {
 namespace {
@@ -24,23 +24,9 @@ const stats::RecordingEntry* first_gyro_recording(const stats::Manifest& manifes
 
 // The recording's first gyro channel, read as the placement set reads its value (its rate, time and message).
 io::ImuLog read_gyro(const stats::Manifest& manifest, const stats::RecordingEntry& entry) {
-  io::ReadOptions options;
-  options.rate_hz = entry.rate_hz;
-  options.allow_outside_paths = manifest.allow_outside_paths;
+  io::ReadOptions options = stats::recording_read_options(manifest, entry);
   options.accept_gaps = true;  // the longest continuous segment: the OADEV needs evenly spaced samples
   options.columns = {entry.gyro.front()};
-  if (entry.is_mat) {
-    options.variable = entry.variable;
-    options.channel_names = entry.layout_names;
-    options.mat_layout = entry.layout;
-    const bool has_time =
-        std::find(entry.layout_names.begin(), entry.layout_names.end(), "time") != entry.layout_names.end();
-    options.time_column = has_time ? "time" : "none";
-  } else {
-    options.time_column = entry.time_column;
-    options.topic = entry.topic;
-    options.message = entry.message;
-  }
   try {
     return io::read_log(entry.path, options);
   } catch (const InputError& error) {

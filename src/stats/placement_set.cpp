@@ -6,6 +6,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/io/mat_contents.hpp"
 #include "imutk/io/reader.hpp"
+#include "imutk/stats/recording_read_options.hpp"
 
 namespace imutk::stats {
 namespace {
@@ -74,30 +75,17 @@ std::string absent_column_key(const RecordingEntry& entry) {
 Recording load(const Manifest& manifest, const RecordingEntry& entry) {
   if (!entry.has_value())
     fail(manifest, entry.where, "names only gyro/accel channels; the placement comparison needs the \"value\" signal");
-  io::ReadOptions options;
-  options.rate_hz = entry.rate_hz;
-  options.allow_outside_paths = manifest.allow_outside_paths;
+  io::ReadOptions options = recording_read_options(manifest, entry);
   options.keep_gaps = true;  // analysed across (the OADEV) and flagged as clock gaps (quality.hpp)
   Recording recording;
   recording.where = entry.where;
   recording.source = recording_source(entry);
   std::string value_name = "value";
-  if (entry.is_mat) {
+  if (entry.is_mat)
     check_mat_variable(manifest, entry);
-    options.variable = entry.variable;
-    options.channel_names = entry.layout_names;
-    options.mat_layout = entry.layout;
-    const bool has_time =
-        std::find(entry.layout_names.begin(), entry.layout_names.end(), "time") != entry.layout_names.end();
-    options.time_column = has_time ? "time" : "none";
-    options.columns = {value_name};
-  } else {
+  else
     value_name = entry.value_column;
-    options.time_column = entry.time_column;
-    options.topic = entry.topic;
-    options.message = entry.message;
-    options.columns = {value_name};
-  }
+  options.columns = {value_name};
   io::ImuLog log;
   try {
     log = io::read_log(entry.path, options);
