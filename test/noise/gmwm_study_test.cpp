@@ -22,23 +22,12 @@
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/gmwm_selection.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define IMUTK_STUDY_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define IMUTK_STUDY_SANITIZED 1
-#endif
+#include "sanitized_build.hpp"
 
 namespace imutk::noise {
 namespace {
 
-#ifdef IMUTK_STUDY_SANITIZED
-constexpr int seeds = 4;
-#else
-constexpr int seeds = 50;
-#endif
+constexpr int seeds = test::sanitized_build ? 4 : 50;
 constexpr std::size_t samples = 100'000;
 
 struct Tally {
@@ -119,16 +108,15 @@ void run_case(const char* title, const test::CompositeSpec& spec, bool with_alla
     if (with_allan) count_model(allan, allan_fit(y, spec.rate_hz, options.terms), truth);
   }
   print(title, gmwm, allan);
-#ifndef IMUTK_STUDY_SANITIZED
   // Every parameter is reported on at least half the seeds (a weak random walk may vanish, K at 10^5 samples), and
   // 2-sigma intervals hold the truth on at least 80 % of the seeds reporting it (95 % when honest; a binomial sd of
-  // about 3 %).
+  // about 3 %). The sanitizer build's few seeds only run the code.
+  if (test::sanitized_build) return;
   for (const auto& [name, g] : gmwm) {
     if (!assert_all && name != "N") continue;
     EXPECT_GE(2 * g.reported, seeds) << title << ": " << name;
     EXPECT_GE(10 * g.covered, 8 * g.reported) << title << ": " << name;
   }
-#endif
 }
 
 test::CompositeSpec two_ar1(double bandwidth) {
@@ -178,9 +166,7 @@ TEST(GmwmStudy, SpreadShrinksAsTheLogGrows) {
   }
   for (const auto& [name, s] : spread) {
     std::printf("  consistency %-5s rms relative error 1e4: %.3f  1e5: %.3f\n", name.c_str(), s[0], s[1]);
-#ifndef IMUTK_STUDY_SANITIZED
-    EXPECT_LT(s[1], s[0]) << name;
-#endif
+    if (!test::sanitized_build) EXPECT_LT(s[1], s[0]) << name;
   }
 }
 
