@@ -166,7 +166,9 @@ TEST(GmwmStudy, SpreadShrinksAsTheLogGrows) {
   }
   for (const auto& [name, s] : spread) {
     std::printf("  consistency %-5s rms relative error 1e4: %.3f  1e5: %.3f\n", name.c_str(), s[0], s[1]);
-    if (!test::sanitized_build) EXPECT_LT(s[1], s[0]) << name;
+    if (!test::sanitized_build) {
+      EXPECT_LT(s[1], s[0]) << name;
+    }
   }
 }
 
