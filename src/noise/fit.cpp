@@ -7,6 +7,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 
+#include "bounded_solve.hpp"
 #include "fit_average.hpp"
 #include "fit_model.hpp"
 #include "fit_points.hpp"
@@ -103,19 +104,7 @@ void solve(Context& context, Solution& solution, bool with_covariance,
   cost->SetNumResiduals(context.n());
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, solution.theta.data());
-  for (int k = 0; k < parameters; ++k) {
-    problem.SetParameterLowerBound(solution.theta.data(), k, bounds.lower[static_cast<std::size_t>(k)]);
-    problem.SetParameterUpperBound(solution.theta.data(), k, bounds.upper[static_cast<std::size_t>(k)]);
-  }
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = context.options->max_iterations;
-  options.function_tolerance = 1e-12;
-  options.gradient_tolerance = 1e-14;
-  options.parameter_tolerance = 1e-12;
-  options.logging_type = ceres::SILENT;
-  options.num_threads = 1;
-  ceres::Solve(options, &problem, &solution.summary);
+  solve_bounded(problem, solution.theta.data(), parameters, bounds, context.options->max_iterations, solution.summary);
   ++context.solves;
   solution.chi2 = 2.0 * solution.summary.final_cost;  // Ceres' cost is half the sum of squares
   if (solution.summary.IsSolutionUsable()) context.visited.push_back({solution.layout, solution.theta, solution.chi2});

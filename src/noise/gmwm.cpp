@@ -5,11 +5,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/SVD>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "bounded_solve.hpp"
 #include "fit_model.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/noise/gmwm_process.hpp"
@@ -70,9 +70,7 @@ struct WhitenedResidual {
   }
 };
 
-struct Bounds {
-  std::vector<double> lower, upper;
-};
+using detail::Bounds;  // the Allan fit's box for theta, the same shape here
 
 // The unit-amplitude wavelet variance of a layout term (AR(1) at correlation time `time`, N unfiltered) at level j.
 double unit_variance(Term term, const allan::WaveletVariance& wv, std::size_t j, double time) {
@@ -253,19 +251,7 @@ Solution solve(const allan::WaveletVariance& wv, const GmwmWeights& weights, con
   cost->SetNumResiduals(static_cast<int>(weights.levels));
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, s.theta.data());
-  for (int k = 0; k < layout.parameters; ++k) {
-    problem.SetParameterLowerBound(s.theta.data(), k, bounds.lower[static_cast<std::size_t>(k)]);
-    problem.SetParameterUpperBound(s.theta.data(), k, bounds.upper[static_cast<std::size_t>(k)]);
-  }
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = max_iterations;
-  options.function_tolerance = 1e-12;
-  options.gradient_tolerance = 1e-14;
-  options.parameter_tolerance = 1e-12;
-  options.logging_type = ceres::SILENT;
-  options.num_threads = 1;
-  ceres::Solve(options, &problem, &s.summary);
+  solve_bounded(problem, s.theta.data(), layout.parameters, bounds, max_iterations, s.summary);
   if (!s.summary.IsSolutionUsable() || !with_covariance) return s;
   // (J' J)^-1 of the whitened residuals over the terms that did not vanish, refused when J' J is singular to working
   // precision; computed here rather than by ceres::Covariance, which logs.
