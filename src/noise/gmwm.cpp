@@ -266,7 +266,7 @@ Solution solve(const allan::WaveletVariance& wv, const GmwmWeights& weights, con
   Eigen::MatrixXd jacobian(crs.num_rows, static_cast<Eigen::Index>(free.size()));
   for (std::size_t c = 0; c < free.size(); ++c) jacobian.col(static_cast<Eigen::Index>(c)) = full.col(free[c]);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::VectorXd singular = svd.singularValues();
+  const Eigen::VectorXd& singular = svd.singularValues();
   if (singular.size() == 0 || !(singular(singular.size() - 1) > 1e-7 * singular(0))) return s;
   const Eigen::MatrixXd v = svd.matrixV() * singular.cwiseInverse().asDiagonal();
   const Eigen::MatrixXd c = v * v.transpose();
