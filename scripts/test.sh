@@ -39,8 +39,11 @@ if command -v ccache >/dev/null 2>&1; then
   export CCACHE_BASEDIR=$PWD
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
+# Debug info names the sources relative to the checkout, so ccache (which hashes the remapped directory, not the
+# working one) serves a clone at another path from the objects an earlier clone compiled.
+sanitizers_debug="$sanitizers -fdebug-prefix-map=$PWD=."
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DIMUTK_WERROR=ON \
-  -DIMUTK_BUILD_BENCHMARKS=OFF -DIMUTK_PYTHON=OFF -DIMUTK_FUZZ=ON -DCMAKE_CXX_FLAGS="$sanitizers -fsanitize=fuzzer-no-link -Wno-pass-failed" \
+  -DIMUTK_BUILD_BENCHMARKS=OFF -DIMUTK_PYTHON=OFF -DIMUTK_FUZZ=ON -DCMAKE_CXX_FLAGS="$sanitizers_debug -fsanitize=fuzzer-no-link -Wno-pass-failed" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -fno-omit-frame-pointer" "${launcher[@]}" >/dev/null
 cmake --build build-sanitize -j "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
