@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <unordered_map>
 
 #include "imutk/core/error.hpp"
+#include "text_tokens.hpp"
 
 namespace imutk::io::detail {
 namespace {
@@ -38,6 +40,28 @@ SuffixedName split_unit_suffix(std::string_view name) {
 }
 
 }  // namespace
+
+ColumnNames name_columns(const std::vector<std::string_view>& header, std::size_t fields, const std::string& source,
+                         std::size_t header_line) {
+  ColumnNames out;
+  if (header.empty()) {
+    for (std::size_t i = 0; i < fields; ++i) out.names.push_back(default_name(i));
+    out.units.assign(fields, "");
+    return out;
+  }
+  std::unordered_map<std::string, std::size_t> first_use;  // name -> column
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    auto column = split_column_name(header[i]);
+    if (column.name.empty()) column.name = default_name(i);
+    if (const auto [at, added] = first_use.emplace(column.name, i); !added)
+      throw InputError(source, header_line, i + 1,
+                       "duplicate column name '" + column.name + "' (also column " + std::to_string(at->second + 1) +
+                           ")");
+    out.names.push_back(std::move(column.name));
+    out.units.push_back(std::move(column.units));
+  }
+  return out;
+}
 
 std::string_view trim_text(std::string_view text) { return trim(text); }
 

@@ -1,5 +1,6 @@
 #pragma once
-// Column headers: "name [units]" splitting, recognising time columns by name, and time units.
+// Column headers: naming a table's columns from its header, "name [units]" splitting, recognising time columns by
+// name, and time units.
 #include <optional>
 #include <string>
 #include <string_view>
@@ -8,6 +9,16 @@
 #include "imutk/io/reader.hpp"
 
 namespace imutk::io::detail {
+
+struct ColumnNames {
+  std::vector<std::string> names;  // one per column, unique
+  std::vector<std::string> units;  // bracketed units, "" where none
+};
+
+// The names and units from a header's fields (an empty name becomes c<k>), else c1, c2, ... for `fields`
+// columns when `header` is empty. Throws InputError naming `source` and `header_line` for a duplicate name.
+[[nodiscard]] ColumnNames name_columns(const std::vector<std::string_view>& header, std::size_t fields,
+                                       const std::string& source, std::size_t header_line);
 
 struct ColumnName {
   std::string name;   // trimmed, without quotes, a leading '#' or the bracketed unit

@@ -6,6 +6,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
 #include "imutk/io/timing.hpp"
+#include "timing_blocks.hpp"
 
 namespace imutk::io::detail {
 namespace {
@@ -32,7 +33,7 @@ void check_rate(const std::string& source, double derived_hz, double given_hz, d
                                 bool keep_gaps) {
   const std::size_t i =
       keep_gaps ? first_non_increasing(log.time_s) : first_break(log.time_s, timing.median_step_s);
-  const double before = log.time_s[i], after = log.time_s[i + 1];
+  const double before = log.time_s.at(i), after = log.time_s.at(i + 1);
   const double step = after - before;
   std::string problem;
   if (!(step > 0.0)) {
@@ -57,11 +58,7 @@ void keep_segment(DecodedLog& log, std::size_t first, std::size_t count) {
     values.resize(count);
   };
   for (auto& channel : log.channels) cut(channel.samples);
-  cut(log.time_s);
-  if (first > 0 && !log.time_s.empty()) {
-    const double origin = log.time_s.front();
-    for (auto& t : log.time_s) t -= origin;
-  }
+  log.time_s.keep(first, count);
 }
 
 // Beyond these rates the deviations' taus (1 / rate and its multiples) overflow or underflow when squared, and
@@ -116,7 +113,7 @@ ImuLog finish_log(DecodedLog decoded, const ReadOptions& options, const SampleLi
   if (!decoded.time_s.empty()) {
     log.timing = analyse_timing(decoded.time_s);
     const double time_of_segment =
-        decoded.time_s[std::min(log.timing.segment_first_sample, decoded.time_s.size() - 1)];
+        decoded.time_s.at(std::min(log.timing.segment_first_sample, decoded.time_s.size() - 1));
     if (n >= 2) {
       if (!(log.timing.median_step_s > 0.0))
         fail_at(decoded.source, line_of_sample, first_break(decoded.time_s, 0.0) + 1,
@@ -153,11 +150,10 @@ ImuLog finish_log(DecodedLog decoded, const ReadOptions& options, const SampleLi
   check_rate_range(decoded, log.rate_hz);
   if (!decoded.time_s.empty()) {
     log.has_times = true;
-    log.first_time_s = decoded.time_origin_s + decoded.time_s.front();
-    log.last_time_s = decoded.time_origin_s + decoded.time_s.back();
+    log.first_time_s = decoded.time_origin_s + decoded.time_s.at(0);
+    log.last_time_s = decoded.time_origin_s + decoded.time_s.at(decoded.time_s.size() - 1);
   }
-  if (!options.keep_time) std::vector<double>().swap(decoded.time_s);
-  log.time_s = std::move(decoded.time_s);
+  if (options.keep_time) log.time_s = decoded.time_s.release();
   log.channels = std::move(decoded.channels);
   log.skipped_columns = std::move(decoded.skipped_columns);
   return log;

@@ -8,13 +8,14 @@
 
 #include "imutk/io/log.hpp"
 #include "imutk/io/reader.hpp"
+#include "time_column.hpp"
 
 namespace imutk::io::detail {
 
 struct DecodedLog {
   std::string source;
   std::vector<Channel> channels;         // equal lengths, scale applied
-  std::vector<double> time_s;            // seconds from the first sample; empty: no time column
+  TimeColumn time_s;                     // seconds from the first sample; empty: no time column
   double time_origin_s = 0.0;            // the first sample's own time stamp in seconds (time_s counts from it)
   std::vector<std::string> skipped_columns;
 };

@@ -23,11 +23,20 @@ inline const char* append_digits(const char* p, const char* end, std::uint64_t& 
   return result.ec == std::errc() ? result.ptr : nullptr;
 }
 
+// The digits of a plain decimal as parse_double read them: value = (negative ? -1 : 1) * mantissa / 10^fraction.
+struct PlainDecimal {
+  std::uint64_t mantissa = 0;
+  int fraction = 0;
+  bool negative = false;
+  bool plain = false;  // false: the number took fast_float's general path, the other fields are unset
+};
+
 // Plain decimals as loggers print them ("-0.001234"), with at most 19 digits and no exponent, take Clinger's
 // exact fast path: an integer mantissa below 2^53 divided by an exactly representable 10^k is one correctly
 // rounded IEEE division, so the result equals the correctly rounded decimal. Everything else goes to fast_float.
-// A leading '+' is accepted. Returns the end of the number or nullptr.
-[[gnu::always_inline]] inline const char* parse_double(const char* p, const char* end, double& value) {
+// A leading '+' is accepted. Returns the end of the number or nullptr; `digits` tells what was read.
+[[gnu::always_inline]] inline const char* parse_double(const char* p, const char* end, double& value,
+                                                       PlainDecimal& digits) {
   static constexpr double powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
                                              1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19};
   if (p < end && *p == '+' && p + 1 < end && *(p + 1) != '-' && *(p + 1) != '+') ++p;
@@ -35,9 +44,9 @@ inline const char* append_digits(const char* p, const char* end, std::uint64_t& 
   const bool negative = q < end && *q == '-';
   q += negative;
   std::uint64_t mantissa = 0;
-  const char* digits = q;
+  const char* digits_begin = q;
   q = append_digits(q, end, mantissa);
-  std::ptrdiff_t count = q - digits, fraction = 0;
+  std::ptrdiff_t count = q - digits_begin, fraction = 0;
   if (q < end && *q == '.') {
     const char* first = ++q;
     q = append_digits(q, end, mantissa);
@@ -47,9 +56,16 @@ inline const char* append_digits(const char* p, const char* end, std::uint64_t& 
   if (count > 0 && count <= 19 && mantissa <= (std::uint64_t{1} << 53) && !(q < end && (*q == 'e' || *q == 'E'))) {
     const double magnitude = static_cast<double>(mantissa) / powers_of_ten[fraction];
     value = negative ? -magnitude : magnitude;
+    digits = {mantissa, static_cast<int>(fraction), negative, true};
     return q;
   }
+  digits.plain = false;
   return parse_double_in_general(p, end, value);
+}
+
+[[gnu::always_inline]] inline const char* parse_double(const char* p, const char* end, double& value) {
+  PlainDecimal unused;
+  return parse_double(p, end, value, unused);
 }
 
 inline bool is_number(std::string_view field) {

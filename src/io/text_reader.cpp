@@ -1,20 +1,20 @@
-// Delimited text logs, in two passes over line-aligned chunks of about 1 MB: pass 1 (sequential, a vectorised
-// newline count) sizes every column once; pass 2 parses the chunks on all cores, each read with pread into a
-// small per-thread buffer and parsed while it is in the CPU cache, straight into its rows of the final columns.
+// Delimited text logs, read by one driver whatever the text comes from (a file, memory, a pipe, a decompressor;
+// of known or unknown length): blocks of a few MiB are read in order, one task reading the next block while the
+// others parse the current one's line-aligned chunks, each into its worker's small arrays (text_rows.hpp) that are
+// then appended to the columns in text order. So every sample's memory is written once, by the append (no zeroed
+// buffer, no second pass to count lines, no copy when chunks are joined), and the time column is kept compact
+// (time_column.hpp). The header and the column names come first, from the first lines.
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <charconv>
-#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <exception>
 #include <limits>
-#include <mutex>
 #include <optional>
-#include <unordered_map>
 
 #include "column_choice.hpp"
 #include "column_memory.hpp"
@@ -24,6 +24,7 @@
 #include "imutk/core/parallel.hpp"
 #include "imutk/io/reader.hpp"
 #include "parse_number.hpp"
+#include "text_rows.hpp"
 #include "text_source.hpp"
 #include "text_stream.hpp"
 #include "text_tokens.hpp"
@@ -31,272 +32,65 @@
 namespace imutk::io {
 namespace {
 
-using detail::join_names;
 using detail::content_end;
 using detail::count_empty_lines;
 using detail::count_newlines;
-using detail::default_name;
 using detail::detect_delimiter;
 using detail::is_blank;
 using detail::is_data_line;
 using detail::is_number;
 using detail::Line;
 using detail::line_end;
+using detail::no_column;
 using detail::parse_double;
-using detail::quoted;
-using detail::quoted_end;
 using detail::split_fields;
 using detail::unquoted;
-using detail::whitespace;
 
-constexpr std::size_t chunk_bytes = std::size_t{1} << 20;
-// Streamed text is read in blocks of this many bytes, two at a time (one parsed, one being read).
-constexpr std::size_t stream_block_bytes = std::size_t{8} << 20;
+// Chunks of about this many bytes are parsed by one task each: the text and its rows stay in the CPU cache.
+constexpr std::size_t chunk_bytes = std::size_t{256} << 10;
+// The text is read in blocks of this many bytes, two at a time (one parsed, one being read).
+constexpr std::size_t block_bytes = std::size_t{8} << 20;
 constexpr std::size_t preamble_bytes = std::size_t{64} << 10;
 // The preamble (header and first row) may span at most this much; its lines are read whole.
 constexpr std::size_t max_preamble_bytes = std::size_t{64} << 20;
 // More columns than any logger writes; the limit keeps a runaway header from costing minutes.
 constexpr std::size_t max_columns = 100000;
-using detail::no_column;
 
-// The decoded time of one row, relative to the first row's time, in the file's unit. Integer timestamps
-// (nanoseconds since an epoch) are subtracted as integers so that no precision is lost.
-struct TimeOrigin {
-  std::int64_t whole = 0;
-  double rest = 0.0;
-};
-
-// A time field that reads as [-]digits not followed by '.', 'e' or 'E' is an integer.
-inline const char* parse_integer_time(const char* p, const char* end, const TimeOrigin& origin, double& relative) {
-  std::int64_t integer = 0;
-  const auto [stop, error] = std::from_chars(p, end, integer);
-  if (error == std::errc() && (stop == end || (*stop != '.' && *stop != 'e' && *stop != 'E'))) {
-    std::int64_t difference = 0;
-    if (!__builtin_sub_overflow(integer, origin.whole, &difference)) {
-      relative = static_cast<double>(difference) - origin.rest;
-      return stop;
-    }
-  }
-  return nullptr;
+// The samples of `rows` appended to `column`, which grows by half again when its reservation (an estimate) is short.
+void append(std::vector<double>& column, std::span<const double> rows) {
+  const std::size_t needed = column.size() + rows.size();
+  if (needed > column.capacity()) detail::reserve_column(column, std::max(needed, column.capacity() + column.capacity() / 2));
+  column.insert(column.end(), rows.begin(), rows.end());
 }
 
-// The number is read once as a double; only when its text has no point and no exponent (where it could be an
-// integer) is it read again as one. The same results as trying the integer first, without reading decimal seconds
-// twice (they were 3 % of a 12 h log's instructions).
-inline const char* parse_time(const char* p, const char* end, const TimeOrigin& origin, double& relative) {
-  double value = 0;
-  const char* number_end = parse_double(p, end, value);
-  const auto decimal = [](char c) { return c == '.' || c == 'e' || c == 'E'; };
-  if (number_end == nullptr || std::find_if(p, number_end, decimal) == number_end)
-    if (const char* stop = parse_integer_time(p, end, origin, relative)) return stop;
-  if (number_end != nullptr) relative = (value - static_cast<double>(origin.whole)) - origin.rest;
-  return number_end;
-}
-
-struct Chunk {
-  std::size_t begin = 0, end = 0;  // byte offsets, line-aligned
-  std::size_t lines = 0, rows = 0;  // from pass 1
-  std::size_t first_line = 0, first_row = 0;
-  // Streamed text: (row, line) where data resumes after a comment or blank line, since the text cannot be
-  // rescanned later to find a row's line.
-  std::vector<std::pair<std::size_t, std::size_t>> resumes;
-};
-
-struct Failure {
-  std::size_t line = 0, column = 0;
-  std::string problem;
-};
-
-// Everything pass 2 needs to place a field.
-struct RowLayout {
-  char delimiter = ',';
-  std::size_t columns = 0;
-  std::vector<double*> target;        // per field: its column's array, or nullptr when not read
-  std::vector<double> scale;          // per field
-  std::size_t time_field = no_column;
-  double* time_target = nullptr;
-  double seconds_per_unit = 1.0;
-  TimeOrigin origin;
-  const std::vector<std::string>* names = nullptr;
-  std::string width_source;  // "the header" or "the first row", for ragged-row messages
-};
-
-class RowParser {
+// Hands the turn to the next chunk when the current one is done with it, also when it throws.
+class TurnRelease {
  public:
-  explicit RowParser(const RowLayout& layout) : layout_(layout) {}
-
-  // Parses the data row at p (a line whose first non-blank character is not '#') into row index `row` and
-  // returns the start of the next line; on a problem fills `failure` and returns nullptr. The line's end is
-  // found while parsing, so the text is read once.
-  const char* parse(const char* p, const char* stop, std::size_t row, std::size_t line, Failure& failure) const {
-    if (const char* next = parse_plain(p, stop, row)) return next;
-    const char delimiter = layout_.delimiter;
-    const bool tab = delimiter == '\t';
-    const auto skip_blanks = [&](const char* q) {
-      while (q < stop && (*q == ' ' || (*q == '\t' && !tab))) ++q;
-      return q;
-    };
-    const auto at_end = [&](const char* q) {
-      return q == stop || *q == '\n' || (*q == '\r' && (q + 1 == stop || q[1] == '\n'));
-    };
-    const auto separates = [&](const char* q) {
-      return q == stop || *q == delimiter || *q == ' ' || *q == '\n' || *q == '\r' || (*q == '\t' && !tab);
-    };
-    std::size_t field = 0;
-    for (;;) {
-      p = skip_blanks(p);
-      if (field == layout_.columns) return ragged(line, failure);
-      const char* start = p;
-      double* target = layout_.target[field];
-      // A quoted number ("1.5", RFC 4180) is read inside its quotes; a quoted text field is skipped whole.
-      const bool quoted = p < stop && *p == '"';
-      const auto closed = [&](const char* end) { return end != nullptr && (!quoted || (end < stop && *end == '"')); };
-      if (field == layout_.time_field) {
-        double relative = 0;
-        p = parse_time(p + quoted, stop, layout_.origin, relative);
-        if (!closed(p) || !separates(p += quoted) || !std::isfinite(relative))
-          return bad_number(start, stop, line, field, failure);
-        layout_.time_target[row] = relative * layout_.seconds_per_unit;
-        if (target != nullptr) target[row] = relative * layout_.seconds_per_unit * layout_.scale[field];
-      } else if (target != nullptr) {
-        double value = 0;
-        p = parse_double(p + quoted, stop, value);
-        if (!closed(p) || !separates(p += quoted) || !std::isfinite(value))
-          return bad_number(start, stop, line, field, failure);
-        target[row] = value * layout_.scale[field];
-      } else {
-        if (quoted && (p = quoted_end(p, stop)) == nullptr) return unterminated(line, field, failure);
-        while (!separates(p)) ++p;
-      }
-      p = skip_blanks(p);
-      ++field;
-      if (at_end(p)) break;
-      if (delimiter != whitespace) {
-        if (*p != delimiter) return bad_number(start, stop, line, field - 1, failure);
-        ++p;
-      }
-    }
-    if (field != layout_.columns) return ragged_count(field, line, failure);
-    if (p < stop && *p == '\r') ++p;
-    return p < stop ? p + 1 : stop;
+  TurnRelease(std::atomic<std::size_t>& turn, std::size_t next) : turn_(turn), next_(next) {}
+  TurnRelease(const TurnRelease&) = delete;
+  TurnRelease& operator=(const TurnRelease&) = delete;
+  ~TurnRelease() {
+    turn_.store(next_, std::memory_order_release);
+    turn_.notify_all();
   }
 
  private:
-  // The row as loggers write it, every field a number read into a column, fields separated by the delimiter alone:
-  // one tight loop, the fields written as parse() writes them. nullptr at anything else (blanks, quotes, skipped
-  // columns, a bad field), and parse() reads the row again from its start, with its messages.
-  const char* parse_plain(const char* p, const char* stop, std::size_t row) const {
-    const char delimiter = layout_.delimiter;
-    if (delimiter == whitespace) return nullptr;
-    double* const* targets = layout_.target.data();
-    const double* scales = layout_.scale.data();
-    const std::size_t last = layout_.columns - 1;
-    for (std::size_t field = 0;; ++field) {
-      double* target = targets[field];
-      const char* end = nullptr;
-      if (field == layout_.time_field) {
-        double relative = 0;
-        end = parse_time(p, stop, layout_.origin, relative);
-        if (end == nullptr || !std::isfinite(relative)) return nullptr;
-        layout_.time_target[row] = relative * layout_.seconds_per_unit;
-        if (target != nullptr) target[row] = relative * layout_.seconds_per_unit * scales[field];
-      } else {
-        double value = 0;
-        if (target == nullptr || (end = parse_double(p, stop, value)) == nullptr || !std::isfinite(value))
-          return nullptr;
-        target[row] = value * scales[field];
-      }
-      if (field < last) {
-        if (end == stop || *end != delimiter) return nullptr;
-        p = end + 1;
-        continue;
-      }
-      if (end == stop) return stop;
-      if (*end == '\n') return end + 1;
-      if (*end == '\r' && (end + 1 == stop || end[1] == '\n')) return end + 1 == stop ? stop : end + 2;
-      return nullptr;
-    }
-  }
-
-  const char* bad_number(const char* start, const char* text_end, std::size_t line, std::size_t field,
-                         Failure& failure) const {
-    const char* end = content_end(start, line_end(start, text_end));
-    const char* stop = start;
-    while (stop < end && *stop != layout_.delimiter && !(layout_.delimiter == whitespace && is_blank(*stop))) ++stop;
-    std::string_view text(start, static_cast<std::size_t>(stop - start));
-    while (!text.empty() && is_blank(text.back())) text.remove_suffix(1);
-    const bool number = is_number(unquoted(text));  // then it parsed as NaN or infinity
-    failure.line = line;
-    failure.column = field + 1;
-    const std::string where = "column " + std::to_string(field + 1) + " (" + (*layout_.names)[field] + "): ";
-    if (text.empty()) failure.problem = where + "empty field, expected a number";
-    else if (number) failure.problem = where + quoted(text) + " is not a finite number";
-    else failure.problem = where + quoted(text) + " is not a number";
-    return nullptr;
-  }
-
-  const char* unterminated(std::size_t line, std::size_t field, Failure& failure) const {
-    failure.line = line;
-    failure.column = field + 1;
-    failure.problem = "column " + std::to_string(field + 1) + " (" + (*layout_.names)[field] +
-                      "): a quoted field without its closing quote on this line";
-    return nullptr;
-  }
-
-  const char* ragged(std::size_t line, Failure& failure) const {
-    failure.line = line;
-    failure.column = layout_.columns + 1;
-    failure.problem = "more fields than the " + std::to_string(layout_.columns) + " of " + layout_.width_source +
-                      " (ragged row)";
-    return nullptr;
-  }
-
-  const char* ragged_count(std::size_t fields, std::size_t line, Failure& failure) const {
-    failure.line = line;
-    failure.column = fields + 1;
-    failure.problem = std::to_string(fields) + " field(s), but " + layout_.width_source + " has " +
-                      std::to_string(layout_.columns) + " (ragged row)";
-    return nullptr;
-  }
-
-  const RowLayout& layout_;
+  std::atomic<std::size_t>& turn_;
+  std::size_t next_;
 };
-
-// A zero-filled column of exactly `rows` doubles, backed by huge pages where the kernel allows (fewer faults).
-std::vector<double> allocate_column(std::size_t rows) {
-  std::vector<double> column;
-  detail::reserve_column(column, rows);
-  column.resize(rows);
-  return column;
-}
 
 class TextParser {
  public:
-  TextParser(const detail::TextSource& text, std::string source, const ReadOptions& options)
-      : text_(text), source_(std::move(source)), options_(options) {}
+  TextParser(detail::TextStream& stream, std::string source, const ReadOptions& options)
+      : stream_(stream), source_(std::move(source)), options_(options) {}
 
   ImuLog parse() {
     detail::validate_options(options_);
     decoded_.source = source_;
     read_preamble();
     choose_columns();
-    split_chunks();
-    allocate();
-    parse_rows();
+    read_rows();
     return detail::finish_log(std::move(decoded_), options_, [this](std::size_t row) { return line_of_row(row); });
-  }
-
-  // The same rules for text that can be read only once: blocks of it are parsed on all cores while the next
-  // block is being read (decompressed), into columns sized from the stated length of the text.
-  ImuLog parse(detail::TextStream& stream) {
-    stream_ = &stream;
-    detail::validate_options(options_);
-    decoded_.source = source_;
-    read_preamble();
-    choose_columns();
-    stream_rows();
-    return detail::finish_log(std::move(decoded_), options_,
-                              [this](std::size_t row) { return line_of_streamed_row(row); });
   }
 
  private:
@@ -346,14 +140,8 @@ class TextParser {
       if (length > max_preamble_bytes)
         fail(0, 0, "the first " + std::to_string(max_preamble_bytes >> 20) + " MB hold no header and data row (a " +
                        "line longer than that limit); not a delimited text log?");
-      bool whole = false;
-      if (stream_) {
-        prefix = fill(stream_blocks_[0], stream_filled_, length);
-        whole = stream_ended_;
-      } else {
-        prefix = text_.read(0, length, preamble_);
-        whole = prefix.size() == text_.size();
-      }
+      prefix = fill(blocks_[0], filled_, length);
+      const bool whole = ended_;
       if (const auto nul = prefix.find('\0'); nul != std::string_view::npos)
         fail(0, 0, "byte " + std::to_string(nul + 1) + " is NUL: a binary file, not a delimited text log");
       if (scan_preamble(prefix, whole, hash_header, lines, line_starts) || whole) break;
@@ -392,28 +180,10 @@ class TextParser {
         }
       }
     }
-    name_columns(header, first.size());
-  }
-
-  // Names and units from the header (duplicates refused), else c1, c2, ... for the first row's fields.
-  void name_columns(const std::vector<std::string_view>& header, std::size_t fields) {
-    if (!header.empty()) {
-      layout_.width_source = "the header";
-      std::unordered_map<std::string, std::size_t> first_use;  // name -> column
-      for (std::size_t i = 0; i < header.size(); ++i) {
-        auto column = detail::split_column_name(header[i]);
-        if (column.name.empty()) column.name = default_name(i);
-        if (const auto [at, added] = first_use.emplace(column.name, i); !added)
-          fail(header_line_, i + 1,
-               "duplicate column name '" + column.name + "' (also column " + std::to_string(at->second + 1) + ")");
-        table_.names.push_back(column.name);
-        table_.units.push_back(column.units);
-      }
-    } else {
-      layout_.width_source = "the first row";
-      for (std::size_t i = 0; i < fields; ++i) table_.names.push_back(default_name(i));
-      table_.units.assign(fields, "");
-    }
+    layout_.width_source = header.empty() ? "the first row" : "the header";
+    auto named = detail::name_columns(header, first.size(), source_, header_line_);
+    table_.names = std::move(named.names);
+    table_.units = std::move(named.units);
     layout_.columns = table_.names.size();
   }
 
@@ -432,159 +202,94 @@ class TextParser {
     time_ = choice.time;
     selected_ = std::move(choice.channels);
     decoded_.skipped_columns = std::move(choice.skipped);
+    name_channels();
     if (time_ == no_column) return;
     layout_.time_field = time_;
-    layout_.seconds_per_unit =
+    layout_.time.seconds_per_unit =
         detail::seconds_per(detail::time_column_unit(table_, time_, table_.names[time_], options_));
     if (time_ < fields.size()) set_time_origin(unquoted(fields[time_]));
     decoded_.time_origin_s =
-        (static_cast<double>(layout_.origin.whole) + layout_.origin.rest) * layout_.seconds_per_unit;
+        (static_cast<double>(layout_.time.whole) + layout_.time.rest) * layout_.time.seconds_per_unit;
+    decoded_.time_s.set_scale(layout_.time);
   }
 
-  // Times are stored relative to the first row's, subtracted as integers where they are integers.
-  void set_time_origin(std::string_view field) {
-    double relative = 0;
-    if (parse_time(field.data(), field.data() + field.size(), TimeOrigin{}, relative) == nullptr) return;
-    double value = 0;
-    std::int64_t integer = 0;
-    const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), integer);
-    if (error == std::errc() && end == field.data() + field.size()) layout_.origin.whole = integer;
-    else if (parse_double(field.data(), field.data() + field.size(), value) != nullptr) layout_.origin.rest = value;
-  }
-
-  // Pass 1: line-aligned chunks and their line counts (sequential: reading and counting is cheap next to
-  // parsing). Each chunk gets room for one row per line, so pass 2 can write in place; the few comment and blank
-  // lines leave holes that compact() closes.
-  void split_chunks() {
-    const std::size_t size = text_.size();
-    std::vector<char> buffer;
-    std::size_t begin = data_begin_, line = data_first_line_;
-    while (begin < size) {
-      std::size_t length = chunk_bytes;
-      std::string_view piece = text_.read(begin, length, buffer);
-      while (begin + piece.size() < size && piece.rfind('\n') == std::string_view::npos)
-        piece = text_.read(begin, length *= 2, buffer);  // a line longer than a chunk
-      if (begin + piece.size() < size) piece = piece.substr(0, piece.rfind('\n') + 1);
-      Chunk chunk;
-      chunk.begin = begin;
-      chunk.end = begin + piece.size();
-      chunk.lines = count_newlines(piece.data(), piece.size()) + (piece.back() != '\n' ? 1 : 0);
-      chunk.first_line = line;
-      chunk.first_row = reserved_rows_;
-      line += chunk.lines;
-      reserved_rows_ += chunk.lines - count_empty_lines(piece.data(), piece.size());
-      begin = chunk.end;
-      chunks_.push_back(chunk);
-    }
-    check_memory();
-  }
-
-  // Refuses up front a log whose columns would not fit in this machine's memory (instead of failing part-way).
-  void check_memory() const {
-    const double columns = static_cast<double>(selected_.size() + (time_ != no_column ? 1 : 0));
-    const double needed = static_cast<double>(reserved_rows_) * columns * sizeof(double);
-    const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
-    if (available > 0 && needed > available)
-      fail(0, 0, "up to " + std::to_string(reserved_rows_) + " rows of " + std::to_string(static_cast<long>(columns)) +
-                     " columns need " + std::to_string(static_cast<long>(needed / 1e9)) + " GB, more than this " +
-                     "machine's " + std::to_string(static_cast<long>(available / 1e9)) +
-                     " GB of memory; select fewer columns with --columns or split the file");
-  }
-
-  void allocate() {
-    std::vector<std::vector<double>> columns(selected_.size() + (time_ != no_column ? 1 : 0));
-    parallel_for(columns.size(), [&](std::size_t i, std::size_t) { columns[i] = allocate_column(reserved_rows_); });
-    layout_.target.assign(layout_.columns, nullptr);
+  // The channels read, their units and scales, and which field goes into which.
+  void name_channels() {
+    layout_.channel.assign(layout_.columns, no_column);
     layout_.scale.assign(layout_.columns, 1.0);
     layout_.names = &table_.names;
+    layout_.channels = selected_.size();
     for (std::size_t k = 0; k < selected_.size(); ++k) {
       const std::size_t field = selected_[k];
       Channel channel;
       channel.name = table_.names[field];
       channel.units = !options_.units.empty() ? options_.units : table_.units[field];
-      channel.samples = std::move(columns[k]);
-      layout_.target[field] = channel.samples.data();
+      layout_.channel[field] = k;
       layout_.scale[field] = detail::scale_for(options_, channel.name);
       decoded_.channels.push_back(std::move(channel));
     }
-    if (time_ != no_column) {
-      decoded_.time_s = std::move(columns.back());
-      layout_.time_target = decoded_.time_s.data();
-    }
   }
 
-  // Pass 2: every chunk parsed straight into its rows; the earliest problem in the file is reported.
-  void parse_rows() {
-    std::mutex mutex;
-    std::optional<Failure> earliest;
-    std::atomic<std::size_t> done{0};
-    std::atomic<bool> failed{false};
-    std::vector<std::vector<char>> buffers(worker_count(chunks_.size()));
-    std::optional<IoError> read_error;
-    parallel_for(chunks_.size(), [&](std::size_t i, std::size_t worker) {
-      if (failed.load(std::memory_order_relaxed)) return;
-      Chunk& chunk = chunks_[i];
-      std::string_view piece;
-      try {
-        piece = text_.read(chunk.begin, chunk.end - chunk.begin, buffers[worker]);
-      } catch (const IoError& error) {
-        const std::lock_guard lock(mutex);
-        read_error = error;
-        failed = true;
-        return;
-      }
-      Failure failure;
-      if (!parse_chunk(chunk, piece, failure)) {
-        const std::lock_guard lock(mutex);
-        if (!earliest || failure.line < earliest->line) earliest = std::move(failure);
-        failed = true;
-      }
-      report_progress(options_.progress, static_cast<double>(++done) / static_cast<double>(chunks_.size()),
-                      "reading");
-    });
-    if (read_error) throw *read_error;
-    if (earliest) fail(earliest->line, earliest->column, earliest->problem);
-    compact();
-    if (rows_ == 0) fail(header_line_, 0, "no data rows");
+  // Times are stored relative to the first row's, subtracted as integers where they are integers.
+  void set_time_origin(std::string_view field) {
+    double value = 0;
+    if (parse_double(field.data(), field.data() + field.size(), value) == nullptr) return;
+    std::int64_t integer = 0;
+    const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), integer);
+    if (error == std::errc() && end == field.data() + field.size()) layout_.time.whole = integer;
+    else if (parse_double(field.data(), field.data() + field.size(), value) != nullptr) layout_.time.rest = value;
   }
 
-  // Streamed text, block by block: each block's line-aligned chunks are counted, the columns grown to hold
-  // them, and the chunks parsed on all cores while one task reads the next block (starting with the partial line
-  // this block ends in). Errors are reported in text order: a bad row before a failure to read on. Kept whole: the
-  // two buffers, the cut and the line count are the loop's state, shared by the reading and the parsing task.
-  void stream_rows() {
-    std::vector<char>* block = &stream_blocks_[0];
-    std::vector<char>* next = &stream_blocks_[1];
-    std::size_t filled = stream_filled_, begin = data_begin_, line = data_first_line_;
-    (void)fill(*block, filled, std::max(stream_block_bytes, filled));
-    reserved_rows_ = expected_rows(std::string_view(block->data(), filled).substr(begin));
-    check_memory();
-    allocate();
-    capacity_ = reserved_rows_;
+  // Refuses up front a log whose columns would not fit in this machine's memory (instead of failing part-way).
+  void check_memory(std::size_t rows) const {
+    const double columns = static_cast<double>(selected_.size() + (time_ != no_column ? 1 : 0));
+    const double needed = static_cast<double>(rows) * columns * sizeof(double);
+    const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+    if (available > 0 && needed > available)
+      fail(0, 0, "up to " + std::to_string(rows) + " rows of " + std::to_string(static_cast<long>(columns)) +
+                     " columns need " + std::to_string(static_cast<long>(needed / 1e9)) + " GB, more than this " +
+                     "machine's " + std::to_string(static_cast<long>(available / 1e9)) +
+                     " GB of memory; select fewer columns with --columns or split the file");
+  }
+
+  // The data rows, block by block: each block's line-aligned chunks are parsed on all cores while one task reads
+  // the next block (starting with the partial line this block ends in); a parsed chunk waits for the one before it,
+  // then appends its rows. Errors are reported in text order: a bad row before a failure to read on. Kept whole:
+  // the two buffers, the cut and the turn are the loop's state, shared by the reading and the parsing tasks.
+  void read_rows() {
+    std::vector<char>* block = &blocks_[0];
+    std::vector<char>* next = &blocks_[1];
+    std::size_t filled = filled_, begin = data_begin_;
+    line_ = data_first_line_;
+    (void)fill(*block, filled, std::max(block_bytes, filled));
+    const std::size_t expected = expected_rows(std::string_view(block->data(), filled).substr(begin));
+    check_memory(expected);
+    for (auto& channel : decoded_.channels) detail::reserve_column(channel.samples, expected);
+    decoded_.time_s.expect_rows(expected);
+    std::vector<detail::ChunkRows> workers(worker_count(std::numeric_limits<std::size_t>::max()));
     std::uint64_t streamed = 0;
     for (;;) {
       const std::string_view text(block->data(), filled);
       std::size_t cut = filled;
-      if (!stream_ended_) {
+      if (!ended_) {
         const std::size_t newline = text.rfind('\n');
         if (newline == std::string_view::npos || newline < begin) {  // a line longer than the block
           if (filled - begin > max_preamble_bytes)
-            fail(line, 0, "a line longer than " + std::to_string(max_preamble_bytes >> 20) + " MB; not a text log?");
+            fail(line_, 0, "a line longer than " + std::to_string(max_preamble_bytes >> 20) + " MB; not a text log?");
           (void)fill(*block, filled, 2 * filled);
           continue;
         }
         cut = newline + 1;
       }
-      grow_columns(split_block(text.substr(0, cut), begin, line));
+      split_block(text.substr(0, cut), begin);
       std::size_t next_filled = filled - cut;
       std::exception_ptr read_failure;
-      std::optional<Failure> earliest;
-      std::mutex mutex;
-      const std::size_t readers = stream_ended_ ? 0 : 1;  // task 0 reads the next block, when there is one
-      parallel_for(chunks_.size() + readers, [&](std::size_t i, std::size_t) {
+      std::atomic<std::size_t> turn{0};
+      const std::size_t readers = ended_ ? 0 : 1;  // task 0 reads the next block, when there is one
+      parallel_for(chunks_.size() + readers, [&](std::size_t i, std::size_t worker) {
         if (i < readers) {
           try {
-            const std::size_t size = std::max(stream_block_bytes, next_filled);
+            const std::size_t size = std::max(block_bytes, next_filled);
             if (next->size() < size) next->resize(size);
             std::memmove(next->data(), block->data() + cut, next_filled);
             (void)fill(*next, next_filled, size);
@@ -593,18 +298,30 @@ class TextParser {
           }
           return;
         }
-        Chunk& chunk = chunks_[i - readers];
-        Failure failure;
-        if (!parse_chunk(chunk, text.substr(chunk.begin, chunk.end - chunk.begin), failure)) {
-          const std::lock_guard lock(mutex);
-          if (!earliest || failure.line < earliest->line) earliest = std::move(failure);
+        const std::size_t chunk = i - readers;
+        detail::ChunkRows& rows = workers[worker];
+        detail::Failure failure;
+        const auto [first, last] = chunks_[chunk];
+        const bool parsed = !failed_ && rows.parse(layout_, text.substr(first, last - first), failure);
+        detail::EncodedTimes times;
+        if (parsed && time_ != no_column)
+          times = detail::encode_times(rows.seconds(), rows.raw_times(), rows.time_fields(), layout_.time);
+        for (std::size_t t = turn.load(std::memory_order_acquire); t != chunk; t = turn.load(std::memory_order_acquire))
+          turn.wait(t, std::memory_order_acquire);
+        const TurnRelease release(turn, chunk + 1);
+        if (failed_) return;
+        if (!parsed) {
+          failure.line += line_;
+          failure_ = std::move(failure);
+          failed_ = true;
+          return;
         }
+        commit(rows, times);
       });
-      if (earliest) fail(earliest->line, earliest->column, earliest->problem);
+      if (failed_) fail(failure_.line, failure_.column, failure_.problem);
       if (read_failure) std::rethrow_exception(read_failure);
-      close_block_holes();
       streamed += cut;
-      if (const std::uint64_t stated = stream_->stated_size(); stated > 0)
+      if (const std::uint64_t stated = stream_.stated_size(); stated > 0)
         report_progress(options_.progress, std::min(1.0, static_cast<double>(streamed) / static_cast<double>(stated)),
                         "reading");
       if (readers == 0) break;
@@ -612,91 +329,59 @@ class TextParser {
       filled = next_filled;
       begin = 0;
     }
-    for (auto& channel : decoded_.channels) channel.samples.resize(rows_);
-    if (!decoded_.time_s.empty()) decoded_.time_s.resize(rows_);
     if (rows_ == 0) fail(header_line_, 0, "no data rows");
   }
 
-  // Closes the holes comment and blank lines left in this block's rows, and records the line each run of rows
-  // starts at: streamed text cannot be rescanned later to name a bad row's line.
-  void close_block_holes() {
-    std::vector<std::size_t> parsed_at(chunks_.size());
-    for (std::size_t i = 0; i < chunks_.size(); ++i) parsed_at[i] = chunks_[i].first_row;
-    rows_ = close_holes(rows_);
-    for (std::size_t i = 0; i < chunks_.size(); ++i) {
-      const Chunk& chunk = chunks_[i];
-      row_lines_.emplace_back(chunk.first_row, chunk.first_line);
-      for (const auto& [row, resumed] : chunk.resumes) row_lines_.emplace_back(chunk.first_row + row - parsed_at[i], resumed);
-    }
+  // One chunk's rows appended to the columns, after those of the chunks before it; the line its rows start at
+  // (and where they resume after comment or blank lines) is kept to name a bad row's line later.
+  void commit(const detail::ChunkRows& rows, const detail::EncodedTimes& times) {
+    for (std::size_t k = 0; k < decoded_.channels.size(); ++k) append(decoded_.channels[k].samples, rows.channel(k));
+    if (time_ != no_column) decoded_.time_s.append(times, rows.seconds());
+    row_lines_.emplace_back(rows_, line_);
+    for (const auto& [row, line] : rows.resumes()) row_lines_.emplace_back(rows_ + row, line_ + line);
+    rows_ += rows.rows();
+    line_ += rows.lines();
   }
 
   // Up to `length` bytes of the stream in `buffer` (holding `filled` already); fewer only at its end.
   std::string_view fill(std::vector<char>& buffer, std::size_t& filled, std::size_t length) {
     if (buffer.size() < length) buffer.resize(length);
-    while (filled < length && !stream_ended_) {
-      const std::size_t got = stream_->read(buffer.data() + filled, length - filled);
-      stream_ended_ = got == 0;
+    while (filled < length && !ended_) {
+      const std::size_t got = stream_.read(buffer.data() + filled, length - filled);
+      ended_ = got == 0;
       filled += got;
     }
     return {buffer.data(), filled};
   }
 
-  // Rows to allocate for the whole stream, from the first block's lines and the stated length of the text (a
-  // little over, so that an accurate statement means no regrowth); without one, the columns grow as needed.
+  // Rows to reserve for the whole text, from the first block's lines and the stated length of the text (a little
+  // over, so that an accurate statement means no regrowth; room reserved and never written costs no memory);
+  // without one, the columns grow as needed.
   std::size_t expected_rows(std::string_view first) const {
-    const std::size_t lines = count_newlines(first.data(), first.size()) + 1;
-    const std::uint64_t stated = stream_->stated_size();
-    if (stream_ended_ || stated <= first.size()) return lines;
-    const double bytes_per_line = static_cast<double>(first.size()) / static_cast<double>(lines);
+    const std::size_t lines = count_newlines(first.data(), first.size()) - count_empty_lines(first.data(), first.size()) +
+                              (first.empty() || first.back() == '\n' ? 0 : 1);  // blank lines hold no row
+    const std::uint64_t stated = stream_.stated_size();
+    if (ended_ || stated <= first.size()) return lines;
+    const double bytes_per_line = static_cast<double>(first.size()) / static_cast<double>(std::max<std::size_t>(lines, 1));
     return static_cast<std::size_t>(static_cast<double>(stated) / bytes_per_line * 1.02) + 1024;
   }
 
-  // chunks_ for the block `text` from byte `begin`: line-aligned pieces of about chunk_bytes, their rows
-  // following the rows parsed so far; `line` moves on to the first line after the block. Returns the rows needed.
-  std::size_t split_block(std::string_view text, std::size_t begin, std::size_t& line) {
+  // chunks_ for the block `text` from byte `begin`: line-aligned pieces of about chunk_bytes.
+  void split_block(std::string_view text, std::size_t begin) {
     chunks_.clear();
-    std::size_t row = rows_;
     while (begin < text.size()) {
       std::size_t end = std::min(begin + chunk_bytes, text.size());
       if (end < text.size()) {
         const std::size_t newline = text.rfind('\n', end - 1);
         end = (newline != std::string_view::npos && newline >= begin ? newline : text.find('\n', end)) + 1;
       }
-      const std::string_view piece = text.substr(begin, end - begin);
-      Chunk chunk;
-      chunk.begin = begin;
-      chunk.end = end;
-      chunk.lines = count_newlines(piece.data(), piece.size()) + (piece.back() != '\n' ? 1 : 0);
-      chunk.first_line = line;
-      chunk.first_row = row;
-      line += chunk.lines;
-      row += chunk.lines - count_empty_lines(piece.data(), piece.size());
-      chunks_.push_back(std::move(chunk));
+      chunks_.emplace_back(begin, end);
       begin = end;
     }
-    return row;
   }
 
-  // Room for `rows` rows in every column (by half again, so that an unstated length costs few copies).
-  void grow_columns(std::size_t rows) {
-    if (rows <= capacity_) return;
-    capacity_ = std::max(rows, capacity_ + capacity_ / 2);
-    const auto grow = [&](std::vector<double>& column) {
-      detail::reserve_column(column, capacity_);
-      column.resize(capacity_);
-    };
-    for (std::size_t k = 0; k < selected_.size(); ++k) {
-      grow(decoded_.channels[k].samples);
-      layout_.target[selected_[k]] = decoded_.channels[k].samples.data();
-    }
-    if (time_ != no_column) {
-      grow(decoded_.time_s);
-      layout_.time_target = decoded_.time_s.data();
-    }
-  }
-
-  // The line of data row `row` of streamed text, from the anchors stream_rows kept.
-  std::size_t line_of_streamed_row(std::size_t row) const {
+  // The line of data row `row`, from the anchors commit() kept.
+  std::size_t line_of_row(std::size_t row) const {
     const auto after = std::upper_bound(row_lines_.begin(), row_lines_.end(), row,
                                         [](std::size_t r, const auto& anchor) { return r < anchor.first; });
     if (after == row_lines_.begin()) return 0;
@@ -704,112 +389,57 @@ class TextParser {
     return first_line + (row - first_row);
   }
 
-  // The rows of one chunk's text, into their rows of the columns; false (with `failure` filled) on a bad row.
-  bool parse_chunk(Chunk& chunk, std::string_view piece, Failure& failure) const {
-    const RowParser parser(layout_);
-    const char* p = piece.data();
-    const char* stop = p + piece.size();
-    std::size_t line = chunk.first_line, row = chunk.first_row;
-    bool ok = true;
-    while (p < stop) {
-      const char* q = p;
-      while (q < stop && is_blank(*q)) ++q;
-      if (q == stop || *q == '#' || *q == '\n' || *q == '\r') {  // comment or blank line
-        const char* end = line_end(q, stop);
-        p = end < stop ? end + 1 : stop;
-        if (stream_) chunk.resumes.emplace_back(row, line + 1);
-      } else {
-        p = parser.parse(q, stop, row++, line, failure);
-        if (p == nullptr) {
-          ok = false;
-          break;
-        }
-      }
-      ++line;
-    }
-    chunk.rows = row - chunk.first_row;
-    return ok;
-  }
-
-  // Closes the holes comment and blank lines left at chunk ends, moving each chunk's rows down in order.
-  void compact() {
-    rows_ = close_holes(0);
-    for (auto& channel : decoded_.channels) channel.samples.resize(rows_);
-    if (!decoded_.time_s.empty()) decoded_.time_s.resize(rows_);
-  }
-
-  // The rows of chunks_ moved down to start at `row`; returns the row after them.
-  std::size_t close_holes(std::size_t row) {
-    for (auto& chunk : chunks_) {
-      if (chunk.first_row != row) {
-        const auto move = [&](std::vector<double>& column) {
-          std::memmove(column.data() + row, column.data() + chunk.first_row, chunk.rows * sizeof(double));
-        };
-        for (auto& channel : decoded_.channels) move(channel.samples);
-        if (!decoded_.time_s.empty()) move(decoded_.time_s);
-        chunk.first_row = row;
-      }
-      row += chunk.rows;
-    }
-    return row;
-  }
-
-  // The line of data row `row`, found by rescanning its chunk (only needed for error messages).
-  std::size_t line_of_row(std::size_t row) const {
-    const auto chunk = std::partition_point(chunks_.begin(), chunks_.end(),
-                                            [row](const Chunk& c) { return c.first_row + c.rows <= row; });
-    if (chunk == chunks_.end()) return 0;
-    std::vector<char> buffer;
-    const std::string_view piece = text_.read(chunk->begin, chunk->end - chunk->begin, buffer);
-    const char* p = piece.data();
-    const char* stop = p + piece.size();
-    std::size_t line = chunk->first_line, current = chunk->first_row;
-    while (p < stop) {
-      const char* end = line_end(p, stop);
-      if (is_data_line(p, content_end(p, end)) && current++ == row) return line;
-      ++line;
-      p = end + 1;
-    }
-    return 0;
-  }
-
-  const detail::TextSource& text_;
+  detail::TextStream& stream_;
   std::string source_;
   const ReadOptions& options_;
-  std::vector<char> preamble_;  // holds the first lines of a file; first_row_ points into it
 
-  RowLayout layout_;
+  detail::RowLayout layout_;
   detail::ColumnTable table_;  // names and units from the header (or c1, c2, ...)
   std::size_t header_line_ = 0;
   std::size_t data_begin_ = 0, data_first_line_ = 0;
   std::string_view first_row_;
   std::size_t time_ = no_column;
   std::vector<std::size_t> selected_;
-  std::vector<Chunk> chunks_;
-  std::size_t reserved_rows_ = 0, rows_ = 0;
   detail::DecodedLog decoded_;
 
-  // Streamed text only.
-  detail::TextStream* stream_ = nullptr;
-  std::array<std::vector<char>, 2> stream_blocks_;  // the block being parsed, the next one being read
-  std::size_t stream_filled_ = 0;                   // bytes of stream_blocks_[0] read for the preamble
-  bool stream_ended_ = false;
-  std::size_t capacity_ = 0;                                   // rows the columns have room for
+  std::array<std::vector<char>, 2> blocks_;  // the block being parsed, the next one being read
+  std::size_t filled_ = 0;                   // bytes of blocks_[0] read for the preamble
+  bool ended_ = false;
+  std::vector<std::pair<std::size_t, std::size_t>> chunks_;  // [begin, end) of the current block's chunks
+  std::size_t rows_ = 0, line_ = 0;                           // rows appended; the line after them
+  std::atomic<bool> failed_{false};
+  detail::Failure failure_;                                   // the first bad row, when failed_
   std::vector<std::pair<std::size_t, std::size_t>> row_lines_;  // (row, line) where runs of rows begin
+};
+
+// The bytes of a TextSource (a file, or text in memory) read in order.
+class SourceStream final : public detail::TextStream {
+ public:
+  explicit SourceStream(const detail::TextSource& source) : source_(source) {}
+  std::size_t read(char* out, std::size_t room) override {
+    const std::size_t got = source_.read_into(offset_, out, room);
+    offset_ += got;
+    return got;
+  }
+  [[nodiscard]] std::uint64_t stated_size() const override { return source_.size(); }
+
+ private:
+  const detail::TextSource& source_;
+  std::size_t offset_ = 0;
 };
 
 }  // namespace
 
 ImuLog parse_text(std::string_view text, const std::string& source, const ReadOptions& options) {
   const detail::TextSource memory(text);
-  return TextParser(memory, source, options).parse();
+  SourceStream stream(memory);
+  return TextParser(stream, source, options).parse();
 }
 
 namespace detail {
 
 ImuLog parse_text_stream(TextStream& stream, const std::string& source, const ReadOptions& options) {
-  const TextSource unused(std::string_view{});  // the parser reads only `stream`
-  return TextParser(unused, source, options).parse(stream);
+  return TextParser(stream, source, options).parse();
 }
 
 ImuLog read_text_stream(InputStream& input, const ReadOptions& options) {
@@ -833,7 +463,8 @@ ImuLog read_text(const std::filesystem::path& path, const ReadOptions& options) 
     return detail::read_text_stream(input, options);
   }
   const detail::TextSource file(path);
-  return TextParser(file, path.string(), options).parse();
+  SourceStream stream(file);
+  return TextParser(stream, path.string(), options).parse();
 }
 
 }  // namespace imutk::io

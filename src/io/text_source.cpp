@@ -34,15 +34,25 @@ std::string_view TextSource::read(std::size_t offset, std::size_t length, std::v
   length = std::min(length, size_ - offset);
   if (fd_ < 0) return text_.substr(offset, length);
   if (buffer.size() < length) buffer.resize(length);
+  return {buffer.data(), read_into(offset, buffer.data(), length)};
+}
+
+std::size_t TextSource::read_into(std::size_t offset, char* out, std::size_t length) const {
+  offset = std::min(offset, size_);
+  length = std::min(length, size_ - offset);
+  if (fd_ < 0) {
+    if (length > 0) std::memcpy(out, text_.data() + offset, length);
+    return length;
+  }
   std::size_t done = 0;
   while (done < length) {
-    const ssize_t got = ::pread(fd_, buffer.data() + done, length - done, static_cast<off_t>(offset + done));
+    const ssize_t got = ::pread(fd_, out + done, length - done, static_cast<off_t>(offset + done));
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) throw IoError("cannot read " + path_ + ": " + std::strerror(errno));
     if (got == 0) throw IoError("cannot read " + path_ + ": it shrank while being read");
     done += static_cast<std::size_t>(got);
   }
-  return {buffer.data(), length};
+  return length;
 }
 
 }  // namespace imutk::io::detail

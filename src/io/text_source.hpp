@@ -25,6 +25,8 @@ class TextSource {
   // Bytes [offset, offset + length) (clipped to the end): a view of the text in memory, or read into `buffer`.
   // Throws IoError when the file cannot be read. Safe to call from several threads with their own buffers.
   [[nodiscard]] std::string_view read(std::size_t offset, std::size_t length, std::vector<char>& buffer) const;
+  // The same bytes copied to `out`; returns how many (fewer than `length` only at the end).
+  std::size_t read_into(std::size_t offset, char* out, std::size_t length) const;
 
  private:
   std::string_view text_;

@@ -11,12 +11,22 @@ DecodedLog decoded(std::size_t n, double step) {
   DecodedLog log;
   log.source = "x.csv";
   Channel channel{"gx", "deg/s", {}};
+  std::vector<double> time;
   for (std::size_t i = 0; i < n; ++i) {
     channel.samples.push_back(static_cast<double>(i));
-    log.time_s.push_back(static_cast<double>(i) * step);
+    time.push_back(static_cast<double>(i) * step);
   }
+  log.time_s = std::move(time);
   log.channels.push_back(channel);
   return log;
+}
+
+// `log` with its times changed by `edit`.
+template <class Edit>
+void edit_times(DecodedLog& log, Edit&& edit) {
+  std::vector<double> time = log.time_s.release();
+  edit(time);
+  log.time_s = std::move(time);
 }
 
 TEST(Finish, RateFromMedianStep) {
@@ -43,7 +53,7 @@ TEST(Finish, StatedRateMustAgreeWithinOnePercent) {
 
 TEST(Finish, NoTimeUsesStatedRateOrNone) {
   auto log = decoded(20, 1.0);
-  log.time_s.clear();
+  log.time_s = TimeColumn();
   EXPECT_EQ(finish_log(log, {}, {}).rate_hz, 0.0);
   ReadOptions options;
   options.rate_hz = 95.0;
@@ -55,7 +65,7 @@ TEST(Finish, NoTimeUsesStatedRateOrNone) {
 
 TEST(Finish, GapIsErrorNamingLineUnlessAccepted) {
   auto log = decoded(100, 1.0);
-  for (std::size_t i = 60; i < 100; ++i) log.time_s[i] += 3.0;  // gap before sample 60
+  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 60; i < 100; ++i) t[i] += 3.0; });  // gap before sample 60
   try {
     (void)finish_log(log, {}, [](std::size_t sample) { return sample + 2; });  // header on line 1
     FAIL() << "no error";
@@ -78,8 +88,8 @@ TEST(Finish, GapIsErrorNamingLineUnlessAccepted) {
 // backwards step is still an error naming its line, and without keep_gaps a gap still is (--strict-gaps).
 TEST(Finish, KeptGapsKeepEverySampleAndListTheGaps) {
   auto log = decoded(100, 0.5);
-  for (std::size_t i = 30; i < 100; ++i) log.time_s[i] += 2.0;  // 4 samples missing before sample 30
-  for (std::size_t i = 80; i < 100; ++i) log.time_s[i] += 10.0;  // 20 before sample 80
+  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 30; i < 100; ++i) t[i] += 2.0; });  // 4 samples missing before sample 30
+  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 80; i < 100; ++i) t[i] += 10.0; });  // 20 before sample 80
   log.time_origin_s = 1.7e9;                                     // an epoch stamp
   ReadOptions options;
   options.keep_gaps = true;
@@ -100,7 +110,7 @@ TEST(Finish, KeptGapsKeepEverySampleAndListTheGaps) {
   EXPECT_DOUBLE_EQ(kept.duration_s(), 99 * 0.5 + 12.0) << "last - first, gaps included";
 
   EXPECT_THROW((void)finish_log(log, {}, {}), InputError);  // strict: today's refusal
-  log.time_s[50] = log.time_s[49];                            // a duplicate stamp is no gap
+  edit_times(log, [](std::vector<double>& t) { t[50] = t[49]; });  // a duplicate stamp is no gap
   try {
     (void)finish_log(log, options, [](std::size_t sample) { return sample + 2; });
     FAIL() << "no error";
@@ -114,7 +124,7 @@ TEST(Finish, DurationIsLastMinusFirstAndTimesOfACutSegmentAreItsOwn) {
   const auto plain = finish_log(decoded(40, 0.01), {}, {});
   EXPECT_NEAR(plain.duration_s(), 0.39, 1e-12) << "not 40 x 0.01";
   auto log = decoded(100, 1.0);
-  for (std::size_t i = 30; i < 100; ++i) log.time_s[i] += 10.0;
+  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 30; i < 100; ++i) t[i] += 10.0; });
   log.time_origin_s = 500.0;
   ReadOptions options;
   options.accept_gaps = true;
@@ -122,7 +132,7 @@ TEST(Finish, DurationIsLastMinusFirstAndTimesOfACutSegmentAreItsOwn) {
   EXPECT_DOUBLE_EQ(cut.first_time_s, 540.0);
   EXPECT_DOUBLE_EQ(cut.last_time_s, 609.0);
   auto untimed = decoded(20, 1.0);
-  untimed.time_s.clear();
+  untimed.time_s = TimeColumn();
   options.rate_hz = 10.0;
   const auto no_time = finish_log(untimed, options, {});
   EXPECT_FALSE(no_time.has_times);
@@ -131,7 +141,7 @@ TEST(Finish, DurationIsLastMinusFirstAndTimesOfACutSegmentAreItsOwn) {
 
 TEST(Finish, AcceptedGapKeepsLaterSegmentRebased) {
   auto log = decoded(100, 1.0);
-  for (std::size_t i = 30; i < 100; ++i) log.time_s[i] += 10.0;
+  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 30; i < 100; ++i) t[i] += 10.0; });
   ReadOptions options;
   options.accept_gaps = true;
   const auto cut = finish_log(log, options, {});
@@ -143,7 +153,7 @@ TEST(Finish, AcceptedGapKeepsLaterSegmentRebased) {
 
 TEST(Finish, BackwardStepWithoutLinesNamesSample) {
   auto log = decoded(50, 1.0);
-  log.time_s[25] = 3.0;
+  edit_times(log, [](std::vector<double>& t) { t[25] = 3.0; });
   try {
     (void)finish_log(log, {}, {});
     FAIL() << "no error";
@@ -159,7 +169,7 @@ TEST(Finish, TooFewSamples) {
   options.min_samples = 4;
   EXPECT_EQ(finish_log(decoded(15, 1.0), options, {}).samples(), 15u);
   auto log = decoded(40, 1.0);
-  for (std::size_t i = 20; i < 40; ++i) log.time_s[i] += 5.0;
+  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 20; i < 40; ++i) t[i] += 5.0; });
   options.accept_gaps = true;
   options.min_samples = 30;
   try {
