@@ -1,6 +1,8 @@
 // Reader and writer throughput. The 12-hour figures need a generated file (not part of the repository):
 //   IMUTK_IO_BENCH_WRITE=/tmp/imu12h.csv io_bench --benchmark_filter=WriteFile12h   (writes it, 8.64 M rows)
 //   IMUTK_IO_BENCH_FILE=/tmp/imu12h.csv /usr/bin/time -v io_bench --benchmark_filter=ReadFile12h
+// ReadFile12hNoTime reads as allan-variance does (the time column analysed, then dropped): its peak RSS is the
+// read phase's, and its bytes per second the whole reader's (parse, time column, timing analysis).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -87,5 +89,16 @@ void BM_ReadFile12h(benchmark::State& state) {
                           static_cast<std::int64_t>(std::filesystem::file_size(path)));
 }
 BENCHMARK(BM_ReadFile12h)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ReadFile12hNoTime(benchmark::State& state) {
+  const char* path = std::getenv("IMUTK_IO_BENCH_FILE");
+  if (path == nullptr) return state.SkipWithError("set IMUTK_IO_BENCH_FILE to a generated log");
+  imutk::io::ReadOptions options;
+  options.keep_time = false;
+  for (auto _ : state) benchmark::DoNotOptimize(imutk::io::read_text(path, options).channels.data());
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(std::filesystem::file_size(path)));
+}
+BENCHMARK(BM_ReadFile12hNoTime)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -13,7 +13,7 @@ namespace {
 
 // A time field that reads as [-]digits not followed by '.', 'e' or 'E' is an integer, subtracted from the first
 // row's as an integer so that nanoseconds since an epoch lose no precision.
-inline const char* parse_integer_time(const char* p, const char* end, const TimeScale& origin, double& relative,
+[[gnu::always_inline]] inline const char* parse_integer_time(const char* p, const char* end, const TimeScale& origin, double& relative,
                                       std::int64_t& raw) {
   std::int64_t integer = 0;
   const auto [stop, error] = std::from_chars(p, end, integer);
@@ -32,7 +32,7 @@ inline const char* parse_integer_time(const char* p, const char* end, const Time
 // TimeField). The number is read once as a double; only when its text has no point and no exponent (where it
 // could be an integer) is it read again as one. The same results as trying the integer first, without reading
 // decimal seconds twice (they were 3 % of a 12 h log's instructions).
-inline const char* parse_time(const char* p, const char* end, const TimeScale& origin, double& relative,
+[[gnu::always_inline]] inline const char* parse_time(const char* p, const char* end, const TimeScale& origin, double& relative,
                               std::int64_t& raw, TimeField& field) {
   double value = 0;
   PlainDecimal digits;

@@ -13,11 +13,16 @@ constexpr std::array<double, 20> powers_of_ten{1e0,  1e1,  1e2,  1e3,  1e4,  1e5
                                                1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19};
 constexpr std::int64_t exact_limit = std::int64_t{1} << 53;  // integers a double holds exactly
 
-std::int64_t integer_power_of_ten(int k) {
+// 10^0 .. 10^18: the scales of ticks (10^19 is beyond int64; a decimal with 19 fraction digits stays a double).
+constexpr std::array<std::int64_t, 19> integer_powers_of_ten = [] {
+  std::array<std::int64_t, 19> powers{};
   std::int64_t power = 1;
-  for (int i = 0; i < k; ++i) power *= 10;
-  return power;
-}
+  for (auto& p : powers) {
+    p = power;
+    if (power < std::int64_t{1000000000000000000}) power *= 10;
+  }
+  return powers;
+}();
 
 // Row j of a run, with the text reader's arithmetic (text_reader.cpp, parse_time). The ticks advance as unsigned
 // integers, which wrap instead of overflowing; every tick decoded is one that was read.
@@ -35,27 +40,19 @@ double decode_tick(const EncodedTimes::Run& run, std::size_t j, const TimeScale&
   return relative * scale.seconds_per_unit;
 }
 
-// The chunk's ticks at one resolution: integers as they are, decimals scaled to the most fraction digits seen.
-// False when one does not fit (then the chunk is kept as doubles).
-bool ticks_of(std::span<const std::int64_t> raw, std::span<const TimeField> fields, bool integer, int digits,
-              std::vector<std::int64_t>& ticks) {
-  ticks.resize(raw.size());
-  for (std::size_t j = 0; j < raw.size(); ++j) {
-    if (integer) {
-      ticks[j] = raw[j];
-      continue;
-    }
-    const bool whole = fields[j] == TimeField::integer;
-    const std::int64_t mantissa = whole ? raw[j] : raw[j] >> 5;
-    const int fraction = whole ? 0 : static_cast<int>(raw[j] & 31);
-    std::int64_t tick = 0;
-    if (mantissa > exact_limit || mantissa < -exact_limit ||
-        __builtin_mul_overflow(mantissa, integer_power_of_ten(digits - fraction), &tick) || tick > exact_limit ||
-        tick < -exact_limit)
-      return false;
-    ticks[j] = tick;
+// One row's tick at the chunk's resolution: integers as they are, decimals scaled to `digits` fraction digits.
+// False when it does not fit a double exactly (then the chunk is kept as doubles).
+inline bool tick_of(std::int64_t raw, TimeField field, bool integer, int digits, std::int64_t& tick) {
+  if (integer) {
+    tick = raw;
+    return true;
   }
-  return true;
+  const bool whole = field == TimeField::integer;
+  const std::int64_t mantissa = whole ? raw : raw >> 5;
+  const int fraction = whole ? 0 : static_cast<int>(raw & 31);
+  return mantissa <= exact_limit && mantissa >= -exact_limit &&
+         !__builtin_mul_overflow(mantissa, integer_powers_of_ten[static_cast<std::size_t>(digits - fraction)], &tick) &&
+         tick <= exact_limit && tick >= -exact_limit;
 }
 
 // Whether `run` (its step known once it has two rows) goes on with `next`; extends it then.
@@ -72,7 +69,7 @@ bool extend(EncodedTimes::Run& run, const EncodedTimes::Run& next) {
 
 }  // namespace
 
-// Kept whole: masks, ticks, runs and the check are one pass each over the same chunk.
+// Kept whole: the ticks, their runs and the check that decoding gives back each double are one pass.
 EncodedTimes encode_times(std::span<const double> seconds, std::span<const std::int64_t> raw,
                           std::span<const TimeField> fields, const TimeScale& scale) {
   EncodedTimes out;
@@ -83,22 +80,27 @@ EncodedTimes encode_times(std::span<const double> seconds, std::span<const std::
     mask |= static_cast<unsigned>(fields[j]);
     if (fields[j] == TimeField::decimal) digits = std::max(digits, static_cast<int>(raw[j] & 31));
   }
-  if (n == 0 || (mask & static_cast<unsigned>(TimeField::other)) != 0 || digits >= static_cast<int>(powers_of_ten.size()))
+  if (n == 0 || (mask & static_cast<unsigned>(TimeField::other)) != 0 || digits >= static_cast<int>(integer_powers_of_ten.size()))
     return out;
   const bool integer = mask == static_cast<unsigned>(TimeField::integer);
-  std::vector<std::int64_t> ticks;
-  if (!ticks_of(raw, fields, integer, digits, ticks)) return out;
   const std::size_t most_runs = n / 64 + 1;  // beyond this the timing is irregular: doubles are smaller
+  std::int64_t last = 0;
   for (std::size_t j = 0; j < n; ++j) {
-    const EncodedTimes::Run row{1, integer, digits, ticks[j], 0};
-    if (out.runs.empty() || !extend(out.runs.back(), row)) out.runs.push_back(row);
-    if (out.runs.size() > most_runs) return {};
+    std::int64_t tick = 0, step = 0;
+    if (!tick_of(raw[j], fields[j], integer, digits, tick)) return {};
+    EncodedTimes::Run* run = out.runs.empty() ? nullptr : &out.runs.back();
+    if (run != nullptr && !__builtin_sub_overflow(tick, last, &step) && (run->count == 1 || step == run->step)) {
+      run->step = step;
+      ++run->count;
+    } else {
+      if (out.runs.size() == most_runs) return {};
+      out.runs.push_back({1, integer, digits, tick, 0});
+      run = &out.runs.back();
+    }
+    last = tick;
+    if (std::bit_cast<std::uint64_t>(decode_tick(*run, run->count - 1, scale)) != std::bit_cast<std::uint64_t>(seconds[j]))
+      return {};
   }
-  std::size_t row = 0;
-  for (const auto& run : out.runs)
-    for (std::size_t j = 0; j < run.count; ++j, ++row)
-      if (std::bit_cast<std::uint64_t>(decode_tick(run, j, scale)) != std::bit_cast<std::uint64_t>(seconds[row]))
-        return {};
   return out;
 }
 

@@ -62,8 +62,69 @@ double step_of_rank(const Blocks& blocks, std::size_t rank) {
   return from_ordered_bits(prefix);
 }
 
+// The steps of a steady clock take few distinct values (a tick step, rounded in each binade of the times): when
+// there are at most `most` of them, their counts by ordered_bits (the order of step_of_rank), ascending; else
+// empty (also at a NaN step).
+template <class Blocks>
+std::vector<std::pair<std::uint64_t, std::size_t>> distinct_steps(const Blocks& blocks, std::size_t most) {
+  std::vector<std::pair<std::uint64_t, std::size_t>> counts;
+  bool many = false;
+  std::size_t last = 0;  // the entry of the step before: consecutive steps are mostly equal
+  for_each_step(blocks, [&](std::size_t, double before, double after) {
+    const double step = after - before;
+    if (many) return;
+    const std::uint64_t key = ordered_bits(step);
+    if (!counts.empty() && counts[last].first == key) {
+      ++counts[last].second;
+      return;
+    }
+    const auto found = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == key; });
+    if (found != counts.end()) {
+      ++found->second;
+      last = static_cast<std::size_t>(found - counts.begin());
+    } else if (counts.size() == most || std::isnan(step)) {
+      many = true;
+    } else {
+      counts.emplace_back(key, 1);
+      last = counts.size() - 1;
+    }
+  });
+  if (many) return {};
+  std::sort(counts.begin(), counts.end());
+  return counts;
+}
+
+// The median from distinct_steps' counts: the same order statistics, and the same even-count rule, as
+// median_step's passes.
+double median_of_counts(const std::vector<std::pair<std::uint64_t, std::size_t>>& counts, std::size_t steps) {
+  const auto of_rank = [&](std::size_t rank) {
+    for (const auto& [key, count] : counts) {
+      if (rank < count) return from_ordered_bits(key);
+      rank -= count;
+    }
+    return from_ordered_bits(counts.back().first);
+  };
+  const double upper = of_rank(steps / 2);
+  if (steps % 2 == 1) return upper;
+  std::size_t below = 0;
+  double lower = upper;
+  bool any_below = false;
+  for (const auto& [key, count] : counts) {
+    const double step = from_ordered_bits(key);
+    if (step < upper) {
+      below += count;
+      lower = any_below ? std::max(lower, step) : step;
+      any_below = true;
+    }
+  }
+  if (below != steps / 2) lower = upper;
+  return lower + (upper - lower) / 2;
+}
+
 template <class Blocks>
 double median_step(const Blocks& blocks, std::size_t steps) {
+  // One pass when the clock is steady (the counts fit in the cache); else radix selection, four passes.
+  if (const auto counts = distinct_steps(blocks, 256); !counts.empty()) return median_of_counts(counts, steps);
   const double upper = step_of_rank(blocks, steps / 2);
   if (steps % 2 == 1) return upper;
   // Even count: the lower middle is the largest step below `upper` when exactly steps / 2 of them are below it.
