@@ -1,6 +1,6 @@
 // Delimited text logs, read by one driver whatever the text comes from (a file, memory, a pipe, a decompressor;
 // of known or unknown length): blocks of a few MiB are read in order, one task reading the next block while the
-// others parse the current one's line-aligned chunks, each into its worker's small arrays (text_rows.hpp) that are
+// others parse the current one's line-aligned chunks, each into its own small arrays (text_rows.hpp) that are
 // then appended to the columns in text order. So every sample's memory is written once, by the append (no zeroed
 // buffer, no second pass to count lines, no copy when chunks are joined), and the time column is kept compact
 // (time_column.hpp). The header and the column names come first, from the first lines.
@@ -14,6 +14,7 @@
 #include <cstring>
 #include <exception>
 #include <limits>
+#include <mutex>
 #include <optional>
 
 #include "column_choice.hpp"
@@ -63,20 +64,12 @@ void append(std::vector<double>& column, std::span<const double> rows) {
   column.insert(column.end(), rows.begin(), rows.end());
 }
 
-// Hands the turn to the next chunk when the current one is done with it, also when it throws.
-class TurnRelease {
- public:
-  TurnRelease(std::atomic<std::size_t>& turn, std::size_t next) : turn_(turn), next_(next) {}
-  TurnRelease(const TurnRelease&) = delete;
-  TurnRelease& operator=(const TurnRelease&) = delete;
-  ~TurnRelease() {
-    turn_.store(next_, std::memory_order_release);
-    turn_.notify_all();
-  }
-
- private:
-  std::atomic<std::size_t>& turn_;
-  std::size_t next_;
+// One chunk of a block, parsed and waiting to join the columns.
+struct Parsed {
+  detail::ChunkRows rows;
+  detail::EncodedTimes times;
+  detail::Failure failure;
+  bool ok = false;
 };
 
 class TextParser {
@@ -253,9 +246,9 @@ class TextParser {
   }
 
   // The data rows, block by block: each block's line-aligned chunks are parsed on all cores while one task reads
-  // the next block (starting with the partial line this block ends in); a parsed chunk waits for the one before it,
-  // then appends its rows. Errors are reported in text order: a bad row before a failure to read on. Kept whole:
-  // the two buffers, the cut and the turn are the loop's state, shared by the reading and the parsing tasks.
+  // the next block (starting with the partial line this block ends in); parsed chunks join the columns in text
+  // order (commit_in_order). Errors are reported in text order: a bad row before a failure to read on. Kept whole:
+  // the two buffers and the cut are the loop's state, shared by the reading and the parsing tasks.
   void read_rows() {
     std::vector<char>* block = &blocks_[0];
     std::vector<char>* next = &blocks_[1];
@@ -266,7 +259,6 @@ class TextParser {
     check_memory(expected);
     for (auto& channel : decoded_.channels) detail::reserve_column(channel.samples, expected);
     decoded_.time_s.expect_rows(expected);
-    std::vector<detail::ChunkRows> workers(worker_count(std::numeric_limits<std::size_t>::max()));
     std::uint64_t streamed = 0;
     for (;;) {
       const std::string_view text(block->data(), filled);
@@ -284,9 +276,11 @@ class TextParser {
       split_block(text.substr(0, cut), begin);
       std::size_t next_filled = filled - cut;
       std::exception_ptr read_failure;
-      std::atomic<std::size_t> turn{0};
+      if (parsed_.size() < chunks_.size()) parsed_.resize(chunks_.size());
+      ready_.assign(chunks_.size(), false);
+      committed_ = 0;
       const std::size_t readers = ended_ ? 0 : 1;  // task 0 reads the next block, when there is one
-      parallel_for(chunks_.size() + readers, [&](std::size_t i, std::size_t worker) {
+      parallel_for(chunks_.size() + readers, [&](std::size_t i, std::size_t) {
         if (i < readers) {
           try {
             const std::size_t size = std::max(block_bytes, next_filled);
@@ -299,24 +293,14 @@ class TextParser {
           return;
         }
         const std::size_t chunk = i - readers;
-        detail::ChunkRows& rows = workers[worker];
-        detail::Failure failure;
+        Parsed& parsed = parsed_[chunk];
         const auto [first, last] = chunks_[chunk];
-        const bool parsed = !failed_ && rows.parse(layout_, text.substr(first, last - first), failure);
-        detail::EncodedTimes times;
-        if (parsed && time_ != no_column)
-          times = detail::encode_times(rows.seconds(), rows.raw_times(), rows.time_fields(), layout_.time);
-        for (std::size_t t = turn.load(std::memory_order_acquire); t != chunk; t = turn.load(std::memory_order_acquire))
-          turn.wait(t, std::memory_order_acquire);
-        const TurnRelease release(turn, chunk + 1);
-        if (failed_) return;
-        if (!parsed) {
-          failure.line += line_;
-          failure_ = std::move(failure);
-          failed_ = true;
-          return;
-        }
-        commit(rows, times);
+        parsed.ok = !failed_ && parsed.rows.parse(layout_, text.substr(first, last - first), parsed.failure);
+        parsed.times = {};
+        if (parsed.ok && time_ != no_column)
+          parsed.times =
+              detail::encode_times(parsed.rows.seconds(), parsed.rows.raw_times(), parsed.rows.time_fields(), layout_.time);
+        commit_in_order(chunk);
       });
       if (failed_) fail(failure_.line, failure_.column, failure_.problem);
       if (read_failure) std::rethrow_exception(read_failure);
@@ -332,11 +316,35 @@ class TextParser {
     if (rows_ == 0) fail(header_line_, 0, "no data rows");
   }
 
+  // Marks `chunk` parsed, and appends every parsed chunk that is next in text order, unless another task is doing
+  // so (it then takes this one too): no task waits for another, and the rows join the columns in order.
+  void commit_in_order(std::size_t chunk) {
+    std::unique_lock lock(commit_mutex_);
+    ready_[chunk] = true;
+    if (committing_) return;
+    committing_ = true;
+    while (committed_ < ready_.size() && ready_[committed_] && !failed_) {
+      lock.unlock();
+      commit(parsed_[committed_]);
+      lock.lock();
+      ++committed_;
+    }
+    committing_ = false;
+  }
+
   // One chunk's rows appended to the columns, after those of the chunks before it; the line its rows start at
-  // (and where they resume after comment or blank lines) is kept to name a bad row's line later.
-  void commit(const detail::ChunkRows& rows, const detail::EncodedTimes& times) {
+  // (and where they resume after comment or blank lines) is kept to name a bad row's line later. A bad row stops
+  // the reading: the first in text order is the one reported.
+  void commit(Parsed& parsed) {
+    if (!parsed.ok) {
+      failure_ = std::move(parsed.failure);
+      failure_.line += line_;
+      failed_ = true;
+      return;
+    }
+    const detail::ChunkRows& rows = parsed.rows;
     for (std::size_t k = 0; k < decoded_.channels.size(); ++k) append(decoded_.channels[k].samples, rows.channel(k));
-    if (time_ != no_column) decoded_.time_s.append(times, rows.seconds());
+    if (time_ != no_column) decoded_.time_s.append(parsed.times, rows.seconds());
     row_lines_.emplace_back(rows_, line_);
     for (const auto& [row, line] : rows.resumes()) row_lines_.emplace_back(rows_ + row, line_ + line);
     rows_ += rows.rows();
@@ -407,6 +415,11 @@ class TextParser {
   bool ended_ = false;
   std::vector<std::pair<std::size_t, std::size_t>> chunks_;  // [begin, end) of the current block's chunks
   std::size_t rows_ = 0, line_ = 0;                           // rows appended; the line after them
+  std::vector<Parsed> parsed_;  // per chunk of the current block
+  std::mutex commit_mutex_;     // guards ready_, committed_ and committing_
+  std::vector<bool> ready_;
+  std::size_t committed_ = 0;   // chunks of the current block appended
+  bool committing_ = false;
   std::atomic<bool> failed_{false};
   detail::Failure failure_;                                   // the first bad row, when failed_
   std::vector<std::pair<std::size_t, std::size_t>> row_lines_;  // (row, line) where runs of rows begin
