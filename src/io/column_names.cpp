@@ -54,9 +54,9 @@ ColumnNames name_columns(const std::vector<std::string_view>& header, std::size_
     auto column = split_column_name(header[i]);
     if (column.name.empty()) column.name = default_name(i);
     if (const auto [at, added] = first_use.emplace(column.name, i); !added)
-      throw InputError(source, header_line, i + 1,
-                       "duplicate column name '" + column.name + "' (also column " + std::to_string(at->second + 1) +
-                           ")");
+      throw InputError(
+          source, header_line, i + 1,
+          "duplicate column name '" + column.name + "' (also column " + std::to_string(at->second + 1) + ")");
     out.names.push_back(std::move(column.name));
     out.units.push_back(std::move(column.units));
   }

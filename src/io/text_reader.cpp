@@ -60,7 +60,8 @@ constexpr std::size_t max_columns = 100000;
 // The samples of `rows` appended to `column`, which grows by half again when its reservation (an estimate) is short.
 void append(std::vector<double>& column, std::span<const double> rows) {
   const std::size_t needed = column.size() + rows.size();
-  if (needed > column.capacity()) detail::reserve_column(column, std::max(needed, column.capacity() + column.capacity() / 2));
+  if (needed > column.capacity())
+    detail::reserve_column(column, std::max(needed, column.capacity() + column.capacity() / 2));
   column.insert(column.end(), rows.begin(), rows.end());
 }
 
@@ -229,8 +230,10 @@ class TextParser {
     if (parse_double(field.data(), field.data() + field.size(), value) == nullptr) return;
     std::int64_t integer = 0;
     const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), integer);
-    if (error == std::errc() && end == field.data() + field.size()) layout_.time.whole = integer;
-    else if (parse_double(field.data(), field.data() + field.size(), value) != nullptr) layout_.time.rest = value;
+    if (error == std::errc() && end == field.data() + field.size())
+      layout_.time.whole = integer;
+    else if (parse_double(field.data(), field.data() + field.size(), value) != nullptr)
+      layout_.time.rest = value;
   }
 
   // Refuses up front a log whose columns would not fit in this machine's memory (instead of failing part-way).
@@ -239,10 +242,11 @@ class TextParser {
     const double needed = static_cast<double>(rows) * columns * sizeof(double);
     const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
     if (available > 0 && needed > available)
-      fail(0, 0, "up to " + std::to_string(rows) + " rows of " + std::to_string(static_cast<long>(columns)) +
-                     " columns need " + std::to_string(static_cast<long>(needed / 1e9)) + " GB, more than this " +
-                     "machine's " + std::to_string(static_cast<long>(available / 1e9)) +
-                     " GB of memory; select fewer columns with --columns or split the file");
+      fail(0, 0,
+           "up to " + std::to_string(rows) + " rows of " + std::to_string(static_cast<long>(columns)) +
+               " columns need " + std::to_string(static_cast<long>(needed / 1e9)) + " GB, more than this " +
+               "machine's " + std::to_string(static_cast<long>(available / 1e9)) +
+               " GB of memory; select fewer columns with --columns or split the file");
   }
 
   // The data rows, block by block: each block's line-aligned chunks are parsed on all cores while one task reads
@@ -298,8 +302,8 @@ class TextParser {
         parsed.ok = !failed_ && parsed.rows.parse(layout_, text.substr(first, last - first), parsed.failure);
         parsed.times = {};
         if (parsed.ok && time_ != no_column)
-          parsed.times =
-              detail::encode_times(parsed.rows.seconds(), parsed.rows.raw_times(), parsed.rows.time_fields(), layout_.time);
+          parsed.times = detail::encode_times(parsed.rows.seconds(), parsed.rows.raw_times(), parsed.rows.time_fields(),
+                                              layout_.time);
         commit_in_order(chunk);
       });
       if (failed_) fail(failure_.line, failure_.column, failure_.problem);
@@ -366,11 +370,13 @@ class TextParser {
   // over, so that an accurate statement means no regrowth; room reserved and never written costs no memory);
   // without one, the columns grow as needed.
   std::size_t expected_rows(std::string_view first) const {
-    const std::size_t lines = count_newlines(first.data(), first.size()) - count_empty_lines(first.data(), first.size()) +
+    const std::size_t lines = count_newlines(first.data(), first.size()) -
+                              count_empty_lines(first.data(), first.size()) +
                               (first.empty() || first.back() == '\n' ? 0 : 1);  // blank lines hold no row
     const std::uint64_t stated = stream_.stated_size();
     if (ended_ || stated <= first.size()) return lines;
-    const double bytes_per_line = static_cast<double>(first.size()) / static_cast<double>(std::max<std::size_t>(lines, 1));
+    const double bytes_per_line =
+        static_cast<double>(first.size()) / static_cast<double>(std::max<std::size_t>(lines, 1));
     return static_cast<std::size_t>(static_cast<double>(stated) / bytes_per_line * 1.02) + 1024;
   }
 
@@ -414,14 +420,14 @@ class TextParser {
   std::size_t filled_ = 0;                   // bytes of blocks_[0] read for the preamble
   bool ended_ = false;
   std::vector<std::pair<std::size_t, std::size_t>> chunks_;  // [begin, end) of the current block's chunks
-  std::size_t rows_ = 0, line_ = 0;                           // rows appended; the line after them
-  std::vector<Parsed> parsed_;  // per chunk of the current block
-  std::mutex commit_mutex_;     // guards ready_, committed_ and committing_
+  std::size_t rows_ = 0, line_ = 0;                          // rows appended; the line after them
+  std::vector<Parsed> parsed_;                               // per chunk of the current block
+  std::mutex commit_mutex_;                                  // guards ready_, committed_ and committing_
   std::vector<bool> ready_;
-  std::size_t committed_ = 0;   // chunks of the current block appended
+  std::size_t committed_ = 0;  // chunks of the current block appended
   bool committing_ = false;
   std::atomic<bool> failed_{false};
-  detail::Failure failure_;                                   // the first bad row, when failed_
+  detail::Failure failure_;                                     // the first bad row, when failed_
   std::vector<std::pair<std::size_t, std::size_t>> row_lines_;  // (row, line) where runs of rows begin
 };
 

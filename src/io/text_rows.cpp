@@ -13,8 +13,8 @@ namespace {
 
 // A time field that reads as [-]digits not followed by '.', 'e' or 'E' is an integer, subtracted from the first
 // row's as an integer so that nanoseconds since an epoch lose no precision.
-[[gnu::always_inline]] inline const char* parse_integer_time(const char* p, const char* end, const TimeScale& origin, double& relative,
-                                      std::int64_t& raw) {
+[[gnu::always_inline]] inline const char* parse_integer_time(const char* p, const char* end, const TimeScale& origin,
+                                                             double& relative, std::int64_t& raw) {
   std::int64_t integer = 0;
   const auto [stop, error] = std::from_chars(p, end, integer);
   if (error == std::errc() && (stop == end || (*stop != '.' && *stop != 'e' && *stop != 'E'))) {
@@ -32,8 +32,8 @@ namespace {
 // TimeField). The number is read once as a double; only when its text has no point and no exponent (where it
 // could be an integer) is it read again as one. The same results as trying the integer first, without reading
 // decimal seconds twice (they were 3 % of a 12 h log's instructions).
-[[gnu::always_inline]] inline const char* parse_time(const char* p, const char* end, const TimeScale& origin, double& relative,
-                              std::int64_t& raw, TimeField& field) {
+[[gnu::always_inline]] inline const char* parse_time(const char* p, const char* end, const TimeScale& origin,
+                                                     double& relative, std::int64_t& raw, TimeField& field) {
   double value = 0;
   PlainDecimal digits;
   const char* number_end = parse_double(p, end, value, digits);
@@ -48,9 +48,10 @@ namespace {
     const bool encodable = digits.plain && !(digits.negative && digits.mantissa == 0);  // -0 is no tick
     field = encodable ? TimeField::decimal : TimeField::other;
     if (encodable)
-      raw = (digits.negative ? -static_cast<std::int64_t>(digits.mantissa) : static_cast<std::int64_t>(digits.mantissa)) *
-                32 +
-            digits.fraction;
+      raw =
+          (digits.negative ? -static_cast<std::int64_t>(digits.mantissa) : static_cast<std::int64_t>(digits.mantissa)) *
+              32 +
+          digits.fraction;
   }
   return number_end;
 }
@@ -171,9 +172,12 @@ class RowParser {
     failure.line = line;
     failure.column = field + 1;
     const std::string where = "column " + std::to_string(field + 1) + " (" + (*layout_.names)[field] + "): ";
-    if (text.empty()) failure.problem = where + "empty field, expected a number";
-    else if (number) failure.problem = where + quoted(text) + " is not a finite number";
-    else failure.problem = where + quoted(text) + " is not a number";
+    if (text.empty())
+      failure.problem = where + "empty field, expected a number";
+    else if (number)
+      failure.problem = where + quoted(text) + " is not a finite number";
+    else
+      failure.problem = where + quoted(text) + " is not a number";
     return nullptr;
   }
 
@@ -188,8 +192,8 @@ class RowParser {
   const char* ragged(std::size_t line, Failure& failure) const {
     failure.line = line;
     failure.column = layout_.columns + 1;
-    failure.problem = "more fields than the " + std::to_string(layout_.columns) + " of " + layout_.width_source +
-                      " (ragged row)";
+    failure.problem =
+        "more fields than the " + std::to_string(layout_.columns) + " of " + layout_.width_source + " (ragged row)";
     return nullptr;
   }
 

@@ -24,7 +24,7 @@ struct RowLayout {
   std::vector<double> scale;         // per field
   std::size_t channels = 0;
   std::size_t time_field = no_column;
-  TimeScale time;                    // how the time field becomes seconds from the first row
+  TimeScale time;  // how the time field becomes seconds from the first row
   const std::vector<std::string>* names = nullptr;
   std::string width_source;  // "the header" or "the first row", for ragged-row messages
 };

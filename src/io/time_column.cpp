@@ -31,12 +31,13 @@ double decode_tick(const EncodedTimes::Run& run, std::size_t j, const TimeScale&
       static_cast<std::uint64_t>(run.first) + static_cast<std::uint64_t>(j) * static_cast<std::uint64_t>(run.step);
   double relative = 0.0;
   if (run.integer)
-    relative = static_cast<double>(static_cast<std::int64_t>(tick - static_cast<std::uint64_t>(scale.whole))) -
-               scale.rest;
+    relative =
+        static_cast<double>(static_cast<std::int64_t>(tick - static_cast<std::uint64_t>(scale.whole))) - scale.rest;
   else
-    relative = (static_cast<double>(static_cast<std::int64_t>(tick)) / powers_of_ten[static_cast<std::size_t>(run.digits)] -
-                static_cast<double>(scale.whole)) -
-               scale.rest;
+    relative =
+        (static_cast<double>(static_cast<std::int64_t>(tick)) / powers_of_ten[static_cast<std::size_t>(run.digits)] -
+         static_cast<double>(scale.whole)) -
+        scale.rest;
   return relative * scale.seconds_per_unit;
 }
 
@@ -80,7 +81,8 @@ EncodedTimes encode_times(std::span<const double> seconds, std::span<const std::
     mask |= static_cast<unsigned>(fields[j]);
     if (fields[j] == TimeField::decimal) digits = std::max(digits, static_cast<int>(raw[j] & 31));
   }
-  if (n == 0 || (mask & static_cast<unsigned>(TimeField::other)) != 0 || digits >= static_cast<int>(integer_powers_of_ten.size()))
+  if (n == 0 || (mask & static_cast<unsigned>(TimeField::other)) != 0 ||
+      digits >= static_cast<int>(integer_powers_of_ten.size()))
     return out;
   const bool integer = mask == static_cast<unsigned>(TimeField::integer);
   const std::size_t most_runs = n / 64 + 1;  // beyond this the timing is irregular: doubles are smaller
@@ -98,7 +100,8 @@ EncodedTimes encode_times(std::span<const double> seconds, std::span<const std::
       run = &out.runs.back();
     }
     last = tick;
-    if (std::bit_cast<std::uint64_t>(decode_tick(*run, run->count - 1, scale)) != std::bit_cast<std::uint64_t>(seconds[j]))
+    if (std::bit_cast<std::uint64_t>(decode_tick(*run, run->count - 1, scale)) !=
+        std::bit_cast<std::uint64_t>(seconds[j]))
       return {};
   }
   return out;

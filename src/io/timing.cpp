@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "imutk/core/number_format.hpp"
@@ -226,9 +226,8 @@ TimingReport analyse_timing(std::span<const double> time_s) {
 
 std::size_t first_break(std::span<const double> time_s, double median_step_s) {
   const double gap_step = gap_threshold_steps * median_step_s;
-  return first_step_where(span_blocks(time_s), time_s.size(), [&](double step) {
-    return !(step > 0.0) || (median_step_s > 0.0 && step > gap_step);
-  });
+  return first_step_where(span_blocks(time_s), time_s.size(),
+                          [&](double step) { return !(step > 0.0) || (median_step_s > 0.0 && step > gap_step); });
 }
 
 std::string describe_gaps(const TimingReport& timing, std::size_t listed) {
@@ -257,9 +256,8 @@ TimingReport analyse_timing(const TimeColumn& time) {
 
 std::size_t first_break(const TimeColumn& time, double median_step_s) {
   const double gap_step = gap_threshold_steps * median_step_s;
-  return first_step_where(column_blocks(time), time.size(), [&](double step) {
-    return !(step > 0.0) || (median_step_s > 0.0 && step > gap_step);
-  });
+  return first_step_where(column_blocks(time), time.size(),
+                          [&](double step) { return !(step > 0.0) || (median_step_s > 0.0 && step > gap_step); });
 }
 
 std::size_t first_non_increasing(const TimeColumn& time) {

@@ -65,7 +65,9 @@ TEST(Finish, NoTimeUsesStatedRateOrNone) {
 
 TEST(Finish, GapIsErrorNamingLineUnlessAccepted) {
   auto log = decoded(100, 1.0);
-  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 60; i < 100; ++i) t[i] += 3.0; });  // gap before sample 60
+  edit_times(log, [](std::vector<double>& t) {
+    for (std::size_t i = 60; i < 100; ++i) t[i] += 3.0;
+  });  // gap before sample 60
   try {
     (void)finish_log(log, {}, [](std::size_t sample) { return sample + 2; });  // header on line 1
     FAIL() << "no error";
@@ -88,8 +90,12 @@ TEST(Finish, GapIsErrorNamingLineUnlessAccepted) {
 // backwards step is still an error naming its line, and without keep_gaps a gap still is (--strict-gaps).
 TEST(Finish, KeptGapsKeepEverySampleAndListTheGaps) {
   auto log = decoded(100, 0.5);
-  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 30; i < 100; ++i) t[i] += 2.0; });  // 4 samples missing before sample 30
-  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 80; i < 100; ++i) t[i] += 10.0; });  // 20 before sample 80
+  edit_times(log, [](std::vector<double>& t) {
+    for (std::size_t i = 30; i < 100; ++i) t[i] += 2.0;
+  });  // 4 samples missing before sample 30
+  edit_times(log, [](std::vector<double>& t) {
+    for (std::size_t i = 80; i < 100; ++i) t[i] += 10.0;
+  });                                                            // 20 before sample 80
   log.time_origin_s = 1.7e9;                                     // an epoch stamp
   ReadOptions options;
   options.keep_gaps = true;
@@ -124,7 +130,9 @@ TEST(Finish, DurationIsLastMinusFirstAndTimesOfACutSegmentAreItsOwn) {
   const auto plain = finish_log(decoded(40, 0.01), {}, {});
   EXPECT_NEAR(plain.duration_s(), 0.39, 1e-12) << "not 40 x 0.01";
   auto log = decoded(100, 1.0);
-  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 30; i < 100; ++i) t[i] += 10.0; });
+  edit_times(log, [](std::vector<double>& t) {
+    for (std::size_t i = 30; i < 100; ++i) t[i] += 10.0;
+  });
   log.time_origin_s = 500.0;
   ReadOptions options;
   options.accept_gaps = true;
@@ -141,7 +149,9 @@ TEST(Finish, DurationIsLastMinusFirstAndTimesOfACutSegmentAreItsOwn) {
 
 TEST(Finish, AcceptedGapKeepsLaterSegmentRebased) {
   auto log = decoded(100, 1.0);
-  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 30; i < 100; ++i) t[i] += 10.0; });
+  edit_times(log, [](std::vector<double>& t) {
+    for (std::size_t i = 30; i < 100; ++i) t[i] += 10.0;
+  });
   ReadOptions options;
   options.accept_gaps = true;
   const auto cut = finish_log(log, options, {});
@@ -169,7 +179,9 @@ TEST(Finish, TooFewSamples) {
   options.min_samples = 4;
   EXPECT_EQ(finish_log(decoded(15, 1.0), options, {}).samples(), 15u);
   auto log = decoded(40, 1.0);
-  edit_times(log, [](std::vector<double>& t) { for (std::size_t i = 20; i < 40; ++i) t[i] += 5.0; });
+  edit_times(log, [](std::vector<double>& t) {
+    for (std::size_t i = 20; i < 40; ++i) t[i] += 5.0;
+  });
   options.accept_gaps = true;
   options.min_samples = 30;
   try {

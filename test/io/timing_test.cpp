@@ -81,23 +81,23 @@ TEST(Timing, MedianIsExactOrderStatistic) {
   // the steps take few values (counted) or many (radix selection: more than 256 distinct).
   std::mt19937_64 rng(11);
   for (const std::uint64_t spread : {std::uint64_t{7}, std::uint64_t{100000}})
-  for (const std::size_t n : {2u, 3u, 4u, 5u, 101u, 1000u, 1001u, 4000u}) {
-    std::vector<double> t{0.0};
-    std::vector<double> steps;
-    for (std::size_t i = 1; i < n; ++i) {
-      const auto kind = rng() % 10;
-      const double step = kind == 0   ? -0.25
-                          : kind == 1 ? 0.0
-                          : kind == 2 ? 100.0
-                                      : 0.01 + 1e-9 * static_cast<double>(rng() % spread);
-      t.push_back(t.back() + step);
+    for (const std::size_t n : {2u, 3u, 4u, 5u, 101u, 1000u, 1001u, 4000u}) {
+      std::vector<double> t{0.0};
+      std::vector<double> steps;
+      for (std::size_t i = 1; i < n; ++i) {
+        const auto kind = rng() % 10;
+        const double step = kind == 0   ? -0.25
+                            : kind == 1 ? 0.0
+                            : kind == 2 ? 100.0
+                                        : 0.01 + 1e-9 * static_cast<double>(rng() % spread);
+        t.push_back(t.back() + step);
+      }
+      for (std::size_t i = 0; i + 1 < n; ++i) steps.push_back(t[i + 1] - t[i]);
+      std::sort(steps.begin(), steps.end());
+      const std::size_t m = steps.size();
+      const double expected = m % 2 == 1 ? steps[m / 2] : steps[m / 2 - 1] + (steps[m / 2] - steps[m / 2 - 1]) / 2;
+      EXPECT_EQ(analyse_timing(t).median_step_s, expected) << n << " " << spread;
     }
-    for (std::size_t i = 0; i + 1 < n; ++i) steps.push_back(t[i + 1] - t[i]);
-    std::sort(steps.begin(), steps.end());
-    const std::size_t m = steps.size();
-    const double expected = m % 2 == 1 ? steps[m / 2] : steps[m / 2 - 1] + (steps[m / 2] - steps[m / 2 - 1]) / 2;
-    EXPECT_EQ(analyse_timing(t).median_step_s, expected) << n << " " << spread;
-  }
 }
 
 TEST(Timing, ShortInputs) {
