@@ -28,13 +28,15 @@ struct PlainDecimal {
   std::uint64_t mantissa = 0;
   int fraction = 0;
   bool negative = false;
+  bool point = false;  // the text had a decimal point
   bool plain = false;  // false: the number took fast_float's general path, the other fields are unset
 };
 
 // Plain decimals as loggers print them ("-0.001234"), with at most 19 digits and no exponent, take Clinger's
 // exact fast path: an integer mantissa below 2^53 divided by an exactly representable 10^k is one correctly
 // rounded IEEE division, so the result equals the correctly rounded decimal. Everything else goes to fast_float.
-// A leading '+' is accepted. Returns the end of the number or nullptr; `digits` tells what was read.
+// A leading '+' is accepted. Returns the end of the number or nullptr; `digits` tells what was read (a plain
+// decimal is always finite).
 [[gnu::always_inline]] inline const char* parse_double(const char* p, const char* end, double& value,
                                                        PlainDecimal& digits) {
   static constexpr double powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,
@@ -47,7 +49,8 @@ struct PlainDecimal {
   const char* digits_begin = q;
   q = append_digits(q, end, mantissa);
   std::ptrdiff_t count = q - digits_begin, fraction = 0;
-  if (q < end && *q == '.') {
+  const bool point = q < end && *q == '.';
+  if (point) {
     const char* first = ++q;
     q = append_digits(q, end, mantissa);
     fraction = q - first;
@@ -56,7 +59,7 @@ struct PlainDecimal {
   if (count > 0 && count <= 19 && mantissa <= (std::uint64_t{1} << 53) && !(q < end && (*q == 'e' || *q == 'E'))) {
     const double magnitude = static_cast<double>(mantissa) / powers_of_ten[fraction];
     value = negative ? -magnitude : magnitude;
-    digits = {mantissa, static_cast<int>(fraction), negative, true};
+    digits = {mantissa, static_cast<int>(fraction), negative, point, true};
     return q;
   }
   digits.plain = false;

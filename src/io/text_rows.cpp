@@ -38,7 +38,9 @@ namespace {
   PlainDecimal digits;
   const char* number_end = parse_double(p, end, value, digits);
   const auto decimal = [](char c) { return c == '.' || c == 'e' || c == 'E'; };
-  if (number_end == nullptr || std::find_if(p, number_end, decimal) == number_end)
+  const bool maybe_integer = number_end == nullptr ||
+                             (digits.plain ? !digits.point : std::find_if(p, number_end, decimal) == number_end);
+  if (maybe_integer)
     if (const char* stop = parse_integer_time(p, end, origin, relative, raw)) {
       field = TimeField::integer;
       return stop;
@@ -145,7 +147,9 @@ class RowParser {
         if (target != nullptr) target[row] = relative * layout_.time.seconds_per_unit * scales[field];
       } else {
         double value = 0;
-        if (target == nullptr || (end = parse_double(p, stop, value)) == nullptr || !std::isfinite(value))
+        PlainDecimal digits;
+        if (target == nullptr || (end = parse_double(p, stop, value, digits)) == nullptr ||
+            (!digits.plain && !std::isfinite(value)))
           return nullptr;
         target[row] = value * scales[field];
       }
