@@ -50,7 +50,7 @@ using detail::unquoted;
 // Chunks of about this many bytes are parsed by one task each: the text and its rows stay in the CPU cache.
 constexpr std::size_t chunk_bytes = std::size_t{256} << 10;
 // The text is read in blocks of this many bytes, two at a time (one parsed, one being read).
-constexpr std::size_t block_bytes = std::size_t{8} << 20;
+constexpr std::size_t block_bytes = std::size_t{4} << 20;
 constexpr std::size_t preamble_bytes = std::size_t{64} << 10;
 // The preamble (header and first row) may span at most this much; its lines are read whole.
 constexpr std::size_t max_preamble_bytes = std::size_t{64} << 20;
