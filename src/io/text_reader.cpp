@@ -84,6 +84,9 @@ class TextParser {
     read_preamble();
     choose_columns();
     read_rows();
+    // The text's buffers go before the time column may be expanded (keep_time) and the columns are analysed.
+    for (auto& block : blocks_) std::vector<char>().swap(block);
+    std::vector<Parsed>().swap(parsed_);
     return detail::finish_log(std::move(decoded_), options_, [this](std::size_t row) { return line_of_row(row); });
   }
 
