@@ -243,7 +243,8 @@ class TextParser {
   void check_memory(std::size_t rows) const {
     const double columns = static_cast<double>(selected_.size() + (time_ != no_column ? 1 : 0));
     const double needed = static_cast<double>(rows) * columns * sizeof(double);
-    const double available = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+    const double available =
+        static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
     if (available > 0 && needed > available)
       fail(0, 0,
            "up to " + std::to_string(rows) + " rows of " + std::to_string(static_cast<long>(columns)) +

@@ -38,8 +38,8 @@ namespace {
   PlainDecimal digits;
   const char* number_end = parse_double(p, end, value, digits);
   const auto decimal = [](char c) { return c == '.' || c == 'e' || c == 'E'; };
-  const bool maybe_integer = number_end == nullptr ||
-                             (digits.plain ? !digits.point : std::find_if(p, number_end, decimal) == number_end);
+  const bool maybe_integer =
+      number_end == nullptr || (digits.plain ? !digits.point : std::find_if(p, number_end, decimal) == number_end);
   if (maybe_integer)
     if (const char* stop = parse_integer_time(p, end, origin, relative, raw)) {
       field = TimeField::integer;
