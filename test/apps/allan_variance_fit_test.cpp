@@ -7,6 +7,7 @@
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/synth/generator.hpp"
+#include "sanitized_build.hpp"
 #include "shared_data.hpp"
 
 namespace {
@@ -40,10 +41,10 @@ std::filesystem::path write_log(const imutk::test::TempDir& dir) {
 }
 
 // The same gyro beside an accelerometer column (white 0.002 g*sqrt(s)), units in the header.
-std::filesystem::path write_imu_log(const imutk::test::TempDir& dir) {
+std::filesystem::path write_imu_log(const imutk::test::TempDir& dir, double duration_s = 1200.0) {
   imutk::synth::LogSpec spec;
   spec.rate_hz = 100.0;
-  spec.duration_s = 1200.0;
+  spec.duration_s = duration_s;
   spec.seed = 4;
   spec.with_time = false;
   imutk::synth::ChannelSpec gx, ax;
@@ -233,9 +234,11 @@ namespace {
 
 // --method gmwm (issue 20): the same JSON shape with the GMWM's own object, the wavelet figure beside --plot, the
 // Kalibr file from its model, and its refusals (B, SIN, --fit-range, GM3 with the Allan fit, --method without --fit).
+// Under the sanitizers (where the GMWM's candidate fits took 87 s on the 20-minute log) a 5-minute log: the same
+// outputs and refusals, fewer wavelet levels (issue 25: CI time).
 TEST(AllanVarianceFit, GmwmMethodFillsTheSameOutputs) {
   imutk::test::TempDir dir;
-  const auto log = write_imu_log(dir);
+  const auto log = write_imu_log(dir, imutk::test::sanitized_build ? 300.0 : 1200.0);
   const auto json_path = dir / "fit.json", plot = dir / "fig.svg", yaml = dir / "imu.yaml";
   const auto run = run_command(command() + " " + log.string() + " --rate 100 --fit --method gmwm -q --format json -o " +
                                json_path.string() + " --plot " + plot.string() + " --vins " + yaml.string());

@@ -1,5 +1,6 @@
 // The fit against logs from the project's generator with known terms (12 h at 200 Hz, generated once per binary),
-// and the calibration of its sigmas on 50 seeded shorter logs.
+// and the calibration of its sigmas on 50 seeded shorter logs. Under the sanitizers (10-20x slower) the short
+// variant: a 2-hour log and 10 calibration logs, with the assertions that such a log can support (issue 25: CI time).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,11 +12,14 @@
 #include "imutk/noise/analysis.hpp"
 #include "imutk/synth/generator.hpp"
 
+#include "sanitized_build.hpp"
+
 namespace imutk::noise {
 namespace {
 
 constexpr double rate = 200.0;
 constexpr double twelve_hours = 12.0 * 3600.0;
+constexpr double log_duration = test::sanitized_build ? 2.0 * 3600.0 : twelve_hours;
 
 // Truths (deg/s units): N 0.01 deg/s*sqrt(s) = 0.6 deg/sqrt(h); B 0.005 deg/s = 18 deg/h, floor from ~9 s to
 // ~370 s; K 3e-4 deg/s/sqrt(s), dominating beyond ~1000 s; Q 2e-4 deg*s... quantization visible below ~0.1 s.
@@ -45,7 +49,7 @@ const std::map<std::string, allan::AllanCurve>& twelve_hour_curves() {
   static const std::map<std::string, allan::AllanCurve> curves = [] {
     synth::LogSpec spec;
     spec.rate_hz = rate;
-    spec.duration_s = twelve_hours;
+    spec.duration_s = log_duration;
     spec.seed = 20261213;
     spec.with_time = false;
     spec.channels = {channel("wbk", 0.01, 0.005, 3e-4, 0.0), channel("qwbk", 0.01, 0.005, 3e-4, 2e-3),
