@@ -124,9 +124,9 @@ TEST(NoiseSynthetic, SlopeMethodReadsTheWhiteAndFlickerTerms) {
 }
 
 // Calibration: 50 seeded 1-hour logs at 100 Hz (N, B and K all visible); each true value inside its reported
-// 2 sigma in at least 90 % of the runs.
+// 2 sigma in at least 90 % of the runs (the first 10 seeds under the sanitizers).
 TEST(NoiseSynthetic, SigmasAreCalibratedOnFiftyShorterLogs) {
-  const int runs = 50;
+  const int runs = test::sanitized_build ? 10 : 50;
   int inside_n = 0, inside_b = 0, inside_k = 0, all = 0;
   for (int run = 0; run < runs; ++run) {
     synth::LogSpec spec;
