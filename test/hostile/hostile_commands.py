@@ -17,6 +17,10 @@ failures, cases = [], 0
 # 10 s as the issue asks; a sanitizer build (several times slower) sets IMUTK_HOSTILE_TIMEOUT.
 TIMEOUT = float(os.environ.get("IMUTK_HOSTILE_TIMEOUT", "10"))
 INJECT = "gx */ #error injected /*\n#error injected \\"
+# Under the sanitizers (where each process start costs most of a case) the cases that repeat another case's code
+# path up to its failure are left to the release suite: the JSON-output twin of a text log the reader refuses, and
+# balance-sim reading a bad fit or placement file through the same reader qr-tune's case has just run (issue 25).
+SANITIZED = os.environ.get("IMUTK_HOSTILE_SANITIZED") == "1"
 
 
 def path(name):
@@ -111,10 +115,12 @@ texts = {
 }
 for name, data in texts.items():
     f = write(name, data)
-    run("allan-variance " + name, ["allan-variance", f, "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"],
-        must_fail=name not in ("injection.csv", "utf8.csv", "newline-name.csv", "gap-1e300.csv"))
+    refused = name not in ("injection.csv", "utf8.csv", "newline-name.csv", "gap-1e300.csv")
+    run("allan-variance " + name, ["allan-variance", f, "--quiet", "-o", "@OUT/a.txt"], ["@OUT/a.txt"], must_fail=refused)
+    if SANITIZED and refused:
+        continue
     run("allan-variance --format json " + name, ["allan-variance", f, "--format", "json", "--quiet", "-o", "@OUT/a.json"],
-        ["@OUT/a.json"], must_fail=name not in ("injection.csv", "utf8.csv", "newline-name.csv", "gap-1e300.csv"))
+        ["@OUT/a.json"], must_fail=refused)
 # Issue 21: gaps are analysed across by default (the 1e300 s one too: 20 samples before it); --strict-gaps refuses.
 run("allan-variance --strict-gaps gap-1e300.csv", ["allan-variance", path("gap-1e300.csv"), "--strict-gaps", "--quiet",
                                                    "-o", "@OUT/a.txt"], ["@OUT/a.txt"], must_fail=True)
@@ -302,12 +308,13 @@ for name, data in bad_json.items():
         **bad_input)
     run("qr-tune --placements " + name, ["qr-tune", "--placements", f, "--gyro-noise", inject_fit, "--rate", "50",
                                          "--header", "@OUT/k.h"], ["@OUT/k.h"], must_fail=True, **bad_input)
-    run("balance-sim --noise " + name, ["balance-sim", "--plant", os.path.join(ROOT, "data/plants/thesis-text.json"),
-                                        "--noise", f, "--runs", "2", "--duration", "0.5", "-o", "@OUT/b.txt"],
-        ["@OUT/b.txt"], must_fail=True, **bad_input)
-    run("balance-sim --placements " + name, ["balance-sim", "--plant", os.path.join(ROOT, "data/plants/thesis-text.json"),
-                                             "--placements", f, "--runs", "2", "--duration", "0.5", "-o", "@OUT/b.txt"],
-        ["@OUT/b.txt"], must_fail=True, **bad_input)
+    if not SANITIZED:
+        run("balance-sim --noise " + name, ["balance-sim", "--plant", os.path.join(ROOT, "data/plants/thesis-text.json"),
+                                            "--noise", f, "--runs", "2", "--duration", "0.5", "-o", "@OUT/b.txt"],
+            ["@OUT/b.txt"], must_fail=True, **bad_input)
+        run("balance-sim --placements " + name, ["balance-sim", "--plant", os.path.join(ROOT, "data/plants/thesis-text.json"),
+                                                 "--placements", f, "--runs", "2", "--duration", "0.5", "-o", "@OUT/b.txt"],
+            ["@OUT/b.txt"], must_fail=True, **bad_input)
     run("balance-sim --plant " + name, ["balance-sim", "--plant", f, "--runs", "2", "--duration", "0.5", "-o",
                                         "@OUT/b.txt"], ["@OUT/b.txt"], must_fail=True, **bad_input)
     run("placement-compare " + name, ["placement-compare", f, "-o", "@OUT/r", "--quiet"], ["@OUT/r"], must_fail=True,
