@@ -1,10 +1,15 @@
 #include "imutk/allan/deviation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "imutk/allan/confidence.hpp"
 #include "imutk/allan/estimators.hpp"
+#include "imutk/allan/noise_id.hpp"
+#include "imutk/allan/oadev_sweep.hpp"
 #include "imutk/allan/phase.hpp"
 #include "imutk/core/error.hpp"
 
@@ -45,7 +50,13 @@ AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, Dat
   curve.points.reserve(averaging_factors.size());
   for (const long m : averaging_factors)
     if (m < 1) throw UsageError("averaging factor must be at least 1, got " + std::to_string(m));
-  const std::vector<VarianceAtTau> estimates = estimate(deviation, phase, averaging_factors, tau0);
+  // OADEV with bounds on rate data: the deviations and the lag-1 series' sums in one sweep over the phase.
+  const bool one_sweep = deviation == Deviation::oadev && options.bounds && type == DataType::rate &&
+                         std::is_sorted(averaging_factors.begin(), averaging_factors.end());
+  OadevSweep sweep;
+  if (one_sweep) sweep = oadev_sweep(phase, averaging_factors, tau0, true, lag1_min_averages);
+  const std::vector<VarianceAtTau> estimates =
+      one_sweep ? std::move(sweep.variances) : estimate(deviation, phase, averaging_factors, tau0);
   std::optional<int> previous_alpha;
   std::optional<int> reliable_alpha;  // at the last factor with monotone_below_averages or more averages
   std::size_t done = 0;
@@ -60,7 +71,9 @@ AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, Dat
     point.dev = std::sqrt(estimate_m.variance);
     if (options.bounds) {
       point.alpha =
-          identify_noise(phase, type, deviation, m, point.n, previous_alpha, options.noise_id, reliable_alpha).alpha;
+          identify_noise(phase, type, deviation, m, point.n, previous_alpha, options.noise_id, reliable_alpha,
+                         one_sweep ? &sweep.lag1[j] : nullptr)
+              .alpha;
       point.edf = equivalent_dof(deviation, point.alpha, m, phase.size());
       const Interval bounds = chi_squared_bounds(point.dev, point.edf, options.confidence);
       point.lo = bounds.lo;

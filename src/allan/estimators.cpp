@@ -4,26 +4,26 @@
 #include <cstddef>
 #include <vector>
 
+#include "imutk/allan/oadev_sweep.hpp"
+#include "second_difference.hpp"
+
 namespace imutk::allan {
-namespace {
 
-using Index = std::ptrdiff_t;
-
-// Sum of squared second differences x[i+2s] - 2x[i+s] + x[i] for i = begin, begin+step, ... < end.
 // The unit-step case is the hot loop of OADEV: written as a plain reduction so that the compiler vectorises it
 // (the module is built with -fopenmp-simd, which allows reordering this sum and nothing else).
-// Built for AVX-512 and AVX2 as well as the baseline; the loader picks the widest the CPU has (GCC target_clones).
-#define IMUTK_WIDE_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
-
-IMUTK_WIDE_KERNEL double second_difference_energy(const double* x, Index s, Index count) {
+IMUTK_WIDE_KERNEL double second_difference_energy(const double* x, std::ptrdiff_t s, std::ptrdiff_t count) {
   double sum = 0.0;
 #pragma omp simd reduction(+ : sum)
-  for (Index i = 0; i < count; ++i) {
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
     const double d = x[i + 2 * s] - 2.0 * x[i + s] + x[i];
     sum += d * d;
   }
   return sum;
 }
+
+namespace {
+
+using Index = std::ptrdiff_t;
 
 IMUTK_WIDE_KERNEL double third_difference_energy(const double* x, Index s, Index count) {
   double sum = 0.0;
@@ -181,26 +181,7 @@ VarianceAtTau totdev_kernel(std::span<const double> x, long m, double tau0) {
 }
 
 std::vector<VarianceAtTau> oadev_kernel(std::span<const double> x, std::span<const long> factors, double tau0) {
-  // One sweep over the phase in cache-sized blocks, every factor per block, ascending: the block at offset 0 stays
-  // in cache for all factors, and on octave grids the block at x + 2m is the one the next factor reads at x + m',
-  // so each part of the array comes from memory about once per offset instead of three times per tau.
-  constexpr Index block = 8192;
-  const Index size = static_cast<Index>(x.size());
-  std::vector<double> sums(factors.size(), 0.0);
-  for (Index begin = 0; begin < size; begin += block)
-    for (std::size_t j = 0; j < factors.size(); ++j) {
-      const Index m = factors[j];
-      const Index end = std::min(begin + block, size - 2 * m);
-      if (m >= 1 && end > begin) sums[j] += second_difference_energy(x.data() + begin, m, end - begin);
-    }
-  std::vector<VarianceAtTau> result(factors.size());
-  for (std::size_t j = 0; j < factors.size(); ++j) {
-    const Index n = size - 2 * factors[j];
-    if (factors[j] < 1 || n < 1) continue;
-    const double tau = static_cast<double>(factors[j]) * tau0;
-    result[j] = {sums[j] / (2.0 * tau * tau * static_cast<double>(n)), static_cast<long>(n)};
-  }
-  return result;
+  return oadev_sweep(x, factors, tau0, false).variances;
 }
 
 std::vector<VarianceAtTau> estimate(Deviation deviation, std::span<const double> phase, std::span<const long> factors,

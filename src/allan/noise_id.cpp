@@ -163,15 +163,44 @@ Moments difference_moments(const Residual& r, std::size_t count) {
   return mo;
 }
 
+// The order-0 moments of the residual r_k = z_k - (c0 + c1 u_k) of rate data from the sweep's sums of z alone
+// (sum r^2 = sum z^2 - 2 sum z f + sum f^2, and likewise the lag products, f_{k-1} = f(u_k - scale)), which saves the
+// second pass. Refused (false) where the trend carries more than 99.9 % of sum z^2: there the subtraction would
+// cost more than three of the sixteen digits, and the second pass is made instead.
+bool expanded_moments(const Lag1Sums& s, double c0, double c1, double scale, Moments& mo) {
+  const double u_last = static_cast<double>(s.n - 1) * scale - 1.0;
+  const double fz = c0 * s.z[0] + c1 * s.z[1];
+  const double ff = c0 * c0 * s.u[0] + 2.0 * c0 * c1 * s.u[1] + c1 * c1 * s.u[2];
+  const double squares = s.squares - 2.0 * fz + ff;
+  if (!(squares > 1e-3 * s.squares)) return false;
+  const double before = c0 - c1 * scale;  // f(u - scale) = before + c1 u
+  const double z_f_next = (c0 + c1 * scale) * (s.z[0] - s.last) + c1 * (s.z[1] - u_last * s.last);
+  const double f_z_next = before * (s.z[0] - s.first) + c1 * (s.z[1] + s.first);  // u_0 = -1
+  const double f_f_next = before * c0 * (s.u[0] - 1.0) + (before + c0) * c1 * (s.u[1] + 1.0) + c1 * c1 * (s.u[2] - 1.0);
+  mo.n = static_cast<double>(s.n);
+  mo.first = s.first - (c0 - c1);
+  mo.last = s.last - (c0 + c1 * u_last);
+  mo.sum = s.z[0] - (c0 * s.u[0] + c1 * s.u[1]);
+  mo.squares = squares;
+  mo.lag1 = s.lag1 - z_f_next - f_z_next + f_f_next;
+  return true;
+}
+
+// `sums`: the sweep's sums of the series (rate data only), or null to accumulate them here.
 template <bool Angle>
-NoiseIdentification lag1_series(const Series<Angle> z, std::size_t count, int d_max) {
+NoiseIdentification lag1_series(const Series<Angle> z, std::size_t count, int d_max, const Lag1Sums* sums) {
   // Pass 1: least-squares fit of degree 2 (phase) or 1 (rate) in u = k * scale - 1, u in [-1, 1]; the basis
   // moments sum u^q are accumulated alongside (vectorised reductions).
   constexpr int degree = Angle ? 2 : 1;
   constexpr int size = degree + 1;
   const double scale = 2.0 / static_cast<double>(count - 1);
   double t[8];
-  trend_sums(z.x, z.stride, count, scale, Angle, t);
+  if (sums != nullptr) {
+    for (int q = 0; q < 5; ++q) t[q] = sums->u[q];
+    for (int q = 0; q < 3; ++q) t[5 + q] = sums->z[q];
+  } else {
+    trend_sums(z.x, z.stride, count, scale, Angle, t);
+  }
   const double u0 = t[0], u1 = t[1], u2 = t[2], u3 = t[3], u4 = t[4], z0 = t[5], z1 = t[6], z2 = t[7];
   double normal[3][4] = {{u0, u1, u2, z0}, {u1, u2, u3, z1}, {u2, u3, u4, z2}};
   for (int p = 0; p < size; ++p)
@@ -197,6 +226,7 @@ NoiseIdentification lag1_series(const Series<Angle> z, std::size_t count, int d_
     Moments mo;
     switch (d) {
       case 0: {
+        if (sums != nullptr && expanded_moments(*sums, c0, c1, scale, mo)) break;
         mo.first = residual(0);
         mo.last = residual(count - 1);
         mo.n = static_cast<double>(count);
@@ -231,8 +261,18 @@ NoiseIdentification lag1_noise_id(std::span<const double> phase, long m, DataTyp
   const std::size_t count = angle ? intervals + 1 : intervals;
   if (count < static_cast<std::size_t>(d_max) + 3)
     throw InputError("lag-1 noise identification needs at least " + std::to_string(d_max + 3) + " points");
-  if (angle) return lag1_series(Series<true>{phase.data(), stride}, count, d_max);
-  return lag1_series(Series<false>{phase.data(), stride}, count, d_max);
+  if (angle) return lag1_series(Series<true>{phase.data(), stride}, count, d_max, nullptr);
+  return lag1_series(Series<false>{phase.data(), stride}, count, d_max, nullptr);
+}
+
+NoiseIdentification lag1_noise_id(const Lag1Sums& sums, std::span<const double> phase, long m, int d_max) {
+  if (d_max < 0 || d_max > 3) throw UsageError("lag-1 noise identification: d_max must be 0 .. 3");
+  const std::size_t stride = static_cast<std::size_t>(m);
+  if (sums.n != (phase.size() - 1) / stride)
+    throw UsageError("lag-1 noise identification: the sums are of another series");
+  if (sums.n < static_cast<std::size_t>(d_max) + 3)
+    throw InputError("lag-1 noise identification needs at least " + std::to_string(d_max + 3) + " points");
+  return lag1_series(Series<false>{phase.data(), stride}, sums.n, d_max, &sums);
 }
 
 NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long n, int min_alpha) {
@@ -293,14 +333,15 @@ NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long n, i
 
 NoiseIdentification identify_noise(std::span<const double> phase, DataType type, Deviation deviation, long m,
                                    long terms, std::optional<int> previous_alpha, NoiseIdRule rule,
-                                   std::optional<int> reliable_alpha) {
+                                   std::optional<int> reliable_alpha, const Lag1Sums* sums) {
   const EstimatorShape shape = estimator_shape(deviation);
   const long averages = non_overlapping_averages(phase.size(), m);
   const long b1_minimum = shape.overlapping ? b1_min_averages : b1_min_averages_non_overlapping;
   const int min_alpha = 2 - 2 * shape.d;
   NoiseIdentification id;
   if (averages >= lag1_min_averages)
-    id = lag1_noise_id(phase, m, type, shape.d);
+    id = sums != nullptr && sums->n > 0 && type == DataType::rate ? lag1_noise_id(*sums, phase, m, shape.d)
+                                                                  : lag1_noise_id(phase, m, type, shape.d);
   else if (averages >= b1_minimum)
     id = b1_noise_id(phase, m, rule == NoiseIdRule::stable32 ? terms : averages, min_alpha);
   else if (previous_alpha)

@@ -11,6 +11,7 @@
 #include <span>
 
 #include "imutk/allan/deviation.hpp"
+#include "imutk/allan/oadev_sweep.hpp"
 
 namespace imutk::allan {
 
@@ -55,6 +56,11 @@ inline constexpr long monotone_below_averages = 100;
 // differencing up to d_max times (2 for the Allan family and TOTDEV, 3 for Hadamard). `phase` is the phase of the
 // data in either case; `type` says which series the method looks at. Two passes over the series, no copy.
 [[nodiscard]] NoiseIdentification lag1_noise_id(std::span<const double> phase, long m, DataType type, int d_max);
+// The same for rate data from the sums of its series that allan/oadev_sweep.hpp gathered (sums.n must be the
+// series' length on `phase`): no pass of its own for the trend, and none for the order-0 moments unless the trend
+// dominates the series; the higher orders read the phase as above.
+[[nodiscard]] NoiseIdentification lag1_noise_id(const Lag1Sums& sums, std::span<const double> phase, long m,
+                                                int d_max);
 
 // B1-ratio identification at factor m: B1 = sample variance / non-overlapping Allan variance of the averages
 // y_k = (x[(k+1)m] - x[km]) / tau, compared with its expectation B1(n, mu) at n = `n` (Stable32 takes the
@@ -69,9 +75,11 @@ inline constexpr long monotone_below_averages = 100;
 // previous tau of the same curve (none at the first). alpha is clamped to the range where the edf exists.
 // NoiseIdRule::monotone: B1 at the number of averages, and below monotone_below_averages no result (lag-1, B1 or
 // carried) above reliable_alpha, the alpha identified at the last tau with at least that many averages (none: no
-// ceiling). NoiseIdRule::stable32 ignores reliable_alpha.
+// ceiling). NoiseIdRule::stable32 ignores reliable_alpha. `sums` (rate data; n = 0 or null: none): the lag-1
+// series' sums gathered by allan/oadev_sweep.hpp at m, used where the lag-1 method applies.
 [[nodiscard]] NoiseIdentification identify_noise(std::span<const double> phase, DataType type, Deviation deviation,
                                                  long m, long terms, std::optional<int> previous_alpha,
-                                                 NoiseIdRule rule, std::optional<int> reliable_alpha);
+                                                 NoiseIdRule rule, std::optional<int> reliable_alpha,
+                                                 const Lag1Sums* sums = nullptr);
 
 }  // namespace imutk::allan

@@ -1,0 +1,13 @@
+#pragma once
+// The OADEV hot loop, shared by the estimators and the one-sweep OADEV (allan/oadev_sweep.hpp).
+#include <cstddef>
+
+// Built for AVX-512 and AVX2 as well as the baseline; the loader picks the widest the CPU has (GCC target_clones).
+#define IMUTK_WIDE_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
+
+namespace imutk::allan {
+
+// Sum of squared second differences x[i+2s] - 2x[i+s] + x[i] for i = 0 .. count-1.
+double second_difference_energy(const double* x, std::ptrdiff_t s, std::ptrdiff_t count);
+
+}  // namespace imutk::allan
