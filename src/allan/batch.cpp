@@ -33,6 +33,23 @@ std::size_t phase_length(const ChannelInput& channel) {
 
 // One job per (channel, deviation), channel-major, with its averaging factors; everything that can be refused is
 // refused here, before any work.
+// Squares of differences of larger values overflow: every deviation would be inf, printed as null. The channels are
+// scanned on the workers (one read of every sample, the first of the batch), the first channel at fault reported.
+void check_magnitudes(const std::vector<ChannelInput>& channels, std::size_t threads) {
+  std::vector<std::size_t> first_bad(channels.size());
+  parallel_for(channels.size(), [&](std::size_t c, std::size_t) {
+    const std::span<const double> samples = channels[c].samples;
+    std::size_t i = 0;
+    while (i < samples.size() && std::abs(samples[i]) <= max_abs_value) ++i;
+    first_bad[c] = i;
+  }, worker_count(channels.size(), threads));
+  for (std::size_t c = 0; c < channels.size(); ++c)
+    if (first_bad[c] < channels[c].samples.size())
+      throw InputError("channel " + channels[c].name + ": sample " + std::to_string(first_bad[c] + 1) + " (" +
+                       format_number(channels[c].samples[first_bad[c]]) +
+                       ") is beyond the +-1e100 the deviations can square; rescale it (--scale)");
+}
+
 std::vector<Job> plan_jobs(const std::vector<ChannelInput>& channels, const BatchOptions& options) {
   if (options.deviations.empty()) throw UsageError("no deviation requested");
   std::vector<Job> jobs;
@@ -40,12 +57,6 @@ std::vector<Job> plan_jobs(const std::vector<ChannelInput>& channels, const Batc
     const ChannelInput& channel = channels[c];
     if (!(channel.rate_hz > 0.0) || !std::isfinite(channel.rate_hz))
       throw UsageError("channel " + channel.name + ": sample rate must be positive and finite");
-    // Squares of differences of larger values overflow: every deviation would be inf, printed as null.
-    for (std::size_t i = 0; i < channel.samples.size(); ++i)
-      if (!(std::abs(channel.samples[i]) <= max_abs_value))
-        throw InputError("channel " + channel.name + ": sample " + std::to_string(i + 1) + " (" +
-                         format_number(channel.samples[i]) +
-                         ") is beyond the +-1e100 the deviations can square; rescale it (--scale)");
     for (const Deviation deviation : options.deviations) {
       const long max_m = max_averaging_factor(deviation, phase_length(channel));
       if (max_m < 1)
@@ -62,6 +73,7 @@ std::vector<Job> plan_jobs(const std::vector<ChannelInput>& channels, const Batc
 std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, const BatchOptions& options,
                                     const ProgressCallback& progress) {
   const std::vector<Job> jobs = plan_jobs(channels, options);
+  check_magnitudes(channels, options.threads);
   std::size_t total_points = 0;
   for (const Job& job : jobs) total_points += job.factors.size();
   std::vector<AllanCurve> results(jobs.size());
