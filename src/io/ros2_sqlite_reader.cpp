@@ -5,17 +5,23 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "byte_cursor.hpp"
 #include "imu_collector.hpp"
 #include "mcap_reader.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/parallel.hpp"
 #include "imutk/io/contained_path.hpp"
 #include "imutk/io/reader.hpp"
 #include "ros2_imu.hpp"
@@ -117,28 +123,96 @@ class SqliteBag {
     }
     // None wanted here; or several IMU topics and none chosen, which the collector refuses, listing them.
     if (wanted.size() != 1) return;
-    const Wanted& topic = wanted.front();
-    // One pass over the table in rowid (recording) order; each blob is decoded where SQLite holds it.
-    Statement rows = prepare("SELECT timestamp, data, id FROM messages WHERE topic_id = ? ORDER BY id");
-    sqlite3_bind_int64(rows.get(), 1, topic.id);
-    const std::string where = "topic " + topic.name + ", message id ";
-    while (step(rows.get())) {
+    read_rows(wanted.front());
+  }
+
+ private:
+  // The decoded messages of one range of rowids.
+  struct Part {
+    std::vector<std::int64_t> header_ns, receive_ns;
+    std::vector<std::array<double, 6>> values;
+    std::exception_ptr error;  // the range's first bad message; the ones before it are kept
+  };
+  static constexpr sqlite3_int64 part_rows = sqlite3_int64{1} << 16;
+
+  // The messages table in rowid (recording) order, cut into ranges of rowids that the tasks of core/parallel read
+  // and decode each on its own connection (SQLite's stepping and the CDR decoding were one thread's work); the
+  // ranges are handed on to the series in order, each as soon as the one before it is, so that at most a few
+  // ranges wait in memory and a bad message is reported after exactly the messages before it.
+  template <typename Wanted>
+  void read_rows(const Wanted& topic) {
+    const std::pair<sqlite3_int64, sqlite3_int64> ids = id_range();
+    const sqlite3_int64 low = ids.first, high = ids.second;  // named, not bound: lambdas capture them
+    if (high < low) return;
+    const auto parts = static_cast<std::size_t>((high - low) / part_rows + 1);
+    const std::size_t workers = worker_count(parts);
+    std::vector<Database> connections;
+    for (std::size_t w = 1; w < workers; ++w) connections.emplace_back(open(path_), &sqlite3_close);
+    std::mutex mutex;
+    std::condition_variable turn;
+    std::size_t next = 0;  // the part whose messages go to the series next
+    bool failed = false;
+    parallel_for(parts, [&](std::size_t index, std::size_t worker) {
+      Part part;
+      try {
+        const sqlite3_int64 first = low + static_cast<sqlite3_int64>(index) * part_rows;
+        decode(worker == 0 ? db_.get() : connections[worker - 1].get(), topic.id, topic.name, first,
+               std::min(high, first + part_rows - 1), part);
+      } catch (...) {
+        const std::lock_guard lock(mutex);
+        failed = true;
+        turn.notify_all();
+        throw;
+      }
+      std::unique_lock lock(mutex);
+      turn.wait(lock, [&] { return next == index || failed; });
+      if (next != index) return;  // an earlier range failed
+      lock.unlock();
+      for (std::size_t i = 0; i < part.values.size(); ++i)
+        topic.series->add(part.header_ns[i], part.receive_ns[i], part.values[i]);
+      lock.lock();
+      if (part.error) failed = true;
+      ++next;
+      turn.notify_all();
+      if (part.error) std::rethrow_exception(part.error);
+    }, workers);
+  }
+
+  // Rows first .. last (rowids) of the topic, decoded into `part`.
+  void decode(sqlite3* db, std::int64_t topic_id, const std::string& topic_name, sqlite3_int64 first,
+              sqlite3_int64 last, Part& part) const {
+    Statement rows = prepare(db, "SELECT timestamp, data, id FROM messages WHERE topic_id = ? AND id BETWEEN ? AND ? "
+                                 "ORDER BY id");
+    sqlite3_bind_int64(rows.get(), 1, topic_id);
+    sqlite3_bind_int64(rows.get(), 2, first);
+    sqlite3_bind_int64(rows.get(), 3, last);
+    const std::string where = "topic " + topic_name + ", message id ";
+    part.header_ns.reserve(static_cast<std::size_t>(last - first + 1));
+    part.receive_ns.reserve(static_cast<std::size_t>(last - first + 1));
+    part.values.reserve(static_cast<std::size_t>(last - first + 1));
+    while (step(db, rows.get())) {
       const auto* data = static_cast<const char*>(sqlite3_column_blob(rows.get(), 1));
       const std::string_view bytes(data ? data : "", static_cast<std::size_t>(sqlite3_column_bytes(rows.get(), 1)));
       detail::ByteCursor cursor(bytes, path_, where, 0, "");
       detail::ImuMessage imu;
       try {
-        imu = detail::decode_ros2_imu(cursor);
-      } catch (const InputError&) {  // decoded again to name the row by its id, fetched only now
-        detail::ByteCursor named(bytes, path_, where, static_cast<std::uint64_t>(sqlite3_column_int64(rows.get(), 2)),
-                                 "");
-        imu = detail::decode_ros2_imu(named);
+        try {
+          imu = detail::decode_ros2_imu(cursor);
+        } catch (const InputError&) {  // decoded again to name the row by its id, fetched only now
+          detail::ByteCursor named(bytes, path_, where,
+                                   static_cast<std::uint64_t>(sqlite3_column_int64(rows.get(), 2)), "");
+          imu = detail::decode_ros2_imu(named);
+        }
+      } catch (const InputError&) {
+        part.error = std::current_exception();
+        return;
       }
-      topic.series->add(imu.stamp_ns, sqlite3_column_int64(rows.get(), 0), imu.values);
+      part.header_ns.push_back(imu.stamp_ns);
+      part.receive_ns.push_back(sqlite3_column_int64(rows.get(), 0));
+      part.values.push_back(imu.values);
     }
   }
 
- private:
   std::string path_;
   Database db_;
   detail::ImuCollector& collector_;
@@ -156,30 +230,37 @@ class SqliteBag {
     return db;
   }
 
-  [[noreturn]] void fail() const {
-    const int code = sqlite3_errcode(db_.get());
-    const std::string why = sqlite3_errmsg(db_.get());
+  [[noreturn]] void fail(sqlite3* db) const {
+    const int code = sqlite3_errcode(db);
+    const std::string why = sqlite3_errmsg(db);
     if (code == SQLITE_IOERR || code == SQLITE_CANTOPEN) throw IoError("cannot read '" + path_ + "': " + why);
     throw InputError(path_, 0, 0, "not a readable ROS 2 sqlite3 bag: " + why);
   }
 
-  Statement prepare(const char* sql) const {
+  Statement prepare(sqlite3* db, const char* sql) const {
     sqlite3_stmt* statement = nullptr;
-    if (sqlite3_prepare_v2(db_.get(), sql, -1, &statement, nullptr) != SQLITE_OK) fail();
+    if (sqlite3_prepare_v2(db, sql, -1, &statement, nullptr) != SQLITE_OK) fail(db);
     return {statement, &sqlite3_finalize};
   }
+  Statement prepare(const char* sql) const { return prepare(db_.get(), sql); }
 
-  bool step(sqlite3_stmt* statement) const {
+  bool step(sqlite3* db, sqlite3_stmt* statement) const {
     const int status = sqlite3_step(statement);
     if (status == SQLITE_ROW) return true;
     if (status == SQLITE_DONE) return false;
-    fail();
+    fail(db);
+  }
+  bool step(sqlite3_stmt* statement) const { return step(db_.get(), statement); }
+
+  // The smallest and largest rowid of the messages table (two lookups); high < low when it is empty.
+  std::pair<sqlite3_int64, sqlite3_int64> id_range() const {
+    Statement first = prepare("SELECT MIN(id) FROM messages"), last = prepare("SELECT MAX(id) FROM messages");
+    if (!step(first.get()) || !step(last.get()) || sqlite3_column_type(first.get(), 0) == SQLITE_NULL) return {1, 0};
+    return {sqlite3_column_int64(first.get(), 0), sqlite3_column_int64(last.get(), 0)};
   }
 
   std::size_t row_bound() const {
-    Statement first = prepare("SELECT MIN(id) FROM messages"), last = prepare("SELECT MAX(id) FROM messages");
-    if (!step(first.get()) || !step(last.get())) return 0;
-    const sqlite3_int64 low = sqlite3_column_int64(first.get(), 0), high = sqlite3_column_int64(last.get(), 0);
+    const auto [low, high] = id_range();
     return high >= low && high - low < (sqlite3_int64{1} << 40) ? static_cast<std::size_t>(high - low + 1) : 0;
   }
 
