@@ -93,6 +93,22 @@ TEST(McapReader, ZstdFramesWithoutContentSizeAreRead) {
   expect_same_numbers(read_log(path), read_log(recorded("imu.csv")));
 }
 
+// The sqlite3 reader's tasks read ranges of rowids: three ranges here, handed on in order; a message cut short in the
+// second range is named by its id (the text topic's message is row 1, so the 100 001st IMU message is id 100 002).
+TEST(RecordedReader, Sqlite3RangesGiveTheNumbersInOrder) {
+  const fs::path path = recorded("imu_long.db3");
+  REQUIRE_FIXTURE(path);
+  const ImuLog log = read_log(path);
+  expect_same_numbers(log, read_log(recorded("imu_long.csv")));
+  EXPECT_EQ(log.recording->messages, 140000U);
+  try {
+    (void)read_log(recorded("imu_long_bad.db3"));
+    ADD_FAILURE() << "a db3 with a message cut short was read";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("message id 100002"), std::string::npos) << error.what();
+  }
+}
+
 TEST(RecordedReader, ReceiveTimeGivesTheLoggerRate) {
   for (const char* name : {"imu_lz4.bag", "imu.db3", "imu_zstd.mcap"}) {
     const fs::path path = recorded(name);

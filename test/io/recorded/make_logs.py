@@ -292,6 +292,17 @@ def main():
         write_mcap_input(out("imu_gaps_mcap_input.bin"), gaps)
         write_ros1(out("imu_gaps.bag"), "lz4", [("/imu", [header_ns[i] for i in kept], [receive_ns[i] for i in kept],
                                                   [rows[i] for i in kept])])
+        # Longer than one range of the sqlite3 reader's tasks (65536 rowids): 140 000 messages after the text
+        # topic's one, as the bag and as CSV, and the same bag with message 100 001 cut short.
+        long_rows = samples(140_000, seed=12)
+        long_ns = stamps(len(long_rows), step_ns)
+        write_csv(out("imu_long.csv"), long_ns, long_rows)
+        long_imu = [(t, cdr_imu(t, row)) for t, row in zip(long_ns, long_rows)]
+        write_db3(out("imu_long.db3"), [("/rosout_text", "std_msgs/msg/String", other),
+                                        ("/imu", "sensor_msgs/msg/Imu", long_imu)])
+        long_imu[100_000] = (long_imu[100_000][0], long_imu[100_000][1][:40])
+        write_db3(out("imu_long_bad.db3"), [("/rosout_text", "std_msgs/msg/String", other),
+                                            ("/imu", "sensor_msgs/msg/Imu", long_imu)])
 
     for compression in ["none", "bz2", "lz4"]:
         write_ros1(out("imu_%s.bag" % compression), compression, [("/imu", header_ns, receive_ns, rows)])
