@@ -186,6 +186,24 @@ bool expanded_moments(const Lag1Sums& s, double c0, double c1, double scale, Mom
   return true;
 }
 
+// The least-squares coefficients of 1, u, u^2 (the first `size`) from t = {sum u^0..u^4, sum z u^0..u^2}: the
+// normal equations by Gaussian elimination.
+void solve_trend(const double t[8], int size, double fit[3]) {
+  const double u0 = t[0], u1 = t[1], u2 = t[2], u3 = t[3], u4 = t[4], z0 = t[5], z1 = t[6], z2 = t[7];
+  double normal[3][4] = {{u0, u1, u2, z0}, {u1, u2, u3, z1}, {u2, u3, u4, z2}};
+  for (int p = 0; p < size; ++p)
+    for (int r = p + 1; r < size; ++r) {
+      const double f = normal[r][p] / normal[p][p];
+      for (int c = p; c < size; ++c) normal[r][c] -= f * normal[p][c];
+      normal[r][3] -= f * normal[p][3];
+    }
+  for (int r = size - 1; r >= 0; --r) {
+    double sum = normal[r][3];
+    for (int c = r + 1; c < size; ++c) sum -= normal[r][c] * fit[c];
+    fit[r] = sum / normal[r][r];
+  }
+}
+
 // `sums`: the sweep's sums of the series (rate data only), or null to accumulate them here.
 template <bool Angle>
 NoiseIdentification lag1_series(const Series<Angle> z, std::size_t count, int d_max, const Lag1Sums* sums) {
@@ -201,20 +219,8 @@ NoiseIdentification lag1_series(const Series<Angle> z, std::size_t count, int d_
   } else {
     trend_sums(z.x, z.stride, count, scale, Angle, t);
   }
-  const double u0 = t[0], u1 = t[1], u2 = t[2], u3 = t[3], u4 = t[4], z0 = t[5], z1 = t[6], z2 = t[7];
-  double normal[3][4] = {{u0, u1, u2, z0}, {u1, u2, u3, z1}, {u2, u3, u4, z2}};
-  for (int p = 0; p < size; ++p)
-    for (int r = p + 1; r < size; ++r) {
-      const double f = normal[r][p] / normal[p][p];
-      for (int c = p; c < size; ++c) normal[r][c] -= f * normal[p][c];
-      normal[r][3] -= f * normal[p][3];
-    }
   double fit[3] = {};
-  for (int r = size - 1; r >= 0; --r) {
-    double sum = normal[r][3];
-    for (int c = r + 1; c < size; ++c) sum -= normal[r][c] * fit[c];
-    fit[r] = sum / normal[r][r];
-  }
+  solve_trend(t, size, fit);
   const double c0 = fit[0], c1 = fit[1], c2 = fit[2];
   auto residual = [&](std::size_t k) {
     const double u = static_cast<double>(k) * scale - 1.0;
