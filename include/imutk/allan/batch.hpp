@@ -2,7 +2,11 @@
 // Several deviations for many channels of one log, on a small pool of threads over (channel, deviation) jobs.
 // Memory: one phase array per worker (rate channels are integrated into it, each segment between gaps on its own;
 // angle channels are used in place), so the extra memory is threads x (samples + segments) doubles, whatever the
-// number of channels.
+// number of channels. Why not none (issue 25): the samples are read again after this call (the noise fit's channel
+// means and spectrum), so they cannot be integrated in place; and the integration is a compensated running sum whose
+// every bit the deviations inherit (a phase of 1e2 differenced down to 1e-4 turns an ulp into the 10th digit), a
+// serial chain that cannot be cut into the OADEV sweep's blocks, where factor m reads x[i + 2m] long before the
+// chain reaches it. One shared array would leave the other worker idle during every integration.
 #include <cstddef>
 #include <span>
 #include <string>
