@@ -37,12 +37,15 @@ std::size_t phase_length(const ChannelInput& channel) {
 // scanned on the workers (one read of every sample, the first of the batch), the first channel at fault reported.
 void check_magnitudes(const std::vector<ChannelInput>& channels, std::size_t threads) {
   std::vector<std::size_t> first_bad(channels.size());
-  parallel_for(channels.size(), [&](std::size_t c, std::size_t) {
-    const std::span<const double> samples = channels[c].samples;
-    std::size_t i = 0;
-    while (i < samples.size() && std::abs(samples[i]) <= max_abs_value) ++i;
-    first_bad[c] = i;
-  }, worker_count(channels.size(), threads));
+  parallel_for(
+      channels.size(),
+      [&](std::size_t c, std::size_t) {
+        const std::span<const double> samples = channels[c].samples;
+        std::size_t i = 0;
+        while (i < samples.size() && std::abs(samples[i]) <= max_abs_value) ++i;
+        first_bad[c] = i;
+      },
+      worker_count(channels.size(), threads));
   for (std::size_t c = 0; c < channels.size(); ++c)
     if (first_bad[c] < channels[c].samples.size())
       throw InputError("channel " + channels[c].name + ": sample " + std::to_string(first_bad[c] + 1) + " (" +

@@ -70,10 +70,9 @@ AllanCurve compute_from_phase(std::span<const double> phase, double rate_hz, Dat
     point.n = estimate_m.n;
     point.dev = std::sqrt(estimate_m.variance);
     if (options.bounds) {
-      point.alpha =
-          identify_noise(phase, type, deviation, m, point.n, previous_alpha, options.noise_id, reliable_alpha,
-                         one_sweep ? &sweep.lag1[j] : nullptr)
-              .alpha;
+      point.alpha = identify_noise(phase, type, deviation, m, point.n, previous_alpha, options.noise_id, reliable_alpha,
+                                   one_sweep ? &sweep.lag1[j] : nullptr)
+                        .alpha;
       point.edf = equivalent_dof(deviation, point.alpha, m, phase.size());
       const Interval bounds = chi_squared_bounds(point.dev, point.edf, options.confidence);
       point.lo = bounds.lo;

@@ -19,20 +19,20 @@ IMUTK_WIDE_KERNEL void add_lag1_terms(const double* x, std::size_t m, std::size_
   double u0 = 0, u1 = 0, u2 = 0, u3 = 0, u4 = 0, z0 = 0, z1 = 0, z2 = 0, zz = 0, zl = 0;
   const double start = static_cast<double>(k_lo) * h - 1.0;
   const double* p = x + k_lo * m;
-#define IMUTK_LAG1_BODY(HERE, NEXT, AFTER)                   \
-  const double u = start + static_cast<double>(j) * h;       \
-  const double z = p[NEXT] - p[HERE];                        \
-  const double following = p[AFTER] - p[NEXT];               \
-  const double uu = u * u;                                   \
-  u0 += 1.0;                                                 \
-  u1 += u;                                                   \
-  u2 += uu;                                                  \
-  u3 += uu * u;                                              \
-  u4 += uu * uu;                                             \
-  z0 += z;                                                   \
-  z1 += u * z;                                               \
-  z2 += uu * z;                                              \
-  zz += z * z;                                               \
+#define IMUTK_LAG1_BODY(HERE, NEXT, AFTER)             \
+  const double u = start + static_cast<double>(j) * h; \
+  const double z = p[NEXT] - p[HERE];                  \
+  const double following = p[AFTER] - p[NEXT];         \
+  const double uu = u * u;                             \
+  u0 += 1.0;                                           \
+  u1 += u;                                             \
+  u2 += uu;                                            \
+  u3 += uu * u;                                        \
+  u4 += uu * uu;                                       \
+  z0 += z;                                             \
+  z1 += u * z;                                         \
+  z2 += uu * z;                                        \
+  zz += z * z;                                         \
   zl += z * following;
   if (m == 1) {
 #pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2, zz, zl)
@@ -85,11 +85,10 @@ OadevSweep oadev_sweep(std::span<const double> x, std::span<const long> factors,
       // The k with k m in this block, up to the last but one of the series (its successor is read too).
       const auto step = static_cast<std::size_t>(m);
       const std::size_t k_lo = (static_cast<std::size_t>(begin) + step - 1) / step;
-      const std::size_t k_hi =
-          std::min((static_cast<std::size_t>(begin + block) + step - 1) / step, intervals[j] - 1);
+      const std::size_t k_hi = std::min((static_cast<std::size_t>(begin + block) + step - 1) / step, intervals[j] - 1);
       if (k_hi > k_lo)
-        add_lag1_terms(x.data(), step, k_lo, static_cast<int>(k_hi - k_lo),
-                       2.0 / static_cast<double>(intervals[j] - 1), &acc[10 * j]);
+        add_lag1_terms(x.data(), step, k_lo, static_cast<int>(k_hi - k_lo), 2.0 / static_cast<double>(intervals[j] - 1),
+                       &acc[10 * j]);
     }
   out.variances.resize(count);
   for (std::size_t j = 0; j < count; ++j) {

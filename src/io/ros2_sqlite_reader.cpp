@@ -19,11 +19,11 @@
 
 #include "byte_cursor.hpp"
 #include "imu_collector.hpp"
-#include "mcap_reader.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/core/parallel.hpp"
 #include "imutk/io/contained_path.hpp"
 #include "imutk/io/reader.hpp"
+#include "mcap_reader.hpp"
 #include "ros2_imu.hpp"
 #include "sqlite_read_ahead.hpp"
 
@@ -152,37 +152,41 @@ class SqliteBag {
     std::condition_variable turn;
     std::size_t next = 0;  // the part whose messages go to the series next
     bool failed = false;
-    parallel_for(parts, [&](std::size_t index, std::size_t worker) {
-      Part part;
-      try {
-        const sqlite3_int64 first = low + static_cast<sqlite3_int64>(index) * part_rows;
-        decode(worker == 0 ? db_.get() : connections[worker - 1].get(), topic.id, topic.name, first,
-               std::min(high, first + part_rows - 1), part);
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        failed = true;
-        turn.notify_all();
-        throw;
-      }
-      std::unique_lock lock(mutex);
-      turn.wait(lock, [&] { return next == index || failed; });
-      if (next != index) return;  // an earlier range failed
-      lock.unlock();
-      for (std::size_t i = 0; i < part.values.size(); ++i)
-        topic.series->add(part.header_ns[i], part.receive_ns[i], part.values[i]);
-      lock.lock();
-      if (part.error) failed = true;
-      ++next;
-      turn.notify_all();
-      if (part.error) std::rethrow_exception(part.error);
-    }, workers);
+    parallel_for(
+        parts,
+        [&](std::size_t index, std::size_t worker) {
+          Part part;
+          try {
+            const sqlite3_int64 first = low + static_cast<sqlite3_int64>(index) * part_rows;
+            decode(worker == 0 ? db_.get() : connections[worker - 1].get(), topic.id, topic.name, first,
+                   std::min(high, first + part_rows - 1), part);
+          } catch (...) {
+            const std::lock_guard lock(mutex);
+            failed = true;
+            turn.notify_all();
+            throw;
+          }
+          std::unique_lock lock(mutex);
+          turn.wait(lock, [&] { return next == index || failed; });
+          if (next != index) return;  // an earlier range failed
+          lock.unlock();
+          for (std::size_t i = 0; i < part.values.size(); ++i)
+            topic.series->add(part.header_ns[i], part.receive_ns[i], part.values[i]);
+          lock.lock();
+          if (part.error) failed = true;
+          ++next;
+          turn.notify_all();
+          if (part.error) std::rethrow_exception(part.error);
+        },
+        workers);
   }
 
   // Rows first .. last (rowids) of the topic, decoded into `part`.
   void decode(sqlite3* db, std::int64_t topic_id, const std::string& topic_name, sqlite3_int64 first,
               sqlite3_int64 last, Part& part) const {
-    Statement rows = prepare(db, "SELECT timestamp, data, id FROM messages WHERE topic_id = ? AND id BETWEEN ? AND ? "
-                                 "ORDER BY id");
+    Statement rows = prepare(db,
+                             "SELECT timestamp, data, id FROM messages WHERE topic_id = ? AND id BETWEEN ? AND ? "
+                             "ORDER BY id");
     sqlite3_bind_int64(rows.get(), 1, topic_id);
     sqlite3_bind_int64(rows.get(), 2, first);
     sqlite3_bind_int64(rows.get(), 3, last);
@@ -199,8 +203,8 @@ class SqliteBag {
         try {
           imu = detail::decode_ros2_imu(cursor);
         } catch (const InputError&) {  // decoded again to name the row by its id, fetched only now
-          detail::ByteCursor named(bytes, path_, where,
-                                   static_cast<std::uint64_t>(sqlite3_column_int64(rows.get(), 2)), "");
+          detail::ByteCursor named(bytes, path_, where, static_cast<std::uint64_t>(sqlite3_column_int64(rows.get(), 2)),
+                                   "");
           imu = detail::decode_ros2_imu(named);
         }
       } catch (const InputError&) {

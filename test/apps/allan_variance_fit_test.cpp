@@ -1,8 +1,8 @@
 // allan-variance --fit, --fit-range, --terms, --plot, --kalibr, through the built command.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "imutk/core/atomic_file.hpp"

@@ -7,11 +7,10 @@
 #include <map>
 
 #include "imutk/allan/deviation.hpp"
-#include "imutk/allan/taus.hpp"
 #include "imutk/allan/estimators.hpp"
+#include "imutk/allan/taus.hpp"
 #include "imutk/noise/analysis.hpp"
 #include "imutk/synth/generator.hpp"
-
 #include "sanitized_build.hpp"
 
 namespace imutk::noise {

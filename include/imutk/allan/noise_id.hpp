@@ -59,8 +59,7 @@ inline constexpr long monotone_below_averages = 100;
 // The same for rate data from the sums of its series that allan/oadev_sweep.hpp gathered (sums.n must be the
 // series' length on `phase`): no pass of its own for the trend, and none for the order-0 moments unless the trend
 // dominates the series; the higher orders read the phase as above.
-[[nodiscard]] NoiseIdentification lag1_noise_id(const Lag1Sums& sums, std::span<const double> phase, long m,
-                                                int d_max);
+[[nodiscard]] NoiseIdentification lag1_noise_id(const Lag1Sums& sums, std::span<const double> phase, long m, int d_max);
 
 // B1-ratio identification at factor m: B1 = sample variance / non-overlapping Allan variance of the averages
 // y_k = (x[(k+1)m] - x[km]) / tau, compared with its expectation B1(n, mu) at n = `n` (Stable32 takes the
@@ -68,7 +67,6 @@ inline constexpr long monotone_below_averages = 100;
 // at the number of averages). When B1 points at phase noise, R(n) = Mod var / Allan var (overlapping, computed
 // here) separates white (+2) from flicker (+1) PM. Candidates alpha from +2 down to min_alpha.
 [[nodiscard]] NoiseIdentification b1_noise_id(std::span<const double> phase, long m, long n, int min_alpha);
-
 
 // The noise type identified for `deviation` at averaging factor m on N phase samples (`type`: the original data's
 // type), with the switch-over above; `terms` is the estimator's n at m and previous_alpha the alpha identified at the
