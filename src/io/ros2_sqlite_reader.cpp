@@ -132,6 +132,12 @@ class SqliteBag {
     std::vector<std::int64_t> header_ns, receive_ns;
     std::vector<std::array<double, 6>> values;
     std::exception_ptr error;  // the range's first bad message; the ones before it are kept
+    void clear() {
+      header_ns.clear();
+      receive_ns.clear();
+      values.clear();
+      error = nullptr;
+    }
   };
   static constexpr sqlite3_int64 part_rows = sqlite3_int64{1} << 16;
 
@@ -150,12 +156,14 @@ class SqliteBag {
     for (std::size_t w = 1; w < workers; ++w) connections.emplace_back(open(path_), &sqlite3_close);
     std::mutex mutex;
     std::condition_variable turn;
+    std::vector<Part> scratch(workers);
     std::size_t next = 0;  // the part whose messages go to the series next
     bool failed = false;
     parallel_for(
         parts,
         [&](std::size_t index, std::size_t worker) {
-          Part part;
+          Part& part = scratch[worker];  // its buffers reused: fresh ones cost the kernel's page zeroing each time
+          part.clear();
           try {
             const sqlite3_int64 first = low + static_cast<sqlite3_int64>(index) * part_rows;
             decode(worker == 0 ? db_.get() : connections[worker - 1].get(), topic.id, topic.name, first,
