@@ -1,21 +1,24 @@
 // The fit against logs from the project's generator with known terms (12 h at 200 Hz, generated once per binary),
-// and the calibration of its sigmas on 50 seeded shorter logs.
+// and the calibration of its sigmas on 50 seeded shorter logs. Under the sanitizers (10-20x slower) the short
+// variant: a 2-hour log and 10 calibration logs, with the assertions that such a log can support (issue 25: CI time).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 
 #include "imutk/allan/deviation.hpp"
-#include "imutk/allan/taus.hpp"
 #include "imutk/allan/estimators.hpp"
+#include "imutk/allan/taus.hpp"
 #include "imutk/noise/analysis.hpp"
 #include "imutk/synth/generator.hpp"
+#include "sanitized_build.hpp"
 
 namespace imutk::noise {
 namespace {
 
 constexpr double rate = 200.0;
 constexpr double twelve_hours = 12.0 * 3600.0;
+constexpr double log_duration = test::sanitized_build ? 2.0 * 3600.0 : twelve_hours;
 
 // Truths (deg/s units): N 0.01 deg/s*sqrt(s) = 0.6 deg/sqrt(h); B 0.005 deg/s = 18 deg/h, floor from ~9 s to
 // ~370 s; K 3e-4 deg/s/sqrt(s), dominating beyond ~1000 s; Q 2e-4 deg*s... quantization visible below ~0.1 s.
@@ -45,7 +48,7 @@ const std::map<std::string, allan::AllanCurve>& twelve_hour_curves() {
   static const std::map<std::string, allan::AllanCurve> curves = [] {
     synth::LogSpec spec;
     spec.rate_hz = rate;
-    spec.duration_s = twelve_hours;
+    spec.duration_s = log_duration;
     spec.seed = 20261213;
     spec.with_time = false;
     spec.channels = {channel("wbk", 0.01, 0.005, 3e-4, 0.0), channel("qwbk", 0.01, 0.005, 3e-4, 2e-3),
@@ -120,9 +123,9 @@ TEST(NoiseSynthetic, SlopeMethodReadsTheWhiteAndFlickerTerms) {
 }
 
 // Calibration: 50 seeded 1-hour logs at 100 Hz (N, B and K all visible); each true value inside its reported
-// 2 sigma in at least 90 % of the runs.
+// 2 sigma in at least 90 % of the runs (the first 10 seeds under the sanitizers).
 TEST(NoiseSynthetic, SigmasAreCalibratedOnFiftyShorterLogs) {
-  const int runs = 50;
+  const int runs = test::sanitized_build ? 10 : 50;
   int inside_n = 0, inside_b = 0, inside_k = 0, all = 0;
   for (int run = 0; run < runs; ++run) {
     synth::LogSpec spec;
