@@ -1,6 +1,7 @@
 #include "imutk/core/json_input.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <set>
 #include <vector>
 
@@ -9,7 +10,7 @@
 namespace imutk::json_input {
 namespace {
 
-using nlohmann::json;
+using json = Document;
 
 // nlohmann reports the byte offset (1-based) of the character where parsing failed.
 [[noreturn]] void malformed(const std::string& source, std::string_view text, const json::parse_error& error) {
@@ -55,7 +56,7 @@ json parse(std::string_view text, const std::string& source) {
   }
 }
 
-Node::Node(const nlohmann::json& value, std::string source, std::string path)
+Node::Node(const Document& value, std::string source, std::string path)
     : value_(&value), source_(std::move(source)), path_(std::move(path)) {}
 
 void Node::fail(const std::string& problem) const {
@@ -72,12 +73,37 @@ bool Node::has(std::string_view key) const {
   return it != value_->end() && !it->is_null();
 }
 
+std::string Node::child_path(std::string_view key) const {
+  return path_ == "(root)" ? std::string(key) : path_ + "." + std::string(key);
+}
+
 Node Node::at(std::string_view key) const {
   require_object();
-  const std::string child = path_ + "." + std::string(key);
   const auto it = value_->find(key);
-  if (it == value_->end()) throw InputError(source_, 0, 0, "missing key '" + child + "'");
-  return Node(*it, source_, path_ == "(root)" ? std::string(key) : child);
+  if (it == value_->end()) throw InputError(source_, 0, 0, "missing key '" + child_path(key) + "'");
+  return Node(*it, source_, child_path(key));
+}
+
+std::vector<std::pair<std::string, Node>> Node::members() const {
+  require_object();
+  std::vector<std::pair<std::string, Node>> out;
+  for (const auto& item : value_->items()) out.emplace_back(item.key(), Node(item.value(), source_, child_path(item.key())));
+  return out;
+}
+
+void Node::only_keys(std::initializer_list<std::string_view> keys) const {
+  only_keys(std::vector<std::string>(keys.begin(), keys.end()));
+}
+
+void Node::only_keys(const std::vector<std::string>& keys) const {
+  require_object();
+  for (const auto& item : value_->items()) {
+    if (std::find(keys.begin(), keys.end(), item.key()) != keys.end()) continue;
+    std::string accepted;
+    for (const auto& key : keys) accepted += (accepted.empty() ? "" : ", ") + key;
+    throw InputError(source_, 0, 0,
+                     "unknown key '" + child_path(item.key()) + "' (accepted here: " + accepted + ")");
+  }
 }
 
 std::optional<Node> Node::find(std::string_view key) const {
@@ -100,6 +126,20 @@ double Node::number() const {
   return value_->get<double>();
 }
 
+long long Node::integer() const {
+  if (!value_->is_number_integer()) fail("must be a whole number");
+  if (value_->is_number_unsigned() && value_->get<unsigned long long>() >
+                                          static_cast<unsigned long long>(std::numeric_limits<long long>::max()))
+    fail("is too large");
+  return value_->get<long long>();
+}
+
+std::size_t Node::count() const {
+  const long long value = integer();
+  if (value < 0) fail("must be a whole number >= 0");
+  return static_cast<std::size_t>(value);
+}
+
 std::string Node::string() const {
   if (!value_->is_string()) fail("must be a string");
   return value_->get<std::string>();
@@ -110,6 +150,18 @@ bool Node::boolean() const {
   return value_->get<bool>();
 }
 
+std::vector<double> Node::numbers() const {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < size(); ++i) out.push_back((*this)[i].number());
+  return out;
+}
+
+std::vector<std::string> Node::strings() const {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < size(); ++i) out.push_back((*this)[i].string());
+  return out;
+}
+
 double Node::number_or(std::string_view key, double fallback) const {
   const auto member = find(key);
   return member ? member->number() : fallback;
@@ -118,6 +170,11 @@ double Node::number_or(std::string_view key, double fallback) const {
 std::string Node::string_or(std::string_view key, const std::string& fallback) const {
   const auto member = find(key);
   return member ? member->string() : fallback;
+}
+
+bool Node::boolean_or(std::string_view key, bool fallback) const {
+  const auto member = find(key);
+  return member ? member->boolean() : fallback;
 }
 
 int schema_version(const Node& root, int newest, std::string_view format) {

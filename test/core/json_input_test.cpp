@@ -25,7 +25,7 @@ TEST(JsonInput, DuplicateKeysAreRefusedAtAnyDepth) {
 }
 
 TEST(JsonInput, ContentErrorsNameTheKeyPath) {
-  const nlohmann::json document = parse(R"({"groups": [{"x": "text"}]})", "f.json");
+  const Document document = parse(R"({"groups": [{"x": "text"}]})", "f.json");
   const Node root(document, "f.json");
   try {
     (void)root.at("groups")[0].at("x").number();
@@ -49,9 +49,73 @@ TEST(JsonInput, ReadMapsEscapingNlohmannExceptions) {
                InputError);  // out_of_range
 }
 
+// The message of the InputError that `read_document` throws on `text`, or "" when it reads.
+template <typename Read>
+std::string refusal(const char* text, Read&& read_document) {
+  try {
+    (void)read(text, "f.json", read_document);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JsonInput, UnknownKeysAreRefusedWithTheirFullPath) {
+  const auto groups = [](const Node& root) {
+    root.only_keys({"groups"});
+    const Node list = root.at("groups");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      list[i].only_keys({"name", "conditions"});
+      if (const auto conditions = list[i].find("conditions")) conditions->only_keys({"motor"});
+    }
+    return list.size();
+  };
+  EXPECT_EQ(refusal(R"({"groups": [{"name": "a", "conditions": {"motor": "on"}}]})", groups), "");
+  const std::string nested = refusal(
+      R"({"groups": [{"name": "a"}, {"name": "b"}, {"name": "c"}, {"conditions": {"motor": "on", "foo": 1}}]})",
+      groups);
+  EXPECT_NE(nested.find("unknown key 'groups[3].conditions.foo'"), std::string::npos) << nested;
+  EXPECT_NE(nested.find("accepted here: motor"), std::string::npos) << nested;
+  EXPECT_NE(refusal(R"({"group": []})", groups).find("unknown key 'group'"), std::string::npos);
+  EXPECT_NE(refusal(R"({"groups": [{"nme": "a"}]})", groups).find("'groups[0].nme'"), std::string::npos);
+  EXPECT_NE(refusal(R"({"groups": [[1]]})", groups).find("'groups[0]' is not an object"), std::string::npos);
+}
+
+TEST(JsonInput, ScalarsAndArraysNameThePathOfTheBadValue) {
+  const auto read_all = [](const Node& root) {
+    (void)root.at("n").count();
+    (void)root.at("x").number();
+    (void)root.at("flag").boolean();
+    (void)root.at("levels").strings();
+    return root.at("values").numbers();
+  };
+  const char* good = R"({"n": 3, "x": 1.5, "flag": true, "levels": ["a", "b"], "values": [1, 2.5]})";
+  EXPECT_EQ(refusal(good, read_all), "");
+  EXPECT_EQ(read(good, "f.json", read_all), (std::vector<double>{1.0, 2.5}));
+  EXPECT_NE(refusal(R"({"n": -1})", read_all).find("'n' must be a whole number >= 0"), std::string::npos);
+  EXPECT_NE(refusal(R"({"n": 2.5})", read_all).find("'n' must be a whole number"), std::string::npos);
+  EXPECT_NE(refusal(R"({"n": 1, "x": 1e999})", read_all).find("number overflow"), std::string::npos);  // no infinity
+  EXPECT_NE(refusal(R"({"n": 1, "x": 1, "flag": 1})", read_all).find("'flag' must be true or false"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"n": 1, "x": 1, "flag": true, "levels": ["a", 2]})", read_all).find("'levels[1]'"),
+            std::string::npos);
+  EXPECT_NE(refusal(R"({"n": 1, "x": 1, "flag": true, "levels": [], "values": {}})", read_all)
+                .find("'values' must be an array"),
+            std::string::npos);
+}
+
+TEST(JsonInput, MembersKeepTheFileOrderWithTheirPaths) {
+  const Document document = parse(R"({"at": {"z": "1", "a": "2"}})", "f.json");
+  const auto members = Node(document, "f.json").at("at").members();
+  ASSERT_EQ(members.size(), 2u);
+  EXPECT_EQ(members[0].first, "z");
+  EXPECT_EQ(members[0].second.string(), "1");
+  EXPECT_EQ(members[1].second.path(), "at.a");
+}
+
 TEST(JsonInput, SchemaVersionRule) {
   const auto version = [](const char* text) {
-    const nlohmann::json document = parse(text, "f.json");
+    const Document document = parse(text, "f.json");
     return schema_version(Node(document, "f.json"), 2, "test");
   };
   EXPECT_EQ(version("{}"), 1);  // written before versions were recorded

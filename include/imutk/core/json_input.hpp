@@ -6,27 +6,37 @@
 // Versions: each file format has a schema_version (an integer at the root). A file without one was written before
 // versions were recorded and is read as version 1; a version above the reader's is refused (written by a newer
 // imutk). Formats add fields compatibly within a version; a change that old readers would misread bumps it.
+//
+// Unknown keys: every reader lists the keys each object may hold (Node::only_keys), so a misspelt or misplaced key
+// is refused with its full path ("groups[3].conditions.foo") instead of being ignored.
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace imutk::json_input {
 
+// Objects keep the file's order of keys, so that a reader can restore the order a writer gave (conditions in the
+// design's factor order, named measures) and report problems in reading order.
+using Document = nlohmann::ordered_json;
+
 // Parses `text`; malformed JSON -> InputError(source, line, column, ...); a key given twice in one object ->
 // InputError naming it (nlohmann would keep the last silently).
-[[nodiscard]] nlohmann::json parse(std::string_view text, const std::string& source);
+[[nodiscard]] Document parse(std::string_view text, const std::string& source);
 
 // A value inside a parsed document with the path that leads to it ("results[0].noise.fit.N"), so that each
 // problem names the file and the key.
 class Node {
  public:
   // `value` must outlive the node (and every node taken from it); `source` is copied.
-  Node(const nlohmann::json& value, std::string source, std::string path = "(root)");
+  Node(const Document& value, std::string source, std::string path = "(root)");
 
-  [[nodiscard]] const nlohmann::json& value() const noexcept { return *value_; }
+  [[nodiscard]] const Document& value() const noexcept { return *value_; }
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
   [[nodiscard]] const std::string& source() const noexcept { return source_; }
 
@@ -40,9 +50,22 @@ class Node {
   [[nodiscard]] std::size_t size() const;  // throws unless an array
   [[nodiscard]] Node operator[](std::size_t index) const;
 
-  [[nodiscard]] double number() const;
+  // Members of an object in the file's order, each with its path (for objects keyed by name: conditions, measures).
+  [[nodiscard]] std::vector<std::pair<std::string, Node>> members() const;
+  // Refuses any member not in `keys`: InputError "unknown key 'path.key' (accepted here: a, b)". Throws unless an
+  // object.
+  void only_keys(std::initializer_list<std::string_view> keys) const;
+  void only_keys(const std::vector<std::string>& keys) const;
+
+  [[nodiscard]] double number() const;  // always finite: the parser refuses literals that overflow
+  // A whole number >= 0 (a count, an index, a sample number); 3.0 is refused as it is not what a writer writes.
+  [[nodiscard]] std::size_t count() const;
+  [[nodiscard]] long long integer() const;
   [[nodiscard]] std::string string() const;
   [[nodiscard]] bool boolean() const;
+  // Arrays of one type, each element checked as above (the error names the element: "levels[2]").
+  [[nodiscard]] std::vector<double> numbers() const;
+  [[nodiscard]] std::vector<std::string> strings() const;
   // Any type nlohmann converts to; its exceptions become InputError naming this path.
   template <typename T>
   [[nodiscard]] T get() const {
@@ -55,12 +78,14 @@ class Node {
   // member(key).number() etc. with a default when the key is absent or null.
   [[nodiscard]] double number_or(std::string_view key, double fallback) const;
   [[nodiscard]] std::string string_or(std::string_view key, const std::string& fallback) const;
+  [[nodiscard]] bool boolean_or(std::string_view key, bool fallback) const;
 
   [[noreturn]] void fail(const std::string& problem) const;
 
  private:
   void require_object() const;
-  const nlohmann::json* value_;
+  [[nodiscard]] std::string child_path(std::string_view key) const;
+  const Document* value_;
   std::string source_;
   std::string path_;
 };
@@ -72,7 +97,7 @@ int schema_version(const Node& root, int newest, std::string_view format);
 // `source`.
 template <typename Read>
 auto read(std::string_view text, const std::string& source, Read&& read_document) {
-  const nlohmann::json document = parse(text, source);
+  const Document document = parse(text, source);
   try {
     return read_document(Node(document, source));
   } catch (const nlohmann::json::exception& error) {
