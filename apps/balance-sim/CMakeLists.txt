@@ -1,1 +1,1 @@
-imutk_add_app(balance-sim SOURCES main.cpp DEPENDS imutk::sim imutk::noise imutk::report imutk::kalman imutk::figure)
+imutk_add_app(balance-sim SOURCES main.cpp DEPENDS imutk::sim imutk::noise imutk::stats imutk::kalman imutk::figure)

@@ -11,7 +11,7 @@
 #include "imutk/figure/figure.hpp"
 #include "imutk/kalman/units.hpp"
 #include "imutk/noise/fit_file.hpp"
-#include "imutk/report/placement_report.hpp"
+#include "imutk/stats/placement_results_file.hpp"
 #include "imutk/sim/gyro_noise_choice.hpp"
 #include "imutk/sim/controller_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
         o.placements_path.empty()
             ? sim::thesis_table_4_1_scenarios(sensors)
             : sim::scenarios_from_placements(
-                  report::read_placement_results(read_file(o.placements_path), o.placements_path).groups, sensors);
+                  stats::read_placement_results(read_file(o.placements_path), o.placements_path).groups, sensors);
     if (placements.empty()) throw InputError(o.placements_path, 0, 0, "no groups");
     kalman::FilterConstants<double> filter;
     if (o.q_angle) filter.q_angle = *o.q_angle;

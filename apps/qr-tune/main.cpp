@@ -24,7 +24,7 @@
 #include "imutk/kalman/tilt.hpp"
 #include "imutk/kalman/tuning_io.hpp"
 #include "imutk/noise/fit_file.hpp"
-#include "imutk/report/placement_report.hpp"
+#include "imutk/stats/placement_results_file.hpp"
 
 namespace {
 
@@ -151,7 +151,7 @@ void run_noise(const Options& o) {
 void run_placements(const Options& o) {
   if (!o.rate_hz) throw imutk::UsageError("--placements needs --rate (the filter's loop rate, Hz)");
   if (o.gyro_noise.empty()) throw imutk::UsageError("--placements needs --gyro-noise FIT.json for Q_angle and Q_bias");
-  const auto groups = imutk::report::read_placement_results(imutk::read_file(o.placements), o.placements).groups;
+  const auto groups = imutk::stats::read_placement_results(imutk::read_file(o.placements), o.placements).groups;
   const imutk::noise::NoiseFitFile fit = read_fit(o.gyro_noise);
   const auto& gyro = gyro_model(fit.models, o, o.gyro_noise);
   require_good_fits(o, fit.context, o.gyro_noise, {gyro.channel});

@@ -11,7 +11,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/kalman/units.hpp"
 #include "imutk/noise/fit_file.hpp"
-#include "imutk/report/placement_report.hpp"
+#include "imutk/stats/placement_results_file.hpp"
 #include "imutk/sim/controller_choice.hpp"
 #include "imutk/sim/gyro_noise_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
@@ -73,7 +73,7 @@ py::object simulate_balance(const Setup& setup, const py::object& noise_fit, con
   } else {
     std::string source;
     const std::string text = json_text(placements, "placements", source);
-    scenarios = sim::scenarios_from_placements(report::read_placement_results(text, source).groups, sensors);
+    scenarios = sim::scenarios_from_placements(stats::read_placement_results(text, source).groups, sensors);
     if (scenarios.empty()) throw InputError(source, 0, 0, "no groups");
   }
   nlohmann::json document;

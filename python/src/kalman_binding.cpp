@@ -1,6 +1,6 @@
 // imutk.tune_kalman / imutk.tune_placements: what `qr-tune --noise` and `qr-tune --placements` compute, as their
 // JSON document (kalman/tuning_io.hpp writes it). The noise fit and results.json are read by their owners
-// (noise/fit_file.hpp, report/placement_report.hpp), from a file or from the dict imutk.analyse / placement_study
+// (noise/fit_file.hpp, stats/placement_results_file.hpp), from a file or from the dict imutk.analyse / placement_study
 // returned.
 #include <optional>
 #include <string>
@@ -13,7 +13,7 @@
 #include "imutk/kalman/placement_tuning.hpp"
 #include "imutk/kalman/tuning_io.hpp"
 #include "imutk/noise/fit_file.hpp"
-#include "imutk/report/placement_report.hpp"
+#include "imutk/stats/placement_results_file.hpp"
 
 namespace py = pybind11;
 
@@ -88,7 +88,7 @@ py::object tune_placements(const py::handle& placements, const py::handle& gyro_
                            const std::optional<std::string>& gyro_channel) {
   std::string results_source, fit_source;
   const std::string results_text = json_text(placements, "placements", results_source);
-  const auto groups = report::read_placement_results(results_text, results_source).groups;
+  const auto groups = stats::read_placement_results(results_text, results_source).groups;
   const noise::NoiseFitFile fit = read_fit(gyro_noise, "gyro_noise", fit_source);
   const auto& gyro = gyro_model(fit, gyro_channel, fit_source);
   kalman::TuningFile file;

@@ -95,12 +95,16 @@ void Node::only_keys(std::initializer_list<std::string_view> keys) const {
   only_keys(std::vector<std::string>(keys.begin(), keys.end()));
 }
 
-void Node::only_keys(const std::vector<std::string>& keys) const {
+void Node::only_keys(const std::vector<std::string>& keys, const std::vector<std::string>& prefixes) const {
   require_object();
   for (const auto& item : value_->items()) {
     if (std::find(keys.begin(), keys.end(), item.key()) != keys.end()) continue;
+    if (std::any_of(prefixes.begin(), prefixes.end(),
+                    [&](const std::string& prefix) { return item.key().rfind(prefix, 0) == 0; }))
+      continue;
     std::string accepted;
     for (const auto& key : keys) accepted += (accepted.empty() ? "" : ", ") + key;
+    for (const auto& prefix : prefixes) accepted += (accepted.empty() ? "" : ", ") + prefix + "*";
     throw InputError(source_, 0, 0,
                      "unknown key '" + child_path(item.key()) + "' (accepted here: " + accepted + ")");
   }

@@ -8,6 +8,7 @@
 #include "imutk/core/error.hpp"
 #include "imutk/report/format.hpp"
 #include "imutk/report/placement_report.hpp"
+#include "imutk/stats/placement_results_file.hpp"
 #include "imutk/sim/prediction_report.hpp"
 #include "imutk/sim/recording_gyro_noise.hpp"
 #include "map_section.hpp"
@@ -168,7 +169,7 @@ PlacementPrediction simulate_placements(const stats::PlacementStats& stats, cons
   require_angle_in_degrees(stats.units);
   sim::SensorNoise base;
   base.gyro = simulation.gyro.noise;
-  std::vector<sim::PlacementScenario> scenarios = sim::scenarios_from_placements(placement_noise(stats), base);
+  std::vector<sim::PlacementScenario> scenarios = sim::scenarios_from_placements(stats::placement_noise(stats), base);
   PlacementPrediction out;
   for (std::size_t g = 0; g < stats.groups.size(); ++g)
     if (const auto position = group_position(stats.groups[g], simulation)) {

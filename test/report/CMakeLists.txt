@@ -1,4 +1,4 @@
-imutk_add_test(report_test SOURCES report_test.cpp results_json_test.cpp one_line_text_test.cpp writer_test.cpp DEPENDS imutk::report)
+imutk_add_test(report_test SOURCES report_test.cpp one_line_text_test.cpp writer_test.cpp DEPENDS imutk::report)
 
 # The HTML report in a real browser: generate the demo report with its balance predictions (two controllers) and a
 # small placement map, then check it in headless Chromium at 1400 px (scripts/check_report_browser.sh exits 77, a

@@ -52,10 +52,11 @@ class Node {
 
   // Members of an object in the file's order, each with its path (for objects keyed by name: conditions, measures).
   [[nodiscard]] std::vector<std::pair<std::string, Node>> members() const;
-  // Refuses any member not in `keys`: InputError "unknown key 'path.key' (accepted here: a, b)". Throws unless an
+  // Refuses any member not in `keys` and not starting with one of `prefixes` (keys named by their owner, such as
+  // "balance_prediction_lqr"): InputError "unknown key 'path.key' (accepted here: a, b, prefix*)". Throws unless an
   // object.
   void only_keys(std::initializer_list<std::string_view> keys) const;
-  void only_keys(const std::vector<std::string>& keys) const;
+  void only_keys(const std::vector<std::string>& keys, const std::vector<std::string>& prefixes = {}) const;
 
   [[nodiscard]] double number() const;  // always finite: the parser refuses literals that overflow
   // A whole number >= 0 (a count, an index, a sample number); 3.0 is refused as it is not what a writer writes.

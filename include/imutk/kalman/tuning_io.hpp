@@ -1,6 +1,6 @@
 #pragma once
 // The files qr-tune writes: the tuning as JSON (read back by read_tuning_file) and a C header for the firmware.
-// (It reads the noise fit through noise/fit_file.hpp and results.json through report/placement_report.hpp.)
+// (It reads the noise fit through noise/fit_file.hpp and results.json through stats/placement_results_file.hpp.)
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>

@@ -1,22 +1,26 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <filesystem>
 #include <random>
 #include <vector>
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
-#include "imutk/report/placement_report.hpp"
+#include "imutk/stats/demo_set.hpp"
+#include "imutk/stats/placement_results_file.hpp"
+#include "imutk/stats/placement_set.hpp"
 #include "imutk/stats/bootstrap.hpp"
 #include "imutk/stats/pooled.hpp"
 
-namespace imutk::report {
+namespace imutk::stats {
 namespace {
 
-TEST(ResultsJson, ReadsPlacementResults) {
+TEST(PlacementResultsFile, ReadsPlacementResults) {
   const auto groups = read_placement_results(
       R"json({"groups": [{"position": "A", "motor": "enabled", "label": "outer corner", "pooled_std": 0.92,
-                      "pooled_std_ci": [0.85, 1.01], "n": 6},
+                      "pooled_std_ci": [0.85, 1.01]},
                      {"position": "E", "motor": "disabled", "label": "near motor", "pooled_std": 0.11}]})json",
       "results.json").groups;
   ASSERT_EQ(groups.size(), 2u);
@@ -27,7 +31,7 @@ TEST(ResultsJson, ReadsPlacementResults) {
   EXPECT_THROW((void)read_placement_results(R"json({"groups": [{"position": "A"}]})json", "r.json"), InputError);
 }
 
-TEST(ResultsJson, SigmaComesFromTheBootstrapIntervalWhenPresent) {
+TEST(PlacementResultsFile, SigmaComesFromTheBootstrapIntervalWhenPresent) {
   const auto groups = read_placement_results(
       R"json({"confidence": 0.9, "groups": [{"position": "A", "pooled_std": 0.9, "pooled_std_ci": [0.89, 0.91],
                                              "pooled_std_bootstrap_ci": [0.7, 1.1]}]})json",
@@ -35,7 +39,7 @@ TEST(ResultsJson, SigmaComesFromTheBootstrapIntervalWhenPresent) {
   EXPECT_NEAR(groups[0].angle_std.sigma, 0.4 / (2.0 * 1.644854), 1e-6);
 }
 
-TEST(ResultsJson, TheSchemaVersion1ThesisResultsStillRead) {
+TEST(PlacementResultsFile, TheSchemaVersion1ThesisResultsStillRead) {
   // placement-compare on ../shared/thesis/placements.json at commit 3c538fc (test/data/schema_v1/README.md).
   const std::string path = "test/data/schema_v1/thesis_results.json";
   const PlacementResults results = read_placement_results(read_file(path), path);
@@ -45,7 +49,7 @@ TEST(ResultsJson, TheSchemaVersion1ThesisResultsStillRead) {
   EXPECT_EQ(qualified_name(results.groups[5].group), "E (motor disabled)");
 }
 
-TEST(ResultsJson, AFileOfThePreviousReleaseStillReads) {
+TEST(PlacementResultsFile, AFileOfThePreviousReleaseStillReads) {
   // reports/demo/results.json as written by placement-compare --demo before schema_version existed.
   const std::string path = "test/data/previous_release/results.json";
   const PlacementResults results = read_placement_results(read_file(path), path);
@@ -59,7 +63,7 @@ TEST(ResultsJson, AFileOfThePreviousReleaseStillReads) {
 // One naming rule: the placement with the conditions not at their reference level (the design's first level, or
 // without a design the first group's motor state), in the design's factor order; the motor is a factor like any
 // other.
-TEST(ResultsJson, GroupsAreNamedByTheConditionsNotAtTheirReferenceLevel) {
+TEST(PlacementResultsFile, GroupsAreNamedByTheConditionsNotAtTheirReferenceLevel) {
   const auto study = read_placement_results(
       R"json({"design": {"factors": [{"name": "mount", "levels": ["foam", "screw"]},
                                      {"name": "motor", "levels": ["enabled", "disabled"]}]},
@@ -84,7 +88,7 @@ TEST(ResultsJson, GroupsAreNamedByTheConditionsNotAtTheirReferenceLevel) {
   EXPECT_EQ(qualified_name(by_hand[2].group), "E (motor disabled)");
 }
 
-TEST(ResultsJson, NlohmannErrorsBecomeInputErrorsNamingTheFile) {
+TEST(PlacementResultsFile, NlohmannErrorsBecomeInputErrorsNamingTheFile) {
   for (const char* text : {R"json({"groups": [{"position": 3, "pooled_std": 1}]})json",
                            R"json({"groups": [{"position": "A", "pooled_std": 1, "pooled_std_ci": [1]}]})json",
                            R"json({"groups": {"position": "A"}})json", R"json({"groups": [], "groups": []})json",
@@ -99,7 +103,7 @@ TEST(ResultsJson, NlohmannErrorsBecomeInputErrorsNamingTheFile) {
 }
 
 // Finding 18: a negative pooled_std and a reversed interval were accepted ("acc sd -1.00").
-TEST(ResultsJson, PlacementResultsWithImpossibleStdsAreInputErrors) {
+TEST(PlacementResultsFile, PlacementResultsWithImpossibleStdsAreInputErrors) {
   const auto problem = [](const std::string& group) -> std::string {
     try {
       (void)read_placement_results(R"({"groups": [)" + group + "]}", "results.json");
@@ -122,17 +126,106 @@ TEST(ResultsJson, PlacementResultsWithImpossibleStdsAreInputErrors) {
   EXPECT_EQ(problem(R"({"position": "A", "pooled_std": 1.5, "pooled_std_bootstrap_ci": [1.51, 1.6]})"), "");
 }
 
+// The demo study analysed as placement-compare does, without the report: its file (with a part from a layer above,
+// as --simulate adds one) read back whole writes the same bytes again.
+PlacementResultsFile demo_file() {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "imutk_results_file_test";
+  const PlacementSet set = load_placement_set(read_manifest(write_demo_set(dir)));
+  const PlacementStats stats = analyse(set);
+  PlacementResultsFile file = placement_results_file(set, stats, recommend(stats, parse_criterion("std")),
+                                                     {"a finding"}, {"placements.json", "", "", "test 0", "cmd",
+                                                                     "2026-01-01T00:00:00Z", {}});
+  file.parts["balance_prediction_lqr"] = {{"plant", {{"name", "thesis-text"}}}};
+  return file;
+}
+
+TEST(PlacementResultsFile, TheNewestWritersOutputReadsBackEqual) {
+  const PlacementResultsFile file = demo_file();
+  ASSERT_EQ(file.groups.size(), 6u);
+  const std::string written = to_json(file).dump(2);
+  const PlacementResultsFile read = read_placement_results_file(written, "results.json");
+  EXPECT_EQ(to_json(read).dump(2), written);
+  EXPECT_EQ(read.groups[5].stats.name, file.groups[5].stats.name);
+  EXPECT_EQ(read.groups[5].stats.id.conditions, file.groups[5].stats.id.conditions);
+  EXPECT_EQ(read.recommendation.front().candidates.size(), file.recommendation.front().candidates.size());
+  EXPECT_EQ(read.parts.at("balance_prediction_lqr").at("plant").at("name"), "thesis-text");
+  // The consumers' view agrees with the analysis' own (placement-compare --simulate uses the latter).
+  const PlacementResults noise = read_placement_results(written, "results.json");
+  ASSERT_EQ(noise.groups.size(), 6u);
+  EXPECT_EQ(qualified_name(noise.groups[5].group), file.groups[5].stats.name);
+  EXPECT_DOUBLE_EQ(noise.groups[2].angle_std.value, file.groups[2].stats.pooled.value);
+}
+
+TEST(PlacementResultsFile, AnUnknownKeyAtANestedLevelIsRefusedNamingItsPath) {
+  const nlohmann::ordered_json good = to_json(demo_file());
+  const auto refusal = [&](const std::function<void(nlohmann::ordered_json&)>& edit) -> std::string {
+    nlohmann::ordered_json bad = good;
+    edit(bad);
+    for (const auto read : {+[](const std::string& t) { (void)read_placement_results_file(t, "r.json"); },
+                            +[](const std::string& t) { (void)read_placement_results(t, "r.json"); }}) {
+      try {
+        read(bad.dump());
+        return "";
+      } catch (const InputError& error) {
+        if (std::string(error.what()).find("r.json") == std::string::npos) return "no file name";
+      }
+    }
+    try {
+      (void)read_placement_results_file(bad.dump(), "r.json");
+    } catch (const InputError& error) {
+      return error.what();
+    }
+    return "";
+  };
+  const auto names = [](const std::string& message, const std::string& path) {
+    return message.find("unknown key '" + path + "'") != std::string::npos;
+  };
+  EXPECT_EQ(refusal([](auto&) {}), "");
+  EXPECT_PRED2(names, refusal([](auto& j) { j["groups"][3]["conditions"]["foo"] = "x"; }), "groups[3].conditions.foo");
+  EXPECT_PRED2(names, refusal([](auto& j) { j["groups"][0]["recordings"][1]["oadev"][2]["sigma"] = 1; }),
+               "groups[0].recordings[1].oadev[2].sigma");
+  EXPECT_PRED2(names, refusal([](auto& j) { j["tests"]["across_placements"][0]["pairwise"]["comparisons"][0]["q"] = 1; }),
+               "tests.across_placements[0].pairwise.comparisons[0].q");
+  EXPECT_PRED2(names, refusal([](auto& j) { j["recommendation"][0]["candidates"][0]["extra"] = 1; }),
+               "recommendation[0].candidates[0].extra");
+  EXPECT_PRED2(names, refusal([](auto& j) { j["provenance"]["user"] = "me"; }), "provenance.user");
+  EXPECT_PRED2(names, refusal([](auto& j) { j["motor"] = "on"; }), "motor");
+  // Groups named otherwise than by the rule, or a key renamed in version 2, are refused too.
+  EXPECT_NE(refusal([](auto& j) { j["groups"][0]["name"] = "Z"; }).find("groups[0].name"), std::string::npos);
+  EXPECT_NE(refusal([](auto& j) { j["groups"][5]["motor"] = "disabled"; }).find("groups[5].motor"),
+            std::string::npos);
+}
+
+TEST(PlacementResultsFile, TheWholeFileReaderNamesTheVersionItDoesNotRead) {
+  const std::string path = "test/data/schema_v1/thesis_results.json";
+  try {
+    (void)read_placement_results_file(read_file(path), path);
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("version 1"), std::string::npos) << error.what();
+  }
+}
+
+TEST(PlacementResultsFile, AHandWrittenFileWithAnUnknownGroupKeyIsRefused) {
+  try {
+    (void)read_placement_results(R"json({"groups": [{"position": "A", "pooled_std": 0.9, "n": 6}]})json", "r.json");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("unknown key 'groups[0].n'"), std::string::npos) << error.what();
+  }
+}
+
 // Which interval gives R_measure's sigma: replicate a placement group many times (6 recordings of autocorrelated
 // angle noise, AR(1) with phi = 0.99 as a slowly wandering accelerometer angle, 4000 samples each) and compare the
 // spread of the pooled std over replications with the 1-sigma each interval implies. The chi-squared interval
 // counts 24 000 independent samples and is several times too narrow; the bootstrap over recordings is close.
-TEST(ResultsJson, BootstrapSigmaMatchesTheSpreadOfPooledStdAndChiSquaredDoesNot) {
+TEST(PlacementResultsFile, BootstrapSigmaMatchesTheSpreadOfPooledStdAndChiSquaredDoesNot) {
   constexpr int replications = 300, recordings = 6, samples = 4000;
   constexpr double phi = 0.99, confidence = 0.95, z = 1.959963985;
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::vector<double> pooled, chi_squared_sigma, bootstrap_sigma;
-  stats::BootstrapOptions bootstrap;
+  BootstrapOptions bootstrap;
   bootstrap.resamples = 500;
   for (int r = 0; r < replications; ++r) {
     std::vector<double> stds;
@@ -149,11 +242,11 @@ TEST(ResultsJson, BootstrapSigmaMatchesTheSpreadOfPooledStdAndChiSquaredDoesNot)
       for (const double v : series) squares += (v - mean) * (v - mean);
       stds.push_back(std::sqrt(squares / (samples - 1)));
     }
-    const stats::PooledStd p = stats::pooled_std(stds, counts, confidence);
+    const PooledStd p = pooled_std(stds, counts, confidence);
     pooled.push_back(p.value);
     chi_squared_sigma.push_back((p.ci.hi - p.ci.lo) / (2 * z));
     bootstrap.seed = static_cast<std::uint64_t>(r + 1);
-    const stats::Interval b = stats::bootstrap_interval(
+    const Interval b = bootstrap_interval(
         recordings,
         [&](std::span<const std::size_t> indices) {
           double squares = 0.0;
@@ -182,4 +275,4 @@ TEST(ResultsJson, BootstrapSigmaMatchesTheSpreadOfPooledStdAndChiSquaredDoesNot)
 }
 
 }  // namespace
-}  // namespace imutk::report
+}  // namespace imutk::stats
