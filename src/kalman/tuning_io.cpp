@@ -19,6 +19,8 @@ using nlohmann::json;
 using json_input::Node;
 
 SteadyState steady_state_from(const Node& node) {
+  node.only_keys({"angle_std", "bias_std", "gain", "innovation_std", "bandwidth_hz", "time_constant_s",
+                  "slowest_time_constant_s", "prior_covariance"});
   SteadyState s;
   s.angle_std = node.at("angle_std").number();
   s.bias_std = node.at("bias_std").number();
@@ -37,25 +39,38 @@ FilterConstants<double> constants_from(const Node& node) {
   return {node.at("Q_angle").number(), node.at("Q_bias").number(), node.at("R_measure").number()};
 }
 
-KalmanTuning tuning_from(const Node& node) {
+// The keys of to_json(KalmanTuning), and `context`: those the file adds beside them at that level.
+KalmanTuning tuning_from(const Node& node, std::vector<std::string> context) {
+  for (const char* key : {"Q_angle", "Q_bias", "R_measure", "dt", "sigma", "basis", "gyro_channel", "units",
+                          "derivation", "steady_state", "defaults_comparison"})
+    context.emplace_back(key);
+  node.only_keys(context);
   KalmanTuning t;
   t.constants = constants_from(node);
   t.dt = node.at("dt").number();
   const Node sigma = node.at("sigma");
+  sigma.only_keys({"Q_angle", "Q_bias", "R_measure"});
   t.q_angle_sigma = sigma.at("Q_angle").number();
   t.q_bias_sigma = sigma.at("Q_bias").number();
   t.r_measure_sigma = sigma.at("R_measure").number();
+  node.at("basis").only_keys({"Q_bias", "R_measure"});
   t.q_bias_basis = node.at("basis").at("Q_bias").string();
   t.r_measure_basis = node.at("basis").at("R_measure").string();
   t.gyro_channel = node.at("gyro_channel").string();
   const Node derivation = node.at("derivation");
   for (std::size_t i = 0; i < derivation.size(); ++i) {
     const Node step = derivation[i];
+    step.only_keys({"quantity", "expression", "value", "sigma", "units"});
     t.derivation.push_back({step.at("quantity").string(), step.at("expression").string(),
                             step.at("value").number(), step.at("sigma").number(), step.at("units").string()});
   }
   t.steady_state = steady_state_from(node.at("steady_state"));
+  // The units are the writer's constants (to_json), checked for their keys only.
+  node.at("units").only_keys({"Q_angle", "Q_bias", "R_measure", "dt", "angle_std", "bias_std", "gain", "bandwidth_hz",
+                              "time_constant_s", "slowest_time_constant_s"});
   const Node defaults = node.at("defaults_comparison");
+  defaults.only_keys({"Q_angle", "Q_bias", "R_measure", "steady_state", "angle_error_std", "tuned_angle_error_std",
+                      "error_ratio"});
   DefaultsComparison& d = t.defaults_comparison;
   d.constants = constants_from(defaults);
   d.steady_state = steady_state_from(defaults.at("steady_state"));
@@ -120,19 +135,24 @@ TuningFile read_tuning_file(std::string_view text, const std::string& source) {
     TuningFile file;
     file.source = root.string_or("source", "");
     if (const auto groups = root.find("groups")) {
+      root.only_keys({"schema_version", "source", "groups"});
       for (std::size_t i = 0; i < groups->size(); ++i) {
         const Node g = (*groups)[i];
+        std::vector<std::string> group_keys = {"name", "position", "label", "conditions", "pooled_std"};
+        if (version < 2) group_keys.emplace_back("motor");
+        const KalmanTuning tuning = tuning_from(g, group_keys);
         GroupId group{g.at("position").string(), g.string_or("label", ""), {}};
         // Version 1 kept the motor state in its own key, first in the name; it is the condition it always was.
         if (const std::string motor = version < 2 ? g.string_or("motor", "") : ""; !motor.empty())
           group.conditions.push_back({"motor", motor});
         if (const auto conditions = g.find("conditions"))
-          for (const auto& [factor, level] : conditions->value().items())
-            group.conditions.push_back({factor, conditions->at(factor).string()});
-        file.groups.push_back({std::move(group), g.at("pooled_std").number(), tuning_from(g)});
+          for (const auto& [factor, level] : conditions->members()) group.conditions.push_back({factor, level.string()});
+        if (const auto name = g.find("name"); name && name->string() != qualified_name(group))
+          name->fail("is not the group's name '" + qualified_name(group) + "'");
+        file.groups.push_back({std::move(group), g.at("pooled_std").number(), tuning});
       }
     } else {
-      file.single = tuning_from(root);
+      file.single = tuning_from(root, {"schema_version", "source", "R_measure_from_accelerometers"});
       if (const auto r = root.find("R_measure_from_accelerometers")) file.r_measure_from_accelerometers = r->number();
     }
     return file;

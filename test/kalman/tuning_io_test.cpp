@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <sstream>
 
 #include "imutk/core/error.hpp"
@@ -117,6 +118,43 @@ TEST(TuningIo, ReaderNamesTheKeyAndRefusesNewerVersions) {
     EXPECT_NE(std::string(e.what()).find("Q_bias"), std::string::npos) << e.what();
   }
   EXPECT_THROW((void)read_tuning_file(R"json({"schema_version": 99})json", "t.json"), InputError);
+}
+
+// Every level of the tuning file is checked: an unknown key, deep or at the root, is refused naming its path.
+TEST(TuningIo, AnUnknownKeyAtANestedLevelIsRefusedNamingItsPath) {
+  const auto models = noise::read_fit_file(fit_json, "fit.json").models;
+  AngleMeasurement m;
+  m.angle_std_deg = 0.42;
+  TuningFile file;
+  file.source = "results.json";
+  file.groups.push_back({{"E", "near the motor", {{"motor", "disabled"}}}, 0.11, tune(models[0], m)});
+  const nlohmann::json good = to_json(file);
+  const auto refusal = [&](const std::function<void(nlohmann::json&)>& edit) -> std::string {
+    nlohmann::json bad = good;
+    edit(bad);
+    try {
+      (void)read_tuning_file(bad.dump(), "t.json");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(refusal([](auto&) {}), "");
+  EXPECT_NE(refusal([](auto& j) { j["groups"][0]["steady_state"]["gains"] = 1; })
+                .find("unknown key 'groups[0].steady_state.gains'"),
+            std::string::npos);
+  EXPECT_NE(refusal([](auto& j) { j["groups"][0]["derivation"][1]["note"] = "x"; })
+                .find("unknown key 'groups[0].derivation[1].note'"),
+            std::string::npos);
+  EXPECT_NE(refusal([](auto& j) { j["groups"][0]["defaults_comparison"]["steady_state"]["x"] = 1; })
+                .find("unknown key 'groups[0].defaults_comparison.steady_state.x'"),
+            std::string::npos);
+  // Version 2 has no "motor" key: the motor state is one of the conditions.
+  EXPECT_NE(refusal([](auto& j) { j["groups"][0]["motor"] = "disabled"; }).find("unknown key 'groups[0].motor'"),
+            std::string::npos);
+  EXPECT_NE(refusal([](auto& j) { j["groups"][0]["name"] = "E"; }).find("'groups[0].name' is not the group's name"),
+            std::string::npos);
+  EXPECT_NE(refusal([](auto& j) { j["extra"] = 1; }).find("unknown key 'extra'"), std::string::npos);
 }
 
 // Finding 16 of issue 13: a channel name with "*/ #error /*", a line break or a trailing backslash (a line

@@ -9,3 +9,4 @@ imutk_add_test(sim_vibration_field_test SOURCES vibration_field_test.cpp DEPENDS
 imutk_add_test(sim_placement_map_test SOURCES placement_map_test.cpp DEPENDS imutk::sim)
 imutk_add_test(sim_controller_choice_test SOURCES controller_choice_test.cpp DEPENDS imutk::sim)
 imutk_add_test(sim_recording_gyro_noise_test SOURCES recording_gyro_noise_test.cpp DEPENDS imutk::sim imutk::synth)
+imutk_add_test(sim_placement_positions_test SOURCES placement_positions_test.cpp DEPENDS imutk::sim)

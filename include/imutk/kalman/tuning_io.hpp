@@ -16,7 +16,7 @@ namespace imutk::kalman {
 // version 1, core/json_input.hpp; version 1 had a "motor" key, read as the condition "motor"). With --noise:
 // to_json(tuning) plus "source" and, when both an angle std and
 // accelerometer fits were given, "R_measure_from_accelerometers"; with --placements: {"source", "groups": [to_json
-// (tuning) plus "name" (qualified_name, not read back), "position", "label", "conditions" (when the name
+// (tuning) plus "name" (qualified_name, checked against the identity), "position", "label", "conditions" (when the name
 // carries conditions), "pooled_std"]}.
 inline constexpr int tuning_file_schema_version = 2;
 
