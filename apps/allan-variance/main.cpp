@@ -186,7 +186,7 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
 
 std::string format_json(const Options& options, const Analysis& analysis) {
   imutk::noise::FitFile file;
-  file.input = imutk::noise::describe_input(options.log, analysis.log, analysis.read_s, analysis.compute_s);
+  file.input = imutk::allan::describe_input(options.log, analysis.log, analysis.read_s, analysis.compute_s);
   file.confidence = options.confidence;
   for (std::size_t i = 0; i < analysis.curves.size(); ++i)
     file.results.push_back({analysis.curves[i], options.noise_id,

@@ -105,7 +105,7 @@ py::object analyse(const py::handle& log_or_path, const std::vector<std::string>
     std::vector<std::optional<noise::ChannelNoise>> analyses;
     if (request.noise) analyses = noise::curve_noise(curves, *request.noise, channels);
     const double compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    file.input = noise::describe_input(log.source, log, handle.read_s, compute_s);
+    file.input = allan::describe_input(log.source, log, handle.read_s, compute_s);
     file.confidence = confidence;
     for (std::size_t i = 0; i < curves.size(); ++i)
       file.results.push_back({curves[i], request.noise_id, i < analyses.size() ? analyses[i] : std::nullopt});

@@ -83,7 +83,7 @@ py::array view(const std::vector<double>& values, const py::object& owner) {
 // What the commands' JSON says about the log ("input" of allan-variance --format json, without timings).
 py::object metadata(const LogHandle& handle) {
   noise::FitFile file;
-  file.input = noise::describe_input(handle.log.source, handle.log, handle.read_s, 0.0);
+  file.input = allan::describe_input(handle.log.source, handle.log, handle.read_s, 0.0);
   return to_python(noise::to_json(file)["input"]);
 }
 

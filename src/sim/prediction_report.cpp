@@ -95,7 +95,8 @@ json to_json(const SolverStatistics& s) {
 json to_json(const BalancePrediction& p) {
   json groups = json::array();
   for (const GroupPrediction& g : p.groups) groups.push_back(group_json(g));
-  return json{{"plant", to_json(p.plant)},
+  return json{{"schema_version", balance_prediction_schema_version},
+              {"plant", to_json(p.plant)},
               {"controller", to_json(p.controller)},
               {"analysis", to_json(p.analysis)},
               {"monte_carlo", monte_carlo_json(p)},

@@ -40,6 +40,7 @@ TEST(BalanceSim, JsonPerPlacementWithPlantControllerAndPlot) {
                                    (dir / "out.json").string() + " --plot " + (dir / "plot.svg").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(imutk::read_file(dir / "out.json"));
+  EXPECT_EQ(j.at("schema_version"), 2);  // version 1 (no key) gave each group's motor state in "motor"
   ASSERT_EQ(j.at("groups").size(), 2u);
   const json& a = j.at("groups").at(0);
   EXPECT_EQ(a.at("position"), "A");

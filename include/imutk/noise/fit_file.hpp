@@ -1,20 +1,8 @@
 #pragma once
-// The allan-variance JSON (with --fit, the "noise fit" file that qr-tune and balance-sim read): its one writer and
-// its one reader. Layout (schema_version 1; a file without schema_version is version 1, core/json_input.hpp):
-//   {"schema_version": 1,
-//    "input": {"path", "samples", "rate_hz", "duration_s" (last - first time stamp, else samples / rate),
-//              "first_time_s", "last_time_s" (the log's own stamps, null without time), "gaps", "total_gap_s",
-//              "gap_list": [{"sample", "at_s", "length_s", "missing_samples"}] (the first 1000),
-//              "gaps_analysed_across" (true: the curves skip the differences across the gaps), "has_time",
-//              "median_step_s", "min_step_s",
-//              "max_step_s", "jitter_rms_s", "longest_gap_samples", "longest_gap_s", "non_increasing",
-//              "segment_first_sample", "segment_samples", "channels": [...], "channel_means": [...],
-//              "skipped_columns": [...],
-//              "recording": null | {"format", "topic", "message_type", "messages", "time_source", "rate_hz", "note"},
-//              "read_s", "compute_s"},
-//    "results": [{"channel", "units", "deviation", "data_type", "confidence", "noise_id",
-//                 "points": [{"tau", "m", "n", "dev", "lo", "hi", "alpha", "edf"}],
-//                 "noise": {...}}]}        ("noise" with --fit on adev/oadev curves: analysis.hpp's to_json)
+// The allan-variance JSON with --fit, the "noise fit" file that qr-tune and balance-sim read: its one writer and its
+// one reader. It is the Allan curve file (allan/curve_file.hpp: "input" and per result the curve) with, beside each
+// adev/oadev curve, "noise": {...} (analysis.hpp's to_json). schema_version 1; a file without schema_version is
+// version 1 (core/json_input.hpp).
 #include <nlohmann/json.hpp>
 
 #include <map>
@@ -23,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "imutk/allan/curve_file.hpp"
 #include "imutk/allan/deviation.hpp"
 #include "imutk/io/log.hpp"
 #include "imutk/noise/analysis.hpp"
@@ -31,25 +20,9 @@
 namespace imutk::noise {
 
 inline constexpr int fit_file_schema_version = 1;
-// input.gap_list lists at most this many gaps (input.gaps counts them all).
-inline constexpr std::size_t max_listed_gaps = 1000;
 
-// What the file says about the log the curves came from.
-struct FitFileInput {
-  std::string path;
-  std::size_t samples = 0;
-  double rate_hz = 0.0, duration_s = 0.0;
-  bool has_times = false;                 // first_time_s and last_time_s are the log's stamps
-  double first_time_s = 0.0, last_time_s = 0.0;
-  bool gaps_analysed_across = false;      // the log's gaps were kept and skipped by the estimators
-  io::TimingReport timing;
-  std::vector<std::string> channels, skipped_columns;
-  std::vector<double> channel_means;  // per channel (channels' order), of the samples analysed; empty in old files
-  std::optional<io::RecordingSource> recording;  // ROS / MCAP / ULog logs; written as null otherwise
-  double read_s = 0.0, compute_s = 0.0;
-};
-[[nodiscard]] FitFileInput describe_input(const std::string& path, const io::ImuLog& log, double read_s,
-                                          double compute_s);
+// What the file says about the log the curves came from (allan/curve_file.hpp).
+using FitFileInput = allan::CurveFileInput;
 
 struct FitFileResult {
   allan::AllanCurve curve;
@@ -89,10 +62,7 @@ struct NoiseFitContext {
 };
 
 // One result's curve as written (channel, units, deviation, data type, points; rate_hz is the input's).
-struct FitFileCurve {
-  allan::AllanCurve curve;
-  std::string noise_id;
-};
+using FitFileCurve = allan::CurveFileResult;
 
 // The file as its consumers read it, from one parse and one schema check: the input and the curves as written
 // (the writer's FitFileInput and curves, so the round trip covers them), and per result the noise model
