@@ -11,12 +11,12 @@
 #include "imutk/figure/figure.hpp"
 #include "imutk/kalman/units.hpp"
 #include "imutk/noise/fit_file.hpp"
-#include "imutk/stats/placement_results_file.hpp"
-#include "imutk/sim/gyro_noise_choice.hpp"
 #include "imutk/sim/controller_choice.hpp"
+#include "imutk/sim/gyro_noise_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/prediction_report.hpp"
 #include "imutk/sim/sensors.hpp"
+#include "imutk/stats/placement_results_file.hpp"
 
 namespace {
 

@@ -3,18 +3,16 @@
 // replay of the filter over a log.
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
-#include "options.hpp"
-#include "imutk/core/number_format.hpp"
-#include "recording_options.hpp"
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/number_format.hpp"
 #include "imutk/figure/figure.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/writer.hpp"
@@ -25,6 +23,8 @@
 #include "imutk/kalman/tuning_io.hpp"
 #include "imutk/noise/fit_file.hpp"
 #include "imutk/stats/placement_results_file.hpp"
+#include "options.hpp"
+#include "recording_options.hpp"
 
 namespace {
 

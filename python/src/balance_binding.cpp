@@ -7,17 +7,17 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "json_value.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/kalman/units.hpp"
 #include "imutk/noise/fit_file.hpp"
-#include "imutk/stats/placement_results_file.hpp"
 #include "imutk/sim/controller_choice.hpp"
 #include "imutk/sim/gyro_noise_choice.hpp"
 #include "imutk/sim/monte_carlo.hpp"
 #include "imutk/sim/plant_parameters.hpp"
 #include "imutk/sim/prediction_report.hpp"
 #include "imutk/sim/sensors.hpp"
+#include "imutk/stats/placement_results_file.hpp"
+#include "json_value.hpp"
 
 namespace py = pybind11;
 

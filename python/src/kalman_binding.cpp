@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "bindings.hpp"
-#include "json_value.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
 #include "imutk/kalman/placement_tuning.hpp"
 #include "imutk/kalman/tuning_io.hpp"
 #include "imutk/noise/fit_file.hpp"
 #include "imutk/stats/placement_results_file.hpp"
+#include "json_value.hpp"
 
 namespace py = pybind11;
 

@@ -12,9 +12,12 @@ using json_input::Node;
 Json recording_json(const CurveFileInput& input) {
   if (!input.recording) return nullptr;
   const auto& recording = *input.recording;
-  return {{"format", recording.format},           {"topic", recording.topic},
-          {"message_type", recording.message_type}, {"messages", recording.messages},
-          {"time_source", recording.time_source},   {"rate_hz", input.rate_hz},
+  return {{"format", recording.format},
+          {"topic", recording.topic},
+          {"message_type", recording.message_type},
+          {"messages", recording.messages},
+          {"time_source", recording.time_source},
+          {"rate_hz", input.rate_hz},
           {"note", recording.note}};
 }
 
@@ -23,7 +26,9 @@ Json gap_list_json(const io::TimingReport& timing) {
   Json list = Json::array();
   for (std::size_t i = 0; i < timing.gap_list.size() && i < max_listed_gaps; ++i) {
     const io::Gap& gap = timing.gap_list[i];
-    list.push_back({{"sample", gap.sample}, {"at_s", gap.at_s}, {"length_s", gap.length_s},
+    list.push_back({{"sample", gap.sample},
+                    {"at_s", gap.at_s},
+                    {"length_s", gap.length_s},
                     {"missing_samples", gap.missing_samples}});
   }
   return list;
@@ -65,8 +70,14 @@ Json to_json(const CurveFileResult& result, double confidence) {
   const AllanCurve& curve = result.curve;
   Json points = Json::array();
   for (const auto& p : curve.points)
-    points.push_back({{"tau", p.tau}, {"m", p.m}, {"n", p.n}, {"dev", p.dev}, {"lo", p.lo}, {"hi", p.hi},
-                      {"alpha", p.alpha}, {"edf", p.edf}});
+    points.push_back({{"tau", p.tau},
+                      {"m", p.m},
+                      {"n", p.n},
+                      {"dev", p.dev},
+                      {"lo", p.lo},
+                      {"hi", p.hi},
+                      {"alpha", p.alpha},
+                      {"edf", p.edf}});
   return {{"channel", curve.channel},
           {"units", curve.units},
           {"deviation", to_string(curve.deviation)},
@@ -78,11 +89,32 @@ Json to_json(const CurveFileResult& result, double confidence) {
 
 // Kept whole: the input's keys in the order they are written, beside the writer above.
 CurveFileInput input_from(const Node& input) {
-  input.only_keys({"path", "samples", "rate_hz", "duration_s", "first_time_s", "last_time_s", "gaps", "total_gap_s",
-                   "gap_list", "gaps_analysed_across", "has_time", "median_step_s", "min_step_s", "max_step_s",
-                   "jitter_rms_s", "longest_gap_samples", "longest_gap_s", "non_increasing",
-                   "segment_first_sample", "segment_samples", "channels", "channel_means", "skipped_columns",
-                   "recording", "read_s", "compute_s"});
+  input.only_keys({"path",
+                   "samples",
+                   "rate_hz",
+                   "duration_s",
+                   "first_time_s",
+                   "last_time_s",
+                   "gaps",
+                   "total_gap_s",
+                   "gap_list",
+                   "gaps_analysed_across",
+                   "has_time",
+                   "median_step_s",
+                   "min_step_s",
+                   "max_step_s",
+                   "jitter_rms_s",
+                   "longest_gap_samples",
+                   "longest_gap_s",
+                   "non_increasing",
+                   "segment_first_sample",
+                   "segment_samples",
+                   "channels",
+                   "channel_means",
+                   "skipped_columns",
+                   "recording",
+                   "read_s",
+                   "compute_s"});
   CurveFileInput out;
   io::TimingReport& timing = out.timing;
   const auto count = [&](const char* key) { return input.has(key) ? input.at(key).count() : std::size_t{0}; };
@@ -120,10 +152,10 @@ CurveFileInput input_from(const Node& input) {
   if (const auto skipped = input.find("skipped_columns")) out.skipped_columns = skipped->strings();
   if (const auto recording = input.find("recording")) {
     recording->only_keys({"format", "topic", "message_type", "messages", "time_source", "rate_hz", "note"});
-    out.recording = io::RecordingSource{recording->string_or("format", ""), recording->string_or("topic", ""),
-                                        recording->string_or("message_type", ""),
-                                        recording->has("messages") ? recording->at("messages").count() : 0,
-                                        recording->string_or("time_source", ""), recording->string_or("note", "")};
+    out.recording = io::RecordingSource{
+        recording->string_or("format", ""),       recording->string_or("topic", ""),
+        recording->string_or("message_type", ""), recording->has("messages") ? recording->at("messages").count() : 0,
+        recording->string_or("time_source", ""),  recording->string_or("note", "")};
   }
   out.read_s = input.number_or("read_s", 0.0);
   out.compute_s = input.number_or("compute_s", 0.0);

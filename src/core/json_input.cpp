@@ -87,7 +87,8 @@ Node Node::at(std::string_view key) const {
 std::vector<std::pair<std::string, Node>> Node::members() const {
   require_object();
   std::vector<std::pair<std::string, Node>> out;
-  for (const auto& item : value_->items()) out.emplace_back(item.key(), Node(item.value(), source_, child_path(item.key())));
+  for (const auto& item : value_->items())
+    out.emplace_back(item.key(), Node(item.value(), source_, child_path(item.key())));
   return out;
 }
 
@@ -105,8 +106,7 @@ void Node::only_keys(const std::vector<std::string>& keys, const std::vector<std
     std::string accepted;
     for (const auto& key : keys) accepted += (accepted.empty() ? "" : ", ") + key;
     for (const auto& prefix : prefixes) accepted += (accepted.empty() ? "" : ", ") + prefix + "*";
-    throw InputError(source_, 0, 0,
-                     "unknown key '" + child_path(item.key()) + "' (accepted here: " + accepted + ")");
+    throw InputError(source_, 0, 0, "unknown key '" + child_path(item.key()) + "' (accepted here: " + accepted + ")");
   }
 }
 
@@ -132,8 +132,8 @@ double Node::number() const {
 
 long long Node::integer() const {
   if (!value_->is_number_integer()) fail("must be a whole number");
-  if (value_->is_number_unsigned() && value_->get<unsigned long long>() >
-                                          static_cast<unsigned long long>(std::numeric_limits<long long>::max()))
+  if (value_->is_number_unsigned() &&
+      value_->get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<long long>::max()))
     fail("is too large");
   return value_->get<long long>();
 }

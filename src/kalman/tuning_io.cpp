@@ -69,8 +69,8 @@ KalmanTuning tuning_from(const Node& node, std::vector<std::string> context) {
   node.at("units").only_keys({"Q_angle", "Q_bias", "R_measure", "dt", "angle_std", "bias_std", "gain", "bandwidth_hz",
                               "time_constant_s", "slowest_time_constant_s"});
   const Node defaults = node.at("defaults_comparison");
-  defaults.only_keys({"Q_angle", "Q_bias", "R_measure", "steady_state", "angle_error_std", "tuned_angle_error_std",
-                      "error_ratio"});
+  defaults.only_keys(
+      {"Q_angle", "Q_bias", "R_measure", "steady_state", "angle_error_std", "tuned_angle_error_std", "error_ratio"});
   DefaultsComparison& d = t.defaults_comparison;
   d.constants = constants_from(defaults);
   d.steady_state = steady_state_from(defaults.at("steady_state"));
@@ -146,7 +146,8 @@ TuningFile read_tuning_file(std::string_view text, const std::string& source) {
         if (const std::string motor = version < 2 ? g.string_or("motor", "") : ""; !motor.empty())
           group.conditions.push_back({"motor", motor});
         if (const auto conditions = g.find("conditions"))
-          for (const auto& [factor, level] : conditions->members()) group.conditions.push_back({factor, level.string()});
+          for (const auto& [factor, level] : conditions->members())
+            group.conditions.push_back({factor, level.string()});
         if (const auto name = g.find("name"); name && name->string() != qualified_name(group))
           name->fail("is not the group's name '" + qualified_name(group) + "'");
         file.groups.push_back({std::move(group), g.at("pooled_std").number(), tuning});

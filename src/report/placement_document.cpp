@@ -5,8 +5,8 @@
 #include "imutk/report/format.hpp"
 #include "imutk/report/placement_report.hpp"
 #include "imutk/stats/placement_results_file.hpp"
-#include "text.hpp"
 #include "placement_figures.hpp"
+#include "text.hpp"
 #include "utc.hpp"
 
 namespace imutk::report {
@@ -477,8 +477,13 @@ Document placement_document(const stats::PlacementSet& set, const stats::Placeme
   document.sections.push_back(tests_section(stats));
   document.sections.push_back(recordings_section(stats));
   document.sections.push_back(provenance_section(set, stats, provenance));
-  stats::ResultsProvenance written{provenance.manifest, "", "", provenance.tool_version, provenance.command_line,
-                                   provenance.generated_utc.empty() ? utc_now() : provenance.generated_utc, {}};
+  stats::ResultsProvenance written{provenance.manifest,
+                                   "",
+                                   "",
+                                   provenance.tool_version,
+                                   provenance.command_line,
+                                   provenance.generated_utc.empty() ? utc_now() : provenance.generated_utc,
+                                   {}};
   document.results = stats::to_json(
       stats::placement_results_file(set, stats, recommendations, placement_findings(stats), std::move(written)));
   return document;

@@ -8,9 +8,9 @@
 #include "imutk/core/error.hpp"
 #include "imutk/report/format.hpp"
 #include "imutk/report/placement_report.hpp"
-#include "imutk/stats/placement_results_file.hpp"
 #include "imutk/sim/prediction_report.hpp"
 #include "imutk/sim/recording_gyro_noise.hpp"
+#include "imutk/stats/placement_results_file.hpp"
 #include "map_section.hpp"
 
 namespace imutk::report {

@@ -14,8 +14,8 @@
 namespace imutk::sim {
 namespace {
 
-using nlohmann::json;
 using json_input::Node;
+using nlohmann::json;
 
 // A value is a plain number or an object {"value": x, "unit": ..., "source": ...}; returns the number node.
 Node value_of(const Node& entry) {
@@ -41,8 +41,7 @@ std::optional<Node> section(const Node& root, const char* key, std::initializer_
 std::optional<CrossSection> read_cross_section(const std::optional<Node>& body) {
   if (!body || !body->has("cross_section_m")) return std::nullopt;
   const Node value = value_of(body->at("cross_section_m"));
-  if (value.size() != 3)
-    value.fail("must be three corners [[x, y], [x, y], [x, y]] (a corner and its two neighbours)");
+  if (value.size() != 3) value.fail("must be three corners [[x, y], [x, y], [x, y]] (a corner and its two neighbours)");
   const auto point = [&](std::size_t k) {
     const Node p = value[k];
     if (p.size() != 2) p.fail("must be [x, y] in metres");
@@ -56,8 +55,8 @@ PlantParameters plant_from(const Node& root) {
   (void)json_input::schema_version(root, plant_file_schema_version, "plant");
   // Every section is optional (defaults: the thesis cube), so a file that is not a plant file at all (a results.json
   // given by mistake) would otherwise simulate the defaults and report success.
-  root.only_keys({"schema_version", "name", "description", "body", "motor", "gear", "wheel", "driver",
-                  "ground_contact"});
+  root.only_keys(
+      {"schema_version", "name", "description", "body", "motor", "gear", "wheel", "driver", "ground_contact"});
   PlantParameters p;
   p.name = root.string_or("name", p.name);
   p.description = root.string_or("description", p.description);
@@ -91,17 +90,17 @@ PlantParameters plant_from(const Node& root) {
   read_number(gear, "contact_damping_nm_s_per_rad", p.gear.contact_damping, 1.0);
   read_number(gear, "contact_smoothing_deg", p.gear.contact_smoothing, rad_per_deg);
 
-  const auto wheel = section(root, "wheel",
-                             {"inertia_kg_m2", "viscous_friction_nm_s_per_rad", "coulomb_friction_nm",
-                              "coulomb_smoothing_rad_s"});
+  const auto wheel =
+      section(root, "wheel",
+              {"inertia_kg_m2", "viscous_friction_nm_s_per_rad", "coulomb_friction_nm", "coulomb_smoothing_rad_s"});
   read_number(wheel, "inertia_kg_m2", p.wheel.inertia, 1.0);
   read_number(wheel, "viscous_friction_nm_s_per_rad", p.wheel.viscous_friction, 1.0);
   read_number(wheel, "coulomb_friction_nm", p.wheel.coulomb_friction, 1.0);
   read_number(wheel, "coulomb_smoothing_rad_s", p.wheel.coulomb_smoothing_speed, 1.0);
 
-  const auto driver = section(root, "driver",
-                              {"supply_voltage_v", "pwm_steps", "continuous_current_a", "shutdown_current_a",
-                               "shutdown_recovery_s"});
+  const auto driver =
+      section(root, "driver",
+              {"supply_voltage_v", "pwm_steps", "continuous_current_a", "shutdown_current_a", "shutdown_recovery_s"});
   read_number(driver, "supply_voltage_v", p.driver.supply_voltage, 1.0);
   if (driver && driver->has("pwm_steps")) {
     const Node steps = value_of(driver->at("pwm_steps"));

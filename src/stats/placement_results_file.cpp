@@ -1,8 +1,7 @@
 #include "imutk/stats/placement_results_file.hpp"
 
-#include <boost/math/distributions/normal.hpp>
-
 #include <algorithm>
+#include <boost/math/distributions/normal.hpp>
 #include <cmath>
 
 #include "imutk/core/json_input.hpp"
@@ -30,18 +29,27 @@ Json conditions(const std::vector<Condition>& list) {
 }
 
 Json f_test(const FTest& f, const std::string& method, const std::string& observations) {
-  return Json{{"method", method}, {"observations", observations}, {"statistic", f.statistic}, {"df1", f.df1},
-              {"df2", f.df2}, {"p", f.p}};
+  return Json{
+      {"method", method}, {"observations", observations}, {"statistic", f.statistic}, {"df1", f.df1}, {"df2", f.df2},
+      {"p", f.p}};
 }
 
 Json comparison(const StdComparison& c) {
-  return Json{{"a", c.a}, {"b", c.b}, {"mean_of_stds_a", c.std_a}, {"mean_of_stds_b", c.std_b},
-              {"std_ratio", c.ratio}, {"std_ratio_ci", interval(c.ratio_ci)}, {"welch_t", c.welch.t},
-              {"welch_dof", c.welch.dof}, {"p", c.welch.p}, {"p_holm", c.p_holm}, {"significant", c.significant}};
+  return Json{{"a", c.a},
+              {"b", c.b},
+              {"mean_of_stds_a", c.std_a},
+              {"mean_of_stds_b", c.std_b},
+              {"std_ratio", c.ratio},
+              {"std_ratio_ci", interval(c.ratio_ci)},
+              {"welch_t", c.welch.t},
+              {"welch_dof", c.welch.dof},
+              {"p", c.welch.p},
+              {"p_holm", c.p_holm},
+              {"significant", c.significant}};
 }
 
 Json check(const PublishedCheck& c) {
-  return Json{{"published", c.published}, {"decimals", c.decimals}, {"recomputed", c.recomputed},
+  return Json{{"published", c.published},   {"decimals", c.decimals},   {"recomputed", c.recomputed},
               {"difference", c.difference}, {"tolerance", c.tolerance}, {"supported", c.supported}};
 }
 
@@ -57,10 +65,15 @@ Json recommendation_json(const Recommendation& r) {
     }
     candidates.push_back(candidate);
   }
-  Json out{{"at", conditions(r.at)}, {"criterion", r.criterion}, {"criterion_key", r.criterion_key},
-           {"best", r.candidates.empty() ? "" : r.candidates.front().group}, {"candidates", candidates},
-           {"indistinguishable_from_best", r.indistinguishable}, {"indistinguishable_rule", r.indistinguishable_rule},
-           {"resamples", r.resamples}, {"resampled", r.resampled}};
+  Json out{{"at", conditions(r.at)},
+           {"criterion", r.criterion},
+           {"criterion_key", r.criterion_key},
+           {"best", r.candidates.empty() ? "" : r.candidates.front().group},
+           {"candidates", candidates},
+           {"indistinguishable_from_best", r.indistinguishable},
+           {"indistinguishable_rule", r.indistinguishable_rule},
+           {"resamples", r.resamples},
+           {"resampled", r.resampled}};
   if (!r.ranking_rule.empty()) out["ranking_rule"] = r.ranking_rule;
   return out;
 }
@@ -69,10 +82,19 @@ Json recording_json(const RecordingStats& r) {
   Json oadev = Json::array();
   for (const auto& p : r.oadev.points)
     oadev.push_back({{"m", p.m}, {"tau", p.tau}, {"dev", p.dev}, {"lo", p.lo}, {"hi", p.hi}, {"n", p.n}});
-  return {{"source", r.source}, {"entry", r.where}, {"n", r.samples}, {"rate_hz", r.rate_hz},
-          {"duration_s", r.duration_s}, {"mean", r.mean}, {"std", r.std}, {"rms_about_mean", r.rms_about_mean},
-          {"min", r.min}, {"max", r.max}, {"drift_slope_per_s", r.drift_slope},
-          {"drift_slope_stderr", r.drift_slope_stderr}, {"oadev", oadev}};
+  return {{"source", r.source},
+          {"entry", r.where},
+          {"n", r.samples},
+          {"rate_hz", r.rate_hz},
+          {"duration_s", r.duration_s},
+          {"mean", r.mean},
+          {"std", r.std},
+          {"rms_about_mean", r.rms_about_mean},
+          {"min", r.min},
+          {"max", r.max},
+          {"drift_slope_per_s", r.drift_slope},
+          {"drift_slope_stderr", r.drift_slope_stderr},
+          {"oadev", oadev}};
 }
 
 Json group_json(const ResultsGroup& entry) {
@@ -81,21 +103,35 @@ Json group_json(const ResultsGroup& entry) {
   for (const auto& r : group.recordings) recordings.push_back(recording_json(r));
   Json quality = Json::array();
   for (const auto& q : group.quality)
-    quality.push_back({{"entry", q.where}, {"source", q.source}, {"issue", to_string(q.kind)}, {"samples", q.samples},
-                       {"count", q.count}, {"detail", q.detail}});
+    quality.push_back({{"entry", q.where},
+                       {"source", q.source},
+                       {"issue", to_string(q.kind)},
+                       {"samples", q.samples},
+                       {"count", q.count},
+                       {"detail", q.detail}});
   Json excluded = Json::array();
-  for (const auto& x : entry.excluded) excluded.push_back({{"entry", x.where}, {"source", x.source}, {"reason", x.reason}});
-  const Json position = group.position_m ? Json::array({(*group.position_m)[0], (*group.position_m)[1],
-                                                        (*group.position_m)[2]})
-                                         : Json(nullptr);
+  for (const auto& x : entry.excluded)
+    excluded.push_back({{"entry", x.where}, {"source", x.source}, {"reason", x.reason}});
+  const Json position = group.position_m
+                            ? Json::array({(*group.position_m)[0], (*group.position_m)[1], (*group.position_m)[2]})
+                            : Json(nullptr);
   // "position" and "label" stay for readers of earlier files (qr-tune --placements): the placement's name and its
   // description.
-  Json out{{"name", group.name}, {"placement", group.placement}, {"position_m", position},
-           {"description", group.description}, {"conditions", conditions(group.conditions)},
-           {"position", group.placement}, {"label", group.description}, {"quality", quality},
-           {"excluded", excluded}, {"recordings", recordings}, {"mean_of_means", group.mean_of_means},
-           {"mean_of_stds", group.mean_of_stds}, {"pooled_std", group.pooled.value},
-           {"pooled_std_dof", group.pooled.dof}, {"pooled_std_ci", interval(group.pooled.ci)},
+  Json out{{"name", group.name},
+           {"placement", group.placement},
+           {"position_m", position},
+           {"description", group.description},
+           {"conditions", conditions(group.conditions)},
+           {"position", group.placement},
+           {"label", group.description},
+           {"quality", quality},
+           {"excluded", excluded},
+           {"recordings", recordings},
+           {"mean_of_means", group.mean_of_means},
+           {"mean_of_stds", group.mean_of_stds},
+           {"pooled_std", group.pooled.value},
+           {"pooled_std_dof", group.pooled.dof},
+           {"pooled_std_ci", interval(group.pooled.ci)},
            {"pooled_std_ci_method", kPooledCiMethod},
            {"pooled_std_bootstrap_ci", interval(group.pooled_std_bootstrap)},
            {"between_recording_std_of_mean", group.between_recording_std_of_mean},
@@ -118,27 +154,35 @@ Json across_json(const AcrossPlacements& a, double confidence) {
   for (const auto& c : a.pairwise) pairwise.push_back(comparison(c));
   Json ranking = Json::array();
   for (const auto& r : a.ranking)
-    ranking.push_back({{"rank", r.rank}, {"group", r.group}, {"mean_of_stds", r.mean_of_stds},
-                       {"pooled_std", r.pooled_std}, {"significantly_quieter_than", r.significantly_quieter_than},
+    ranking.push_back({{"rank", r.rank},
+                       {"group", r.group},
+                       {"mean_of_stds", r.mean_of_stds},
+                       {"pooled_std", r.pooled_std},
+                       {"significantly_quieter_than", r.significantly_quieter_than},
                        {"not_distinguishable_from", r.not_distinguishable_from}});
-  return {{"at", conditions(a.at)},
-          {"groups", a.groups},
-          {"primary", f_test(a.log_std_anova, kFMethod, "log of each recording's std (recordings are the replicates)")},
-          {"brown_forsythe_on_log_stds",
-           f_test(a.brown_forsythe_on_log_stds, kBrownForsythe,
-                  "log of each recording's std: checks the primary ANOVA's equal-spread assumption")},
-          {"sample_level_brown_forsythe",
-           f_test(a.sample_level_brown_forsythe, kBrownForsythe,
-                  "every sample minus its recording's mean; pseudo-replicated (autocorrelated samples), contrast only")},
-          {"pairwise", {{"method", kPairwiseMethod}, {"alpha", 1.0 - confidence}, {"comparisons", pairwise}}},
-          {"ranking", ranking}};
+  return {
+      {"at", conditions(a.at)},
+      {"groups", a.groups},
+      {"primary", f_test(a.log_std_anova, kFMethod, "log of each recording's std (recordings are the replicates)")},
+      {"brown_forsythe_on_log_stds",
+       f_test(a.brown_forsythe_on_log_stds, kBrownForsythe,
+              "log of each recording's std: checks the primary ANOVA's equal-spread assumption")},
+      {"sample_level_brown_forsythe",
+       f_test(a.sample_level_brown_forsythe, kBrownForsythe,
+              "every sample minus its recording's mean; pseudo-replicated (autocorrelated samples), contrast only")},
+      {"pairwise", {{"method", kPairwiseMethod}, {"alpha", 1.0 - confidence}, {"comparisons", pairwise}}},
+      {"ranking", ranking}};
 }
 
 Json paired_json(const PairedComparison& m) {
-  return {{"factor", m.factor}, {"placement", m.placement}, {"others", conditions(m.others)},
-          {"level_a", m.level_a}, {"level_b", m.level_b}, {"std", comparison(m.std_effect)},
-          {"mean_shift", {{"difference", m.mean_shift.difference}, {"ci", interval(m.mean_shift.ci)},
-                          {"p", m.mean_shift.p}}}};
+  return {{"factor", m.factor},
+          {"placement", m.placement},
+          {"others", conditions(m.others)},
+          {"level_a", m.level_a},
+          {"level_b", m.level_b},
+          {"std", comparison(m.std_effect)},
+          {"mean_shift",
+           {{"difference", m.mean_shift.difference}, {"ci", interval(m.mean_shift.ci)}, {"p", m.mean_shift.p}}}};
 }
 
 // --- reading ---------------------------------------------------------------------------------------------------
@@ -189,9 +233,9 @@ StdComparison comparison_from(const Node& node) {
 
 PublishedCheck check_from(const Node& node) {
   node.only_keys({"published", "decimals", "recomputed", "difference", "tolerance", "supported"});
-  return {node.at("published").number(), static_cast<int>(node.at("decimals").count()),
-          node.at("recomputed").number(), node.at("difference").number(), node.at("tolerance").number(),
-          node.at("supported").boolean()};
+  return {node.at("published").number(),  static_cast<int>(node.at("decimals").count()),
+          node.at("recomputed").number(), node.at("difference").number(),
+          node.at("tolerance").number(),  node.at("supported").boolean()};
 }
 
 Recommendation recommendation_from(const Node& node, const std::vector<Factor>& factors) {
@@ -206,8 +250,11 @@ Recommendation recommendation_from(const Node& node, const std::vector<Factor>& 
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const Node c = candidates[i];
     c.only_keys({"group", "value", "probability_best", "summary", "measures"});
-    Candidate candidate{c.at("group").string(), c.at("value").number(), c.at("probability_best").number(),
-                        c.string_or("summary", ""), {}};
+    Candidate candidate{c.at("group").string(),
+                        c.at("value").number(),
+                        c.at("probability_best").number(),
+                        c.string_or("summary", ""),
+                        {}};
     if (const auto measures = c.find("measures"))
       for (const auto& [name, value] : measures->members()) candidate.measures.emplace_back(name, value.number());
     r.candidates.push_back(std::move(candidate));
@@ -265,10 +312,28 @@ RecordingStats recording_from(const Node& node) {
 
 // One function: a group's keys in the order they are written, so the reader reads beside the writer.
 ResultsGroup group_from(const Node& node, const std::vector<Factor>& factors) {
-  node.only_keys({"name", "placement", "position_m", "description", "conditions", "position", "label", "quality",
-                  "excluded", "recordings", "mean_of_means", "mean_of_stds", "pooled_std", "pooled_std_dof",
-                  "pooled_std_ci", "pooled_std_ci_method", "pooled_std_bootstrap_ci",
-                  "between_recording_std_of_mean", "mean_stderr", "oadev", "published", "mismatch"});
+  node.only_keys({"name",
+                  "placement",
+                  "position_m",
+                  "description",
+                  "conditions",
+                  "position",
+                  "label",
+                  "quality",
+                  "excluded",
+                  "recordings",
+                  "mean_of_means",
+                  "mean_of_stds",
+                  "pooled_std",
+                  "pooled_std_dof",
+                  "pooled_std_ci",
+                  "pooled_std_ci_method",
+                  "pooled_std_bootstrap_ci",
+                  "between_recording_std_of_mean",
+                  "mean_stderr",
+                  "oadev",
+                  "published",
+                  "mismatch"});
   ResultsGroup out;
   GroupStats& g = out.stats;
   g.placement = node.at("placement").string();
@@ -295,7 +360,7 @@ ResultsGroup group_from(const Node& node, const std::vector<Factor>& factors) {
     const Node q = quality[i];
     q.only_keys({"entry", "source", "issue", "samples", "count", "detail"});
     QualityFlag flag{q.at("entry").string(), q.at("source").string(), quality_kind_from(q.at("issue")), {},
-                     q.at("count").count(), q.at("detail").string()};
+                     q.at("count").count(),  q.at("detail").string()};
     const Node samples = q.at("samples");
     for (std::size_t s = 0; s < samples.size(); ++s) flag.samples.push_back(samples[s].count());
     g.quality.push_back(std::move(flag));
@@ -335,8 +400,8 @@ ResultsGroup group_from(const Node& node, const std::vector<Factor>& factors) {
 }
 
 AcrossPlacements across_from(const Node& node, const std::vector<Factor>& factors) {
-  node.only_keys({"at", "groups", "primary", "brown_forsythe_on_log_stds", "sample_level_brown_forsythe", "pairwise",
-                  "ranking"});
+  node.only_keys(
+      {"at", "groups", "primary", "brown_forsythe_on_log_stds", "sample_level_brown_forsythe", "pairwise", "ranking"});
   AcrossPlacements a;
   a.at = conditions_from(node.at("at"), factors);
   a.groups = node.at("groups").strings();
@@ -352,11 +417,11 @@ AcrossPlacements across_from(const Node& node, const std::vector<Factor>& factor
   const Node ranking = node.at("ranking");
   for (std::size_t i = 0; i < ranking.size(); ++i) {
     const Node r = ranking[i];
-    r.only_keys({"rank", "group", "mean_of_stds", "pooled_std", "significantly_quieter_than",
-                 "not_distinguishable_from"});
-    a.ranking.push_back({static_cast<int>(r.at("rank").count()), r.at("group").string(),
-                         r.at("mean_of_stds").number(), r.at("pooled_std").number(),
-                         r.at("significantly_quieter_than").strings(), r.at("not_distinguishable_from").strings()});
+    r.only_keys(
+        {"rank", "group", "mean_of_stds", "pooled_std", "significantly_quieter_than", "not_distinguishable_from"});
+    a.ranking.push_back({static_cast<int>(r.at("rank").count()), r.at("group").string(), r.at("mean_of_stds").number(),
+                         r.at("pooled_std").number(), r.at("significantly_quieter_than").strings(),
+                         r.at("not_distinguishable_from").strings()});
   }
   return a;
 }
@@ -380,8 +445,12 @@ PairedComparison paired_from(const Node& node, const std::vector<Factor>& factor
 
 ResultsProvenance provenance_from(const Node& node) {
   node.only_keys({"manifest", "source", "migration", "tool", "command", "generated_utc", "recordings"});
-  ResultsProvenance p{node.at("manifest").string(), node.at("source").string(), node.at("migration").string(),
-                      node.at("tool").string(),     node.at("command").string(), node.at("generated_utc").string(),
+  ResultsProvenance p{node.at("manifest").string(),
+                      node.at("source").string(),
+                      node.at("migration").string(),
+                      node.at("tool").string(),
+                      node.at("command").string(),
+                      node.at("generated_utc").string(),
                       {}};
   const Node recordings = node.at("recordings");
   for (std::size_t i = 0; i < recordings.size(); ++i) {
@@ -397,8 +466,9 @@ const std::vector<std::string> kPartPrefixes = {"balance_prediction", "placement
 
 PlacementResultsFile file_from(const Node& root) {
   if (json_input::schema_version(root, placement_results_schema_version, "placement results") < 2)
-    root.fail("is a placement results file of version 1 (another layout): only its groups are read, by "
-              "read_placement_results");
+    root.fail(
+        "is a placement results file of version 1 (another layout): only its groups are read, by "
+        "read_placement_results");
   root.only_keys({"schema_version", "name", "signal", "design", "confidence", "recommendation", "groups", "tests",
                   "findings", "provenance"},
                  kPartPrefixes);
@@ -477,13 +547,32 @@ GroupId legacy_group_id(const Node& group, const Node& root, const Node& first) 
 // The keys version 1 writers put at the root and in a group (both layouts of the releases before version 2);
 // deeper levels of a version 1 file are not read.
 const std::vector<std::string> kLegacyRootKeys = {
-    "schema_version", "name", "signal", "design", "confidence", "recommendation", "groups", "tests", "findings",
-    "provenance", "balance_prediction", "ranking", "placement_map"};
-const std::vector<std::string> kLegacyGroupKeys = {
-    "name", "placement", "position", "position_m", "label", "description", "motor", "conditions", "quality",
-    "excluded", "recordings", "mean_of_means", "mean_of_stds", "pooled_std", "pooled_std_dof", "pooled_std_ci",
-    "pooled_std_ci_method", "pooled_std_bootstrap_ci", "between_recording_std_of_mean", "mean_stderr", "oadev",
-    "published", "mismatch"};
+    "schema_version",     "name",    "signal",       "design",   "confidence",
+    "recommendation",     "groups",  "tests",        "findings", "provenance",
+    "balance_prediction", "ranking", "placement_map"};
+const std::vector<std::string> kLegacyGroupKeys = {"name",
+                                                   "placement",
+                                                   "position",
+                                                   "position_m",
+                                                   "label",
+                                                   "description",
+                                                   "motor",
+                                                   "conditions",
+                                                   "quality",
+                                                   "excluded",
+                                                   "recordings",
+                                                   "mean_of_means",
+                                                   "mean_of_stds",
+                                                   "pooled_std",
+                                                   "pooled_std_dof",
+                                                   "pooled_std_ci",
+                                                   "pooled_std_ci_method",
+                                                   "pooled_std_bootstrap_ci",
+                                                   "between_recording_std_of_mean",
+                                                   "mean_stderr",
+                                                   "oadev",
+                                                   "published",
+                                                   "mismatch"};
 
 struct GroupNumbers {
   const Node* where;
@@ -579,10 +668,10 @@ nlohmann::ordered_json to_json(const PlacementResultsFile& file) {
   const ResultsProvenance& p = file.provenance;
   Json recordings = Json::array();
   for (const auto& r : p.recordings)
-    recordings.push_back({{"entry", r.entry}, {"file", r.file}, {"variable_or_column", r.variable_or_column},
-                          {"excluded", r.excluded}});
-  out["provenance"] = {{"manifest", p.manifest}, {"source", p.source}, {"migration", p.migration},
-                       {"tool", p.tool},         {"command", p.command}, {"generated_utc", p.generated_utc},
+    recordings.push_back(
+        {{"entry", r.entry}, {"file", r.file}, {"variable_or_column", r.variable_or_column}, {"excluded", r.excluded}});
+  out["provenance"] = {{"manifest", p.manifest},  {"source", p.source},   {"migration", p.migration},
+                       {"tool", p.tool},          {"command", p.command}, {"generated_utc", p.generated_utc},
                        {"recordings", recordings}};
   for (const auto& [key, part] : file.parts.items()) out[key] = part;
   return out;
@@ -603,8 +692,8 @@ PlacementResults read_placement_results(std::string_view text, const std::string
     for (std::size_t i = 0; i < file.groups.size(); ++i) {
       const GroupStats& g = file.groups[i].stats;
       const Node where = root.at("groups")[i];
-      out.groups.push_back(checked_noise(g.id, {&where, g.pooled.value, g.pooled.ci, g.pooled_std_bootstrap},
-                                         file.confidence));
+      out.groups.push_back(
+          checked_noise(g.id, {&where, g.pooled.value, g.pooled.ci, g.pooled_std_bootstrap}, file.confidence));
     }
     return out;
   });

@@ -27,7 +27,8 @@ CurveFile small_file() {
   curve.channel = "gx";
   curve.units = "deg/s";
   curve.rate_hz = 100.0;
-  for (long m : {1L, 2L, 4L}) curve.points.push_back({m / 100.0, m, 1000 - 2 * m, 0.1 / m, 0.09 / m, 0.11 / m, 0, 50.0});
+  for (long m : {1L, 2L, 4L})
+    curve.points.push_back({m / 100.0, m, 1000 - 2 * m, 0.1 / m, 0.09 / m, 0.11 / m, 0, 50.0});
   file.results.push_back({curve, "b1-lag1"});
   return file;
 }
@@ -53,18 +54,21 @@ TEST(CurveFile, RoundTripsAndRefusesUnknownKeysWithTheirPath) {
     edit(bad);
     return refusal(bad);
   };
-  EXPECT_NE(edited([](auto& j) { j["results"][0]["points"][1]["sigma"] = 1; })
-                .find("unknown key 'results[0].points[1].sigma'"),
+  EXPECT_NE(edited([](auto& j) {
+              j["results"][0]["points"][1]["sigma"] = 1;
+            }).find("unknown key 'results[0].points[1].sigma'"),
             std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["input"]["gap_list"][0]["end_s"] = 1; }).find("unknown key 'input.gap_list[0].end_s'"),
-            std::string::npos);
+  EXPECT_NE(
+      edited([](auto& j) { j["input"]["gap_list"][0]["end_s"] = 1; }).find("unknown key 'input.gap_list[0].end_s'"),
+      std::string::npos);
   EXPECT_NE(edited([](auto& j) { j["input"]["recording"]["bag"] = "x"; }).find("unknown key 'input.recording.bag'"),
             std::string::npos);
   EXPECT_NE(edited([](auto& j) { j["fit"] = true; }).find("unknown key 'fit'"), std::string::npos);
   EXPECT_NE(edited([](auto& j) { j["input"]["samples"] = -3; }).find("'input.samples' must be a whole number >= 0"),
             std::string::npos);
-  EXPECT_NE(edited([](auto& j) { j["results"][0]["noise"] = nlohmann::ordered_json::object(); })
-                .find("'results[0].noise' is a noise fit"),
+  EXPECT_NE(edited([](auto& j) {
+              j["results"][0]["noise"] = nlohmann::ordered_json::object();
+            }).find("'results[0].noise' is a noise fit"),
             std::string::npos);
   EXPECT_NE(edited([](auto& j) { j["schema_version"] = curve_file_schema_version + 1; }).find("newer"),
             std::string::npos);

@@ -71,9 +71,9 @@ TEST(JsonInput, UnknownKeysAreRefusedWithTheirFullPath) {
     return list.size();
   };
   EXPECT_EQ(refusal(R"({"groups": [{"name": "a", "conditions": {"motor": "on"}}]})", groups), "");
-  const std::string nested = refusal(
-      R"({"groups": [{"name": "a"}, {"name": "b"}, {"name": "c"}, {"conditions": {"motor": "on", "foo": 1}}]})",
-      groups);
+  const std::string nested =
+      refusal(R"({"groups": [{"name": "a"}, {"name": "b"}, {"name": "c"}, {"conditions": {"motor": "on", "foo": 1}}]})",
+              groups);
   EXPECT_NE(nested.find("unknown key 'groups[3].conditions.foo'"), std::string::npos) << nested;
   EXPECT_NE(nested.find("accepted here: motor"), std::string::npos) << nested;
   EXPECT_NE(refusal(R"({"group": []})", groups).find("unknown key 'group'"), std::string::npos);

@@ -5,9 +5,9 @@
 #include <functional>
 #include <sstream>
 
+#include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/noise/fit_file.hpp"
-#include "imutk/core/atomic_file.hpp"
 
 namespace imutk::kalman {
 namespace {
@@ -140,14 +140,17 @@ TEST(TuningIo, AnUnknownKeyAtANestedLevelIsRefusedNamingItsPath) {
     return "";
   };
   EXPECT_EQ(refusal([](auto&) {}), "");
-  EXPECT_NE(refusal([](auto& j) { j["groups"][0]["steady_state"]["gains"] = 1; })
-                .find("unknown key 'groups[0].steady_state.gains'"),
+  EXPECT_NE(refusal([](auto& j) {
+              j["groups"][0]["steady_state"]["gains"] = 1;
+            }).find("unknown key 'groups[0].steady_state.gains'"),
             std::string::npos);
-  EXPECT_NE(refusal([](auto& j) { j["groups"][0]["derivation"][1]["note"] = "x"; })
-                .find("unknown key 'groups[0].derivation[1].note'"),
+  EXPECT_NE(refusal([](auto& j) {
+              j["groups"][0]["derivation"][1]["note"] = "x";
+            }).find("unknown key 'groups[0].derivation[1].note'"),
             std::string::npos);
-  EXPECT_NE(refusal([](auto& j) { j["groups"][0]["defaults_comparison"]["steady_state"]["x"] = 1; })
-                .find("unknown key 'groups[0].defaults_comparison.steady_state.x'"),
+  EXPECT_NE(refusal([](auto& j) {
+              j["groups"][0]["defaults_comparison"]["steady_state"]["x"] = 1;
+            }).find("unknown key 'groups[0].defaults_comparison.steady_state.x'"),
             std::string::npos);
   // Version 2 has no "motor" key: the motor state is one of the conditions.
   EXPECT_NE(refusal([](auto& j) { j["groups"][0]["motor"] = "disabled"; }).find("unknown key 'groups[0].motor'"),

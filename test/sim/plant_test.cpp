@@ -362,9 +362,12 @@ TEST(PlantFile, UnknownKeysAreRefusedAtEveryLevelNamingTheirPath) {
     }
     return std::string("accepted");
   };
-  EXPECT_NE(message(R"({"body": {"mass_kgs": 100}})").find("unknown key 'body.mass_kgs' (accepted here: mass_kg,"), std::string::npos)
+  EXPECT_NE(message(R"({"body": {"mass_kgs": 100}})").find("unknown key 'body.mass_kgs' (accepted here: mass_kg,"),
+            std::string::npos)
       << message(R"({"body": {"mass_kgs": 100}})");
-  EXPECT_NE(message(R"({"gear": {"ratio": {"valeu": 5}}})").find("unknown key 'gear.ratio.valeu' (accepted here: value, unit, source)"), std::string::npos);
+  EXPECT_NE(message(R"({"gear": {"ratio": {"valeu": 5}}})")
+                .find("unknown key 'gear.ratio.valeu' (accepted here: value, unit, source)"),
+            std::string::npos);
   EXPECT_NE(message(R"({"driver": {"pwm_step": 5}})").find("driver.pwm_step"), std::string::npos);
   EXPECT_NE(message(R"({"ground_contact": {"value": true, "sorce": "x"}})").find("ground_contact.sorce"),
             std::string::npos);

@@ -1,41 +1,46 @@
+#include "imutk/stats/placement_results_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <filesystem>
+#include <functional>
 #include <random>
 #include <vector>
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
-#include "imutk/stats/demo_set.hpp"
-#include "imutk/stats/placement_results_file.hpp"
-#include "imutk/stats/placement_set.hpp"
 #include "imutk/stats/bootstrap.hpp"
+#include "imutk/stats/demo_set.hpp"
+#include "imutk/stats/placement_set.hpp"
 #include "imutk/stats/pooled.hpp"
 
 namespace imutk::stats {
 namespace {
 
 TEST(PlacementResultsFile, ReadsPlacementResults) {
-  const auto groups = read_placement_results(
-      R"json({"groups": [{"position": "A", "motor": "enabled", "label": "outer corner", "pooled_std": 0.92,
+  const auto groups =
+      read_placement_results(
+          R"json({"groups": [{"position": "A", "motor": "enabled", "label": "outer corner", "pooled_std": 0.92,
                       "pooled_std_ci": [0.85, 1.01]},
                      {"position": "E", "motor": "disabled", "label": "near motor", "pooled_std": 0.11}]})json",
-      "results.json").groups;
+          "results.json")
+          .groups;
   ASSERT_EQ(groups.size(), 2u);
   EXPECT_EQ(groups[0].group.position, "A");
   EXPECT_DOUBLE_EQ(groups[0].angle_std.value, 0.92);
   EXPECT_NEAR(groups[0].angle_std.sigma, 0.16 / (2.0 * 1.959964), 1e-6);  // 95 % by default
-  EXPECT_EQ(groups[1].angle_std.sigma, 0.0);  // no interval
+  EXPECT_EQ(groups[1].angle_std.sigma, 0.0);                              // no interval
   EXPECT_THROW((void)read_placement_results(R"json({"groups": [{"position": "A"}]})json", "r.json"), InputError);
 }
 
 TEST(PlacementResultsFile, SigmaComesFromTheBootstrapIntervalWhenPresent) {
-  const auto groups = read_placement_results(
-      R"json({"confidence": 0.9, "groups": [{"position": "A", "pooled_std": 0.9, "pooled_std_ci": [0.89, 0.91],
+  const auto groups =
+      read_placement_results(
+          R"json({"confidence": 0.9, "groups": [{"position": "A", "pooled_std": 0.9, "pooled_std_ci": [0.89, 0.91],
                                              "pooled_std_bootstrap_ci": [0.7, 1.1]}]})json",
-      "results.json").groups;
+          "results.json")
+          .groups;
   EXPECT_NEAR(groups[0].angle_std.sigma, 0.4 / (2.0 * 1.644854), 1e-6);
 }
 
@@ -65,13 +70,14 @@ TEST(PlacementResultsFile, AFileOfThePreviousReleaseStillReads) {
 // other.
 TEST(PlacementResultsFile, GroupsAreNamedByTheConditionsNotAtTheirReferenceLevel) {
   const auto study = read_placement_results(
-      R"json({"design": {"factors": [{"name": "mount", "levels": ["foam", "screw"]},
+                         R"json({"design": {"factors": [{"name": "mount", "levels": ["foam", "screw"]},
                                      {"name": "motor", "levels": ["enabled", "disabled"]}]},
               "groups": [{"name": "c", "placement": "c", "conditions": {"mount": "foam", "motor": "enabled"},
                           "pooled_std": 0.5},
                          {"name": "c (motor disabled, mount screw)", "placement": "c",
                           "conditions": {"mount": "screw", "motor": "disabled"}, "pooled_std": 0.3}]})json",
-      "results.json").groups;
+                         "results.json")
+                         .groups;
   EXPECT_EQ(qualified_name(study[0].group), "c");
   const GroupId& second = study[1].group;
   EXPECT_EQ(second.position, "c");
@@ -79,10 +85,11 @@ TEST(PlacementResultsFile, GroupsAreNamedByTheConditionsNotAtTheirReferenceLevel
   EXPECT_EQ(qualified_name(second), "c (mount screw, motor disabled)");
 
   const auto by_hand = read_placement_results(
-      R"json({"groups": [{"position": "A", "motor": "enabled", "pooled_std": 0.9},
+                           R"json({"groups": [{"position": "A", "motor": "enabled", "pooled_std": 0.9},
                          {"position": "E", "motor": "enabled", "pooled_std": 0.4},
                          {"position": "E", "motor": "disabled", "pooled_std": 0.1}]})json",
-      "hand.json").groups;
+                           "hand.json")
+                           .groups;
   EXPECT_EQ(qualified_name(by_hand[0].group), "A");
   EXPECT_EQ(qualified_name(by_hand[1].group), "E");
   EXPECT_EQ(qualified_name(by_hand[2].group), "E (motor disabled)");
@@ -132,9 +139,9 @@ PlacementResultsFile demo_file() {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "imutk_results_file_test";
   const PlacementSet set = load_placement_set(read_manifest(write_demo_set(dir)));
   const PlacementStats stats = analyse(set);
-  PlacementResultsFile file = placement_results_file(set, stats, recommend(stats, parse_criterion("std")),
-                                                     {"a finding"}, {"placements.json", "", "", "test 0", "cmd",
-                                                                     "2026-01-01T00:00:00Z", {}});
+  PlacementResultsFile file =
+      placement_results_file(set, stats, recommend(stats, parse_criterion("std")), {"a finding"},
+                             {"placements.json", "", "", "test 0", "cmd", "2026-01-01T00:00:00Z", {}});
   file.parts["balance_prediction_lqr"] = {{"plant", {{"name", "thesis-text"}}}};
   return file;
 }
@@ -184,7 +191,8 @@ TEST(PlacementResultsFile, AnUnknownKeyAtANestedLevelIsRefusedNamingItsPath) {
   EXPECT_PRED2(names, refusal([](auto& j) { j["groups"][3]["conditions"]["foo"] = "x"; }), "groups[3].conditions.foo");
   EXPECT_PRED2(names, refusal([](auto& j) { j["groups"][0]["recordings"][1]["oadev"][2]["sigma"] = 1; }),
                "groups[0].recordings[1].oadev[2].sigma");
-  EXPECT_PRED2(names, refusal([](auto& j) { j["tests"]["across_placements"][0]["pairwise"]["comparisons"][0]["q"] = 1; }),
+  EXPECT_PRED2(names,
+               refusal([](auto& j) { j["tests"]["across_placements"][0]["pairwise"]["comparisons"][0]["q"] = 1; }),
                "tests.across_placements[0].pairwise.comparisons[0].q");
   EXPECT_PRED2(names, refusal([](auto& j) { j["recommendation"][0]["candidates"][0]["extra"] = 1; }),
                "recommendation[0].candidates[0].extra");
@@ -192,8 +200,7 @@ TEST(PlacementResultsFile, AnUnknownKeyAtANestedLevelIsRefusedNamingItsPath) {
   EXPECT_PRED2(names, refusal([](auto& j) { j["motor"] = "on"; }), "motor");
   // Groups named otherwise than by the rule, or a key renamed in version 2, are refused too.
   EXPECT_NE(refusal([](auto& j) { j["groups"][0]["name"] = "Z"; }).find("groups[0].name"), std::string::npos);
-  EXPECT_NE(refusal([](auto& j) { j["groups"][5]["motor"] = "disabled"; }).find("groups[5].motor"),
-            std::string::npos);
+  EXPECT_NE(refusal([](auto& j) { j["groups"][5]["motor"] = "disabled"; }).find("groups[5].motor"), std::string::npos);
 }
 
 TEST(PlacementResultsFile, TheWholeFileReaderNamesTheVersionItDoesNotRead) {
@@ -268,8 +275,8 @@ TEST(PlacementResultsFile, BootstrapSigmaMatchesTheSpreadOfPooledStdAndChiSquare
   RecordProperty("observed_sigma", std::to_string(observed));
   RecordProperty("chi_squared_sigma", std::to_string(mean_of(chi_squared_sigma)));
   RecordProperty("bootstrap_sigma", std::to_string(mean_of(bootstrap_sigma)));
-  EXPECT_LT(mean_of(chi_squared_sigma), observed / 3.0) << "chi-squared " << mean_of(chi_squared_sigma)
-                                                        << " vs observed " << observed;
+  EXPECT_LT(mean_of(chi_squared_sigma), observed / 3.0)
+      << "chi-squared " << mean_of(chi_squared_sigma) << " vs observed " << observed;
   EXPECT_GT(mean_of(bootstrap_sigma), 0.6 * observed) << "bootstrap " << mean_of(bootstrap_sigma);
   EXPECT_LT(mean_of(bootstrap_sigma), 1.4 * observed) << "bootstrap " << mean_of(bootstrap_sigma);
 }

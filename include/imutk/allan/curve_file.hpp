@@ -16,9 +16,8 @@
 //    "results": [{"channel", "units", "deviation", "data_type", "confidence", "noise_id",
 //                 "points": [{"tau", "m", "n", "dev", "lo", "hi", "alpha", "edf"}]}]}
 // Input keys that files of the previous release lack keep their defaults; an unknown key is refused naming its path.
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -39,9 +38,9 @@ struct CurveFileInput {
   std::string path;
   std::size_t samples = 0;
   double rate_hz = 0.0, duration_s = 0.0;
-  bool has_times = false;                 // first_time_s and last_time_s are the log's stamps
+  bool has_times = false;  // first_time_s and last_time_s are the log's stamps
   double first_time_s = 0.0, last_time_s = 0.0;
-  bool gaps_analysed_across = false;      // the log's gaps were kept and skipped by the estimators
+  bool gaps_analysed_across = false;  // the log's gaps were kept and skipped by the estimators
   io::TimingReport timing;
   std::vector<std::string> channels, skipped_columns;
   std::vector<double> channel_means;  // per channel (channels' order), of the samples analysed; empty in old files

@@ -9,10 +9,9 @@
 //
 // Unknown keys: every reader lists the keys each object may hold (Node::only_keys), so a misspelt or misplaced key
 // is refused with its full path ("groups[3].conditions.foo") instead of being ignored.
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>

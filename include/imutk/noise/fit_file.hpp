@@ -3,9 +3,8 @@
 // one reader. It is the Allan curve file (allan/curve_file.hpp: "input" and per result the curve) with, beside each
 // adev/oadev curve, "noise": {...} (analysis.hpp's to_json). schema_version 1; a file without schema_version is
 // version 1 (core/json_input.hpp).
-#include <nlohmann/json.hpp>
-
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>

@@ -13,10 +13,10 @@ namespace imutk::sim {
 
 // balance-sim --format json and results.json's "balance_prediction" parts (schema_version 2: version 1, written
 // without the key, gave a group's motor state in "motor"; not read back by imutk):
-// {"schema_version", "plant", "controller", "analysis", "monte_carlo", "groups": [{"name", "position", "conditions" [{"factor",
-//  "level"}] (the motor state among them; the key "motor" of earlier files is gone), "label", "runs",
-//  "success_rate", "success_ci", "time_to_fall": {...}, "rms_angle_deg", "peak_angle_deg", "rms_current_a",
-//  "peak_wheel_rpm", "saturation_fraction", ...}], "comparison", "solver", "wall_seconds"}
+// {"schema_version", "plant", "controller", "analysis", "monte_carlo", "groups": [{"name", "position",
+//  "conditions" [{"factor", "level"}] (the motor state among them; the key "motor" of earlier files is gone),
+//  "label", "runs", "success_rate", "success_ci", "time_to_fall": {...}, "rms_angle_deg", "peak_angle_deg",
+//  "rms_current_a", "peak_wheel_rpm", "saturation_fraction", ...}], "comparison", "solver", "wall_seconds"}
 inline constexpr int balance_prediction_schema_version = 2;
 nlohmann::json to_json(const BalancePrediction& prediction);
 nlohmann::json to_json(const SolverStatistics& statistics);

@@ -18,7 +18,6 @@
 // written back unchanged; the struct stays in stats so that the study's own readers (qr-tune, balance-sim) read it
 // without the report or the simulation.
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,10 +39,10 @@ struct ResultsRecordingFile {
 };
 
 struct ResultsProvenance {
-  std::string manifest;       // path as given
-  std::string source;         // the manifest's "source"
-  std::string migration;      // legacy manifest keys and what they were read as
-  std::string tool;           // "placement-compare 0.1.0"
+  std::string manifest;   // path as given
+  std::string source;     // the manifest's "source"
+  std::string migration;  // legacy manifest keys and what they were read as
+  std::string tool;       // "placement-compare 0.1.0"
   std::string command;
   std::string generated_utc;  // ISO 8601
   std::vector<ResultsRecordingFile> recordings;
@@ -58,8 +57,8 @@ struct ResultsGroup {
 struct PlacementResultsFile {
   std::string name;
   std::string signal_name, units;
-  std::vector<Factor> factors;       // design.factors
-  std::vector<std::string> paired;   // design.paired
+  std::vector<Factor> factors;      // design.factors
+  std::vector<std::string> paired;  // design.paired
   double confidence = 0.95;
   std::vector<Recommendation> recommendation;
   std::vector<ResultsGroup> groups;
