@@ -1,7 +1,6 @@
 #include "imutk/core/json_input.hpp"
 
 #include <algorithm>
-#include <set>
 #include <vector>
 
 #include "imutk/core/error.hpp"
@@ -12,9 +11,10 @@ namespace {
 using nlohmann::json;
 
 // nlohmann reports the byte offset (1-based) of the character where parsing failed.
-[[noreturn]] void malformed(const std::string& source, std::string_view text, const json::parse_error& error) {
+[[noreturn]] void malformed(const std::string& source, std::string_view text, std::size_t byte,
+                            const std::string& problem) {
   std::size_t line = 1, column = 1;
-  const std::size_t end = std::min<std::size_t>(error.byte > 0 ? error.byte - 1 : 0, text.size());
+  const std::size_t end = std::min<std::size_t>(byte > 0 ? byte - 1 : 0, text.size());
   for (std::size_t i = 0; i < end; ++i) {
     if (text[i] == '\n') {
       ++line;
@@ -23,36 +23,112 @@ using nlohmann::json;
       ++column;
     }
   }
-  throw InputError(source, line, column, std::string("malformed JSON: ") + error.what());
+  throw InputError(source, line, column, "malformed JSON: " + problem);
 }
 
-struct DuplicateKey {
-  std::string key;
+// Builds the document from SAX events so that a duplicate key is an error (nlohmann keeps the last silently), the
+// depth can be bounded and a number's text kept. Paths (Node's spelling) are built only when one is needed.
+class Builder {
+ public:
+  Builder(const std::string& source, const ParseOptions& options) : source_(source), options_(options) {}
+  json root;
+
+  bool null() { return put(json(nullptr)); }
+  bool boolean(bool value) { return put(json(value)); }
+  bool number_integer(json::number_integer_t value) { return put(json(value)); }
+  bool number_unsigned(json::number_unsigned_t value) { return put(json(value)); }
+  bool number_float(json::number_float_t value, const json::string_t& text) {
+    if (options_.number_text) (*options_.number_text)[path_of_next()] = text;
+    return put(json(value));
+  }
+  bool string(json::string_t& value) { return put(json(std::move(value))); }
+  bool binary(json::binary_t& value) { return put(json::binary(std::move(value))); }
+  bool start_object(std::size_t) { return open(json::object()); }
+  bool start_array(std::size_t) { return open(json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(json::string_t& name) {
+    Level& level = stack_.back();
+    level.key = name;
+    if (level.node->contains(name))
+      throw InputError(source_, 0, 0, "key '" + name + "' appears twice in one object ('" + path_of_next() + "')");
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string&, const json::exception& problem) {
+    error_position = position;
+    error = problem.what();
+    return false;
+  }
+  std::size_t error_position = 0;
+  std::string error;
+
+ private:
+  struct Level {
+    json* node;
+    std::string key;  // the member being read, in an object
+  };
+
+  // The path of the value about to be added, as Node spells it: "(root)", "a", "a.b", "a[2]", "(root)[0]".
+  [[nodiscard]] std::string path_of_next() const {
+    std::string path;
+    for (std::size_t i = 0; i < stack_.size(); ++i) {
+      const Level& level = stack_[i];
+      if (level.node->is_object()) {
+        if (!path.empty()) path += '.';
+        path += level.key;
+        continue;
+      }
+      // An outer array already holds the open child as its last element; the innermost one is about to get one.
+      std::size_t index = level.node->size();
+      if (i + 1 < stack_.size()) --index;
+      path += '[';
+      path += std::to_string(index);
+      path += ']';
+    }
+    if (path.empty() || path.front() == '[') path.insert(0, "(root)");
+    return path;
+  }
+  json* insert(json value) {
+    if (stack_.empty()) {
+      root = std::move(value);
+      return &root;
+    }
+    json& parent = *stack_.back().node;
+    if (parent.is_object()) return &(parent[stack_.back().key] = std::move(value));
+    parent.push_back(std::move(value));
+    return &parent.back();
+  }
+  bool put(json value) {
+    insert(std::move(value));
+    return true;
+  }
+  bool open(json container) {
+    if (options_.max_depth > 0 && stack_.size() >= options_.max_depth)
+      throw InputError(source_, 0, 0, "'" + path_of_next() + "' is nested deeper than " +
+                                          std::to_string(options_.max_depth) + " levels (the limit for this file)");
+    json* node = insert(std::move(container));
+    stack_.push_back({node, {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
+  }
+
+  const std::string& source_;
+  const ParseOptions& options_;
+  std::vector<Level> stack_;
 };
 
 }  // namespace
 
-json parse(std::string_view text, const std::string& source) {
-  std::vector<std::set<std::string>> open_objects;
-  const json::parser_callback_t reject_duplicates = [&](int, json::parse_event_t event, json& parsed) {
-    if (event == json::parse_event_t::object_start) {
-      open_objects.emplace_back();
-    } else if (event == json::parse_event_t::object_end) {
-      open_objects.pop_back();
-    } else if (event == json::parse_event_t::key && !open_objects.empty()) {
-      if (!open_objects.back().insert(parsed.get<std::string>()).second) throw DuplicateKey{parsed.get<std::string>()};
-    }
-    return true;
-  };
-  try {
-    return json::parse(text, reject_duplicates);
-  } catch (const json::parse_error& error) {
-    malformed(source, text, error);
-  } catch (const DuplicateKey& duplicate) {
-    throw InputError(source, 0, 0, "key '" + duplicate.key + "' appears twice in one object");
-  } catch (const json::exception& error) {
-    throw InputError(source, 0, 0, std::string("unreadable JSON: ") + error.what());
-  }
+json parse(std::string_view text, const std::string& source) { return parse(text, source, ParseOptions{}); }
+
+json parse(std::string_view text, const std::string& source, const ParseOptions& options) {
+  Builder builder(source, options);
+  if (!json::sax_parse(text.begin(), text.end(), &builder))
+    malformed(source, text, builder.error_position, builder.error);
+  return std::move(builder.root);
 }
 
 Node::Node(const nlohmann::json& value, std::string source, std::string path)
@@ -74,10 +150,10 @@ bool Node::has(std::string_view key) const {
 
 Node Node::at(std::string_view key) const {
   require_object();
-  const std::string child = path_ + "." + std::string(key);
+  const std::string child = path_ == "(root)" ? std::string(key) : path_ + "." + std::string(key);
   const auto it = value_->find(key);
   if (it == value_->end()) throw InputError(source_, 0, 0, "missing key '" + child + "'");
-  return Node(*it, source_, path_ == "(root)" ? std::string(key) : child);
+  return Node(*it, source_, child);
 }
 
 std::optional<Node> Node::find(std::string_view key) const {
@@ -118,6 +194,16 @@ double Node::number_or(std::string_view key, double fallback) const {
 std::string Node::string_or(std::string_view key, const std::string& fallback) const {
   const auto member = find(key);
   return member ? member->string() : fallback;
+}
+
+void only_keys(const Node& node, std::span<const std::string_view> keys) {
+  if (!node.value().is_object()) node.fail("is not an object");
+  for (const auto& item : node.value().items()) {
+    if (std::find(keys.begin(), keys.end(), item.key()) != keys.end()) continue;
+    std::string accepted;
+    for (const std::string_view key : keys) accepted.append(accepted.empty() ? "" : ", ").append(key);
+    node.at(item.key()).fail("is an unknown key (accepted here: " + accepted + ")");
+  }
 }
 
 int schema_version(const Node& root, int newest, std::string_view format) {

@@ -9,15 +9,7 @@
 #include "imutk/core/json_input.hpp"
 
 namespace imutk::sim {
-namespace {
-
-void only_keys(const json_input::Node& node, std::initializer_list<std::string_view> keys) {
-  for (const auto& item : node.value().items())
-    if (std::find(keys.begin(), keys.end(), item.key()) == keys.end())
-      node.at(item.key()).fail("unknown key");
-}
-
-}  // namespace
+using json_input::only_keys;
 
 const PlacementPosition* PlacementPositions::find(const std::string& placement) const {
   for (const PlacementPosition& p : placements)

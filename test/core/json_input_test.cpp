@@ -61,5 +61,52 @@ TEST(JsonInput, SchemaVersionRule) {
   EXPECT_THROW(version(R"({"schema_version": 0})"), InputError);
 }
 
+// The message of the InputError `f` throws ("" when none).
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JsonInput, DuplicateKeyNamesItsPath) {
+  const std::string message = error_of([] { (void)parse(R"({"a": [{"b": 1, "b": 1}]})", "f.json"); });
+  EXPECT_NE(message.find("key 'b' appears twice in one object ('a[0].b')"), std::string::npos) << message;
+}
+
+TEST(JsonInput, DepthLimitNamesThePath) {
+  ParseOptions options;
+  options.max_depth = 3;
+  EXPECT_NO_THROW((void)parse(R"({"a": [[1]]})", "f.json", options));
+  const std::string message = error_of([&] { (void)parse(R"({"a": [[[1]]]})", "f.json", options); });
+  EXPECT_NE(message.find("'a[0][0]' is nested deeper than 3 levels"), std::string::npos) << message;
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_NO_THROW((void)parse(deep, "f.json"));  // no limit unless asked
+  options.max_depth = 32;
+  EXPECT_NE(error_of([&] { (void)parse(deep, "f.json", options); }).find("deeper than 32"), std::string::npos);
+}
+
+TEST(JsonInput, NumberTextIsKeptByPath) {
+  std::map<std::string, std::string> text;
+  ParseOptions options;
+  options.number_text = &text;
+  const nlohmann::json document = parse(R"({"a": {"b": 44.00}, "c": [1, 4.4e1], "d": 7})", "f.json", options);
+  EXPECT_EQ(document.at("a").at("b").get<double>(), 44.0);
+  EXPECT_EQ(text, (std::map<std::string, std::string>{{"a.b", "44.00"}, {"c[1]", "4.4e1"}}));
+  EXPECT_EQ(Node(document, "f.json").at("c")[1].path(), "c[1]");  // the same spelling as Node's paths
+}
+
+TEST(JsonInput, OnlyKeysRefusesOthersNamingTheirPath) {
+  const nlohmann::json document = parse(R"({"a": {"b": 1, "colour": 2}})", "f.json");
+  const Node a = Node(document, "f.json").at("a");
+  EXPECT_NO_THROW(only_keys(a, {"b", "colour"}));
+  const std::string message = error_of([&] { only_keys(a, {"b", "c"}); });
+  EXPECT_NE(message.find("'a.colour' is an unknown key (accepted here: b, c)"), std::string::npos) << message;
+  EXPECT_NE(error_of([&] { only_keys(a.at("b"), {}); }).find("'a.b' is not an object"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace imutk::json_input

@@ -9,7 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <initializer_list>
+#include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -18,6 +21,16 @@ namespace imutk::json_input {
 // Parses `text`; malformed JSON -> InputError(source, line, column, ...); a key given twice in one object ->
 // InputError naming it (nlohmann would keep the last silently).
 [[nodiscard]] nlohmann::json parse(std::string_view text, const std::string& source);
+
+// What a reader may ask of parse beyond the values.
+struct ParseOptions {
+  // Arrays and objects nested deeper are refused naming the path and the limit; 0: no limit.
+  std::size_t max_depth = 0;
+  // When set, receives the text of every floating-point number as written ("44.00", "4.4e1"), keyed by its Node
+  // path, for formats where the printed digits carry meaning.
+  std::map<std::string, std::string>* number_text = nullptr;
+};
+[[nodiscard]] nlohmann::json parse(std::string_view text, const std::string& source, const ParseOptions& options);
 
 // A value inside a parsed document with the path that leads to it ("results[0].noise.fit.N"), so that each
 // problem names the file and the key.
@@ -64,6 +77,13 @@ class Node {
   std::string source_;
   std::string path_;
 };
+
+// Refuses a member of the object `node` whose name is not in `keys`: "'path.key' is an unknown key (accepted
+// here: ...)", so that a misspelt key is an error instead of being ignored.
+void only_keys(const Node& node, std::span<const std::string_view> keys);
+inline void only_keys(const Node& node, std::initializer_list<std::string_view> keys) {
+  only_keys(node, std::span<const std::string_view>(keys.begin(), keys.size()));
+}
 
 // The document's schema_version under the rule above; `format` names the file kind in the message.
 int schema_version(const Node& root, int newest, std::string_view format);
