@@ -16,7 +16,7 @@
 namespace imutk::io {
 namespace {
 
-enum class Format { text, mat, ros1_bag, mcap, ros2_sqlite, ulog, compressed_text };
+using Format = LogFormat;
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string extension = path.extension().string();
@@ -91,6 +91,8 @@ ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options) {
                   (std::filesystem::is_directory(path) ? "it is a folder" : "no such file"));
   return read_format(format, path, options);
 }
+
+LogFormat probe_format(const std::filesystem::path& path) { return probe(path); }
 
 TimeSource parse_time_source(const std::string& text) {
   if (text == "header") return TimeSource::header;

@@ -1,8 +1,10 @@
 #pragma once
 // What a MATLAB file holds, without decoding it: the name and shape of every variable, so that callers (the
 // placement manifest) can point at the entry that is wrong before reading. io is the only module that opens logs.
+#include "imutk/io/reader.hpp"
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,5 +24,17 @@ struct MatContents {
 // Throws InputError for a file whose structure is implausible (the check read_mat makes before matio; see
 // mat_header.hpp), IoError when it cannot be read.
 [[nodiscard]] MatContents list_mat_variables(const std::filesystem::path& path);
+
+// The reading option a MAT file contradicts, and how.
+struct MatOptionProblem {
+  enum class Option { file, variable, layout } option;
+  std::string problem;
+};
+
+// Checks `options` against the file's list of variables before anything is decoded: the variable (empty: the only
+// one) exists and is a real 2-D numeric matrix with as many rows (MatLayout::rows), columns (cols) or entries along
+// its shorter side (detect) as `channel_names` names. nullopt when it fits.
+[[nodiscard]] std::optional<MatOptionProblem> check_mat_options(const std::filesystem::path& path,
+                                                                const ReadOptions& options);
 
 }  // namespace imutk::io

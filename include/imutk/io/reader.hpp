@@ -60,6 +60,10 @@ struct ReadOptions {
 // MAT), then from its extension (.bag .mcap .db3 .ulg .gz .zst .mat; a folder holding metadata.yaml is a ROS 2
 // bag), else as text (.csv, .txt, .dat, .tsv, or "-" for stdin).
 ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options = {});
+// The reader read_log picks for `path` by the rule above (a file that cannot be opened: by its extension), so that
+// format-specific options can be checked before reading.
+enum class LogFormat { text, mat, ros1_bag, mcap, ros2_sqlite, ulog, compressed_text };
+[[nodiscard]] LogFormat probe_format(const std::filesystem::path& path);
 ImuLog read_ros1_bag(const std::filesystem::path& path, const ReadOptions& options = {});
 ImuLog read_ros2_sqlite(const std::filesystem::path& path, const ReadOptions& options = {});  // .db3 or bag folder
 ImuLog read_mcap(const std::filesystem::path& path, const ReadOptions& options = {});
