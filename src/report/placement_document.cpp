@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "imutk/io/read_options_json.hpp"
 #include "imutk/report/format.hpp"
 #include "imutk/report/placement_report.hpp"
 #include "text.hpp"
@@ -295,17 +296,13 @@ Section provenance_section(const stats::PlacementSet& set, const stats::Placemen
   files.header = {"entry", "group", "file", "variable / column", "layout / time column", "excluded"};
   for (const auto& group : set.manifest.groups)
     for (const auto& r : group.recordings) {
-      std::string layout;
-      if (r.is_mat) {
-        layout = r.layout == io::MatLayout::rows ? "rows:" : r.layout == io::MatLayout::cols ? "cols:" : "detect:";
-        for (std::size_t i = 0; i < r.layout_names.size(); ++i) layout += (i ? "," : "") + r.layout_names[i];
-      } else {
-        layout = r.time_column.empty() ? "(found by name)" : r.time_column;
-      }
+      const std::string layout = io::names_channels(r.read) ? io::layout_text(r.read)
+                                 : r.read.time_column.empty() ? "(found by name)"
+                                                              : r.read.time_column;
       files.rows.push_back({{r.where, false, ""},
                             {stats::group_name(set.manifest, group), false, ""},
                             {r.file, false, ""},
-                            {r.is_mat ? r.variable : r.value_column, false, ""},
+                            {r.variable_or_column(), false, ""},
                             {layout, false, ""},
                             {r.excluded.empty() ? "\u2014" : r.excluded, !r.excluded.empty(), ""}});
     }

@@ -10,7 +10,6 @@
 #include "imutk/io/reader.hpp"
 #include "imutk/kalman/units.hpp"
 #include "imutk/noise/analysis.hpp"
-#include "imutk/stats/recording_read_options.hpp"
 
 namespace imutk::sim {
 namespace {
@@ -24,7 +23,7 @@ const stats::RecordingEntry* first_gyro_recording(const stats::Manifest& manifes
 
 // The recording's first gyro channel, read as the placement set reads its value (its rate, time and message).
 io::ImuLog read_gyro(const stats::Manifest& manifest, const stats::RecordingEntry& entry) {
-  io::ReadOptions options = stats::recording_read_options(manifest, entry);
+  io::ReadOptions options = entry.read;
   options.accept_gaps = true;  // the longest continuous segment: the OADEV needs evenly spaced samples
   options.columns = {entry.gyro.front()};
   try {

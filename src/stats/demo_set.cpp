@@ -3,13 +3,13 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 #include <string>
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/stats/manifest.hpp"
 #include "imutk/stats/thesis_table.hpp"
 #include "imutk/synth/generator.hpp"
 
@@ -42,14 +42,14 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
   if (!(options.rate_hz > 0.0) || options.samples < 16 || !(options.sensor_noise_deg > 0.0))
     throw UsageError("demo set: rate, samples (>= 16) and sensor noise must be positive");
   Draws draws(options.seed);
-  nlohmann::ordered_json manifest;
-  manifest["name"] = "Synthetic placement study (imutk demo)";
-  manifest["source"] = "placement-compare --demo: synth::generate white angle noise of " +
-                       std::to_string(options.sensor_noise_deg) + " deg plus a " +
-                       std::to_string(options.motor_frequency_hz) +
-                       " Hz motor sinusoid sized to Table 4.1's stds; seed " + std::to_string(options.seed);
-  manifest["signal"] = {{"name", "angle"}, {"units", "deg"}};
-  manifest["groups"] = nlohmann::ordered_json::array();
+  Manifest manifest;
+  manifest.name = "Synthetic placement study (imutk demo)";
+  manifest.source = "placement-compare --demo: synth::generate white angle noise of " +
+                    std::to_string(options.sensor_noise_deg) + " deg plus a " +
+                    std::to_string(options.motor_frequency_hz) +
+                    " Hz motor sinusoid sized to Table 4.1's stds; seed " + std::to_string(options.seed);
+  manifest.signal_name = "angle";
+  manifest.signal_units = "deg";
   const double duration_s = static_cast<double>(options.samples) / options.rate_hz;
   int done = 0;
   for (const PublishedPlacement& group : thesis_table_4_1) {
@@ -57,11 +57,10 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
     // motor-off one) gets no sinusoid.
     const double excess = group.std_deg * group.std_deg - options.sensor_noise_deg * options.sensor_noise_deg;
     const double amplitude = excess > 0.0 ? std::sqrt(2.0 * excess) : 0.0;
-    nlohmann::ordered_json entry;
-    entry["placement"] = group.position;
-    entry["description"] = group.label;
-    entry["conditions"] = {{group.condition.factor, group.condition.level}};
-    entry["recordings"] = nlohmann::ordered_json::array();
+    GroupEntry entry;
+    entry.placement = group.position;
+    entry.description = group.label;
+    entry.conditions = {{group.condition.factor, group.condition.level}};
     for (int k = 1; k <= kRecordingsPerGroup; ++k) {
       report_progress(progress, done / 36.0, "generating demo data");
       synth::ChannelSpec channel;
@@ -92,13 +91,17 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
                          "_" + std::to_string(k) + ".csv";
       for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
       write_file_atomically(dir / name, csv);
-      entry["recordings"].push_back({{"file", name}, {"time_column", "t"}, {"value_column", "angle"}});
+      RecordingEntry recording;
+      recording.file = name;
+      recording.read.time_column = "t";
+      recording.value_column = "angle";
+      entry.recordings.push_back(std::move(recording));
       ++done;
     }
-    manifest["groups"].push_back(entry);
+    manifest.groups.push_back(std::move(entry));
   }
   const std::filesystem::path path = dir / "placements.json";
-  write_file_atomically(path, manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  write_file_atomically(path, to_json(manifest).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   report_progress(progress, 1.0, "generating demo data");
   return path;
 }

@@ -1,7 +1,5 @@
 #include "imutk/stats/manifest.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -11,107 +9,18 @@
 
 #include "imutk/core/atomic_file.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/core/json_input.hpp"
 #include "imutk/io/contained_path.hpp"
+#include "imutk/io/read_options_json.hpp"
 
 namespace imutk::stats {
 namespace {
 
-// std::map objects: key look-ups and the duplicate check stay logarithmic for objects with 100k keys.
-using Json = nlohmann::json;
+using json_input::Node;
+using NumberText = std::map<std::string, std::string>;  // Node path -> a floating-point number as written
 
-// A manifest nests four levels (groups, recordings, published); deeper documents are refused before their path
-// strings (one per level) could grow with the square of the depth.
+// A manifest nests four levels (groups, recordings, published); deeper documents are refused.
 constexpr std::size_t max_depth = 32;
-
-// Builds the document from SAX events so that (a) duplicate keys are errors instead of silently overwritten and
-// (b) every floating-point number keeps its text, from which a published figure's printed decimals are known.
-class StrictBuilder {
- public:
-  Json root;
-  std::map<std::string, std::string> float_text;  // entry path -> number as written
-  std::string error;
-  std::size_t error_position = 0;
-
-  bool null() { return put(Json(nullptr)); }
-  bool boolean(bool value) { return put(Json(value)); }
-  bool number_integer(Json::number_integer_t value) { return put(Json(value)); }
-  bool number_unsigned(Json::number_unsigned_t value) { return put(Json(value)); }
-  bool number_float(Json::number_float_t value, const Json::string_t& text) {
-    float_text[path_of_next()] = text;
-    return put(Json(value));
-  }
-  bool string(Json::string_t& value) { return put(Json(value)); }
-  bool binary(Json::binary_t& value) { return put(Json::binary(value)); }
-  bool start_object(std::size_t) { return open(Json::object()); }
-  bool start_array(std::size_t) { return open(Json::array()); }
-  bool end_object() { return close(); }
-  bool end_array() { return close(); }
-  bool key(Json::string_t& name) {
-    Level& level = stack_.back();
-    if (level.node->contains(name)) {
-      error = path_with(name) + ": duplicate key";
-      return false;
-    }
-    level.key = name;
-    return true;
-  }
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::json::exception& problem) {
-    error = problem.what();
-    error_position = position;
-    return false;
-  }
-
- private:
-  struct Level {
-    Json* node;
-    std::string path;
-    std::string key;
-  };
-  std::vector<Level> stack_;
-
-  [[nodiscard]] std::string path_with(const std::string& name) const {
-    const std::string& base = stack_.back().path;
-    return base.empty() ? name : base + "." + name;
-  }
-  [[nodiscard]] std::string path_of_next() const {
-    if (stack_.empty()) return "";
-    const Level& level = stack_.back();
-    if (level.node->is_object()) return path_with(level.key);
-    return level.path + "[" + std::to_string(level.node->size()) + "]";
-  }
-  Json* insert(Json value) {
-    if (stack_.empty()) {
-      root = std::move(value);
-      return &root;
-    }
-    Level& level = stack_.back();
-    if (level.node->is_object()) {
-      (*level.node)[level.key] = std::move(value);
-      return &(*level.node)[level.key];
-    }
-    level.node->push_back(std::move(value));
-    return &level.node->back();
-  }
-  bool put(Json value) {
-    insert(std::move(value));
-    return true;
-  }
-  bool open(Json container) {
-    if (stack_.size() >= max_depth) {
-      error = path_of_next() + ": nested deeper than " + std::to_string(max_depth) +
-              " levels (a manifest needs 4; the limit is fixed)";
-      return false;
-    }
-    std::string path = path_of_next();
-    Json* node = insert(std::move(container));
-    stack_.push_back({node, std::move(path), {}});
-    return true;
-  }
-  bool close() {
-    stack_.pop_back();
-    return true;
-  }
-};
 
 // Bounds the exponent so that the decimal count cannot overflow (JSON has no limit on it).
 constexpr long long max_exponent = 1'000'000'000;
@@ -139,271 +48,217 @@ long long printed_decimals(const std::string& text) {
   return std::max(decimals, 0LL);
 }
 
-// Reads one JSON object strictly: every key must be consumed, so an unknown (misspelt) key is an error.
-class Entry {
- public:
-  Entry(const Json& node, std::string where, const std::string& manifest) : node_(node), where_(std::move(where)),
-                                                                             manifest_(manifest) {
-    if (!node_.is_object()) fail(where_, "expected a JSON object");
-  }
-
-  [[noreturn]] void fail(const std::string& where, const std::string& problem) const {
-    throw InputError(manifest_, 0, 0, (where.empty() ? std::string("manifest") : where) + ": " + problem);
-  }
-  [[nodiscard]] std::string at(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
-  [[nodiscard]] const std::string& where() const { return where_; }
-  [[nodiscard]] const std::string& manifest() const { return manifest_; }
-
-  [[nodiscard]] bool has(const std::string& key) {
-    used_.insert(key);
-    return node_.contains(key);
-  }
-  // Whether a key that does not belong here is present (without accepting it).
-  [[nodiscard]] bool present(const std::string& key) const { return node_.contains(key); }
-  const Json& get(const std::string& key) {
-    if (!has(key)) fail(at(key), "missing (required)");
-    return node_.at(key);
-  }
-  std::string string(const std::string& key, bool required) {
-    if (!has(key)) {
-      if (required) fail(at(key), "missing (required)");
-      return {};
-    }
-    const Json& value = node_.at(key);
-    if (!value.is_string()) fail(at(key), "expected a string");
-    return value.get<std::string>();
-  }
-  std::optional<double> number(const std::string& key) {
-    if (!has(key)) return std::nullopt;
-    const Json& value = node_.at(key);
-    if (!value.is_number()) fail(at(key), "expected a number");
-    return value.get<double>();
-  }
-  // A string or an array of strings.
-  std::vector<std::string> names(const std::string& key) {
-    if (!has(key)) return {};
-    const Json& value = node_.at(key);
-    if (value.is_string()) return {value.get<std::string>()};
-    if (!value.is_array()) fail(at(key), "expected a string or an array of strings");
-    std::vector<std::string> out;
-    for (std::size_t i = 0; i < value.size(); ++i) {
-      if (!value[i].is_string()) fail(at(key) + "[" + std::to_string(i) + "]", "expected a string");
-      out.push_back(value[i].get<std::string>());
-    }
-    return out;
-  }
-  void finish() const {
-    for (const auto& item : node_.items())
-      if (!used_.contains(item.key())) {
-        std::string accepted;
-        for (const auto& key : used_) accepted += (accepted.empty() ? "" : ", ") + key;
-        fail(at(item.key()), "unknown key (accepted here: " + accepted + ")");
-      }
-  }
-
- private:
-  const Json& node_;
-  std::string where_;
-  const std::string& manifest_;
-  std::set<std::string> used_;
-};
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const auto end = text.find(separator, start);
-    parts.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-    if (end == std::string::npos) return parts;
-    start = end + 1;
-  }
+// A string or an array of strings.
+std::vector<std::string> names(const Node& object, std::string_view key) {
+  const auto value = object.find(key);
+  if (!value) return {};
+  if (value->value().is_string()) return {value->string()};
+  if (!value->value().is_array()) value->fail("must be a string or an array of strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < value->size(); ++i) out.push_back((*value)[i].string());
+  return out;
 }
 
-bool has_mat_extension(const std::string& file) {
-  std::string extension = std::filesystem::path(file).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".mat";
+// The recording's keys: its own and io's reading keys.
+std::vector<std::string_view> recording_keys() {
+  std::vector<std::string_view> keys = {"file", "value_column", "gyro", "accel", "exclude"};
+  keys.insert(keys.end(), io::read_option_keys.begin(), io::read_option_keys.end());
+  return keys;
 }
 
-void parse_layout(Entry& entry, RecordingEntry& recording) {
-  const std::string where = entry.at("layout");
-  if (!entry.has("layout")) {
-    recording.layout = io::MatLayout::detect;  // the longer side holds the samples
-    recording.layout_names = {"time", "value"};
-    return;
-  }
-  const std::string text = entry.string("layout", true);
-  const auto colon = text.find(':');
-  const std::string kind = text.substr(0, colon);
-  if (colon == std::string::npos || (kind != "rows" && kind != "cols"))
-    entry.fail(where, "expected \"rows:<name>,<name>...\" or \"cols:<name>,...\", got \"" + text + "\"");
-  recording.layout = kind == "rows" ? io::MatLayout::rows : io::MatLayout::cols;
-  recording.layout_names = split(text.substr(colon + 1), ',');
-  std::set<std::string> seen;
-  for (const auto& name : recording.layout_names) {
-    if (name.empty()) entry.fail(where, "empty name in \"" + text + "\"");
-    if (!seen.insert(name).second) entry.fail(where, "name \"" + name + "\" appears twice in \"" + text + "\"");
-  }
-}
-
-RecordingEntry parse_recording(Entry entry, const std::filesystem::path& base) {
+// The recording's file must lie inside the manifest's folder unless allowed, checked before io's format probe reads
+// its first bytes.
+RecordingEntry read_recording(const Node& object, const std::filesystem::path& base, bool allow_outside_paths) {
+  static const std::vector<std::string_view> keys = recording_keys();
+  json_input::only_keys(object, keys);
   RecordingEntry recording;
-  recording.where = entry.where();
-  recording.file = entry.string("file", true);
-  if (recording.file.empty()) entry.fail(entry.at("file"), "empty file name");
+  recording.where = object.path();
+  recording.file = object.at("file").string();
+  if (recording.file.empty()) object.at("file").fail("is empty: name the recording's file");
   recording.path = std::filesystem::path(recording.file).is_absolute() ? std::filesystem::path(recording.file)
                                                                        : base / recording.file;
-  recording.is_mat = has_mat_extension(recording.file);
-  recording.gyro = entry.names("gyro");
-  recording.accel = entry.names("accel");
-  recording.rate_hz = entry.number("rate_hz");
-  recording.excluded = entry.string("exclude", false);
-  if (entry.present("exclude") && recording.excluded.empty())
-    entry.fail(entry.at("exclude"), "give the reason the recording is left out");
-  if (recording.rate_hz && !(*recording.rate_hz > 0.0)) entry.fail(entry.at("rate_hz"), "must be positive");
-  if (recording.is_mat) {
-    recording.variable = entry.string("variable", false);
-    parse_layout(entry, recording);
-    for (const char* key : {"time_column", "value_column"})
-      if (entry.present(key)) entry.fail(entry.at(key), "applies to text recordings; a .mat recording uses \"layout\"");
-  } else {
-    for (const char* key : {"variable", "layout"})
-      if (entry.present(key)) entry.fail(entry.at(key), "applies to .mat recordings; a text recording names columns");
-    recording.time_column = entry.string("time_column", false);
-    recording.value_column = entry.string("value_column", false);
-    recording.topic = entry.string("topic", false);
-    recording.message = entry.string("message", false);
+  if (!allow_outside_paths && !io::lies_inside(recording.path, base))
+    object.at("file").fail("\"" + recording.file + "\" lies outside the manifest's folder (pass " +
+                           "--allow-outside-paths to read it)");
+  recording.read = io::read_options_from_json(object, recording.path);
+  recording.read.allow_outside_paths = allow_outside_paths;  // a bag folder's metadata.yaml may name other files
+  if (object.value().contains("value_column") && io::names_channels(recording.read))
+    object.at("value_column").fail("applies to logs that name their own columns; this recording's \"layout\" "
+                                   "names its channels (the signal is the one called \"value\")");
+  recording.value_column = object.string_or("value_column", "");
+  recording.gyro = names(object, "gyro");
+  recording.accel = names(object, "accel");
+  if (object.value().contains("exclude")) {
+    recording.excluded = object.at("exclude").string();
+    if (recording.excluded.empty()) object.at("exclude").fail("is empty: give the reason the recording is left out");
   }
   if (!recording.has_value() && recording.gyro.empty() && recording.accel.empty())
-    entry.fail(entry.where(), recording.is_mat ? "the layout names no \"value\" row or column and no gyro/accel"
-                                               : "names neither a value_column nor gyro/accel channels");
-  entry.finish();
+    object.fail(io::names_channels(recording.read) ? "has a layout that names no \"value\" row or column and no "
+                                                     "gyro/accel channels"
+                                                   : "names neither a value_column nor gyro/accel channels");
   return recording;
 }
 
-std::optional<Published> parse_published(Entry entry, const std::map<std::string, std::string>& float_text) {
+std::optional<Published> read_published(const Node& object, const NumberText& number_text) {
+  json_input::only_keys(object, {"std", "mean"});
   Published published;
   for (const char* key : {"std", "mean"}) {
-    const auto value = entry.number(key);
+    const auto value = object.find(key);
     if (!value) continue;
-    const auto text = float_text.find(entry.at(key));
-    const long long decimals = text == float_text.end() ? 0 : printed_decimals(text->second);
+    const auto text = number_text.find(value->path());
+    const long long decimals = text == number_text.end() ? 0 : printed_decimals(text->second);
     if (decimals > max_published_decimals)
-      entry.fail(entry.at(key), "printed with " + std::to_string(decimals) + " decimals; a published figure can be " +
-                                    "checked to at most " + std::to_string(max_published_decimals) +
-                                    " (what a double holds)");
-    const PublishedFigure figure{*value, static_cast<int>(decimals)};
+      value->fail("is printed with " + std::to_string(decimals) + " decimals; a published figure can be checked to " +
+                  "at most " + std::to_string(max_published_decimals) + " (what a double holds)");
+    const PublishedFigure figure{value->number(), static_cast<int>(decimals)};
     (std::string(key) == "std" ? published.std : published.mean) = figure;
   }
-  entry.finish();
   return published;
 }
 
-
 // The level's text: a string as written, a number as printed in the file, a boolean as true/false.
-std::string level_text(Entry& entry, const std::string& key, const Json& value,
-                       const std::map<std::string, std::string>& float_text) {
+std::string level_text(const Node& level, const NumberText& number_text) {
+  const nlohmann::json& value = level.value();
   if (value.is_string()) {
-    if (value.get<std::string>().empty()) entry.fail(entry.at(key), "empty level");
+    if (value.get<std::string>().empty()) level.fail("is an empty level");
     return value.get<std::string>();
   }
   if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
   if (value.is_number_float()) {
-    const auto text = float_text.find(entry.at(key));
-    return text != float_text.end() ? text->second : value.dump();
+    const auto text = number_text.find(level.path());
+    return text != number_text.end() ? text->second : value.dump();
   }
   if (value.is_number()) return value.dump();
-  entry.fail(entry.at(key), "expected a string, number or boolean level");
+  level.fail("must be a string, number or boolean level");
+}
+
+void read_position(const Node& position, GroupEntry& group, std::set<std::string>& legacy) {
+  if (position.value().is_string()) {
+    if (!group.placement.empty())
+      position.fail("is a name, but the group already has a placement; give [x, y, z] in metres");
+    group.placement = position.string();
+    legacy.insert("position (a name) -> placement");
+    return;
+  }
+  const nlohmann::json& value = position.value();
+  if (!value.is_array() || value.size() != 3)
+    position.fail("must be [x, y, z] in metres (three numbers), not " +
+                  (value.is_array() ? std::to_string(value.size()) + " values" : std::string(value.type_name())));
+  std::array<double, 3> xyz{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    xyz[i] = position[i].number();
+    if (!std::isfinite(xyz[i])) position[i].fail("must be a finite number (metres)");
+  }
+  group.position_m = xyz;
 }
 
 // The group's identity: placement, position, description and conditions, new keys or legacy ones (recorded in
 // `legacy` so the manifest can say what it migrated).
-GroupEntry parse_group(Entry& entry, const std::map<std::string, std::string>& float_text,
-                       std::set<std::string>& legacy) {
+GroupEntry read_group(const Node& object, const NumberText& number_text, std::set<std::string>& legacy) {
+  json_input::only_keys(object, {"placement", "position", "description", "label", "conditions", "motor",
+                                 "recordings", "published"});
   GroupEntry group;
-  group.where = entry.where();
-  group.placement = entry.string("placement", false);
-  if (entry.has("position")) {
-    const Json& position = entry.get("position");
-    if (position.is_string()) {
-      if (!group.placement.empty())
-        entry.fail(entry.at("position"), "a name, but the group already has a placement; give [x, y, z] in metres");
-      group.placement = position.get<std::string>();
-      legacy.insert("position (a name) -> placement");
-    } else {
-      if (!position.is_array() || position.size() != 3)
-        entry.fail(entry.at("position"), "expected [x, y, z] in metres (three numbers), got " +
-                                             (position.is_array() ? std::to_string(position.size()) + " values"
-                                                                  : std::string(position.type_name())));
-      std::array<double, 3> xyz{};
-      for (std::size_t i = 0; i < 3; ++i) {
-        if (!position[i].is_number() || !std::isfinite(position[i].get<double>()))
-          entry.fail(entry.at("position") + "[" + std::to_string(i) + "]", "expected a finite number (metres)");
-        xyz[i] = position[i].get<double>();
-      }
-      group.position_m = xyz;
-    }
-  }
-  if (group.placement.empty()) entry.fail(entry.at("placement"), "missing (required): the placement's name");
-  group.description = entry.string("description", false);
-  if (entry.present("label")) {
-    if (!group.description.empty()) entry.fail(entry.at("label"), "give either description or label, not both");
-    group.description = entry.string("label", false);
+  group.where = object.path();
+  group.placement = object.string_or("placement", "");
+  if (const auto position = object.find("position")) read_position(*position, group, legacy);
+  if (group.placement.empty()) object.fail("has no \"placement\" (required): the placement's name");
+  group.description = object.string_or("description", "");
+  if (const auto label = object.find("label")) {
+    if (!group.description.empty()) label->fail("and description are both given: give one");
+    group.description = label->string();
     legacy.insert("label -> description");
   }
-  if (entry.has("conditions")) {
-    const Json& conditions = entry.get("conditions");
-    if (!conditions.is_object()) entry.fail(entry.at("conditions"), "expected an object of factor: level");
-    Entry levels(conditions, entry.at("conditions"), entry.manifest());
-    for (const auto& item : conditions.items()) {
-      const std::string& factor = item.key();
-      (void)levels.has(factor);
-      group.conditions.push_back({factor, level_text(levels, factor, item.value(), float_text)});
-    }
+  if (const auto conditions = object.find("conditions")) {
+    if (!conditions->value().is_object()) conditions->fail("must be an object of factor: level");
+    for (const auto& item : conditions->value().items())
+      group.conditions.push_back({item.key(), level_text(conditions->at(item.key()), number_text)});
   }
-  if (entry.present("motor")) {
-    const std::string level = entry.string("motor", false);
+  if (const auto motor = object.find("motor")) {
+    const std::string level = motor->string();
     for (const auto& c : group.conditions)
-      if (c.factor == "motor") entry.fail(entry.at("motor"), "also given in conditions");
-    if (level.empty()) entry.fail(entry.at("motor"), "empty level");
+      if (c.factor == "motor") motor->fail("is also given in conditions");
+    if (level.empty()) motor->fail("is an empty level");
     group.conditions.push_back({"motor", level});
     legacy.insert("motor -> conditions.motor");
   }
   return group;
 }
 
-void check_replicates(const Entry& entry, const GroupEntry& group) {
+void check_replicates(const Node& object, const GroupEntry& group) {
   const std::size_t analysed = group.analysed_recordings();
   const std::size_t excluded = group.recordings.size() - analysed;
   if (analysed < 2)
-    entry.fail(entry.at("recordings"), "has " + std::to_string(analysed) + " recording(s)" +
-                                           (excluded ? " once " + std::to_string(excluded) + " excluded are left out" : "") +
-                                           "; a group needs at least two (recordings are the replicates its spread is "
-                                           "estimated from)");
+    object.at("recordings")
+        .fail("has " + std::to_string(analysed) + " recording(s)" +
+              (excluded ? " once " + std::to_string(excluded) + " excluded are left out" : "") +
+              "; a group needs at least two (recordings are the replicates its spread is estimated from)");
+}
+
+// Where a group states a factor: conditions.<factor>, or the legacy "motor" key.
+Node condition_node(const Node& group, const std::string& factor) {
+  if (const auto conditions = group.find("conditions"); conditions && conditions->has(factor))
+    return conditions->at(factor);
+  return group.at(factor);
+}
+
+// Whether some placement is measured at two levels of factor f with every other condition equal.
+bool pairable(const Manifest& manifest, std::size_t f) {
+  for (const auto& a : manifest.groups)
+    for (const auto& b : manifest.groups) {
+      if (&a == &b || a.placement != b.placement || a.conditions[f].level == b.conditions[f].level) continue;
+      bool others_equal = true;
+      for (std::size_t k = 0; k < manifest.factors.size(); ++k)
+        others_equal = others_equal && (k == f || a.conditions[k] == b.conditions[k]);
+      if (others_equal) return true;
+    }
+  return false;
+}
+
+void settle_pairing(Manifest& manifest, const Node& top) {
+  const auto paired = top.find("paired");
+  if (!paired) {
+    for (std::size_t f = 0; f < manifest.factors.size(); ++f)
+      if (pairable(manifest, f)) manifest.paired.push_back(manifest.factors[f].name);
+    return;
+  }
+  manifest.paired_stated = true;
+  for (const auto& name : names(top, "paired")) {
+    const auto found = std::find_if(manifest.factors.begin(), manifest.factors.end(),
+                                    [&](const Factor& f) { return f.name == name; });
+    if (found == manifest.factors.end()) paired->fail("names \"" + name + "\", a condition no group names");
+    if (found->levels.size() < 2)
+      paired->fail("names \"" + name + "\", which has one level (\"" + found->levels.front() +
+                   "\"); a paired comparison needs two levels at the same placement");
+    if (!pairable(manifest, static_cast<std::size_t>(found - manifest.factors.begin())))
+      paired->fail("names \"" + name + "\", but no placement is measured at two levels of it with the other "
+                   "conditions equal");
+    manifest.paired.push_back(name);
+  }
 }
 
 // Factors and their levels across groups, the same factors in every group (sorted into one order), no two
 // groups alike, and the paired factors: named ones must have two levels at one placement.
 // One function: the design checks depend on each other in this order (factors, then groups, then pairing).
-void settle_design(Manifest& manifest, Entry& top) {
+void settle_design(Manifest& manifest, const Node& top) {
+  const Node groups = top.at("groups");
   const GroupEntry& first = manifest.groups.front();
   for (const auto& c : first.conditions) manifest.factors.push_back({c.factor, {}});
-  for (auto& group : manifest.groups) {
+  for (std::size_t g = 0; g < manifest.groups.size(); ++g) {
+    GroupEntry& group = manifest.groups[g];
     std::vector<Condition> ordered;
     for (const auto& factor : manifest.factors) {
       const auto found = std::find_if(group.conditions.begin(), group.conditions.end(),
                                       [&](const Condition& c) { return c.factor == factor.name; });
       if (found == group.conditions.end())
-        top.fail(group.where + ".conditions", "does not name \"" + factor.name + "\", which " + first.where +
-                                                  " does (every group names the same conditions)");
+        groups[g].fail("does not name the condition \"" + factor.name + "\", which " + first.where +
+                       " does (every group names the same conditions)");
       ordered.push_back(*found);
     }
     if (ordered.size() != group.conditions.size())
       for (const auto& c : group.conditions)
         if (std::none_of(ordered.begin(), ordered.end(), [&](const Condition& o) { return o.factor == c.factor; }))
-          top.fail(group.where + ".conditions." + c.factor,
-                   "not named by " + first.where + " (every group names the same conditions)");
+          condition_node(groups[g], c.factor)
+              .fail("is not named by " + first.where + " (every group names the same conditions)");
     group.conditions = std::move(ordered);
     for (std::size_t f = 0; f < manifest.factors.size(); ++f) {
       auto& levels = manifest.factors[f].levels;
@@ -415,39 +270,85 @@ void settle_design(Manifest& manifest, Entry& top) {
     for (std::size_t h = 0; h < g; ++h)
       if (manifest.groups[g].placement == manifest.groups[h].placement &&
           manifest.groups[g].conditions == manifest.groups[h].conditions)
-        top.fail(manifest.groups[g].where, "the same placement and conditions as " + manifest.groups[h].where +
-                                               " (merge their recordings into one group)");
+        groups[g].fail("has the same placement and conditions as " + manifest.groups[h].where +
+                       " (merge their recordings into one group)");
+  settle_pairing(manifest, top);
+}
 
-  // Whether some placement is measured at two levels of factor f with every other condition equal.
-  const auto pairable = [&](std::size_t f) {
-    for (const auto& a : manifest.groups)
-      for (const auto& b : manifest.groups) {
-        if (&a == &b || a.placement != b.placement || a.conditions[f].level == b.conditions[f].level) continue;
-        bool others_equal = true;
-        for (std::size_t k = 0; k < manifest.factors.size(); ++k)
-          others_equal = others_equal && (k == f || a.conditions[k] == b.conditions[k]);
-        if (others_equal) return true;
-      }
-    return false;
-  };
-  if (top.has("paired")) {
-    for (const auto& name : top.names("paired")) {
-      const std::string where = "paired";
-      const auto found = std::find_if(manifest.factors.begin(), manifest.factors.end(),
-                                      [&](const Factor& f) { return f.name == name; });
-      if (found == manifest.factors.end()) top.fail(where, "no group names the condition \"" + name + "\"");
-      if (found->levels.size() < 2)
-        top.fail(where, "the condition \"" + name + "\" has one level (\"" + found->levels.front() +
-                            "\"); a paired comparison needs two levels at the same placement");
-      if (!pairable(static_cast<std::size_t>(found - manifest.factors.begin())))
-        top.fail(where, "no placement is measured at two levels of \"" + name +
-                            "\" with the other conditions equal");
-      manifest.paired.push_back(name);
-    }
-  } else {
-    for (std::size_t f = 0; f < manifest.factors.size(); ++f)
-      if (pairable(f)) manifest.paired.push_back(manifest.factors[f].name);
+// The study's texts: its name and source, the signal, and the robot and gyro noise a --simulate takes.
+void read_study_entries(Manifest& manifest, const Node& top) {
+  manifest.name = top.at("name").string();
+  manifest.source = top.string_or("source", "");
+  manifest.plant = top.string_or("plant", "");
+  manifest.gyro_noise = top.string_or("gyro_noise", "");
+  if (const auto signal = top.find("signal")) {
+    json_input::only_keys(*signal, {"name", "units"});
+    manifest.signal_name = signal->string_or("name", "");
+    if (manifest.signal_name.empty()) manifest.signal_name = "value";
+    manifest.signal_units = signal->string_or("units", "");
   }
+}
+
+Manifest read_document(const Node& top, const NumberText& number_text, const std::filesystem::path& path,
+                       bool allow_outside_paths) {
+  json_input::only_keys(top, {"schema_version", "name", "source", "signal", "plant", "gyro_noise", "paired",
+                              "groups"});
+  (void)json_input::schema_version(top, manifest_schema_version, "placement manifest");
+  Manifest manifest;
+  manifest.path = path;
+  const std::filesystem::path base = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  read_study_entries(manifest, top);
+  const Node groups = top.at("groups");
+  if (!groups.value().is_array() || groups.value().empty()) groups.fail("must be a non-empty array of groups");
+  std::set<std::string> legacy;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const Node object = groups[g];
+    GroupEntry group = read_group(object, number_text, legacy);
+    const Node recordings = object.at("recordings");
+    if (!recordings.value().is_array()) recordings.fail("must be an array of recordings");
+    for (std::size_t r = 0; r < recordings.size(); ++r) group.recordings.push_back(read_recording(recordings[r], base, allow_outside_paths));
+    check_replicates(object, group);
+    if (const auto published = object.find("published")) group.published = read_published(*published, number_text);
+    manifest.groups.push_back(std::move(group));
+  }
+  settle_design(manifest, top);
+  if (!legacy.empty()) {
+    for (const auto& key : legacy) manifest.migration += (manifest.migration.empty() ? "" : ", ") + key;
+    manifest.migration = "legacy keys read as " + manifest.migration;
+  }
+  return manifest;
+}
+
+nlohmann::ordered_json recording_to_json(const RecordingEntry& recording) {
+  nlohmann::ordered_json out;
+  out["file"] = recording.file;
+  io::read_options_to_json(recording.read, out);
+  if (!recording.value_column.empty()) out["value_column"] = recording.value_column;
+  if (!recording.gyro.empty()) out["gyro"] = recording.gyro;
+  if (!recording.accel.empty()) out["accel"] = recording.accel;
+  if (!recording.excluded.empty()) out["exclude"] = recording.excluded;
+  return out;
+}
+
+nlohmann::ordered_json group_to_json(const GroupEntry& group) {
+  nlohmann::ordered_json out;
+  out["placement"] = group.placement;
+  if (group.position_m) out["position"] = *group.position_m;
+  if (!group.description.empty()) out["description"] = group.description;
+  if (!group.conditions.empty()) {
+    nlohmann::ordered_json conditions = nlohmann::ordered_json::object();
+    for (const auto& c : group.conditions) conditions[c.factor] = c.level;
+    out["conditions"] = conditions;
+  }
+  out["recordings"] = nlohmann::ordered_json::array();
+  for (const auto& recording : group.recordings) out["recordings"].push_back(recording_to_json(recording));
+  if (group.published) {
+    nlohmann::ordered_json published = nlohmann::ordered_json::object();
+    if (group.published->std) published["std"] = group.published->std->value;
+    if (group.published->mean) published["mean"] = group.published->mean->value;
+    out["published"] = published;
+  }
+  return out;
 }
 
 }  // namespace
@@ -458,94 +359,49 @@ std::size_t GroupEntry::analysed_recordings() const {
 }
 
 bool RecordingEntry::has_value() const {
-  if (is_mat) return std::find(layout_names.begin(), layout_names.end(), "value") != layout_names.end();
+  if (io::names_channels(read))
+    return std::find(read.channel_names.begin(), read.channel_names.end(), "value") != read.channel_names.end();
   return !value_column.empty();
 }
 
-namespace {
+std::string RecordingEntry::value_channel() const { return io::names_channels(read) ? "value" : value_column; }
 
-// The study's optional texts: its source, and the robot and gyro noise a --simulate takes (manifest.hpp).
-void read_study_entries(Manifest& manifest, Entry& top) {
-  manifest.source = top.string("source", false);
-  manifest.plant = top.string("plant", false);
-  manifest.gyro_noise = top.string("gyro_noise", false);
+std::string RecordingEntry::variable_or_column() const {
+  return io::names_channels(read) ? read.variable : value_column;
 }
 
-}  // namespace
-
-Manifest parse_manifest(std::string_view json_text, const std::filesystem::path& path) {
+Manifest parse_manifest(std::string_view json_text, const std::filesystem::path& path, bool allow_outside_paths) {
   const std::string file = path.string();
-  StrictBuilder builder;
-  const bool parsed = nlohmann::json::sax_parse(json_text.begin(), json_text.end(), &builder);
-  if (!parsed) {
-    std::size_t line = 0, column = 0;
-    if (builder.error_position > 0) {
-      line = 1;
-      column = 1;
-      for (std::size_t i = 0; i + 1 < builder.error_position && i < json_text.size(); ++i) {
-        if (json_text[i] == '\n') {
-          ++line;
-          column = 1;
-        } else {
-          ++column;
-        }
-      }
-    }
-    throw InputError(file, line, column, builder.error.empty() ? "not valid JSON" : builder.error);
-  }
+  NumberText number_text;
+  json_input::ParseOptions options;
+  options.max_depth = max_depth;
+  options.number_text = &number_text;
+  const nlohmann::json document = json_input::parse(json_text, file, options);
+  return read_document(Node(document, file), number_text, path, allow_outside_paths);
+}
 
-  Manifest manifest;
-  manifest.path = path;
-  const std::filesystem::path base = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  Entry top(builder.root, "", file);
-  manifest.name = top.string("name", true);
-  read_study_entries(manifest, top);
-  if (top.has("signal")) {
-    Entry signal(top.get("signal"), "signal", file);
-    manifest.signal_name = signal.string("name", false);
-    if (manifest.signal_name.empty()) manifest.signal_name = "value";
-    manifest.signal_units = signal.string("units", false);
-    signal.finish();
+nlohmann::ordered_json to_json(const Manifest& manifest) {
+  nlohmann::ordered_json out;
+  out["schema_version"] = manifest_schema_version;
+  out["name"] = manifest.name;
+  if (!manifest.source.empty()) out["source"] = manifest.source;
+  if (manifest.signal_name != "value" || !manifest.signal_units.empty()) {
+    out["signal"]["name"] = manifest.signal_name;
+    if (!manifest.signal_units.empty()) out["signal"]["units"] = manifest.signal_units;
   }
-  const Json& groups = top.get("groups");
-  if (!groups.is_array() || groups.empty()) top.fail("groups", "expected a non-empty array of groups");
-  std::set<std::string> legacy;
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    Entry entry(groups[g], "groups[" + std::to_string(g) + "]", file);
-    GroupEntry group = parse_group(entry, builder.float_text, legacy);
-    const Json& recordings = entry.get("recordings");
-    if (!recordings.is_array()) entry.fail(entry.at("recordings"), "expected an array of recordings");
-    for (std::size_t r = 0; r < recordings.size(); ++r)
-      group.recordings.push_back(
-          parse_recording(Entry(recordings[r], entry.at("recordings") + "[" + std::to_string(r) + "]", file), base));
-    check_replicates(entry, group);
-    if (entry.has("published"))
-      group.published = parse_published(Entry(entry.get("published"), entry.at("published"), file),
-                                        builder.float_text);
-    entry.finish();
-    manifest.groups.push_back(std::move(group));
-  }
-  settle_design(manifest, top);
-  if (!legacy.empty()) {
-    for (const auto& key : legacy) manifest.migration += (manifest.migration.empty() ? "" : ", ") + key;
-    manifest.migration = "legacy keys read as " + manifest.migration;
-  }
-  top.finish();
-  return manifest;
+  if (!manifest.plant.empty()) out["plant"] = manifest.plant;
+  if (!manifest.gyro_noise.empty()) out["gyro_noise"] = manifest.gyro_noise;
+  if (manifest.paired_stated) out["paired"] = manifest.paired;
+  out["groups"] = nlohmann::ordered_json::array();
+  for (const auto& group : manifest.groups) out["groups"].push_back(group_to_json(group));
+  return out;
 }
 
 Manifest read_manifest(const std::filesystem::path& path, bool allow_outside_paths) {
   if (!std::filesystem::is_regular_file(path)) throw IoError("cannot open manifest " + path.string());
-  Manifest manifest = parse_manifest(read_file(path), path);
-  manifest.allow_outside_paths = allow_outside_paths;
-  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  Manifest manifest = parse_manifest(read_file(path), path, allow_outside_paths);
   for (const auto& group : manifest.groups)
     for (const auto& recording : group.recordings) {
-      // Checked before the file is touched: a manifest from elsewhere must not read what lies outside its folder.
-      if (!allow_outside_paths && !io::lies_inside(recording.path, folder))
-        throw InputError(path.string(), 0, 0,
-                         recording.where + ".file: \"" + recording.file + "\" lies outside the manifest's folder " +
-                             "(pass --allow-outside-paths to read it)");
       const bool bag_folder = std::filesystem::is_directory(recording.path) &&
                               std::filesystem::exists(recording.path / "metadata.yaml");
       if (!bag_folder && !std::filesystem::is_regular_file(recording.path))
@@ -563,7 +419,7 @@ void exclude_recordings(Manifest& manifest, const std::vector<std::string>& item
     bool found = false;
     for (auto& group : manifest.groups) {
       for (auto& r : group.recordings) {
-        const std::string source = r.file + ":" + (r.is_mat ? r.variable : r.value_column);
+        const std::string source = r.file + ":" + r.variable_or_column();
         if (target != r.where && target != source) continue;
         r.excluded = reason.empty() ? "excluded with --exclude" : reason;
         found = true;

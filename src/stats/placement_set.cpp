@@ -4,9 +4,8 @@
 #include <memory>
 
 #include "imutk/core/error.hpp"
-#include "imutk/io/mat_contents.hpp"
+#include "imutk/io/read_options_json.hpp"
 #include "imutk/io/reader.hpp"
-#include "imutk/stats/recording_read_options.hpp"
 
 namespace imutk::stats {
 namespace {
@@ -15,58 +14,18 @@ namespace {
   throw InputError(manifest.path.string(), 0, 0, where + ": " + problem);
 }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& name : names) out += (out.empty() ? "" : ",") + name;
-  return out;
-}
-
-// Checks the variable and its shape before decoding, so the error names the manifest entry that is wrong
-// (".variable" when it is absent, ".layout" when the matrix does not have the rows/columns the layout names).
-void check_mat_variable(const Manifest& manifest, const RecordingEntry& entry) {
-  io::MatContents contents;
-  try {
-    contents = io::list_mat_variables(entry.path);
-  } catch (const InputError& error) {
-    fail(manifest, entry.where + ".file", error.what());
-  }
-  if (!contents.opened) fail(manifest, entry.where + ".file", "cannot open " + entry.path.string() + " as a MATLAB file");
-  const io::MatVariableInfo* info = nullptr;
-  if (contents.variables.empty()) fail(manifest, entry.where + ".file", entry.path.string() + " holds no variables");
-  if (entry.variable.empty()) {
-    if (contents.variables.size() > 1)
-      fail(manifest, entry.where + ".variable", "missing, and " + entry.file + " holds more than one variable");
-    info = &contents.variables.front();
-  } else {
-    for (const auto& v : contents.variables)
-      if (!info && v.name == entry.variable) info = &v;
-    if (!info) fail(manifest, entry.where + ".variable", "no variable \"" + entry.variable + "\" in " + entry.file);
-  }
-  const std::string name = info->name.empty() ? entry.variable : info->name;
-  if (info->rank != 2 || !info->real_numeric)
-    fail(manifest, entry.where + ".variable", "\"" + name + "\" is not a real 2-D numeric matrix");
-  const std::size_t rows = info->rows, cols = info->cols;
-  const std::size_t wanted = entry.layout_names.size();
-  const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
-  const bool fits = entry.layout == io::MatLayout::rows   ? rows == wanted
-                    : entry.layout == io::MatLayout::cols ? cols == wanted
-                                                          : std::min(rows, cols) == wanted;
-  if (!fits)
-    fail(manifest, entry.where + ".layout",
-         "\"" + name + "\" is " + shape + " but the layout names " + std::to_string(wanted) + " " +
-             (entry.layout == io::MatLayout::cols ? "columns" : "rows") + " (" + join(entry.layout_names) + ")");
-}
-
-// On a failed text read: which named column is absent, so the error can point at ".value_column" or
-// ".time_column". Empty when both exist or the file cannot be listed (the reader's own message then stands).
+// On a failed read of a log that names its columns: which named column is absent, so the error can point at
+// ".value_column" or ".time_column". Empty when both exist or the log cannot be listed (the reader's own message
+// then stands).
 std::string absent_column_key(const RecordingEntry& entry) {
-  io::ReadOptions listing;
+  io::ReadOptions listing = entry.read;
   listing.time_column = "none";
+  listing.rate_hz.reset();
   listing.min_samples = 1;
   try {
-    const io::ImuLog log = io::read_text(entry.path, listing);
+    const io::ImuLog log = io::read_log(entry.path, listing);
     if (!log.find(entry.value_column)) return "value_column";
-    if (!entry.time_column.empty() && !log.find(entry.time_column)) return "time_column";
+    if (!entry.read.time_column.empty() && !log.find(entry.read.time_column)) return "time_column";
   } catch (const Error&) {
   }
   return "";
@@ -75,22 +34,21 @@ std::string absent_column_key(const RecordingEntry& entry) {
 Recording load(const Manifest& manifest, const RecordingEntry& entry) {
   if (!entry.has_value())
     fail(manifest, entry.where, "names only gyro/accel channels; the placement comparison needs the \"value\" signal");
-  io::ReadOptions options = recording_read_options(manifest, entry);
+  io::ReadOptions options = entry.read;
   options.keep_gaps = true;  // analysed across (the OADEV) and flagged as clock gaps (quality.hpp)
   Recording recording;
   recording.where = entry.where;
   recording.source = recording_source(entry);
-  std::string value_name = "value";
-  if (entry.is_mat)
-    check_mat_variable(manifest, entry);
-  else
-    value_name = entry.value_column;
+  // Before decoding, so the error names the key that is wrong (".variable" when absent, ".layout" for a shape).
+  if (const auto mismatch = io::check_read_options(options, entry.path))
+    fail(manifest, entry.where + "." + mismatch->key, mismatch->problem);
+  const std::string value_name = entry.value_channel();
   options.columns = {value_name};
   io::ImuLog log;
   try {
     log = io::read_log(entry.path, options);
   } catch (const InputError& error) {
-    const std::string key = entry.is_mat ? "" : absent_column_key(entry);
+    const std::string key = io::names_channels(entry.read) ? "" : absent_column_key(entry);
     fail(manifest, key.empty() ? entry.where : entry.where + "." + key, error.what());
   }
   const io::Channel* channel = log.find(value_name);
@@ -120,8 +78,8 @@ std::string group_name(const Manifest& manifest, const GroupEntry& group) {
 }
 
 std::string recording_source(const RecordingEntry& entry) {
-  if (entry.is_mat) return entry.file + (entry.variable.empty() ? "" : ":" + entry.variable);
-  return entry.file + ":" + entry.value_column;
+  const std::string inside = entry.variable_or_column();
+  return entry.file + (inside.empty() ? "" : ":" + inside);
 }
 
 PlacementSet load_placement_set(const Manifest& manifest, const ProgressCallback& progress) {

@@ -229,7 +229,7 @@ TEST(PlacementCompare, BadManifestsNameTheEntry) {
   auto r = run(R"({"name": "x", "groups": [{"position": "A", "motor": "enabled", "recordings": [)" + good_recording +
                "]}]}");
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("groups[0].recordings: has 1 recording(s)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'groups[0].recordings' has 1 recording(s)"), std::string::npos) << r.err;
   r = run(R"({"name": "x", "groups": [{"position": "A", "motor": "enabled", "recordings": [)" + good_recording +
           R"(, {"file": "missing.csv", "value_column": "angle"}]}]})");
   EXPECT_EQ(r.exit_code, 3);
@@ -237,7 +237,7 @@ TEST(PlacementCompare, BadManifestsNameTheEntry) {
   r = run(R"({"name": "x", "groups": [{"position": "A", "motor": "enabled", "recordings": [)" + good_recording +
           R"(, {"file": "a.csv", "value_column": "angle", "scale": 2}]}]})");
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("groups[0].recordings[1].scale: unknown key"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'groups[0].recordings[1].scale' is an unknown key"), std::string::npos) << r.err;
   r = run(R"({"name": "x", "groups": [{"position": "A", "motor": "enabled", "recordings": [)" + good_recording +
           R"(, {"file": "a.csv", "time_column": "t", "value_column": "tilt"}]}]})");
   EXPECT_EQ(r.exit_code, 3);
@@ -399,23 +399,23 @@ TEST(PlacementStudy, BadDesignsNameTheManifestEntry) {
       {"placement": "A", "conditions": {"mount": "foam"}, "recordings": )" + two + R"(},
       {"placement": "B", "conditions": {"mount": "foam"}, "recordings": )" + other + "}]}");
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("paired: the condition \"mount\" has one level (\"foam\")"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'paired' names \"mount\", which has one level (\"foam\")"), std::string::npos) << r.err;
   // A position that is not [x, y, z].
   r = run(dir, R"({"name": "x", "groups": [{"placement": "A", "recordings": )" + two + R"(},
       {"placement": "B", "position": [0.1, 0.2], "recordings": )" + other + "}]}");
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("groups[1].position: expected [x, y, z] in metres (three numbers), got 2 values"),
+  EXPECT_NE(r.err.find("'groups[1].position' must be [x, y, z] in metres (three numbers), not 2 values"),
             std::string::npos) << r.err;
   // A group of one recording.
   r = run(dir, R"({"name": "x", "groups": [{"placement": "A", "recordings": )" + two + R"(},
       {"placement": "B", "recordings": )" + recordings_json({"r2.csv"}) + "}]}");
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("groups[1].recordings: has 1 recording(s)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'groups[1].recordings' has 1 recording(s)"), std::string::npos) << r.err;
   // Groups naming different conditions, and one group only.
   r = run(dir, R"({"name": "x", "groups": [{"placement": "A", "conditions": {"mount": "foam"}, "recordings": )" + two +
                    R"(}, {"placement": "B", "recordings": )" + other + "}]}");
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("groups[1].conditions: does not name \"mount\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'groups[1]' does not name the condition \"mount\""), std::string::npos) << r.err;
   r = run(dir, R"({"name": "x", "groups": [{"placement": "A", "recordings": )" + two + "}]}");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("groups: has one group"), std::string::npos) << r.err;

@@ -1,4 +1,5 @@
-// Placement manifests (stats::parse_manifest): the strict SAX builder, paths, printed decimals, the schema walk.
+// Placement manifests (stats::parse_manifest): json_input's strict builder with number text and depth limit, paths,
+// printed decimals, io's reading keys, the schema walk.
 #include "fuzz_support.hpp"
 #include "imutk/stats/manifest.hpp"
 

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "imutk/core/error.hpp"
+#include "imutk/io/read_options_json.hpp"
 #include "imutk/stats/manifest.hpp"
 #include "imutk/stats/placement_set.hpp"
 #include "shared_data.hpp"
@@ -57,12 +58,13 @@ TEST(Manifest, ParsesMatAndTextRecordings) {
   EXPECT_NE(m.migration.find("motor -> conditions.motor"), std::string::npos) << m.migration;
   EXPECT_EQ(m.paired, (std::vector<std::string>{"motor"}));
   ASSERT_EQ(a.recordings.size(), 2u);
-  EXPECT_TRUE(a.recordings[0].is_mat);
+  EXPECT_TRUE(io::names_channels(a.recordings[0].read));  // d.mat is absent: a MAT file by its extension
   EXPECT_EQ(a.recordings[0].path, std::filesystem::path("/data/study/d.mat"));
-  EXPECT_EQ(a.recordings[0].variable, "v1");
-  EXPECT_EQ(a.recordings[0].layout, io::MatLayout::rows);
-  EXPECT_EQ(a.recordings[1].layout, io::MatLayout::cols);
-  EXPECT_EQ(a.recordings[0].layout_names, (std::vector<std::string>{"time", "value"}));
+  EXPECT_EQ(a.recordings[0].read.variable, "v1");
+  EXPECT_EQ(a.recordings[0].read.mat_layout, io::MatLayout::rows);
+  EXPECT_EQ(a.recordings[1].read.mat_layout, io::MatLayout::cols);
+  EXPECT_EQ(a.recordings[0].read.channel_names, (std::vector<std::string>{"time", "value"}));
+  EXPECT_EQ(a.recordings[0].value_channel(), "value");
   EXPECT_EQ(a.recordings[1].where, "groups[0].recordings[1]");
   ASSERT_TRUE(a.published && a.published->std && a.published->mean);
   EXPECT_EQ(a.published->std->value, 0.92);
@@ -71,8 +73,9 @@ TEST(Manifest, ParsesMatAndTextRecordings) {
   EXPECT_EQ(a.published->mean->decimals, 2);  // "44.00" as written, not the double's shortest form
   const auto& off = m.groups[1];
   EXPECT_FALSE(off.published);
-  EXPECT_FALSE(off.recordings[0].is_mat);
-  EXPECT_EQ(off.recordings[0].time_column, "t");
+  EXPECT_FALSE(io::names_channels(off.recordings[0].read));
+  EXPECT_EQ(off.recordings[0].read.time_column, "t");
+  EXPECT_EQ(off.recordings[0].value_channel(), "angle");
   EXPECT_EQ(off.recordings[0].value_column, "angle");
   EXPECT_EQ(off.recordings[0].gyro, (std::vector<std::string>{"gx", "gy"}));
   EXPECT_EQ(off.recordings[1].accel, (std::vector<std::string>{"ax"}));
@@ -93,10 +96,14 @@ TEST(Manifest, PrintedDecimalsSetTheTolerance) {
 
 TEST(Manifest, UnknownKeyNamesTheEntry) {
   const std::string message = parse_error(two_groups(R"(, "colour": "red")"));
-  EXPECT_NE(message.find("groups[0].recordings[1].colour: unknown key"), std::string::npos) << message;
+  EXPECT_NE(message.find("'groups[0].recordings[1].colour' is an unknown key"), std::string::npos) << message;
   EXPECT_NE(parse_error(R"({"name": "x", "groups": [], "extra": 1})").find("groups"), std::string::npos);
   const std::string top = parse_error(std::string(two_groups()).insert(1, R"("nmae": "typo", )"));
-  EXPECT_NE(top.find("nmae: unknown key"), std::string::npos) << top;
+  EXPECT_NE(top.find("'nmae' is an unknown key"), std::string::npos) << top;
+  const std::string nested = parse_error(replaced(two_groups(), R"("units": "deg")", R"("units": "deg", "unit": 1)"));
+  EXPECT_NE(nested.find("'signal.unit' is an unknown key"), std::string::npos) << nested;
+  const std::string published = parse_error(two_groups("", R"(, "published": {"std": 0.9, "sd": 1})"));
+  EXPECT_NE(published.find("'groups[0].published.sd' is an unknown key"), std::string::npos) << published;
 }
 
 TEST(Manifest, GroupWithOneRecordingIsAnError) {
@@ -105,27 +112,30 @@ TEST(Manifest, GroupWithOneRecordingIsAnError) {
                                                            {"file": "b.csv", "value_column": "v"}]},
       {"position": "B", "motor": "enabled", "recordings": [{"file": "c.csv", "value_column": "v"}]}]})";
   const std::string message = parse_error(text);
-  EXPECT_NE(message.find("groups[1].recordings: has 1 recording(s)"), std::string::npos) << message;
+  EXPECT_NE(message.find("'groups[1].recordings' has 1 recording(s)"), std::string::npos) << message;
 }
 
 TEST(Manifest, WrongValuesNameTheirEntry) {
-  EXPECT_NE(parse_error(two_groups(R"(, "time_column": "t")")).find("groups[0].recordings[1].time_column"),
+  EXPECT_NE(parse_error(two_groups(R"(, "time_column": "t")")).find("'groups[0].recordings[1].time_column' applies"),
+            std::string::npos);
+  EXPECT_NE(parse_error(two_groups(R"(, "value_column": "v")")).find("'groups[0].recordings[1].value_column' applies"),
             std::string::npos);
   const std::string bad_layout = replaced(two_groups(), "cols:time,value", "diagonal:value");
-  EXPECT_NE(parse_error(bad_layout).find("groups[0].recordings[1].layout: expected"), std::string::npos);
+  EXPECT_NE(parse_error(bad_layout).find("'groups[0].recordings[1].layout' expected"), std::string::npos);
   // A condition's level is free text: "off" is as good as "disabled".
   EXPECT_EQ(parse_error(replaced(two_groups(), "disabled", "off")), "");
   const std::string no_value =
       replaced(two_groups(), R"("value_column": "angle", "accel": "ax")", R"("time_column": "t")");
-  EXPECT_NE(parse_error(no_value).find("groups[1].recordings[1]: names neither"), std::string::npos);
-  EXPECT_NE(parse_error(R"({"groups": []})").find("name: missing"), std::string::npos);
-  EXPECT_NE(parse_error(two_groups("", R"(, "published": {"std": "0.9"})")).find("groups[0].published.std: expected a "
+  EXPECT_NE(parse_error(no_value).find("'groups[1].recordings[1]' names neither"), std::string::npos);
+  EXPECT_NE(parse_error(R"({"groups": []})").find("missing key 'name'"), std::string::npos);
+  EXPECT_NE(parse_error(two_groups("", R"(, "published": {"std": "0.9"})")).find("'groups[0].published.std' must be a "
                                                                                  "number"),
             std::string::npos);
 }
 
 TEST(Manifest, DuplicateKeysAndSyntaxErrors) {
-  EXPECT_NE(parse_error(R"({"name": "a", "name": "b", "groups": []})").find("name: duplicate key"), std::string::npos);
+  EXPECT_NE(parse_error(R"({"name": "a", "name": "b", "groups": []})").find("key 'name' appears twice"),
+            std::string::npos);
   try {
     parse_manifest("{\"name\": \"a\",\n  \"groups\": [,]}", kPath);
     FAIL() << "no error";
@@ -167,7 +177,7 @@ TEST(Manifest, RecordingsOutsideTheFolderAreRefusedUnlessAllowed) {
   };
   EXPECT_EQ(refusal(two_groups()), "");
   const std::string up = refusal(replaced(two_groups(), "sub/a2.csv", "../outside.csv"));
-  EXPECT_NE(up.find("groups[1].recordings[1].file: \"../outside.csv\" lies outside the manifest's folder"),
+  EXPECT_NE(up.find("'groups[1].recordings[1].file' \"../outside.csv\" lies outside the manifest's folder"),
             std::string::npos) << up;
   EXPECT_NE(up.find("--allow-outside-paths"), std::string::npos) << up;
   EXPECT_NE(refusal(replaced(two_groups(), "sub/a2.csv", (dir / "outside.csv").string())).find("outside"),
@@ -179,6 +189,47 @@ TEST(Manifest, RecordingsOutsideTheFolderAreRefusedUnlessAllowed) {
   std::ofstream(dir / "study" / "m.json") << replaced(two_groups(), "sub/a2.csv", "../outside.csv");
   EXPECT_EQ(read_manifest(dir / "study" / "m.json", true).groups[1].recordings[1].path,
             dir / "study" / "../outside.csv");
+}
+
+// Files without schema_version are version 1 (every manifest written before versions were recorded).
+TEST(Manifest, SchemaVersion) {
+  const std::string versioned = std::string(two_groups()).insert(1, R"("schema_version": 1, )");
+  EXPECT_EQ(parse_error(versioned), "");
+  const std::string newer = parse_error(std::string(two_groups()).insert(1, R"("schema_version": 2, )"));
+  EXPECT_NE(newer.find("'schema_version' is 2: this placement manifest file is newer"), std::string::npos) << newer;
+  EXPECT_NE(parse_error(std::string(two_groups()).insert(1, R"("schema_version": "1", )")).find("whole number"),
+            std::string::npos);
+}
+
+// The newest writer's output reads back as the same manifest, the legacy keys written under their new names.
+TEST(Manifest, WritesWhatItReads) {
+  const std::string text = replaced(two_groups("", R"(, "published": {"std": 0.92, "mean": 44.25})"),
+                                    R"("position": "A", "motor": "disabled")",
+                                    R"("placement": "A", "position": [0.08, 0, -0.5], "motor": "disabled")");
+  const Manifest legacy = parse_manifest(text, kPath);
+  EXPECT_FALSE(legacy.migration.empty());
+  const nlohmann::ordered_json written = to_json(legacy);
+  EXPECT_EQ(written.at("schema_version"), manifest_schema_version);
+  const Manifest back = parse_manifest(written.dump(2), kPath);
+  EXPECT_EQ(back.migration, "");
+  EXPECT_EQ(to_json(back), written);
+  EXPECT_EQ(back.groups[0].placement, "A");
+  EXPECT_EQ(back.groups[0].description, "corner");
+  EXPECT_EQ(back.groups[1].conditions, (std::vector<Condition>{{"motor", "disabled"}}));
+  EXPECT_EQ(back.groups[1].position_m, (std::array<double, 3>{0.08, 0.0, -0.5}));
+  EXPECT_EQ(back.groups[0].published->mean->decimals, 2);
+  EXPECT_EQ(back.groups[1].recordings[0].gyro, (std::vector<std::string>{"gx", "gy"}));
+  EXPECT_EQ(back.groups[0].recordings[1].read.mat_layout, io::MatLayout::cols);
+  EXPECT_EQ(back.paired, (std::vector<std::string>{"motor"}));
+  EXPECT_FALSE(written.contains("paired"));  // inferred, so not written
+  // A number level keeps its printed text ("40.50"), written back as that text.
+  const std::string numbered = replaced(replaced(text, R"("motor": "enabled")", R"("conditions": {"t": 40.50})"),
+                                        R"("motor": "disabled")", R"("conditions": {"t": 25})");
+  const Manifest levels = parse_manifest(numbered, kPath);
+  EXPECT_EQ(levels.groups[0].conditions, (std::vector<Condition>{{"t", "40.50"}}));
+  EXPECT_EQ(to_json(levels).at("groups")[0].at("conditions").at("t"), "40.50");
+  EXPECT_EQ(parse_manifest(to_json(levels).dump(), kPath).groups[1].conditions,
+            (std::vector<Condition>{{"t", "25"}}));
 }
 
 TEST(Manifest, Slug) {
@@ -232,6 +283,29 @@ TEST(PlacementSet, MissingVariableAndWrongShapeNameTheEntry) {
   EXPECT_NE(variable.find("groups[0].recordings[2].variable: no variable \"nope\""), std::string::npos) << variable;
 }
 
+// Which keys a recording takes follows what the file is (io's probe of its first bytes), not its name.
+TEST(PlacementSet, MatFileNamedCsvIsReadAsMat) {
+  test::TempDir dir;
+  write_matrix(dir / "d.csv", "v1", 2, 300);
+  std::ofstream(dir / "m.json") << R"({"name": "x", "groups": [
+      {"placement": "A", "recordings": [{"file": "d.csv", "variable": "v1", "layout": "rows:time,value"},
+                                        {"file": "d.csv", "variable": "v1", "layout": "rows:time,value"}]},
+      {"placement": "B", "recordings": [{"file": "d.csv", "variable": "v1", "layout": "rows:time,value"},
+                                        {"file": "d.csv", "variable": "v1", "layout": "rows:time,value"}]}]})";
+  const PlacementSet set = load_placement_set(read_manifest(dir / "m.json"));
+  EXPECT_EQ(set.groups[1].recordings[1].values.size(), 300u);
+  EXPECT_EQ(set.groups[1].recordings[1].source, "d.csv:v1");
+  std::ofstream(dir / "m.json") << R"({"name": "x", "groups": [{"placement": "A", "recordings": [
+      {"file": "d.csv", "time_column": "t", "value_column": "angle"}]}]})";
+  try {
+    (void)read_manifest(dir / "m.json");
+    FAIL() << "a text key on a MAT file";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("'groups[0].recordings[0].time_column' applies to text"),
+              std::string::npos) << error.what();
+  }
+}
+
 TEST(PlacementSet, ReadsMatRowsAndTextColumns) {
   test::TempDir dir;
   write_matrix(dir / "d.mat", "v1", 2, 300);
@@ -266,7 +340,7 @@ TEST(PlacementSet, ReadsMatRowsAndTextColumns) {
 TEST(ManifestHardening, HugeExponentsInPublishedFiguresAreInputErrors) {
   for (const std::string number : {"0.5e-2147483648", "0e-2147483647", "1.5e-99999999999999999999", "1e-17"}) {
     const std::string message = parse_error(two_groups("", R"(, "published": {"std": )" + number + "}"));
-    EXPECT_NE(message.find("groups[0].published.std: printed with"), std::string::npos) << number << ": " << message;
+    EXPECT_NE(message.find("'groups[0].published.std' is printed with"), std::string::npos) << number << ": " << message;
     EXPECT_NE(message.find("at most 16"), std::string::npos) << message;
   }
   // A positive exponent beyond a double is a number overflow (refused by the JSON parser); large ones that fit
@@ -297,9 +371,9 @@ TEST(ManifestHardening, ObjectWithManyKeys) {
   for (int i = 0; i < 300000; ++i) text += ",\"k" + std::to_string(i) + "\":" + std::to_string(i);
   text += "}";
   const std::string message = parse_error(text);
-  EXPECT_NE(message.find("groups: missing"), std::string::npos) << message.substr(0, 200);
+  EXPECT_NE(message.find("'k0' is an unknown key"), std::string::npos) << message.substr(0, 200);
   // A duplicate among many keys is still found.
-  EXPECT_NE(parse_error(R"({"k1": 1, "k2": 2, "k1": 3})").find("k1: duplicate key"), std::string::npos);
+  EXPECT_NE(parse_error(R"({"k1": 1, "k2": 2, "k1": 3})").find("key 'k1' appears twice"), std::string::npos);
 }
 
 }  // namespace

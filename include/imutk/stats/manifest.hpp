@@ -2,7 +2,7 @@
 // The placement-study manifest: a JSON file naming groups of recordings. A group is one placement (a name, an
 // optional position [x, y, z] in metres in the body frame, an optional description) measured under one set of
 // conditions: free factors the user names ("motor": "on", "mount": "foam", "temperature": 40), none required.
-//   {"name": "...", "source": "...", "signal": {"name": "angle", "units": "deg"},
+//   {"schema_version": 1, "name": "...", "source": "...", "signal": {"name": "angle", "units": "deg"},
 //    "plant": "robot.json", "gyro_noise": "gyro_fit.json:gx",   (optional: the robot for --simulate)
 //    "paired": ["motor"],                                   (optional: factors to compare at the same placement)
 //    "groups": [{"placement": "A", "position": [0.08, 0.0, 0.12], "description": "...",
@@ -14,12 +14,15 @@
 // Legacy manifests (a "position" that is a name, "motor" and "label" keys, as the founding study's) are read with
 // a one-line migration that Manifest::migration states: position -> placement, motor -> conditions.motor,
 // label -> description.
-// Parsing is strict: unknown or duplicate keys, wrong types, groups with fewer than two analysed recordings, a
+// A recording's reading keys (rate_hz; MAT variable and layout; time_column, topic, message) are io's
+// (io/read_options_json.hpp), which also decides, as read_log does, which format the file is read as.
+// Parsing is on the one JSON layer (core/json_input) and strict: unknown or duplicate keys at every level, wrong types, groups with fewer than two analysed recordings, a
 // position that is not three numbers, groups naming different factors, and a "paired" factor with fewer than two
-// levels at any placement are InputErrors whose message starts with the entry's path, e.g.
-// "groups[2].recordings[4].variable: ...".
+// levels at any placement are InputErrors whose message names the entry's path, e.g.
+// "'groups[2].recordings[4].variable' ...". A manifest without schema_version is version 1, the current key set.
 #include <array>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -46,24 +49,19 @@ struct RecordingEntry {
   std::string where;                 // "groups[0].recordings[3]"
   std::string file;                  // as written in the manifest
   std::filesystem::path path;        // resolved against the manifest's folder
-  bool is_mat = false;               // by extension
-  // MAT: the variable and which rows/columns hold what ("rows:time,value" -> rows, {"time", "value"}).
-  std::string variable;
-  io::MatLayout layout = io::MatLayout::detect;
-  std::vector<std::string> layout_names;
-  // Text: the columns.
-  std::string time_column;
-  std::string value_column;
-  // Recorded-message logs (ROS bags, MCAP, ULog): which topic or ULog message; empty: the only IMU one.
-  std::string topic;
-  std::string message;
+  io::ReadOptions read;              // how to read it (io::read_options_from_json), the manifest's path rule included
+  std::string value_column;          // the studied signal, in a log that names its columns (else the layout's "value")
   // Optional IMU channels, so one manifest can also drive the Allan and Kalman analyses.
   std::vector<std::string> gyro;
   std::vector<std::string> accel;
-  std::optional<double> rate_hz;     // for recordings without a time row/column
   std::string excluded;              // why the recording is left out ("exclude" or --exclude); empty: analysed
-  // True when the recording names the studied signal (a "value" row or a value_column).
+  // True when the recording names the studied signal (a "value" row or column of the layout, or a value_column).
   [[nodiscard]] bool has_value() const;
+  // The channel holding the studied signal: "value" where the layout names the channels, else value_column.
+  [[nodiscard]] std::string value_channel() const;
+  // What identifies the signal inside the file: the matrix variable where the layout names channels, else the
+  // value column ("sparvektor1", "angle").
+  [[nodiscard]] std::string variable_or_column() const;
 };
 
 // One level of one factor of the study design, both as the user wrote them (a number keeps its printed text).
@@ -100,16 +98,27 @@ struct Manifest {
   std::vector<Factor> factors;       // the conditions the groups name (every group names the same ones)
   std::vector<std::string> paired;   // factors compared at the same placement; from "paired", else every factor
                                      // with two or more levels at some placement
+  bool paired_stated = false;        // "paired" was given (and is written back)
   std::string migration;             // non-empty when legacy keys were read: what they were read as
-  bool allow_outside_paths = false;  // recordings (and bag folders' files) may lie outside the manifest's folder
 };
 
-// Parses and validates the JSON; `path` names the manifest in errors and is the base for relative file paths.
-// Does not touch the recordings' files.
-Manifest parse_manifest(std::string_view json_text, const std::filesystem::path& path);
+// The version this toolkit writes; a file without schema_version is version 1.
+inline constexpr int manifest_schema_version = 1;
 
-// Reads the file, parses it and checks that every recording's file exists and, unless `allow_outside_paths`, lies
-// inside the manifest's folder (`..` and symbolic links resolved); InputError naming ".file" if not.
+// Parses and validates the JSON; `path` names the manifest in errors and is the base for relative file paths.
+// A recording's file must lie inside that folder (`..` and symbolic links resolved) unless `allow_outside_paths`:
+// InputError naming ".file" if not, before anything of it is read; then io's format probe reads its first bytes
+// (a file that does not exist is told by its extension).
+Manifest parse_manifest(std::string_view json_text, const std::filesystem::path& path,
+                        bool allow_outside_paths = false);
+
+// The manifest as the newest schema writes it (legacy keys as their new names; a published figure at its value,
+// so a figure printed with trailing zeros reads back with the decimals its shortest form has). parse_manifest of
+// its dump gives the same manifest.
+[[nodiscard]] nlohmann::ordered_json to_json(const Manifest& manifest);
+
+// Reads the file, parses it and checks that every recording's file exists; InputError naming ".file" if not. The
+// path rule is also set in each recording's read options (a bag folder's metadata.yaml may name other files).
 Manifest read_manifest(const std::filesystem::path& path, bool allow_outside_paths = false);
 
 // Leaves recordings out: each item is an entry ("groups[1].recordings[0]") or a source ("a2.csv",
