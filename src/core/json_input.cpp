@@ -104,8 +104,9 @@ class Builder {
   }
   bool open(json container) {
     if (options_.max_depth > 0 && stack_.size() >= options_.max_depth)
-      throw InputError(source_, 0, 0, "'" + path_of_next() + "' is nested deeper than " +
-                                          std::to_string(options_.max_depth) + " levels (the limit for this file)");
+      throw InputError(source_, 0, 0,
+                       "'" + path_of_next() + "' is nested deeper than " + std::to_string(options_.max_depth) +
+                           " levels (the limit for this file)");
     json* node = insert(std::move(container));
     stack_.push_back({node, {}});
     return true;

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <memory>
 
-#include "mat_header.hpp"
 #include "imutk/core/error.hpp"
+#include "mat_header.hpp"
 #include "matio_diagnostics.hpp"
 
 namespace imutk::io {
@@ -67,11 +67,10 @@ std::optional<MatOptionProblem> check_mat_options(const std::filesystem::path& p
   if (fits) return std::nullopt;
   std::string names;
   for (const auto& channel : options.channel_names) names += (names.empty() ? "" : ",") + channel;
-  return MatOptionProblem{Option::layout, "\"" + name + "\" is " + std::to_string(info->rows) + "x" +
-                                              std::to_string(info->cols) + " but the layout names " +
-                                              std::to_string(wanted) + " " +
-                                              (options.mat_layout == MatLayout::cols ? "columns" : "rows") + " (" +
-                                              names + ")"};
+  return MatOptionProblem{Option::layout,
+                          "\"" + name + "\" is " + std::to_string(info->rows) + "x" + std::to_string(info->cols) +
+                              " but the layout names " + std::to_string(wanted) + " " +
+                              (options.mat_layout == MatLayout::cols ? "columns" : "rows") + " (" + names + ")"};
 }
 
 }  // namespace imutk::io

@@ -60,8 +60,9 @@ ReadOptions read_options_from_json(const json_input::Node& object, const std::fi
   }
   const std::string file = log.filename().string();
   if (probe_format(log) == LogFormat::mat) {
-    refuse(object, other_keys, "applies to text and recorded-message logs; " + file +
-                                   " is read as a MAT file, whose rows or columns \"layout\" names");
+    refuse(object, other_keys,
+           "applies to text and recorded-message logs; " + file +
+               " is read as a MAT file, whose rows or columns \"layout\" names");
     options.variable = object.string_or("variable", "");
     read_layout(object, options);
     const bool has_time =
@@ -80,8 +81,8 @@ void read_options_to_json(const ReadOptions& options, nlohmann::ordered_json& ob
   if (options.rate_hz) object["rate_hz"] = *options.rate_hz;
   if (names_channels(options)) {
     if (!options.variable.empty()) object["variable"] = options.variable;
-    const bool default_layout = options.mat_layout == MatLayout::detect &&
-                                options.channel_names == std::vector<std::string>{"time", "value"};
+    const bool default_layout =
+        options.mat_layout == MatLayout::detect && options.channel_names == std::vector<std::string>{"time", "value"};
     if (!default_layout) object["layout"] = layout_text(options);
     return;
   }
@@ -105,8 +106,9 @@ std::optional<ReadOptionsMismatch> check_read_options(const ReadOptions& options
   const auto problem = check_mat_options(log, options);
   if (!problem) return std::nullopt;
   using Option = MatOptionProblem::Option;
-  const char* key = problem->option == Option::file ? "file" : problem->option == Option::variable ? "variable"
-                                                                                                    : "layout";
+  const char* key = problem->option == Option::file       ? "file"
+                    : problem->option == Option::variable ? "variable"
+                                                          : "layout";
   return ReadOptionsMismatch{key, problem->problem};
 }
 

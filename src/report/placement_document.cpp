@@ -5,8 +5,8 @@
 #include "imutk/io/read_options_json.hpp"
 #include "imutk/report/format.hpp"
 #include "imutk/report/placement_report.hpp"
-#include "text.hpp"
 #include "placement_figures.hpp"
+#include "text.hpp"
 #include "utc.hpp"
 
 namespace imutk::report {
@@ -296,7 +296,7 @@ Section provenance_section(const stats::PlacementSet& set, const stats::Placemen
   files.header = {"entry", "group", "file", "variable / column", "layout / time column", "excluded"};
   for (const auto& group : set.manifest.groups)
     for (const auto& r : group.recordings) {
-      const std::string layout = io::names_channels(r.read) ? io::layout_text(r.read)
+      const std::string layout = io::names_channels(r.read)   ? io::layout_text(r.read)
                                  : r.read.time_column.empty() ? "(found by name)"
                                                               : r.read.time_column;
       files.rows.push_back({{r.where, false, ""},

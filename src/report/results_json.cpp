@@ -251,8 +251,10 @@ nlohmann::ordered_json placement_results(const stats::PlacementSet& set, const s
   Json files = Json::array();
   for (const auto& group : set.manifest.groups)
     for (const auto& r : group.recordings)
-      files.push_back({{"entry", r.where}, {"file", r.file},
-                       {"variable_or_column", r.variable_or_column()}, {"excluded", r.excluded}});
+      files.push_back({{"entry", r.where},
+                       {"file", r.file},
+                       {"variable_or_column", r.variable_or_column()},
+                       {"excluded", r.excluded}});
   out["provenance"] = {{"manifest", provenance.manifest}, {"source", set.manifest.source},
                        {"migration", set.manifest.migration},
                        {"tool", provenance.tool_version}, {"command", provenance.command_line},

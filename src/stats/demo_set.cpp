@@ -46,8 +46,8 @@ std::filesystem::path write_demo_set(const std::filesystem::path& dir, const Dem
   manifest.name = "Synthetic placement study (imutk demo)";
   manifest.source = "placement-compare --demo: synth::generate white angle noise of " +
                     std::to_string(options.sensor_noise_deg) + " deg plus a " +
-                    std::to_string(options.motor_frequency_hz) +
-                    " Hz motor sinusoid sized to Table 4.1's stds; seed " + std::to_string(options.seed);
+                    std::to_string(options.motor_frequency_hz) + " Hz motor sinusoid sized to Table 4.1's stds; seed " +
+                    std::to_string(options.seed);
   manifest.signal_name = "angle";
   manifest.signal_units = "deg";
   const double duration_s = static_cast<double>(options.samples) / options.rate_hz;

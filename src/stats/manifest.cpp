@@ -83,8 +83,10 @@ RecordingEntry read_recording(const Node& object, const std::filesystem::path& b
   recording.read = io::read_options_from_json(object, recording.path);
   recording.read.allow_outside_paths = allow_outside_paths;  // a bag folder's metadata.yaml may name other files
   if (object.value().contains("value_column") && io::names_channels(recording.read))
-    object.at("value_column").fail("applies to logs that name their own columns; this recording's \"layout\" "
-                                   "names its channels (the signal is the one called \"value\")");
+    object.at("value_column")
+        .fail(
+            "applies to logs that name their own columns; this recording's \"layout\" "
+            "names its channels (the signal is the one called \"value\")");
   recording.value_column = object.string_or("value_column", "");
   recording.gyro = names(object, "gyro");
   recording.accel = names(object, "accel");
@@ -155,8 +157,8 @@ void read_position(const Node& position, GroupEntry& group, std::set<std::string
 // The group's identity: placement, position, description and conditions, new keys or legacy ones (recorded in
 // `legacy` so the manifest can say what it migrated).
 GroupEntry read_group(const Node& object, const NumberText& number_text, std::set<std::string>& legacy) {
-  json_input::only_keys(object, {"placement", "position", "description", "label", "conditions", "motor",
-                                 "recordings", "published"});
+  json_input::only_keys(
+      object, {"placement", "position", "description", "label", "conditions", "motor", "recordings", "published"});
   GroupEntry group;
   group.where = object.path();
   group.placement = object.string_or("placement", "");
@@ -223,14 +225,15 @@ void settle_pairing(Manifest& manifest, const Node& top) {
   }
   manifest.paired_stated = true;
   for (const auto& name : names(top, "paired")) {
-    const auto found = std::find_if(manifest.factors.begin(), manifest.factors.end(),
-                                    [&](const Factor& f) { return f.name == name; });
+    const auto found =
+        std::find_if(manifest.factors.begin(), manifest.factors.end(), [&](const Factor& f) { return f.name == name; });
     if (found == manifest.factors.end()) paired->fail("names \"" + name + "\", a condition no group names");
     if (found->levels.size() < 2)
       paired->fail("names \"" + name + "\", which has one level (\"" + found->levels.front() +
                    "\"); a paired comparison needs two levels at the same placement");
     if (!pairable(manifest, static_cast<std::size_t>(found - manifest.factors.begin())))
-      paired->fail("names \"" + name + "\", but no placement is measured at two levels of it with the other "
+      paired->fail("names \"" + name +
+                   "\", but no placement is measured at two levels of it with the other "
                    "conditions equal");
     manifest.paired.push_back(name);
   }
@@ -291,8 +294,7 @@ void read_study_entries(Manifest& manifest, const Node& top) {
 
 Manifest read_document(const Node& top, const NumberText& number_text, const std::filesystem::path& path,
                        bool allow_outside_paths) {
-  json_input::only_keys(top, {"schema_version", "name", "source", "signal", "plant", "gyro_noise", "paired",
-                              "groups"});
+  json_input::only_keys(top, {"schema_version", "name", "source", "signal", "plant", "gyro_noise", "paired", "groups"});
   (void)json_input::schema_version(top, manifest_schema_version, "placement manifest");
   Manifest manifest;
   manifest.path = path;
@@ -306,7 +308,8 @@ Manifest read_document(const Node& top, const NumberText& number_text, const std
     GroupEntry group = read_group(object, number_text, legacy);
     const Node recordings = object.at("recordings");
     if (!recordings.value().is_array()) recordings.fail("must be an array of recordings");
-    for (std::size_t r = 0; r < recordings.size(); ++r) group.recordings.push_back(read_recording(recordings[r], base, allow_outside_paths));
+    for (std::size_t r = 0; r < recordings.size(); ++r)
+      group.recordings.push_back(read_recording(recordings[r], base, allow_outside_paths));
     check_replicates(object, group);
     if (const auto published = object.find("published")) group.published = read_published(*published, number_text);
     manifest.groups.push_back(std::move(group));

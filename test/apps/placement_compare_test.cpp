@@ -405,7 +405,8 @@ TEST(PlacementStudy, BadDesignsNameTheManifestEntry) {
       {"placement": "B", "position": [0.1, 0.2], "recordings": )" + other + "}]}");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("'groups[1].position' must be [x, y, z] in metres (three numbers), not 2 values"),
-            std::string::npos) << r.err;
+            std::string::npos)
+      << r.err;
   // A group of one recording.
   r = run(dir, R"({"name": "x", "groups": [{"placement": "A", "recordings": )" + two + R"(},
       {"placement": "B", "recordings": )" + recordings_json({"r2.csv"}) + "}]}");

@@ -45,8 +45,8 @@ ReadOptions options_of(const std::string& object, const std::filesystem::path& l
 TEST(ReadOptionsJson, MatKeysByContentNotByName) {
   test::TempDir dir;
   write_matrix(dir / "really_mat.csv", "v", 2, 50);
-  const ReadOptions mat = options_of(R"({"r": {"variable": "v", "layout": "rows:time,value", "rate_hz": 10}})",
-                                     dir / "really_mat.csv");
+  const ReadOptions mat =
+      options_of(R"({"r": {"variable": "v", "layout": "rows:time,value", "rate_hz": 10}})", dir / "really_mat.csv");
   EXPECT_TRUE(names_channels(mat));
   EXPECT_EQ(mat.variable, "v");
   EXPECT_EQ(mat.mat_layout, MatLayout::rows);
@@ -81,19 +81,17 @@ TEST(ReadOptionsJson, TextKeysAndRefusals) {
   const std::string layout = error_of(R"({"r": {"layout": "diagonal:value"}})", dir / "absent.MAT");
   EXPECT_NE(layout.find("'r.layout' expected \"rows:"), std::string::npos) << layout;
   EXPECT_NE(error_of(R"({"r": {"layout": "rows:a,,b"}})", dir / "x.mat").find("empty name"), std::string::npos);
-  EXPECT_NE(error_of(R"({"r": {"layout": "rows:a,a"}})", dir / "x.mat").find("names \"a\" twice"),
-            std::string::npos);
+  EXPECT_NE(error_of(R"({"r": {"layout": "rows:a,a"}})", dir / "x.mat").find("names \"a\" twice"), std::string::npos);
 }
 
 TEST(ReadOptionsJson, WritesTheKeysBack) {
   test::TempDir dir;
   write_matrix(dir / "d.mat", "v", 3, 50);
   std::ofstream(dir / "a.csv") << "t,angle\n0,1\n";
-  for (const auto& [object, log] : {std::pair{std::string(R"({"rate_hz":5.0,"variable":"v","layout":"cols:a,b,c"})"),
-                                              dir / "d.mat"},
-                                    std::pair{std::string(R"({"time_column":"t","message":"sensor_gyro:1"})"),
-                                              dir / "a.csv"},
-                                    std::pair{std::string("{}"), dir / "d.mat"}}) {
+  for (const auto& [object, log] :
+       {std::pair{std::string(R"({"rate_hz":5.0,"variable":"v","layout":"cols:a,b,c"})"), dir / "d.mat"},
+        std::pair{std::string(R"({"time_column":"t","message":"sensor_gyro:1"})"), dir / "a.csv"},
+        std::pair{std::string("{}"), dir / "d.mat"}}) {
     const ReadOptions options = options_of(R"({"r": )" + object + "}", log);
     nlohmann::ordered_json written = nlohmann::ordered_json::object();
     read_options_to_json(options, written);

@@ -1,4 +1,6 @@
 // The manifest reader: the accepted format, and a clear error naming the entry for each kind of bad manifest.
+#include "imutk/stats/manifest.hpp"
+
 #include <gtest/gtest.h>
 #include <matio.h>
 
@@ -6,7 +8,6 @@
 
 #include "imutk/core/error.hpp"
 #include "imutk/io/read_options_json.hpp"
-#include "imutk/stats/manifest.hpp"
 #include "imutk/stats/placement_set.hpp"
 #include "shared_data.hpp"
 
@@ -128,8 +129,9 @@ TEST(Manifest, WrongValuesNameTheirEntry) {
       replaced(two_groups(), R"("value_column": "angle", "accel": "ax")", R"("time_column": "t")");
   EXPECT_NE(parse_error(no_value).find("'groups[1].recordings[1]' names neither"), std::string::npos);
   EXPECT_NE(parse_error(R"({"groups": []})").find("missing key 'name'"), std::string::npos);
-  EXPECT_NE(parse_error(two_groups("", R"(, "published": {"std": "0.9"})")).find("'groups[0].published.std' must be a "
-                                                                                 "number"),
+  EXPECT_NE(parse_error(two_groups("", R"(, "published": {"std": "0.9"})"))
+                .find("'groups[0].published.std' must be a "
+                      "number"),
             std::string::npos);
 }
 
@@ -178,7 +180,8 @@ TEST(Manifest, RecordingsOutsideTheFolderAreRefusedUnlessAllowed) {
   EXPECT_EQ(refusal(two_groups()), "");
   const std::string up = refusal(replaced(two_groups(), "sub/a2.csv", "../outside.csv"));
   EXPECT_NE(up.find("'groups[1].recordings[1].file' \"../outside.csv\" lies outside the manifest's folder"),
-            std::string::npos) << up;
+            std::string::npos)
+      << up;
   EXPECT_NE(up.find("--allow-outside-paths"), std::string::npos) << up;
   EXPECT_NE(refusal(replaced(two_groups(), "sub/a2.csv", (dir / "outside.csv").string())).find("outside"),
             std::string::npos);
@@ -228,8 +231,7 @@ TEST(Manifest, WritesWhatItReads) {
   const Manifest levels = parse_manifest(numbered, kPath);
   EXPECT_EQ(levels.groups[0].conditions, (std::vector<Condition>{{"t", "40.50"}}));
   EXPECT_EQ(to_json(levels).at("groups")[0].at("conditions").at("t"), "40.50");
-  EXPECT_EQ(parse_manifest(to_json(levels).dump(), kPath).groups[1].conditions,
-            (std::vector<Condition>{{"t", "25"}}));
+  EXPECT_EQ(parse_manifest(to_json(levels).dump(), kPath).groups[1].conditions, (std::vector<Condition>{{"t", "25"}}));
 }
 
 TEST(Manifest, Slug) {
@@ -302,7 +304,8 @@ TEST(PlacementSet, MatFileNamedCsvIsReadAsMat) {
     FAIL() << "a text key on a MAT file";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("'groups[0].recordings[0].time_column' applies to text"),
-              std::string::npos) << error.what();
+              std::string::npos)
+        << error.what();
   }
 }
 
@@ -340,7 +343,8 @@ TEST(PlacementSet, ReadsMatRowsAndTextColumns) {
 TEST(ManifestHardening, HugeExponentsInPublishedFiguresAreInputErrors) {
   for (const std::string number : {"0.5e-2147483648", "0e-2147483647", "1.5e-99999999999999999999", "1e-17"}) {
     const std::string message = parse_error(two_groups("", R"(, "published": {"std": )" + number + "}"));
-    EXPECT_NE(message.find("'groups[0].published.std' is printed with"), std::string::npos) << number << ": " << message;
+    EXPECT_NE(message.find("'groups[0].published.std' is printed with"), std::string::npos)
+        << number << ": " << message;
     EXPECT_NE(message.find("at most 16"), std::string::npos) << message;
   }
   // A positive exponent beyond a double is a number overflow (refused by the JSON parser); large ones that fit

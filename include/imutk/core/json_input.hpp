@@ -6,11 +6,10 @@
 // Versions: each file format has a schema_version (an integer at the root). A file without one was written before
 // versions were recorded and is read as version 1; a version above the reader's is refused (written by a newer
 // imutk). Formats add fields compatibly within a version; a change that old readers would misread bumps it.
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <initializer_list>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>

@@ -1,12 +1,13 @@
 #pragma once
 // What a MATLAB file holds, without decoding it: the name and shape of every variable, so that callers (the
 // placement manifest) can point at the entry that is wrong before reading. io is the only module that opens logs.
-#include "imutk/io/reader.hpp"
 #include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "imutk/io/reader.hpp"
 
 namespace imutk::io {
 

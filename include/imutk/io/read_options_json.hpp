@@ -22,8 +22,8 @@
 namespace imutk::io {
 
 // The keys read_options_from_json reads, for a caller that refuses every other key of the object.
-inline constexpr std::array<std::string_view, 6> read_option_keys = {"rate_hz", "variable", "layout",
-                                                                     "time_column", "topic", "message"};
+inline constexpr std::array<std::string_view, 6> read_option_keys = {"rate_hz",     "variable", "layout",
+                                                                     "time_column", "topic",    "message"};
 
 // The options the object's keys give for reading `log`; InputError naming the key for a wrong value or a key the
 // format does not take. The keys are read, not required: other keys of the object are the caller's.

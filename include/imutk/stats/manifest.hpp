@@ -16,9 +16,10 @@
 // label -> description.
 // A recording's reading keys (rate_hz; MAT variable and layout; time_column, topic, message) are io's
 // (io/read_options_json.hpp), which also decides, as read_log does, which format the file is read as.
-// Parsing is on the one JSON layer (core/json_input) and strict: unknown or duplicate keys at every level, wrong types, groups with fewer than two analysed recordings, a
-// position that is not three numbers, groups naming different factors, and a "paired" factor with fewer than two
-// levels at any placement are InputErrors whose message names the entry's path, e.g.
+// Parsing is on the one JSON layer (core/json_input) and strict: unknown or duplicate keys at every level, wrong types,
+// groups with fewer than two analysed recordings, a position that is not three numbers, groups naming different
+// factors, and a "paired" factor with fewer than two levels at any placement are InputErrors whose message names the
+// entry's path, e.g.
 // "'groups[2].recordings[4].variable' ...". A manifest without schema_version is version 1, the current key set.
 #include <array>
 #include <filesystem>
