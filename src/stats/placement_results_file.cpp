@@ -639,7 +639,7 @@ PlacementResultsFile placement_results_file(const PlacementSet& set, const Place
   provenance.recordings.clear();
   for (const auto& group : set.manifest.groups)
     for (const auto& r : group.recordings)
-      provenance.recordings.push_back({r.where, r.file, r.is_mat ? r.variable : r.value_column, r.excluded});
+      provenance.recordings.push_back({r.where, r.file, r.variable_or_column(), r.excluded});
   file.provenance = std::move(provenance);
   return file;
 }

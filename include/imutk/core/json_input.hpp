@@ -11,8 +11,10 @@
 // is refused with its full path ("groups[3].conditions.foo") instead of being ignored.
 #include <cstddef>
 #include <initializer_list>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -27,6 +29,16 @@ using Document = nlohmann::ordered_json;
 // Parses `text`; malformed JSON -> InputError(source, line, column, ...); a key given twice in one object ->
 // InputError naming it (nlohmann would keep the last silently).
 [[nodiscard]] Document parse(std::string_view text, const std::string& source);
+
+// What a reader may ask of parse beyond the values.
+struct ParseOptions {
+  // Arrays and objects nested deeper are refused naming the path and the limit; 0: no limit.
+  std::size_t max_depth = 0;
+  // When set, receives the text of every floating-point number as written ("44.00", "4.4e1"), keyed by its Node
+  // path, for formats where the printed digits carry meaning.
+  std::map<std::string, std::string>* number_text = nullptr;
+};
+[[nodiscard]] Document parse(std::string_view text, const std::string& source, const ParseOptions& options);
 
 // A value inside a parsed document with the path that leads to it ("results[0].noise.fit.N"), so that each
 // problem names the file and the key.
@@ -55,6 +67,7 @@ class Node {
   // "balance_prediction_lqr"): InputError "unknown key 'path.key' (accepted here: a, b, prefix*)". Throws unless an
   // object.
   void only_keys(std::initializer_list<std::string_view> keys) const;
+  void only_keys(std::span<const std::string_view> keys) const;
   void only_keys(const std::vector<std::string>& keys, const std::vector<std::string>& prefixes = {}) const;
 
   [[nodiscard]] double number() const;  // always finite: the parser refuses literals that overflow
