@@ -46,6 +46,17 @@ void BM_GmwmSelection12h6Axis(benchmark::State& state) {
 }
 BENCHMARK(BM_GmwmSelection12h6Axis)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The parametric bootstrap's cost (100 replicates, the automatic choice below 10^6 samples) on the fixed model.
+void BM_GmwmBootstrap(benchmark::State& state) {
+  const std::vector<double> y = test::simulate(three_ar1(), static_cast<std::size_t>(state.range(0)), 3);
+  noise::GmwmSelectionOptions options;
+  options.select = false;
+  options.terms = noise::parse_terms("N,K,GM,GM2,GM3");
+  options.uncertainty = noise::GmwmUncertainty::bootstrap;
+  for (auto _ : state) benchmark::DoNotOptimize(noise::gmwm_select(y, 100.0, "g", "deg/s", options));
+}
+BENCHMARK(BM_GmwmBootstrap)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // The 10^6-sample study: coverage of the 3 AR(1) model, and the rms relative error at 10^4, 10^5, 10^6 samples.
 void study() {
   const test::CompositeSpec spec = three_ar1();
@@ -53,6 +64,7 @@ void study() {
   noise::GmwmSelectionOptions options;
   options.select = false;
   options.terms = noise::parse_terms("N,K,GM,GM2,GM3");
+  options.uncertainty = noise::GmwmUncertainty::asymptotic;  // the asymptotic sigmas' study (README)
   const int seeds = 50;
   for (std::size_t n : {std::size_t{10'000}, std::size_t{100'000}, std::size_t{1'000'000}}) {
     std::printf("3 AR(1) + WN + RW, %zu samples, %d seeds: parameter, reported, 2-sigma cover, rms relative error\n", n,

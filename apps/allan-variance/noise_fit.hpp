@@ -27,6 +27,8 @@ struct Options {
   bool fit = false;
   std::string method = "allan";  // allan | gmwm (issue 20)
   std::string fit_range;  // "tmin:tmax", either side may be empty
+  std::string gmwm_uncertainty = "automatic";  // automatic | asymptotic | bootstrap (noise/gmwm_selection.hpp)
+  bool gmwm_robust = false;  // the robust wavelet variance (allan/wavelet_variance.hpp)
   std::string terms = noise::to_string(noise::TermSet::real_sensor()) + "," + std::string(noise::sinusoid_term_name);
   bool strict = false;    // a poor fit exits 1
   bool accept_poor_fit = false;  // --kalibr/--vins from a poor fit (else exit 3)
@@ -47,6 +49,13 @@ inline void add_options(CLI::App& app, Options& options) {
       ->check(CLI::IsMember({"allan", "gmwm"}))
       ->capture_default_str();
   app.add_option("--fit-range", options.fit_range, "fit only taus in tmin:tmax seconds (either may be empty)");
+  app.add_option("--gmwm-uncertainty", options.gmwm_uncertainty,
+                 "with --method gmwm: the sigmas: asymptotic, bootstrap (parametric, 100 replicates) or automatic (the "
+                 "bootstrap below 10^6 samples, where the asymptotic ones were measured too narrow; see README)")
+      ->check(CLI::IsMember({"automatic", "asymptotic", "bootstrap"}))
+      ->capture_default_str();
+  app.add_flag("--gmwm-robust", options.gmwm_robust,
+               "with --method gmwm: the robust (median-type) wavelet variance, for logs with outliers (see README)");
   app.add_option("--terms", options.terms,
                  "terms to try: any of " + noise::term_names(",") +
                      " (GM, GM2: first-order Gauss-Markov processes; LP: the sensor's first-order low-pass on N) and SIN (a "
@@ -81,9 +90,10 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
                                                           const std::vector<allan::Deviation>& deviations) {
   if (!options.fit) {
     if (!options.plot.empty() || !options.kalibr.empty() || !options.vins.empty() || !options.fit_range.empty() ||
-        options.strict || !options.datasheet.empty() || options.accept_poor_fit || options.method != "allan")
-      throw UsageError(
-          "--plot, --kalibr, --vins, --datasheet, --strict, --accept-poor-fit, --method and --fit-range need --fit");
+        options.strict || !options.datasheet.empty() || options.accept_poor_fit || options.method != "allan" ||
+        options.gmwm_uncertainty != Options{}.gmwm_uncertainty || options.gmwm_robust)
+      throw UsageError("--plot, --kalibr, --vins, --datasheet, --strict, --accept-poor-fit, --method, --fit-range, "
+                       "--gmwm-uncertainty and --gmwm-robust need --fit");
     return std::nullopt;
   }
   noise::ChannelNoiseOptions request;
@@ -106,7 +116,10 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
     request.gmwm.terms = default_terms ? noise::gmwm_terms() : request.fit.terms;
     if (request.gmwm.terms.contains(noise::Term::B))
       throw UsageError("--method gmwm: B (flicker) has no GMWM process; leave it out of --terms");
-    if (!options.fit_range.empty()) throw UsageError("--fit-range is for --method allan (the GMWM uses every level)");
+    request.gmwm.uncertainty = noise::parse_gmwm_uncertainty(options.gmwm_uncertainty);
+    request.gmwm.wavelet.robust = options.gmwm_robust;
+  } else if (options.gmwm_uncertainty != Options{}.gmwm_uncertainty || options.gmwm_robust) {
+    throw UsageError("--gmwm-uncertainty and --gmwm-robust are for --method gmwm");
   }
   if (!options.fit_range.empty()) {
     const auto colon = options.fit_range.find(':');
@@ -117,6 +130,8 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
     if (!high.empty()) request.fit.tau_max = parse_seconds(high);
     if (request.fit.tau_min && request.fit.tau_max && *request.fit.tau_min >= *request.fit.tau_max)
       throw UsageError("--fit-range '" + options.fit_range + "': tmin must be below tmax");
+    request.gmwm.tau_min = request.fit.tau_min;  // the GMWM keeps the levels in the range
+    request.gmwm.tau_max = request.fit.tau_max;
   }
   if (!options.plot.empty()) (void)figure::format_for(options.plot);
   if (!options.kalibr.empty()) noise::check_rostopic(options.rostopic);

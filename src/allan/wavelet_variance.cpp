@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "imutk/core/error.hpp"
 
@@ -13,6 +15,7 @@ namespace {
 
 constexpr int grid_points_per_octave = 1024;
 constexpr int grid_octaves_below_longest = 6;  // the grid starts this many octaves below 1/(2 m) of the last level
+constexpr double chi2_1_median = 0.454936423119572;  // of chi^2 with 1 degree of freedom
 
 std::vector<double> centred_cumulative_sum(std::span<const double> samples) {
   double mean = 0.0;
@@ -26,28 +29,60 @@ std::vector<double> centred_cumulative_sum(std::span<const double> samples) {
 }  // namespace
 
 WaveletVariance haar_wavelet_variance(std::span<const double> samples, double rate_hz,
-                                      const WaveletVarianceOptions& options) {
+                                      const WaveletVarianceOptions& options, std::span<const std::size_t> breaks) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw UsageError("wavelet variance: the rate must be positive");
   if (!(options.confidence > 0.0 && options.confidence < 1.0))
     throw UsageError("wavelet variance: the confidence must lie in (0, 1)");
   if (samples.size() < 8) throw InputError("wavelet variance: needs at least 8 samples, got " + std::to_string(samples.size()));
   for (std::size_t i = 0; i < samples.size(); ++i)
     if (!std::isfinite(samples[i])) throw InputError("wavelet variance: sample " + std::to_string(i) + " is not finite");
+  for (std::size_t i = 0; i < breaks.size(); ++i)
+    if (breaks[i] == 0 || breaks[i] >= samples.size() || (i > 0 && breaks[i] <= breaks[i - 1]))
+      throw UsageError("wavelet variance: the gaps must ascend strictly inside the samples");
   const long n = static_cast<long>(samples.size());
+  // A coefficient's window holds a difference of sums, so one cumulative sum serves every segment.
   const std::vector<double> c = centred_cumulative_sum(samples);
+  std::vector<std::pair<long, long>> segments;  // [begin, end) between the gaps
+  long begin = 0;
+  for (std::size_t b : breaks) {
+    segments.emplace_back(begin, static_cast<long>(b));
+    begin = static_cast<long>(b);
+  }
+  segments.emplace_back(begin, n);
   WaveletVariance out;
   out.tau0 = 1.0 / rate_hz;
   out.samples = n;
+  out.robust = options.robust;
   const long per_width = std::max(1L, options.min_coefficients_per_width);
+  std::vector<double> squares;  // the robust estimator's W^2 (times 4 m^2)
   for (int j = 1;; ++j) {
-    const long m = 1L << (j - 1), width = 2 * m, count = n - width + 1;
-    if (count < per_width * width) break;
+    const long m = 1L << (j - 1), width = 2 * m;
+    long count = 0;
     double sum = 0.0;
+    squares.clear();
+    for (const auto& [first, last] : segments) {
+      if (last - first < width) continue;
+      count += last - first - width + 1;
+      if (options.robust) {
+        for (long e = first + width; e <= last; ++e) {
+          const double w = c[static_cast<std::size_t>(e)] - 2.0 * c[static_cast<std::size_t>(e - m)] +
+                           c[static_cast<std::size_t>(e - width)];
+          squares.push_back(w * w);
+        }
+        continue;
+      }
 #pragma omp simd reduction(+ : sum)
-    for (long e = width; e <= n; ++e) {
-      const double w = c[static_cast<std::size_t>(e)] - 2.0 * c[static_cast<std::size_t>(e - m)] +
-                       c[static_cast<std::size_t>(e - width)];
-      sum += w * w;
+      for (long e = first + width; e <= last; ++e) {
+        const double w = c[static_cast<std::size_t>(e)] - 2.0 * c[static_cast<std::size_t>(e - m)] +
+                         c[static_cast<std::size_t>(e - width)];
+        sum += w * w;
+      }
+    }
+    if (count < per_width * width) break;
+    if (options.robust) {
+      const auto middle = squares.begin() + static_cast<std::ptrdiff_t>(squares.size() / 2);
+      std::nth_element(squares.begin(), middle, squares.end());
+      sum = *middle / chi2_1_median * static_cast<double>(count);  // as the mean's sum of squares
     }
     WaveletLevel level;
     level.level = j;
@@ -55,13 +90,16 @@ WaveletVariance haar_wavelet_variance(std::span<const double> samples, double ra
     level.tau = static_cast<double>(m) * out.tau0;
     level.coefficients = count;
     level.variance = sum / (4.0 * static_cast<double>(m) * static_cast<double>(m) * static_cast<double>(count));
-    level.edf = std::max(static_cast<double>(count) / static_cast<double>(width), 1.0);
+    level.edf = std::max(static_cast<double>(count) / static_cast<double>(width) *
+                             (options.robust ? robust_efficiency : 1.0), 1.0);
     const boost::math::chi_squared_distribution<double> chi2(level.edf);
     const double alpha = 1.0 - options.confidence;
     level.lo = level.edf * level.variance / boost::math::quantile(chi2, 1.0 - alpha / 2.0);
     level.hi = level.edf * level.variance / boost::math::quantile(chi2, alpha / 2.0);
     out.levels.push_back(level);
   }
+  if (out.levels.empty())
+    throw InputError("wavelet variance: no segment between the gaps holds the 2 x 2 samples of the first level");
   return out;
 }
 
@@ -98,7 +136,7 @@ std::vector<double> gaussian_covariance(const WaveletVariance& wv, const std::fu
 #pragma omp simd reduction(+ : sum)
       for (std::size_t i = 0; i < points; ++i) sum += a[i] * b[i];
       const double m = static_cast<double>(std::max(wv.levels[j].coefficients, wv.levels[k].coefficients));
-      out[j * levels + k] = out[k * levels + j] = 2.0 * sum / m;
+      out[j * levels + k] = out[k * levels + j] = 2.0 * sum / m / (wv.robust ? robust_efficiency : 1.0);
     }
   return out;
 }

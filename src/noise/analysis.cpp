@@ -92,7 +92,7 @@ FitMethod parse_fit_method(const std::string& name) {
 }
 
 ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options,
-                     std::span<const double> samples) {
+                     std::span<const double> samples, std::span<const std::size_t> breaks) {
   ChannelNoise noise;
   noise.channel = curve.channel;
   noise.units = curve.units;
@@ -105,7 +105,7 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
   if (options.method == FitMethod::gmwm) {
     if (samples.empty() || !(curve.rate_hz > 0.0) || curve.data_type != allan::DataType::rate)
       throw UsageError("the GMWM needs the rate samples of channel '" + curve.channel + "'");
-    noise.gmwm = gmwm_select(samples, curve.rate_hz, curve.channel, curve.units, options.gmwm);
+    noise.gmwm = gmwm_select(samples, curve.rate_hz, curve.channel, curve.units, options.gmwm, {}, breaks);
     noise.fit = noise.gmwm->result;
   } else {
     noise.fit = fit(curve, fit_options);

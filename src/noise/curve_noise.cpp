@@ -21,10 +21,11 @@ std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::Al
     const allan::AllanCurve& curve = curves[i];
     if (curve.deviation != allan::Deviation::adev && curve.deviation != allan::Deviation::oadev) return;
     std::span<const double> samples;
+    std::span<const std::size_t> breaks;
     for (const allan::ChannelInput& channel : channels)
-      if (channel.name == curve.channel) samples = channel.samples;
+      if (channel.name == curve.channel) samples = channel.samples, breaks = channel.breaks;
     try {
-      out[i] = analyse(curve, options, samples);
+      out[i] = analyse(curve, options, samples, breaks);
     } catch (...) {
       failures[i] = std::current_exception();
     }

@@ -1,6 +1,9 @@
 #include "imutk/noise/gmwm_process.hpp"
 
 #include <numbers>
+#include <random>
+
+#include "imutk/synth/normal.hpp"
 
 namespace imutk::noise {
 namespace {
@@ -66,6 +69,61 @@ double gmwm_spectrum(const NoiseModel& model, double f) {
     }
   }
   return s;
+}
+
+std::vector<double> gmwm_simulate(const NoiseModel& model, std::size_t n, std::uint64_t seed) {
+  const double tau0 = model.sample_interval;
+  if (!(tau0 > 0.0)) throw UsageError("GMWM simulation: the model has no sample interval");
+  std::mt19937_64 random(seed);
+  const synth::ZigguratNormal normal;
+  std::vector<double> out(n, 0.0);
+  const auto add_ar1 = [&](double variance, double phi) {
+    const double innovation = std::sqrt(variance * (1.0 - phi * phi));
+    double x = std::sqrt(variance) * normal(random);
+    for (double& y : out) {
+      y += x;
+      x = phi * x + innovation * normal(random);
+    }
+  };
+  for (const auto& [term, values] : model.terms) {
+    const double v = values[0].value;
+    switch (term) {
+      case Term::Q: {
+        double previous = normal(random);  // the rate is the difference of white angle noise
+        for (double& y : out) {
+          const double next = normal(random);
+          y += v / tau0 * (next - previous);
+          previous = next;
+        }
+        break;
+      }
+      case Term::N:
+        if (model.has(Term::LP)) {
+          const double phi = std::exp(-tau0 / filter_time_constant(model.terms.at(Term::LP)[0].value));
+          add_ar1(v * v * (1.0 - phi) / (tau0 * (1.0 + phi)), phi);
+        } else {
+          for (double& y : out) y += v / std::sqrt(tau0) * normal(random);
+        }
+        break;
+      case Term::K: {
+        double walk = 0.0;
+        for (double& y : out) {
+          walk += v * std::sqrt(tau0) * normal(random);
+          y += walk;
+        }
+        break;
+      }
+      case Term::R:
+        for (std::size_t t = 0; t < n; ++t) out[t] += v * tau0 * static_cast<double>(t);
+        break;
+      case Term::GM:
+      case Term::GM2:
+      case Term::GM3: add_ar1(v * v, std::exp(-tau0 / values[1].value)); break;
+      case Term::LP: break;
+      case Term::B: throw UsageError("the GMWM has no process for B (flicker is not one)");
+    }
+  }
+  return out;
 }
 
 }  // namespace imutk::noise

@@ -1,6 +1,7 @@
 #include "imutk/noise/gmwm_report.hpp"
 
 #include <sstream>
+#include <string>
 
 #include "imutk/core/number_format.hpp"
 #include "imutk/noise/gmwm_process.hpp"
@@ -38,7 +39,19 @@ nlohmann::json to_json(const GmwmSelection& s) {
                           {"parameters", c.parameters}, {"converged", c.converged}});
   json by_process = json::object();
   for (const auto& [term, nu] : processes(s)) by_process[std::string(to_string(term))] = nu;
-  return {{"criterion", "WVIC"}, {"levels", levels}, {"candidates", candidates}, {"processes", by_process}};
+  json uncertainty = {{"method", s.bootstrap ? "bootstrap" : "asymptotic"}};
+  if (s.bootstrap) {
+    json parameters = json::array();
+    for (const GmwmParameterSigma& p : s.bootstrap->parameters)
+      parameters.push_back({{"term", to_string(p.term)}, {"parameter", std::string(info(p.term).parameters[p.parameter].label)},
+                            {"asymptotic", p.asymptotic}, {"bootstrap", p.bootstrap}, {"replicates", p.replicates}});
+    uncertainty["replicates"] = s.bootstrap->replicates;
+    uncertainty["failed"] = s.bootstrap->failed;
+    uncertainty["seed"] = s.bootstrap->seed;
+    uncertainty["parameters"] = parameters;
+  }
+  return {{"criterion", "WVIC"},     {"levels", levels},          {"candidates", candidates},
+          {"processes", by_process}, {"uncertainty", uncertainty}};
 }
 
 std::string gmwm_lines(const GmwmSelection& s) {
@@ -53,6 +66,17 @@ std::string gmwm_lines(const GmwmSelection& s) {
     out << (i == 1 ? "; next: " : ", ") << to_string(s.candidates[i].terms) << " +"
         << format_number(s.candidates[i].wvic - best, digits::ratio);
   out << "\n";
+  if (s.bootstrap) {
+    out << "  GMWM sigmas: parametric bootstrap, " << s.bootstrap->replicates - s.bootstrap->failed << " of "
+        << s.bootstrap->replicates << " replicates (seed " << s.bootstrap->seed << "); asymptotic:";
+    for (const GmwmParameterSigma& p : s.bootstrap->parameters)
+      out << " " << to_string(p.term) << (p.parameter ? " " : "")
+          << (p.parameter ? info(p.term).parameters[p.parameter].label : "") << " "
+          << format_number(p.asymptotic, digits::measured);
+    out << "\n";
+  } else {
+    out << "  GMWM sigmas: asymptotic (D' V^-1 D)^-1\n";
+  }
   return out.str();
 }
 

@@ -83,7 +83,8 @@ FitResult as_fit_result(const GmwmSelection& s, const GmwmSelectionOptions& opti
     if (weight >= 1e-3) m.candidates.push_back({c.terms, {}, c.objective, c.parameters, weight});
   }
   if (!s.selected.converged) m.warnings.push_back("GMWM: Ceres did not converge: " + s.selected.termination);
-  if (!s.selected.covariance_ok) m.warnings.push_back("GMWM: the covariance of the parameters could not be computed");
+  if (!s.selected.covariance_ok && !s.bootstrap)
+    m.warnings.push_back("GMWM: the covariance of the parameters could not be computed");
   for (const auto& [term, values] : r.model.terms)
     for (const Estimate& e : values)
       if (e.sigma > e.value) {
@@ -125,19 +126,55 @@ GmwmSelection select_on(const allan::WaveletVariance& wv, const std::string& cha
   estimate.terms = out.candidates.front().terms;
   estimate.covariance = options.estimate.covariance;
   const GmwmFit first = gmwm_estimate(out.wavelet, estimate, shared, channel, units);
-  out.selected = gmwm_estimate(out.wavelet, estimate, model_weights(out.wavelet, first.model), channel, units);
+  out.weights = model_weights(out.wavelet, first.model);
+  out.selected = gmwm_estimate(out.wavelet, estimate, out.weights, channel, units);
   out.result = as_fit_result(out, options, options.terms);
   return out;
 }
 
+// The selected model's sigmas replaced by the parametric bootstrap's (the result rebuilt with them, its automatic
+// first level kept).
+void bootstrap_sigmas(GmwmSelection& out, std::span<const std::size_t> breaks, const GmwmSelectionOptions& options) {
+  GmwmOptions estimate = options.estimate;
+  estimate.terms = out.candidates.front().terms;
+  out.bootstrap = gmwm_bootstrap(out.wavelet, breaks, out.selected, estimate, out.weights, options.wavelet,
+                                 options.bootstrap);
+  out.selected.model = with_bootstrap_sigmas(out.selected.model, *out.bootstrap);
+  const FitSummary before = out.result.summary;
+  out.result = as_fit_result(out, options, options.terms);
+  out.result.summary.tau_min = before.tau_min;
+  out.result.summary.tau_min_reason = before.tau_min_reason;
+}
+
+// Levels outside the fit range left out.
+void limit_to_range(allan::WaveletVariance& wv, const GmwmSelectionOptions& options) {
+  constexpr double slack = 1e-9;  // a bound given as a level's tau keeps that level
+  std::erase_if(wv.levels, [&](const allan::WaveletLevel& l) {
+    return (options.tau_min && l.tau < *options.tau_min * (1.0 - slack)) ||
+           (options.tau_max && l.tau > *options.tau_max * (1.0 + slack));
+  });
+  if (wv.levels.size() < 2)
+    throw InputError("GMWM: the fit range keeps " + std::to_string(wv.levels.size()) +
+                     " wavelet-variance level(s) of " + format_number(wv.tau0, digits::measured) +
+                     " s x 2^k; widen it (at least 2 levels, more than the model's parameters)");
+}
+
 }  // namespace
+
+GmwmUncertainty parse_gmwm_uncertainty(const std::string& name) {
+  if (name == "automatic") return GmwmUncertainty::automatic;
+  if (name == "asymptotic") return GmwmUncertainty::asymptotic;
+  if (name == "bootstrap") return GmwmUncertainty::bootstrap;
+  throw UsageError("unknown GMWM uncertainty '" + name + "' (expected automatic, asymptotic or bootstrap)");
+}
 
 GmwmSelectionOptions::GmwmSelectionOptions() : terms(gmwm_terms()) {}
 
 GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const std::string& channel,
                           const std::string& units, const GmwmSelectionOptions& options,
-                          const ProgressCallback& progress) {
-  allan::WaveletVariance wv = allan::haar_wavelet_variance(samples, rate_hz, options.wavelet);
+                          const ProgressCallback& progress, std::span<const std::size_t> breaks) {
+  allan::WaveletVariance wv = allan::haar_wavelet_variance(samples, rate_hz, options.wavelet, breaks);
+  limit_to_range(wv, options);
   GmwmSelection out = select_on(wv, channel, units, options, progress);
   const double first_tau = wv.levels.front().tau;
   const double first_p = out.result.summary.p_value;
@@ -146,7 +183,7 @@ GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const
   int fewest = std::numeric_limits<int>::max();
   for (TermSet set : options.select ? candidate_sets(options.terms) : std::vector<TermSet>{options.terms})
     fewest = std::min(fewest, parameter_count(set));
-  while (options.raise_first_level_when_poor && !out.result.summary.good &&
+  while (options.raise_first_level_when_poor && !options.tau_min && !out.result.summary.good &&
          static_cast<int>(wv.levels.size()) - 1 > fewest &&
          wv.levels[1].tau <= options.max_automatic_tau_min) {
     wv.levels.erase(wv.levels.begin());
@@ -161,6 +198,11 @@ GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const
         " s p = " + format_number(out.result.summary.p_value, digits::measured) +
         " (the sensor's filters shape the shorter scales)";
   }
+  if (options.tau_min) out.result.summary.tau_min = wv.levels.front().tau;
+  const bool bootstrap = options.uncertainty == GmwmUncertainty::bootstrap ||
+                         (options.uncertainty == GmwmUncertainty::automatic &&
+                          static_cast<long>(samples.size()) < options.bootstrap_below_samples);
+  if (bootstrap) bootstrap_sigmas(out, breaks, options);  // also where the asymptotic covariance is singular
   return out;
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <span>
+#include <vector>
 
 #include "imutk/allan/deviation.hpp"
 #include "imutk/allan/wavelet_variance.hpp"
@@ -90,6 +92,58 @@ TEST(WaveletVariance, GaussianCovarianceMatchesTheScatterOfRepeatedLogs) {
       EXPECT_NEAR(rho_sample, rho, 0.12) << "walk " << walk << " levels " << j + 1 << "," << j + 2;
     }
   }
+}
+
+// Across gaps a level pools the coefficients of each segment: the coefficient-weighted mean of the segments' own
+// wavelet variances, untouched by an offset between the segments (which, taken as contiguous, would add a step).
+TEST(WaveletVariance, PoolsTheSegmentsBetweenGaps) {
+  std::vector<double> x = white(3000, 7);
+  for (std::size_t i = 1000; i < x.size(); ++i) x[i] += 50.0;
+  const std::vector<std::size_t> breaks = {1000};
+  const WaveletVariance pooled = haar_wavelet_variance(x, 10.0, {}, breaks);
+  const WaveletVariance first = haar_wavelet_variance(std::span(x).first(1000), 10.0);
+  const WaveletVariance second = haar_wavelet_variance(std::span(x).subspan(1000), 10.0);
+  const WaveletVariance contiguous = haar_wavelet_variance(x, 10.0);
+  ASSERT_EQ(pooled.levels.size(), contiguous.levels.size());
+  ASSERT_GE(first.levels.size(), 5u);
+  for (std::size_t j = 0; j < first.levels.size(); ++j) {  // the levels both segments have
+    const WaveletLevel& p = pooled.levels[j];
+    const WaveletLevel &a = first.levels[j], &b = second.levels[j];
+    EXPECT_EQ(p.coefficients, a.coefficients + b.coefficients);
+    const double mean = (a.variance * static_cast<double>(a.coefficients) +
+                         b.variance * static_cast<double>(b.coefficients)) / static_cast<double>(p.coefficients);
+    EXPECT_NEAR(p.variance, mean, 1e-9 * mean) << p.level;
+  }
+  for (std::size_t j = 0; j < pooled.levels.size(); ++j)  // the step shows without the gap
+    EXPECT_GT(contiguous.levels[j].variance, pooled.levels[j].variance) << pooled.levels[j].level;
+  EXPECT_THROW((void)haar_wavelet_variance(x, 10.0, {}, std::vector<std::size_t>{1000, 1000}), UsageError);
+  EXPECT_THROW((void)haar_wavelet_variance(x, 10.0, {}, std::vector<std::size_t>{3000}), UsageError);
+}
+
+// The robust estimator on white noise with 0.5 % outliers of 30 sigma: the mean of squares follows the outliers
+// (at the first levels, about 1 + 0.005 x 900 / 2 times the truth), the median-type one stays near the truth; without
+// outliers both are unbiased (within 4 of their standard errors).
+TEST(WaveletVariance, RobustVariantResistsOutliers) {
+  std::vector<double> x = white(200'000, 9);
+  WaveletVarianceOptions robust;
+  robust.robust = true;
+  const WaveletVariance clean = haar_wavelet_variance(x, 1.0, robust);
+  EXPECT_TRUE(clean.robust);
+  for (const WaveletLevel& l : clean.levels)
+    if (l.edf > 100.0) {
+      const double truth = 1.0 / (2.0 * l.tau);  // white noise of unit variance at tau0 = 1 s
+      EXPECT_NEAR(l.variance / truth, 1.0, 4.0 * std::sqrt(2.0 / l.edf)) << l.tau;
+    }
+  for (std::size_t i = 100; i < x.size(); i += 200) x[i] += (i % 400 == 100 ? 30.0 : -30.0);
+  const WaveletVariance plain = haar_wavelet_variance(x, 1.0);
+  const WaveletVariance resistant = haar_wavelet_variance(x, 1.0, robust);
+  for (std::size_t j = 0; j < 3; ++j) {
+    const double truth = 1.0 / (2.0 * plain.levels[j].tau);
+    EXPECT_GT(plain.levels[j].variance / truth, 2.0) << j;
+    EXPECT_NEAR(resistant.levels[j].variance / truth, 1.0, 0.1) << j;
+  }
+  // The robust estimate's chi-square bounds are wider by its efficiency.
+  EXPECT_NEAR(resistant.levels[0].edf / plain.levels[0].edf, robust_efficiency, 1e-9);
 }
 
 TEST(WaveletVariance, RefusesBadInput) {

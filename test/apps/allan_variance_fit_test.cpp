@@ -232,7 +232,8 @@ TEST(AllanVarianceFit, ThesisGyroFromRawCounts) {
 namespace {
 
 // --method gmwm (issue 20): the same JSON shape with the GMWM's own object, the wavelet figure beside --plot, the
-// Kalibr file from its model, and its refusals (B, SIN, --fit-range, GM3 with the Allan fit, --method without --fit).
+// Kalibr file from its model, its sigmas, --fit-range, and its refusals (B, SIN, GM3 with the Allan fit, --method or
+// --gmwm-uncertainty without --fit or gmwm, a fit range too narrow for the model).
 TEST(AllanVarianceFit, GmwmMethodFillsTheSameOutputs) {
   imutk::test::TempDir dir;
   const auto log = write_imu_log(dir);
@@ -249,15 +250,39 @@ TEST(AllanVarianceFit, GmwmMethodFillsTheSameOutputs) {
   EXPECT_EQ(fit["gmwm"]["criterion"], "WVIC");
   EXPECT_EQ(fit["gmwm"]["levels"].size(), static_cast<std::size_t>(fit["points"].get<int>()));
   EXPECT_GT(fit["gmwm"]["candidates"].size(), 10u);
+  // 1.2e5 samples: the automatic choice takes the parametric bootstrap's sigmas (below 10^6 samples).
+  EXPECT_EQ(fit["gmwm"]["uncertainty"]["method"], "bootstrap");
+  EXPECT_EQ(fit["gmwm"]["uncertainty"]["replicates"], 100);
+  int with_n = 0;
+  for (const auto& p : fit["gmwm"]["uncertainty"]["parameters"])
+    if (p["term"] == "N") {
+      ++with_n;
+      EXPECT_EQ(p["bootstrap"].get<double>(), fit["N"]["sigma"].get<double>());
+    }
+  EXPECT_EQ(with_n, 1);
   EXPECT_TRUE(std::filesystem::exists(plot));
   EXPECT_TRUE(std::filesystem::exists(dir / "fig-wavelet.svg"));
   EXPECT_TRUE(std::filesystem::exists(yaml));
   for (const std::string bad : {" --fit --method gmwm --terms N,B", " --fit --method gmwm --terms N,K,SIN",
-                                " --fit --method gmwm --fit-range 1:10",
-                                " --fit --terms N,GM3", " --method gmwm"}) {
+                                " --fit --terms N,GM3", " --method gmwm", " --gmwm-uncertainty bootstrap",
+                                " --fit --gmwm-uncertainty bootstrap", " --fit --method gmwm --gmwm-uncertainty x"}) {
     const auto refused = run_command(command() + " " + log.string() + " --rate 100 -q" + bad);
     EXPECT_EQ(refused.exit_code, 2) << bad << ": " << refused.err;
   }
+  // --fit-range: the GMWM keeps the levels within it (and its sigmas as asked).
+  const auto ranged = run_command(command() + " " + log.string() +
+                                  " --rate 100 --fit --method gmwm --fit-range 0.1:20 --gmwm-uncertainty asymptotic -q "
+                                  "--format json");
+  ASSERT_EQ(ranged.exit_code, 0) << ranged.err;
+  const auto& levels = nlohmann::json::parse(ranged.out)["results"][0]["noise"]["fit"]["gmwm"]["levels"];
+  ASSERT_FALSE(levels.empty());
+  EXPECT_DOUBLE_EQ(levels.front()["tau"].get<double>(), 0.16);
+  EXPECT_DOUBLE_EQ(levels.back()["tau"].get<double>(), 10.24);
+  EXPECT_EQ(nlohmann::json::parse(ranged.out)["results"][0]["noise"]["fit"]["gmwm"]["uncertainty"]["method"],
+            "asymptotic");
+  const auto narrow = run_command(command() + " " + log.string() + " --rate 100 --fit --method gmwm --fit-range 3:5 -q");
+  EXPECT_EQ(narrow.exit_code, 3) << narrow.err;
+  EXPECT_NE(narrow.err.find("fit range"), std::string::npos) << narrow.err;
 }
 
 }  // namespace

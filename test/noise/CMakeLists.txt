@@ -7,3 +7,6 @@ imutk_add_test(noise_coverage_study_test SOURCES coverage_study_test.cpp DEPENDS
 imutk_add_test(noise_gmwm_test SOURCES gmwm_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
 # Issue 20's GMWM study beside the Allan fit (about 30 s in Release; a short variant under the sanitizers).
 imutk_add_test(noise_gmwm_study_test SOURCES gmwm_study_test.cpp DEPENDS imutk::noise imutk::allan)
+# Issue 20's coverage study of the GMWM's asymptotic and bootstrap sigmas on short logs (Release; a short variant
+# under the sanitizers).
+imutk_add_test(noise_gmwm_bootstrap_study_test SOURCES gmwm_bootstrap_study_test.cpp DEPENDS imutk::noise imutk::allan)

@@ -98,6 +98,7 @@ void run_case(const char* title, const test::CompositeSpec& spec, bool with_alla
   GmwmSelectionOptions options;
   options.select = false;
   options.terms = terms_of(truth);
+  options.uncertainty = GmwmUncertainty::asymptotic;  // this study is the asymptotic sigmas'; gmwm_bootstrap_study_test
   Tallies gmwm, allan;
   for (int seed = 1; seed <= seeds; ++seed) {
     const std::vector<double> y = test::simulate(spec, samples, static_cast<std::uint64_t>(seed));
@@ -146,6 +147,7 @@ TEST(GmwmStudy, SpreadShrinksAsTheLogGrows) {
   GmwmSelectionOptions options;
   options.select = false;
   options.terms = terms_of(spec.model());
+  options.uncertainty = GmwmUncertainty::asymptotic;  // the spread of the estimates only
   const int runs = seeds < 20 ? seeds : 20;
   std::map<std::string, std::vector<double>> spread;  // per parameter: rms relative error at each length
   for (std::size_t n : {std::size_t{10'000}, std::size_t{100'000}}) {

@@ -103,12 +103,144 @@ TEST(Gmwm, SelectsTheTrueModelWhenItsTermsShowClearly) {
   GmwmSelectionOptions options;
   options.terms = TermSet::none();
   for (Term t : {Term::Q, Term::N, Term::K, Term::R, Term::GM, Term::GM2}) options.terms.insert(t);
+  options.uncertainty = GmwmUncertainty::asymptotic;  // the selection is under test, not the sigmas
   const GmwmSelection s = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
   EXPECT_EQ(to_string(s.candidates.front().terms), "N,K,GM");
   // Q, R and GM2 are listed as not selected, and each candidate's WVIC is its objective + 2p.
   EXPECT_EQ(s.result.summary.dropped.size(), 3u);
   for (const GmwmCandidate& c : s.candidates) EXPECT_DOUBLE_EQ(c.wvic, c.objective + 2.0 * c.parameters);
   EXPECT_EQ(s.candidates.size(), 16u * 3u - 1u);
+}
+
+// The bootstrap's logs: each process simulated has the wavelet variance of gmwm_process.hpp (to the chi-square
+// scatter of the estimate, 4 sigma, at the levels with at least 50 degrees of freedom).
+TEST(GmwmProcess, SimulatedLogHasTheModelsWaveletVariance) {
+  NoiseModel model;
+  model.sample_interval = tau0;
+  model.set(Term::N, {{0.005, 0, ""}});
+  model.set(Term::LP, {{20.0, 0, ""}});
+  model.set(Term::Q, {{2e-5, 0, ""}});
+  model.set(Term::K, {{1e-4, 0, ""}});
+  model.set(Term::GM, {{0.003, 0, ""}, {2.0, 0, ""}});
+  const std::vector<double> y = gmwm_simulate(model, 1'000'000, 3);
+  EXPECT_EQ(y, gmwm_simulate(model, 1'000'000, 3));
+  const allan::WaveletVariance wv = allan::haar_wavelet_variance(y, 1.0 / tau0);
+  int checked = 0;
+  for (const allan::WaveletLevel& l : wv.levels) {
+    if (l.edf < 50.0) continue;
+    double expected = 0.0;
+    for (Term t : {Term::N, Term::Q, Term::K, Term::GM}) expected += gmwm_variance(model, t, l.tau);
+    EXPECT_NEAR(l.variance / expected, 1.0, 4.0 * std::sqrt(2.0 / l.edf)) << l.tau;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+  model.sample_interval = 0.0;
+  EXPECT_THROW((void)gmwm_simulate(model, 10, 1), UsageError);
+}
+
+// The bootstrap's sigmas do not depend on the thread count, replace the asymptotic ones (kept beside them), and are
+// what the automatic choice takes below its sample count only.
+TEST(GmwmBootstrap, ReproducibleOnAnyThreadCountAndChosenByLength) {
+  test::CompositeSpec spec;
+  spec.white = 0.005;
+  spec.ar1 = {{0.003, 0.5}, {0.002, 20.0}};
+  const std::vector<double> x = test::simulate(spec, 10'000, 8);
+  GmwmSelectionOptions options;
+  options.select = false;
+  options.terms = parse_terms("N,GM,GM2");
+  options.bootstrap.replicates = 40;
+  options.bootstrap.threads = 1;
+  const GmwmSelection one = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
+  options.bootstrap.threads = 2;
+  const GmwmSelection two = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
+  ASSERT_TRUE(one.bootstrap && two.bootstrap);
+  ASSERT_EQ(one.bootstrap->parameters.size(), 5u);
+  for (std::size_t k = 0; k < one.bootstrap->parameters.size(); ++k) {
+    const GmwmParameterSigma& p = one.bootstrap->parameters[k];
+    EXPECT_EQ(p.bootstrap, two.bootstrap->parameters[k].bootstrap);
+    EXPECT_GT(p.bootstrap, 0.0);
+    EXPECT_EQ(one.selected.model.get(p.term, p.parameter)->sigma, p.bootstrap);
+    EXPECT_EQ(one.result.model.get(p.term, p.parameter)->sigma, p.bootstrap);
+  }
+  options.bootstrap_below_samples = 10'000;
+  EXPECT_FALSE(gmwm_select(x, spec.rate_hz, "g", "deg/s", options).bootstrap);
+  options.uncertainty = GmwmUncertainty::bootstrap;
+  EXPECT_TRUE(gmwm_select(x, spec.rate_hz, "g", "deg/s", options).bootstrap);
+  EXPECT_EQ(parse_gmwm_uncertainty("asymptotic"), GmwmUncertainty::asymptotic);
+  EXPECT_THROW((void)parse_gmwm_uncertainty("jackknife"), UsageError);
+}
+
+// --fit-range: only the levels within it, a given first level kept even when the fit is poor; a range with fewer
+// than two levels is refused.
+TEST(Gmwm, HonoursTheFitRange) {
+  test::CompositeSpec spec;
+  spec.white = 0.005;
+  spec.bandwidth_hz = 5.0;  // a low-pass the model below lacks: poor from the first level
+  spec.ar1 = {{0.003, 2.0}};
+  const std::vector<double> x = test::simulate(spec, 200'000, 4);
+  GmwmSelectionOptions options;
+  options.select = false;
+  options.terms = parse_terms("N,GM");
+  options.uncertainty = GmwmUncertainty::asymptotic;
+  options.tau_min = 0.1;
+  options.tau_max = 100.0;
+  const GmwmSelection s = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
+  ASSERT_FALSE(s.wavelet.levels.empty());
+  EXPECT_DOUBLE_EQ(s.wavelet.levels.front().tau, 0.16);
+  EXPECT_DOUBLE_EQ(s.wavelet.levels.back().tau, 81.92);
+  EXPECT_EQ(s.result.summary.points, static_cast<int>(s.wavelet.levels.size()));
+  ASSERT_TRUE(s.result.summary.tau_min);
+  EXPECT_DOUBLE_EQ(*s.result.summary.tau_min, 0.16);
+  // Above the 5 Hz filter (32 ms) N is nearer the truth than from every level (the first levels left in).
+  options.tau_min = options.tau_max = std::nullopt;
+  options.raise_first_level_when_poor = false;
+  const GmwmSelection all = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
+  EXPECT_LT(std::abs(s.selected.model.get(Term::N)->value - 0.005), std::abs(all.selected.model.get(Term::N)->value - 0.005));
+  options.tau_min = 30.0;
+  options.tau_max = 60.0;
+  EXPECT_THROW((void)gmwm_select(x, spec.rate_hz, "g", "deg/s", options), InputError);
+}
+
+// Gaps: the segments' coefficients pooled (allan/wavelet_variance.hpp), so an offset between two segments is no
+// random walk; taken as contiguous, the same samples need one.
+TEST(Gmwm, AnalysesAroundGaps) {
+  test::CompositeSpec spec;
+  spec.white = 0.005;
+  spec.ar1 = {{0.003, 1.0}};
+  std::vector<double> x = test::simulate(spec, 200'000, 6);
+  for (std::size_t i = 100'000; i < x.size(); ++i) x[i] += 0.05;
+  GmwmSelectionOptions options;
+  options.terms = parse_terms("N,K,R,GM");
+  options.uncertainty = GmwmUncertainty::asymptotic;
+  const std::vector<std::size_t> breaks = {100'000};
+  const GmwmSelection around = gmwm_select(x, spec.rate_hz, "g", "deg/s", options, {}, breaks);
+  EXPECT_EQ(to_string(around.candidates.front().terms), "N,GM");
+  EXPECT_NEAR(around.selected.model.get(Term::GM)->value / 0.003, 1.0, 0.2);
+  const GmwmSelection across = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
+  EXPECT_NE(to_string(across.candidates.front().terms), "N,GM");
+}
+
+// Outliers (0.2 % of the samples, 20 times the white noise's sigma) raise the plain wavelet variance at the short
+// scales and so N; the robust wavelet variance keeps N near the truth.
+TEST(Gmwm, RobustWaveletVarianceResistsOutliers) {
+  test::CompositeSpec spec;
+  spec.white = 0.005;
+  spec.ar1 = {{0.003, 2.0}};
+  std::vector<double> x = test::simulate(spec, 200'000, 12);
+  const double spike = 20.0 * spec.white / std::sqrt(tau0);
+  for (std::size_t i = 250; i < x.size(); i += 500) x[i] += (i % 1000 == 250 ? spike : -spike);
+  GmwmSelectionOptions options;
+  options.select = false;
+  options.terms = parse_terms("N,GM");
+  options.uncertainty = GmwmUncertainty::asymptotic;
+  options.raise_first_level_when_poor = false;
+  const double plain = gmwm_select(x, spec.rate_hz, "g", "deg/s", options).selected.model.get(Term::N)->value;
+  options.wavelet.robust = true;
+  const GmwmSelection robust = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
+  const double resistant = robust.selected.model.get(Term::N)->value;
+  EXPECT_GT(plain / spec.white, 1.1);
+  EXPECT_LT(std::abs(resistant / spec.white - 1.0), 0.05);
+  EXPECT_TRUE(robust.wavelet.robust);
 }
 
 TEST(Gmwm, RefusesWhatItCannotFit) {

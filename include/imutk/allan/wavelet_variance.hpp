@@ -11,6 +11,14 @@
 //    |H_j(f)|^2 |H_k(f)|^2 S(f)^2 df, |H_j(f)|^2 = sin^4(pi f m) / (m sin(pi f))^2 the Haar filter's squared gain.
 //    Summed on a log-spaced frequency grid dense enough (1024 points per octave) that the oscillating gains are
 //    sampled at pseudo-random phases where they are not resolved.
+//  - Robust variant (option): the median of W_{j,t}^2 over the coefficients, divided by the median of chi^2_1
+//    (0.45494), which is nu^2 for Gaussian coefficients and moves by at most one rank per outlier, where the mean of
+//    squares moves by the outlier's square (the median-type estimator of scale, simpler and less efficient than the
+//    M-estimators of Guerrier, Molinari and co-authors' robust GMWM). Its asymptotic relative efficiency at the
+//    normal is 8 f(q)^2 q^2 = 0.3675 (q the median and f the density of chi^2_1) for independent coefficients (the
+//    MAD's), so its variance is the mean's / 0.3675: the bounds' degrees of
+//    freedom and the Gaussian covariance below are scaled by it (an approximation for correlated coefficients; the
+//    GMWM's parametric bootstrap, gmwm_bootstrap.hpp, re-estimates with the same estimator).
 #include <functional>
 #include <span>
 #include <string>
@@ -31,18 +39,27 @@ struct WaveletLevel {
 struct WaveletVarianceOptions {
   double confidence = 0.95;  // two-sided level of [lo, hi]
   long min_coefficients_per_width = 2;  // the last level keeps M_j >= this times L_j (enough averages to mean something)
+  bool robust = false;  // the median-type estimator above instead of the mean of squares
 };
+
+// The robust estimator's asymptotic relative efficiency at the normal (independent coefficients).
+inline constexpr double robust_efficiency = 0.3675;
 
 struct WaveletVariance {
   double tau0 = 0.0;  // sample interval [s]
   long samples = 0;   // N
+  bool robust = false;  // made with the robust estimator (its covariance is the mean's / robust_efficiency)
   std::vector<WaveletLevel> levels;  // ascending j
 };
 
-// Throws UsageError for a rate that is not positive or a confidence outside (0, 1), InputError when fewer than 8
-// samples or a non-finite sample.
+// `breaks`: the gaps, as io::ImuLog::breaks (a gap lies between samples k-1 and k): the levels pool the
+// coefficients of every segment between them (M_j their total; none straddles a gap), the same estimator per
+// segment weighted by its coefficient count. Throws UsageError for a rate that is not positive, a confidence outside
+// (0, 1) or breaks that do not ascend strictly inside the samples, InputError when fewer than 8 samples, a non-finite
+// sample, or no segment long enough for a level.
 [[nodiscard]] WaveletVariance haar_wavelet_variance(std::span<const double> samples, double rate_hz,
-                                                    const WaveletVarianceOptions& options = {});
+                                                    const WaveletVarianceOptions& options = {},
+                                                    std::span<const std::size_t> breaks = {});
 
 // The squared gain |H_j(f)|^2 of the level with m = 2^(j-1) at f [cycles per sample], f in (0, 1/2].
 [[nodiscard]] double haar_squared_gain(long m, double f);

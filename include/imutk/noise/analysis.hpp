@@ -86,9 +86,10 @@ struct ChannelNoise {
 
 // Slope method and fit of one ADEV/OADEV curve; exceptions as fit() and slope_method(). With the curve's rate
 // samples (at least 64), also the channel's Welch spectrum, whose lines the fit then models (fit.hpp). With
-// FitMethod::gmwm the model is the GMWM's on the samples (UsageError without them; its lines are not modelled).
+// FitMethod::gmwm the model is the GMWM's on the samples (UsageError without them; its lines are not modelled) with
+// the gaps `breaks` (io::ImuLog::breaks) segmenting its wavelet variance as they segment the Allan curve.
 ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {},
-                     std::span<const double> samples = {});
+                     std::span<const double> samples = {}, std::span<const std::size_t> breaks = {});
 
 [[nodiscard]] nlohmann::json to_json(const Estimate& estimate);
 // {"value", "tau", "lo", "hi", "units", "averages", "rule", "B_equivalent" (= value / 0.664),

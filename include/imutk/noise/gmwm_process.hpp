@@ -14,6 +14,7 @@
 // the wavelet variance: S(f) per cycle per sample, f in (0, 1/2] (a drift has none: it is not random).
 // B (flicker) has no finite-parameter process and is not a GMWM term.
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -69,5 +70,11 @@ T gmwm_term_variance(Term term, const T* theta, double tau, double tau0, const T
 // model's spectrum at f [cycles per sample]. Throws UsageError for a term that is not a GMWM term.
 [[nodiscard]] double gmwm_variance(const NoiseModel& model, Term term, double tau);
 [[nodiscard]] double gmwm_spectrum(const NoiseModel& model, double f);
+
+// n samples of the model (every tau0 = model.sample_interval), each process simulated exactly in discrete time so
+// that its wavelet variance is the one above: AR(1) terms and the low-passed N start stationary, K and R at 0. The
+// parametric bootstrap (gmwm_bootstrap.hpp) draws its logs from it. The same seed gives the same samples everywhere
+// (synth/normal.hpp's ziggurat). Throws UsageError for a term that is not a GMWM term or a tau0 that is not positive.
+[[nodiscard]] std::vector<double> gmwm_simulate(const NoiseModel& model, std::size_t n, std::uint64_t seed);
 
 }  // namespace imutk::noise

@@ -3,7 +3,9 @@
 // the table and the wavelet-variance figure (the model's terms themselves go through the Allan fit's outputs).
 //   "gmwm": {"criterion": "WVIC", "levels": [{"level", "tau", "variance", "lo", "hi", "edf", "fitted"}],
 //            "candidates": [{"terms", "wvic", "objective", "parameters", "converged"}] (ascending WVIC),
-//            "processes": {"N": [nu^2 per level], ...}}
+//            "processes": {"N": [nu^2 per level], ...},
+//            "uncertainty": {"method": "asymptotic" | "bootstrap", with the bootstrap "replicates", "failed", "seed",
+//                            "parameters": [{"term", "parameter", "asymptotic", "bootstrap", "replicates"}]}}
 #include <nlohmann/json.hpp>
 
 #include <string>

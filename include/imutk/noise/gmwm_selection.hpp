@@ -9,6 +9,7 @@
 // is then refitted with Omega from itself, the two-step estimator of gmwm.hpp, and reported.
 // Candidates: every subset of the requested power-law processes (Q, N, K, R; LP as an option of N) with 0 to the
 // requested number of AR(1) processes (GM, GM2, GM3).
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,8 +18,15 @@
 #include "imutk/core/progress.hpp"
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/gmwm.hpp"
+#include "imutk/noise/gmwm_bootstrap.hpp"
 
 namespace imutk::noise {
+
+// Which sigmas the selected model carries: the asymptotic ones (gmwm.hpp), the parametric bootstrap's
+// (gmwm_bootstrap.hpp), or (automatic) the bootstrap's on logs shorter than bootstrap_below_samples, where the
+// coverage study (test/noise/gmwm_bootstrap_study_test.cpp, README) found the asymptotic ones too narrow.
+enum class GmwmUncertainty { automatic, asymptotic, bootstrap };
+[[nodiscard]] GmwmUncertainty parse_gmwm_uncertainty(const std::string& name);  // UsageError for another name
 
 struct GmwmSelectionOptions {
   TermSet terms;                // the largest model (default gmwm_terms(): Q, N, K, R, GM, GM2, GM3, LP)
@@ -29,6 +37,11 @@ struct GmwmSelectionOptions {
   // the summary's tau_min and tau_min_reason.
   bool raise_first_level_when_poor = true;
   double max_automatic_tau_min = 1.0;
+  // The fit range: only levels with tau_min <= tau <= tau_max [s] (a given tau_min is kept: no automatic raise).
+  std::optional<double> tau_min, tau_max;
+  GmwmUncertainty uncertainty = GmwmUncertainty::automatic;
+  long bootstrap_below_samples = 1'000'000;
+  GmwmBootstrapOptions bootstrap;
   allan::WaveletVarianceOptions wavelet;
   GmwmOptions estimate;         // its terms are set per candidate
   GmwmSelectionOptions();
@@ -47,12 +60,16 @@ struct GmwmSelection {
   GmwmFit selected;                        // refitted with its own Omega
   std::vector<GmwmCandidate> candidates;   // ascending WVIC (the selected first); one entry with select = false
   FitResult result;                        // the same model as fit.hpp's result (tables, JSON, Kalibr...)
+  GmwmWeights weights;                     // Omega of the selected fit (the bootstrap's)
+  std::optional<GmwmBootstrap> bootstrap;  // set when the sigmas are the bootstrap's
 };
 
-// Wavelet variance, candidates and selection of one rate channel (`samples` at `rate_hz`). Throws as
-// haar_wavelet_variance and gmwm_estimate; UsageError when no candidate can be fitted to so few levels.
+// Wavelet variance, candidates, selection and uncertainty of one rate channel (`samples` at `rate_hz`, with the
+// gaps `breaks` as haar_wavelet_variance's). Throws as haar_wavelet_variance, gmwm_estimate and gmwm_bootstrap;
+// InputError when no candidate can be fitted to so few levels (in the fit range).
 [[nodiscard]] GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const std::string& channel,
                                         const std::string& units, const GmwmSelectionOptions& options = {},
-                                        const ProgressCallback& progress = {});
+                                        const ProgressCallback& progress = {},
+                                        std::span<const std::size_t> breaks = {});
 
 }  // namespace imutk::noise

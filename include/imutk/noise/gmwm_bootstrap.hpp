@@ -1,0 +1,53 @@
+#pragma once
+// The parametric bootstrap of the GMWM's uncertainties (issue 20: "asymptotic, or parametric bootstrap when it is
+// not"; B. Efron and R. J. Tibshirani, "An Introduction to the Bootstrap", 1993, ch. 6): logs of the same length
+// and gaps are drawn from the fitted model (gmwm_simulate), each is estimated as the data were (the same terms,
+// levels and weights Omega, gmwm.hpp), and a parameter's sigma is the root-mean-square distance of the replicates'
+// estimates from the fitted value (so it holds the estimator's bias at this length as well as its spread), times
+// sqrt(max(1, reduced chi^2)) as the asymptotic sigma. Omega is kept fixed, not re-estimated per replicate: the
+// second step of the efficient estimator changes the estimates far less than their spread and would double the cost.
+// Replicates are independent tasks on core/parallel with seeds seed + r, so the result does not depend on the thread
+// count. Where the asymptotic covariance is not honest: the coverage study (test/noise/gmwm_bootstrap_study_test.cpp)
+// measures both on short logs, and gmwm_selection.hpp uses the bootstrap below a sample count taken from it.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "imutk/allan/wavelet_variance.hpp"
+#include "imutk/noise/gmwm.hpp"
+
+namespace imutk::noise {
+
+struct GmwmBootstrapOptions {
+  int replicates = 100;     // the sigmas' own relative error is about 1/sqrt(2 replicates): 7 %
+  std::uint64_t seed = 20;  // replicate r draws with seed + r
+  std::size_t threads = 0;  // 0: core/parallel's default
+};
+
+// One parameter's two uncertainties (1 sigma, the model's units).
+struct GmwmParameterSigma {
+  Term term = Term::N;
+  std::size_t parameter = 0;  // index in the term's parameters (GM: 0 sigma, 1 correlation time)
+  double asymptotic = 0.0;  // 0 where the asymptotic covariance was singular
+  double bootstrap = 0.0;
+  int replicates = 0;  // replicates that estimated it (an AR(1) time is not estimated where its process vanished)
+};
+
+struct GmwmBootstrap {
+  int replicates = 0, failed = 0;  // failed: the replicates whose estimation threw (left out)
+  std::uint64_t seed = 0;
+  std::vector<GmwmParameterSigma> parameters;  // in the model's term order
+};
+
+// The bootstrap of `fit`, estimated from `wv` (of `samples` samples with `breaks`, as haar_wavelet_variance) with
+// `options` and `weights`. Throws ComputationError when fewer than half the replicates can be estimated.
+[[nodiscard]] GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const std::size_t> breaks,
+                                           const GmwmFit& fit, const GmwmOptions& options, const GmwmWeights& weights,
+                                           const allan::WaveletVarianceOptions& wavelet,
+                                           const GmwmBootstrapOptions& bootstrap = {});
+
+// `model` with every sigma replaced by the bootstrap's.
+[[nodiscard]] NoiseModel with_bootstrap_sigmas(NoiseModel model, const GmwmBootstrap& bootstrap);
+
+}  // namespace imutk::noise
