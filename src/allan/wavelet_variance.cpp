@@ -26,6 +26,40 @@ std::vector<double> centred_cumulative_sum(std::span<const double> samples) {
   return c;
 }
 
+// A level's coefficient count and sum of 4 m^2 W^2 over the segments (robust: the median-type estimate times the
+// count, in the same units; `squares` is its buffer).
+std::pair<long, double> level_sum(const std::vector<double>& c, const std::vector<std::pair<long, long>>& segments,
+                                  long m, bool robust, std::vector<double>& squares) {
+  const long width = 2 * m;
+  long count = 0;
+  double sum = 0.0;
+  squares.clear();
+  for (const auto& [first, last] : segments) {
+    if (last - first < width) continue;
+    count += last - first - width + 1;
+    if (robust) {
+      for (long e = first + width; e <= last; ++e) {
+        const double w = c[static_cast<std::size_t>(e)] - 2.0 * c[static_cast<std::size_t>(e - m)] +
+                         c[static_cast<std::size_t>(e - width)];
+        squares.push_back(w * w);
+      }
+      continue;
+    }
+#pragma omp simd reduction(+ : sum)
+    for (long e = first + width; e <= last; ++e) {
+      const double w = c[static_cast<std::size_t>(e)] - 2.0 * c[static_cast<std::size_t>(e - m)] +
+                       c[static_cast<std::size_t>(e - width)];
+      sum += w * w;
+    }
+  }
+  if (robust && !squares.empty()) {
+    const auto middle = squares.begin() + static_cast<std::ptrdiff_t>(squares.size() / 2);
+    std::nth_element(squares.begin(), middle, squares.end());
+    sum = *middle / chi2_1_median * static_cast<double>(count);
+  }
+  return {count, sum};
+}
+
 }  // namespace
 
 WaveletVariance haar_wavelet_variance(std::span<const double> samples, double rate_hz,
@@ -54,36 +88,11 @@ WaveletVariance haar_wavelet_variance(std::span<const double> samples, double ra
   out.samples = n;
   out.robust = options.robust;
   const long per_width = std::max(1L, options.min_coefficients_per_width);
-  std::vector<double> squares;  // the robust estimator's W^2 (times 4 m^2)
+  std::vector<double> squares;
   for (int j = 1;; ++j) {
     const long m = 1L << (j - 1), width = 2 * m;
-    long count = 0;
-    double sum = 0.0;
-    squares.clear();
-    for (const auto& [first, last] : segments) {
-      if (last - first < width) continue;
-      count += last - first - width + 1;
-      if (options.robust) {
-        for (long e = first + width; e <= last; ++e) {
-          const double w = c[static_cast<std::size_t>(e)] - 2.0 * c[static_cast<std::size_t>(e - m)] +
-                           c[static_cast<std::size_t>(e - width)];
-          squares.push_back(w * w);
-        }
-        continue;
-      }
-#pragma omp simd reduction(+ : sum)
-      for (long e = first + width; e <= last; ++e) {
-        const double w = c[static_cast<std::size_t>(e)] - 2.0 * c[static_cast<std::size_t>(e - m)] +
-                         c[static_cast<std::size_t>(e - width)];
-        sum += w * w;
-      }
-    }
+    const auto [count, sum] = level_sum(c, segments, m, options.robust, squares);
     if (count < per_width * width) break;
-    if (options.robust) {
-      const auto middle = squares.begin() + static_cast<std::ptrdiff_t>(squares.size() / 2);
-      std::nth_element(squares.begin(), middle, squares.end());
-      sum = *middle / chi2_1_median * static_cast<double>(count);  // as the mean's sum of squares
-    }
     WaveletLevel level;
     level.level = j;
     level.width = width;

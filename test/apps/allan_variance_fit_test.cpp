@@ -274,12 +274,12 @@ TEST(AllanVarianceFit, GmwmMethodFillsTheSameOutputs) {
                                   " --rate 100 --fit --method gmwm --fit-range 0.1:20 --gmwm-uncertainty asymptotic -q "
                                   "--format json");
   ASSERT_EQ(ranged.exit_code, 0) << ranged.err;
-  const auto& levels = nlohmann::json::parse(ranged.out)["results"][0]["noise"]["fit"]["gmwm"]["levels"];
+  const nlohmann::json ranged_json = nlohmann::json::parse(ranged.out);
+  const auto& levels = ranged_json["results"][0]["noise"]["fit"]["gmwm"]["levels"];
   ASSERT_FALSE(levels.empty());
   EXPECT_DOUBLE_EQ(levels.front()["tau"].get<double>(), 0.16);
   EXPECT_DOUBLE_EQ(levels.back()["tau"].get<double>(), 10.24);
-  EXPECT_EQ(nlohmann::json::parse(ranged.out)["results"][0]["noise"]["fit"]["gmwm"]["uncertainty"]["method"],
-            "asymptotic");
+  EXPECT_EQ(ranged_json["results"][0]["noise"]["fit"]["gmwm"]["uncertainty"]["method"], "asymptotic");
   const auto narrow = run_command(command() + " " + log.string() + " --rate 100 --fit --method gmwm --fit-range 3:5 -q");
   EXPECT_EQ(narrow.exit_code, 3) << narrow.err;
   EXPECT_NE(narrow.err.find("fit range"), std::string::npos) << narrow.err;

@@ -38,7 +38,8 @@ struct GmwmWeights {
 
 // W from the diagonal variance 2 nu_hat^4 / eta of each level.
 [[nodiscard]] GmwmWeights diagonal_weights(const allan::WaveletVariance& wv);
-// W from the Gaussian asymptotic covariance of the wavelet variance under `model`. A drift R counts as the random
+// W from the Gaussian asymptotic covariance of the wavelet variance under `model`. A drift R counts (a heuristic; the
+// README derives what an exact ramp would add and why it is not used) as the random
 // walk of the same wavelet variance at the last level: a deterministic ramp would leave the long levels with no
 // variance of their own, overweight them, and so prefer a drift to a random walk there. Throws ComputationError when
 // the covariance is not positive definite.
