@@ -28,7 +28,7 @@ struct Options {
   std::string method = "allan";  // allan | gmwm (issue 20)
   std::string fit_range;  // "tmin:tmax", either side may be empty
   std::string gmwm_uncertainty = "automatic";  // automatic | asymptotic | bootstrap (noise/gmwm_selection.hpp)
-  bool gmwm_robust = false;  // the robust wavelet variance (allan/wavelet_variance.hpp)
+  bool gmwm_robust = false;                    // the robust wavelet variance (allan/wavelet_variance.hpp)
   std::string terms = noise::to_string(noise::TermSet::real_sensor()) + "," + std::string(noise::sinusoid_term_name);
   bool strict = false;    // a poor fit exits 1
   bool accept_poor_fit = false;  // --kalibr/--vins from a poor fit (else exit 3)
@@ -92,8 +92,9 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
     if (!options.plot.empty() || !options.kalibr.empty() || !options.vins.empty() || !options.fit_range.empty() ||
         options.strict || !options.datasheet.empty() || options.accept_poor_fit || options.method != "allan" ||
         options.gmwm_uncertainty != Options{}.gmwm_uncertainty || options.gmwm_robust)
-      throw UsageError("--plot, --kalibr, --vins, --datasheet, --strict, --accept-poor-fit, --method, --fit-range, "
-                       "--gmwm-uncertainty and --gmwm-robust need --fit");
+      throw UsageError(
+          "--plot, --kalibr, --vins, --datasheet, --strict, --accept-poor-fit, --method, --fit-range, "
+          "--gmwm-uncertainty and --gmwm-robust need --fit");
     return std::nullopt;
   }
   noise::ChannelNoiseOptions request;

@@ -1,8 +1,7 @@
 #include "imutk/allan/wavelet_variance.hpp"
 
-#include <boost/math/distributions/chi_squared.hpp>
-
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -34,7 +33,8 @@ std::pair<long, double> level_sum(const std::vector<double>& c, const std::vecto
   long count = 0;
   double sum = 0.0;
   squares.clear();
-  for (const auto& [first, last] : segments) {
+  for (const std::pair<long, long>& segment : segments) {
+    const long first = segment.first, last = segment.second;  // not a structured binding: clang-14's OpenMP refuses one
     if (last - first < width) continue;
     count += last - first - width + 1;
     if (robust) {
@@ -99,8 +99,8 @@ WaveletVariance haar_wavelet_variance(std::span<const double> samples, double ra
     level.tau = static_cast<double>(m) * out.tau0;
     level.coefficients = count;
     level.variance = sum / (4.0 * static_cast<double>(m) * static_cast<double>(m) * static_cast<double>(count));
-    level.edf = std::max(static_cast<double>(count) / static_cast<double>(width) *
-                             (options.robust ? robust_efficiency : 1.0), 1.0);
+    level.edf = std::max(
+        static_cast<double>(count) / static_cast<double>(width) * (options.robust ? robust_efficiency : 1.0), 1.0);
     const boost::math::chi_squared_distribution<double> chi2(level.edf);
     const double alpha = 1.0 - options.confidence;
     level.lo = level.edf * level.variance / boost::math::quantile(chi2, 1.0 - alpha / 2.0);

@@ -51,11 +51,13 @@ std::vector<std::optional<double>> draw(const NoiseModel& fitted, const NoiseMod
   std::vector<std::optional<double>> out;
   for (const auto& [term, p] : flatten(fitted)) {
     if (is_ar1(term)) {
-      const auto i = static_cast<std::size_t>(std::find(std::begin(ar1_names), std::end(ar1_names), term) -
-                                              std::begin(ar1_names));
+      const auto i =
+          static_cast<std::size_t>(std::find(std::begin(ar1_names), std::end(ar1_names), term) - std::begin(ar1_names));
       const std::optional<std::size_t> j = match[i];
-      if (j) out.emplace_back(p == 0 ? theirs[*j].first : theirs[*j].second);
-      else out.emplace_back(p == 0 ? std::optional<double>(0.0) : std::nullopt);
+      if (j)
+        out.emplace_back(p == 0 ? theirs[*j].first : theirs[*j].second);
+      else
+        out.emplace_back(p == 0 ? std::optional<double>(0.0) : std::nullopt);
     } else if (const auto e = replicate.get(term, p)) {
       out.emplace_back(e->value);
     } else {
@@ -67,8 +69,8 @@ std::vector<std::optional<double>> draw(const NoiseModel& fitted, const NoiseMod
 
 }  // namespace
 
-GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const std::size_t> breaks,
-                             const GmwmFit& fit, const GmwmOptions& options, const GmwmWeights& weights,
+GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const std::size_t> breaks, const GmwmFit& fit,
+                             const GmwmOptions& options, const GmwmWeights& weights,
                              const allan::WaveletVarianceOptions& wavelet, const GmwmBootstrapOptions& bootstrap) {
   if (bootstrap.replicates < 2) throw UsageError("GMWM bootstrap: needs at least 2 replicates");
   if (wv.levels.empty()) throw UsageError("GMWM bootstrap: the wavelet variance has no levels");
@@ -83,10 +85,12 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
         const std::vector<double> y =
             gmwm_simulate(fit.model, static_cast<std::size_t>(wv.samples), bootstrap.seed + r);
         allan::WaveletVariance simulated = allan::haar_wavelet_variance(y, 1.0 / wv.tau0, wavelet, breaks);
-        std::erase_if(simulated.levels, [&](const allan::WaveletLevel& l) { return l.level < first || l.level > last; });
+        std::erase_if(simulated.levels,
+                      [&](const allan::WaveletLevel& l) { return l.level < first || l.level > last; });
         if (simulated.levels.size() != wv.levels.size()) return;
         try {
-          draws[r] = draw(fit.model, gmwm_estimate(simulated, estimate, weights, fit.model.channel, fit.model.units).model);
+          draws[r] =
+              draw(fit.model, gmwm_estimate(simulated, estimate, weights, fit.model.channel, fit.model.units).model);
         } catch (const ComputationError&) {
           // A replicate Ceres cannot solve is left out and counted.
         }
@@ -119,7 +123,8 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
 
 NoiseModel with_bootstrap_sigmas(NoiseModel model, const GmwmBootstrap& bootstrap) {
   for (const GmwmParameterSigma& s : bootstrap.parameters)
-    if (model.has(s.term) && s.parameter < model.terms[s.term].size()) model.terms[s.term][s.parameter].sigma = s.bootstrap;
+    if (model.has(s.term) && s.parameter < model.terms[s.term].size())
+      model.terms[s.term][s.parameter].sigma = s.bootstrap;
   return model;
 }
 

@@ -118,9 +118,13 @@ std::vector<double> gmwm_simulate(const NoiseModel& model, std::size_t n, std::u
         break;
       case Term::GM:
       case Term::GM2:
-      case Term::GM3: add_ar1(v * v, std::exp(-tau0 / values[1].value)); break;
-      case Term::LP: break;
-      case Term::B: throw UsageError("the GMWM has no process for B (flicker is not one)");
+      case Term::GM3:
+        add_ar1(v * v, std::exp(-tau0 / values[1].value));
+        break;
+      case Term::LP:
+        break;
+      case Term::B:
+        throw UsageError("the GMWM has no process for B (flicker is not one)");
     }
   }
   return out;

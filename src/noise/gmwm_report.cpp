@@ -43,15 +43,21 @@ nlohmann::json to_json(const GmwmSelection& s) {
   if (s.bootstrap) {
     json parameters = json::array();
     for (const GmwmParameterSigma& p : s.bootstrap->parameters)
-      parameters.push_back({{"term", to_string(p.term)}, {"parameter", std::string(info(p.term).parameters[p.parameter].label)},
-                            {"asymptotic", p.asymptotic}, {"bootstrap", p.bootstrap}, {"replicates", p.replicates}});
+      parameters.push_back({{"term", to_string(p.term)},
+                            {"parameter", std::string(info(p.term).parameters[p.parameter].label)},
+                            {"asymptotic", p.asymptotic},
+                            {"bootstrap", p.bootstrap},
+                            {"replicates", p.replicates}});
     uncertainty["replicates"] = s.bootstrap->replicates;
     uncertainty["failed"] = s.bootstrap->failed;
     uncertainty["seed"] = s.bootstrap->seed;
     uncertainty["parameters"] = parameters;
   }
-  return {{"criterion", "WVIC"},     {"levels", levels},          {"candidates", candidates},
-          {"processes", by_process}, {"uncertainty", uncertainty}};
+  return {{"criterion", "WVIC"},
+          {"levels", levels},
+          {"candidates", candidates},
+          {"processes", by_process},
+          {"uncertainty", uncertainty}};
 }
 
 std::string gmwm_lines(const GmwmSelection& s) {

@@ -137,8 +137,8 @@ GmwmSelection select_on(const allan::WaveletVariance& wv, const std::string& cha
 void bootstrap_sigmas(GmwmSelection& out, std::span<const std::size_t> breaks, const GmwmSelectionOptions& options) {
   GmwmOptions estimate = options.estimate;
   estimate.terms = out.candidates.front().terms;
-  out.bootstrap = gmwm_bootstrap(out.wavelet, breaks, out.selected, estimate, out.weights, options.wavelet,
-                                 options.bootstrap);
+  out.bootstrap =
+      gmwm_bootstrap(out.wavelet, breaks, out.selected, estimate, out.weights, options.wavelet, options.bootstrap);
   out.selected.model = with_bootstrap_sigmas(out.selected.model, *out.bootstrap);
   const FitSummary before = out.result.summary;
   out.result = as_fit_result(out, options, options.terms);
@@ -184,8 +184,7 @@ GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const
   for (TermSet set : options.select ? candidate_sets(options.terms) : std::vector<TermSet>{options.terms})
     fewest = std::min(fewest, parameter_count(set));
   while (options.raise_first_level_when_poor && !options.tau_min && !out.result.summary.good &&
-         static_cast<int>(wv.levels.size()) - 1 > fewest &&
-         wv.levels[1].tau <= options.max_automatic_tau_min) {
+         static_cast<int>(wv.levels.size()) - 1 > fewest && wv.levels[1].tau <= options.max_automatic_tau_min) {
     wv.levels.erase(wv.levels.begin());
     GmwmSelection next = select_on(wv, channel, units, options, progress);
     const bool better = next.result.summary.p_value > out.result.summary.p_value;

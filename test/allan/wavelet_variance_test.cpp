@@ -1,5 +1,7 @@
 // The Haar wavelet variance: its identity with the overlapping Allan variance, its bounds and its Gaussian
 // covariance against the scatter of repeated white-noise and random-walk logs.
+#include "imutk/allan/wavelet_variance.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "imutk/allan/deviation.hpp"
-#include "imutk/allan/wavelet_variance.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/synth/normal.hpp"
 
@@ -110,8 +111,9 @@ TEST(WaveletVariance, PoolsTheSegmentsBetweenGaps) {
     const WaveletLevel& p = pooled.levels[j];
     const WaveletLevel &a = first.levels[j], &b = second.levels[j];
     EXPECT_EQ(p.coefficients, a.coefficients + b.coefficients);
-    const double mean = (a.variance * static_cast<double>(a.coefficients) +
-                         b.variance * static_cast<double>(b.coefficients)) / static_cast<double>(p.coefficients);
+    const double mean =
+        (a.variance * static_cast<double>(a.coefficients) + b.variance * static_cast<double>(b.coefficients)) /
+        static_cast<double>(p.coefficients);
     EXPECT_NEAR(p.variance, mean, 1e-9 * mean) << p.level;
   }
   for (std::size_t j = 0; j < pooled.levels.size(); ++j)  // the step shows without the gap

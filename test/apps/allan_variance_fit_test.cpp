@@ -280,7 +280,8 @@ TEST(AllanVarianceFit, GmwmMethodFillsTheSameOutputs) {
   EXPECT_DOUBLE_EQ(levels.front()["tau"].get<double>(), 0.16);
   EXPECT_DOUBLE_EQ(levels.back()["tau"].get<double>(), 10.24);
   EXPECT_EQ(ranged_json["results"][0]["noise"]["fit"]["gmwm"]["uncertainty"]["method"], "asymptotic");
-  const auto narrow = run_command(command() + " " + log.string() + " --rate 100 --fit --method gmwm --fit-range 3:5 -q");
+  const auto narrow =
+      run_command(command() + " " + log.string() + " --rate 100 --fit --method gmwm --fit-range 3:5 -q");
   EXPECT_EQ(narrow.exit_code, 3) << narrow.err;
   EXPECT_NE(narrow.err.find("fit range"), std::string::npos) << narrow.err;
 }

@@ -195,7 +195,8 @@ TEST(Gmwm, HonoursTheFitRange) {
   options.tau_min = options.tau_max = std::nullopt;
   options.raise_first_level_when_poor = false;
   const GmwmSelection all = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
-  EXPECT_LT(std::abs(s.selected.model.get(Term::N)->value - 0.005), std::abs(all.selected.model.get(Term::N)->value - 0.005));
+  EXPECT_LT(std::abs(s.selected.model.get(Term::N)->value - 0.005),
+            std::abs(all.selected.model.get(Term::N)->value - 0.005));
   options.tau_min = 30.0;
   options.tau_max = 60.0;
   EXPECT_THROW((void)gmwm_select(x, spec.rate_hz, "g", "deg/s", options), InputError);

@@ -39,7 +39,7 @@ struct WaveletLevel {
 struct WaveletVarianceOptions {
   double confidence = 0.95;  // two-sided level of [lo, hi]
   long min_coefficients_per_width = 2;  // the last level keeps M_j >= this times L_j (enough averages to mean something)
-  bool robust = false;  // the median-type estimator above instead of the mean of squares
+  bool robust = false;                  // the median-type estimator above instead of the mean of squares
 };
 
 // The robust estimator's asymptotic relative efficiency at the normal (independent coefficients).

@@ -29,7 +29,7 @@ struct GmwmBootstrapOptions {
 struct GmwmParameterSigma {
   Term term = Term::N;
   std::size_t parameter = 0;  // index in the term's parameters (GM: 0 sigma, 1 correlation time)
-  double asymptotic = 0.0;  // 0 where the asymptotic covariance was singular
+  double asymptotic = 0.0;    // 0 where the asymptotic covariance was singular
   double bootstrap = 0.0;
   int replicates = 0;  // replicates that estimated it (an AR(1) time is not estimated where its process vanished)
 };
