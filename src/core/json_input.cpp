@@ -67,7 +67,7 @@ class Builder {
  private:
   struct Level {
     json* node;
-    std::string key;                      // the member being read, in an object
+    std::string key;                       // the member being read, in an object
     std::unordered_set<std::string> keys;  // the object's keys so far: a duplicate found in constant time
   };
 

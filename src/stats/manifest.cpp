@@ -157,8 +157,7 @@ void read_position(const Node& position, GroupEntry& group, std::set<std::string
 // The group's identity: placement, position, description and conditions, new keys or legacy ones (recorded in
 // `legacy` so the manifest can say what it migrated).
 GroupEntry read_group(const Node& object, const NumberText& number_text, std::set<std::string>& legacy) {
-  object.only_keys(
-      {"placement", "position", "description", "label", "conditions", "motor", "recordings", "published"});
+  object.only_keys({"placement", "position", "description", "label", "conditions", "motor", "recordings", "published"});
   GroupEntry group;
   group.where = object.path();
   group.placement = object.string_or("placement", "");
