@@ -1,10 +1,13 @@
 #include "imutk/noise/fit_file.hpp"
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include "imutk/core/error.hpp"
 #include "imutk/core/json_input.hpp"
 #include "imutk/core/number_format.hpp"
+#include "imutk/noise/terms.hpp"
 
 namespace imutk::noise {
 namespace {
@@ -119,6 +122,162 @@ FitFileChannel channel_summary(const Node& result, const Node& noise) {
   return out;
 }
 
+// The keys of results[].noise, each object's list taken from its writer (analysis.cpp's to_json(ChannelNoise) and
+// the to_json of gmwm_report.cpp, spectrum.cpp and datasheet.cpp), so that a misspelt key at any depth is refused
+// with its path rather than ignored. Objects keyed by term take the term table's names.
+using Keys = std::vector<std::string>;
+
+template <class Check>
+void each(const Node& array, Check check) {
+  for (std::size_t i = 0; i < array.size(); ++i) check(array[i]);
+}
+
+// Objects keyed by term: only the table's names, each value checked by `check`.
+template <class Check>
+void check_by_term(const Node& node, Check check) {
+  Keys names;
+  for (const TermInfo& entry : term_table()) names.emplace_back(entry.name);
+  node.only_keys(names);
+  for (const auto& [name, value] : node.members()) check(value);
+}
+
+void check_estimate(const Node& node) { node.only_keys({"value", "sigma", "units"}); }
+
+void check_term(const TermInfo& entry, const Node& term) {
+  if (entry.parameters.size() == 1 && entry.parameters[0].key.empty()) {
+    check_estimate(term);
+    return;
+  }
+  Keys keys;
+  for (const ParameterInfo& p : entry.parameters) keys.emplace_back(p.key);
+  if (entry.role == FitRole::filter) keys.emplace_back("sample_interval");
+  term.only_keys(keys);
+  for (const ParameterInfo& p : entry.parameters)
+    if (const auto parameter = term.find(p.key)) check_estimate(*parameter);
+}
+
+// A model's terms (fit and slope) by name or legacy name, the sinusoids under SIN, beside the owner's `keys`.
+void check_model(const Node& model, Keys keys) {
+  for (const TermInfo& entry : term_table())
+    for (std::string_view name : {entry.name, entry.legacy_name})
+      if (!name.empty()) keys.emplace_back(name);
+  keys.emplace_back(sinusoid_term_name);
+  model.only_keys(keys);
+  for (const TermInfo& entry : term_table())
+    for (std::string_view name : {entry.name, entry.legacy_name})
+      if (!name.empty())
+        if (const auto term = model.find(name)) check_term(entry, *term);
+  if (const auto lines = model.find(sinusoid_term_name))
+    each(*lines, [](const Node& line) {
+      line.only_keys({"amplitude", "frequency_hz", "sample_interval"});
+      check_estimate(line.at("amplitude"));
+    });
+}
+
+void check_gmwm(const Node& gmwm) {
+  gmwm.only_keys({"criterion", "levels", "candidates", "processes", "uncertainty"});
+  if (const auto levels = gmwm.find("levels"))
+    each(*levels, [](const Node& l) { l.only_keys({"level", "tau", "variance", "lo", "hi", "edf", "fitted"}); });
+  if (const auto candidates = gmwm.find("candidates"))
+    each(*candidates,
+         [](const Node& c) { c.only_keys({"terms", "wvic", "objective", "parameters", "converged"}); });
+  if (const auto processes = gmwm.find("processes")) check_by_term(*processes, [](const Node&) {});
+  if (const auto uncertainty = gmwm.find("uncertainty")) {
+    uncertainty->only_keys({"method", "replicates", "failed", "seed", "parameters"});
+    if (const auto parameters = uncertainty->find("parameters"))
+      each(*parameters, [](const Node& p) {
+        p.only_keys({"term", "parameter", "asymptotic", "bootstrap", "replicates"});
+      });
+  }
+}
+
+void check_fit(const Node& fit) {
+  check_model(fit, {"reduced_chi2", "chi2", "points", "parameters", "converged", "iterations", "solves",
+                    "termination", "covariance_scale", "quality", "p_value", "tau_min_reason", "tau_min", "tau_max",
+                    "model_average", "terms_tried", "dropped", "dropped_lines", "warnings", "method", "gmwm"});
+  if (const auto dropped = fit.find("dropped"))
+    each(*dropped, [](const Node& d) { d.only_keys({"term", "why", "reason"}); });
+  if (const auto lines = fit.find("dropped_lines"))
+    each(*lines, [](const Node& d) { d.only_keys({"frequency_hz", "why", "reason"}); });
+  if (const auto average = fit.find("model_average")) {
+    average->only_keys({"terms_uncertain", "candidates", "inclusion"});
+    if (const auto candidates = average->find("candidates"))
+      each(*candidates,
+           [](const Node& c) { c.only_keys({"terms", "lines_hz", "weight", "chi2", "parameters"}); });
+    if (const auto inclusion = average->find("inclusion"))
+      check_by_term(*inclusion,
+                    [](const Node& t) { t.only_keys({"weight", "in_model", "unresolved_upper", "reason"}); });
+  }
+  if (const auto gmwm = fit.find("gmwm")) check_gmwm(*gmwm);
+}
+
+// converted: per term its first parameter under each datasheet unit, its other parameters under their converted keys.
+void check_converted(const Node& converted) {
+  check_by_term(converted, [](const Node&) {});
+  for (const TermInfo& term : term_table()) {
+    const auto entry = converted.find(term.name);
+    if (!entry) continue;
+    Keys keys;
+    for (const auto* units : {&term.gyro_units, &term.accel_units})
+      for (const DatasheetUnit& unit : *units) keys.emplace_back(unit.units);
+    for (std::size_t p = 1; p < term.parameters.size(); ++p) keys.emplace_back(term.parameters[p].converted_key);
+    entry->only_keys(keys);
+    for (const auto& [key, value] : entry->members()) value.only_keys({"value", "sigma"});
+  }
+}
+
+void check_allan_minimum(const Node& minimum) {
+  minimum.only_keys({"value", "tau", "lo", "hi", "units", "averages", "rule", "B_equivalent", "datasheet"});
+  if (const auto datasheet = minimum.find("datasheet")) {
+    Keys keys;
+    for (const auto* units : {&info(Term::B).gyro_units, &info(Term::B).accel_units})
+      for (const DatasheetUnit& unit : *units) keys.emplace_back(unit.units);
+    datasheet->only_keys(keys);
+    for (const auto& [key, value] : datasheet->members()) value.only_keys({"value", "lo", "hi"});
+  }
+}
+
+void check_spectrum(const Node& spectrum) {
+  spectrum.only_keys({"units", "rate_hz", "segment", "segments", "edf", "confidence", "resolution_hz",
+                        "false_alarm", "bins_tested", "bands", "lines"});
+  if (const auto bands = spectrum.find("bands")) bands->only_keys({"frequency", "psd", "lo", "hi", "edf"});
+  if (const auto lines = spectrum.find("lines"))
+    each(*lines, [](const Node& l) { l.only_keys({"frequency", "amplitude", "power", "ratio", "p_value"}); });
+}
+
+void check_kalibr(const Node& kalibr) {
+  Keys keys;
+  for (std::string_view prefix : {"gyroscope_", "accelerometer_"})
+    for (const TermInfo& entry : term_table())
+      if (!entry.kalibr_key.empty()) {
+        keys.push_back(std::string(prefix) + std::string(entry.kalibr_key));
+        keys.push_back(keys.back() + "_upper_bound");
+      }
+  kalibr.only_keys(keys);
+}
+
+void check_noise(const Node& noise) {
+  noise.only_keys({"units", "kind", "fit", "slope", "converted", "allan_minimum", "upper_bounds", "datasheet",
+                     "spectrum", "kalibr"});
+  check_fit(noise.at("fit"));
+  if (const auto slope = noise.find("slope")) {
+    check_model(*slope, {"readings", "notes"});
+    if (const auto readings = slope->find("readings"))
+      each(*readings,
+           [](const Node& r) { r.only_keys({"term", "tau", "dev", "local_slope", "read_tau", "read_dev"}); });
+  }
+  if (const auto converted = noise.find("converted")) check_converted(*converted);
+  if (const auto minimum = noise.find("allan_minimum")) check_allan_minimum(*minimum);
+  if (const auto bounds = noise.find("upper_bounds"))
+    check_by_term(*bounds, [](const Node& b) { b.only_keys({"value", "units", "level", "tau"}); });
+  if (const auto datasheet = noise.find("datasheet"))
+    each(*datasheet, [](const Node& r) {
+      r.only_keys({"quantity", "units", "datasheet", "measured", "lo", "hi", "met"});
+    });
+  if (const auto spectrum = noise.find("spectrum")) check_spectrum(*spectrum);
+  if (const auto kalibr = noise.find("kalibr")) check_kalibr(*kalibr);
+}
+
 }  // namespace
 
 nlohmann::ordered_json to_json(const FitFile& file) {
@@ -139,6 +298,7 @@ NoiseFitFile read_fit_file(std::string_view text, const std::string& source) {
       file.curves.push_back(allan::result_from(result, file.input.rate_hz, {"noise"}));
       file.models.push_back(model(result));
       file.context.channels.push_back(channel_summary(result, result.at("noise")));
+      check_noise(result.at("noise"));
     }
     return file;
   });

@@ -1,5 +1,8 @@
 imutk_add_test(noise_test SOURCES terms_test.cpp fit_average_test.cpp model_test.cpp fit_test.cpp slope_test.cpp output_test.cpp fit_file_test.cpp curve_noise_test.cpp
                DEPENDS imutk::noise)
+# Issue 24: the noise fit file read strictly, on files the commands write (EPFL log, generated logs).
+imutk_add_test(noise_fit_file_strict_test SOURCES fit_file_strict_test.cpp DEPENDS imutk::noise)
+add_dependencies(noise_fit_file_strict_test allan-variance imu-synth)
 imutk_add_test(noise_synthetic_test SOURCES synthetic_test.cpp real_sensor_test.cpp spectrum_test.cpp line_fit_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
 # Issue 19's coverage study (about a minute in Release; a short variant under the sanitizers).
 imutk_add_test(noise_coverage_study_test SOURCES coverage_study_test.cpp DEPENDS imutk::noise imutk::synth imutk::allan)
