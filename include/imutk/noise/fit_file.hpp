@@ -67,7 +67,9 @@ using FitFileCurve = allan::CurveFileResult;
 // (the writer's FitFileInput and curves, so the round trip covers them), and per result the noise model
 // (results[].noise.fit.{Q,N,B,K,R}.{value,sigma,units}, absent terms std::nullopt; GM and GM2 {sigma,
 // correlation_time}, LP {bandwidth, sample_interval}; units from results[].units or results[].noise.units) and
-// the fit's context. The fit's full analysis (slope method, datasheet rows) is written for readers, not read back.
+// the fit's context. The fit's full analysis (slope method, datasheet rows) is written for readers, not read back,
+// but checked: every object under results[].noise may hold only the keys its writer writes there, so an unknown key
+// at any depth is refused with its path.
 // Every result must have "noise" (a file without --fit is not a noise fit). Throws InputError naming `source`,
 // the line and column of malformed JSON, or the missing / mistyped key.
 struct NoiseFitFile {
