@@ -189,8 +189,8 @@ std::string format_json(const Options& options, const Analysis& analysis) {
   file.input = imutk::allan::describe_input(options.log, analysis.log, analysis.read_s, analysis.compute_s);
   file.confidence = options.confidence;
   for (std::size_t i = 0; i < analysis.curves.size(); ++i)
-    file.results.push_back({analysis.curves[i], options.noise_id,
-                            i < analysis.noise.size() ? analysis.noise[i] : std::nullopt});
+    file.results.push_back(imutk::noise::fit_file_result(analysis.curves[i], options.noise_id,
+                                                         i < analysis.noise.size() ? analysis.noise[i] : std::nullopt));
   return imutk::noise::to_json(file).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 

@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
       sensors.position = sim::LeverArm{o.imu_position[0], o.imu_position[1]};
     }
     if (!o.noise_path.empty()) {
-      const auto models = noise::read_fit_file(read_file(o.noise_path), o.noise_path).models;
+      const auto models = noise::read_fit_file(read_file(o.noise_path), o.noise_path).models();
       sensors.gyro = sim::gyro_noise_from_fit(sim::gyro_channel(models, o.channel, o.noise_path, "name one with --channel"), sensors.gyro);
     }
     std::vector<sim::PlacementScenario> placements =

@@ -45,7 +45,7 @@ kalman::TuningOptions tuning_options(const Options& o) {
   return t;
 }
 
-imutk::noise::NoiseFitFile read_fit(const std::string& path) {
+imutk::noise::FitFile read_fit(const std::string& path) {
   return imutk::noise::read_fit_file(imutk::read_file(path), path);
 }
 
@@ -84,8 +84,8 @@ void emit(const Options& o, const json& document, const std::string& table) {
 
 void run_noise(const Options& o) {
   if (!o.rate_hz) throw imutk::UsageError("--noise needs --rate (the filter's loop rate, Hz)");
-  const imutk::noise::NoiseFitFile fit = read_fit(o.noise);
-  const auto& models = fit.models;
+  const imutk::noise::FitFile fit = read_fit(o.noise);
+  const auto models = fit.models();
   const auto& gyro = gyro_model(models, o, o.noise);
   kalman::AngleMeasurement measurement;
   std::string source = o.noise + " channel " + gyro.channel;
@@ -106,10 +106,10 @@ void run_noise(const Options& o) {
   kalman::TuningOptions options = tuning_options(o);
   std::vector<std::string> used{gyro.channel};
   if (measurement.accel_first) used.insert(used.end(), o.accel_channels.begin(), o.accel_channels.end());
-  require_good_fits(o, fit.context, o.noise, used);
+  require_good_fits(o, fit.context(), o.noise, used);
   std::string accel_fit;
   if (measurement.accel_first) {
-    accel_fit = fit.context.quality(o.accel_channels[0]) + "; " + fit.context.quality(o.accel_channels[1]);
+    accel_fit = fit.context().quality(o.accel_channels[0]) + "; " + fit.context().quality(o.accel_channels[1]);
     if (!o.tilt_deg) {
       const auto tilt = kalman::mean_tilt_deg(fit.input.channels, fit.input.channel_means, o.accel_channels[0],
                                               o.accel_channels[1]);
@@ -121,7 +121,7 @@ void run_noise(const Options& o) {
                  options.tilt_source.c_str());
   }
   if (measurement.accel_first && !o.accel_bandwidth_hz) {
-    const auto bandwidth = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, fit.context.log_rate_hz);
+    const auto bandwidth = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, fit.context().log_rate_hz);
     if (bandwidth) options.accel_noise_bandwidth_hz = *bandwidth;
     std::fprintf(stderr, "qr-tune: warning: no --accel-bandwidth: using %s\n",
                  bandwidth
@@ -144,7 +144,7 @@ void run_noise(const Options& o) {
   }
   source += ", " + imutk::format_number(*o.rate_hz) + " Hz loop";
   file.source = source;
-  write_header_file(o, {{"KALMAN", "", tuning}}, source, fit.context.quality(gyro.channel), accel_fit);
+  write_header_file(o, {{"KALMAN", "", tuning}}, source, fit.context().quality(gyro.channel), accel_fit);
   emit(o, kalman::to_json(file), table.str());
 }
 
@@ -152,14 +152,15 @@ void run_placements(const Options& o) {
   if (!o.rate_hz) throw imutk::UsageError("--placements needs --rate (the filter's loop rate, Hz)");
   if (o.gyro_noise.empty()) throw imutk::UsageError("--placements needs --gyro-noise FIT.json for Q_angle and Q_bias");
   const auto groups = imutk::stats::read_placement_results(imutk::read_file(o.placements), o.placements).groups;
-  const imutk::noise::NoiseFitFile fit = read_fit(o.gyro_noise);
-  const auto& gyro = gyro_model(fit.models, o, o.gyro_noise);
-  require_good_fits(o, fit.context, o.gyro_noise, {gyro.channel});
+  const imutk::noise::FitFile fit = read_fit(o.gyro_noise);
+  const auto models = fit.models();
+  const auto& gyro = gyro_model(models, o, o.gyro_noise);
+  require_good_fits(o, fit.context(), o.gyro_noise, {gyro.channel});
   kalman::TuningFile file;
   file.groups = kalman::tune_placements(groups, gyro, tuning_options(o));
   file.source = o.placements + " (pooled_std per group), gyro " + gyro.channel + " from " + o.gyro_noise + ", " +
                 imutk::format_number(*o.rate_hz) + " Hz loop";
-  write_header_file(o, kalman::placement_header_entries(file.groups), file.source, fit.context.quality(gyro.channel));
+  write_header_file(o, kalman::placement_header_entries(file.groups), file.source, fit.context().quality(gyro.channel));
   emit(o, kalman::to_json(file), kalman::format_placement_tunings(file.groups));
 }
 

@@ -108,7 +108,8 @@ py::object analyse(const py::handle& log_or_path, const std::vector<std::string>
     file.input = allan::describe_input(log.source, log, handle.read_s, compute_s);
     file.confidence = confidence;
     for (std::size_t i = 0; i < curves.size(); ++i)
-      file.results.push_back({curves[i], request.noise_id, i < analyses.size() ? analyses[i] : std::nullopt});
+      file.results.push_back(
+          noise::fit_file_result(curves[i], request.noise_id, i < analyses.size() ? analyses[i] : std::nullopt));
   }
   return to_python(noise::to_json(file));
 }

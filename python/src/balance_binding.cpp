@@ -64,7 +64,7 @@ py::object simulate_balance(const Setup& setup, const py::object& noise_fit, con
   if (!noise_fit.is_none()) {
     std::string source;
     const std::string text = json_text(noise_fit, "noise", source);
-    const auto models = noise::read_fit_file(text, source).models;
+    const auto models = noise::read_fit_file(text, source).models();
     sensors.gyro = sim::gyro_noise_from_fit(sim::gyro_channel(models, channel.value_or(""), source, "name one with channel="), sensors.gyro);
   }
   std::vector<sim::PlacementScenario> scenarios;

@@ -36,24 +36,25 @@ struct Tuning {
   }
 };
 
-noise::NoiseFitFile read_fit(const py::handle& noise, const char* what, std::string& source) {
+noise::FitFile read_fit(const py::handle& noise, const char* what, std::string& source) {
   const std::string text = json_text(noise, what, source);
   return noise::read_fit_file(text, source);
 }
 
-const noise::NoiseModel& gyro_model(const noise::NoiseFitFile& fit, const std::optional<std::string>& channel,
-                                    const std::string& source) {
-  if (channel) return noise::find_channel(fit.models, *channel, source);
-  if (fit.models.size() == 1) return fit.models.front();
-  throw UsageError("'" + source + "' holds " + std::to_string(fit.models.size()) +
+const noise::NoiseModel& gyro_model(const std::vector<noise::NoiseModel>& models,
+                                    const std::optional<std::string>& channel, const std::string& source) {
+  if (channel) return noise::find_channel(models, *channel, source);
+  if (models.size() == 1) return models.front();
+  throw UsageError("'" + source + "' holds " + std::to_string(models.size()) +
                    " channels: choose the gyro with gyro_channel=");
 }
 
 py::object tune_kalman(const py::handle& noise_fit, const Tuning& tuning, const std::optional<std::string>& gyro_channel,
                        std::optional<double> angle_std, const std::vector<std::string>& accel_channels) {
   std::string source;
-  const noise::NoiseFitFile fit = read_fit(noise_fit, "noise", source);
-  const auto& gyro = gyro_model(fit, gyro_channel, source);
+  const noise::FitFile fit = read_fit(noise_fit, "noise", source);
+  const auto models = fit.models();
+  const auto& gyro = gyro_model(models, gyro_channel, source);
   kalman::AngleMeasurement measurement;
   std::string description = source + " channel " + gyro.channel;
   if (angle_std) {
@@ -63,15 +64,16 @@ py::object tune_kalman(const py::handle& noise_fit, const Tuning& tuning, const 
   }
   if (!accel_channels.empty()) {
     if (accel_channels.size() != 2) throw UsageError("accel_channels takes the two axes of the tilt, e.g. ('ay', 'az')");
-    measurement.accel_first = noise::find_channel(fit.models, accel_channels[0], source);
-    measurement.accel_second = noise::find_channel(fit.models, accel_channels[1], source);
+    measurement.accel_first = noise::find_channel(models, accel_channels[0], source);
+    measurement.accel_second = noise::find_channel(models, accel_channels[1], source);
     if (!angle_std) description += ", accelerometers " + accel_channels[0] + "," + accel_channels[1];
   }
   if (!measurement.angle_std_deg && !measurement.accel_first)
     throw UsageError("give angle_std or accel_channels for R_measure");
   kalman::TuningOptions options = tuning.options();
   if (measurement.accel_first && !tuning.accel_bandwidth_hz)  // as qr-tune: from the data when it can
-    if (const auto bandwidth = kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, fit.context.log_rate_hz))
+    if (const auto bandwidth =
+            kalman::accel_noise_bandwidth_from_data(*measurement.accel_first, fit.context().log_rate_hz))
       options.accel_noise_bandwidth_hz = *bandwidth;
   kalman::TuningFile file;
   file.single.emplace(kalman::tune(gyro, measurement, options));
@@ -89,8 +91,9 @@ py::object tune_placements(const py::handle& placements, const py::handle& gyro_
   std::string results_source, fit_source;
   const std::string results_text = json_text(placements, "placements", results_source);
   const auto groups = stats::read_placement_results(results_text, results_source).groups;
-  const noise::NoiseFitFile fit = read_fit(gyro_noise, "gyro_noise", fit_source);
-  const auto& gyro = gyro_model(fit, gyro_channel, fit_source);
+  const noise::FitFile fit = read_fit(gyro_noise, "gyro_noise", fit_source);
+  const auto models = fit.models();
+  const auto& gyro = gyro_model(models, gyro_channel, fit_source);
   kalman::TuningFile file;
   file.groups = kalman::tune_placements(groups, gyro, tuning.options());
   file.source = results_source + " (pooled_std per group), gyro " + gyro.channel + " from " + fit_source + ", " +

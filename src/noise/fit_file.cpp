@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "imutk/core/error.hpp"
@@ -17,7 +18,7 @@ using json_input::Node;
 
 Json result_json(const FitFileResult& result, double confidence) {
   Json out = allan::to_json(allan::CurveFileResult{result.curve, result.noise_id}, confidence);
-  if (result.noise) out["noise"] = Json(to_json(*result.noise));
+  if (result.noise) out["noise"] = result.noise->json;
   return out;
 }
 
@@ -179,8 +180,7 @@ void check_gmwm(const Node& gmwm) {
   if (const auto levels = gmwm.find("levels"))
     each(*levels, [](const Node& l) { l.only_keys({"level", "tau", "variance", "lo", "hi", "edf", "fitted"}); });
   if (const auto candidates = gmwm.find("candidates"))
-    each(*candidates,
-         [](const Node& c) { c.only_keys({"terms", "wvic", "objective", "parameters", "converged"}); });
+    each(*candidates, [](const Node& c) { c.only_keys({"terms", "wvic", "objective", "parameters", "converged"}); });
   if (const auto processes = gmwm.find("processes")) check_by_term(*processes, [](const Node&) {});
   if (const auto uncertainty = gmwm.find("uncertainty")) {
     uncertainty->only_keys({"method", "replicates", "failed", "seed", "parameters"});
@@ -192,9 +192,11 @@ void check_gmwm(const Node& gmwm) {
 }
 
 void check_fit(const Node& fit) {
-  check_model(fit, {"reduced_chi2", "chi2", "points", "parameters", "converged", "iterations", "solves",
-                    "termination", "covariance_scale", "quality", "p_value", "tau_min_reason", "tau_min", "tau_max",
-                    "model_average", "terms_tried", "dropped", "dropped_lines", "warnings", "method", "gmwm"});
+  check_model(fit, {"reduced_chi2", "chi2",           "points",        "parameters",       "converged",
+                    "iterations",   "solves",         "termination",   "covariance_scale", "quality",
+                    "p_value",      "tau_min_reason", "tau_min",       "tau_max",          "model_average",
+                    "terms_tried",  "dropped",        "dropped_lines", "warnings",         "method",
+                    "gmwm"});
   if (const auto dropped = fit.find("dropped"))
     each(*dropped, [](const Node& d) { d.only_keys({"term", "why", "reason"}); });
   if (const auto lines = fit.find("dropped_lines"))
@@ -202,11 +204,11 @@ void check_fit(const Node& fit) {
   if (const auto average = fit.find("model_average")) {
     average->only_keys({"terms_uncertain", "candidates", "inclusion"});
     if (const auto candidates = average->find("candidates"))
-      each(*candidates,
-           [](const Node& c) { c.only_keys({"terms", "lines_hz", "weight", "chi2", "parameters"}); });
+      each(*candidates, [](const Node& c) { c.only_keys({"terms", "lines_hz", "weight", "chi2", "parameters"}); });
     if (const auto inclusion = average->find("inclusion"))
-      check_by_term(*inclusion,
-                    [](const Node& t) { t.only_keys({"weight", "in_model", "unresolved_upper", "reason"}); });
+      check_by_term(*inclusion, [](const Node& t) {
+        t.only_keys({"weight", "in_model", "unresolved_upper", "reason"});
+      });
   }
   if (const auto gmwm = fit.find("gmwm")) check_gmwm(*gmwm);
 }
@@ -238,8 +240,8 @@ void check_allan_minimum(const Node& minimum) {
 }
 
 void check_spectrum(const Node& spectrum) {
-  spectrum.only_keys({"units", "rate_hz", "segment", "segments", "edf", "confidence", "resolution_hz",
-                        "false_alarm", "bins_tested", "bands", "lines"});
+  spectrum.only_keys({"units", "rate_hz", "segment", "segments", "edf", "confidence", "resolution_hz", "false_alarm",
+                      "bins_tested", "bands", "lines"});
   if (const auto bands = spectrum.find("bands")) bands->only_keys({"frequency", "psd", "lo", "hi", "edf"});
   if (const auto lines = spectrum.find("lines"))
     each(*lines, [](const Node& l) { l.only_keys({"frequency", "amplitude", "power", "ratio", "p_value"}); });
@@ -258,13 +260,14 @@ void check_kalibr(const Node& kalibr) {
 
 void check_noise(const Node& noise) {
   noise.only_keys({"units", "kind", "fit", "slope", "converted", "allan_minimum", "upper_bounds", "datasheet",
-                     "spectrum", "kalibr"});
+                   "spectrum", "kalibr"});
   check_fit(noise.at("fit"));
   if (const auto slope = noise.find("slope")) {
     check_model(*slope, {"readings", "notes"});
     if (const auto readings = slope->find("readings"))
-      each(*readings,
-           [](const Node& r) { r.only_keys({"term", "tau", "dev", "local_slope", "read_tau", "read_dev"}); });
+      each(*readings, [](const Node& r) {
+        r.only_keys({"term", "tau", "dev", "local_slope", "read_tau", "read_dev"});
+      });
   }
   if (const auto converted = noise.find("converted")) check_converted(*converted);
   if (const auto minimum = noise.find("allan_minimum")) check_allan_minimum(*minimum);
@@ -280,25 +283,57 @@ void check_noise(const Node& noise) {
 
 }  // namespace
 
+FitFileNoise fit_file_noise(const ChannelNoise& noise) {
+  FitFileNoise out{noise.fit.model, {}, Json(to_json(noise))};
+  out.model.channel = noise.channel;
+  out.model.units = noise.units.text();
+  const FitSummary& s = noise.fit.summary;
+  out.fit = {noise.channel, s.good,    s.p_value,          s.reduced_chi2,
+             s.terms_tried, s.dropped, noise.upper_bounds, noise.allan_minimum};
+  return out;
+}
+
+FitFileResult fit_file_result(const allan::AllanCurve& curve, const std::string& noise_id,
+                              const std::optional<ChannelNoise>& noise) {
+  FitFileResult result{curve, noise_id, std::nullopt};
+  if (noise) result.noise = fit_file_noise(*noise);
+  return result;
+}
+
+std::vector<NoiseModel> FitFile::models() const {
+  std::vector<NoiseModel> out;
+  for (const FitFileResult& result : results)
+    if (result.noise) out.push_back(result.noise->model);
+  return out;
+}
+
+NoiseFitContext FitFile::context() const {
+  NoiseFitContext out;
+  if (input.rate_hz > 0.0) out.log_rate_hz = input.rate_hz;
+  for (const FitFileResult& result : results)
+    if (result.noise) out.channels.push_back(result.noise->fit);
+  return out;
+}
+
 nlohmann::ordered_json to_json(const FitFile& file) {
   Json results = Json::array();
   for (const FitFileResult& result : file.results) results.push_back(result_json(result, file.confidence));
   return {{"schema_version", fit_file_schema_version}, {"input", allan::to_json(file.input)}, {"results", results}};
 }
 
-NoiseFitFile read_fit_file(std::string_view text, const std::string& source) {
+FitFile read_fit_file(std::string_view text, const std::string& source) {
   return json_input::read(text, source, [](const Node& root) {
-    NoiseFitFile file;
+    FitFile file;
     file.confidence = allan::root_confidence(root, fit_file_schema_version, "noise fit");
     if (const auto input = root.find("input")) file.input = allan::input_from(*input);
-    if (file.input.rate_hz > 0.0) file.context.log_rate_hz = file.input.rate_hz;
     const Node results = root.at("results");
     for (std::size_t i = 0; i < results.size(); ++i) {
       const Node result = results[i];
-      file.curves.push_back(allan::result_from(result, file.input.rate_hz, {"noise"}));
-      file.models.push_back(model(result));
-      file.context.channels.push_back(channel_summary(result, result.at("noise")));
-      check_noise(result.at("noise"));
+      allan::CurveFileResult curve = allan::result_from(result, file.input.rate_hz, {"noise"});
+      const Node noise = result.at("noise");
+      FitFileNoise fit{model(result), channel_summary(result, noise), noise.value()};
+      check_noise(noise);
+      file.results.push_back({std::move(curve.curve), std::move(curve.noise_id), std::move(fit)});
     }
     return file;
   });

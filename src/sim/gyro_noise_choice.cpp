@@ -56,7 +56,7 @@ GyroNoiseChoice choose_gyro_noise(const std::string& text, const std::filesystem
   if (!std::filesystem::is_regular_file(path))
     throw UsageError("gyro noise: no noise-fit file " + path.string() +
                      " (give FIT.json[:CHANNEL] from allan-variance --fit, or N=..,B=..,K=.. in deg/s units)");
-  const std::vector<noise::NoiseModel> models = noise::read_fit_file(read_file(path), path.string()).models;
+  const std::vector<noise::NoiseModel> models = noise::read_fit_file(read_file(path), path.string()).models();
   const noise::NoiseModel* chosen = &gyro_channel(models, channel, path.string(), "name one as FIT.json:CHANNEL");
   return {gyro_noise_from_fit(*chosen), "noise fit " + path.string() + ", channel " + chosen->channel};
 }

@@ -28,18 +28,18 @@ bool header_is_safe(const std::string& header) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   imutk::fuzz::refuse_or_accept([&] {
-    for (const auto& model : imutk::noise::read_fit_file(imutk::fuzz::text(data, size), "fuzz.json").models) {
-        imutk::fuzz::refuse_or_accept([&] {
-          imutk::kalman::AngleMeasurement measurement;
-          measurement.angle_std_deg = 0.1;
-          measurement.angle_std_source = "fuzz";
-          const auto tuning = imutk::kalman::tune(model, measurement);
-          const std::string header = imutk::kalman::firmware_header(
-              {{"KALMAN_" + std::to_string(size % 7), "channel " + model.channel + " [" + model.units + "]", tuning}},
-              {"fuzz.json channel " + model.channel, "2026-01-01", "KALMAN"});
-          if (!header_is_safe(header)) std::abort();
-        });
-      }
+    for (const auto& model : imutk::noise::read_fit_file(imutk::fuzz::text(data, size), "fuzz.json").models()) {
+      imutk::fuzz::refuse_or_accept([&] {
+        imutk::kalman::AngleMeasurement measurement;
+        measurement.angle_std_deg = 0.1;
+        measurement.angle_std_source = "fuzz";
+        const auto tuning = imutk::kalman::tune(model, measurement);
+        const std::string header = imutk::kalman::firmware_header(
+            {{"KALMAN_" + std::to_string(size % 7), "channel " + model.channel + " [" + model.units + "]", tuning}},
+            {"fuzz.json channel " + model.channel, "2026-01-01", "KALMAN"});
+        if (!header_is_safe(header)) std::abort();
+      });
+    }
   });
   return 0;
 }

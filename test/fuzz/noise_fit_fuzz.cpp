@@ -8,14 +8,14 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   imutk::fuzz::refuse_or_accept([&] {
-    const imutk::noise::NoiseFitFile file = imutk::noise::read_fit_file(imutk::fuzz::text(data, size), "fuzz.json");
-    (void)file.context.poor_fits();
-    for (const auto& model : file.models)
+    const imutk::noise::FitFile file = imutk::noise::read_fit_file(imutk::fuzz::text(data, size), "fuzz.json");
+    (void)file.context().poor_fits();
+    for (const auto& model : file.models())
       imutk::fuzz::refuse_or_accept([&] { (void)imutk::sim::gyro_noise_from_fit(model, {}); });
-    for (const auto& curve : file.curves)
-      if (curve.curve.points.size() <= 64)  // a real curve has at most about 40 octaves; keep each input fast
+    for (const auto& result : file.results)
+      if (result.curve.points.size() <= 64)  // a real curve has at most about 40 octaves; keep each input fast
         imutk::fuzz::refuse_or_accept(
-            [&] { (void)imutk::noise::fit(curve.curve, imutk::noise::FitOptions::real_sensor()); });
+            [&] { (void)imutk::noise::fit(result.curve, imutk::noise::FitOptions::real_sensor()); });
   });
   return 0;
 }

@@ -50,7 +50,7 @@ TEST(Pipeline, SyntheticLogToConstantsWithinTheStatedTolerances) {
     document["results"].push_back(
         {{"channel", channel.name}, {"units", channel.units.text()}, {"noise", noise::to_json(noise::analyse(curve))}});
   }
-  const auto models = noise::read_fit_file(document.dump(), "pipeline").models;
+  const auto models = noise::read_fit_file(document.dump(), "pipeline").models();
   AngleMeasurement measurement;
   measurement.accel_first = noise::find_channel(models, "ay", "pipeline");
   measurement.accel_second = noise::find_channel(models, "az", "pipeline");

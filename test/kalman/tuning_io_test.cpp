@@ -24,7 +24,7 @@ constexpr const char* fit_json = R"json({
 })json";
 
 TEST(TuningIo, JsonAndFirmwareHeader) {
-  const auto models = noise::read_fit_file(fit_json, "fit.json").models;
+  const auto models = noise::read_fit_file(fit_json, "fit.json").models();
   AngleMeasurement m;
   m.angle_std_deg = 0.42;
   m.angle_std_source = "--angle-std";
@@ -44,7 +44,7 @@ TEST(TuningIo, JsonAndFirmwareHeader) {
 }
 
 TEST(TuningIo, TuningFileRoundTrips) {
-  const auto models = noise::read_fit_file(fit_json, "fit.json").models;
+  const auto models = noise::read_fit_file(fit_json, "fit.json").models();
   AngleMeasurement m;
   m.angle_std_deg = 0.42;
   m.angle_std_sigma_deg = 0.02;
@@ -122,7 +122,7 @@ TEST(TuningIo, ReaderNamesTheKeyAndRefusesNewerVersions) {
 
 // Every level of the tuning file is checked: an unknown key, deep or at the root, is refused naming its path.
 TEST(TuningIo, AnUnknownKeyAtANestedLevelIsRefusedNamingItsPath) {
-  const auto models = noise::read_fit_file(fit_json, "fit.json").models;
+  const auto models = noise::read_fit_file(fit_json, "fit.json").models();
   AngleMeasurement m;
   m.angle_std_deg = 0.42;
   TuningFile file;
@@ -163,7 +163,7 @@ TEST(TuningIo, AnUnknownKeyAtANestedLevelIsRefusedNamingItsPath) {
 // Finding 16 of issue 13: a channel name with "*/ #error /*", a line break or a trailing backslash (a line
 // continuation) must stay inside the header's comments.
 TEST(TuningIo, UserTextInTheHeaderStaysInComments) {
-  const auto models = noise::read_fit_file(fit_json, "fit.json").models;
+  const auto models = noise::read_fit_file(fit_json, "fit.json").models();
   AngleMeasurement m;
   m.angle_std_deg = 0.42;
   const KalmanTuning t = tune(noise::find_channel(models, "gx", "fit.json"), m);

@@ -21,8 +21,8 @@ using test::run_command;
 using test::shell_quote;
 
 std::string allan_variance(const std::string& arguments) {
-  const auto r = run_command((test::binary_dir() / "allan-variance").string() + " " + arguments +
-                             " --fit --format json -q");
+  const auto r =
+      run_command((test::binary_dir() / "allan-variance").string() + " " + arguments + " --fit --format json -q");
   EXPECT_EQ(r.exit_code, 0) << arguments << ": " << r.err;
   return r.out;
 }
@@ -166,7 +166,7 @@ TEST(FitFileStrict, EveryWriterVariantReadsAndRefusesUnknownKeys) {
     for (const std::string& key : v.must_have)
       EXPECT_TRUE(root.dump().find("\"" + key + "\"") != std::string::npos) << v.arguments << " lacks " << key;
     // Every channel (gyro and accelerometer) reads, not only the first.
-    EXPECT_EQ(read_fit_file(text, v.arguments).models.size(), root.at("results").size()) << v.arguments;
+    EXPECT_EQ(read_fit_file(text, v.arguments).models().size(), root.at("results").size()) << v.arguments;
   }
 }
 

@@ -26,7 +26,7 @@ constexpr const char* fit_json = R"json({
 })json";
 
 TEST(FitFile, ParsesTheNoiseFit) {
-  const auto models = read_fit_file(fit_json, "fit.json").models;
+  const auto models = read_fit_file(fit_json, "fit.json").models();
   ASSERT_EQ(models.size(), 2u);
   const auto& gx = find_channel(models, "gx", "fit.json");
   EXPECT_EQ(gx.units, "deg/s");
@@ -47,7 +47,7 @@ TEST(FitFile, ParsesTheNoiseFit) {
 
 TEST(FitFile, MalformedJsonNamesLineColumnOrKey) {
   try {
-    (void)read_fit_file("{\n  \"results\": [\n    {\"channel\": }\n]}", "bad.json").models;
+    (void)read_fit_file("{\n  \"results\": [\n    {\"channel\": }\n]}", "bad.json").models();
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "bad.json");
@@ -55,19 +55,22 @@ TEST(FitFile, MalformedJsonNamesLineColumnOrKey) {
     EXPECT_GT(e.column(), 1u);
   }
   try {
-    (void)read_fit_file(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {}}]})json", "f.json").models;
+    (void)read_fit_file(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {}}]})json", "f.json")
+        .models();
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("results[0].noise.fit"), std::string::npos) << e.what();
   }
   try {
-    (void)read_fit_file(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {"N": {"value": "x"}}}}]})json",
-                    "f.json").models;
+    (void)read_fit_file(
+        R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {"N": {"value": "x"}}}}]})json",
+        "f.json")
+        .models();
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("results[0].noise.fit.N.value"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(read_fit_file(R"json({"groups": []})json", "f.json").models, InputError);
+  EXPECT_THROW(read_fit_file(R"json({"groups": []})json", "f.json").models(), InputError);
 }
 
 // Noise magnitudes and their sigmas are never negative: refused where the file and key can be named.
@@ -77,9 +80,11 @@ TEST(FitFile, NegativeMagnitudesNameFileAndKey) {
                                   {R"json("GM": {"sigma": {"value": 1e-3}, "correlation_time": {"value": -3}})json",
                                    "results[0].noise.fit.GM.correlation_time.value"}}) {
     try {
-      (void)read_fit_file(std::string(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {)json") +
-                         term + "}}}]}",
-                     "f.json").models;
+      (void)read_fit_file(
+          std::string(R"json({"results": [{"channel": "gx", "units": "deg/s", "noise": {"fit": {)json") + term +
+              "}}}]}",
+          "f.json")
+          .models();
       FAIL() << term;
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), "f.json");
@@ -102,11 +107,11 @@ TEST(FitFile, RoundTripsTheModelsItWrites) {
     allan::AllanCurve curve = allan::compute(samples, 100.0, allan::DataType::rate, allan::Deviation::oadev, factors);
     curve.channel = n < 0.01 ? "gx" : "gy";
     curve.units = "deg/s";
-    FitFileResult result{curve, "monotone", analyse(curve)};
-    written.push_back(result.noise->fit.model);
+    const ChannelNoise analysis = analyse(curve);
+    written.push_back(analysis.fit.model);
     written.back().channel = curve.channel;
     written.back().units = curve.units;
-    file.results.push_back(result);
+    file.results.push_back(fit_file_result(curve, "monotone", analysis));
   }
   file.input.samples = 200000;
   file.input.rate_hz = 100.0;
@@ -123,7 +128,7 @@ TEST(FitFile, RoundTripsTheModelsItWrites) {
   file.confidence = 0.9;
   const auto document = to_json(file);
   EXPECT_EQ(document["schema_version"], fit_file_schema_version);
-  const NoiseFitFile whole = read_fit_file(document.dump(2), "round-trip.json");
+  const FitFile whole = read_fit_file(document.dump(2), "round-trip.json");
   // The input and the curves come back as written.
   const FitFileInput& input = whole.input;
   EXPECT_EQ(input.path, "synthetic");
@@ -143,11 +148,11 @@ TEST(FitFile, RoundTripsTheModelsItWrites) {
   EXPECT_EQ(input.recording->messages, 200000u);
   EXPECT_EQ(input.read_s, 0.25);
   EXPECT_EQ(whole.confidence, 0.9);
-  ASSERT_EQ(whole.curves.size(), file.results.size());
-  for (std::size_t i = 0; i < whole.curves.size(); ++i) {
-    const allan::AllanCurve& a = whole.curves[i].curve;
+  ASSERT_EQ(whole.results.size(), file.results.size());
+  for (std::size_t i = 0; i < whole.results.size(); ++i) {
+    const allan::AllanCurve& a = whole.results[i].curve;
     const allan::AllanCurve& b = file.results[i].curve;
-    EXPECT_EQ(whole.curves[i].noise_id, "monotone");
+    EXPECT_EQ(whole.results[i].noise_id, "monotone");
     EXPECT_EQ(a.channel, b.channel);
     EXPECT_EQ(a.units, b.units);
     EXPECT_EQ(a.deviation, b.deviation);
@@ -164,7 +169,7 @@ TEST(FitFile, RoundTripsTheModelsItWrites) {
       EXPECT_EQ(a.points[k].edf, b.points[k].edf);
     }
   }
-  const auto& read = whole.models;
+  const auto read = whole.models();
   ASSERT_EQ(read.size(), written.size());
   for (std::size_t i = 0; i < read.size(); ++i) {
     EXPECT_EQ(read[i].channel, written[i].channel);
@@ -180,6 +185,25 @@ TEST(FitFile, RoundTripsTheModelsItWrites) {
   }
   ASSERT_TRUE(read[0].get(Term::N));
   EXPECT_NEAR(read[0].get(Term::N)->value, 0.005, 0.0005);
+  // One type: the file as written (fit_file_result) and as read hold the same typed parts and the same noise JSON.
+  const auto models = file.models();
+  const NoiseFitContext wrote = file.context(), got = whole.context();
+  ASSERT_EQ(models.size(), read.size());
+  ASSERT_EQ(wrote.channels.size(), got.channels.size());
+  EXPECT_EQ(wrote.log_rate_hz, got.log_rate_hz);
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(models[i].channel, read[i].channel);
+    EXPECT_EQ(models[i].units, read[i].units);
+    EXPECT_EQ(models[i].terms.size(), read[i].terms.size());
+    for (const auto& [term, parameters] : models[i].terms)
+      EXPECT_DOUBLE_EQ(read[i].get(term)->value, parameters[0].value) << to_string(term);
+    EXPECT_EQ(wrote.channels[i].good, got.channels[i].good);
+    EXPECT_EQ(wrote.channels[i].p_value, got.channels[i].p_value);
+    EXPECT_EQ(wrote.channels[i].reduced_chi2, got.channels[i].reduced_chi2);
+    EXPECT_EQ(wrote.channels[i].dropped.size(), got.channels[i].dropped.size());
+    EXPECT_EQ(wrote.channels[i].allan_minimum.has_value(), got.channels[i].allan_minimum.has_value());
+    EXPECT_EQ(file.results[i].noise->json, whole.results[i].noise->json);
+  }
 }
 
 TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
@@ -209,10 +233,10 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
   allan::AllanCurve curve;
   curve.channel = "gx";
   curve.units = "deg/s";
-  file.results.push_back({curve, "monotone", noise});
+  file.results.push_back(fit_file_result(curve, "monotone", noise));
   const std::string text = to_json(file).dump(2);
 
-  const auto models = read_fit_file(text, "issue10.json").models;
+  const auto models = read_fit_file(text, "issue10.json").models();
   ASSERT_EQ(models.size(), 1u);
   const NoiseModel& read = models.front();
   ASSERT_TRUE(read.has(Term::N) && read.has(Term::GM) && read.has(Term::GM2) && read.has(Term::LP));
@@ -226,7 +250,7 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
   EXPECT_EQ(read.get(Term::LP)->units, "Hz");
   EXPECT_DOUBLE_EQ(read.sample_interval, 0.005);
 
-  const NoiseFitContext context = read_fit_file(text, "issue10.json").context;
+  const NoiseFitContext context = read_fit_file(text, "issue10.json").context();
   ASSERT_TRUE(context.log_rate_hz);
   EXPECT_DOUBLE_EQ(*context.log_rate_hz, 200.0);
   ASSERT_EQ(context.channels.size(), 1u);
@@ -259,7 +283,7 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
 
   // A file of the previous release has none of these fields: it reads with the defaults (no judgement).
   const std::string old_path = "test/data/previous_release/noise_fit.json";
-  const NoiseFitContext old = read_fit_file(read_file(old_path), old_path).context;
+  const NoiseFitContext old = read_fit_file(read_file(old_path), old_path).context();
   EXPECT_TRUE(old.poor_fits().empty());
   for (const FitFileChannel& channel : old.channels) EXPECT_FALSE(channel.allan_minimum) << channel.channel;
 }
@@ -267,7 +291,7 @@ TEST(FitFile, RoundTripsTheRealSensorFieldsOfIssue10) {
 TEST(FitFile, AFileOfThePreviousReleaseStillReads) {
   // allan-variance --fit on data/mpu6050_6axis_30s_200hz.csv before schema_version existed.
   const std::string path = "test/data/previous_release/noise_fit.json";
-  const auto models = read_fit_file(read_file(path), path).models;
+  const auto models = read_fit_file(read_file(path), path).models();
   ASSERT_EQ(models.size(), 6u);
   const NoiseModel& gx = find_channel(models, "gx", path);
   EXPECT_EQ(gx.units, "deg/s");
@@ -278,7 +302,7 @@ TEST(FitFile, AFileOfThePreviousReleaseStillReads) {
 TEST(FitFile, TheSchemaVersion1FileOfTheThesisGyroStillReads) {
   // Written by commit 3c538fc on ../shared/thesis/Gyroreadings.mat (test/data/schema_v1/README.md).
   const std::string path = "test/data/schema_v1/gyro_noise_fit.json";
-  const auto models = read_fit_file(read_file(path), path).models;
+  const auto models = read_fit_file(read_file(path), path).models();
   ASSERT_EQ(models.size(), 1u);
   const NoiseModel& gyro = find_channel(models, "GyroData", path);
   EXPECT_EQ(gyro.units, "deg/s");
@@ -288,13 +312,13 @@ TEST(FitFile, TheSchemaVersion1FileOfTheThesisGyroStillReads) {
 
 TEST(FitFile, RefusesANewerSchemaAndDuplicateKeys) {
   try {
-    (void)read_fit_file(R"json({"schema_version": 2, "results": []})json", "new.json").models;
+    (void)read_fit_file(R"json({"schema_version": 2, "results": []})json", "new.json").models();
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos) << e.what();
   }
   try {
-    (void)read_fit_file(R"json({"results": [{"channel": "gx", "channel": "gy"}]})json", "dup.json").models;
+    (void)read_fit_file(R"json({"results": [{"channel": "gx", "channel": "gy"}]})json", "dup.json").models();
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "dup.json");
@@ -317,8 +341,8 @@ TEST(FitFile, ReadsTheSinusoidsBack) {
   allan::AllanCurve curve;
   curve.channel = "ax";
   curve.units = "m/s^2";
-  file.results.push_back({curve, "monotone", noise});
-  const NoiseModel read = read_fit_file(to_json(file).dump(2), "sin.json").models.at(0);
+  file.results.push_back(fit_file_result(curve, "monotone", noise));
+  const NoiseModel read = read_fit_file(to_json(file).dump(2), "sin.json").models().at(0);
   ASSERT_EQ(read.sinusoids.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_DOUBLE_EQ(read.sinusoids[i].amplitude.value, m.sinusoids[i].amplitude.value);
@@ -331,7 +355,9 @@ TEST(FitFile, ReadsTheSinusoidsBack) {
 
   try {
     (void)read_fit_file(R"json({"results": [{"channel": "ax", "units": "m/s^2", "noise": {"fit": {"SIN": [
-      {"amplitude": {"value": 0.01}, "frequency_hz": -0.5}]}}}]})json", "neg.json").models;
+      {"amplitude": {"value": 0.01}, "frequency_hz": -0.5}]}}}]})json",
+                        "neg.json")
+        .models();
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("frequency_hz"), std::string::npos) << e.what();

@@ -23,20 +23,6 @@ inline constexpr int fit_file_schema_version = 1;
 // What the file says about the log the curves came from (allan/curve_file.hpp).
 using FitFileInput = allan::CurveFileInput;
 
-struct FitFileResult {
-  allan::AllanCurve curve;
-  std::string noise_id;               // the identification rule's name
-  std::optional<ChannelNoise> noise;  // with --fit
-};
-
-struct FitFile {
-  FitFileInput input;
-  double confidence = 0.683;
-  std::vector<FitFileResult> results;
-};
-
-[[nodiscard]] nlohmann::ordered_json to_json(const FitFile& file);
-
 // What a consumer needs from each channel's fit beyond its model (issue 10's fields), to judge the fit:
 // results[].noise.fit.{quality, p_value, reduced_chi2, terms_tried, dropped[].{term, why}},
 // results[].noise.upper_bounds.{N, K} and results[].noise.allan_minimum. Keys that files of the previous release
@@ -51,6 +37,27 @@ struct FitFileChannel {
   std::optional<AllanMinimum> allan_minimum;
 };
 
+// One result's "noise". Typed: the parts its consumers read, the model (results[].noise.fit.{Q,N,B,K,R}.{value,
+// sigma,units}, absent terms std::nullopt; GM and GM2 {sigma, correlation_time}, LP {bandwidth, sample_interval}, SIN
+// lines; units from results[].units or results[].noise.units) and the fit's context. Carried as JSON: the whole
+// subtree as written (analysis.hpp's to_json: slope method, model average, GMWM, spectrum, datasheet rows, converted
+// units, Kalibr densities), which is what the file holds; read back, it is the subtree after its keys were checked.
+struct FitFileNoise {
+  NoiseModel model;
+  FitFileChannel fit;
+  nlohmann::ordered_json json;
+};
+// From the analysis, as allan-variance writes it: the JSON and the typed parts read from the same analysis.
+[[nodiscard]] FitFileNoise fit_file_noise(const ChannelNoise& noise);
+
+struct FitFileResult {
+  allan::AllanCurve curve;            // rate_hz is the input's
+  std::string noise_id;               // the identification rule's name
+  std::optional<FitFileNoise> noise;  // with --fit; a file read as a noise fit has it on every result
+};
+[[nodiscard]] FitFileResult fit_file_result(const allan::AllanCurve& curve, const std::string& noise_id,
+                                            const std::optional<ChannelNoise>& noise);
+
 struct NoiseFitContext {
   std::optional<double> log_rate_hz;   // input.rate_hz when positive
   std::vector<FitFileChannel> channels;  // one per result
@@ -60,26 +67,22 @@ struct NoiseFitContext {
   [[nodiscard]] std::string quality(const std::string& channel) const;
 };
 
-// One result's curve as written (channel, units, deviation, data type, points; rate_hz is the input's).
-using FitFileCurve = allan::CurveFileResult;
-
-// The file as its consumers read it, from one parse and one schema check: the input and the curves as written
-// (the writer's FitFileInput and curves, so the round trip covers them), and per result the noise model
-// (results[].noise.fit.{Q,N,B,K,R}.{value,sigma,units}, absent terms std::nullopt; GM and GM2 {sigma,
-// correlation_time}, LP {bandwidth, sample_interval}; units from results[].units or results[].noise.units) and
-// the fit's context. The fit's full analysis (slope method, datasheet rows) is written for readers, not read back,
-// but checked: every object under results[].noise may hold only the keys its writer writes there, so an unknown key
-// at any depth is refused with its path.
-// Every result must have "noise" (a file without --fit is not a noise fit). Throws InputError naming `source`,
-// the line and column of malformed JSON, or the missing / mistyped key.
-struct NoiseFitFile {
+// The file, one type for its writer (to_json) and its reader (read_fit_file): the input and per result the curve
+// as written (so the round trip covers them) and the noise fit.
+struct FitFile {
   FitFileInput input;         // keys absent from files of the previous release keep their defaults
   double confidence = 0.683;  // results[0].confidence
-  std::vector<FitFileCurve> curves;
-  std::vector<NoiseModel> models;
-  NoiseFitContext context;
+  std::vector<FitFileResult> results;
+  // The results' models and the fit's context, in result order (results without "noise" are left out).
+  [[nodiscard]] std::vector<NoiseModel> models() const;
+  [[nodiscard]] NoiseFitContext context() const;
 };
-[[nodiscard]] NoiseFitFile read_fit_file(std::string_view text, const std::string& source);
+
+[[nodiscard]] nlohmann::ordered_json to_json(const FitFile& file);
+// Every result must have "noise" (a file without --fit is not a noise fit), and every object under it may hold only
+// the keys its writer writes there, so an unknown key at any depth is refused with its path. Throws InputError
+// naming `source`, the line and column of malformed JSON, or the missing / mistyped / unknown key.
+[[nodiscard]] FitFile read_fit_file(std::string_view text, const std::string& source);
 
 // The channel of that name; throws InputError listing the channels present when it is missing.
 const NoiseModel& find_channel(const std::vector<NoiseModel>& models, const std::string& channel,
