@@ -70,7 +70,7 @@ TEST(FitFile, MalformedJsonNamesLineColumnOrKey) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("results[0].noise.fit.N.value"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(read_fit_file(R"json({"groups": []})json", "f.json").models(), InputError);
+  EXPECT_THROW((void)read_fit_file(R"json({"groups": []})json", "f.json").models(), InputError);
 }
 
 // Noise magnitudes and their sigmas are never negative: refused where the file and key can be named.
