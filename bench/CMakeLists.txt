@@ -10,3 +10,5 @@ endforeach()
 target_link_libraries(recorded_bench PRIVATE PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::ZLIB)
 # The GMWM bench shares the generated composite logs of the tests.
 target_include_directories(gmwm_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
+# The io bench times the text reader's row parser alone (src/io/text_rows.hpp).
+target_include_directories(io_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/io)

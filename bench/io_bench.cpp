@@ -7,12 +7,16 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <sstream>
 #include <streambuf>
 
+#include "imutk/core/parallel.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/writer.hpp"
+#include "text_rows.hpp"
 
 namespace {
 
@@ -100,5 +104,58 @@ void BM_ReadFile12hNoTime(benchmark::State& state) {
                           static_cast<std::int64_t>(std::filesystem::file_size(path)));
 }
 BENCHMARK(BM_ReadFile12hNoTime)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The parse alone, on one core: the 12-hour file's text, already in memory, parsed by one thread (the figure for
+// "GB/s of CSV text per core", timed in CPU seconds so that other work on the machine counts less; the in-memory
+// source's block copies are included, the file system is not).
+void BM_ParseFile12hOneCore(benchmark::State& state) {
+  const char* path = std::getenv("IMUTK_IO_BENCH_FILE");
+  if (path == nullptr) return state.SkipWithError("set IMUTK_IO_BENCH_FILE to a generated log");
+  std::ifstream in(path, std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const imutk::DefaultThreads one_core(1);
+  imutk::io::ReadOptions options;
+  options.keep_time = false;
+  for (auto _ : state) benchmark::DoNotOptimize(imutk::io::parse_text(text, path, options).channels.data());
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+}
+BENCHMARK(BM_ParseFile12hOneCore)->Iterations(3)->Unit(benchmark::kMillisecond);  // CPU time: the one core's own
+
+
+// The row parser alone on one core (issue 25 item 2's "GB/s of CSV text per core"): the 12-hour file's data rows in
+// 256 KiB line-aligned chunks, as the reader cuts them, each parsed into one reused ChunkRows and its times
+// encoded, as a reader task does; no column appends (their page faults are the memory's, not the parse's).
+void BM_ParseChunks12hOneCore(benchmark::State& state) {
+  using namespace imutk::io::detail;
+  const char* path = std::getenv("IMUTK_IO_BENCH_FILE");
+  if (path == nullptr) return state.SkipWithError("set IMUTK_IO_BENCH_FILE to a generated log");
+  std::ifstream in(path, std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string_view rows = std::string_view(text).substr(text.find('\n') + 1);  // after the header
+  const std::vector<std::string> names{"time", "gx", "gy", "gz", "ax", "ay", "az"};
+  RowLayout layout;
+  layout.columns = names.size();
+  layout.channels = names.size() - 1;
+  layout.time_field = 0;
+  layout.names = &names;
+  layout.scale.assign(names.size(), 1.0);
+  layout.channel = {no_column, 0, 1, 2, 3, 4, 5};
+  ChunkRows chunk;
+  Failure failure;
+  std::size_t parsed = 0;
+  for (auto _ : state) {
+    parsed = 0;
+    for (std::size_t begin = 0; begin < rows.size();) {
+      const std::size_t end = std::min(rows.size(), rows.rfind('\n', begin + (std::size_t{256} << 10)) + 1);
+      if (!chunk.parse(layout, rows.substr(begin, end - begin), failure)) return state.SkipWithError("bad row");
+      benchmark::DoNotOptimize(encode_times(chunk.seconds(), chunk.raw_times(), chunk.time_fields(), layout.time));
+      parsed += chunk.rows();
+      begin = end;
+    }
+  }
+  state.counters["rows"] = static_cast<double>(parsed);
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * rows.size()));
+}
+BENCHMARK(BM_ParseChunks12hOneCore)->Iterations(5)->Unit(benchmark::kMillisecond);  // CPU time, one thread
 
 }  // namespace
