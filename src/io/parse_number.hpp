@@ -3,18 +3,53 @@
 // loop.
 #include <fast_float/fast_float.h>
 
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 #include <system_error>
 
 namespace imutk::io::detail {
 
-// Appends the run of decimal digits at p (up to `end`) to `mantissa`; returns the end of the run. Digit by digit:
-// an eight-byte SWAR step measured slower here (8.5 against 12 ns per number on this log's "-1.305344" fields),
-// its dependency chain being longer than the seven short steps it replaces.
+// Appends the run of decimal digits at p (up to `end`) to `mantissa`; returns the end of the run. Digit by digit,
+// for the short runs before a point (one digit in most of a log's values): the word step below measured 40 %
+// slower there, as two of them in a row lengthen the chain that decides where the next field starts.
 inline const char* append_digits(const char* p, const char* end, std::uint64_t& mantissa) {
   while (p < end && static_cast<unsigned>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*p++ - '0');
   return p;
+}
+
+// The same for the longer runs after a point, eight bytes at a time where eight remain (SWAR, as in Lemire's
+// "Parsing series of integers with SIMD"): the run's length in the word is the first byte that is not a digit, and
+// the word's leading digits are combined by three multiplications instead of one dependent step per digit (the
+// row parser alone: 0.87 to 1.0 GB/s per core on the 12 h log, README Benchmarks). The
+// mantissa wraps like the digit loop's when a run is long; callers check the digit count before using it.
+inline const char* append_digit_words(const char* p, const char* end, std::uint64_t& mantissa) {
+  if constexpr (std::endian::native == std::endian::little) {
+    constexpr std::uint64_t ones = 0x0101010101010101;
+    constexpr std::uint64_t powers[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+    while (end - p >= 8) {
+      std::uint64_t word = 0;
+      std::memcpy(&word, p, 8);
+      // A byte is a digit when its high nibble is 3 and adding 6 keeps it so; a carry out of a byte >= 0xFA only
+      // disturbs the bytes after that non-digit, which are not used.
+      const std::uint64_t not_digit =
+          ((word & (0xF0 * ones)) ^ (0x30 * ones)) | (((word + 0x06 * ones) & (0xF0 * ones)) ^ (0x30 * ones));
+      const int digits = not_digit == 0 ? 8 : std::countr_zero(not_digit) / 8;
+      if (digits == 0) return p;
+      // The digits' values, the first in the lowest byte, moved up so that the bytes after them drop out and zero
+      // bytes (leading zeros) come first; then pairs, fours and the eight combined.
+      std::uint64_t value = (word - 0x30 * ones) << (8 * (8 - digits));
+      value = value * 10 + (value >> 8);
+      value = (((value & 0x000000FF000000FF) * (100 + (1000000ULL << 32))) +
+               (((value >> 16) & 0x000000FF000000FF) * (1 + (10000ULL << 32)))) >>
+              32;
+      mantissa = mantissa * powers[digits] + value;
+      p += digits;
+      if (digits < 8) return p;
+    }
+  }
+  return append_digits(p, end, mantissa);
 }
 
 // Any other number (exponents, more than 19 digits, inf and nan): fast_float, out of the row parser's loop.
@@ -52,7 +87,7 @@ struct PlainDecimal {
   const bool point = q < end && *q == '.';
   if (point) {
     const char* first = ++q;
-    q = append_digits(q, end, mantissa);
+    q = append_digit_words(q, end, mantissa);
     fraction = q - first;
     count += fraction;
   }
