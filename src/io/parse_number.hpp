@@ -27,7 +27,7 @@ inline const char* append_digits(const char* p, const char* end, std::uint64_t& 
 inline const char* append_digit_words(const char* p, const char* end, std::uint64_t& mantissa) {
   if constexpr (std::endian::native == std::endian::little) {
     constexpr std::uint64_t ones = 0x0101010101010101;
-    constexpr std::uint64_t powers[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+    static constexpr std::uint64_t powers[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
     while (end - p >= 8) {
       std::uint64_t word = 0;
       std::memcpy(&word, p, 8);
