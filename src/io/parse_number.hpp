@@ -22,7 +22,7 @@ inline const char* append_digits(const char* p, const char* end, std::uint64_t& 
 // The same for the longer runs after a point, eight bytes at a time where eight remain (SWAR, as in Lemire's
 // "Parsing series of integers with SIMD"): the run's length in the word is the first byte that is not a digit, and
 // the word's leading digits are combined by three multiplications instead of one dependent step per digit (the
-// row parser alone: 0.87 to 1.0 GB/s per core on the 12 h log, README Benchmarks). The
+// row parser alone: 0.95 to 1.09 GB/s per core on the 12 h log under load, README Benchmarks). The
 // mantissa wraps like the digit loop's when a run is long; callers check the digit count before using it.
 inline const char* append_digit_words(const char* p, const char* end, std::uint64_t& mantissa) {
   if constexpr (std::endian::native == std::endian::little) {
