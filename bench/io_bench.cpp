@@ -121,7 +121,6 @@ void BM_ParseFile12hOneCore(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseFile12hOneCore)->Iterations(3)->Unit(benchmark::kMillisecond);  // CPU time: the one core's own
 
-
 // The row parser alone on one core (issue 25 item 2's "GB/s of CSV text per core"): the 12-hour file's data rows in
 // 256 KiB line-aligned chunks, as the reader cuts them, each parsed into one reused ChunkRows and its times
 // encoded, as a reader task does; no column appends (their page faults are the memory's, not the parse's).
