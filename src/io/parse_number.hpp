@@ -12,7 +12,7 @@
 namespace imutk::io::detail {
 
 // Appends the run of decimal digits at p (up to `end`) to `mantissa`; returns the end of the run. Digit by digit,
-// for the short runs before a point (one digit in most of a log's values): the word step below measured 40 %
+// for the short runs before a point (one digit in most of a log's values): the word step below measured 42 %
 // slower there, as two of them in a row lengthen the chain that decides where the next field starts.
 inline const char* append_digits(const char* p, const char* end, std::uint64_t& mantissa) {
   while (p < end && static_cast<unsigned>(*p - '0') < 10) mantissa = mantissa * 10 + static_cast<unsigned>(*p++ - '0');
