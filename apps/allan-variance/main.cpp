@@ -21,6 +21,7 @@
 #include "imutk/allan/curve_text.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/io/log_formats.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/option_text.hpp"
 #include "imutk/io/timing.hpp"
@@ -56,9 +57,7 @@ struct Options {
 };
 
 void add_options(CLI::App& app, Options& options) {
-  app.add_option("LOG", options.log,
-                 "log file: .csv/.txt/.dat (delimited text, also .gz/.zst), .mat, ROS 1 .bag, ROS 2 .db3/.mcap or bag "
-                 "folder, PX4 .ulg, or - for standard input")
+  app.add_option("LOG", options.log, "log file: " + imutk::io::log_formats_help() + ", or - for standard input")
       ->required();
   app.add_option("--columns", options.columns, "channels a,b,c (default: every numeric column except time)")
       ->delimiter(',');

@@ -1,14 +1,14 @@
 #include "options.hpp"
 
 #include "cli.hpp"
+#include "imutk/io/log_formats.hpp"
 
 namespace imutk::cli::qr_tune {
 
 void add_options(CLI::App& app, Options& o) {
   auto* noise = app.add_option("--noise", o.noise, "allan-variance JSON with the gyro (and accelerometer) noise fit");
   auto* placements = app.add_option("--placements", o.placements, "placement-compare results.json: one set per group");
-  auto* replay = app.add_option("--replay", o.replay,
-                                "log to run the filter over (CSV, .csv.gz/.zst, MAT, ROS bag, MCAP, ULog)");
+  auto* replay = app.add_option("--replay", o.replay, "log to run the filter over: " + io::log_formats_help());
   noise->excludes(placements)->excludes(replay);
   placements->excludes(replay);
   app.add_option("--gyro-channel", o.gyro_channel, "gyro channel in the noise fit (needed when it holds several)");

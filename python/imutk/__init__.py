@@ -6,6 +6,7 @@
 
 - AllanTools-shaped deviations ``adev oadev mdev hdev ohdev tdev totdev`` (imutk.deviations), plus ``ci=``;
 - ``read_log`` (every format the commands read) returning a ``Log`` whose channels are numpy views;
+  ``log_formats()`` and ``log_suffixes()`` list those formats and their extensions (io's table);
 - ``analyse`` (allan-variance), ``placement_study`` (placement-compare), ``tune_kalman`` / ``tune_placements``
   (qr-tune), ``simulate_balance`` (balance-sim): the commands' JSON documents as ``Record`` objects;
 - exceptions whose ``exit_code`` is the commands' (imutk.errors);
@@ -17,7 +18,7 @@ import math as _math
 
 from .errors import ComputationError, Error, InputError, IoError, UsageError  # before _core: its translator uses them
 from . import _core
-from ._core import Log, read_log
+from ._core import Log, log_formats, log_suffixes, read_log
 from .deviations import DeviationResult, adev, averaging_factors, hdev, mdev, oadev, ohdev, tdev, totdev
 from .records import Analysis, Curve, Record
 

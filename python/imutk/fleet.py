@@ -24,9 +24,10 @@ import os
 import pathlib
 import tempfile
 
+from . import log_suffixes
 from .errors import Error, UsageError
 
-LOG_SUFFIXES = (".csv", ".txt", ".dat", ".tsv", ".gz", ".zst", ".mat", ".bag", ".db3", ".mcap", ".ulg")
+LOG_SUFFIXES = tuple(log_suffixes())  # io's table of log formats (io/log_formats.hpp)
 COLUMNS = ("log", "channel", "units", "deviation", "samples", "rate_hz", "duration_s", "gaps", "points", "tau_min_dev_s",
            "min_dev", "N", "N_sigma", "B", "B_sigma", "K", "K_sigma", "fit_quality", "error", "exit_code")
 

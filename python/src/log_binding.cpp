@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "bindings.hpp"
@@ -12,6 +13,7 @@
 #include "read_options.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/core/parallel.hpp"
+#include "imutk/io/log_formats.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/noise/fit_file.hpp"
 
@@ -156,6 +158,25 @@ void register_log(py::module_& module) {
       "decompression pipeline always runs two). Keywords: columns, variable, time_column, time_unit, rate, scale, "
       "units, accept_gaps, strict_gaps (default False: gaps are kept and analysed across, as allan-variance), topic, "
       "message, time_source.");
+  module.def(
+      "log_formats",
+      [] {
+        py::list out;
+        for (const io::LogFormatInfo& f : io::log_formats()) {
+          py::dict format;
+          format["name"] = std::string(f.name);
+          format["description"] = std::string(f.description);
+          py::list extensions;
+          for (std::string_view e : f.extensions) extensions.append(std::string(e));
+          format["extensions"] = extensions;
+          out.append(format);
+        }
+        return out;
+      },
+      "The formats read_log knows, from io's table: [{'name', 'description', 'extensions'}] (extensions lower case "
+      "with the dot).");
+  module.def("log_suffixes", &io::log_suffixes,
+             "Every extension of the log formats' table, lower case with the dot: the names a folder's logs end in.");
 }
 
 }  // namespace imutk::python

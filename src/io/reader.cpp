@@ -1,14 +1,13 @@
 #include "imutk/io/reader.hpp"
 
-#include <algorithm>
 #include <array>
-#include <cctype>
 #include <cstdio>
 #include <memory>
 #include <string_view>
 
 #include "compressed_text.hpp"
 #include "imutk/core/error.hpp"
+#include "imutk/io/log_formats.hpp"
 #include "input_stream.hpp"
 #include "spool.hpp"
 #include "text_stream.hpp"
@@ -18,41 +17,15 @@ namespace {
 
 using Format = LogFormat;
 
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return extension;
-}
-
-// The format from the first bytes (the way GDAL drivers and FFmpeg demuxers probe), else from the extension.
-Format probe_bytes(std::string_view bytes, const std::filesystem::path& path) {
-  const auto starts = [&](std::string_view magic) { return bytes.substr(0, magic.size()) == magic; };
-  if (starts("#ROSBAG V2.0")) return Format::ros1_bag;
-  if (starts({"\x89MCAP0\r\n", 8})) return Format::mcap;
-  if (starts({"SQLite format 3\0", 16})) return Format::ros2_sqlite;
-  if (starts({"ULog\x01\x12\x35", 7})) return Format::ulog;
-  if (starts("\x1f\x8b") || starts("\x28\xb5\x2f\xfd")) return Format::compressed_text;
-  if (starts("MATLAB")) return Format::mat;  // v5 and v7.3 headers begin with their text description
-  const std::string extension = lower_extension(path);
-  if (extension == ".bag") return Format::ros1_bag;
-  if (extension == ".mcap") return Format::mcap;
-  if (extension == ".db3") return Format::ros2_sqlite;
-  if (extension == ".ulg") return Format::ulog;
-  if (extension == ".gz" || extension == ".zst") return Format::compressed_text;
-  if (extension == ".mat") return Format::mat;
-  return Format::text;
-}
-
 Format probe(const std::filesystem::path& path) {
   if (std::filesystem::is_directory(path) && std::filesystem::exists(path / "metadata.yaml"))
     return Format::ros2_sqlite;
-  std::array<char, 16> head{};
+  std::array<char, log_probe_bytes> head{};
   std::size_t got = 0;
   if (const std::unique_ptr<std::FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
       file)
     got = std::fread(head.data(), 1, head.size(), file.get());
-  return probe_bytes(std::string_view(head.data(), got), path);
+  return log_format_of(std::string_view(head.data(), got), path);
 }
 
 ImuLog read_format(Format format, const std::filesystem::path& path, const ReadOptions& options) {
@@ -72,7 +45,7 @@ ImuLog read_format(Format format, const std::filesystem::path& path, const ReadO
 // Text and compressed text stream; the formats read at offsets are spooled first (spool.hpp).
 ImuLog read_stream_log(const std::filesystem::path& path, const ReadOptions& options) {
   detail::InputStream input(path);
-  const Format format = probe_bytes(input.peek(16), path);
+  const Format format = log_format_of(input.peek(log_probe_bytes), path);
   if (format == Format::compressed_text) return detail::read_compressed_stream(input, options);
   if (format == Format::text) return detail::read_text_stream(input, options);
   const detail::Spool spool(input, detail::spool_memory_limit, format == Format::ros2_sqlite);

@@ -56,13 +56,13 @@ struct ReadOptions {
 // be opened or read, UsageError for invalid options (non-positive rate or scale).
 // Recorded messages: UsageError when no topic is given and the file has several IMU topics, or the topic given is
 // absent (both list the IMU topics present); InputError when the topic has another message type or no messages.
-// read_log picks the reader from the file's first bytes (#ROSBAG V2.0, \x89MCAP0\r\n, SQLite, ULog, gzip, zstd,
-// MAT), then from its extension (.bag .mcap .db3 .ulg .gz .zst .mat; a folder holding metadata.yaml is a ROS 2
-// bag), else as text (.csv, .txt, .dat, .tsv, or "-" for stdin).
+// read_log picks the reader from the file's first bytes, then from its extension, by the table of log formats
+// (log_formats.hpp: #ROSBAG V2.0, \x89MCAP0\r\n, SQLite, ULog, gzip, zstd, MAT; .bag .mcap .db3 .ulg .gz .zst
+// .mat ...); a folder holding metadata.yaml is a ROS 2 bag; anything else, and "-" for stdin, is read as text.
 ImuLog read_log(const std::filesystem::path& path, const ReadOptions& options = {});
 // The reader read_log picks for `path` by the rule above (a file that cannot be opened: by its extension), so that
 // format-specific options can be checked before reading.
-enum class LogFormat { text, mat, ros1_bag, mcap, ros2_sqlite, ulog, compressed_text };
+enum class LogFormat { text, mat, ros1_bag, mcap, ros2_sqlite, ulog, compressed_text };  // log_formats.hpp
 [[nodiscard]] LogFormat probe_format(const std::filesystem::path& path);
 ImuLog read_ros1_bag(const std::filesystem::path& path, const ReadOptions& options = {});
 ImuLog read_ros2_sqlite(const std::filesystem::path& path, const ReadOptions& options = {});  // .db3 or bag folder
