@@ -7,12 +7,16 @@
 #include "imutk/core/json_input.hpp"
 #include "imutk/stats/manifest.hpp"
 #include "imutk/stats/placement_set.hpp"
+#include "placement_results_file_keys.hpp"
 
 namespace imutk::stats {
 namespace {
 
 using Json = nlohmann::ordered_json;
 using json_input::Node;
+using json_keys::absent;
+using json_keys::keyed;
+namespace K = results_keys;
 
 // The method texts are written for the reader of the file; they follow from the analysis, so they are not read back.
 constexpr const char* kPooledCiMethod = "chi-squared on the pooled dof (samples treated as independent)";
@@ -29,124 +33,128 @@ Json conditions(const std::vector<Condition>& list) {
 }
 
 Json f_test(const FTest& f, const std::string& method, const std::string& observations) {
-  return Json{
-      {"method", method}, {"observations", observations}, {"statistic", f.statistic}, {"df1", f.df1}, {"df2", f.df2},
-      {"p", f.p}};
+  return keyed<K::f_test>({{"method", method},
+                           {"observations", observations},
+                           {"statistic", f.statistic},
+                           {"df1", f.df1},
+                           {"df2", f.df2},
+                           {"p", f.p}});
 }
 
 Json comparison(const StdComparison& c) {
-  return Json{{"a", c.a},
-              {"b", c.b},
-              {"mean_of_stds_a", c.std_a},
-              {"mean_of_stds_b", c.std_b},
-              {"std_ratio", c.ratio},
-              {"std_ratio_ci", interval(c.ratio_ci)},
-              {"welch_t", c.welch.t},
-              {"welch_dof", c.welch.dof},
-              {"p", c.welch.p},
-              {"p_holm", c.p_holm},
-              {"significant", c.significant}};
+  return keyed<K::comparison>({{"a", c.a},
+                               {"b", c.b},
+                               {"mean_of_stds_a", c.std_a},
+                               {"mean_of_stds_b", c.std_b},
+                               {"std_ratio", c.ratio},
+                               {"std_ratio_ci", interval(c.ratio_ci)},
+                               {"welch_t", c.welch.t},
+                               {"welch_dof", c.welch.dof},
+                               {"p", c.welch.p},
+                               {"p_holm", c.p_holm},
+                               {"significant", c.significant}});
 }
 
 Json check(const PublishedCheck& c) {
-  return Json{{"published", c.published},   {"decimals", c.decimals},   {"recomputed", c.recomputed},
-              {"difference", c.difference}, {"tolerance", c.tolerance}, {"supported", c.supported}};
+  return keyed<K::check>({{"published", c.published},
+                          {"decimals", c.decimals},
+                          {"recomputed", c.recomputed},
+                          {"difference", c.difference},
+                          {"tolerance", c.tolerance},
+                          {"supported", c.supported}});
 }
 
 Json recommendation_json(const Recommendation& r) {
   Json candidates = Json::array();
   for (const auto& c : r.candidates) {
-    Json candidate = {{"group", c.group}, {"value", c.value}, {"probability_best", c.probability_best}};
-    if (!c.summary.empty()) candidate["summary"] = c.summary;
-    if (!c.measures.empty()) {
-      Json measures = Json::object();
-      for (const auto& [name, number] : c.measures) measures[name] = number;
-      candidate["measures"] = measures;
-    }
-    candidates.push_back(candidate);
+    Json measures = Json::object();
+    for (const auto& [name, number] : c.measures) measures[name] = number;
+    candidates.push_back(keyed<K::candidate>({{"group", c.group},
+                                              {"value", c.value},
+                                              {"probability_best", c.probability_best},
+                                              {"summary", c.summary.empty() ? absent() : Json(c.summary)},
+                                              {"measures", c.measures.empty() ? absent() : measures}}));
   }
-  Json out{{"at", conditions(r.at)},
-           {"criterion", r.criterion},
-           {"criterion_key", r.criterion_key},
-           {"best", r.candidates.empty() ? "" : r.candidates.front().group},
-           {"candidates", candidates},
-           {"indistinguishable_from_best", r.indistinguishable},
-           {"indistinguishable_rule", r.indistinguishable_rule},
-           {"resamples", r.resamples},
-           {"resampled", r.resampled}};
-  if (!r.ranking_rule.empty()) out["ranking_rule"] = r.ranking_rule;
-  return out;
+  return keyed<K::recommendation>({{"at", conditions(r.at)},
+                                   {"criterion", r.criterion},
+                                   {"criterion_key", r.criterion_key},
+                                   {"best", r.candidates.empty() ? "" : r.candidates.front().group},
+                                   {"candidates", candidates},
+                                   {"indistinguishable_from_best", r.indistinguishable},
+                                   {"indistinguishable_rule", r.indistinguishable_rule},
+                                   {"resamples", r.resamples},
+                                   {"resampled", r.resampled},
+                                   {"ranking_rule", r.ranking_rule.empty() ? absent() : Json(r.ranking_rule)}});
 }
 
 Json recording_json(const RecordingStats& r) {
   Json oadev = Json::array();
   for (const auto& p : r.oadev.points)
-    oadev.push_back({{"m", p.m}, {"tau", p.tau}, {"dev", p.dev}, {"lo", p.lo}, {"hi", p.hi}, {"n", p.n}});
-  return {{"source", r.source},
-          {"entry", r.where},
-          {"n", r.samples},
-          {"rate_hz", r.rate_hz},
-          {"duration_s", r.duration_s},
-          {"mean", r.mean},
-          {"std", r.std},
-          {"rms_about_mean", r.rms_about_mean},
-          {"min", r.min},
-          {"max", r.max},
-          {"drift_slope_per_s", r.drift_slope},
-          {"drift_slope_stderr", r.drift_slope_stderr},
-          {"oadev", oadev}};
+    oadev.push_back(keyed<K::recording_point>(
+        {{"m", p.m}, {"tau", p.tau}, {"dev", p.dev}, {"lo", p.lo}, {"hi", p.hi}, {"n", p.n}}));
+  return keyed<K::recording>({{"source", r.source},
+                              {"entry", r.where},
+                              {"n", r.samples},
+                              {"rate_hz", r.rate_hz},
+                              {"duration_s", r.duration_s},
+                              {"mean", r.mean},
+                              {"std", r.std},
+                              {"rms_about_mean", r.rms_about_mean},
+                              {"min", r.min},
+                              {"max", r.max},
+                              {"drift_slope_per_s", r.drift_slope},
+                              {"drift_slope_stderr", r.drift_slope_stderr},
+                              {"oadev", oadev}});
 }
 
+// One function: a group's keys in the order they are written, the reader's order.
 Json group_json(const ResultsGroup& entry) {
   const GroupStats& group = entry.stats;
   Json recordings = Json::array();
   for (const auto& r : group.recordings) recordings.push_back(recording_json(r));
   Json quality = Json::array();
   for (const auto& q : group.quality)
-    quality.push_back({{"entry", q.where},
-                       {"source", q.source},
-                       {"issue", to_string(q.kind)},
-                       {"samples", q.samples},
-                       {"count", q.count},
-                       {"detail", q.detail}});
+    quality.push_back(keyed<K::quality>({{"entry", q.where},
+                                         {"source", q.source},
+                                         {"issue", to_string(q.kind)},
+                                         {"samples", q.samples},
+                                         {"count", q.count},
+                                         {"detail", q.detail}}));
   Json excluded = Json::array();
   for (const auto& x : entry.excluded)
-    excluded.push_back({{"entry", x.where}, {"source", x.source}, {"reason", x.reason}});
+    excluded.push_back(keyed<K::excluded>({{"entry", x.where}, {"source", x.source}, {"reason", x.reason}}));
   const Json position = group.position_m
                             ? Json::array({(*group.position_m)[0], (*group.position_m)[1], (*group.position_m)[2]})
                             : Json(nullptr);
+  Json oadev = Json::array();
+  for (const auto& p : group.oadev) oadev.push_back(keyed<K::group_point>({{"m", p.m}, {"tau", p.tau}, {"dev", p.dev}}));
+  const Json published =
+      keyed<K::published>({{"std", group.published_std ? check(*group.published_std) : absent()},
+                           {"mean", group.published_mean ? check(*group.published_mean) : absent()}});
   // "position" and "label" stay for readers of earlier files (qr-tune --placements): the placement's name and its
   // description.
-  Json out{{"name", group.name},
-           {"placement", group.placement},
-           {"position_m", position},
-           {"description", group.description},
-           {"conditions", conditions(group.conditions)},
-           {"position", group.placement},
-           {"label", group.description},
-           {"quality", quality},
-           {"excluded", excluded},
-           {"recordings", recordings},
-           {"mean_of_means", group.mean_of_means},
-           {"mean_of_stds", group.mean_of_stds},
-           {"pooled_std", group.pooled.value},
-           {"pooled_std_dof", group.pooled.dof},
-           {"pooled_std_ci", interval(group.pooled.ci)},
-           {"pooled_std_ci_method", kPooledCiMethod},
-           {"pooled_std_bootstrap_ci", interval(group.pooled_std_bootstrap)},
-           {"between_recording_std_of_mean", group.between_recording_std_of_mean},
-           {"mean_stderr", group.mean_stderr}};
-  Json oadev = Json::array();
-  for (const auto& p : group.oadev) oadev.push_back({{"m", p.m}, {"tau", p.tau}, {"dev", p.dev}});
-  out["oadev"] = oadev;
-  if (entry.has_published) {
-    Json published = Json::object();
-    if (group.published_std) published["std"] = check(*group.published_std);
-    if (group.published_mean) published["mean"] = check(*group.published_mean);
-    out["published"] = published;
-  }
-  out["mismatch"] = group.mismatches();
-  return out;
+  return keyed<K::group>({{"name", group.name},
+                          {"placement", group.placement},
+                          {"position_m", position},
+                          {"description", group.description},
+                          {"conditions", conditions(group.conditions)},
+                          {"position", group.placement},
+                          {"label", group.description},
+                          {"quality", quality},
+                          {"excluded", excluded},
+                          {"recordings", recordings},
+                          {"mean_of_means", group.mean_of_means},
+                          {"mean_of_stds", group.mean_of_stds},
+                          {"pooled_std", group.pooled.value},
+                          {"pooled_std_dof", group.pooled.dof},
+                          {"pooled_std_ci", interval(group.pooled.ci)},
+                          {"pooled_std_ci_method", kPooledCiMethod},
+                          {"pooled_std_bootstrap_ci", interval(group.pooled_std_bootstrap)},
+                          {"between_recording_std_of_mean", group.between_recording_std_of_mean},
+                          {"mean_stderr", group.mean_stderr},
+                          {"oadev", oadev},
+                          {"published", entry.has_published ? published : absent()},
+                          {"mismatch", group.mismatches()}});
 }
 
 Json across_json(const AcrossPlacements& a, double confidence) {
@@ -154,35 +162,38 @@ Json across_json(const AcrossPlacements& a, double confidence) {
   for (const auto& c : a.pairwise) pairwise.push_back(comparison(c));
   Json ranking = Json::array();
   for (const auto& r : a.ranking)
-    ranking.push_back({{"rank", r.rank},
-                       {"group", r.group},
-                       {"mean_of_stds", r.mean_of_stds},
-                       {"pooled_std", r.pooled_std},
-                       {"significantly_quieter_than", r.significantly_quieter_than},
-                       {"not_distinguishable_from", r.not_distinguishable_from}});
-  return {
-      {"at", conditions(a.at)},
-      {"groups", a.groups},
-      {"primary", f_test(a.log_std_anova, kFMethod, "log of each recording's std (recordings are the replicates)")},
-      {"brown_forsythe_on_log_stds",
-       f_test(a.brown_forsythe_on_log_stds, kBrownForsythe,
-              "log of each recording's std: checks the primary ANOVA's equal-spread assumption")},
-      {"sample_level_brown_forsythe",
-       f_test(a.sample_level_brown_forsythe, kBrownForsythe,
-              "every sample minus its recording's mean; pseudo-replicated (autocorrelated samples), contrast only")},
-      {"pairwise", {{"method", kPairwiseMethod}, {"alpha", 1.0 - confidence}, {"comparisons", pairwise}}},
-      {"ranking", ranking}};
+    ranking.push_back(keyed<K::ranking>({{"rank", r.rank},
+                                         {"group", r.group},
+                                         {"mean_of_stds", r.mean_of_stds},
+                                         {"pooled_std", r.pooled_std},
+                                         {"significantly_quieter_than", r.significantly_quieter_than},
+                                         {"not_distinguishable_from", r.not_distinguishable_from}}));
+  return keyed<K::across>(
+      {{"at", conditions(a.at)},
+       {"groups", a.groups},
+       {"primary", f_test(a.log_std_anova, kFMethod, "log of each recording's std (recordings are the replicates)")},
+       {"brown_forsythe_on_log_stds",
+        f_test(a.brown_forsythe_on_log_stds, kBrownForsythe,
+               "log of each recording's std: checks the primary ANOVA's equal-spread assumption")},
+       {"sample_level_brown_forsythe",
+        f_test(a.sample_level_brown_forsythe, kBrownForsythe,
+               "every sample minus its recording's mean; pseudo-replicated (autocorrelated samples), contrast only")},
+       {"pairwise",
+        keyed<K::pairwise>({{"method", kPairwiseMethod}, {"alpha", 1.0 - confidence}, {"comparisons", pairwise}})},
+       {"ranking", ranking}});
 }
 
 Json paired_json(const PairedComparison& m) {
-  return {{"factor", m.factor},
-          {"placement", m.placement},
-          {"others", conditions(m.others)},
-          {"level_a", m.level_a},
-          {"level_b", m.level_b},
-          {"std", comparison(m.std_effect)},
-          {"mean_shift",
-           {{"difference", m.mean_shift.difference}, {"ci", interval(m.mean_shift.ci)}, {"p", m.mean_shift.p}}}};
+  return keyed<K::paired>(
+      {{"factor", m.factor},
+       {"placement", m.placement},
+       {"others", conditions(m.others)},
+       {"level_a", m.level_a},
+       {"level_b", m.level_b},
+       {"std", comparison(m.std_effect)},
+       {"mean_shift", keyed<K::mean_shift>({{"difference", m.mean_shift.difference},
+                                            {"ci", interval(m.mean_shift.ci)},
+                                            {"p", m.mean_shift.p}})}});
 }
 
 // --- reading ---------------------------------------------------------------------------------------------------
@@ -207,15 +218,14 @@ std::vector<Condition> conditions_from(const Node& node, const std::vector<Facto
 }
 
 FTest f_test_from(const Node& node) {
-  node.only_keys({"method", "observations", "statistic", "df1", "df2", "p"});
+  node.only_keys(K::f_test);
   (void)node.at("method").string();
   (void)node.at("observations").string();
   return {node.at("statistic").number(), node.at("df1").number(), node.at("df2").number(), node.at("p").number()};
 }
 
 StdComparison comparison_from(const Node& node) {
-  node.only_keys({"a", "b", "mean_of_stds_a", "mean_of_stds_b", "std_ratio", "std_ratio_ci", "welch_t", "welch_dof",
-                  "p", "p_holm", "significant"});
+  node.only_keys(K::comparison);
   StdComparison c;
   c.a = node.at("a").string();
   c.b = node.at("b").string();
@@ -232,15 +242,14 @@ StdComparison comparison_from(const Node& node) {
 }
 
 PublishedCheck check_from(const Node& node) {
-  node.only_keys({"published", "decimals", "recomputed", "difference", "tolerance", "supported"});
+  node.only_keys(K::check);
   return {node.at("published").number(),  static_cast<int>(node.at("decimals").count()),
           node.at("recomputed").number(), node.at("difference").number(),
           node.at("tolerance").number(),  node.at("supported").boolean()};
 }
 
 Recommendation recommendation_from(const Node& node, const std::vector<Factor>& factors) {
-  node.only_keys({"at", "criterion", "criterion_key", "best", "candidates", "indistinguishable_from_best",
-                  "indistinguishable_rule", "resamples", "resampled", "ranking_rule"});
+  node.only_keys(K::recommendation);
   Recommendation r;
   r.at = conditions_from(node.at("at"), factors);
   r.criterion = node.at("criterion").string();
@@ -249,7 +258,7 @@ Recommendation recommendation_from(const Node& node, const std::vector<Factor>& 
   const Node candidates = node.at("candidates");
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const Node c = candidates[i];
-    c.only_keys({"group", "value", "probability_best", "summary", "measures"});
+    c.only_keys(K::candidate);
     Candidate candidate{c.at("group").string(),
                         c.at("value").number(),
                         c.at("probability_best").number(),
@@ -278,8 +287,7 @@ QualityKind quality_kind_from(const Node& node) {
 }
 
 RecordingStats recording_from(const Node& node) {
-  node.only_keys({"source", "entry", "n", "rate_hz", "duration_s", "mean", "std", "rms_about_mean", "min", "max",
-                  "drift_slope_per_s", "drift_slope_stderr", "oadev"});
+  node.only_keys(K::recording);
   RecordingStats r;
   r.source = node.at("source").string();
   r.where = node.at("entry").string();
@@ -296,7 +304,7 @@ RecordingStats recording_from(const Node& node) {
   const Node oadev = node.at("oadev");
   for (std::size_t i = 0; i < oadev.size(); ++i) {
     const Node p = oadev[i];
-    p.only_keys({"m", "tau", "dev", "lo", "hi", "n"});
+    p.only_keys(K::recording_point);
     allan::AllanPoint point;
     point.m = static_cast<long>(p.at("m").count());
     point.tau = p.at("tau").number();
@@ -312,28 +320,7 @@ RecordingStats recording_from(const Node& node) {
 
 // One function: a group's keys in the order they are written, so the reader reads beside the writer.
 ResultsGroup group_from(const Node& node, const std::vector<Factor>& factors) {
-  node.only_keys({"name",
-                  "placement",
-                  "position_m",
-                  "description",
-                  "conditions",
-                  "position",
-                  "label",
-                  "quality",
-                  "excluded",
-                  "recordings",
-                  "mean_of_means",
-                  "mean_of_stds",
-                  "pooled_std",
-                  "pooled_std_dof",
-                  "pooled_std_ci",
-                  "pooled_std_ci_method",
-                  "pooled_std_bootstrap_ci",
-                  "between_recording_std_of_mean",
-                  "mean_stderr",
-                  "oadev",
-                  "published",
-                  "mismatch"});
+  node.only_keys(K::group);
   ResultsGroup out;
   GroupStats& g = out.stats;
   g.placement = node.at("placement").string();
@@ -358,7 +345,7 @@ ResultsGroup group_from(const Node& node, const std::vector<Factor>& factors) {
   const Node quality = node.at("quality");
   for (std::size_t i = 0; i < quality.size(); ++i) {
     const Node q = quality[i];
-    q.only_keys({"entry", "source", "issue", "samples", "count", "detail"});
+    q.only_keys(K::quality);
     QualityFlag flag{q.at("entry").string(), q.at("source").string(), quality_kind_from(q.at("issue")), {},
                      q.at("count").count(),  q.at("detail").string()};
     const Node samples = q.at("samples");
@@ -368,7 +355,7 @@ ResultsGroup group_from(const Node& node, const std::vector<Factor>& factors) {
   const Node excluded = node.at("excluded");
   for (std::size_t i = 0; i < excluded.size(); ++i) {
     const Node x = excluded[i];
-    x.only_keys({"entry", "source", "reason"});
+    x.only_keys(K::excluded);
     out.excluded.push_back({x.at("entry").string(), x.at("source").string(), x.at("reason").string()});
   }
   const Node recordings = node.at("recordings");
@@ -385,12 +372,12 @@ ResultsGroup group_from(const Node& node, const std::vector<Factor>& factors) {
   const Node oadev = node.at("oadev");
   for (std::size_t i = 0; i < oadev.size(); ++i) {
     const Node p = oadev[i];
-    p.only_keys({"m", "tau", "dev"});
+    p.only_keys(K::group_point);
     g.oadev.push_back({static_cast<long>(p.at("m").count()), p.at("tau").number(), p.at("dev").number(), 0.0, 0.0});
   }
   if (const auto published = node.find("published")) {
     out.has_published = true;
-    published->only_keys({"std", "mean"});
+    published->only_keys(K::published);
     if (const auto s = published->find("std")) g.published_std = check_from(*s);
     if (const auto m = published->find("mean")) g.published_mean = check_from(*m);
   }
@@ -400,8 +387,7 @@ ResultsGroup group_from(const Node& node, const std::vector<Factor>& factors) {
 }
 
 AcrossPlacements across_from(const Node& node, const std::vector<Factor>& factors) {
-  node.only_keys(
-      {"at", "groups", "primary", "brown_forsythe_on_log_stds", "sample_level_brown_forsythe", "pairwise", "ranking"});
+  node.only_keys(K::across);
   AcrossPlacements a;
   a.at = conditions_from(node.at("at"), factors);
   a.groups = node.at("groups").strings();
@@ -409,7 +395,7 @@ AcrossPlacements across_from(const Node& node, const std::vector<Factor>& factor
   a.brown_forsythe_on_log_stds = f_test_from(node.at("brown_forsythe_on_log_stds"));
   a.sample_level_brown_forsythe = f_test_from(node.at("sample_level_brown_forsythe"));
   const Node pairwise = node.at("pairwise");
-  pairwise.only_keys({"method", "alpha", "comparisons"});
+  pairwise.only_keys(K::pairwise);
   (void)pairwise.at("method").string();
   (void)pairwise.at("alpha").number();
   const Node comparisons = pairwise.at("comparisons");
@@ -417,8 +403,7 @@ AcrossPlacements across_from(const Node& node, const std::vector<Factor>& factor
   const Node ranking = node.at("ranking");
   for (std::size_t i = 0; i < ranking.size(); ++i) {
     const Node r = ranking[i];
-    r.only_keys(
-        {"rank", "group", "mean_of_stds", "pooled_std", "significantly_quieter_than", "not_distinguishable_from"});
+    r.only_keys(K::ranking);
     a.ranking.push_back({static_cast<int>(r.at("rank").count()), r.at("group").string(), r.at("mean_of_stds").number(),
                          r.at("pooled_std").number(), r.at("significantly_quieter_than").strings(),
                          r.at("not_distinguishable_from").strings()});
@@ -427,7 +412,7 @@ AcrossPlacements across_from(const Node& node, const std::vector<Factor>& factor
 }
 
 PairedComparison paired_from(const Node& node, const std::vector<Factor>& factors) {
-  node.only_keys({"factor", "placement", "others", "level_a", "level_b", "std", "mean_shift"});
+  node.only_keys(K::paired);
   PairedComparison m;
   m.factor = node.at("factor").string();
   m.placement = node.at("placement").string();
@@ -436,7 +421,7 @@ PairedComparison paired_from(const Node& node, const std::vector<Factor>& factor
   m.level_b = node.at("level_b").string();
   m.std_effect = comparison_from(node.at("std"));
   const Node shift = node.at("mean_shift");
-  shift.only_keys({"difference", "ci", "p"});
+  shift.only_keys(K::mean_shift);
   m.mean_shift.difference = shift.at("difference").number();
   m.mean_shift.ci = interval_from(shift.at("ci"));
   m.mean_shift.p = shift.at("p").number();
@@ -444,7 +429,7 @@ PairedComparison paired_from(const Node& node, const std::vector<Factor>& factor
 }
 
 ResultsProvenance provenance_from(const Node& node) {
-  node.only_keys({"manifest", "source", "migration", "tool", "command", "generated_utc", "recordings"});
+  node.only_keys(K::provenance);
   ResultsProvenance p{node.at("manifest").string(),
                       node.at("source").string(),
                       node.at("migration").string(),
@@ -455,37 +440,33 @@ ResultsProvenance provenance_from(const Node& node) {
   const Node recordings = node.at("recordings");
   for (std::size_t i = 0; i < recordings.size(); ++i) {
     const Node r = recordings[i];
-    r.only_keys({"entry", "file", "variable_or_column", "excluded"});
+    r.only_keys(K::provenance_recording);
     p.recordings.push_back({r.at("entry").string(), r.at("file").string(), r.at("variable_or_column").string(),
                             r.at("excluded").string()});
   }
   return p;
 }
 
-const std::vector<std::string> kPartPrefixes = {"balance_prediction", "placement_map"};
-
 PlacementResultsFile file_from(const Node& root) {
   if (json_input::schema_version(root, placement_results_schema_version, "placement results") < 2)
     root.fail(
         "is a placement results file of version 1 (another layout): only its groups are read, by "
         "read_placement_results");
-  root.only_keys({"schema_version", "name", "signal", "design", "confidence", "recommendation", "groups", "tests",
-                  "findings", "provenance"},
-                 kPartPrefixes);
+  root.only_keys(json_keys::names(K::root), json_keys::names(K::part_prefixes));
   PlacementResultsFile file;
   for (const auto& [key, value] : root.members())
-    for (const auto& prefix : kPartPrefixes)
+    for (const std::string_view prefix : K::part_prefixes)
       if (key.rfind(prefix, 0) == 0) file.parts[key] = value.value();
   file.name = root.at("name").string();
   const Node signal = root.at("signal");
-  signal.only_keys({"name", "units"});
+  signal.only_keys(K::signal);
   file.signal_name = signal.at("name").string();
   file.units = signal.at("units").string();
   const Node design = root.at("design");
-  design.only_keys({"factors", "paired"});
+  design.only_keys(K::design);
   const Node factors = design.at("factors");
   for (std::size_t i = 0; i < factors.size(); ++i) {
-    factors[i].only_keys({"name", "levels"});
+    factors[i].only_keys(K::factor);
     file.factors.push_back({factors[i].at("name").string(), factors[i].at("levels").strings()});
     if (file.factors.back().levels.empty()) factors[i].at("levels").fail("must name at least one level");
   }
@@ -498,7 +479,7 @@ PlacementResultsFile file_from(const Node& root) {
   const Node groups = root.at("groups");
   for (std::size_t i = 0; i < groups.size(); ++i) file.groups.push_back(group_from(groups[i], file.factors));
   const Node tests = root.at("tests");
-  tests.only_keys({"across_placements", "paired"});
+  tests.only_keys(K::tests);
   const Node across = tests.at("across_placements");
   for (std::size_t i = 0; i < across.size(); ++i) file.across.push_back(across_from(across[i], file.factors));
   const Node paired = tests.at("paired");
@@ -544,36 +525,6 @@ GroupId legacy_group_id(const Node& group, const Node& root, const Node& first) 
   return id;
 }
 
-// The keys version 1 writers put at the root and in a group (both layouts of the releases before version 2);
-// deeper levels of a version 1 file are not read.
-const std::vector<std::string> kLegacyRootKeys = {
-    "schema_version",     "name",    "signal",       "design",   "confidence",
-    "recommendation",     "groups",  "tests",        "findings", "provenance",
-    "balance_prediction", "ranking", "placement_map"};
-const std::vector<std::string> kLegacyGroupKeys = {"name",
-                                                   "placement",
-                                                   "position",
-                                                   "position_m",
-                                                   "label",
-                                                   "description",
-                                                   "motor",
-                                                   "conditions",
-                                                   "quality",
-                                                   "excluded",
-                                                   "recordings",
-                                                   "mean_of_means",
-                                                   "mean_of_stds",
-                                                   "pooled_std",
-                                                   "pooled_std_dof",
-                                                   "pooled_std_ci",
-                                                   "pooled_std_ci_method",
-                                                   "pooled_std_bootstrap_ci",
-                                                   "between_recording_std_of_mean",
-                                                   "mean_stderr",
-                                                   "oadev",
-                                                   "published",
-                                                   "mismatch"};
-
 struct GroupNumbers {
   const Node* where;
   double pooled_std;
@@ -598,7 +549,8 @@ PlacementNoise checked_noise(GroupId id, const GroupNumbers& g, double confidenc
 }
 
 PlacementResults legacy_results(const Node& root) {
-  root.only_keys(kLegacyRootKeys);
+  // Version 1 wrote the current keys and a few of older layouts; deeper levels of its files are not read.
+  root.only_keys(json_keys::with(K::root, K::legacy_root_only));
   PlacementResults out;
   out.confidence = root.number_or("confidence", 0.95);
   if (!(out.confidence > 0.0 && out.confidence < 1.0)) root.at("confidence").fail("must be in (0, 1)");
@@ -606,7 +558,7 @@ PlacementResults legacy_results(const Node& root) {
   if (groups.size() == 0) groups.fail("must be a non-empty array");
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const Node group = groups[i];
-    group.only_keys(kLegacyGroupKeys);
+    group.only_keys(json_keys::with(K::group, K::legacy_group_only));
     const GroupNumbers numbers{&group, group.at("pooled_std").number(), legacy_interval(group, "pooled_std_ci"),
                                legacy_interval(group, "pooled_std_bootstrap_ci")};
     out.groups.push_back(checked_noise(legacy_group_id(group, root, groups[0]), numbers, out.confidence));
@@ -645,34 +597,38 @@ PlacementResultsFile placement_results_file(const PlacementSet& set, const Place
 }
 
 nlohmann::ordered_json to_json(const PlacementResultsFile& file) {
-  Json out;
-  out["schema_version"] = placement_results_schema_version;
-  out["name"] = file.name;
-  out["signal"] = {{"name", file.signal_name}, {"units", file.units}};
   Json factors = Json::array();
-  for (const auto& f : file.factors) factors.push_back({{"name", f.name}, {"levels", f.levels}});
-  out["design"] = {{"factors", factors}, {"paired", file.paired}};
-  out["confidence"] = file.confidence;
+  for (const auto& f : file.factors) factors.push_back(keyed<K::factor>({{"name", f.name}, {"levels", f.levels}}));
   Json recommendation = Json::array();
   for (const auto& r : file.recommendation) recommendation.push_back(recommendation_json(r));
-  out["recommendation"] = recommendation;
   Json groups = Json::array();
   for (const auto& g : file.groups) groups.push_back(group_json(g));
-  out["groups"] = groups;
   Json across = Json::array();
   for (const auto& a : file.across) across.push_back(across_json(a, file.confidence));
   Json paired = Json::array();
   for (const auto& m : file.paired_tests) paired.push_back(paired_json(m));
-  out["tests"] = {{"across_placements", across}, {"paired", paired}};
-  out["findings"] = file.findings;
   const ResultsProvenance& p = file.provenance;
   Json recordings = Json::array();
   for (const auto& r : p.recordings)
-    recordings.push_back(
-        {{"entry", r.entry}, {"file", r.file}, {"variable_or_column", r.variable_or_column}, {"excluded", r.excluded}});
-  out["provenance"] = {{"manifest", p.manifest},  {"source", p.source},   {"migration", p.migration},
-                       {"tool", p.tool},          {"command", p.command}, {"generated_utc", p.generated_utc},
-                       {"recordings", recordings}};
+    recordings.push_back(keyed<K::provenance_recording>(
+        {{"entry", r.entry}, {"file", r.file}, {"variable_or_column", r.variable_or_column}, {"excluded", r.excluded}}));
+  Json out = keyed<K::root>(
+      {{"schema_version", placement_results_schema_version},
+       {"name", file.name},
+       {"signal", keyed<K::signal>({{"name", file.signal_name}, {"units", file.units}})},
+       {"design", keyed<K::design>({{"factors", factors}, {"paired", file.paired}})},
+       {"confidence", file.confidence},
+       {"recommendation", recommendation},
+       {"groups", groups},
+       {"tests", keyed<K::tests>({{"across_placements", across}, {"paired", paired}})},
+       {"findings", file.findings},
+       {"provenance", keyed<K::provenance>({{"manifest", p.manifest},
+                                            {"source", p.source},
+                                            {"migration", p.migration},
+                                            {"tool", p.tool},
+                                            {"command", p.command},
+                                            {"generated_utc", p.generated_utc},
+                                            {"recordings", recordings}})}});
   for (const auto& [key, part] : file.parts.items()) out[key] = part;
   return out;
 }

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <random>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "imutk/core/atomic_file.hpp"
@@ -14,6 +17,8 @@
 #include "imutk/stats/demo_set.hpp"
 #include "imutk/stats/placement_set.hpp"
 #include "imutk/stats/pooled.hpp"
+#include "placement_results_file_keys.hpp"
+#include "shared_data.hpp"
 
 namespace imutk::stats {
 namespace {
@@ -279,6 +284,137 @@ TEST(PlacementResultsFile, BootstrapSigmaMatchesTheSpreadOfPooledStdAndChiSquare
       << "chi-squared " << mean_of(chi_squared_sigma) << " vs observed " << observed;
   EXPECT_GT(mean_of(bootstrap_sigma), 0.6 * observed) << "bootstrap " << mean_of(bootstrap_sigma);
   EXPECT_LT(mean_of(bootstrap_sigma), 1.4 * observed) << "bootstrap " << mean_of(bootstrap_sigma);
+}
+
+
+namespace key_tables {
+
+using Keys = std::set<std::string>;
+using Seen = std::map<std::string, Keys>;  // table name -> the keys written in objects of that table
+
+template <std::size_t N>
+Keys keys_of(const json_keys::KeyTable<N>& table) {
+  return {table.begin(), table.end()};
+}
+
+// Each object's table and the tables of its members (arrays: of their elements), as the writer nests them.
+struct Object {
+  Keys table;
+  std::map<std::string, std::string> children;
+};
+std::map<std::string, Object> layout() {
+  namespace K = results_keys;
+  return {
+      {"root",
+       {keys_of(K::root),
+        {{"signal", "signal"},
+         {"design", "design"},
+         {"recommendation", "recommendation"},
+         {"groups", "group"},
+         {"tests", "tests"},
+         {"provenance", "provenance"}}}},
+      {"signal", {keys_of(K::signal), {}}},
+      {"design", {keys_of(K::design), {{"factors", "factor"}}}},
+      {"factor", {keys_of(K::factor), {}}},
+      {"recommendation", {keys_of(K::recommendation), {{"candidates", "candidate"}}}},
+      {"candidate", {keys_of(K::candidate), {}}},
+      {"group",
+       {keys_of(K::group),
+        {{"quality", "quality"},
+         {"excluded", "excluded"},
+         {"recordings", "recording"},
+         {"oadev", "group_point"},
+         {"published", "published"}}}},
+      {"quality", {keys_of(K::quality), {}}},
+      {"excluded", {keys_of(K::excluded), {}}},
+      {"recording", {keys_of(K::recording), {{"oadev", "recording_point"}}}},
+      {"recording_point", {keys_of(K::recording_point), {}}},
+      {"group_point", {keys_of(K::group_point), {}}},
+      {"published", {keys_of(K::published), {{"std", "check"}, {"mean", "check"}}}},
+      {"check", {keys_of(K::check), {}}},
+      {"tests", {keys_of(K::tests), {{"across_placements", "across"}, {"paired", "paired"}}}},
+      {"across",
+       {keys_of(K::across),
+        {{"primary", "f_test"},
+         {"brown_forsythe_on_log_stds", "f_test"},
+         {"sample_level_brown_forsythe", "f_test"},
+         {"pairwise", "pairwise"},
+         {"ranking", "ranking"}}}},
+      {"f_test", {keys_of(K::f_test), {}}},
+      {"pairwise", {keys_of(K::pairwise), {{"comparisons", "comparison"}}}},
+      {"comparison", {keys_of(K::comparison), {}}},
+      {"ranking", {keys_of(K::ranking), {}}},
+      {"paired", {keys_of(K::paired), {{"std", "comparison"}, {"mean_shift", "mean_shift"}}}},
+      {"mean_shift", {keys_of(K::mean_shift), {}}},
+      {"provenance", {keys_of(K::provenance), {{"recordings", "provenance_recording"}}}},
+      {"provenance_recording", {keys_of(K::provenance_recording), {}}},
+  };
+}
+
+void walk(const nlohmann::ordered_json& value, const std::string& table, const std::map<std::string, Object>& tables,
+          Seen& seen) {
+  if (value.is_array()) {
+    for (const auto& element : value) walk(element, table, tables, seen);
+    return;
+  }
+  ASSERT_TRUE(value.is_object()) << table;
+  const Object& object = tables.at(table);
+  for (const auto& [key, member] : value.items()) {
+    if (table == "root" && (key.rfind("balance_prediction", 0) == 0 || key.rfind("placement_map", 0) == 0)) continue;
+    seen[table].insert(key);
+    if (const auto child = object.children.find(key); child != object.children.end())
+      walk(member, child->second, tables, seen);
+  }
+}
+
+Seen keys_written(const PlacementResultsFile& file) {
+  Seen seen;
+  walk(to_json(file), "root", layout(), seen);
+  return seen;
+}
+
+}  // namespace key_tables
+
+// Every object of the demo's file, with a balance recommendation and a group's published figures added (the keys a
+// std ranking of the demo does not write), holds only its table's keys, and every key of every table is written.
+TEST(PlacementResultsFile, TheWriterUsesExactlyTheKeysOfEachTable) {
+  PlacementResultsFile file = demo_file();
+  Recommendation balance = file.recommendation.front();
+  balance.criterion_key = "balance";
+  balance.ranking_rule = "share of runs that stayed up";
+  balance.candidates.front().summary = "9 of 10 runs stayed up";
+  balance.candidates.front().measures = {{"success_rate", 0.9}, {"runs", 10.0}};
+  file.recommendation.push_back(balance);
+  file.groups[1].has_published = true;
+  file.groups[1].stats.published_std = PublishedCheck{0.5, 2, 0.51, 0.01, 0.005, false};
+  file.groups[1].stats.published_mean = PublishedCheck{44.0, 1, 44.02, 0.02, 0.05, true};
+  file.groups[2].excluded.push_back({"groups[2].recordings[5]", "c6.csv", "--exclude"});
+  key_tables::Seen seen = key_tables::keys_written(file);
+  for (const auto& [name, object] : key_tables::layout()) EXPECT_EQ(seen[name], object.table) << name;
+  // The file reads back through the same tables.
+  const std::string written = to_json(file).dump(2);
+  EXPECT_EQ(to_json(read_placement_results_file(written, "results.json")).dump(2), written);
+}
+
+// The thesis study's file as placement-compare writes it: only the tables' keys, and all of them but the balance
+// criterion's (a std ranking writes no summary, measures or ranking rule) and an excluded recording's (none is).
+TEST(PlacementResultsFile, TheThesisFileUsesTheKeysOfEachTable) {
+  IMUTK_REQUIRE_SHARED(manifest_path, "thesis/placements.json");
+  const PlacementSet set = load_placement_set(read_manifest(manifest_path));
+  const PlacementStats stats = analyse(set);
+  const PlacementResultsFile file =
+      placement_results_file(set, stats, recommend(stats, parse_criterion("std")), {"a finding"},
+                             {"placements.json", "", "", "test 0", "cmd", "2026-01-01T00:00:00Z", {}});
+  key_tables::Seen seen = key_tables::keys_written(file);
+  const std::map<std::string, key_tables::Keys> unwritten = {{"recommendation", {"ranking_rule"}},
+                                                             {"candidate", {"summary", "measures"}},
+                                                             {"excluded", {"entry", "source", "reason"}}};
+  for (const auto& [name, object] : key_tables::layout()) {
+    key_tables::Keys expected = object.table;
+    if (const auto skip = unwritten.find(name); skip != unwritten.end())
+      for (const auto& key : skip->second) expected.erase(key);
+    EXPECT_EQ(seen[name], expected) << name;
+  }
 }
 
 }  // namespace
