@@ -5,10 +5,15 @@
 #include <sstream>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/key_table.hpp"
 #include "imutk/core/number_format.hpp"
 #include "imutk/noise/gmwm_report.hpp"
 
 namespace imutk::noise {
+
+using json_keys::absent;
+using json_keys::keyed_sorted;
+
 namespace {
 
 std::string with_sigma(const Estimate& e) {
@@ -134,25 +139,34 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
 }
 
 nlohmann::json to_json(const AllanMinimum& minimum, const Unit& kind) {
-  nlohmann::json out = {{"value", minimum.value}, {"tau", minimum.tau},        {"lo", minimum.lo},
-                        {"hi", minimum.hi},       {"units", minimum.units},    {"averages", minimum.averages},
-                        {"rule", minimum.rule},   {"B_equivalent", minimum.value / flicker_floor_factor}};
+  namespace K = noise_keys;
   nlohmann::json datasheet = nlohmann::json::object();
   const Estimate as_estimate{minimum.value, 0.0, minimum.units};
   const Estimate lo{minimum.lo, 0.0, minimum.units}, hi{minimum.hi, 0.0, minimum.units};
   const std::vector<Estimate> values = convert(Term::B, as_estimate, kind), los = convert(Term::B, lo, kind),
                               his = convert(Term::B, hi, kind);
   for (std::size_t i = 0; i < values.size(); ++i)
-    datasheet[values[i].units] = {{"value", values[i].value}, {"lo", los[i].value}, {"hi", his[i].value}};
-  out["datasheet"] = datasheet;
-  return out;
+    datasheet[values[i].units] =
+        keyed_sorted<K::allan_minimum_value>({{"value", values[i].value}, {"lo", los[i].value}, {"hi", his[i].value}});
+  return keyed_sorted<K::allan_minimum>({{"value", minimum.value},
+                                         {"tau", minimum.tau},
+                                         {"lo", minimum.lo},
+                                         {"hi", minimum.hi},
+                                         {"units", minimum.units},
+                                         {"averages", minimum.averages},
+                                         {"rule", minimum.rule},
+                                         {"B_equivalent", minimum.value / flicker_floor_factor},
+                                         {"datasheet", datasheet}});
 }
 
-nlohmann::json to_json(const Estimate& e) { return {{"value", e.value}, {"sigma", e.sigma}, {"units", e.units}}; }
+nlohmann::json to_json(const Estimate& e) {
+  return keyed_sorted<noise_keys::estimate>({{"value", e.value}, {"sigma", e.sigma}, {"units", e.units}});
+}
 
 // One function: the noise section of the fit file key by key, so the format reads top to bottom.
 nlohmann::json to_json(const ChannelNoise& noise) {
   using nlohmann::json;
+  namespace K = noise_keys;
   // A one-parameter term is its estimate; a term of several parameters (or a filter) an object of them by key.
   auto terms = [](const NoiseModel& model, json& out) {
     for (const auto& [term, parameters] : model.terms) {
@@ -164,71 +178,80 @@ nlohmann::json to_json(const ChannelNoise& noise) {
       json object = json::object();
       for (std::size_t p = 0; p < parameters.size(); ++p)
         object[std::string(entry.parameters[p].key)] = to_json(parameters[p]);
-      if (entry.role == FitRole::filter) object["sample_interval"] = model.sample_interval;
+      if (entry.role == FitRole::filter) object[std::string(K::filter_sample_interval)] = model.sample_interval;
       out[std::string(entry.name)] = object;
     }
     if (!model.sinusoids.empty()) {
       json lines = json::array();
       for (const Sinusoid& line : model.sinusoids)
-        lines.push_back({{"amplitude", to_json(line.amplitude)}, {"frequency_hz", line.frequency},
-                         {"sample_interval", line.sample_interval}});
-      out["SIN"] = lines;
+        lines.push_back(keyed_sorted<K::sinusoid>({{"amplitude", to_json(line.amplitude)},
+                                                   {"frequency_hz", line.frequency},
+                                                   {"sample_interval", line.sample_interval}}));
+      out[std::string(sinusoid_term_name)] = lines;
     }
   };
   const FitSummary& s = noise.fit.summary;
-  json fit = json::object();
-  terms(noise.fit.model, fit);
-  fit["reduced_chi2"] = s.reduced_chi2;
-  fit["chi2"] = s.chi2;
-  fit["points"] = s.points;
-  fit["parameters"] = s.parameters;
-  fit["converged"] = s.converged;
-  fit["iterations"] = s.iterations;
-  fit["solves"] = s.solves;
-  fit["termination"] = s.termination;
-  fit["covariance_scale"] = s.covariance_scale;
-  fit["quality"] = s.good ? "good" : "poor";
-  fit["p_value"] = s.p_value;
-  if (!s.tau_min_reason.empty()) fit["tau_min_reason"] = s.tau_min_reason;
-  if (noise.tau_min) fit["tau_min"] = *noise.tau_min;
-  if (noise.tau_max) fit["tau_max"] = *noise.tau_max;
   json dropped = json::array();
   for (const DroppedTerm& d : s.dropped)
-    dropped.push_back({{"term", std::string(to_string(d.term))},
-                       {"why", d.why == DropReason::vanished ? "vanished" : "not_supported"},
-                       {"reason", d.reason}});
+    dropped.push_back(keyed_sorted<K::dropped>({{"term", std::string(to_string(d.term))},
+                                                {"why", d.why == DropReason::vanished ? "vanished" : "not_supported"},
+                                                {"reason", d.reason}}));
   json candidates = json::array();
   for (const CandidateModel& c : s.candidates)
-    candidates.push_back({{"terms", to_string(c.terms)}, {"lines_hz", c.lines}, {"weight", c.weight},
-                          {"chi2", c.chi2}, {"parameters", c.parameters}});
+    candidates.push_back(keyed_sorted<K::average_candidate>({{"terms", to_string(c.terms)},
+                                                             {"lines_hz", c.lines},
+                                                             {"weight", c.weight},
+                                                             {"chi2", c.chi2},
+                                                             {"parameters", c.parameters}}));
   json inclusion = json::object();
-  for (const TermInclusion& t : s.inclusion) {
-    json entry = {{"weight", t.weight}, {"in_model", t.in_model}};
-    if (t.upper) entry["unresolved_upper"] = *t.upper;
-    if (!t.reason.empty()) entry["reason"] = t.reason;
-    inclusion[std::string(to_string(t.term))] = entry;
-  }
-  fit["model_average"] = {{"terms_uncertain", s.terms_uncertain}, {"candidates", candidates}, {"inclusion", inclusion}};
-  fit["terms_tried"] = to_string(s.terms_tried);
-  fit["dropped"] = dropped;
+  for (const TermInclusion& t : s.inclusion)
+    inclusion[std::string(to_string(t.term))] = keyed_sorted<K::inclusion>(
+        {{"weight", t.weight},
+         {"in_model", t.in_model},
+         {"unresolved_upper", t.upper ? json(*t.upper) : absent<json>()},
+         {"reason", t.reason.empty() ? absent<json>() : json(t.reason)}});
   json dropped_lines = json::array();
   for (const DroppedLine& d : s.dropped_lines)
-    dropped_lines.push_back({{"frequency_hz", d.frequency},
-                             {"why", d.why == DropReason::vanished ? "vanished" : "not_supported"},
-                             {"reason", d.reason}});
-  fit["dropped_lines"] = dropped_lines;
-  fit["warnings"] = s.warnings;
-  fit["method"] = noise.gmwm ? "gmwm" : "allan";
-  if (noise.gmwm) fit["gmwm"] = to_json(*noise.gmwm);
+    dropped_lines.push_back(keyed_sorted<K::dropped_line>(
+        {{"frequency_hz", d.frequency},
+         {"why", d.why == DropReason::vanished ? "vanished" : "not_supported"},
+         {"reason", d.reason}}));
+  json fit = keyed_sorted<K::fit>(
+      {{"reduced_chi2", s.reduced_chi2},
+       {"chi2", s.chi2},
+       {"points", s.points},
+       {"parameters", s.parameters},
+       {"converged", s.converged},
+       {"iterations", s.iterations},
+       {"solves", s.solves},
+       {"termination", s.termination},
+       {"covariance_scale", s.covariance_scale},
+       {"quality", s.good ? "good" : "poor"},
+       {"p_value", s.p_value},
+       {"tau_min_reason", s.tau_min_reason.empty() ? absent<json>() : json(s.tau_min_reason)},
+       {"tau_min", noise.tau_min ? json(*noise.tau_min) : absent<json>()},
+       {"tau_max", noise.tau_max ? json(*noise.tau_max) : absent<json>()},
+       {"model_average", keyed_sorted<K::model_average>({{"terms_uncertain", s.terms_uncertain},
+                                                         {"candidates", candidates},
+                                                         {"inclusion", inclusion}})},
+       {"terms_tried", to_string(s.terms_tried)},
+       {"dropped", dropped},
+       {"dropped_lines", dropped_lines},
+       {"warnings", s.warnings},
+       {"method", noise.gmwm ? "gmwm" : "allan"},
+       {"gmwm", noise.gmwm ? to_json(*noise.gmwm) : absent<json>()}});
+  terms(noise.fit.model, fit);
 
-  json slope = json::object();
-  terms(noise.slope.model, slope);
   json readings = json::array();
   for (const SlopeReading& r : noise.slope.readings)
-    readings.push_back({{"term", std::string(to_string(r.term))}, {"tau", r.tau}, {"dev", r.dev},
-                        {"local_slope", r.local_slope}, {"read_tau", r.read_tau}, {"read_dev", r.read_dev}});
-  slope["readings"] = readings;
-  slope["notes"] = noise.slope.notes;
+    readings.push_back(keyed_sorted<K::reading>({{"term", std::string(to_string(r.term))},
+                                                 {"tau", r.tau},
+                                                 {"dev", r.dev},
+                                                 {"local_slope", r.local_slope},
+                                                 {"read_tau", r.read_tau},
+                                                 {"read_dev", r.read_dev}}));
+  json slope = keyed_sorted<K::slope>({{"readings", readings}, {"notes", noise.slope.notes}});
+  terms(noise.slope.model, slope);
 
   json converted = json::object();
   const NoiseModel& m = noise.fit.model;
@@ -236,29 +259,22 @@ nlohmann::json to_json(const ChannelNoise& noise) {
   for (const auto& [term, parameters] : m.terms) {
     json entry = json::object();
     for (const Estimate& e : convert(term, parameters[0], noise.units))
-      entry[e.units] = {{"value", e.value}, {"sigma", e.sigma}};
+      entry[e.units] = keyed_sorted<K::converted_value>({{"value", e.value}, {"sigma", e.sigma}});
     if (entry.empty()) continue;
     for (std::size_t p = 1; p < parameters.size(); ++p)
-      entry[std::string(info(term).parameters[p].converted_key)] = {{"value", parameters[p].value},
-                                                                    {"sigma", parameters[p].sigma}};
+      entry[std::string(info(term).parameters[p].converted_key)] =
+          keyed_sorted<K::converted_value>({{"value", parameters[p].value}, {"sigma", parameters[p].sigma}});
     converted[std::string(to_string(term))] = entry;
   }
 
-  json out = {{"units", noise.units.text()},
-              {"kind", std::string(kind_name(noise.units))},
-              {"fit", fit},
-              {"slope", slope},
-              {"converted", converted}};
-  if (noise.allan_minimum) out["allan_minimum"] = to_json(*noise.allan_minimum, noise.units);
   json bounds = json::object();
   for (const auto& [term, b] : noise.upper_bounds)
-    bounds[std::string(to_string(term))] = {{"value", b.value}, {"units", b.units}, {"level", b.level}, {"tau", b.tau}};
-  if (!bounds.empty()) out["upper_bounds"] = bounds;
-  if (!noise.datasheet.empty()) out["datasheet"] = to_json(noise.datasheet);
-  if (noise.spectrum) out["spectrum"] = to_json(*noise.spectrum);
+    bounds[std::string(to_string(term))] =
+        keyed_sorted<K::upper_bound>({{"value", b.value}, {"units", b.units}, {"level", b.level}, {"tau", b.tau}});
+  json kalibr = absent<json>();
   if (is_gyro(noise.units) || is_accelerometer(noise.units)) {
     const std::string prefix = is_gyro(noise.units) ? "gyroscope" : "accelerometer";
-    json kalibr = json::object();
+    kalibr = json::object();
     for (const TermInfo& entry : term_table()) {
       if (entry.kalibr_key.empty()) continue;
       const std::string key = prefix + "_" + std::string(entry.kalibr_key);
@@ -267,9 +283,18 @@ nlohmann::json to_json(const ChannelNoise& noise) {
       else if (const auto bound = noise.upper_bounds.find(entry.id); bound != noise.upper_bounds.end())
         kalibr[key + "_upper_bound"] = kalibr_density(bound->second.value, noise.units);
     }
-    out["kalibr"] = kalibr;
   }
-  return out;
+  return keyed_sorted<K::noise>(
+      {{"units", noise.units.text()},
+       {"kind", std::string(kind_name(noise.units))},
+       {"fit", fit},
+       {"slope", slope},
+       {"converted", converted},
+       {"allan_minimum", noise.allan_minimum ? to_json(*noise.allan_minimum, noise.units) : absent<json>()},
+       {"upper_bounds", bounds.empty() ? absent<json>() : bounds},
+       {"datasheet", noise.datasheet.empty() ? absent<json>() : to_json(noise.datasheet)},
+       {"spectrum", noise.spectrum ? to_json(*noise.spectrum) : absent<json>()},
+       {"kalibr", kalibr}});
 }
 
 std::string format_table(const std::vector<ChannelNoise>& channels) {

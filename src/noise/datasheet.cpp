@@ -5,6 +5,7 @@
 
 #include "imutk/core/error.hpp"
 #include "imutk/core/json_input.hpp"
+#include "imutk/core/key_table.hpp"
 #include "imutk/noise/analysis.hpp"
 
 namespace imutk::noise {
@@ -70,8 +71,13 @@ std::vector<DatasheetRow> compare(const DatasheetSpec& spec, const ChannelNoise&
 nlohmann::json to_json(const std::vector<DatasheetRow>& rows) {
   nlohmann::json out = nlohmann::json::array();
   for (const DatasheetRow& r : rows)
-    out.push_back({{"quantity", r.quantity}, {"units", r.units}, {"datasheet", r.datasheet}, {"measured", r.measured},
-                   {"lo", r.lo}, {"hi", r.hi}, {"met", r.met}});
+    out.push_back(json_keys::keyed_sorted<datasheet_keys::row>({{"quantity", r.quantity},
+                                                                {"units", r.units},
+                                                                {"datasheet", r.datasheet},
+                                                                {"measured", r.measured},
+                                                                {"lo", r.lo},
+                                                                {"hi", r.hi},
+                                                                {"met", r.met}}));
   return out;
 }
 

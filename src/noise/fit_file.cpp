@@ -1,12 +1,16 @@
 #include "imutk/noise/fit_file.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "imutk/core/error.hpp"
 #include "imutk/core/json_input.hpp"
+#include "imutk/core/key_table.hpp"
 #include "imutk/core/number_format.hpp"
 #include "imutk/noise/terms.hpp"
 
@@ -123,10 +127,27 @@ FitFileChannel channel_summary(const Node& result, const Node& noise) {
   return out;
 }
 
-// The keys of results[].noise, each object's list taken from its writer (analysis.cpp's to_json(ChannelNoise) and
-// the to_json of gmwm_report.cpp, spectrum.cpp and datasheet.cpp), so that a misspelt key at any depth is refused
+// The keys of results[].noise: each object's table is its writer's (analysis.hpp's noise_keys, spectrum.hpp's
+// spectrum_keys, datasheet.hpp's datasheet_keys; the GMWM's below), so that a misspelt key at any depth is refused
 // with its path rather than ignored. Objects keyed by term take the term table's names.
 using Keys = std::vector<std::string>;
+namespace K = noise_keys;
+
+template <std::size_t N>
+Keys keys(const json_keys::KeyTable<N>& table) {
+  return {table.begin(), table.end()};
+}
+
+// The GMWM object (results[].noise.fit.gmwm), written by gmwm_report.cpp's to_json(GmwmSelection). Its tables stay
+// here while issue 20 reworks that writer; a key it adds is added here.
+namespace gmwm_keys {
+using namespace std::string_view_literals;
+constexpr std::array gmwm{"criterion"sv, "levels"sv, "candidates"sv, "processes"sv, "uncertainty"sv};
+constexpr std::array level{"level"sv, "tau"sv, "variance"sv, "lo"sv, "hi"sv, "edf"sv, "fitted"sv};
+constexpr std::array candidate{"terms"sv, "wvic"sv, "objective"sv, "parameters"sv, "converged"sv};
+constexpr std::array uncertainty{"method"sv, "replicates"sv, "failed"sv, "seed"sv, "parameters"sv};
+constexpr std::array parameter{"term"sv, "parameter"sv, "asymptotic"sv, "bootstrap"sv, "replicates"sv};
+}  // namespace gmwm_keys
 
 template <class Check>
 void each(const Node& array, Check check) {
@@ -142,7 +163,7 @@ void check_by_term(const Node& node, Check check) {
   for (const auto& [name, value] : node.members()) check(value);
 }
 
-void check_estimate(const Node& node) { node.only_keys({"value", "sigma", "units"}); }
+void check_estimate(const Node& node) { node.only_keys(K::estimate); }
 
 void check_term(const TermInfo& entry, const Node& term) {
   if (entry.parameters.size() == 1 && entry.parameters[0].key.empty()) {
@@ -151,7 +172,7 @@ void check_term(const TermInfo& entry, const Node& term) {
   }
   Keys keys;
   for (const ParameterInfo& p : entry.parameters) keys.emplace_back(p.key);
-  if (entry.role == FitRole::filter) keys.emplace_back("sample_interval");
+  if (entry.role == FitRole::filter) keys.emplace_back(K::filter_sample_interval);
   term.only_keys(keys);
   for (const ParameterInfo& p : entry.parameters)
     if (const auto parameter = term.find(p.key)) check_estimate(*parameter);
@@ -170,45 +191,36 @@ void check_model(const Node& model, Keys keys) {
         if (const auto term = model.find(name)) check_term(entry, *term);
   if (const auto lines = model.find(sinusoid_term_name))
     each(*lines, [](const Node& line) {
-      line.only_keys({"amplitude", "frequency_hz", "sample_interval"});
+      line.only_keys(K::sinusoid);
       check_estimate(line.at("amplitude"));
     });
 }
 
 void check_gmwm(const Node& gmwm) {
-  gmwm.only_keys({"criterion", "levels", "candidates", "processes", "uncertainty"});
-  if (const auto levels = gmwm.find("levels"))
-    each(*levels, [](const Node& l) { l.only_keys({"level", "tau", "variance", "lo", "hi", "edf", "fitted"}); });
+  gmwm.only_keys(gmwm_keys::gmwm);
+  if (const auto levels = gmwm.find("levels")) each(*levels, [](const Node& l) { l.only_keys(gmwm_keys::level); });
   if (const auto candidates = gmwm.find("candidates"))
-    each(*candidates, [](const Node& c) { c.only_keys({"terms", "wvic", "objective", "parameters", "converged"}); });
+    each(*candidates, [](const Node& c) { c.only_keys(gmwm_keys::candidate); });
   if (const auto processes = gmwm.find("processes")) check_by_term(*processes, [](const Node&) {});
   if (const auto uncertainty = gmwm.find("uncertainty")) {
-    uncertainty->only_keys({"method", "replicates", "failed", "seed", "parameters"});
+    uncertainty->only_keys(gmwm_keys::uncertainty);
     if (const auto parameters = uncertainty->find("parameters"))
-      each(*parameters, [](const Node& p) {
-        p.only_keys({"term", "parameter", "asymptotic", "bootstrap", "replicates"});
-      });
+      each(*parameters, [](const Node& p) { p.only_keys(gmwm_keys::parameter); });
   }
 }
 
 void check_fit(const Node& fit) {
-  check_model(fit, {"reduced_chi2", "chi2",           "points",        "parameters",       "converged",
-                    "iterations",   "solves",         "termination",   "covariance_scale", "quality",
-                    "p_value",      "tau_min_reason", "tau_min",       "tau_max",          "model_average",
-                    "terms_tried",  "dropped",        "dropped_lines", "warnings",         "method",
-                    "gmwm"});
+  check_model(fit, keys(K::fit));
   if (const auto dropped = fit.find("dropped"))
-    each(*dropped, [](const Node& d) { d.only_keys({"term", "why", "reason"}); });
+    each(*dropped, [](const Node& d) { d.only_keys(K::dropped); });
   if (const auto lines = fit.find("dropped_lines"))
-    each(*lines, [](const Node& d) { d.only_keys({"frequency_hz", "why", "reason"}); });
+    each(*lines, [](const Node& d) { d.only_keys(K::dropped_line); });
   if (const auto average = fit.find("model_average")) {
-    average->only_keys({"terms_uncertain", "candidates", "inclusion"});
+    average->only_keys(K::model_average);
     if (const auto candidates = average->find("candidates"))
-      each(*candidates, [](const Node& c) { c.only_keys({"terms", "lines_hz", "weight", "chi2", "parameters"}); });
+      each(*candidates, [](const Node& c) { c.only_keys(K::average_candidate); });
     if (const auto inclusion = average->find("inclusion"))
-      check_by_term(*inclusion, [](const Node& t) {
-        t.only_keys({"weight", "in_model", "unresolved_upper", "reason"});
-      });
+      check_by_term(*inclusion, [](const Node& t) { t.only_keys(K::inclusion); });
   }
   if (const auto gmwm = fit.find("gmwm")) check_gmwm(*gmwm);
 }
@@ -224,27 +236,25 @@ void check_converted(const Node& converted) {
       for (const DatasheetUnit& unit : *units) keys.emplace_back(unit.units);
     for (std::size_t p = 1; p < term.parameters.size(); ++p) keys.emplace_back(term.parameters[p].converted_key);
     entry->only_keys(keys);
-    for (const auto& [key, value] : entry->members()) value.only_keys({"value", "sigma"});
+    for (const auto& [key, value] : entry->members()) value.only_keys(K::converted_value);
   }
 }
 
 void check_allan_minimum(const Node& minimum) {
-  minimum.only_keys({"value", "tau", "lo", "hi", "units", "averages", "rule", "B_equivalent", "datasheet"});
+  minimum.only_keys(K::allan_minimum);
   if (const auto datasheet = minimum.find("datasheet")) {
     Keys keys;
     for (const auto* units : {&info(Term::B).gyro_units, &info(Term::B).accel_units})
       for (const DatasheetUnit& unit : *units) keys.emplace_back(unit.units);
     datasheet->only_keys(keys);
-    for (const auto& [key, value] : datasheet->members()) value.only_keys({"value", "lo", "hi"});
+    for (const auto& [key, value] : datasheet->members()) value.only_keys(K::allan_minimum_value);
   }
 }
 
 void check_spectrum(const Node& spectrum) {
-  spectrum.only_keys({"units", "rate_hz", "segment", "segments", "edf", "confidence", "resolution_hz", "false_alarm",
-                      "bins_tested", "bands", "lines"});
-  if (const auto bands = spectrum.find("bands")) bands->only_keys({"frequency", "psd", "lo", "hi", "edf"});
-  if (const auto lines = spectrum.find("lines"))
-    each(*lines, [](const Node& l) { l.only_keys({"frequency", "amplitude", "power", "ratio", "p_value"}); });
+  spectrum.only_keys(spectrum_keys::spectrum);
+  if (const auto bands = spectrum.find("bands")) bands->only_keys(spectrum_keys::bands);
+  if (const auto lines = spectrum.find("lines")) each(*lines, [](const Node& l) { l.only_keys(spectrum_keys::line); });
 }
 
 void check_kalibr(const Node& kalibr) {
@@ -259,24 +269,19 @@ void check_kalibr(const Node& kalibr) {
 }
 
 void check_noise(const Node& noise) {
-  noise.only_keys({"units", "kind", "fit", "slope", "converted", "allan_minimum", "upper_bounds", "datasheet",
-                   "spectrum", "kalibr"});
+  noise.only_keys(K::noise);
   check_fit(noise.at("fit"));
   if (const auto slope = noise.find("slope")) {
-    check_model(*slope, {"readings", "notes"});
+    check_model(*slope, keys(K::slope));
     if (const auto readings = slope->find("readings"))
-      each(*readings, [](const Node& r) {
-        r.only_keys({"term", "tau", "dev", "local_slope", "read_tau", "read_dev"});
-      });
+      each(*readings, [](const Node& r) { r.only_keys(K::reading); });
   }
   if (const auto converted = noise.find("converted")) check_converted(*converted);
   if (const auto minimum = noise.find("allan_minimum")) check_allan_minimum(*minimum);
   if (const auto bounds = noise.find("upper_bounds"))
-    check_by_term(*bounds, [](const Node& b) { b.only_keys({"value", "units", "level", "tau"}); });
+    check_by_term(*bounds, [](const Node& b) { b.only_keys(K::upper_bound); });
   if (const auto datasheet = noise.find("datasheet"))
-    each(*datasheet, [](const Node& r) {
-      r.only_keys({"quantity", "units", "datasheet", "measured", "lo", "hi", "met"});
-    });
+    each(*datasheet, [](const Node& r) { r.only_keys(datasheet_keys::row); });
   if (const auto spectrum = noise.find("spectrum")) check_spectrum(*spectrum);
   if (const auto kalibr = noise.find("kalibr")) check_kalibr(*kalibr);
 }

@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/key_table.hpp"
 
 namespace imutk::noise {
 namespace {
@@ -246,24 +247,36 @@ Spectrum welch_spectrum(std::span<const double> samples, double rate_hz, const s
 }
 
 nlohmann::json to_json(const Spectrum& s) {
-  nlohmann::json bands = {{"frequency", nlohmann::json::array()}, {"psd", nlohmann::json::array()},
-                          {"lo", nlohmann::json::array()},        {"hi", nlohmann::json::array()},
-                          {"edf", nlohmann::json::array()}};
+  using json_keys::keyed_sorted;
+  nlohmann::json frequency = nlohmann::json::array(), psd = nlohmann::json::array(), lo = nlohmann::json::array(),
+                 hi = nlohmann::json::array(), edf = nlohmann::json::array();
   for (const Spectrum::Band& b : s.view) {
-    bands["frequency"].push_back(b.frequency);
-    bands["psd"].push_back(b.psd);
-    bands["lo"].push_back(b.lo);
-    bands["hi"].push_back(b.hi);
-    bands["edf"].push_back(b.edf);
+    frequency.push_back(b.frequency);
+    psd.push_back(b.psd);
+    lo.push_back(b.lo);
+    hi.push_back(b.hi);
+    edf.push_back(b.edf);
   }
   nlohmann::json lines = nlohmann::json::array();
   for (const SpectralLine& l : s.lines)
-    lines.push_back({{"frequency", l.frequency}, {"amplitude", l.amplitude}, {"power", l.power}, {"ratio", l.ratio},
-                     {"p_value", l.p_value}});
-  return {{"units", s.units},           {"rate_hz", s.rate_hz},         {"segment", s.segment},
-          {"segments", s.segments},     {"edf", s.edf},                 {"confidence", s.confidence},
-          {"resolution_hz", s.resolution_hz}, {"false_alarm", s.false_alarm}, {"bins_tested", s.bins_tested},
-          {"bands", bands},             {"lines", lines}};
+    lines.push_back(keyed_sorted<spectrum_keys::line>({{"frequency", l.frequency},
+                                                       {"amplitude", l.amplitude},
+                                                       {"power", l.power},
+                                                       {"ratio", l.ratio},
+                                                       {"p_value", l.p_value}}));
+  return keyed_sorted<spectrum_keys::spectrum>(
+      {{"units", s.units},
+       {"rate_hz", s.rate_hz},
+       {"segment", s.segment},
+       {"segments", s.segments},
+       {"edf", s.edf},
+       {"confidence", s.confidence},
+       {"resolution_hz", s.resolution_hz},
+       {"false_alarm", s.false_alarm},
+       {"bins_tested", s.bins_tested},
+       {"bands", keyed_sorted<spectrum_keys::bands>(
+                     {{"frequency", frequency}, {"psd", psd}, {"lo", lo}, {"hi", hi}, {"edf", edf}})},
+       {"lines", lines}});
 }
 
 }  // namespace imutk::noise

@@ -1,15 +1,24 @@
 // Issue 24: the noise fit file's results[].noise is read strictly. Every file the current writer produces reads
 // (default fit, --method gmwm, SIN lines, --datasheet, on the EPFL log and a generated 6-axis log), and an unknown
-// key injected at any depth of those files is refused naming its full path.
+// key injected at any depth of those files is refused naming its full path; the writers write exactly the keys of
+// the tables beside them.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "imutk/core/error.hpp"
+#include "imutk/noise/analysis.hpp"
+#include "imutk/noise/datasheet.hpp"
 #include "imutk/noise/fit_file.hpp"
+#include "imutk/noise/spectrum.hpp"
+#include "imutk/noise/terms.hpp"
 #include "sanitized_build.hpp"
 #include "shared_data.hpp"
 
@@ -132,6 +141,95 @@ std::vector<Site> sites() {
   return out;
 }
 
+// The keys written in each object of results[].noise that has a table beside its writer (analysis.hpp's noise_keys,
+// spectrum.hpp, datasheet.hpp), by table name; a model's terms and SIN lines are not its table's keys.
+using Seen = std::map<std::string, std::set<std::string>>;
+
+template <std::size_t N>
+std::set<std::string> table_keys(const std::array<std::string_view, N>& table) {
+  return {table.begin(), table.end()};
+}
+
+std::map<std::string, std::set<std::string>> noise_tables() {
+  namespace K = noise_keys;
+  return {{"noise", table_keys(K::noise)},
+          {"fit", table_keys(K::fit)},
+          {"estimate", table_keys(K::estimate)},
+          {"sinusoid", table_keys(K::sinusoid)},
+          {"dropped", table_keys(K::dropped)},
+          {"dropped_line", table_keys(K::dropped_line)},
+          {"model_average", table_keys(K::model_average)},
+          {"average_candidate", table_keys(K::average_candidate)},
+          {"inclusion", table_keys(K::inclusion)},
+          {"slope", table_keys(K::slope)},
+          {"reading", table_keys(K::reading)},
+          {"converted_value", table_keys(K::converted_value)},
+          {"upper_bound", table_keys(K::upper_bound)},
+          {"allan_minimum", table_keys(K::allan_minimum)},
+          {"allan_minimum_value", table_keys(K::allan_minimum_value)},
+          {"datasheet_row", table_keys(datasheet_keys::row)},
+          {"spectrum", table_keys(spectrum_keys::spectrum)},
+          {"bands", table_keys(spectrum_keys::bands)},
+          {"line", table_keys(spectrum_keys::line)}};
+}
+
+void note_keys(const Json& object, const std::string& table, Seen& seen) {
+  for (const auto& [key, value] : object.items()) seen[table].insert(key);
+}
+void note_each(const Json& array, const std::string& table, Seen& seen) {
+  for (const Json& element : array) note_keys(element, table, seen);
+}
+void note_values(const Json& object, const std::string& table, Seen& seen) {
+  for (const auto& [key, value] : object.items()) note_keys(value, table, seen);
+}
+
+// A model (fit, slope): its terms' estimates and SIN lines, its own keys under `table`.
+void note_model(const Json& model, const std::string& table, Seen& seen) {
+  for (const auto& [key, value] : model.items()) {
+    if (term_named(key) || key == "gauss_markov") {
+      if (value.contains("value")) {
+        note_keys(value, "estimate", seen);
+        continue;
+      }
+      for (const auto& [parameter, estimate] : value.items())
+        if (estimate.is_object()) note_keys(estimate, "estimate", seen);
+    } else if (key == sinusoid_term_name) {
+      note_each(value, "sinusoid", seen);
+      for (const Json& line : value) note_keys(line.at("amplitude"), "estimate", seen);
+    } else {
+      seen[table].insert(key);
+    }
+  }
+}
+
+void note_noise(const Json& noise, Seen& seen) {
+  note_keys(noise, "noise", seen);
+  const Json& fit = noise.at("fit");
+  note_model(fit, "fit", seen);
+  if (fit.contains("dropped")) note_each(fit.at("dropped"), "dropped", seen);
+  if (fit.contains("dropped_lines")) note_each(fit.at("dropped_lines"), "dropped_line", seen);
+  if (fit.contains("model_average")) {
+    const Json& average = fit.at("model_average");
+    note_keys(average, "model_average", seen);
+    note_each(average.at("candidates"), "average_candidate", seen);
+    note_values(average.at("inclusion"), "inclusion", seen);
+  }
+  note_model(noise.at("slope"), "slope", seen);
+  note_each(noise.at("slope").at("readings"), "reading", seen);
+  for (const auto& [term, entry] : noise.at("converted").items()) note_values(entry, "converted_value", seen);
+  if (noise.contains("upper_bounds")) note_values(noise.at("upper_bounds"), "upper_bound", seen);
+  if (noise.contains("allan_minimum")) {
+    note_keys(noise.at("allan_minimum"), "allan_minimum", seen);
+    note_values(noise.at("allan_minimum").at("datasheet"), "allan_minimum_value", seen);
+  }
+  if (noise.contains("datasheet")) note_each(noise.at("datasheet"), "datasheet_row", seen);
+  if (noise.contains("spectrum")) {
+    note_keys(noise.at("spectrum"), "spectrum", seen);
+    note_keys(noise.at("spectrum").at("bands"), "bands", seen);
+    note_each(noise.at("spectrum").at("lines"), "line", seen);
+  }
+}
+
 TEST(FitFileStrict, TheEpflFitRefusesAnUnknownKeyAtEveryDepth) {
   IMUTK_REQUIRE_SHARED(csv, "real/epfl_gyro_100hz.csv");
   const int found = expect_strict(allan_variance(shell_quote(csv)), sites(), "epfl.json");
@@ -158,15 +256,27 @@ TEST(FitFileStrict, EveryWriterVariantReadsAndRefusesUnknownKeys) {
       {log + " --columns gl --terms Q,N,B,K,R,SIN", {"SIN"}},
       {log + " --datasheet " + shell_quote(datasheet), {"datasheet"}},
   };
+  Seen seen;
   for (const Variant& v : variants) {
     const std::string text = allan_variance(v.arguments);
     std::vector<Site> all = sites();
     EXPECT_GE(expect_strict(text, all, v.arguments), 12) << v.arguments;
     const Json root = Json::parse(text);
+    for (const Json& result : root.at("results")) note_noise(result.at("noise"), seen);
     for (const std::string& key : v.must_have)
       EXPECT_TRUE(root.dump().find("\"" + key + "\"") != std::string::npos) << v.arguments << " lacks " << key;
     // Every channel (gyro and accelerometer) reads, not only the first.
     EXPECT_EQ(read_fit_file(text, v.arguments).models().size(), root.at("results").size()) << v.arguments;
+  }
+  // The writers write only their tables' keys, and together these variants write all of them but two: tau_max
+  // (only with an upper --fit-range) and the dropped lines' keys (no line of these logs is dropped).
+  for (const auto& [name, table] : noise_tables()) {
+    for (const std::string& key : seen[name]) EXPECT_EQ(table.count(key), 1u) << name << " has " << key;
+    for (const std::string& key : table) {
+      if (!(name == "fit" && key == "tau_max") && name != "dropped_line") {
+        EXPECT_EQ(seen[name].count(key), 1u) << name << " never writes " << key;
+      }
+    }
   }
 }
 

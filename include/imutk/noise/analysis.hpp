@@ -38,9 +38,11 @@
 //   }
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <map>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "imutk/allan/deviation.hpp"
@@ -90,6 +92,46 @@ struct ChannelNoise {
 // the gaps `breaks` (io::ImuLog::breaks) segmenting its wavelet variance as they segment the Allan curve.
 ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {},
                      std::span<const double> samples = {}, std::span<const std::size_t> breaks = {});
+
+// The keys of each object to_json(ChannelNoise) writes, one table per object (core/key_table.hpp): the writers
+// (analysis.cpp) build each object from its table and read_fit_file (fit_file.cpp) accepts exactly the table.
+// Objects keyed by term take the term table's names (terms.hpp); the spectrum's, the datasheet rows' and the
+// GMWM's tables are beside their writers (spectrum.hpp, datasheet.hpp; fit_file.cpp for gmwm_report.cpp's).
+namespace noise_keys {
+using namespace std::string_view_literals;
+// results[].noise
+inline constexpr std::array noise{"units"sv, "kind"sv, "fit"sv, "slope"sv, "converted"sv, "allan_minimum"sv, "upper_bounds"sv, "datasheet"sv, "spectrum"sv, "kalibr"sv};
+// noise.fit besides the model's terms
+inline constexpr std::array fit{"reduced_chi2"sv, "chi2"sv, "points"sv, "parameters"sv, "converged"sv, "iterations"sv, "solves"sv, "termination"sv, "covariance_scale"sv, "quality"sv, "p_value"sv, "tau_min_reason"sv, "tau_min"sv, "tau_max"sv, "model_average"sv, "terms_tried"sv, "dropped"sv, "dropped_lines"sv, "warnings"sv, "method"sv, "gmwm"sv};
+// a term's estimate (or each parameter of a term of several)
+inline constexpr std::array estimate{"value"sv, "sigma"sv, "units"sv};
+// each line under SIN
+inline constexpr std::array sinusoid{"amplitude"sv, "frequency_hz"sv, "sample_interval"sv};
+// fit.dropped[]
+inline constexpr std::array dropped{"term"sv, "why"sv, "reason"sv};
+// fit.dropped_lines[]
+inline constexpr std::array dropped_line{"frequency_hz"sv, "why"sv, "reason"sv};
+// fit.model_average
+inline constexpr std::array model_average{"terms_uncertain"sv, "candidates"sv, "inclusion"sv};
+// fit.model_average.candidates[]
+inline constexpr std::array average_candidate{"terms"sv, "lines_hz"sv, "weight"sv, "chi2"sv, "parameters"sv};
+// fit.model_average.inclusion.<term>
+inline constexpr std::array inclusion{"weight"sv, "in_model"sv, "unresolved_upper"sv, "reason"sv};
+// noise.slope besides the model's terms
+inline constexpr std::array slope{"readings"sv, "notes"sv};
+// slope.readings[]
+inline constexpr std::array reading{"term"sv, "tau"sv, "dev"sv, "local_slope"sv, "read_tau"sv, "read_dev"sv};
+// converted.<term>.<units or converted key>
+inline constexpr std::array converted_value{"value"sv, "sigma"sv};
+// upper_bounds.<term>
+inline constexpr std::array upper_bound{"value"sv, "units"sv, "level"sv, "tau"sv};
+// noise.allan_minimum
+inline constexpr std::array allan_minimum{"value"sv, "tau"sv, "lo"sv, "hi"sv, "units"sv, "averages"sv, "rule"sv, "B_equivalent"sv, "datasheet"sv};
+// allan_minimum.datasheet.<units>
+inline constexpr std::array allan_minimum_value{"value"sv, "lo"sv, "hi"sv};
+// A filter term's (LP) key beside its parameters.
+inline constexpr std::string_view filter_sample_interval = "sample_interval";
+}  // namespace noise_keys
 
 [[nodiscard]] nlohmann::json to_json(const Estimate& estimate);
 // {"value", "tau", "lo", "hi", "units", "averages", "rule", "B_equivalent" (= value / 0.664),

@@ -6,6 +6,7 @@
 // its confidence bounds. "met" when the measured value is at most the datasheet's.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -31,6 +32,12 @@ struct DatasheetRow {
 };
 
 [[nodiscard]] std::vector<DatasheetRow> compare(const DatasheetSpec& spec, const ChannelNoise& channel);
+// [{"quantity", "units", "datasheet", "measured", "lo", "hi", "met"}]: each row's keys are datasheet_keys::row
+// (core/key_table.hpp), which read_fit_file accepts.
+namespace datasheet_keys {
+using namespace std::string_view_literals;
+inline constexpr std::array row{"quantity"sv, "units"sv, "datasheet"sv, "measured"sv, "lo"sv, "hi"sv, "met"sv};
+}  // namespace datasheet_keys
 [[nodiscard]] nlohmann::json to_json(const std::vector<DatasheetRow>& rows);
 [[nodiscard]] std::string format_datasheet(const std::vector<DatasheetRow>& rows);
 

@@ -22,9 +22,11 @@
 //    adjacent Hann bins), so the file stays small; the lines keep the full resolution.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace imutk::noise {
@@ -79,5 +81,12 @@ struct Spectrum {
 //  "bands": {"frequency": [...], "psd": [...], "lo": [...], "hi": [...], "edf": [...]},
 //  "lines": [{"frequency", "amplitude", "power", "ratio", "p_value"}]}   (written for readers, not read back)
 [[nodiscard]] nlohmann::json to_json(const Spectrum& spectrum);
+// Its keys, one table per object (core/key_table.hpp), which read_fit_file accepts.
+namespace spectrum_keys {
+using namespace std::string_view_literals;
+inline constexpr std::array spectrum{"units"sv, "rate_hz"sv, "segment"sv, "segments"sv, "edf"sv, "confidence"sv, "resolution_hz"sv, "false_alarm"sv, "bins_tested"sv, "bands"sv, "lines"sv};
+inline constexpr std::array bands{"frequency"sv, "psd"sv, "lo"sv, "hi"sv, "edf"sv};
+inline constexpr std::array line{"frequency"sv, "amplitude"sv, "power"sv, "ratio"sv, "p_value"sv};
+}  // namespace spectrum_keys
 
 }  // namespace imutk::noise
