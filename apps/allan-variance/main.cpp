@@ -14,18 +14,18 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "noise_fit.hpp"
-#include "recording_options.hpp"
-#include "imutk/allan/deviation.hpp"
 #include "imutk/allan/batch.hpp"
 #include "imutk/allan/curve_text.hpp"
+#include "imutk/allan/deviation.hpp"
 #include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/io/log_formats.hpp"
-#include "imutk/io/reader.hpp"
 #include "imutk/io/option_text.hpp"
+#include "imutk/io/reader.hpp"
 #include "imutk/io/timing.hpp"
 #include "imutk/noise/fit_file.hpp"
+#include "noise_fit.hpp"
+#include "recording_options.hpp"
 
 namespace {
 

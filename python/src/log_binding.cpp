@@ -8,14 +8,14 @@
 #include <utility>
 
 #include "bindings.hpp"
-#include "json_value.hpp"
-#include "numpy_io.hpp"
-#include "read_options.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/core/parallel.hpp"
 #include "imutk/io/log_formats.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/noise/fit_file.hpp"
+#include "json_value.hpp"
+#include "numpy_io.hpp"
+#include "read_options.hpp"
 
 namespace py = pybind11;
 

@@ -39,9 +39,8 @@ constexpr std::array<LogFormatInfo, 7> kFormats{{
 
 constexpr bool magics_fit() {
   return std::all_of(kFormats.begin(), kFormats.end(), [](const LogFormatInfo& f) {
-    return std::all_of(f.magics.begin(), f.magics.end(), [](std::string_view m) {
-      return !m.empty() && m.size() <= log_probe_bytes;
-    });
+    return std::all_of(f.magics.begin(), f.magics.end(),
+                       [](std::string_view m) { return !m.empty() && m.size() <= log_probe_bytes; });
   });
 }
 static_assert(magics_fit(), "a magic longer than log_probe_bytes would never match");

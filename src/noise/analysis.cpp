@@ -205,41 +205,41 @@ nlohmann::json to_json(const ChannelNoise& noise) {
                                                              {"parameters", c.parameters}}));
   json inclusion = json::object();
   for (const TermInclusion& t : s.inclusion)
-    inclusion[std::string(to_string(t.term))] = keyed_sorted<K::inclusion>(
-        {{"weight", t.weight},
-         {"in_model", t.in_model},
-         {"unresolved_upper", t.upper ? json(*t.upper) : absent<json>()},
-         {"reason", t.reason.empty() ? absent<json>() : json(t.reason)}});
+    inclusion[std::string(to_string(t.term))] =
+        keyed_sorted<K::inclusion>({{"weight", t.weight},
+                                    {"in_model", t.in_model},
+                                    {"unresolved_upper", t.upper ? json(*t.upper) : absent<json>()},
+                                    {"reason", t.reason.empty() ? absent<json>() : json(t.reason)}});
   json dropped_lines = json::array();
   for (const DroppedLine& d : s.dropped_lines)
-    dropped_lines.push_back(keyed_sorted<K::dropped_line>(
-        {{"frequency_hz", d.frequency},
-         {"why", d.why == DropReason::vanished ? "vanished" : "not_supported"},
-         {"reason", d.reason}}));
-  json fit = keyed_sorted<K::fit>(
-      {{"reduced_chi2", s.reduced_chi2},
-       {"chi2", s.chi2},
-       {"points", s.points},
-       {"parameters", s.parameters},
-       {"converged", s.converged},
-       {"iterations", s.iterations},
-       {"solves", s.solves},
-       {"termination", s.termination},
-       {"covariance_scale", s.covariance_scale},
-       {"quality", s.good ? "good" : "poor"},
-       {"p_value", s.p_value},
-       {"tau_min_reason", s.tau_min_reason.empty() ? absent<json>() : json(s.tau_min_reason)},
-       {"tau_min", noise.tau_min ? json(*noise.tau_min) : absent<json>()},
-       {"tau_max", noise.tau_max ? json(*noise.tau_max) : absent<json>()},
-       {"model_average", keyed_sorted<K::model_average>({{"terms_uncertain", s.terms_uncertain},
-                                                         {"candidates", candidates},
-                                                         {"inclusion", inclusion}})},
-       {"terms_tried", to_string(s.terms_tried)},
-       {"dropped", dropped},
-       {"dropped_lines", dropped_lines},
-       {"warnings", s.warnings},
-       {"method", noise.gmwm ? "gmwm" : "allan"},
-       {"gmwm", noise.gmwm ? to_json(*noise.gmwm) : absent<json>()}});
+    dropped_lines.push_back(
+        keyed_sorted<K::dropped_line>({{"frequency_hz", d.frequency},
+                                       {"why", d.why == DropReason::vanished ? "vanished" : "not_supported"},
+                                       {"reason", d.reason}}));
+  json fit =
+      keyed_sorted<K::fit>({{"reduced_chi2", s.reduced_chi2},
+                            {"chi2", s.chi2},
+                            {"points", s.points},
+                            {"parameters", s.parameters},
+                            {"converged", s.converged},
+                            {"iterations", s.iterations},
+                            {"solves", s.solves},
+                            {"termination", s.termination},
+                            {"covariance_scale", s.covariance_scale},
+                            {"quality", s.good ? "good" : "poor"},
+                            {"p_value", s.p_value},
+                            {"tau_min_reason", s.tau_min_reason.empty() ? absent<json>() : json(s.tau_min_reason)},
+                            {"tau_min", noise.tau_min ? json(*noise.tau_min) : absent<json>()},
+                            {"tau_max", noise.tau_max ? json(*noise.tau_max) : absent<json>()},
+                            {"model_average", keyed_sorted<K::model_average>({{"terms_uncertain", s.terms_uncertain},
+                                                                              {"candidates", candidates},
+                                                                              {"inclusion", inclusion}})},
+                            {"terms_tried", to_string(s.terms_tried)},
+                            {"dropped", dropped},
+                            {"dropped_lines", dropped_lines},
+                            {"warnings", s.warnings},
+                            {"method", noise.gmwm ? "gmwm" : "allan"},
+                            {"gmwm", noise.gmwm ? to_json(*noise.gmwm) : absent<json>()}});
   terms(noise.fit.model, fit);
 
   json readings = json::array();

@@ -211,10 +211,8 @@ void check_gmwm(const Node& gmwm) {
 
 void check_fit(const Node& fit) {
   check_model(fit, keys(K::fit));
-  if (const auto dropped = fit.find("dropped"))
-    each(*dropped, [](const Node& d) { d.only_keys(K::dropped); });
-  if (const auto lines = fit.find("dropped_lines"))
-    each(*lines, [](const Node& d) { d.only_keys(K::dropped_line); });
+  if (const auto dropped = fit.find("dropped")) each(*dropped, [](const Node& d) { d.only_keys(K::dropped); });
+  if (const auto lines = fit.find("dropped_lines")) each(*lines, [](const Node& d) { d.only_keys(K::dropped_line); });
   if (const auto average = fit.find("model_average")) {
     average->only_keys(K::model_average);
     if (const auto candidates = average->find("candidates"))
@@ -273,8 +271,7 @@ void check_noise(const Node& noise) {
   check_fit(noise.at("fit"));
   if (const auto slope = noise.find("slope")) {
     check_model(*slope, keys(K::slope));
-    if (const auto readings = slope->find("readings"))
-      each(*readings, [](const Node& r) { r.only_keys(K::reading); });
+    if (const auto readings = slope->find("readings")) each(*readings, [](const Node& r) { r.only_keys(K::reading); });
   }
   if (const auto converted = noise.find("converted")) check_converted(*converted);
   if (const auto minimum = noise.find("allan_minimum")) check_allan_minimum(*minimum);

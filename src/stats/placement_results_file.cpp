@@ -127,7 +127,8 @@ Json group_json(const ResultsGroup& entry) {
                             ? Json::array({(*group.position_m)[0], (*group.position_m)[1], (*group.position_m)[2]})
                             : Json(nullptr);
   Json oadev = Json::array();
-  for (const auto& p : group.oadev) oadev.push_back(keyed<K::group_point>({{"m", p.m}, {"tau", p.tau}, {"dev", p.dev}}));
+  for (const auto& p : group.oadev)
+    oadev.push_back(keyed<K::group_point>({{"m", p.m}, {"tau", p.tau}, {"dev", p.dev}}));
   const Json published =
       keyed<K::published>({{"std", group.published_std ? check(*group.published_std) : absent()},
                            {"mean", group.published_mean ? check(*group.published_mean) : absent()}});
@@ -184,16 +185,15 @@ Json across_json(const AcrossPlacements& a, double confidence) {
 }
 
 Json paired_json(const PairedComparison& m) {
-  return keyed<K::paired>(
-      {{"factor", m.factor},
-       {"placement", m.placement},
-       {"others", conditions(m.others)},
-       {"level_a", m.level_a},
-       {"level_b", m.level_b},
-       {"std", comparison(m.std_effect)},
-       {"mean_shift", keyed<K::mean_shift>({{"difference", m.mean_shift.difference},
-                                            {"ci", interval(m.mean_shift.ci)},
-                                            {"p", m.mean_shift.p}})}});
+  return keyed<K::paired>({{"factor", m.factor},
+                           {"placement", m.placement},
+                           {"others", conditions(m.others)},
+                           {"level_a", m.level_a},
+                           {"level_b", m.level_b},
+                           {"std", comparison(m.std_effect)},
+                           {"mean_shift", keyed<K::mean_shift>({{"difference", m.mean_shift.difference},
+                                                                {"ci", interval(m.mean_shift.ci)},
+                                                                {"p", m.mean_shift.p}})}});
 }
 
 // --- reading ---------------------------------------------------------------------------------------------------
@@ -610,25 +610,26 @@ nlohmann::ordered_json to_json(const PlacementResultsFile& file) {
   const ResultsProvenance& p = file.provenance;
   Json recordings = Json::array();
   for (const auto& r : p.recordings)
-    recordings.push_back(keyed<K::provenance_recording>(
-        {{"entry", r.entry}, {"file", r.file}, {"variable_or_column", r.variable_or_column}, {"excluded", r.excluded}}));
-  Json out = keyed<K::root>(
-      {{"schema_version", placement_results_schema_version},
-       {"name", file.name},
-       {"signal", keyed<K::signal>({{"name", file.signal_name}, {"units", file.units}})},
-       {"design", keyed<K::design>({{"factors", factors}, {"paired", file.paired}})},
-       {"confidence", file.confidence},
-       {"recommendation", recommendation},
-       {"groups", groups},
-       {"tests", keyed<K::tests>({{"across_placements", across}, {"paired", paired}})},
-       {"findings", file.findings},
-       {"provenance", keyed<K::provenance>({{"manifest", p.manifest},
-                                            {"source", p.source},
-                                            {"migration", p.migration},
-                                            {"tool", p.tool},
-                                            {"command", p.command},
-                                            {"generated_utc", p.generated_utc},
-                                            {"recordings", recordings}})}});
+    recordings.push_back(keyed<K::provenance_recording>({{"entry", r.entry},
+                                                         {"file", r.file},
+                                                         {"variable_or_column", r.variable_or_column},
+                                                         {"excluded", r.excluded}}));
+  Json out = keyed<K::root>({{"schema_version", placement_results_schema_version},
+                             {"name", file.name},
+                             {"signal", keyed<K::signal>({{"name", file.signal_name}, {"units", file.units}})},
+                             {"design", keyed<K::design>({{"factors", factors}, {"paired", file.paired}})},
+                             {"confidence", file.confidence},
+                             {"recommendation", recommendation},
+                             {"groups", groups},
+                             {"tests", keyed<K::tests>({{"across_placements", across}, {"paired", paired}})},
+                             {"findings", file.findings},
+                             {"provenance", keyed<K::provenance>({{"manifest", p.manifest},
+                                                                  {"source", p.source},
+                                                                  {"migration", p.migration},
+                                                                  {"tool", p.tool},
+                                                                  {"command", p.command},
+                                                                  {"generated_utc", p.generated_utc},
+                                                                  {"recordings", recordings}})}});
   for (const auto& [key, part] : file.parts.items()) out[key] = part;
   return out;
 }

@@ -286,7 +286,6 @@ TEST(PlacementResultsFile, BootstrapSigmaMatchesTheSpreadOfPooledStdAndChiSquare
   EXPECT_LT(mean_of(bootstrap_sigma), 1.4 * observed) << "bootstrap " << mean_of(bootstrap_sigma);
 }
 
-
 namespace key_tables {
 
 using Keys = std::set<std::string>;

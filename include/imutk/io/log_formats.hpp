@@ -2,7 +2,8 @@
 // The log formats read_log knows, as one table: each format's name, the magic bytes its files begin with, its file
 // extensions and its description. read_log's probe, the commands' help texts and the Python package's suffix list
 // (imutk.log_suffixes, which picks a folder's logs by name) all come from it, so a new format is a row here, its
-// reader with its LogFormat value (reader.hpp) and its case in read_log's switch (reader.cpp), its fuzz target and its README row.
+// reader with its LogFormat value (reader.hpp) and its case in read_log's switch (reader.cpp), its fuzz target and its
+// README row.
 #include <cstddef>
 #include <filesystem>
 #include <span>

@@ -36,10 +36,9 @@
 //     "spectrum": {...}  (when the samples were given: spectrum.hpp's to_json, Welch PSD bands and lines)
 //     "kalibr": {"gyroscope_noise_density": x, "gyroscope_random_walk": y}   (or accelerometer_*; present terms only)
 //   }
-#include <nlohmann/json.hpp>
-
 #include <array>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
@@ -100,9 +99,15 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
 namespace noise_keys {
 using namespace std::string_view_literals;
 // results[].noise
-inline constexpr std::array noise{"units"sv, "kind"sv, "fit"sv, "slope"sv, "converted"sv, "allan_minimum"sv, "upper_bounds"sv, "datasheet"sv, "spectrum"sv, "kalibr"sv};
+inline constexpr std::array noise{"units"sv,         "kind"sv,         "fit"sv,       "slope"sv,    "converted"sv,
+                                  "allan_minimum"sv, "upper_bounds"sv, "datasheet"sv, "spectrum"sv, "kalibr"sv};
 // noise.fit besides the model's terms
-inline constexpr std::array fit{"reduced_chi2"sv, "chi2"sv, "points"sv, "parameters"sv, "converged"sv, "iterations"sv, "solves"sv, "termination"sv, "covariance_scale"sv, "quality"sv, "p_value"sv, "tau_min_reason"sv, "tau_min"sv, "tau_max"sv, "model_average"sv, "terms_tried"sv, "dropped"sv, "dropped_lines"sv, "warnings"sv, "method"sv, "gmwm"sv};
+inline constexpr std::array fit{
+    "reduced_chi2"sv, "chi2"sv,           "points"sv,        "parameters"sv,       "converged"sv,
+    "iterations"sv,   "solves"sv,         "termination"sv,   "covariance_scale"sv, "quality"sv,
+    "p_value"sv,      "tau_min_reason"sv, "tau_min"sv,       "tau_max"sv,          "model_average"sv,
+    "terms_tried"sv,  "dropped"sv,        "dropped_lines"sv, "warnings"sv,         "method"sv,
+    "gmwm"sv};
 // a term's estimate (or each parameter of a term of several)
 inline constexpr std::array estimate{"value"sv, "sigma"sv, "units"sv};
 // each line under SIN
@@ -126,7 +131,8 @@ inline constexpr std::array converted_value{"value"sv, "sigma"sv};
 // upper_bounds.<term>
 inline constexpr std::array upper_bound{"value"sv, "units"sv, "level"sv, "tau"sv};
 // noise.allan_minimum
-inline constexpr std::array allan_minimum{"value"sv, "tau"sv, "lo"sv, "hi"sv, "units"sv, "averages"sv, "rule"sv, "B_equivalent"sv, "datasheet"sv};
+inline constexpr std::array allan_minimum{"value"sv,    "tau"sv,  "lo"sv,           "hi"sv,       "units"sv,
+                                          "averages"sv, "rule"sv, "B_equivalent"sv, "datasheet"sv};
 // allan_minimum.datasheet.<units>
 inline constexpr std::array allan_minimum_value{"value"sv, "lo"sv, "hi"sv};
 // A filter term's (LP) key beside its parameters.

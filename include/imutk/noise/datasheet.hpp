@@ -4,9 +4,8 @@
 //        "accelerometer": {"vrw_m_per_s_per_sqrt_h": 0.02, "bias_stability_ug": 40}}  (any subset of the keys).
 // Measured: ARW/VRW = the fit's N (1 sigma interval), bias stability = the Allan minimum (allan_minimum.hpp) with
 // its confidence bounds. "met" when the measured value is at most the datasheet's.
-#include <nlohmann/json.hpp>
-
 #include <array>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>

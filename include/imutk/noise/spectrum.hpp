@@ -20,10 +20,9 @@
 //  - View: for the JSON, the table and the figure the bins are averaged into bands about 20 per decade wide (each
 //    band's edf nu b / (1 + 2 c (b - 1) / b) for b bins whose neighbours correlate c = 1/4, the squared overlap of
 //    adjacent Hann bins), so the file stays small; the lines keep the full resolution.
-#include <nlohmann/json.hpp>
-
 #include <array>
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
@@ -84,7 +83,9 @@ struct Spectrum {
 // Its keys, one table per object (core/key_table.hpp), which read_fit_file accepts.
 namespace spectrum_keys {
 using namespace std::string_view_literals;
-inline constexpr std::array spectrum{"units"sv, "rate_hz"sv, "segment"sv, "segments"sv, "edf"sv, "confidence"sv, "resolution_hz"sv, "false_alarm"sv, "bins_tested"sv, "bands"sv, "lines"sv};
+inline constexpr std::array spectrum{"units"sv,       "rate_hz"sv,    "segment"sv,       "segments"sv,
+                                     "edf"sv,         "confidence"sv, "resolution_hz"sv, "false_alarm"sv,
+                                     "bins_tested"sv, "bands"sv,      "lines"sv};
 inline constexpr std::array bands{"frequency"sv, "psd"sv, "lo"sv, "hi"sv, "edf"sv};
 inline constexpr std::array line{"frequency"sv, "amplitude"sv, "power"sv, "ratio"sv, "p_value"sv};
 }  // namespace spectrum_keys
