@@ -4,8 +4,8 @@
 //        "accelerometer": {"vrw_m_per_s_per_sqrt_h": 0.02, "bias_stability_ug": 40}}  (any subset of the keys).
 // Measured: ARW/VRW = the fit's N (1 sigma interval), bias stability = the Allan minimum (allan_minimum.hpp) with
 // its confidence bounds. "met" when the measured value is at most the datasheet's.
+#include <array>
 #include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 #include <string_view>
@@ -31,6 +31,12 @@ struct DatasheetRow {
 };
 
 [[nodiscard]] std::vector<DatasheetRow> compare(const DatasheetSpec& spec, const ChannelNoise& channel);
+// [{"quantity", "units", "datasheet", "measured", "lo", "hi", "met"}]: each row's keys are datasheet_keys::row
+// (core/key_table.hpp), which read_fit_file accepts.
+namespace datasheet_keys {
+using namespace std::string_view_literals;
+inline constexpr std::array row{"quantity"sv, "units"sv, "datasheet"sv, "measured"sv, "lo"sv, "hi"sv, "met"sv};
+}  // namespace datasheet_keys
 [[nodiscard]] nlohmann::json to_json(const std::vector<DatasheetRow>& rows);
 [[nodiscard]] std::string format_datasheet(const std::vector<DatasheetRow>& rows);
 
