@@ -73,6 +73,7 @@ struct Solution {
   double chi2 = 0.0;
   ceres::Solver::Summary summary;
   std::optional<Eigen::MatrixXd> covariance;  // of theta, unscaled
+  std::vector<RangeLimit> limits;             // per entry of theta: the limit of the box it ended on
 };
 
 // A candidate of the model average may hold a term that has all but vanished: its covariance is then the
@@ -107,6 +108,7 @@ void solve(Context& context, Solution& solution, bool with_covariance,
   solve_bounded(problem, solution.theta.data(), parameters, bounds, context.options->max_iterations, solution.summary);
   ++context.solves;
   solution.chi2 = 2.0 * solution.summary.final_cost;  // Ceres' cost is half the sum of squares
+  solution.limits = limits_reached(solution.theta.data(), parameters, bounds);
   if (solution.summary.IsSolutionUsable()) context.visited.push_back({solution.layout, solution.theta, solution.chi2});
   solution.covariance.reset();
   if (with_covariance && solution.summary.IsSolutionUsable())
@@ -242,7 +244,10 @@ Estimate estimate(const Solution& s, int index, const std::string& units, double
   Estimate e;
   e.value = std::exp(s.theta[static_cast<std::size_t>(index)]);
   e.units = units;
-  if (s.covariance) e.sigma = e.value * std::sqrt(std::max(0.0, (*s.covariance)(index, index) * scale));
+  const auto k = static_cast<std::size_t>(index);
+  e.limit = k < s.limits.size() ? s.limits[k] : RangeLimit::none;
+  if (s.covariance && e.limit == RangeLimit::none)
+    e.sigma = e.value * std::sqrt(std::max(0.0, (*s.covariance)(index, index) * scale));
   return e;
 }
 
@@ -268,7 +273,7 @@ NoiseModel model_of(const Solution& s, const allan::AllanCurve& curve, double sc
       // theta is ln of the time constant T; f_c = 1 / (2 pi T) has the same relative sigma as T.
       const Estimate time = estimate(s, k, "s", scale);
       model.set(term, {{1.0 / (2.0 * std::numbers::pi * time.value),
-                        time.sigma / time.value / (2.0 * std::numbers::pi * time.value), "Hz"}});
+                        time.sigma / time.value / (2.0 * std::numbers::pi * time.value), "Hz", opposite(time.limit)}});
       continue;
     }
     std::vector<Estimate> parameters;
@@ -297,6 +302,7 @@ NoiseModel model_of(const Solution& s, const allan::AllanCurve& curve, double sc
   });
   for (std::size_t i = 0; i < processes.size(); ++i) model.set(slots[i], std::move(processes[i]));
   // Warnings name the terms as the model finally calls them.
+  for (std::string& w : limit_warnings(model)) summary.warnings.push_back(std::move(w));
   for (const auto& [term, parameters] : model.terms) {
     const TermInfo& entry = info(term);
     if (entry.role == FitRole::filter) continue;

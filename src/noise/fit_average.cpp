@@ -65,6 +65,7 @@ void apply_model_average(const std::vector<WeightedModel>& models, const TermSet
       }
     for (std::size_t p = 0; p < parameter_count(term) && inclusion.in_model; ++p) {
       Estimate& e = *term_estimate(selected, term, p);
+      if (e.limit != RangeLimit::none) continue;  // a limit stays a limit, without sigma
       e.sigma = std::sqrt(e.sigma * e.sigma + spread(normalised, term, p, e.value));
     }
     if (!inclusion.in_model && inclusion.weight >= uncertain_low && entry.role != FitRole::filter) {

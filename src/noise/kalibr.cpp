@@ -35,6 +35,12 @@ Density axis_density(const ChannelNoise& c, const TermInfo& entry, std::vector<s
   if (const auto value = c.fit.model.get(entry.id)) {
     d.value = kalibr_density(value->value, c.units);
     d.evidence = "from the fit of " + name + ", " + quality(c);
+    // On a limit of the fit's range the value is that limit, not a measurement: said where the user copies it.
+    if (value->limit != RangeLimit::none) {
+      d.evidence += "; ON THE FIT'S " + std::string(to_string(value->limit)) + " LIMIT, not a measured value";
+      notes.push_back(name + ": " + std::string(entry.name) + " ended on the " + to_string(value->limit) +
+                      " limit of the fit's range; written as that limit, which the data do not confirm");
+    }
     return d;
   }
   const auto found = c.upper_bounds.find(entry.id);

@@ -19,8 +19,10 @@ Estimate* term_estimate(NoiseModel& model, Term term, std::size_t parameter) {
 std::size_t parameter_count(Term term) { return info(term).parameters.size(); }
 
 std::optional<ReportedValue> reported_value(const ChannelNoise& noise, Term term, std::size_t parameter) {
-  if (const Estimate* e = term_estimate(noise.fit.model, term, parameter))
+  if (const Estimate* e = term_estimate(noise.fit.model, term, parameter)) {
+    if (e->limit != RangeLimit::none) return ReportedValue{TermStatus::at_limit, e->value, e->value, e->value};
     return ReportedValue{TermStatus::kept, e->value, std::max(0.0, e->value - 2.0 * e->sigma), e->value + 2.0 * e->sigma};
+  }
   if (parameter != 0) return std::nullopt;
   for (const TermInclusion& t : noise.fit.summary.inclusion)
     if (t.term == term && t.upper) return ReportedValue{TermStatus::unresolved, *t.upper, 0.0, *t.upper};

@@ -18,7 +18,7 @@ Scales scales(const Unit& units) {
 }
 
 Estimate scaled(const Estimate& e, double factor, std::string units) {
-  return Estimate{e.value * factor, e.sigma * factor, std::move(units)};
+  return Estimate{e.value * factor, e.sigma * factor, std::move(units), e.limit};
 }
 
 }  // namespace

@@ -14,11 +14,26 @@ struct Interval {
   double hi = 0.0;
 };
 
+// Where an estimate stopped on a limit of the estimator's search range (a correlation time at twice the last tau, a
+// filter at its slowest): the value is then that limit, not a measurement, and carries no sigma.
+enum class RangeLimit { none, lower, upper };
+
 struct Estimate {
   double value = 0.0;
   double sigma = 0.0;  // 1-sigma uncertainty; 0 when the estimator gives none
   std::string units;   // e.g. "deg/s*sqrt(s)"
+  RangeLimit limit = RangeLimit::none;  // not none: value is the limit it ended on, sigma 0
 };
+
+// "lower" / "upper" ("" for none), as the outputs name a limit.
+[[nodiscard]] inline const char* to_string(RangeLimit limit) {
+  return limit == RangeLimit::lower ? "lower" : limit == RangeLimit::upper ? "upper" : "";
+}
+
+// The limit a decreasing function of the parameter ends on (a bandwidth 1/(2 pi T) from its time constant T).
+[[nodiscard]] inline RangeLimit opposite(RangeLimit limit) {
+  return limit == RangeLimit::lower ? RangeLimit::upper : limit == RangeLimit::upper ? RangeLimit::lower : limit;
+}
 
 // One condition a group was recorded under: a factor of the study and its level ("motor", "disabled").
 struct GroupCondition {

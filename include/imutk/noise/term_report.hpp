@@ -8,12 +8,14 @@
 
 namespace imutk::noise {
 
-enum class TermStatus { kept, unresolved, bounded };
+// at_limit: kept, but the parameter ended on a limit of the fit's range (Estimate::limit), so no interval is stated.
+enum class TermStatus { kept, unresolved, bounded, at_limit };
 
 struct ReportedValue {
   TermStatus status = TermStatus::kept;
   double value = 0.0;  // the estimate (a bound: the bound itself)
   double lo = 0.0, hi = 0.0;  // the interval the output states: value -+ 2 sigma, the unresolved interval, [0, bound]
+                              // (at_limit: lo = hi = the limit)
 };
 
 // A term's fitted parameter in the model (parameter 1: a Gauss-Markov correlation time; LP: its bandwidth);
