@@ -34,6 +34,11 @@ Estimate estimate(const Node& node) {
     if (e.sigma < 0.0) sigma->fail("must not be negative, got " + sigma->value().dump());
   }
   if (const auto units = node.find("units")) e.units = units->string();
+  if (const auto bound = node.find("bound")) {
+    const std::string side = bound->string();
+    if (side != "lower" && side != "upper") bound->fail("must be \"lower\" or \"upper\", got " + bound->value().dump());
+    e.limit = side == "lower" ? RangeLimit::lower : RangeLimit::upper;
+  }
   return e;
 }
 
@@ -142,7 +147,7 @@ void check_by_term(const Node& node, Check check) {
   for (const auto& [name, value] : node.members()) check(value);
 }
 
-void check_estimate(const Node& node) { node.only_keys({"value", "sigma", "units"}); }
+void check_estimate(const Node& node) { node.only_keys({"value", "sigma", "units", "bound"}); }
 
 void check_term(const TermInfo& entry, const Node& term) {
   if (entry.parameters.size() == 1 && entry.parameters[0].key.empty()) {
@@ -183,10 +188,14 @@ void check_gmwm(const Node& gmwm) {
     each(*candidates, [](const Node& c) { c.only_keys({"terms", "wvic", "objective", "parameters", "converged"}); });
   if (const auto processes = gmwm.find("processes")) check_by_term(*processes, [](const Node&) {});
   if (const auto uncertainty = gmwm.find("uncertainty")) {
-    uncertainty->only_keys({"method", "replicates", "failed", "seed", "parameters"});
+    uncertainty->only_keys({"method", "replicates", "failed", "seed", "parameters", "asymptotic_trusted", "diagnostic"});
     if (const auto parameters = uncertainty->find("parameters"))
       each(*parameters, [](const Node& p) {
         p.only_keys({"term", "parameter", "asymptotic", "bootstrap", "replicates"});
+      });
+    if (const auto diagnostic = uncertainty->find("diagnostic"))
+      each(*diagnostic, [](const Node& d) {
+        d.only_keys({"term", "parameter", "relative_sigma", "coefficients", "trusted"});
       });
   }
 }
@@ -224,7 +233,7 @@ void check_converted(const Node& converted) {
       for (const DatasheetUnit& unit : *units) keys.emplace_back(unit.units);
     for (std::size_t p = 1; p < term.parameters.size(); ++p) keys.emplace_back(term.parameters[p].converted_key);
     entry->only_keys(keys);
-    for (const auto& [key, value] : entry->members()) value.only_keys({"value", "sigma"});
+    for (const auto& [key, value] : entry->members()) value.only_keys({"value", "sigma", "bound"});
   }
 }
 
