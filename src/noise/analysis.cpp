@@ -11,7 +11,10 @@
 namespace imutk::noise {
 namespace {
 
+// A value on the limit of the fit's range is that limit, not value +- sigma: the table says so instead.
 std::string with_sigma(const Estimate& e) {
+  if (e.limit != RangeLimit::none)
+    return format_number(e.value, digits::measured) + " (" + to_string(e.limit) + " limit)";
   return e.sigma > 0.0 ? format_number(e.value, digits::measured) + " +- " + format_number(e.sigma, digits::measured)
                        : format_number(e.value, digits::measured);
 }
@@ -105,7 +108,9 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
   if (options.method == FitMethod::gmwm) {
     if (samples.empty() || !(curve.rate_hz > 0.0) || curve.data_type != allan::DataType::rate)
       throw UsageError("the GMWM needs the rate samples of channel '" + curve.channel + "'");
-    noise.gmwm = gmwm_select(samples, curve.rate_hz, curve.channel, curve.units, options.gmwm, {}, breaks);
+    GmwmSelectionOptions gmwm = options.gmwm;
+    gmwm.estimate.lines = fit_options.lines;  // the spectrum's lines, as the Allan fit's
+    noise.gmwm = gmwm_select(samples, curve.rate_hz, curve.channel, curve.units, gmwm, {}, breaks);
     noise.fit = noise.gmwm->result;
   } else {
     noise.fit = fit(curve, fit_options);
@@ -148,7 +153,11 @@ nlohmann::json to_json(const AllanMinimum& minimum, const Unit& kind) {
   return out;
 }
 
-nlohmann::json to_json(const Estimate& e) { return {{"value", e.value}, {"sigma", e.sigma}, {"units", e.units}}; }
+// On a limit of the fit's range: {"value": the limit, "bound": "lower" | "upper", "units"}, and no sigma.
+nlohmann::json to_json(const Estimate& e) {
+  if (e.limit != RangeLimit::none) return {{"value", e.value}, {"bound", to_string(e.limit)}, {"units", e.units}};
+  return {{"value", e.value}, {"sigma", e.sigma}, {"units", e.units}};
+}
 
 // One function: the noise section of the fit file key by key, so the format reads top to bottom.
 nlohmann::json to_json(const ChannelNoise& noise) {
@@ -235,12 +244,15 @@ nlohmann::json to_json(const ChannelNoise& noise) {
   // Each term's first parameter in datasheet units, its other parameters beside them under their converted keys.
   for (const auto& [term, parameters] : m.terms) {
     json entry = json::object();
-    for (const Estimate& e : convert(term, parameters[0], noise.units))
-      entry[e.units] = {{"value", e.value}, {"sigma", e.sigma}};
+    const auto unitless = [](const Estimate& e) {
+      json value = to_json(e);
+      value.erase("units");
+      return value;
+    };
+    for (const Estimate& e : convert(term, parameters[0], noise.units)) entry[e.units] = unitless(e);
     if (entry.empty()) continue;
     for (std::size_t p = 1; p < parameters.size(); ++p)
-      entry[std::string(info(term).parameters[p].converted_key)] = {{"value", parameters[p].value},
-                                                                    {"sigma", parameters[p].sigma}};
+      entry[std::string(info(term).parameters[p].converted_key)] = unitless(parameters[p]);
     converted[std::string(to_string(term))] = entry;
   }
 
