@@ -112,8 +112,6 @@ inline std::optional<noise::ChannelNoiseOptions> make_request(const Options& opt
     throw UsageError("--terms: GM3 is for --method gmwm (the Allan fit has up to two Gauss-Markov terms)");
   if (request.method == noise::FitMethod::gmwm) {
     const bool default_terms = options.terms == Options{}.terms;
-    if (!default_terms && terms.sinusoids)
-      throw UsageError("--method gmwm: SIN (spectral lines) has no GMWM process; leave it out of --terms");
     request.gmwm.terms = default_terms ? noise::gmwm_terms() : request.fit.terms;
     if (request.gmwm.terms.contains(noise::Term::B))
       throw UsageError("--method gmwm: B (flicker) has no GMWM process; leave it out of --terms");

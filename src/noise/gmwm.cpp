@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "bounded_solve.hpp"
 #include "fit_model.hpp"
@@ -24,13 +25,16 @@ constexpr double longest_correlation = 2.0;  // correlation times up to this mul
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// The model's terms in Term order with the offset of each one's parameters in theta.
+// The model's terms in Term order with the offset of each one's parameters in theta, then one ln amplitude per
+// sinusoid (its frequency fixed).
 struct Layout {
   std::vector<Term> terms;
   std::vector<int> offsets;
+  std::vector<double> lines;  // [Hz]
+  int first_line = 0;         // offset of the first sinusoid's ln amplitude
   int parameters = 0;
   int filter = -1;  // offset of LP's ln time constant
-  explicit Layout(TermSet set) {
+  Layout(TermSet set, std::vector<double> frequencies) : lines(std::move(frequencies)) {
     for (const TermInfo& entry : term_table())
       if (set.contains(entry.id)) {
         if (entry.id == Term::LP) filter = parameters;
@@ -38,6 +42,8 @@ struct Layout {
         offsets.push_back(parameters);
         parameters += static_cast<int>(entry.parameters.size());
       }
+    first_line = parameters;
+    parameters += static_cast<int>(lines.size());
   }
   [[nodiscard]] bool is_ar1(std::size_t i) const { return info(terms[i]).role == FitRole::correlated; }
 };
@@ -48,6 +54,8 @@ T model_variance(const Layout& layout, const T* theta, double tau, double tau0) 
   T sum(0.0);
   for (std::size_t i = 0; i < layout.terms.size(); ++i)
     sum += gmwm_term_variance(layout.terms[i], theta + layout.offsets[i], tau, tau0, filter);
+  for (std::size_t l = 0; l < layout.lines.size(); ++l)
+    sum += sinusoid_wavelet_variance(theta[layout.first_line + static_cast<int>(l)], layout.lines[l], tau, tau0);
   return sum;
 }
 
@@ -76,6 +84,11 @@ using detail::Bounds;  // the Allan fit's box for theta, the same shape here
 double unit_variance(Term term, const allan::WaveletVariance& wv, std::size_t j, double time) {
   const double theta[2] = {0.0, std::log(time > 0.0 ? time : 1.0)};
   return gmwm_term_variance(term, theta, wv.levels[j].tau, wv.tau0, static_cast<const double*>(nullptr));
+}
+
+// The wavelet variance of a unit-amplitude sinusoid at f [Hz] at level j.
+double unit_line_variance(double f, const allan::WaveletVariance& wv, std::size_t j) {
+  return sinusoid_wavelet_variance(0.0, f, wv.levels[j].tau, wv.tau0);
 }
 
 // Shorter correlations are the filter's (LP on N: the same AR(1)) to describe, in every candidate alike.
@@ -107,6 +120,20 @@ Bounds make_bounds(const Layout& layout, const allan::WaveletVariance& wv) {
       b.upper.push_back(std::log(t_high));
     }
   }
+  for (double f : layout.lines) {
+    // As an amplitude above, over the levels where the sinusoid shows at all (not where tau is a multiple of 1/f).
+    double low = std::numeric_limits<double>::infinity(), high = 0.0, strongest = 0.0;
+    for (std::size_t j = 0; j < wv.levels.size(); ++j) strongest = std::max(strongest, unit_line_variance(f, wv, j));
+    for (std::size_t j = 0; j < wv.levels.size(); ++j) {
+      const double unit = unit_line_variance(f, wv, j);
+      if (!(unit > 1e-6 * strongest)) continue;
+      low = std::min(low, wv.levels[j].variance / unit);
+      high = std::max(high, wv.levels[j].variance / unit);
+    }
+    if (!(high > 0.0)) throw InputError("GMWM: the line at " + std::to_string(f) + " Hz leaves no trace at any level");
+    b.lower.push_back(0.5 * std::log(vanished_fraction * low));
+    b.upper.push_back(0.5 * std::log(dominant_multiple * high));
+  }
   return b;
 }
 
@@ -123,16 +150,20 @@ std::vector<double> dictionary_times(const Bounds& bounds, const Layout& layout)
   return times;
 }
 
-// Non-negative least squares on relative residuals: each column is a unit term (or an AR(1) at a fixed time).
+// Non-negative least squares on relative residuals: each column is a unit term (or an AR(1) at a fixed time), then
+// one unit sinusoid per line (its squared amplitude the last entries of the solution).
 Eigen::VectorXd relative_nnls(const allan::WaveletVariance& wv, const std::vector<Term>& terms,
-                              const std::vector<double>& times) {
+                              const std::vector<double>& times, const std::vector<double>& lines) {
   const auto rows = static_cast<Eigen::Index>(wv.levels.size());
-  Eigen::MatrixXd a(rows, static_cast<Eigen::Index>(terms.size()));
+  Eigen::MatrixXd a(rows, static_cast<Eigen::Index>(terms.size() + lines.size()));
   Eigen::VectorXd b = Eigen::VectorXd::Ones(rows);
-  for (Eigen::Index j = 0; j < rows; ++j)
+  for (Eigen::Index j = 0; j < rows; ++j) {
+    const auto level = static_cast<std::size_t>(j);
     for (std::size_t c = 0; c < terms.size(); ++c)
-      a(j, static_cast<Eigen::Index>(c)) =
-          unit_variance(terms[c], wv, static_cast<std::size_t>(j), times[c]) / wv.levels[static_cast<std::size_t>(j)].variance;
+      a(j, static_cast<Eigen::Index>(c)) = unit_variance(terms[c], wv, level, times[c]) / wv.levels[level].variance;
+    for (std::size_t l = 0; l < lines.size(); ++l)
+      a(j, static_cast<Eigen::Index>(terms.size() + l)) = unit_line_variance(lines[l], wv, level) / wv.levels[level].variance;
+  }
   return detail::non_negative_least_squares(a, b);
 }
 
@@ -164,7 +195,7 @@ std::vector<double> start_values(const Layout& layout, const allan::WaveletVaria
         columns.push_back(Term::GM);
         times.push_back(t);
       }
-      const Eigen::VectorXd x = relative_nnls(wv, columns, times);
+      const Eigen::VectorXd x = relative_nnls(wv, columns, times, layout.lines);
       // Groups of adjacent non-zero atoms, strongest first by total weight; their weighted log-centre is the start.
       std::vector<std::pair<double, double>> groups;  // (weight, time)
       for (std::size_t c = power_columns; c < columns.size();) {
@@ -198,7 +229,8 @@ std::vector<double> start_values(const Layout& layout, const allan::WaveletVaria
       times.push_back(t);
     }
   }
-  const Eigen::VectorXd x = columns.empty() ? Eigen::VectorXd() : relative_nnls(wv, columns, times);
+  const Eigen::VectorXd x = columns.empty() && layout.lines.empty() ? Eigen::VectorXd()
+                                                                     : relative_nnls(wv, columns, times, layout.lines);
   std::vector<double> theta(static_cast<std::size_t>(layout.parameters), 0.0);
   std::size_t power = 0, ar1 = power_columns;
   for (std::size_t i = 0; i < layout.terms.size(); ++i) {
@@ -213,6 +245,11 @@ std::vector<double> start_values(const Layout& layout, const allan::WaveletVaria
     theta[k] = value > 0.0 ? 0.5 * std::log(value) : 0.5 * (bounds.lower[k] + bounds.upper[k]) - 2.0;
     if (layout.is_ar1(i)) theta[k + 1] = std::log(times[c]);
   }
+  for (std::size_t l = 0; l < layout.lines.size(); ++l) {
+    const auto k = static_cast<std::size_t>(layout.first_line) + l;
+    const double value = x(static_cast<Eigen::Index>(columns.size() + l));
+    theta[k] = value > 0.0 ? 0.5 * std::log(value) : 0.5 * (bounds.lower[k] + bounds.upper[k]) - 2.0;
+  }
   for (std::size_t k = 0; k < theta.size(); ++k)
     theta[k] = std::clamp(theta[k], bounds.lower[k] + 1e-6, bounds.upper[k] - 1e-6);
   return theta;
@@ -223,11 +260,29 @@ struct Solution {
   ceres::Solver::Summary summary;
   std::optional<RowMatrix> covariance;  // of theta; a vanished term's rows and columns are 0
   std::vector<bool> vanished;           // per layout term: its amplitude ended on its lower bound
+  std::vector<RangeLimit> limits;       // per entry of theta: the limit of the box it ended on
+  std::vector<double> coefficients;     // per entry of theta: the independent coefficients behind it (0: none)
 };
+
+// The independent wavelet coefficients that carry a parameter's information: eta_j = max(M_j / 2^j, 1) per level
+// (the chi-square bounds' edf), averaged harmonically with the level's share of the parameter's Fisher information
+// (the squared entries of its column of the whitened Jacobian; row i of it is level i and the levels before it,
+// taken as level i). Few coefficients where the information sits mean a skewed, non-normal nu_hat there, and the
+// delta method's sigma is then too narrow (gmwm_selection.hpp's automatic choice).
+double information_coefficients(const Eigen::VectorXd& column, const allan::WaveletVariance& wv) {
+  const double total = column.squaredNorm();
+  if (!(total > 0.0)) return 0.0;
+  double inverse = 0.0;
+  for (Eigen::Index i = 0; i < column.size(); ++i)
+    inverse += column(i) * column(i) / total / wv.levels[static_cast<std::size_t>(i)].edf;
+  return 1.0 / inverse;
+}
 
 constexpr double on_bound = 1e-3;  // ln units: an amplitude this close to its lower bound has vanished
 
-// Which terms vanished, and the Jacobian's columns of the others (a vanished term's direction is undetermined).
+// Which terms vanished, and the Jacobian's columns of the other parameters that are not on a limit (a vanished
+// term's direction is undetermined; a parameter on its limit is reported as the limit, and the others' covariance
+// is the one with it held there).
 std::vector<int> free_parameters(const Layout& layout, const Bounds& bounds, Solution& s) {
   std::vector<int> free;
   s.vanished.assign(layout.terms.size(), false);
@@ -236,8 +291,12 @@ std::vector<int> free_parameters(const Layout& layout, const Bounds& bounds, Sol
     const int width = static_cast<int>(info(layout.terms[i]).parameters.size());
     s.vanished[i] = layout.terms[i] != Term::LP && s.theta[k] <= bounds.lower[k] + on_bound;
     if (!s.vanished[i])
-      for (int w = 0; w < width; ++w) free.push_back(layout.offsets[i] + w);
+      for (int w = 0; w < width; ++w)
+        if (s.limits[static_cast<std::size_t>(layout.offsets[i] + w)] == RangeLimit::none)
+          free.push_back(layout.offsets[i] + w);
   }
+  for (int k = layout.first_line; k < layout.parameters; ++k)
+    if (s.limits[static_cast<std::size_t>(k)] == RangeLimit::none) free.push_back(k);
   return free;
 }
 
@@ -252,6 +311,7 @@ Solution solve(const allan::WaveletVariance& wv, const GmwmWeights& weights, con
   ceres::Problem problem;
   problem.AddResidualBlock(cost, nullptr, s.theta.data());
   solve_bounded(problem, s.theta.data(), layout.parameters, bounds, max_iterations, s.summary);
+  s.limits = limits_reached(s.theta.data(), layout.parameters, bounds);
   if (!s.summary.IsSolutionUsable() || !with_covariance) return s;
   // (J' J)^-1 of the whitened residuals over the terms that did not vanish, refused when J' J is singular to working
   // precision; computed here rather than by ceres::Covariance, which logs.
@@ -264,7 +324,11 @@ Solution solve(const allan::WaveletVariance& wv, const GmwmWeights& weights, con
     for (int i = crs.rows[static_cast<std::size_t>(r)]; i < crs.rows[static_cast<std::size_t>(r) + 1]; ++i)
       full(r, crs.cols[static_cast<std::size_t>(i)]) = crs.values[static_cast<std::size_t>(i)];
   Eigen::MatrixXd jacobian(crs.num_rows, static_cast<Eigen::Index>(free.size()));
-  for (std::size_t c = 0; c < free.size(); ++c) jacobian.col(static_cast<Eigen::Index>(c)) = full.col(free[c]);
+  s.coefficients.assign(static_cast<std::size_t>(layout.parameters), 0.0);
+  for (std::size_t c = 0; c < free.size(); ++c) {
+    jacobian.col(static_cast<Eigen::Index>(c)) = full.col(free[c]);
+    s.coefficients[static_cast<std::size_t>(free[c])] = information_coefficients(full.col(free[c]), wv);
+  }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& singular = svd.singularValues();
   if (singular.size() == 0 || !(singular(singular.size() - 1) > 1e-7 * singular(0))) return s;
@@ -291,9 +355,11 @@ GmwmWeights whitening_of(const Eigen::MatrixXd& v) {
   return out;
 }
 
-// The fitted theta as the model: values with delta-method sigmas; AR(1) terms renamed by increasing time.
+// The fitted theta as the model: values with delta-method sigmas; AR(1) terms renamed by increasing time, and
+// each parameter's information coefficients under the same names.
 NoiseModel to_model(const Layout& layout, const Solution& solution, double scale, const allan::WaveletVariance& wv,
-                    const std::string& channel, const std::string& units) {
+                    const std::string& channel, const std::string& units,
+                    std::map<Term, std::vector<double>>& coefficients) {
   const std::vector<double>& theta = solution.theta;
   const std::optional<RowMatrix>& covariance = solution.covariance;
   NoiseModel model;
@@ -303,7 +369,16 @@ NoiseModel to_model(const Layout& layout, const Solution& solution, double scale
   const auto sigma_ln = [&](int k) {
     return covariance ? std::sqrt(std::max(0.0, scale * (*covariance)(k, k))) : 0.0;
   };
-  std::vector<std::vector<Estimate>> ar1;
+  const auto limit = [&](int k) {
+    return static_cast<std::size_t>(k) < solution.limits.size() ? solution.limits[static_cast<std::size_t>(k)]
+                                                                 : RangeLimit::none;
+  };
+  const auto eta = [&](int k) {
+    return static_cast<std::size_t>(k) < solution.coefficients.size()
+               ? solution.coefficients[static_cast<std::size_t>(k)]
+               : 0.0;
+  };
+  std::vector<std::pair<std::vector<Estimate>, std::vector<double>>> ar1;
   for (std::size_t i = 0; i < layout.terms.size(); ++i) {
     const Term term = layout.terms[i];
     const int k = layout.offsets[i];
@@ -311,18 +386,29 @@ NoiseModel to_model(const Layout& layout, const Solution& solution, double scale
     if (i < solution.vanished.size() && solution.vanished[i]) continue;
     if (term == Term::LP) {
       const double bandwidth = 1.0 / (2.0 * std::numbers::pi * value);  // f_c = 1/(2 pi T): same relative sigma
-      model.set(term, {Estimate{bandwidth, bandwidth * sigma_ln(k), native_units(term, units)}});
+      model.set(term, {Estimate{bandwidth, bandwidth * sigma_ln(k), native_units(term, units), opposite(limit(k))}});
+      coefficients[term] = {eta(k)};
     } else if (layout.is_ar1(i)) {
       const double time = std::exp(theta[static_cast<std::size_t>(k + 1)]);
-      ar1.push_back({Estimate{value, value * sigma_ln(k), native_units(term, units)},
-                     Estimate{time, time * sigma_ln(k + 1), native_units(term, units, 1)}});
+      ar1.push_back({{Estimate{value, value * sigma_ln(k), native_units(term, units), limit(k)},
+                      Estimate{time, time * sigma_ln(k + 1), native_units(term, units, 1), limit(k + 1)}},
+                     {eta(k), eta(k + 1)}});
     } else {
-      model.set(term, {Estimate{value, value * sigma_ln(k), native_units(term, units)}});
+      model.set(term, {Estimate{value, value * sigma_ln(k), native_units(term, units), limit(k)}});
+      coefficients[term] = {eta(k)};
     }
   }
-  std::sort(ar1.begin(), ar1.end(), [](const auto& a, const auto& b) { return a[1].value < b[1].value; });
+  for (std::size_t l = 0; l < layout.lines.size(); ++l) {
+    const int k = layout.first_line + static_cast<int>(l);
+    const double amplitude = std::exp(theta[static_cast<std::size_t>(k)]);
+    model.sinusoids.push_back({Estimate{amplitude, amplitude * sigma_ln(k), units, limit(k)}, layout.lines[l], wv.tau0});
+  }
+  std::sort(ar1.begin(), ar1.end(), [](const auto& a, const auto& b) { return a.first[1].value < b.first[1].value; });
   const Term names[] = {Term::GM, Term::GM2, Term::GM3};
-  for (std::size_t i = 0; i < ar1.size(); ++i) model.set(names[i], ar1[i]);
+  for (std::size_t i = 0; i < ar1.size(); ++i) {
+    model.set(names[i], ar1[i].first);
+    coefficients[names[i]] = ar1[i].second;
+  }
   return model;
 }
 
@@ -363,7 +449,7 @@ GmwmFit gmwm_estimate(const allan::WaveletVariance& wv, const GmwmOptions& optio
   if (options.terms.contains(Term::B)) throw UsageError("GMWM: B (flicker) has no GMWM process; leave it out of the terms");
   if (options.terms.contains(Term::LP) && !options.terms.contains(Term::N))
     throw UsageError("GMWM: LP filters N, which the model lacks");
-  const Layout layout(options.terms);
+  const Layout layout(options.terms, options.lines);
   if (weights.levels != wv.levels.size()) throw UsageError("GMWM: the weights do not match the wavelet variance");
   if (static_cast<int>(wv.levels.size()) <= layout.parameters)
     throw InputError("GMWM: " + std::to_string(wv.levels.size()) + " wavelet-variance levels cannot determine " +
@@ -392,7 +478,11 @@ GmwmFit gmwm_estimate(const allan::WaveletVariance& wv, const GmwmOptions& optio
   fit.covariance_ok = best.covariance.has_value();
   const int dof = fit.levels - fit.parameters;
   fit.covariance_scale = options.scale_by_reduced_chi2 ? std::max(1.0, fit.objective / dof) : 1.0;
-  fit.model = to_model(layout, best, fit.covariance_scale, wv, channel, units);
+  fit.model = to_model(layout, best, fit.covariance_scale, wv, channel, units, fit.coefficients);
+  for (int k = layout.first_line; k < layout.parameters; ++k)
+    fit.line_coefficients.push_back(static_cast<std::size_t>(k) < best.coefficients.size()
+                                        ? best.coefficients[static_cast<std::size_t>(k)]
+                                        : 0.0);
   for (std::size_t i = 0; i < best.vanished.size(); ++i)
     if (best.vanished[i]) fit.vanished.push_back(layout.terms[i]);
   if (!fit.model.has(Term::N)) fit.model.erase(Term::LP);  // a filter leaves with the term it shapes

@@ -49,6 +49,9 @@ std::vector<std::optional<double>> draw(const NoiseModel& fitted, const NoiseMod
     if (match[i]) used[*match[i]] = true;
   }
   std::vector<std::optional<double>> out;
+  for (std::size_t l = 0; l < fitted.sinusoids.size(); ++l)
+    out.emplace_back(l < replicate.sinusoids.size() ? std::optional<double>(replicate.sinusoids[l].amplitude.value)
+                                                    : std::nullopt);
   for (const auto& [term, p] : flatten(fitted)) {
     if (is_ar1(term)) {
       const auto i =
@@ -105,10 +108,13 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
                            " replicates could not be estimated");
   const double inflation = std::sqrt(fit.covariance_scale);
   const auto parameters = flatten(fit.model);
-  for (std::size_t k = 0; k < parameters.size(); ++k) {
-    const auto& [term, p] = parameters[k];
-    const Estimate e = *fit.model.get(term, p);
-    GmwmParameterSigma s{term, p, e.sigma, 0.0, 0};
+  const std::size_t lines = fit.model.sinusoids.size();  // the draws' first entries
+  for (std::size_t k = 0; k < lines + parameters.size(); ++k) {
+    const bool line = k < lines;
+    const Estimate e = line ? fit.model.sinusoids[k].amplitude
+                            : *fit.model.get(parameters[k - lines].first, parameters[k - lines].second);
+    GmwmParameterSigma s{line ? Term::N : parameters[k - lines].first, line ? 0 : parameters[k - lines].second,
+                         e.sigma, 0.0, 0, line ? static_cast<int>(k) : -1};
     double sum = 0.0;
     for (const auto& d : draws)
       if (d && (*d)[k]) {
@@ -123,7 +129,11 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
 
 NoiseModel with_bootstrap_sigmas(NoiseModel model, const GmwmBootstrap& bootstrap) {
   for (const GmwmParameterSigma& s : bootstrap.parameters)
-    if (model.has(s.term) && s.parameter < model.terms[s.term].size())
+    if (s.line >= 0) {
+      Estimate& amplitude = model.sinusoids.at(static_cast<std::size_t>(s.line)).amplitude;
+      if (amplitude.limit == RangeLimit::none) amplitude.sigma = s.bootstrap;
+    } else if (model.has(s.term) && s.parameter < model.terms[s.term].size() &&
+        model.terms[s.term][s.parameter].limit == RangeLimit::none)
       model.terms[s.term][s.parameter].sigma = s.bootstrap;
   return model;
 }

@@ -36,6 +36,10 @@ double gmwm_variance(const NoiseModel& model, Term term, double tau) {
   return gmwm_term_variance(term, theta.data(), tau, model.sample_interval, filter.empty() ? nullptr : filter.data());
 }
 
+double gmwm_variance(const Sinusoid& line, double tau) {
+  return sinusoid_wavelet_variance(std::log(line.amplitude.value), line.frequency, tau, line.sample_interval);
+}
+
 double gmwm_spectrum(const NoiseModel& model, double f) {
   const double tau0 = model.sample_interval;
   double s = 0.0;
@@ -126,6 +130,12 @@ std::vector<double> gmwm_simulate(const NoiseModel& model, std::size_t n, std::u
       case Term::B:
         throw UsageError("the GMWM has no process for B (flicker is not one)");
     }
+  }
+  std::uniform_real_distribution<double> uniform(0.0, 2.0 * std::numbers::pi);
+  for (const Sinusoid& line : model.sinusoids) {
+    const double phase = uniform(random), step = 2.0 * std::numbers::pi * line.frequency * tau0;
+    for (std::size_t t = 0; t < n; ++t)
+      out[t] += line.amplitude.value * std::sin(step * static_cast<double>(t) + phase);
   }
   return out;
 }

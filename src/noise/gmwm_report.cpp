@@ -23,6 +23,21 @@ std::vector<std::pair<Term, std::vector<double>>> processes(const GmwmSelection&
   return out;
 }
 
+// "value +- sigma units", or "value units (upper limit)" for a parameter on a limit of the fit's range.
+std::string with_sigma(const Estimate& e) {
+  if (e.limit != RangeLimit::none)
+    return format_number(e.value, digits::measured) + " " + e.units + " (" + to_string(e.limit) + " limit)";
+  return format_number(e.value, digits::measured) + " +- " + format_number(e.sigma, digits::measured) + " " + e.units;
+}
+
+// The JSON's "parameter" of a term's parameter ("sigma", "tau_c") or of a line's amplitude ("amplitude at 0.56 Hz").
+std::string parameter_label(const GmwmSelection& s, Term term, std::size_t parameter, int line) {
+  if (line < 0) return std::string(info(term).parameters[parameter].label);
+  return "amplitude at " +
+         format_number(s.selected.model.sinusoids.at(static_cast<std::size_t>(line)).frequency, digits::measured) +
+         " Hz";
+}
+
 }  // namespace
 
 nlohmann::json to_json(const GmwmSelection& s) {
@@ -39,12 +54,21 @@ nlohmann::json to_json(const GmwmSelection& s) {
                           {"parameters", c.parameters}, {"converged", c.converged}});
   json by_process = json::object();
   for (const auto& [term, nu] : processes(s)) by_process[std::string(to_string(term))] = nu;
-  json uncertainty = {{"method", s.bootstrap ? "bootstrap" : "asymptotic"}};
+  json diagnostic = json::array();
+  for (const GmwmParameterTrust& t : s.trust.parameters)
+    diagnostic.push_back({{"term", t.line >= 0 ? std::string(sinusoid_term_name) : std::string(to_string(t.term))},
+                          {"parameter", parameter_label(s, t.term, t.parameter, t.line)},
+                          {"relative_sigma", t.relative_sigma},
+                          {"coefficients", t.coefficients},
+                          {"trusted", t.trusted}});
+  json uncertainty = {{"method", s.bootstrap ? "bootstrap" : "asymptotic"},
+                      {"asymptotic_trusted", s.trust.trusted},
+                      {"diagnostic", diagnostic}};
   if (s.bootstrap) {
     json parameters = json::array();
     for (const GmwmParameterSigma& p : s.bootstrap->parameters)
-      parameters.push_back({{"term", to_string(p.term)},
-                            {"parameter", std::string(info(p.term).parameters[p.parameter].label)},
+      parameters.push_back({{"term", p.line >= 0 ? std::string(sinusoid_term_name) : std::string(to_string(p.term))},
+                            {"parameter", parameter_label(s, p.term, p.parameter, p.line)},
                             {"asymptotic", p.asymptotic},
                             {"bootstrap", p.bootstrap},
                             {"replicates", p.replicates}});
@@ -76,13 +100,16 @@ std::string gmwm_lines(const GmwmSelection& s) {
     out << "  GMWM sigmas: parametric bootstrap, " << s.bootstrap->replicates - s.bootstrap->failed << " of "
         << s.bootstrap->replicates << " replicates (seed " << s.bootstrap->seed << "); asymptotic:";
     for (const GmwmParameterSigma& p : s.bootstrap->parameters)
-      out << " " << to_string(p.term) << (p.parameter ? " " : "")
-          << (p.parameter ? info(p.term).parameters[p.parameter].label : "") << " "
+      out << " " << gmwm_parameter_name(s.selected.model, p.term, p.parameter, p.line) << " "
           << format_number(p.asymptotic, digits::measured);
     out << "\n";
   } else {
     out << "  GMWM sigmas: asymptotic (D' V^-1 D)^-1\n";
   }
+  out << "  GMWM asymptotic sigmas " << (s.trust.trusted ? "trusted" : "not trusted")
+      << (s.trust.trusted ? ": every parameter has enough coefficients and a small relative sigma"
+                          : ": " + s.trust.reason)
+      << "\n";
   return out.str();
 }
 
@@ -121,13 +148,24 @@ figure::Figure wavelet_variance_figure(const std::vector<std::string>& channels,
         }
       if (!one.x.empty()) p.series.push_back(one);
     }
+    for (std::size_t k = 0; k < s.selected.model.sinusoids.size(); ++k) {
+      figure::Series one{gmwm_parameter_name(s.selected.model, Term::N, 0, static_cast<int>(k)),
+                         {}, {}, {}, {}, figure::Style::dashed, color++, -1};
+      for (const allan::WaveletLevel& l : s.wavelet.levels)
+        if (const double nu = gmwm_variance(s.selected.model.sinusoids[k], l.tau); nu > 0.0) {
+          one.x.push_back(l.tau);
+          one.y.push_back(nu);
+        }
+      if (!one.x.empty()) p.series.push_back(one);
+    }
     for (const auto& [term, values] : s.selected.model.terms) {
       std::string note = std::string(to_string(term)) + " ";
-      for (std::size_t i = 0; i < values.size(); ++i)
-        note += (i ? ", " : "") + format_number(values[i].value, digits::measured) + " +- " +
-                format_number(values[i].sigma, digits::measured) + " " + values[i].units;
+      for (std::size_t i = 0; i < values.size(); ++i) note += (i ? ", " : "") + with_sigma(values[i]);
       p.notes.push_back(note);
     }
+    for (std::size_t l = 0; l < s.selected.model.sinusoids.size(); ++l)
+      p.notes.push_back(gmwm_parameter_name(s.selected.model, Term::N, 0, static_cast<int>(l)) + " amplitude " +
+                        with_sigma(s.selected.model.sinusoids[l].amplitude));
     f.panels.push_back(p);
   }
   return f;

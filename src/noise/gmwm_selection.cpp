@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "bounded_solve.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
 #include "imutk/noise/gmwm_process.hpp"
@@ -85,6 +86,7 @@ FitResult as_fit_result(const GmwmSelection& s, const GmwmSelectionOptions& opti
   if (!s.selected.converged) m.warnings.push_back("GMWM: Ceres did not converge: " + s.selected.termination);
   if (!s.selected.covariance_ok && !s.bootstrap)
     m.warnings.push_back("GMWM: the covariance of the parameters could not be computed");
+  for (std::string& w : limit_warnings(r.model)) m.warnings.push_back(std::move(w));
   for (const auto& [term, values] : r.model.terms)
     for (const Estimate& e : values)
       if (e.sigma > e.value) {
@@ -104,7 +106,8 @@ GmwmSelection select_on(const allan::WaveletVariance& wv, const std::string& cha
   out.wavelet = wv;
   const int levels = static_cast<int>(out.wavelet.levels.size());
   std::vector<TermSet> sets = options.select ? candidate_sets(options.terms) : std::vector<TermSet>{options.terms};
-  std::erase_if(sets, [&](TermSet s) { return parameter_count(s) >= levels; });
+  const auto lines = static_cast<int>(options.estimate.lines.size());  // every candidate has the lines
+  std::erase_if(sets, [&](TermSet s) { return parameter_count(s) + lines >= levels; });
   if (sets.empty())
     throw InputError("GMWM: " + std::to_string(levels) + " wavelet-variance levels are too few for any candidate model");
   GmwmOptions estimate = options.estimate;
@@ -182,7 +185,7 @@ GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const
   // some candidate keeps more levels than parameters.
   int fewest = std::numeric_limits<int>::max();
   for (TermSet set : options.select ? candidate_sets(options.terms) : std::vector<TermSet>{options.terms})
-    fewest = std::min(fewest, parameter_count(set));
+    fewest = std::min(fewest, parameter_count(set) + static_cast<int>(options.estimate.lines.size()));
   while (options.raise_first_level_when_poor && !options.tau_min && !out.result.summary.good &&
          static_cast<int>(wv.levels.size()) - 1 > fewest && wv.levels[1].tau <= options.max_automatic_tau_min) {
     wv.levels.erase(wv.levels.begin());
@@ -198,10 +201,16 @@ GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const
         " (the sensor's filters shape the shorter scales)";
   }
   if (options.tau_min) out.result.summary.tau_min = wv.levels.front().tau;
+  out.trust = asymptotic_trust(out.selected, options.trust);
+  const bool affordable = static_cast<double>(samples.size()) * options.bootstrap.replicates <
+                          options.bootstrap_budget_samples;
   const bool bootstrap = options.uncertainty == GmwmUncertainty::bootstrap ||
-                         (options.uncertainty == GmwmUncertainty::automatic &&
-                          static_cast<long>(samples.size()) < options.bootstrap_below_samples);
+                         (options.uncertainty == GmwmUncertainty::automatic && !out.trust.trusted && affordable);
   if (bootstrap) bootstrap_sigmas(out, breaks, options);  // also where the asymptotic covariance is singular
+  else if (options.uncertainty == GmwmUncertainty::automatic && !out.trust.trusted)
+    out.result.summary.warnings.push_back("GMWM: asymptotic sigmas kept although the diagnostic does not trust " +
+                                          out.trust.reason + ": a bootstrap of " + std::to_string(samples.size()) +
+                                          " samples exceeds the budget; --gmwm-uncertainty bootstrap forces it");
   return out;
 }
 

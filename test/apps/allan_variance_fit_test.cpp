@@ -233,7 +233,7 @@ TEST(AllanVarianceFit, ThesisGyroFromRawCounts) {
 namespace {
 
 // --method gmwm (issue 20): the same JSON shape with the GMWM's own object, the wavelet figure beside --plot, the
-// Kalibr file from its model, its sigmas, --fit-range, and its refusals (B, SIN, GM3 with the Allan fit, --method or
+// Kalibr file from its model, its sigmas, --fit-range, and its refusals (B, GM3 with the Allan fit, --method or
 // --gmwm-uncertainty without --fit or gmwm, a fit range too narrow for the model).
 // Under the sanitizers (where the GMWM's candidate fits took 87 s on the 20-minute log) a 5-minute log: the same
 // outputs and refusals, fewer wavelet levels.
@@ -253,21 +253,27 @@ TEST(AllanVarianceFit, GmwmMethodFillsTheSameOutputs) {
   EXPECT_EQ(fit["gmwm"]["criterion"], "WVIC");
   EXPECT_EQ(fit["gmwm"]["levels"].size(), static_cast<std::size_t>(fit["points"].get<int>()));
   EXPECT_GT(fit["gmwm"]["candidates"].size(), 10u);
-  // 1.2e5 samples: the automatic choice takes the parametric bootstrap's sigmas (below 10^6 samples).
-  EXPECT_EQ(fit["gmwm"]["uncertainty"]["method"], "bootstrap");
-  EXPECT_EQ(fit["gmwm"]["uncertainty"]["replicates"], 100);
-  int with_n = 0;
-  for (const auto& p : fit["gmwm"]["uncertainty"]["parameters"])
-    if (p["term"] == "N") {
-      ++with_n;
-      EXPECT_EQ(p["bootstrap"].get<double>(), fit["N"]["sigma"].get<double>());
-    }
-  EXPECT_EQ(with_n, 1);
+  // The automatic choice: the asymptotic sigmas where the diagnostic trusts them, else the parametric bootstrap's.
+  const auto& uncertainty = fit["gmwm"]["uncertainty"];
+  ASSERT_FALSE(uncertainty["diagnostic"].empty());
+  bool trusted = true;
+  for (const auto& d : uncertainty["diagnostic"]) trusted = trusted && d["trusted"].get<bool>();
+  EXPECT_EQ(uncertainty["asymptotic_trusted"].get<bool>(), trusted);
+  EXPECT_EQ(uncertainty["method"], trusted ? "asymptotic" : "bootstrap");
+  if (!trusted) {
+    EXPECT_EQ(uncertainty["replicates"], 100);
+    int with_n = 0;
+    for (const auto& p : uncertainty["parameters"])
+      if (p["term"] == "N") {
+        ++with_n;
+        EXPECT_EQ(p["bootstrap"].get<double>(), fit["N"]["sigma"].get<double>());
+      }
+    EXPECT_EQ(with_n, 1);
+  }
   EXPECT_TRUE(std::filesystem::exists(plot));
   EXPECT_TRUE(std::filesystem::exists(dir / "fig-wavelet.svg"));
   EXPECT_TRUE(std::filesystem::exists(yaml));
-  for (const std::string bad : {" --fit --method gmwm --terms N,B", " --fit --method gmwm --terms N,K,SIN",
-                                " --fit --terms N,GM3", " --method gmwm", " --gmwm-uncertainty bootstrap",
+  for (const std::string bad : {" --fit --method gmwm --terms N,B", " --fit --terms N,GM3", " --method gmwm", " --gmwm-uncertainty bootstrap",
                                 " --fit --gmwm-uncertainty bootstrap", " --fit --method gmwm --gmwm-uncertainty x"}) {
     const auto refused = run_command(command() + " " + log.string() + " --rate 100 -q" + bad);
     EXPECT_EQ(refused.exit_code, 2) << bad << ": " << refused.err;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "composite_process.hpp"
 #include "imutk/core/error.hpp"
@@ -81,6 +82,7 @@ TEST(Gmwm, RecoversThreeGaussMarkovProcessesWhiteNoiseAndRandomWalk) {
   options.select = false;
   options.terms = TermSet::none();
   for (Term t : {Term::N, Term::K, Term::GM, Term::GM2, Term::GM3}) options.terms.insert(t);
+  options.uncertainty = GmwmUncertainty::asymptotic;  // the estimator's own sigmas, judged here
   const GmwmSelection s = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
   const NoiseModel truth = spec.model();
   EXPECT_TRUE(s.selected.converged);
@@ -139,7 +141,8 @@ TEST(GmwmProcess, SimulatedLogHasTheModelsWaveletVariance) {
 }
 
 // The bootstrap's sigmas do not depend on the thread count, replace the asymptotic ones (kept beside them), and are
-// what the automatic choice takes below its sample count only.
+// what the automatic choice takes where the diagnostic does not trust the asymptotic ones (a 20 s process in 100 s)
+// and the bootstrap fits its budget.
 TEST(GmwmBootstrap, ReproducibleOnAnyThreadCountAndChosenByLength) {
   test::CompositeSpec spec;
   spec.white = 0.005;
@@ -159,11 +162,16 @@ TEST(GmwmBootstrap, ReproducibleOnAnyThreadCountAndChosenByLength) {
     const GmwmParameterSigma& p = one.bootstrap->parameters[k];
     EXPECT_EQ(p.bootstrap, two.bootstrap->parameters[k].bootstrap);
     EXPECT_GT(p.bootstrap, 0.0);
-    EXPECT_EQ(one.selected.model.get(p.term, p.parameter)->sigma, p.bootstrap);
-    EXPECT_EQ(one.result.model.get(p.term, p.parameter)->sigma, p.bootstrap);
+    // A parameter on a limit of the fit's range keeps no sigma (reported as the limit); the others take the bootstrap's.
+    const Estimate e = *one.selected.model.get(p.term, p.parameter);
+    EXPECT_EQ(e.sigma, e.limit == RangeLimit::none ? p.bootstrap : 0.0);
+    EXPECT_EQ(one.result.model.get(p.term, p.parameter)->sigma, e.sigma);
   }
-  options.bootstrap_below_samples = 10'000;
-  EXPECT_FALSE(gmwm_select(x, spec.rate_hz, "g", "deg/s", options).bootstrap);
+  options.bootstrap_budget_samples = 1e5;  // 40 replicates of 10^4 samples are over it: asymptotic, with a warning
+  const GmwmSelection over = gmwm_select(x, spec.rate_hz, "g", "deg/s", options);
+  EXPECT_FALSE(over.bootstrap);
+  ASSERT_FALSE(over.trust.trusted);
+  EXPECT_NE(over.result.summary.warnings.back().find("exceeds the budget"), std::string::npos);
   options.uncertainty = GmwmUncertainty::bootstrap;
   EXPECT_TRUE(gmwm_select(x, spec.rate_hz, "g", "deg/s", options).bootstrap);
   EXPECT_EQ(parse_gmwm_uncertainty("asymptotic"), GmwmUncertainty::asymptotic);
@@ -242,6 +250,62 @@ TEST(Gmwm, RobustWaveletVarianceResistsOutliers) {
   EXPECT_GT(plain / spec.white, 1.1);
   EXPECT_LT(std::abs(resistant / spec.white - 1.0), 0.05);
   EXPECT_TRUE(robust.wavelet.robust);
+}
+
+// The Haar wavelet variance of a sampled sinusoid, A^2 sin^4(pi f tau) / (2 m^2 sin^2(pi f tau0)), against the
+// estimate from 2^20 samples of one (at 0.56 Hz, and at 37 Hz where the sampled form departs from the continuous
+// A^2 sin^4(pi f tau) / (2 (pi f tau)^2) by 38 % at the first level).
+TEST(GmwmProcess, SinusoidWaveletVarianceMatchesItsSimulation) {
+  for (double f : {0.56, 37.0}) {
+    NoiseModel model;
+    model.sample_interval = tau0;
+    model.sinusoids.push_back({Estimate{0.02, 0.0, "deg/s"}, f, tau0});
+    const std::vector<double> y = gmwm_simulate(model, 1u << 20, 5);
+    const allan::WaveletVariance wv = allan::haar_wavelet_variance(y, 1.0 / tau0);
+    int checked = 0;
+    for (const allan::WaveletLevel& l : wv.levels) {
+      const double exact = gmwm_variance(model.sinusoids[0], l.tau);
+      if (l.edf < 100.0 || exact < 1e-3 * 0.02 * 0.02) continue;  // where the line shows, with many coefficients
+      EXPECT_NEAR(l.variance / exact, 1.0, 0.01) << f << " Hz at tau " << l.tau;
+      ++checked;
+    }
+    EXPECT_GE(checked, 3) << f;  // 37 Hz shows above 1e-3 A^2 at m = 1, 2, 4 only (1/m^2; sin(pi f 8 tau0) ~ 0.1)
+    const double x = std::numbers::pi * f * tau0, continuous = std::pow(std::sin(x), 4) / (2.0 * x * x);
+    if (f > 10.0) {  // near Nyquist only the sampled form holds
+      EXPECT_GT(std::abs(continuous * 0.02 * 0.02 / wv.levels[0].variance - 1.0), 0.1);
+    }
+  }
+}
+
+// A log with a line (N 0.004, K 2e-5, a 0.0064 amplitude line at 0.56 Hz; 10^6 samples at 100 Hz): with the line
+// in the model N and K are within 2 sigma of the truth; without it the line is read as noise and N comes out more
+// than 20 % and 3 sigmas high (measured: +31 %, 4.8 sigma).
+TEST(Gmwm, FitsALineInsteadOfDistortingTheNoise) {
+  NoiseModel truth;
+  truth.sample_interval = tau0;
+  truth.set(Term::N, {Estimate{0.004, 0.0, ""}});
+  truth.set(Term::K, {Estimate{2e-5, 0.0, ""}});
+  truth.sinusoids.push_back({Estimate{0.0064, 0.0, ""}, 0.56, tau0});
+  const std::vector<double> y = gmwm_simulate(truth, 1'000'000, 21);
+  GmwmSelectionOptions options;
+  options.select = false;
+  options.terms = parse_terms("N,K");
+  options.uncertainty = GmwmUncertainty::asymptotic;
+  options.estimate.lines = {0.56};
+  const GmwmSelection with = gmwm_select(y, 1.0 / tau0, "ax", "m/s^2", options);
+  ASSERT_EQ(with.selected.model.sinusoids.size(), 1u);
+  for (Term t : {Term::N, Term::K}) {
+    const Estimate e = *with.selected.model.get(t);
+    EXPECT_LT(std::abs(e.value - truth.get(t)->value), 2.0 * e.sigma) << to_string(t) << " " << e.value << " +- " << e.sigma;
+  }
+  const Estimate line = with.selected.model.sinusoids[0].amplitude;
+  EXPECT_LT(std::abs(line.value - 0.0064), 2.0 * line.sigma) << line.value << " +- " << line.sigma;
+  options.estimate.lines.clear();
+  const GmwmSelection without = gmwm_select(y, 1.0 / tau0, "ax", "m/s^2", options);
+  const Estimate n = *without.selected.model.get(Term::N);
+  EXPECT_GT(n.value - 0.004, 3.0 * n.sigma) << n.value << " +- " << n.sigma;
+  EXPECT_GT(n.value / 0.004 - 1.0, 0.2) << n.value;
+  EXPECT_GT(with.result.summary.p_value, without.result.summary.p_value);
 }
 
 TEST(Gmwm, RefusesWhatItCannotFit) {

@@ -10,6 +10,9 @@
 //  - V: first the diagonal 2 nu_hat^4 / eta (the chi-square bounds' own variance), then the Gaussian asymptotic
 //    covariance (wavelet_variance.hpp) of the model fitted with it, full across levels: the paper's two-step
 //    efficient estimator (any positive definite Omega is consistent; V^-1 is the efficient one).
+//  - Sinusoids (a line of the spectrum, its frequency fixed, its amplitude fitted) have no variance of their own, as
+//    a drift: V holds the random processes only and leaves out the cross term 2 mean(W_sin W_noise) by which a line
+//    adds to the scatter of nu_hat (about 4 nu_sin S_noise,j(f) / M_j); the bootstrap simulates it.
 //  - Uncertainty: the asymptotic covariance of the efficient GMWM, (D' V^-1 D)^-1 with D = d nu / d theta (Ceres'
 //    covariance of the whitened problem), mapped by the delta method (sigma_p = p sigma_ln), times max(1, reduced
 //    chi^2) when the wavelet variance scatters more than V says. The simulation study (test/noise/gmwm_study_test.cpp,
@@ -21,6 +24,10 @@
 //  - Identifiability: a correlation time lies within [20 tau0, 2 tau_last]; shorter ones are LP's (the low-passed N
 //    is the same AR(1)), whose time constant lies within [tau0/20, 20 tau0]. AR(1) terms are named GM, GM2, GM3 by
 //    increasing correlation time.
+//    A parameter that ends on a limit of its range (a correlation time at 2 tau_last: the log is too short to place
+//    it) is reported as that limit (Estimate::limit) without sigma, and the covariance of the others is taken with
+//    it held there (bounded_solve.hpp; the Allan fit marks its limits the same way).
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +54,7 @@ struct GmwmWeights {
 
 struct GmwmOptions {
   TermSet terms;             // the model's processes (gmwm_terms() subset; LP needs N)
+  std::vector<double> lines; // a sinusoid (gmwm_process.hpp) at each of these frequencies [Hz], its amplitude fitted
   int max_iterations = 200;  // Ceres iterations per solve
   bool scale_by_reduced_chi2 = true;  // covariance *= max(1, reduced chi^2)
   bool covariance = true;    // false: no sigmas (the selection's candidates need none)
@@ -63,6 +71,11 @@ struct GmwmFit {
   bool covariance_ok = false;     // false: sigmas are 0, the covariance was singular
   double covariance_scale = 1.0;
   std::vector<double> fitted;     // the model's wavelet variance per level
+  // Per parameter of `model` (same terms and order): the independent wavelet coefficients that carry its information
+  // (the eta of the levels, weighted by each level's share of its Fisher information; 0 without a covariance or on a
+  // limit). gmwm_selection.hpp's automatic uncertainty trusts the asymptotic sigma only where this is large.
+  std::map<Term, std::vector<double>> coefficients;
+  std::vector<double> line_coefficients;  // the same for each sinusoid's amplitude (model.sinusoids' order)
 };
 
 // Fits one model with the given weights; `channel` and `units` name the result. Throws UsageError for an empty or

@@ -32,6 +32,7 @@ struct GmwmParameterSigma {
   double asymptotic = 0.0;    // 0 where the asymptotic covariance was singular
   double bootstrap = 0.0;
   int replicates = 0;  // replicates that estimated it (an AR(1) time is not estimated where its process vanished)
+  int line = -1;       // >= 0: the amplitude of the model's sinusoid of this index (term and parameter unused)
 };
 
 struct GmwmBootstrap {

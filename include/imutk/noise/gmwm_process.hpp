@@ -10,8 +10,15 @@
 //   GM, GM2, GM3  AR(1) = the first-order Gauss-Markov process sampled: sigma [u] and correlation time T [s],
 //      phi = exp(-tau0/T): nu^2 = s^2 [4 D(m) - D(2m)] / (4 m^2), D(m) = Var(sum of m samples)/s^2 (model.hpp),
 //   LP the sensor's first-order low-pass on N (time constant T): N becomes an AR(1) whose long-tau density is N.
+//   SIN a sinusoid (model.hpp's Sinusoid: amplitude A [u] at a frequency f the spectrum found, one per line),
+//      sampled every tau0: the mean of m samples of A sin(2 pi f t + phase) has the gain sin(pi f tau) / (m sin(pi f
+//      tau0)), two adjacent means differ by 2 sin(pi f tau) times that, and the Haar coefficient is half the
+//      difference, so over the phase  nu^2 = A^2 sin^4(pi f tau) / (2 m^2 sin^2(pi f tau0))
+//      (half IEEE 952 Annex C's Allan variance in its sampled form; A^2 sin^4(pi f tau) / (2 (pi f tau)^2) as
+//      tau0 -> 0).
 // Every one is half its Allan variance (allan/wavelet_variance.hpp), and each has a spectrum for the covariance of
-// the wavelet variance: S(f) per cycle per sample, f in (0, 1/2] (a drift has none: it is not random).
+// the wavelet variance: S(f) per cycle per sample, f in (0, 1/2] (a drift and a sinusoid have none: they are not
+// random; gmwm.hpp says how V treats them).
 // B (flicker) has no finite-parameter process and is not a GMWM term.
 #include <cmath>
 #include <cstdint>
@@ -38,6 +45,13 @@ T ar1_wavelet_variance(const T& s2, const T& a, double m) {
     return mm + 2.0 * phi * (detail::shifted_exponential(T(mm) * a) - mm * detail::shifted_exponential(a)) / (u * u);
   };
   return s2 * (4.0 * d(m) - d(2.0 * m)) / (4.0 * m * m);
+}
+
+// The wavelet variance [u^2] of a sinusoid of amplitude exp(ln_amplitude) at `frequency` [Hz] (above).
+template <typename T>
+T sinusoid_wavelet_variance(const T& ln_amplitude, double frequency, double tau, double tau0) {
+  using std::exp;
+  return 0.5 * sinusoid_variance(T(exp(2.0 * ln_amplitude)), frequency, tau, tau0);
 }
 
 // One term's wavelet variance at tau from theta = ln of its parameters (GM: ln sigma, ln T); `filter_theta` is ln of
@@ -70,9 +84,11 @@ T gmwm_term_variance(Term term, const T* theta, double tau, double tau0, const T
 // model's spectrum at f [cycles per sample]. Throws UsageError for a term that is not a GMWM term.
 [[nodiscard]] double gmwm_variance(const NoiseModel& model, Term term, double tau);
 [[nodiscard]] double gmwm_spectrum(const NoiseModel& model, double f);
+[[nodiscard]] double gmwm_variance(const Sinusoid& line, double tau);  // at the line's own sample interval
 
 // n samples of the model (every tau0 = model.sample_interval), each process simulated exactly in discrete time so
-// that its wavelet variance is the one above: AR(1) terms and the low-passed N start stationary, K and R at 0. The
+// that its wavelet variance is the one above: AR(1) terms and the low-passed N start stationary, K and R at 0, each
+// sinusoid at a phase drawn from the seed. The
 // parametric bootstrap (gmwm_bootstrap.hpp) draws its logs from it. The same seed gives the same samples everywhere
 // (synth/normal.hpp's ziggurat). Throws UsageError for a term that is not a GMWM term or a tau0 that is not positive.
 [[nodiscard]] std::vector<double> gmwm_simulate(const NoiseModel& model, std::size_t n, std::uint64_t seed);

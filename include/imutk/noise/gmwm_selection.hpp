@@ -19,12 +19,15 @@
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/gmwm.hpp"
 #include "imutk/noise/gmwm_bootstrap.hpp"
+#include "imutk/noise/gmwm_trust.hpp"
 
 namespace imutk::noise {
 
 // Which sigmas the selected model carries: the asymptotic ones (gmwm.hpp), the parametric bootstrap's
-// (gmwm_bootstrap.hpp), or (automatic) the bootstrap's on logs shorter than bootstrap_below_samples, where the
-// coverage study (test/noise/gmwm_bootstrap_study_test.cpp, README) found the asymptotic ones too narrow.
+// (gmwm_bootstrap.hpp), or (automatic) the asymptotic ones where gmwm_trust.hpp's diagnostic trusts them and the
+// bootstrap's where it does not, as long as the bootstrap's cost, replicates x samples, stays within
+// bootstrap_budget_samples (beyond it the asymptotic sigmas stay, with a warning naming the parameters the
+// diagnostic does not trust). The coverage study (test/noise/gmwm_bootstrap_study_test.cpp, README) measures it.
 enum class GmwmUncertainty { automatic, asymptotic, bootstrap };
 [[nodiscard]] GmwmUncertainty parse_gmwm_uncertainty(const std::string& name);  // UsageError for another name
 
@@ -40,10 +43,11 @@ struct GmwmSelectionOptions {
   // The fit range: only levels with tau_min <= tau <= tau_max [s] (a given tau_min is kept: no automatic raise).
   std::optional<double> tau_min, tau_max;
   GmwmUncertainty uncertainty = GmwmUncertainty::automatic;
-  long bootstrap_below_samples = 1'000'000;
+  GmwmTrustOptions trust;
+  double bootstrap_budget_samples = 1e8;  // below it: 100 replicates of 10^6 samples are about 40 s on 2 cores
   GmwmBootstrapOptions bootstrap;
   allan::WaveletVarianceOptions wavelet;
-  GmwmOptions estimate;         // its terms are set per candidate
+  GmwmOptions estimate;         // its terms are set per candidate; its lines are in every candidate
   GmwmSelectionOptions();
 };
 
@@ -62,6 +66,7 @@ struct GmwmSelection {
   FitResult result;                        // the same model as fit.hpp's result (tables, JSON, Kalibr...)
   GmwmWeights weights;                     // Omega of the selected fit (the bootstrap's)
   std::optional<GmwmBootstrap> bootstrap;  // set when the sigmas are the bootstrap's
+  GmwmTrust trust;                         // the diagnostic of the asymptotic sigmas (computed in every mode)
 };
 
 // Wavelet variance, candidates, selection and uncertainty of one rate channel (`samples` at `rate_hz`, with the
