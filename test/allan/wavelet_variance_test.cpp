@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <span>
@@ -92,6 +93,57 @@ TEST(WaveletVariance, GaussianCovarianceMatchesTheScatterOfRepeatedLogs) {
       const double rho = v[j * levels + j + 1] / std::sqrt(v[j * levels + j] * v[(j + 1) * levels + j + 1]);
       EXPECT_NEAR(rho_sample, rho, 0.12) << "walk " << walk << " levels " << j + 1 << "," << j + 2;
     }
+  }
+}
+
+// The robust estimator's scatter over 400 repeated logs of white noise and of white noise plus a random walk, against
+// two predictions (issue 20: is the efficiency scaling right for correlated coefficients?):
+//  - the one used (wavelet_variance.hpp): the mean of squares' covariance / 0.3675;
+//  - to second order in the coefficients' correlation rho_h: the mean's plus the median's larger lag-0 term,
+//    2 nu^4 (1/0.3675 - 1) / M_j (the indicator 1{W^2 <= q} has the Hermite coefficient -2 sqrt(q) phi(sqrt(q)), so
+//    each lag adds 2 rho_h^2 nu^4 as for the mean).
+// Measured: the first overstates the variance by 1.26x at level 1 to 2.0x at level 7 (conservative bounds and
+// sigmas); the second is right at levels 1-2 and understates it by 1.14-1.45x at levels 3-7 (the rho^4, rho^6 ...
+// terms, 2 rho^2 (1 + 0.54 rho^2 + 0.32 rho^4 + ...), count for the strongly correlated neighbours of the long
+// levels). The first is kept, documented as conservative.
+TEST(WaveletVariance, RobustCovarianceBracketsTheScatterOfRepeatedLogs) {
+  WaveletVarianceOptions robust;
+  robust.robust = true;
+  for (const double walk : {0.0, 0.02}) {
+    const std::size_t n = 4096, repeats = 400;
+    std::vector<std::vector<double>> estimates;
+    WaveletVariance shape;
+    for (std::size_t r = 0; r < repeats; ++r) {
+      shape = haar_wavelet_variance(white(n, 700 + r, walk), 1.0, robust);
+      std::vector<double> row;
+      for (const WaveletLevel& l : shape.levels) row.push_back(l.variance);
+      estimates.push_back(row);
+    }
+    const auto spectrum = [&](double f) {
+      const double s = 2.0 * std::sin(std::numbers::pi * f);
+      return 1.0 + walk * walk / (s * s);
+    };
+    const std::vector<double> used = gaussian_covariance(shape, spectrum);
+    const std::size_t levels = shape.levels.size();
+    int second_order_short = 0;
+    for (std::size_t j = 0; j + 3 < levels; ++j) {
+      double mj = 0.0, c = 0.0;
+      for (const auto& e : estimates) mj += e[j];
+      mj /= repeats;
+      for (const auto& e : estimates) c += (e[j] - mj) * (e[j] - mj);
+      c /= repeats - 1;
+      const double mean_squares = used[j * levels + j] * robust_efficiency;
+      const double second_order = mean_squares + 2.0 * mj * mj * (1.0 / robust_efficiency - 1.0) /
+                                                     static_cast<double>(shape.levels[j].coefficients);
+      std::printf("  robust, walk %.2f, level %zu: scatter / used %.3f, scatter / second order %.3f\n", walk, j + 1,
+                  c / used[j * levels + j], c / second_order);
+      // 7 % standard error of a variance from 400 draws: the used one is never below the scatter by more than that
+      // much (2.5 standard errors), and never above it by more than 1/0.3675.
+      EXPECT_LT(c / used[j * levels + j], 1.0 + 2.5 * 0.07) << "walk " << walk << " level " << j + 1;
+      EXPECT_GT(c / used[j * levels + j], robust_efficiency * (1.0 - 2.5 * 0.07)) << "walk " << walk << " level " << j + 1;
+      second_order_short += c / second_order > 1.15;
+    }
+    EXPECT_GE(second_order_short, 3) << walk;
   }
 }
 

@@ -16,9 +16,15 @@
 //    squares moves by the outlier's square (the median-type estimator of scale, simpler and less efficient than the
 //    M-estimators of Guerrier, Molinari and co-authors' robust GMWM). Its asymptotic relative efficiency at the
 //    normal is 8 f(q)^2 q^2 = 0.3675 (q the median and f the density of chi^2_1) for independent coefficients (the
-//    MAD's), so its variance is the mean's / 0.3675: the bounds' degrees of
-//    freedom and the Gaussian covariance below are scaled by it (an approximation for correlated coefficients; the
-//    GMWM's parametric bootstrap, gmwm_bootstrap.hpp, re-estimates with the same estimator).
+//    MAD's), so its variance is taken as the mean's / 0.3675: the bounds' degrees of freedom and the Gaussian
+//    covariance below are scaled by it. For the correlated coefficients of a level that is conservative: the lag
+//    terms of the median's variance are the mean's to second order in their correlation (the indicator's Hermite
+//    coefficient -2 sqrt(q) phi(sqrt(q)) gives 2 rho_h^2 nu^4 per lag), so only its lag-0 term is 1/0.3675 larger;
+//    measured on 400 repeated logs the scaling overstates the variance by 1.26x (level 1) to 2x (level 7), and the
+//    second-order form (the mean's plus 2 nu^4 (1/0.3675 - 1) / M_j) understates it by up to 1.45x
+//    (WaveletVariance.RobustCovarianceBracketsTheScatterOfRepeatedLogs). The exact one needs the bivariate-normal
+//    probabilities summed over the lags and is not done; the GMWM's parametric bootstrap, gmwm_bootstrap.hpp,
+//    re-estimates with the same estimator.
 #include <functional>
 #include <span>
 #include <string>
