@@ -86,6 +86,14 @@ FitResult as_fit_result(const GmwmSelection& s, const GmwmSelectionOptions& opti
   if (!s.selected.converged) m.warnings.push_back("GMWM: Ceres did not converge: " + s.selected.termination);
   if (!s.selected.covariance_ok && !s.bootstrap)
     m.warnings.push_back("GMWM: the covariance of the parameters could not be computed");
+  // A line whose amplitude ended on its lower limit vanished, as a term does: dropped, with the reason.
+  std::erase_if(r.model.sinusoids, [&](const Sinusoid& line) {
+    if (line.amplitude.limit != RangeLimit::lower) return false;
+    m.dropped_lines.push_back({line.frequency, DropReason::vanished,
+                               "vanished: the GMWM left its amplitude on its lower bound (under 1e-8 of the wavelet "
+                               "variance)"});
+    return true;
+  });
   for (std::string& w : limit_warnings(r.model)) m.warnings.push_back(std::move(w));
   for (const auto& [term, values] : r.model.terms)
     for (const Estimate& e : values)
