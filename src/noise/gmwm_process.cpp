@@ -75,6 +75,7 @@ double gmwm_spectrum(const NoiseModel& model, double f) {
   return s;
 }
 
+// Kept whole: one switch over the terms, each simulated in discrete time with the one generator, then the lines.
 std::vector<double> gmwm_simulate(const NoiseModel& model, std::size_t n, std::uint64_t seed) {
   const double tau0 = model.sample_interval;
   if (!(tau0 > 0.0)) throw UsageError("GMWM simulation: the model has no sample interval");

@@ -1,17 +1,30 @@
-// Issue 20's coverage study of the GMWM's two uncertainties on short logs, where the asymptotic sigmas were found
-// too narrow (README: 0-48 % at 10^4 samples, 74-86 % for 3 AR(1) at 10^5): generated composite logs with known
-// models, over seeds, estimated with the true terms; per parameter the share of seeds whose 2-sigma interval holds
-// the truth, with the asymptotic sigma and with the parametric bootstrap's (gmwm_bootstrap.hpp, 100 replicates) of
-// the same fit. The table is printed for the README.
-// 50 seeds in the Release build; 3 under the sanitizers (20 replicates), where the study only runs.
+// Issue 20's coverage study of the GMWM's uncertainties on short logs, beside the Allan fit on the same logs:
+// generated composite logs with known models, over seeds, estimated with the true terms. Per parameter, of the seeds
+// whose model has the term:
+//  - how many report it as a limit of the fit's range (Estimate::limit: no sigma) and how many as value +- sigma;
+//  - of the latter, the share whose 2-sigma interval holds the truth with the asymptotic sigma, with the parametric
+//    bootstrap's (gmwm_bootstrap.hpp, 100 replicates) of the same fit, and with the automatic choice between them
+//    (gmwm_trust.hpp's diagnostic: asymptotic where it trusts the whole fit, else the bootstrap), and the share of
+//    parameters the diagnostic trusts and their asymptotic cover;
+//  - the median relative bias;
+//  - the Allan fit (OADEV at octave taus, fit.hpp with the same terms, none eliminated) on the same log: bias, limit
+//    count and 2-sigma cover. It has two Gauss-Markov terms, so in the 3 AR(1) cases it is given N, K, GM, GM2 and
+//    only N and K are compared (its GM and GM2 then describe three processes).
+// The table is printed for the README. 50 seeds in the Release build; 3 under the sanitizers (20 replicates), where
+// the study only runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
 
 #include "composite_process.hpp"
+#include "imutk/allan/deviation.hpp"
+#include "imutk/allan/estimators.hpp"
+#include "imutk/allan/taus.hpp"
+#include "imutk/noise/fit.hpp"
 #include "imutk/noise/gmwm_selection.hpp"
 #include "sanitized_build.hpp"
 
@@ -21,7 +34,18 @@ namespace {
 constexpr int seeds = test::sanitized_build ? 3 : 50;
 
 struct Cover {
-  int reported = 0, asymptotic = 0, bootstrap = 0;
+  int present = 0, at_limit = 0, reported = 0;  // reported: as value +- sigma
+  int asymptotic = 0, bootstrap = 0, automatic = 0, trusted = 0, trusted_covered = 0;
+  std::vector<double> relative;  // estimate / truth - 1, value +- sigma and limits alike
+};
+struct AllanCover {
+  int present = 0, at_limit = 0, reported = 0, covered = 0;
+  std::vector<double> relative;
+};
+struct Study {
+  std::map<std::string, Cover> gmwm;
+  std::map<std::string, AllanCover> allan;
+  int automatic_bootstraps = 0;
 };
 
 TermSet terms_of(const NoiseModel& m) {
@@ -30,49 +54,135 @@ TermSet terms_of(const NoiseModel& m) {
   return s;
 }
 
-// Kept whole: the loop over seeds and the table it prints share the tallies.
-std::map<std::string, Cover> run_case(const char* title, const test::CompositeSpec& spec, std::size_t samples) {
+std::string name_of(Term term, std::size_t p) {
+  std::string name(to_string(term));  // appended, not "a" + b: GCC 12's -Wrestrict misreads that
+  if (p) name.append(" ").append(info(term).parameters[p].label);
+  return name;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+NoiseModel allan_fit(const std::vector<double>& y, double rate, TermSet terms) {
+  const long max_m = allan::max_averaging_factor(allan::Deviation::oadev, y.size() + 1);
+  const std::vector<long> factors = allan::averaging_factors("octave", rate, max_m, y.size());
+  const allan::AllanCurve curve = allan::compute(y, rate, allan::DataType::rate, allan::Deviation::oadev, factors);
+  FitOptions options = FitOptions::real_sensor();
+  options.terms = terms;
+  options.eliminate = false;
+  return fit(curve, options).model;
+}
+
+void count_gmwm(Study& study, const GmwmSelection& s, const NoiseModel& truth) {
+  const bool automatic_asymptotic = s.trust.trusted;
+  study.automatic_bootstraps += automatic_asymptotic ? 0 : 1;
+  for (const GmwmParameterSigma& p : s.bootstrap->parameters) {
+    const auto t = truth.get(p.term, p.parameter);
+    if (!t || p.line >= 0) continue;
+    const Estimate e = *s.selected.model.get(p.term, p.parameter);
+    EXPECT_TRUE(std::isfinite(p.bootstrap) && p.bootstrap >= 0.0) << name_of(p.term, p.parameter);
+    Cover& c = study.gmwm[name_of(p.term, p.parameter)];
+    ++c.present;
+    c.relative.push_back(e.value / t->value - 1.0);
+    if (e.limit != RangeLimit::none) {
+      ++c.at_limit;
+      EXPECT_EQ(e.sigma, 0.0);
+      continue;
+    }
+    ++c.reported;
+    const double error = std::abs(e.value - t->value);
+    c.asymptotic += error <= 2.0 * p.asymptotic;
+    c.bootstrap += error <= 2.0 * p.bootstrap;
+    c.automatic += error <= 2.0 * (automatic_asymptotic ? p.asymptotic : p.bootstrap);
+    for (const GmwmParameterTrust& trust : s.trust.parameters)
+      if (trust.term == p.term && trust.parameter == p.parameter && trust.trusted) {
+        ++c.trusted;
+        c.trusted_covered += error <= 2.0 * p.asymptotic;
+      }
+  }
+}
+
+void count_allan(Study& study, const NoiseModel& model, const NoiseModel& truth, TermSet compared) {
+  for (const auto& [term, values] : truth.terms) {
+    if (!compared.contains(term)) continue;
+    for (std::size_t p = 0; p < values.size(); ++p) {
+      const auto e = model.get(term, p);
+      if (!e) continue;
+      AllanCover& c = study.allan[name_of(term, p)];
+      ++c.present;
+      c.relative.push_back(e->value / values[p].value - 1.0);
+      if (e->limit != RangeLimit::none) {
+        ++c.at_limit;
+        continue;
+      }
+      ++c.reported;
+      c.covered += std::abs(e->value - values[p].value) <= 2.0 * e->sigma;
+    }
+  }
+}
+
+double percent(int part, int whole) { return whole ? 100.0 * part / whole : 0.0; }
+
+void print(const char* title, std::size_t samples, const Study& study) {
+  std::printf("GMWM uncertainty study, %s, %d seeds of %zu samples (automatic took the bootstrap on %d)\n"
+              "  %-18s %-22s %-44s %-22s %s\n",
+              title, seeds, samples, study.automatic_bootstraps, "parameter", "present / limit / +-s",
+              "2s cover: asymptotic / bootstrap / automatic", "trusted (its cover)", "bias; Allan fit: bias, limit, cover");
+  for (const auto& [name, c] : study.gmwm) {
+    std::printf("  %-18s %3d / %3d / %3d        %5.0f %% / %5.0f %% / %5.0f %%               %3d (%3.0f %%)   %+6.1f %%",
+                name.c_str(), c.present, c.at_limit, c.reported, percent(c.asymptotic, c.reported),
+                percent(c.bootstrap, c.reported), percent(c.automatic, c.reported), c.trusted,
+                percent(c.trusted_covered, c.trusted), 100.0 * median(c.relative));
+    if (const auto a = study.allan.find(name); a != study.allan.end())
+      std::printf(";  %+6.1f %%, %d of %d, %3.0f %% (%d)\n", 100.0 * median(a->second.relative), a->second.at_limit,
+                  a->second.present, percent(a->second.covered, a->second.reported), a->second.reported);
+    else
+      std::printf(";  -\n");
+  }
+}
+
+// Kept whole: the loop over seeds runs both estimators on each log and tallies them side by side.
+Study run_case(const char* title, const test::CompositeSpec& spec, std::size_t samples) {
   const NoiseModel truth = spec.model();
   GmwmSelectionOptions options;
   options.select = false;
   options.terms = terms_of(truth);
-  options.uncertainty = GmwmUncertainty::bootstrap;
+  options.uncertainty = GmwmUncertainty::bootstrap;  // both sigmas of every fit; the automatic one picks from them
   if (test::sanitized_build) options.bootstrap.replicates = 20;
-  std::map<std::string, Cover> cover;
+  TermSet allan_terms = options.terms;
+  allan_terms.erase(Term::GM3);  // the Allan fit's two Gauss-Markov terms
+  TermSet compared = allan_terms;
+  if (options.terms.contains(Term::GM3)) compared = parse_terms("N,K");
+  Study study;
   for (int seed = 1; seed <= seeds; ++seed) {
     const std::vector<double> y = test::simulate(spec, samples, 5000 + static_cast<std::uint64_t>(seed));
     const GmwmSelection s = gmwm_select(y, spec.rate_hz, "g", "deg/s", options);
-    if (!s.bootstrap) continue;  // the asymptotic covariance was singular: no sigmas to judge
-    for (const GmwmParameterSigma& p : s.bootstrap->parameters) {
-      const auto t = truth.get(p.term, p.parameter);
-      if (!t) continue;
-      std::string name(to_string(p.term));
-      if (p.parameter) name.append(" ").append(info(p.term).parameters[p.parameter].label);
-      const double error = std::abs(s.selected.model.get(p.term, p.parameter)->value - t->value);
-      EXPECT_TRUE(std::isfinite(p.bootstrap) && p.bootstrap >= 0.0) << name;
-      Cover& c = cover[name];
-      ++c.reported;
-      c.asymptotic += error <= 2.0 * p.asymptotic;
-      c.bootstrap += error <= 2.0 * p.bootstrap;
-    }
+    EXPECT_TRUE(s.bootstrap);
+    if (s.bootstrap) count_gmwm(study, s, truth);
+    count_allan(study, allan_fit(y, spec.rate_hz, allan_terms), truth, compared);
   }
-  std::printf("GMWM uncertainty study, %s, %d seeds of %zu samples: 2-sigma cover asymptotic / bootstrap (seeds)\n",
-              title, seeds, samples);
-  for (const auto& [name, c] : cover)
-    std::printf("  %-20s %5.0f %% / %5.0f %% (%d)\n", name.c_str(), 100.0 * c.asymptotic / c.reported,
-                100.0 * c.bootstrap / c.reported, c.reported);
-  return cover;
+  print(title, samples, study);
+  return study;
 }
 
-// Every parameter reported on at least half the seeds has a bootstrap cover of at least 86 % (95 % less 2.5
-// binomial standard deviations of 50 seeds), and never below the asymptotic one by more than one seed.
-void check(const std::map<std::string, Cover>& cover) {
+// Every parameter reported as value +- sigma on at least half the seeds has a bootstrap cover and an automatic cover
+// of at least 86 % (95 % less 2.5 binomial standard deviations of 50 seeds), the bootstrap never below the asymptotic
+// one by more than one seed; and the parameters the diagnostic trusts are covered by their asymptotic sigma as often.
+void check(const Study& study) {
   if (test::sanitized_build) return;
-  for (const auto& [name, c] : cover) {
+  int trusted = 0, trusted_covered = 0;
+  for (const auto& [name, c] : study.gmwm) {
+    trusted += c.trusted;
+    trusted_covered += c.trusted_covered;
     if (2 * c.reported < seeds) continue;
     EXPECT_GE(100 * c.bootstrap, 86 * c.reported) << name;
+    EXPECT_GE(100 * c.automatic, 86 * c.reported) << name;
     EXPECT_GE(c.bootstrap + 1, c.asymptotic) << name;
   }
+  EXPECT_GE(100 * trusted_covered, 86 * trusted);
 }
 
 test::CompositeSpec composite(std::vector<std::pair<double, double>> ar1) {
@@ -87,8 +197,13 @@ TEST(GmwmBootstrapStudy, TwoGaussMarkovAtTenThousandSamples) {
   check(run_case("2 AR(1) + WN + RW", composite({{0.003, 0.5}, {0.002, 20.0}}), 10'000));
 }
 
+// The 60 s process in a 100 s log: its correlation time ends on the 2 tau_last limit, and is reported as that limit.
 TEST(GmwmBootstrapStudy, ThreeGaussMarkovAtTenThousandSamples) {
-  check(run_case("3 AR(1) + WN + RW", composite({{0.003, 0.5}, {0.002, 5.0}, {0.0015, 60.0}}), 10'000));
+  const Study study = run_case("3 AR(1) + WN + RW", composite({{0.003, 0.5}, {0.002, 5.0}, {0.0015, 60.0}}), 10'000);
+  check(study);
+  if (test::sanitized_build) return;
+  const Cover& gm3 = study.gmwm.at("GM3 tau_c");
+  EXPECT_GT(2 * gm3.at_limit, gm3.present);
 }
 
 TEST(GmwmBootstrapStudy, ThreeGaussMarkovAtAHundredThousandSamples) {

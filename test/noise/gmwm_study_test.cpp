@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <random>
 #include <string>
 
 #include "composite_process.hpp"
@@ -39,7 +40,7 @@ using Tallies = std::map<std::string, Tally>;
 void count(Tallies& tallies, const std::string& name, const NoiseModel& model, Term term, std::size_t p, double truth) {
   Tally& t = tallies[name];
   const auto e = model.get(term, p);
-  if (!e) return;
+  if (!e || e->limit != RangeLimit::none) return;  // a limit has no interval to judge (gmwm_bootstrap_study counts them)
   ++t.reported;
   t.relative.push_back(e->value / truth - 1.0);
   t.covered += std::abs(e->value - truth) <= 2.0 * e->sigma;
@@ -139,6 +140,44 @@ TEST(GmwmStudy, ThreeGaussMarkovWhiteNoiseAndRandomWalk) {
   test::CompositeSpec s = two_ar1(0.0);
   s.ar1 = {{0.003, 0.5}, {0.002, 5.0}, {0.0015, 60.0}};
   run_case("3 AR(1) + WN + RW", s, false, false);
+}
+
+// The robust wavelet variance (--gmwm-robust, wavelet_variance.hpp) in the GMWM: N 0.005 + AR(1) (0.003, 2 s), 10^5
+// samples, asymptotic sigmas, clean and with 1 % outliers (+-10 sample sigmas at random samples), beside the plain
+// estimator on the same logs. Clean, the robust sigmas are honest (cover >= 80 %, as the plain asymptotic ones at
+// this length above); with the outliers the robust N is nearer the truth than the plain one on most seeds.
+TEST(GmwmStudy, RobustWaveletVarianceCoverage) {
+  test::CompositeSpec spec;
+  spec.white = 0.005;
+  spec.ar1 = {{0.003, 2.0}};
+  const NoiseModel truth = spec.model();
+  GmwmSelectionOptions options;
+  options.select = false;
+  options.terms = terms_of(truth);
+  options.uncertainty = GmwmUncertainty::asymptotic;
+  GmwmSelectionOptions robust = options;
+  robust.wavelet.robust = true;
+  Tallies clean, dirty, plain_dirty;
+  int nearer = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    std::vector<double> y = test::simulate(spec, samples, 9000 + static_cast<std::uint64_t>(seed));
+    count_model(clean, gmwm_select(y, spec.rate_hz, "g", "deg/s", robust).selected.model, truth);
+    std::mt19937_64 random(static_cast<std::uint64_t>(seed));
+    std::uniform_int_distribution<std::size_t> where(0, y.size() - 1);
+    const double spike = 10.0 * spec.white * std::sqrt(spec.rate_hz);
+    for (std::size_t i = 0; i < y.size() / 100; ++i) y[where(random)] += (i % 2 ? spike : -spike);
+    const NoiseModel r = gmwm_select(y, spec.rate_hz, "g", "deg/s", robust).selected.model;
+    const NoiseModel p = gmwm_select(y, spec.rate_hz, "g", "deg/s", options).selected.model;
+    count_model(dirty, r, truth);
+    count_model(plain_dirty, p, truth);
+    nearer += std::abs(r.get(Term::N)->value - spec.white) < std::abs(p.get(Term::N)->value - spec.white);
+  }
+  print("N + AR(1), robust wavelet variance, clean / plain estimator beside it", clean, {});
+  print("N + AR(1) with 1 % outliers: robust / plain", dirty, plain_dirty);
+  std::printf("  robust N nearer the truth than the plain one on %d of %d seeds\n", nearer, seeds);
+  if (test::sanitized_build) return;
+  for (const auto& [name, c] : clean) EXPECT_GE(10 * c.covered, 8 * c.reported) << "clean " << name;
+  EXPECT_GT(2 * nearer, seeds);
 }
 
 // Consistency: the estimates' spread shrinks as the log grows (by about sqrt(10) per decade of samples).
