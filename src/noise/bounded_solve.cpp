@@ -25,8 +25,10 @@ std::vector<RangeLimit> limits_reached(const double* theta, int parameters, cons
   constexpr double tolerance = 1e-3;
   std::vector<RangeLimit> limits(static_cast<std::size_t>(parameters), RangeLimit::none);
   for (std::size_t k = 0; k < limits.size(); ++k) {
-    if (theta[k] <= bounds.lower[k] + tolerance) limits[k] = RangeLimit::lower;
-    else if (theta[k] >= bounds.upper[k] - tolerance) limits[k] = RangeLimit::upper;
+    if (theta[k] <= bounds.lower[k] + tolerance)
+      limits[k] = RangeLimit::lower;
+    else if (theta[k] >= bounds.upper[k] - tolerance)
+      limits[k] = RangeLimit::upper;
   }
   return limits;
 }

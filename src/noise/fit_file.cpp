@@ -188,7 +188,8 @@ void check_gmwm(const Node& gmwm) {
     each(*candidates, [](const Node& c) { c.only_keys({"terms", "wvic", "objective", "parameters", "converged"}); });
   if (const auto processes = gmwm.find("processes")) check_by_term(*processes, [](const Node&) {});
   if (const auto uncertainty = gmwm.find("uncertainty")) {
-    uncertainty->only_keys({"method", "replicates", "failed", "seed", "parameters", "asymptotic_trusted", "diagnostic"});
+    uncertainty->only_keys(
+        {"method", "replicates", "failed", "seed", "parameters", "asymptotic_trusted", "diagnostic"});
     if (const auto parameters = uncertainty->find("parameters"))
       each(*parameters, [](const Node& p) {
         p.only_keys({"term", "parameter", "asymptotic", "bootstrap", "replicates"});

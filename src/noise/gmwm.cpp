@@ -162,7 +162,8 @@ Eigen::VectorXd relative_nnls(const allan::WaveletVariance& wv, const std::vecto
     for (std::size_t c = 0; c < terms.size(); ++c)
       a(j, static_cast<Eigen::Index>(c)) = unit_variance(terms[c], wv, level, times[c]) / wv.levels[level].variance;
     for (std::size_t l = 0; l < lines.size(); ++l)
-      a(j, static_cast<Eigen::Index>(terms.size() + l)) = unit_line_variance(lines[l], wv, level) / wv.levels[level].variance;
+      a(j, static_cast<Eigen::Index>(terms.size() + l)) =
+          unit_line_variance(lines[l], wv, level) / wv.levels[level].variance;
   }
   return detail::non_negative_least_squares(a, b);
 }
@@ -229,8 +230,8 @@ std::vector<double> start_values(const Layout& layout, const allan::WaveletVaria
       times.push_back(t);
     }
   }
-  const Eigen::VectorXd x = columns.empty() && layout.lines.empty() ? Eigen::VectorXd()
-                                                                     : relative_nnls(wv, columns, times, layout.lines);
+  const Eigen::VectorXd x =
+      columns.empty() && layout.lines.empty() ? Eigen::VectorXd() : relative_nnls(wv, columns, times, layout.lines);
   std::vector<double> theta(static_cast<std::size_t>(layout.parameters), 0.0);
   std::size_t power = 0, ar1 = power_columns;
   for (std::size_t i = 0; i < layout.terms.size(); ++i) {
@@ -371,7 +372,7 @@ NoiseModel to_model(const Layout& layout, const Solution& solution, double scale
   };
   const auto limit = [&](int k) {
     return static_cast<std::size_t>(k) < solution.limits.size() ? solution.limits[static_cast<std::size_t>(k)]
-                                                                 : RangeLimit::none;
+                                                                : RangeLimit::none;
   };
   const auto eta = [&](int k) {
     return static_cast<std::size_t>(k) < solution.coefficients.size()
@@ -401,7 +402,8 @@ NoiseModel to_model(const Layout& layout, const Solution& solution, double scale
   for (std::size_t l = 0; l < layout.lines.size(); ++l) {
     const int k = layout.first_line + static_cast<int>(l);
     const double amplitude = std::exp(theta[static_cast<std::size_t>(k)]);
-    model.sinusoids.push_back({Estimate{amplitude, amplitude * sigma_ln(k), units, limit(k)}, layout.lines[l], wv.tau0});
+    model.sinusoids.push_back(
+        {Estimate{amplitude, amplitude * sigma_ln(k), units, limit(k)}, layout.lines[l], wv.tau0});
   }
   std::sort(ar1.begin(), ar1.end(), [](const auto& a, const auto& b) { return a.first[1].value < b.first[1].value; });
   const Term names[] = {Term::GM, Term::GM2, Term::GM3};
@@ -480,9 +482,8 @@ GmwmFit gmwm_estimate(const allan::WaveletVariance& wv, const GmwmOptions& optio
   fit.covariance_scale = options.scale_by_reduced_chi2 ? std::max(1.0, fit.objective / dof) : 1.0;
   fit.model = to_model(layout, best, fit.covariance_scale, wv, channel, units, fit.coefficients);
   for (int k = layout.first_line; k < layout.parameters; ++k)
-    fit.line_coefficients.push_back(static_cast<std::size_t>(k) < best.coefficients.size()
-                                        ? best.coefficients[static_cast<std::size_t>(k)]
-                                        : 0.0);
+    fit.line_coefficients.push_back(
+        static_cast<std::size_t>(k) < best.coefficients.size() ? best.coefficients[static_cast<std::size_t>(k)] : 0.0);
   for (std::size_t i = 0; i < best.vanished.size(); ++i)
     if (best.vanished[i]) fit.vanished.push_back(layout.terms[i]);
   if (!fit.model.has(Term::N)) fit.model.erase(Term::LP);  // a filter leaves with the term it shapes

@@ -113,8 +113,12 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
     const bool line = k < lines;
     const Estimate e = line ? fit.model.sinusoids[k].amplitude
                             : *fit.model.get(parameters[k - lines].first, parameters[k - lines].second);
-    GmwmParameterSigma s{line ? Term::N : parameters[k - lines].first, line ? 0 : parameters[k - lines].second,
-                         e.sigma, 0.0, 0, line ? static_cast<int>(k) : -1};
+    GmwmParameterSigma s{line ? Term::N : parameters[k - lines].first,
+                         line ? 0 : parameters[k - lines].second,
+                         e.sigma,
+                         0.0,
+                         0,
+                         line ? static_cast<int>(k) : -1};
     double sum = 0.0;
     for (const auto& d : draws)
       if (d && (*d)[k]) {
@@ -133,7 +137,7 @@ NoiseModel with_bootstrap_sigmas(NoiseModel model, const GmwmBootstrap& bootstra
       Estimate& amplitude = model.sinusoids.at(static_cast<std::size_t>(s.line)).amplitude;
       if (amplitude.limit == RangeLimit::none) amplitude.sigma = s.bootstrap;
     } else if (model.has(s.term) && s.parameter < model.terms[s.term].size() &&
-        model.terms[s.term][s.parameter].limit == RangeLimit::none)
+               model.terms[s.term][s.parameter].limit == RangeLimit::none)
       model.terms[s.term][s.parameter].sigma = s.bootstrap;
   return model;
 }

@@ -150,7 +150,13 @@ figure::Figure wavelet_variance_figure(const std::vector<std::string>& channels,
     }
     for (std::size_t k = 0; k < s.selected.model.sinusoids.size(); ++k) {
       figure::Series one{gmwm_parameter_name(s.selected.model, Term::N, 0, static_cast<int>(k)),
-                         {}, {}, {}, {}, figure::Style::dashed, color++, -1};
+                         {},
+                         {},
+                         {},
+                         {},
+                         figure::Style::dashed,
+                         color++,
+                         -1};
       for (const allan::WaveletLevel& l : s.wavelet.levels)
         if (const double nu = gmwm_variance(s.selected.model.sinusoids[k], l.tau); nu > 0.0) {
           one.x.push_back(l.tau);

@@ -1,8 +1,7 @@
 #include "imutk/noise/gmwm_selection.hpp"
 
-#include <boost/math/distributions/chi_squared.hpp>
-
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <limits>
 
@@ -210,8 +209,8 @@ GmwmSelection gmwm_select(std::span<const double> samples, double rate_hz, const
   }
   if (options.tau_min) out.result.summary.tau_min = wv.levels.front().tau;
   out.trust = asymptotic_trust(out.selected, options.trust);
-  const bool affordable = static_cast<double>(samples.size()) * options.bootstrap.replicates <
-                          options.bootstrap_budget_samples;
+  const bool affordable =
+      static_cast<double>(samples.size()) * options.bootstrap.replicates < options.bootstrap_budget_samples;
   const bool bootstrap = options.uncertainty == GmwmUncertainty::bootstrap ||
                          (options.uncertainty == GmwmUncertainty::automatic && !out.trust.trusted && affordable);
   if (bootstrap) bootstrap_sigmas(out, breaks, options);  // also where the asymptotic covariance is singular

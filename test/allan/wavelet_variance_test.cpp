@@ -140,7 +140,8 @@ TEST(WaveletVariance, RobustCovarianceBracketsTheScatterOfRepeatedLogs) {
       // 7 % standard error of a variance from 400 draws: the used one is never below the scatter by more than that
       // much (2.5 standard errors), and never above it by more than 1/0.3675.
       EXPECT_LT(c / used[j * levels + j], 1.0 + 2.5 * 0.07) << "walk " << walk << " level " << j + 1;
-      EXPECT_GT(c / used[j * levels + j], robust_efficiency * (1.0 - 2.5 * 0.07)) << "walk " << walk << " level " << j + 1;
+      EXPECT_GT(c / used[j * levels + j], robust_efficiency * (1.0 - 2.5 * 0.07))
+          << "walk " << walk << " level " << j + 1;
       second_order_short += c / second_order > 1.15;
     }
     EXPECT_GE(second_order_short, 3) << walk;

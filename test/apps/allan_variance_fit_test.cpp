@@ -273,8 +273,9 @@ TEST(AllanVarianceFit, GmwmMethodFillsTheSameOutputs) {
   EXPECT_TRUE(std::filesystem::exists(plot));
   EXPECT_TRUE(std::filesystem::exists(dir / "fig-wavelet.svg"));
   EXPECT_TRUE(std::filesystem::exists(yaml));
-  for (const std::string bad : {" --fit --method gmwm --terms N,B", " --fit --terms N,GM3", " --method gmwm", " --gmwm-uncertainty bootstrap",
-                                " --fit --gmwm-uncertainty bootstrap", " --fit --method gmwm --gmwm-uncertainty x"}) {
+  for (const std::string bad :
+       {" --fit --method gmwm --terms N,B", " --fit --terms N,GM3", " --method gmwm", " --gmwm-uncertainty bootstrap",
+        " --fit --gmwm-uncertainty bootstrap", " --fit --method gmwm --gmwm-uncertainty x"}) {
     const auto refused = run_command(command() + " " + log.string() + " --rate 100 -q" + bad);
     EXPECT_EQ(refused.exit_code, 2) << bad << ": " << refused.err;
   }

@@ -127,15 +127,17 @@ void count_allan(Study& study, const NoiseModel& model, const NoiseModel& truth,
 double percent(int part, int whole) { return whole ? 100.0 * part / whole : 0.0; }
 
 void print(const char* title, std::size_t samples, const Study& study) {
-  std::printf("GMWM uncertainty study, %s, %d seeds of %zu samples (automatic took the bootstrap on %d)\n"
-              "  %-18s %-22s %-44s %-22s %s\n",
-              title, seeds, samples, study.automatic_bootstraps, "parameter", "present / limit / +-s",
-              "2s cover: asymptotic / bootstrap / automatic", "trusted (its cover)", "bias; Allan fit: bias, limit, cover");
+  std::printf(
+      "GMWM uncertainty study, %s, %d seeds of %zu samples (automatic took the bootstrap on %d)\n"
+      "  %-18s %-22s %-44s %-22s %s\n",
+      title, seeds, samples, study.automatic_bootstraps, "parameter", "present / limit / +-s",
+      "2s cover: asymptotic / bootstrap / automatic", "trusted (its cover)", "bias; Allan fit: bias, limit, cover");
   for (const auto& [name, c] : study.gmwm) {
-    std::printf("  %-18s %3d / %3d / %3d        %5.0f %% / %5.0f %% / %5.0f %%               %3d (%3.0f %%)   %+6.1f %%",
-                name.c_str(), c.present, c.at_limit, c.reported, percent(c.asymptotic, c.reported),
-                percent(c.bootstrap, c.reported), percent(c.automatic, c.reported), c.trusted,
-                percent(c.trusted_covered, c.trusted), 100.0 * median(c.relative));
+    std::printf(
+        "  %-18s %3d / %3d / %3d        %5.0f %% / %5.0f %% / %5.0f %%               %3d (%3.0f %%)   %+6.1f %%",
+        name.c_str(), c.present, c.at_limit, c.reported, percent(c.asymptotic, c.reported),
+        percent(c.bootstrap, c.reported), percent(c.automatic, c.reported), c.trusted,
+        percent(c.trusted_covered, c.trusted), 100.0 * median(c.relative));
     if (const auto a = study.allan.find(name); a != study.allan.end())
       std::printf(";  %+6.1f %%, %d of %d, %3.0f %% (%d)\n", 100.0 * median(a->second.relative), a->second.at_limit,
                   a->second.present, percent(a->second.covered, a->second.reported), a->second.reported);

@@ -22,7 +22,6 @@
 #include "imutk/allan/taus.hpp"
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/gmwm_selection.hpp"
-
 #include "sanitized_build.hpp"
 
 namespace imutk::noise {
@@ -40,7 +39,8 @@ using Tallies = std::map<std::string, Tally>;
 void count(Tallies& tallies, const std::string& name, const NoiseModel& model, Term term, std::size_t p, double truth) {
   Tally& t = tallies[name];
   const auto e = model.get(term, p);
-  if (!e || e->limit != RangeLimit::none) return;  // a limit has no interval to judge (gmwm_bootstrap_study counts them)
+  if (!e || e->limit != RangeLimit::none)
+    return;  // a limit has no interval to judge (gmwm_bootstrap_study counts them)
   ++t.reported;
   t.relative.push_back(e->value / truth - 1.0);
   t.covered += std::abs(e->value - truth) <= 2.0 * e->sigma;

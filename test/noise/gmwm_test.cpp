@@ -1,5 +1,7 @@
 // The GMWM (issue 20): each process's exact wavelet variance against the integral of its spectrum through the Haar
 // filter (two independent derivations), the estimator on long generated logs, the selection, and its refusals.
+#include "imutk/noise/gmwm.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 
 #include "composite_process.hpp"
 #include "imutk/core/error.hpp"
-#include "imutk/noise/gmwm.hpp"
 #include "imutk/noise/gmwm_process.hpp"
 #include "imutk/noise/gmwm_selection.hpp"
 
@@ -162,7 +163,8 @@ TEST(GmwmBootstrap, ReproducibleOnAnyThreadCountAndChosenByLength) {
     const GmwmParameterSigma& p = one.bootstrap->parameters[k];
     EXPECT_EQ(p.bootstrap, two.bootstrap->parameters[k].bootstrap);
     EXPECT_GT(p.bootstrap, 0.0);
-    // A parameter on a limit of the fit's range keeps no sigma (reported as the limit); the others take the bootstrap's.
+    // A parameter on a limit of the fit's range keeps no sigma (reported as the limit); the others take the
+    // bootstrap's.
     const Estimate e = *one.selected.model.get(p.term, p.parameter);
     EXPECT_EQ(e.sigma, e.limit == RangeLimit::none ? p.bootstrap : 0.0);
     EXPECT_EQ(one.result.model.get(p.term, p.parameter)->sigma, e.sigma);
@@ -296,7 +298,8 @@ TEST(Gmwm, FitsALineInsteadOfDistortingTheNoise) {
   ASSERT_EQ(with.selected.model.sinusoids.size(), 1u);
   for (Term t : {Term::N, Term::K}) {
     const Estimate e = *with.selected.model.get(t);
-    EXPECT_LT(std::abs(e.value - truth.get(t)->value), 2.0 * e.sigma) << to_string(t) << " " << e.value << " +- " << e.sigma;
+    EXPECT_LT(std::abs(e.value - truth.get(t)->value), 2.0 * e.sigma)
+        << to_string(t) << " " << e.value << " +- " << e.sigma;
   }
   const Estimate line = with.selected.model.sinusoids[0].amplitude;
   EXPECT_LT(std::abs(line.value - 0.0064), 2.0 * line.sigma) << line.value << " +- " << line.sigma;

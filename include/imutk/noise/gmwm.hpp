@@ -54,7 +54,7 @@ struct GmwmWeights {
 
 struct GmwmOptions {
   TermSet terms;             // the model's processes (gmwm_terms() subset; LP needs N)
-  std::vector<double> lines; // a sinusoid (gmwm_process.hpp) at each of these frequencies [Hz], its amplitude fitted
+  std::vector<double> lines;  // a sinusoid (gmwm_process.hpp) at each of these frequencies [Hz], its amplitude fitted
   int max_iterations = 200;  // Ceres iterations per solve
   bool scale_by_reduced_chi2 = true;  // covariance *= max(1, reduced chi^2)
   bool covariance = true;    // false: no sigmas (the selection's candidates need none)

@@ -47,7 +47,7 @@ struct GmwmSelectionOptions {
   double bootstrap_budget_samples = 1e8;  // below it: 100 replicates of 10^6 samples are about 40 s on 2 cores
   GmwmBootstrapOptions bootstrap;
   allan::WaveletVarianceOptions wavelet;
-  GmwmOptions estimate;         // its terms are set per candidate; its lines are in every candidate
+  GmwmOptions estimate;  // its terms are set per candidate; its lines are in every candidate
   GmwmSelectionOptions();
 };
 

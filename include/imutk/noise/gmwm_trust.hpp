@@ -24,8 +24,8 @@ struct GmwmTrustOptions {
 
 struct GmwmParameterTrust {
   Term term = Term::N;
-  std::size_t parameter = 0;   // index in the term's parameters (GM: 0 sigma, 1 correlation time)
-  double relative_sigma = 0.0; // asymptotic sigma / value
+  std::size_t parameter = 0;    // index in the term's parameters (GM: 0 sigma, 1 correlation time)
+  double relative_sigma = 0.0;  // asymptotic sigma / value
   double coefficients = 0.0;
   bool trusted = false;
   int line = -1;  // >= 0: the amplitude of the model's sinusoid of this index (term and parameter unused)
