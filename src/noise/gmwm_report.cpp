@@ -113,6 +113,7 @@ std::string gmwm_lines(const GmwmSelection& s) {
   return out.str();
 }
 
+// One function: per channel one panel, its series (data, model, each process, each line) and notes in drawing order.
 figure::Figure wavelet_variance_figure(const std::vector<std::string>& channels,
                                        const std::vector<const GmwmSelection*>& selections) {
   figure::Figure f;
