@@ -16,7 +16,10 @@ using json_keys::keyed_sorted;
 
 namespace {
 
+// A value on the limit of the fit's range is that limit, not value +- sigma: the table says so instead.
 std::string with_sigma(const Estimate& e) {
+  if (e.limit != RangeLimit::none)
+    return format_number(e.value, digits::measured) + " (" + to_string(e.limit) + " limit)";
   return e.sigma > 0.0 ? format_number(e.value, digits::measured) + " +- " + format_number(e.sigma, digits::measured)
                        : format_number(e.value, digits::measured);
 }
@@ -110,7 +113,9 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
   if (options.method == FitMethod::gmwm) {
     if (samples.empty() || !(curve.rate_hz > 0.0) || curve.data_type != allan::DataType::rate)
       throw UsageError("the GMWM needs the rate samples of channel '" + curve.channel + "'");
-    noise.gmwm = gmwm_select(samples, curve.rate_hz, curve.channel, curve.units, options.gmwm, {}, breaks);
+    GmwmSelectionOptions gmwm = options.gmwm;
+    gmwm.estimate.lines = fit_options.lines;  // the spectrum's lines, as the Allan fit's
+    noise.gmwm = gmwm_select(samples, curve.rate_hz, curve.channel, curve.units, gmwm, {}, breaks);
     noise.fit = noise.gmwm->result;
   } else {
     noise.fit = fit(curve, fit_options);
@@ -159,8 +164,14 @@ nlohmann::json to_json(const AllanMinimum& minimum, const Unit& kind) {
                                          {"datasheet", datasheet}});
 }
 
+// On a limit of the fit's range: {"value": the limit, "bound": "lower" | "upper", "units"}, and no sigma.
 nlohmann::json to_json(const Estimate& e) {
-  return keyed_sorted<noise_keys::estimate>({{"value", e.value}, {"sigma", e.sigma}, {"units", e.units}});
+  const bool on_limit = e.limit != RangeLimit::none;
+  return keyed_sorted<noise_keys::estimate>(
+      {{"value", e.value},
+       {"sigma", on_limit ? absent<nlohmann::json>() : nlohmann::json(e.sigma)},
+       {"bound", on_limit ? nlohmann::json(std::string(to_string(e.limit))) : absent<nlohmann::json>()},
+       {"units", e.units}});
 }
 
 // One function: the noise section of the fit file key by key, so the format reads top to bottom.
@@ -258,12 +269,15 @@ nlohmann::json to_json(const ChannelNoise& noise) {
   // Each term's first parameter in datasheet units, its other parameters beside them under their converted keys.
   for (const auto& [term, parameters] : m.terms) {
     json entry = json::object();
-    for (const Estimate& e : convert(term, parameters[0], noise.units))
-      entry[e.units] = keyed_sorted<K::converted_value>({{"value", e.value}, {"sigma", e.sigma}});
+    const auto unitless = [](const Estimate& e) {
+      json value = to_json(e);
+      value.erase("units");
+      return value;
+    };
+    for (const Estimate& e : convert(term, parameters[0], noise.units)) entry[e.units] = unitless(e);
     if (entry.empty()) continue;
     for (std::size_t p = 1; p < parameters.size(); ++p)
-      entry[std::string(info(term).parameters[p].converted_key)] =
-          keyed_sorted<K::converted_value>({{"value", parameters[p].value}, {"sigma", parameters[p].sigma}});
+      entry[std::string(info(term).parameters[p].converted_key)] = unitless(parameters[p]);
     converted[std::string(to_string(term))] = entry;
   }
 

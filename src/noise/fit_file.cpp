@@ -12,6 +12,7 @@
 #include "imutk/core/json_input.hpp"
 #include "imutk/core/key_table.hpp"
 #include "imutk/core/number_format.hpp"
+#include "imutk/noise/gmwm_report.hpp"
 #include "imutk/noise/terms.hpp"
 
 namespace imutk::noise {
@@ -38,6 +39,11 @@ Estimate estimate(const Node& node) {
     if (e.sigma < 0.0) sigma->fail("must not be negative, got " + sigma->value().dump());
   }
   if (const auto units = node.find("units")) e.units = units->string();
+  if (const auto bound = node.find("bound")) {
+    const std::string side = bound->string();
+    if (side != "lower" && side != "upper") bound->fail("must be \"lower\" or \"upper\", got " + bound->value().dump());
+    e.limit = side == "lower" ? RangeLimit::lower : RangeLimit::upper;
+  }
   return e;
 }
 
@@ -140,15 +146,6 @@ Keys keys(const json_keys::KeyTable<N>& table) {
 
 // The GMWM object (results[].noise.fit.gmwm), written by gmwm_report.cpp's to_json(GmwmSelection). Its tables stay
 // here while issue 20 reworks that writer; a key it adds is added here.
-namespace gmwm_keys {
-using namespace std::string_view_literals;
-constexpr std::array gmwm{"criterion"sv, "levels"sv, "candidates"sv, "processes"sv, "uncertainty"sv};
-constexpr std::array level{"level"sv, "tau"sv, "variance"sv, "lo"sv, "hi"sv, "edf"sv, "fitted"sv};
-constexpr std::array candidate{"terms"sv, "wvic"sv, "objective"sv, "parameters"sv, "converged"sv};
-constexpr std::array uncertainty{"method"sv, "replicates"sv, "failed"sv, "seed"sv, "parameters"sv};
-constexpr std::array parameter{"term"sv, "parameter"sv, "asymptotic"sv, "bootstrap"sv, "replicates"sv};
-}  // namespace gmwm_keys
-
 template <class Check>
 void each(const Node& array, Check check) {
   for (std::size_t i = 0; i < array.size(); ++i) check(array[i]);
@@ -206,6 +203,8 @@ void check_gmwm(const Node& gmwm) {
     uncertainty->only_keys(gmwm_keys::uncertainty);
     if (const auto parameters = uncertainty->find("parameters"))
       each(*parameters, [](const Node& p) { p.only_keys(gmwm_keys::parameter); });
+    if (const auto diagnostic = uncertainty->find("diagnostic"))
+      each(*diagnostic, [](const Node& d) { d.only_keys(gmwm_keys::diagnostic); });
   }
 }
 

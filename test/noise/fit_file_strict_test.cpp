@@ -47,6 +47,18 @@ std::string six_axis_log(const test::TempDir& dir) {
   return csv;
 }
 
+// A Gauss-Markov process whose correlation time (2000 s) is beyond a 10-minute log: its tau_c ends on the fit's upper
+// limit, which the writer reports as {"value", "bound", "units"}.
+std::string long_markov_log(const test::TempDir& dir) {
+  const std::string csv = (dir.path() / "markov.csv").string();
+  const auto r = run_command((test::binary_dir() / "imu-synth").string() +
+                             " --channel gx:white=0.002,gm_sigma=0.5,gm_tau=2000,units=deg/s"
+                             " --duration 10min --rate 100 --seed 3 -q -o " +
+                             shell_quote(csv));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return csv;
+}
+
 // Where to inject an unknown key: paths of objects through results[0].noise, each one the writer writes.
 struct Site {
   std::vector<std::string> path;  // keys, or "[0]" for an array's first element
@@ -243,6 +255,7 @@ TEST(FitFileStrict, EveryWriterVariantReadsAndRefusesUnknownKeys) {
   std::ofstream(datasheet) << R"({"gyro": {"arw_deg_per_sqrt_h": 0.3, "bias_stability_deg_per_h": 5},
                                 "accelerometer": {"vrw_m_per_s_per_sqrt_h": 0.02, "bias_stability_ug": 40}})";
   const std::string log = shell_quote(csv);
+  const std::string markov = shell_quote(long_markov_log(dir));
   // The bootstrap's 100 replicates are slow under the sanitizers: the asymptotic sigmas there.
   const std::string gmwm = test::sanitized_build ? " --method gmwm --gmwm-uncertainty asymptotic"
                                                  : " --method gmwm --gmwm-uncertainty bootstrap";
@@ -255,6 +268,8 @@ TEST(FitFileStrict, EveryWriterVariantReadsAndRefusesUnknownKeys) {
       {log + gmwm, {"gmwm", "uncertainty"}},
       {log + " --columns gl --terms Q,N,B,K,R,SIN", {"SIN"}},
       {log + " --datasheet " + shell_quote(datasheet), {"datasheet"}},
+      {log + " --terms N,B,K", {"tau_min_reason"}},  // no LP: the automatic lower bound rises past the filter
+      {markov + " --terms N,GM", {"bound"}},
   };
   Seen seen;
   for (const Variant& v : variants) {

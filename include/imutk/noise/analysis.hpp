@@ -95,7 +95,7 @@ ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& 
 // The keys of each object to_json(ChannelNoise) writes, one table per object (core/key_table.hpp): the writers
 // (analysis.cpp) build each object from its table and read_fit_file (fit_file.cpp) accepts exactly the table.
 // Objects keyed by term take the term table's names (terms.hpp); the spectrum's, the datasheet rows' and the
-// GMWM's tables are beside their writers (spectrum.hpp, datasheet.hpp; fit_file.cpp for gmwm_report.cpp's).
+// GMWM's tables are beside their writers (spectrum.hpp, datasheet.hpp, gmwm_report.hpp).
 namespace noise_keys {
 using namespace std::string_view_literals;
 // results[].noise
@@ -109,7 +109,8 @@ inline constexpr std::array fit{
     "terms_tried"sv,  "dropped"sv,        "dropped_lines"sv, "warnings"sv,         "method"sv,
     "gmwm"sv};
 // a term's estimate (or each parameter of a term of several)
-inline constexpr std::array estimate{"value"sv, "sigma"sv, "units"sv};
+// (on a limit of the fit's range "bound" takes the place of "sigma")
+inline constexpr std::array estimate{"value"sv, "sigma"sv, "bound"sv, "units"sv};
 // each line under SIN
 inline constexpr std::array sinusoid{"amplitude"sv, "frequency_hz"sv, "sample_interval"sv};
 // fit.dropped[]
@@ -127,7 +128,7 @@ inline constexpr std::array slope{"readings"sv, "notes"sv};
 // slope.readings[]
 inline constexpr std::array reading{"term"sv, "tau"sv, "dev"sv, "local_slope"sv, "read_tau"sv, "read_dev"sv};
 // converted.<term>.<units or converted key>
-inline constexpr std::array converted_value{"value"sv, "sigma"sv};
+inline constexpr std::array converted_value{"value"sv, "sigma"sv, "bound"sv};
 // upper_bounds.<term>
 inline constexpr std::array upper_bound{"value"sv, "units"sv, "level"sv, "tau"sv};
 // noise.allan_minimum

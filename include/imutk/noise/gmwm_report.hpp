@@ -4,17 +4,34 @@
 //   "gmwm": {"criterion": "WVIC", "levels": [{"level", "tau", "variance", "lo", "hi", "edf", "fitted"}],
 //            "candidates": [{"terms", "wvic", "objective", "parameters", "converged"}] (ascending WVIC),
 //            "processes": {"N": [nu^2 per level], ...},
-//            "uncertainty": {"method": "asymptotic" | "bootstrap", with the bootstrap "replicates", "failed", "seed",
+//            "uncertainty": {"method": "asymptotic" | "bootstrap", "asymptotic_trusted",
+//                            "diagnostic": [{"term", "parameter", "relative_sigma", "coefficients", "trusted"}],
+//                            with the bootstrap "replicates", "failed", "seed",
 //                            "parameters": [{"term", "parameter", "asymptotic", "bootstrap", "replicates"}]}}
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "imutk/figure/figure.hpp"
 #include "imutk/noise/gmwm_selection.hpp"
 
 namespace imutk::noise {
+
+// The keys of each object of "gmwm" (core/key_table.hpp): to_json builds each object from its table and
+// read_fit_file (fit_file.cpp) accepts exactly the table.
+namespace gmwm_keys {
+using namespace std::string_view_literals;
+inline constexpr std::array gmwm{"criterion"sv, "levels"sv, "candidates"sv, "processes"sv, "uncertainty"sv};
+inline constexpr std::array level{"level"sv, "tau"sv, "variance"sv, "lo"sv, "hi"sv, "edf"sv, "fitted"sv};
+inline constexpr std::array candidate{"terms"sv, "wvic"sv, "objective"sv, "parameters"sv, "converged"sv};
+inline constexpr std::array uncertainty{"method"sv, "asymptotic_trusted"sv, "diagnostic"sv, "replicates"sv,
+                                        "failed"sv,  "seed"sv,               "parameters"sv};
+inline constexpr std::array diagnostic{"term"sv, "parameter"sv, "relative_sigma"sv, "coefficients"sv, "trusted"sv};
+inline constexpr std::array parameter{"term"sv, "parameter"sv, "asymptotic"sv, "bootstrap"sv, "replicates"sv};
+}  // namespace gmwm_keys
 
 [[nodiscard]] nlohmann::json to_json(const GmwmSelection& selection);
 
