@@ -8,6 +8,7 @@
 #include "imutk/allan/confidence.hpp"
 #include "imutk/allan/estimators.hpp"
 #include "imutk/core/error.hpp"
+#include "trend_term.hpp"
 
 namespace imutk::allan {
 
@@ -32,30 +33,17 @@ IMUTK_WIDE_KERNEL void trend_sums(const double* x, std::size_t s, std::size_t co
     const double* a = next + base * s;
     const double* b = x + base * s;
     const std::size_t stride = s;
-#define IMUTK_TREND_BODY(INDEX)                        \
-  const double u = start + static_cast<double>(k) * scale; \
-  const double v = a[INDEX] - weight * b[INDEX];         \
-  const double uu = u * u;                               \
-  u0 += 1.0;                                             \
-  u1 += u;                                               \
-  u2 += uu;                                              \
-  u3 += uu * u;                                          \
-  u4 += uu * uu;                                         \
-  z0 += v;                                               \
-  z1 += u * v;                                           \
-  z2 += uu * v;
     if (stride == 1) {
 #pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2)
-      for (int k = 0; k < n; ++k) {
-        IMUTK_TREND_BODY(k)
-      }
+      for (int k = 0; k < n; ++k)
+        TrendTerm{u0, u1, u2, u3, u4, z0, z1, z2}.add(start + static_cast<double>(k) * scale, a[k] - weight * b[k]);
     } else {
 #pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2)
       for (int k = 0; k < n; ++k) {
-        IMUTK_TREND_BODY(static_cast<std::size_t>(k) * stride)
+        const std::size_t i = static_cast<std::size_t>(k) * stride;
+        TrendTerm{u0, u1, u2, u3, u4, z0, z1, z2}.add(start + static_cast<double>(k) * scale, a[i] - weight * b[i]);
       }
     }
-#undef IMUTK_TREND_BODY
   }
   const double values[8] = {u0, u1, u2, u3, u4, z0, z1, z2};
   for (int i = 0; i < 8; ++i) out[i] = values[i];

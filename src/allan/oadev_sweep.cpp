@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "second_difference.hpp"
+#include "trend_term.hpp"
 
 namespace imutk::allan {
 namespace {
@@ -19,34 +20,24 @@ IMUTK_WIDE_KERNEL void add_lag1_terms(const double* x, std::size_t m, std::size_
   double u0 = 0, u1 = 0, u2 = 0, u3 = 0, u4 = 0, z0 = 0, z1 = 0, z2 = 0, zz = 0, zl = 0;
   const double start = static_cast<double>(k_lo) * h - 1.0;
   const double* p = x + k_lo * m;
-#define IMUTK_LAG1_BODY(HERE, NEXT, AFTER)             \
-  const double u = start + static_cast<double>(j) * h; \
-  const double z = p[NEXT] - p[HERE];                  \
-  const double following = p[AFTER] - p[NEXT];         \
-  const double uu = u * u;                             \
-  u0 += 1.0;                                           \
-  u1 += u;                                             \
-  u2 += uu;                                            \
-  u3 += uu * u;                                        \
-  u4 += uu * uu;                                       \
-  z0 += z;                                             \
-  z1 += u * z;                                         \
-  z2 += uu * z;                                        \
-  zz += z * z;                                         \
-  zl += z * following;
   if (m == 1) {
 #pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2, zz, zl)
     for (int j = 0; j < count; ++j) {
-      IMUTK_LAG1_BODY(j, j + 1, j + 2)
+      const double z = p[j + 1] - p[j];
+      TrendTerm{u0, u1, u2, u3, u4, z0, z1, z2}.add(start + static_cast<double>(j) * h, z);
+      zz += z * z;
+      zl += z * (p[j + 2] - p[j + 1]);
     }
   } else {
 #pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2, zz, zl)
     for (int j = 0; j < count; ++j) {
       const std::size_t i = static_cast<std::size_t>(j) * m;
-      IMUTK_LAG1_BODY(i, i + m, i + 2 * m)
+      const double z = p[i + m] - p[i];
+      TrendTerm{u0, u1, u2, u3, u4, z0, z1, z2}.add(start + static_cast<double>(j) * h, z);
+      zz += z * z;
+      zl += z * (p[i + 2 * m] - p[i + m]);
     }
   }
-#undef IMUTK_LAG1_BODY
   const double local[10] = {u0, u1, u2, u3, u4, z0, z1, z2, zz, zl};
   for (int i = 0; i < 10; ++i) acc[i] += local[i];
 }
