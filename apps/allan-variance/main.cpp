@@ -141,11 +141,10 @@ Request make_request(const Options& options) {
 // ---- computing ----
 
 struct Analysis {
-  io::ImuLog log;
+  io::ImuLog log;  // without --fit its channels' samples are gone after the deviations (integrated in place)
+  imutk::allan::CurveFileInput input;     // described before the samples go
   std::vector<allan::AllanCurve> curves;  // channel-major: every deviation of channel 1, then channel 2, ...
   std::vector<std::optional<imutk::noise::ChannelNoise>> noise;  // per curve, with --fit (adev/oadev curves)
-  double read_s = 0.0;
-  double compute_s = 0.0;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -160,11 +159,12 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
     imutk::report_progress(progress, 0.4 * fraction, "reading");
   };
   analysis.log = io::read_log(options.log, read);  // "-" reads standard input
-  analysis.read_s = seconds_since(start);
+  const double read_s = seconds_since(start);
   imutk::cli::print_recording_note(analysis.log, "allan-variance");
   if (!(analysis.log.rate_hz > 0.0))
     throw UsageError("'" + options.log + "' has no time column to derive the sample rate from: give --rate HZ");
 
+  analysis.input = imutk::allan::describe_input(options.log, analysis.log, read_s, 0.0);  // reads the samples
   start = std::chrono::steady_clock::now();
   std::vector<allan::ChannelInput> channels;
   for (const auto& channel : analysis.log.channels)
@@ -174,11 +174,18 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   batch.deviations = request.deviations;
   batch.taus = request.taus;
   batch.deviation = request.deviation;
-  analysis.curves = allan::compute_all(channels, batch, [&](double fraction, std::string_view stage) {
+  const auto on_progress = [&](double fraction, std::string_view stage) {
     imutk::report_progress(progress, 0.4 + 0.6 * fraction, stage);
-  });
-  if (request.noise) analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise, channels);
-  analysis.compute_s = seconds_since(start);
+  };
+  if (request.noise) {
+    analysis.curves = allan::compute_all(channels, batch, on_progress);
+    analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise, channels);  // reads the samples
+  } else {
+    std::vector<std::vector<double>> samples;  // read by nothing after the deviations: integrated in place (issue 25)
+    for (auto& channel : analysis.log.channels) samples.push_back(std::move(channel.samples));
+    analysis.curves = allan::compute_all(std::move(channels), std::move(samples), batch, on_progress);
+  }
+  analysis.input.compute_s = seconds_since(start);
   return analysis;
 }
 
@@ -186,7 +193,7 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
 
 std::string format_json(const Options& options, const Analysis& analysis) {
   imutk::noise::FitFile file;
-  file.input = imutk::allan::describe_input(options.log, analysis.log, analysis.read_s, analysis.compute_s);
+  file.input = analysis.input;
   file.confidence = options.confidence;
   for (std::size_t i = 0; i < analysis.curves.size(); ++i)
     file.results.push_back(imutk::noise::fit_file_result(analysis.curves[i], options.noise_id,
@@ -200,7 +207,7 @@ std::string format_table(const Options& options, const Analysis& analysis) {
   char line[256];
   // The path goes in separately: a fixed buffer would cut a long one.
   std::snprintf(line, sizeof line, ": %zu samples at %.6g Hz (%.6g s), %zu gaps; confidence %.4g, %s noise id\n",
-                log.samples(), log.rate_hz, log.duration_s(), log.timing.gaps, options.confidence,
+                analysis.input.samples, log.rate_hz, analysis.input.duration_s, log.timing.gaps, options.confidence,
                 options.noise_id.c_str());
   out += "# " + options.log + line;
   if (log.timing.gaps > 0)

@@ -71,12 +71,11 @@ std::vector<Job> plan_jobs(const std::vector<ChannelInput>& channels, const Batc
   return jobs;
 }
 
-}  // namespace
-
-std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, const BatchOptions& options,
-                                    const ProgressCallback& progress) {
-  const std::vector<Job> jobs = plan_jobs(channels, options);
-  check_magnitudes(channels, options.threads);
+// The jobs on the workers. phases_given: the rate channels without gaps hold their phase already (the consuming
+// compute_all integrated them in place); else each worker integrates into its own array.
+// Kept whole: the job body is one closure over the shared progress state.
+std::vector<AllanCurve> run_jobs(const std::vector<ChannelInput>& channels, const std::vector<Job>& jobs,
+                                 bool phases_given, const BatchOptions& options, const ProgressCallback& progress) {
   std::size_t total_points = 0;
   for (const Job& job : jobs) total_points += job.factors.size();
   std::vector<AllanCurve> results(jobs.size());
@@ -95,7 +94,7 @@ std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, c
     if (!channel.breaks.empty()) {
       segments = segment_phases(channel.samples, channel.breaks, channel.rate_hz, channel.type, phases[worker]);
       phase_channel[worker] = channels.size();  // the array no longer holds a whole channel's phase
-    } else if (channel.type == DataType::rate) {
+    } else if (channel.type == DataType::rate && !phases_given) {
       if (phase_channel[worker] != job.channel) {
         rate_to_phase(channel.samples, channel.rate_hz, phases[worker]);
         phase_channel[worker] = job.channel;
@@ -125,6 +124,36 @@ std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, c
     results[index] = std::move(curve);
   }, workers);
   return results;
+}
+
+}  // namespace
+
+std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, const BatchOptions& options,
+                                    const ProgressCallback& progress) {
+  const std::vector<Job> jobs = plan_jobs(channels, options);
+  check_magnitudes(channels, options.threads);
+  return run_jobs(channels, jobs, false, options, progress);
+}
+
+std::vector<AllanCurve> compute_all(std::vector<ChannelInput> channels, std::vector<std::vector<double>>&& samples,
+                                    const BatchOptions& options, const ProgressCallback& progress) {
+  if (samples.size() != channels.size())
+    throw UsageError("compute_all: " + std::to_string(samples.size()) + " sample buffers for " +
+                     std::to_string(channels.size()) + " channels");
+  for (std::size_t c = 0; c < channels.size(); ++c) channels[c].samples = samples[c];
+  const std::vector<Job> jobs = plan_jobs(channels, options);
+  check_magnitudes(channels, options.threads);
+  const auto in_place = [&](std::size_t c) { return channels[c].type == DataType::rate && channels[c].breaks.empty(); };
+  // One channel per worker at a time: the integrations are serial chains, the channels independent.
+  parallel_for(
+      channels.size(),
+      [&](std::size_t c, std::size_t) {
+        if (in_place(c)) rate_to_phase_in_place(samples[c], channels[c].rate_hz);
+      },
+      worker_count(channels.size(), options.threads));
+  for (std::size_t c = 0; c < channels.size(); ++c)
+    if (in_place(c)) channels[c].samples = samples[c];
+  return run_jobs(channels, jobs, true, options, progress);
 }
 
 }  // namespace imutk::allan

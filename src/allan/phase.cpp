@@ -54,18 +54,26 @@ double compensated_mean(std::span<const double> values) {
 }
 
 namespace {
-// phase must hold rate.size() + 1 elements.
-void integrate_into(std::span<const double> rate, double rate_hz, double* phase) {
+void require_rate(double rate_hz) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
     throw UsageError("sample rate must be positive and finite, got " + std::to_string(rate_hz) + " Hz");
+}
+
+// phase must hold rate.size() + 1 elements; it may be the rate's own memory (phase == rate.data()): each rate sample
+// is read before its slot is written, so the integration in place gives the same bits.
+void integrate_into(std::span<const double> rate, double rate_hz, double* phase) {
+  require_rate(rate_hz);
   const double mean = compensated_mean(rate);
   const double tau0 = 1.0 / rate_hz;
-  phase[0] = 0.0;
+  double current = 0.0;
   CompensatedSum angle;
   for (std::size_t k = 0; k < rate.size(); ++k) {
-    angle.add(rate[k] - mean);
-    phase[k + 1] = angle.value() * tau0;
+    const double value = rate[k];
+    phase[k] = current;
+    angle.add(value - mean);
+    current = angle.value() * tau0;
   }
+  phase[rate.size()] = current;
 }
 
 template <class Array>
@@ -87,6 +95,14 @@ void rate_to_phase(std::span<const double> rate, double rate_hz, std::span<doubl
     throw UsageError("rate_to_phase: room for " + std::to_string(phase.size()) + " phase samples, " +
                      std::to_string(rate.size() + 1) + " needed");
   integrate_into(rate, rate_hz, phase.data());
+}
+
+void rate_to_phase_in_place(std::vector<double>& samples, double rate_hz) {
+  require_rate(rate_hz);
+  const std::size_t n = samples.size();
+  // One copy of the channel where the reader left no room for the one more value; none where it did.
+  samples.push_back(0.0);
+  integrate_into(std::span<const double>(samples.data(), n), rate_hz, samples.data());
 }
 
 void* allocate_large(std::size_t bytes) {

@@ -6,10 +6,13 @@
 #include <cmath>
 #include <mutex>
 #include <random>
+#include <span>
+#include <utility>
 #include <vector>
 
-#include "imutk/allan/taus.hpp"
 #include "imutk/allan/estimators.hpp"
+#include "imutk/allan/phase.hpp"
+#include "imutk/allan/taus.hpp"
 #include "imutk/core/error.hpp"
 
 namespace imutk::allan {
@@ -62,6 +65,44 @@ TEST(Batch, EqualsOneCallPerChannelAndDeviation) {
   ASSERT_FALSE(fractions.empty());
   EXPECT_DOUBLE_EQ(*std::max_element(fractions.begin(), fractions.end()), 1.0);
   for (const double f : fractions) EXPECT_GT(f, 0.0);
+}
+
+// The consuming form (issue 25) gives the const form's curves to the bit, for rate channels (integrated in place),
+// a rate channel with gaps (integrated per worker) and an angle channel (used as it is), and leaves the rate
+// channels' phase in their buffers.
+TEST(Batch, ConsumingFormEqualsTheConstFormBitForBit) {
+  const std::vector<std::vector<double>> data = {white(40000, 9.81, 4), white(30000, 0.5, 5), white(30000, 0.0, 6),
+                                                 white(20000, -3.0, 7)};
+  const std::vector<std::size_t> breaks = {7000, 19000};
+  std::vector<ChannelInput> channels;
+  const char* names[] = {"az", "gx", "gaps", "angle"};
+  for (std::size_t c = 0; c < data.size(); ++c)
+    channels.push_back({names[c], "deg/s", data[c], 100.0, c == 3 ? DataType::angle : DataType::rate,
+                        c == 2 ? std::span<const std::size_t>(breaks) : std::span<const std::size_t>()});
+  BatchOptions options;
+  options.deviations = {Deviation::oadev, Deviation::hdev, Deviation::totdev};
+  options.threads = 2;
+  const auto expected = compute_all(channels, options);
+  std::vector<std::vector<double>> samples(data);
+  const auto curves = compute_all(channels, std::move(samples), options);
+  ASSERT_EQ(curves.size(), expected.size());
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    EXPECT_EQ(curves[i].channel, expected[i].channel);
+    ASSERT_EQ(curves[i].points.size(), expected[i].points.size()) << i;
+    for (std::size_t k = 0; k < curves[i].points.size(); ++k) {
+      const AllanPoint& a = curves[i].points[k];
+      const AllanPoint& b = expected[i].points[k];
+      EXPECT_TRUE(a.tau == b.tau && a.dev == b.dev && a.lo == b.lo && a.hi == b.hi && a.alpha == b.alpha &&
+                  a.edf == b.edf && a.n == b.n)
+          << names[i / 3] << " " << to_string(curves[i].deviation) << " point " << k;
+    }
+  }
+  EXPECT_EQ(samples[0], rate_to_phase(data[0], 100.0));  // NOLINT(bugprone-use-after-move): documented contents
+  EXPECT_EQ(samples[2], data[2]);                        // NOLINT(bugprone-use-after-move)
+  EXPECT_EQ(samples[3], data[3]);                        // NOLINT(bugprone-use-after-move)
+
+  std::vector<std::vector<double>> too_few(data.begin(), data.begin() + 2);
+  EXPECT_THROW((void)compute_all(channels, std::move(too_few), options), UsageError);
 }
 
 TEST(Batch, ChecksEverythingBeforeWorking) {

@@ -30,6 +30,36 @@ TEST(RateToPhase, RejectsBadRates) {
   EXPECT_THROW((void)rate_to_phase(rate, std::nan("")), UsageError);
 }
 
+// The consuming form (issue 25): the same bits as the copy, in the samples' own memory where it has room for the one
+// more value, after one copy where it has not; a refused rate leaves the samples as they were.
+TEST(RateToPhase, InPlaceGivesTheSameBitsInTheSamplesOwnMemory) {
+  std::mt19937_64 engine(5);
+  std::normal_distribution<double> noise(9.81, 0.02);
+  std::vector<double> rate(100003);
+  for (double& v : rate) v = noise(engine);
+  const std::vector<double> copy = rate_to_phase(rate, 200.0);
+
+  std::vector<double> roomy;
+  roomy.reserve(rate.size() + 10);
+  roomy.assign(rate.begin(), rate.end());
+  const double* memory = roomy.data();
+  rate_to_phase_in_place(roomy, 200.0);
+  EXPECT_EQ(roomy.data(), memory);
+  std::vector<double> tight(rate);
+  tight.shrink_to_fit();
+  rate_to_phase_in_place(tight, 200.0);
+  for (const std::vector<double>* phase : {&roomy, &tight}) {
+    ASSERT_EQ(phase->size(), copy.size());
+    std::size_t differing = 0;
+    for (std::size_t k = 0; k < copy.size(); ++k) differing += (*phase)[k] != copy[k] ? 1 : 0;
+    EXPECT_EQ(differing, 0u);
+  }
+
+  std::vector<double> kept(rate);
+  EXPECT_THROW(rate_to_phase_in_place(kept, 0.0), UsageError);
+  EXPECT_EQ(kept, rate);
+}
+
 TEST(RateToPhase, CompensatedMeanIsExactWhereNaiveSummationIsNot) {
   // 1e8 followed by many small values: a plain running sum drops them.
   std::vector<double> values(1'000'001, 0.1);

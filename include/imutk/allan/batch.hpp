@@ -1,12 +1,12 @@
 #pragma once
 // Several deviations for many channels of one log, on a small pool of threads over (channel, deviation) jobs.
-// Memory: one phase array per worker (rate channels are integrated into it, each segment between gaps on its own;
-// angle channels are used in place), so the extra memory is threads x (samples + segments) doubles, whatever the
-// number of channels. Why not none (issue 25): the samples are read again after this call (the noise fit's channel
-// means and spectrum), so they cannot be integrated in place; and the integration is a compensated running sum whose
-// every bit the deviations inherit (a phase of 1e2 differenced down to 1e-4 turns an ulp into the 10th digit), a
-// serial chain that cannot be cut into the OADEV sweep's blocks, where factor m reads x[i + 2m] long before the
-// chain reaches it. One shared array would leave the other worker idle during every integration.
+// Memory, const form: one phase array per worker (rate channels are integrated into it, each segment between gaps
+// on its own; angle channels are used in place), threads x (samples + segments) doubles whatever the number of
+// channels. Consuming form (issue 25): the caller hands over the samples once nothing else needs them and each rate
+// channel without gaps is integrated in its own memory, so the batch adds nothing but the one more value per channel
+// (none where the reader's buffer has room for it). The integration is the same compensated serial sum either way,
+// so the phase and the deviations are the same to the bit; a command orders its work so that whatever reads the
+// samples (channel means, spectrum, wavelet variance) runs first.
 #include <cstddef>
 #include <span>
 #include <string>
@@ -47,6 +47,15 @@ struct BatchOptions {
 // job is rethrown here after the workers stop. progress gets the fraction of points done and "<deviation> <channel>";
 // it is called from worker threads, one call at a time.
 [[nodiscard]] std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels,
+                                                  const BatchOptions& options = {},
+                                                  const ProgressCallback& progress = {});
+
+// The consuming form: samples[c] are channel c's samples (channels[c].samples is ignored), taken over by the call;
+// afterwards they hold the rate channels' phases (allan/phase.hpp's rate_to_phase_in_place), the others' samples.
+// Logs with gaps are integrated per worker as above. Same results and errors as the const form; UsageError when
+// the counts differ.
+[[nodiscard]] std::vector<AllanCurve> compute_all(std::vector<ChannelInput> channels,
+                                                  std::vector<std::vector<double>>&& samples,
                                                   const BatchOptions& options = {},
                                                   const ProgressCallback& progress = {});
 

@@ -49,6 +49,11 @@ void rate_to_phase(std::span<const double> rate, double rate_hz, PhaseArray& pha
 // each continuous segment into its own part of one array (allan/segmented.hpp).
 void rate_to_phase(std::span<const double> rate, double rate_hz, std::span<double> phase);
 
+// The same in the samples' own memory, for a caller that needs them no more: `samples` becomes the phase
+// (samples.size() + 1 values, bit for bit rate_to_phase's). No copy where its capacity exceeds its size (the text
+// readers reserve from an estimate of the rows), one otherwise. Throws as rate_to_phase, before changing anything.
+void rate_to_phase_in_place(std::vector<double>& samples, double rate_hz);
+
 // Mean of the samples by compensated summation.
 [[nodiscard]] double compensated_mean(std::span<const double> values);
 
