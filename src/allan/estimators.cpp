@@ -21,6 +21,31 @@ IMUTK_WIDE_KERNEL double second_difference_energy(const double* x, std::ptrdiff_
   return sum;
 }
 
+// Four sums of the loop above in one loop: each sum gets the same terms in the same lanes, so the same bits, and the
+// four chains of additions are independent, where the one-factor loop waits on its adder (measured in cache: 0.10-0.16
+// against 0.25 ns per term and factor).
+IMUTK_WIDE_KERNEL void second_difference_energies(const double* x, const long s[4], std::ptrdiff_t count,
+                                                  double out[4]) {
+  const std::ptrdiff_t s0 = s[0], s1 = s[1], s2 = s[2], s3 = s[3];
+  double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+#pragma omp simd reduction(+ : a, b, c, d)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    const double here = x[i];
+    const double d0 = x[i + 2 * s0] - 2.0 * x[i + s0] + here;
+    const double d1 = x[i + 2 * s1] - 2.0 * x[i + s1] + here;
+    const double d2 = x[i + 2 * s2] - 2.0 * x[i + s2] + here;
+    const double d3 = x[i + 2 * s3] - 2.0 * x[i + s3] + here;
+    a += d0 * d0;
+    b += d1 * d1;
+    c += d2 * d2;
+    d += d3 * d3;
+  }
+  out[0] = a;
+  out[1] = b;
+  out[2] = c;
+  out[3] = d;
+}
+
 namespace {
 
 using Index = std::ptrdiff_t;

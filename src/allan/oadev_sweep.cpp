@@ -67,20 +67,30 @@ OadevSweep oadev_sweep(std::span<const double> x, std::span<const long> factors,
       if (n >= std::max<Index>(min_intervals, 3)) intervals[j] = static_cast<std::size_t>(n);
     }
   }
-  for (Index begin = 0; begin < size; begin += block)
-    for (std::size_t j = 0; j < count; ++j) {
+  for (Index begin = 0; begin < size; begin += block) {
+    // Four factors at a time while the largest of them has the whole block (factors ascend), the rest one by one.
+    std::size_t j = 0;
+    for (; j + 4 <= count && factors[j] >= 1 && begin + block <= size - 2 * factors[j + 3]; j += 4) {
+      double four[4];
+      second_difference_energies(x.data() + begin, &factors[j], block, four);
+      for (std::size_t k = 0; k < 4; ++k) sums[j + k] += four[k];
+    }
+    for (; j < count; ++j) {
       const Index m = factors[j];
       const Index end = std::min(begin + block, size - 2 * m);
       if (m >= 1 && end > begin) sums[j] += second_difference_energy(x.data() + begin, m, end - begin);
+    }
+    for (j = 0; j < count; ++j) {
       if (intervals[j] == 0) continue;
       // The k with k m in this block, up to the last but one of the series (its successor is read too).
-      const auto step = static_cast<std::size_t>(m);
+      const auto step = static_cast<std::size_t>(factors[j]);
       const std::size_t k_lo = (static_cast<std::size_t>(begin) + step - 1) / step;
       const std::size_t k_hi = std::min((static_cast<std::size_t>(begin + block) + step - 1) / step, intervals[j] - 1);
       if (k_hi > k_lo)
         add_lag1_terms(x.data(), step, k_lo, static_cast<int>(k_hi - k_lo), 2.0 / static_cast<double>(intervals[j] - 1),
                        &acc[10 * j]);
     }
+  }
   out.variances.resize(count);
   for (std::size_t j = 0; j < count; ++j) {
     const Index n = size - 2 * factors[j];
