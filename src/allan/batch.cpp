@@ -31,6 +31,22 @@ std::size_t phase_length(const ChannelInput& channel) {
   return channel.type == DataType::rate ? longest + 1 : longest;
 }
 
+// The index of the first sample beyond +-max_abs_value (or NaN), else samples.size(). Blocks are scanned by a
+// vectorised all-in-range test; only a block that fails is searched sample by sample.
+std::size_t first_beyond(std::span<const double> samples) {
+  constexpr std::size_t block = 4096;
+  for (std::size_t begin = 0; begin < samples.size(); begin += block) {
+    const std::size_t end = std::min(begin + block, samples.size());
+    int outside = 0;
+#pragma omp simd reduction(| : outside)
+    for (std::size_t i = begin; i < end; ++i) outside |= std::abs(samples[i]) <= max_abs_value ? 0 : 1;
+    if (outside == 0) continue;
+    for (std::size_t i = begin; i < end; ++i)
+      if (!(std::abs(samples[i]) <= max_abs_value)) return i;
+  }
+  return samples.size();
+}
+
 // One job per (channel, deviation), channel-major, with its averaging factors; everything that can be refused is
 // refused here, before any work.
 // Squares of differences of larger values overflow: every deviation would be inf, printed as null. The channels are
@@ -38,13 +54,7 @@ std::size_t phase_length(const ChannelInput& channel) {
 void check_magnitudes(const std::vector<ChannelInput>& channels, std::size_t threads) {
   std::vector<std::size_t> first_bad(channels.size());
   parallel_for(
-      channels.size(),
-      [&](std::size_t c, std::size_t) {
-        const std::span<const double> samples = channels[c].samples;
-        std::size_t i = 0;
-        while (i < samples.size() && std::abs(samples[i]) <= max_abs_value) ++i;
-        first_bad[c] = i;
-      },
+      channels.size(), [&](std::size_t c, std::size_t) { first_bad[c] = first_beyond(channels[c].samples); },
       worker_count(channels.size(), threads));
   for (std::size_t c = 0; c < channels.size(); ++c)
     if (first_bad[c] < channels[c].samples.size())

@@ -119,13 +119,25 @@ double delta_of(const Moments& mo) {
   return r1 / (1.0 + r1);
 }
 
+// The D-th difference at k from r(k) and before[i] = r(k - 1 - i).
+template <int D>
+double combine(double now, const double before[3]) {
+  if constexpr (D == 0)
+    return now;
+  else if constexpr (D == 1)
+    return now - before[0];
+  else if constexpr (D == 2)
+    return now - 2.0 * before[0] + before[1];
+  else
+    return now - 3.0 * before[0] + 3.0 * before[1] - before[2];
+}
+
 // D-th difference of the residual series ending at k.
 template <int D, typename Residual>
 double difference(const Residual& r, std::size_t k) {
-  if constexpr (D == 0) return r(k);
-  else if constexpr (D == 1) return r(k) - r(k - 1);
-  else if constexpr (D == 2) return r(k) - 2.0 * r(k - 1) + r(k - 2);
-  else return r(k) - 3.0 * r(k - 1) + 3.0 * r(k - 2) - r(k - 3);
+  double before[3] = {};
+  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) before[i] = r(k - 1 - i);
+  return combine<D>(r(k), before);
 }
 
 template <int D, typename Residual>
@@ -137,9 +149,16 @@ Moments difference_moments(const Residual& r, std::size_t count) {
   mo.n = static_cast<double>(count - begin);
   double sum = mo.first, squares = mo.first * mo.first, lag1 = 0.0;
   double previous = mo.first;
-  // Carrying the previous term halves the work; the three sums are independent chains.
+  // The last D residuals are carried, so each is computed once (the same values, hence the same differences); the
+  // previous difference too; the three sums are independent chains.
+  double before[3] = {};
+  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) before[i] = r(begin - i);
   for (std::size_t k = begin + 1; k < count; ++k) {
-    const double w = difference<D>(r, k);
+    const double now = r(k);
+    const double w = combine<D>(now, before);
+    before[2] = before[1];
+    before[1] = before[0];
+    before[0] = now;
     sum += w;
     squares += w * w;
     lag1 += w * previous;
