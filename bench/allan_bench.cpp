@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "imutk/allan/batch.hpp"
@@ -113,5 +114,26 @@ void BM_ComputeAllSixChannels(benchmark::State& state) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ComputeAllSixChannels)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same through the consuming compute_all, as allan-variance calls it (issue 25): the phase is integrated in the
+// samples' own buffers, so no phase array is allocated and first touched. The copies are made outside the timing.
+void BM_ComputeAllSixChannelsInPlace(benchmark::State& state) {
+  std::vector<ChannelInput> inputs;
+  const char* names[] = {"gx", "gy", "gz", "ax", "ay", "az"};
+  for (unsigned c = 0; c < 6; ++c) inputs.push_back({names[c], "deg/s", {}, rate_hz});
+  BatchOptions options;
+  options.threads = static_cast<std::size_t>(state.range(0));
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::vector<std::vector<double>> buffers(6);
+    for (unsigned c = 0; c < 6; ++c) {
+      buffers[c].reserve(channel(c).size() + 1);  // as the text reader leaves room
+      buffers[c].assign(channel(c).begin(), channel(c).end());
+    }
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(compute_all(inputs, std::move(buffers), options));
+  }
+}
+BENCHMARK(BM_ComputeAllSixChannelsInPlace)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
