@@ -49,6 +49,17 @@ TEST(OadevSweep, VariancesAreTheOneFactorKernels) {
   }
 }
 
+// A factor's variance is the same to the bit whether the sweep sums it alone or in a group of four with others
+// (second_difference_energies: the same terms in the same lanes), and whatever the group's position in the grid.
+TEST(OadevSweep, AFactorsVarianceDoesNotDependOnTheOtherFactors) {
+  const auto x = rate_to_phase(rate_noise(200000, 0.01, 9), 100.0);
+  const OadevSweep together = oadev_sweep(x, factors, 0.01, false);
+  for (std::size_t j = 0; j < factors.size(); ++j) {
+    const std::vector<long> alone{factors[j]};
+    EXPECT_EQ(oadev_sweep(x, alone, 0.01, false).variances[0].variance, together.variances[j].variance) << factors[j];
+  }
+}
+
 TEST(OadevSweep, Lag1SumsGiveTheTwoPassIdentification) {
   int compared = 0;
   for (const double walk : {0.0, 0.003, 0.1}) {
