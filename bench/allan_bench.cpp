@@ -2,7 +2,9 @@
 //   build/bench/allan_bench --benchmark_counters_tabular=true
 // ns_per_sample_tau: wall time / (samples x averaging factors computed); on a busy machine compare CPU times.
 #include <benchmark/benchmark.h>
+#include <sys/mman.h>
 
+#include <cstdint>
 #include <random>
 #include <utility>
 #include <vector>
@@ -115,6 +117,16 @@ void BM_ComputeAllSixChannels(benchmark::State& state) {
 }
 BENCHMARK(BM_ComputeAllSixChannels)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The whole 2 MiB pages inside the buffer's capacity advised as transparent huge pages, as the text reader does
+// with its columns (madvise is advice: without it the memory is ordinary pages).
+void advise_huge_pages(std::vector<double>& buffer) {
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(buffer.data());
+  const std::uintptr_t first = (begin + huge - 1) / huge * huge;
+  const std::uintptr_t last = (begin + buffer.capacity() * sizeof(double)) / huge * huge;
+  if (last > first) (void)::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
 // The same through the consuming compute_all, as allan-variance calls it (issue 25): the phase is integrated in the
 // samples' own buffers, so no phase array is allocated and first touched. The copies are made outside the timing.
 void BM_ComputeAllSixChannelsInPlace(benchmark::State& state) {
@@ -127,7 +139,8 @@ void BM_ComputeAllSixChannelsInPlace(benchmark::State& state) {
     state.PauseTiming();
     std::vector<std::vector<double>> buffers(6);
     for (unsigned c = 0; c < 6; ++c) {
-      buffers[c].reserve(channel(c).size() + 1);  // as the text reader leaves room
+      buffers[c].reserve(channel(c).size() + 1);  // as the text reader leaves room, and advised as it advises
+      advise_huge_pages(buffers[c]);
       buffers[c].assign(channel(c).begin(), channel(c).end());
     }
     state.ResumeTiming();
