@@ -8,6 +8,7 @@
 #include "imutk/allan/confidence.hpp"
 #include "imutk/allan/estimators.hpp"
 #include "imutk/core/error.hpp"
+#include "trend_term.hpp"
 
 namespace imutk::allan {
 
@@ -32,30 +33,17 @@ IMUTK_WIDE_KERNEL void trend_sums(const double* x, std::size_t s, std::size_t co
     const double* a = next + base * s;
     const double* b = x + base * s;
     const std::size_t stride = s;
-#define IMUTK_TREND_BODY(INDEX)                        \
-  const double u = start + static_cast<double>(k) * scale; \
-  const double v = a[INDEX] - weight * b[INDEX];         \
-  const double uu = u * u;                               \
-  u0 += 1.0;                                             \
-  u1 += u;                                               \
-  u2 += uu;                                              \
-  u3 += uu * u;                                          \
-  u4 += uu * uu;                                         \
-  z0 += v;                                               \
-  z1 += u * v;                                           \
-  z2 += uu * v;
     if (stride == 1) {
 #pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2)
-      for (int k = 0; k < n; ++k) {
-        IMUTK_TREND_BODY(k)
-      }
+      for (int k = 0; k < n; ++k)
+        TrendTerm{u0, u1, u2, u3, u4, z0, z1, z2}.add(start + static_cast<double>(k) * scale, a[k] - weight * b[k]);
     } else {
 #pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2)
       for (int k = 0; k < n; ++k) {
-        IMUTK_TREND_BODY(static_cast<std::size_t>(k) * stride)
+        const std::size_t i = static_cast<std::size_t>(k) * stride;
+        TrendTerm{u0, u1, u2, u3, u4, z0, z1, z2}.add(start + static_cast<double>(k) * scale, a[i] - weight * b[i]);
       }
     }
-#undef IMUTK_TREND_BODY
   }
   const double values[8] = {u0, u1, u2, u3, u4, z0, z1, z2};
   for (int i = 0; i < 8; ++i) out[i] = values[i];
@@ -131,13 +119,25 @@ double delta_of(const Moments& mo) {
   return r1 / (1.0 + r1);
 }
 
+// The D-th difference at k from r(k) and before[i] = r(k - 1 - i).
+template <int D>
+double combine(double now, const double before[3]) {
+  if constexpr (D == 0)
+    return now;
+  else if constexpr (D == 1)
+    return now - before[0];
+  else if constexpr (D == 2)
+    return now - 2.0 * before[0] + before[1];
+  else
+    return now - 3.0 * before[0] + 3.0 * before[1] - before[2];
+}
+
 // D-th difference of the residual series ending at k.
 template <int D, typename Residual>
 double difference(const Residual& r, std::size_t k) {
-  if constexpr (D == 0) return r(k);
-  else if constexpr (D == 1) return r(k) - r(k - 1);
-  else if constexpr (D == 2) return r(k) - 2.0 * r(k - 1) + r(k - 2);
-  else return r(k) - 3.0 * r(k - 1) + 3.0 * r(k - 2) - r(k - 3);
+  double before[3] = {};
+  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) before[i] = r(k - 1 - i);
+  return combine<D>(r(k), before);
 }
 
 template <int D, typename Residual>
@@ -149,9 +149,16 @@ Moments difference_moments(const Residual& r, std::size_t count) {
   mo.n = static_cast<double>(count - begin);
   double sum = mo.first, squares = mo.first * mo.first, lag1 = 0.0;
   double previous = mo.first;
-  // Carrying the previous term halves the work; the three sums are independent chains.
+  // The last D residuals are carried, so each is computed once (the same values, hence the same differences); the
+  // previous difference too; the three sums are independent chains.
+  double before[3] = {};
+  for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) before[i] = r(begin - i);
   for (std::size_t k = begin + 1; k < count; ++k) {
-    const double w = difference<D>(r, k);
+    const double now = r(k);
+    const double w = combine<D>(now, before);
+    before[2] = before[1];
+    before[1] = before[0];
+    before[0] = now;
     sum += w;
     squares += w * w;
     lag1 += w * previous;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "second_difference.hpp"
+#include "trend_term.hpp"
 
 namespace imutk::allan {
 namespace {
@@ -19,34 +20,24 @@ IMUTK_WIDE_KERNEL void add_lag1_terms(const double* x, std::size_t m, std::size_
   double u0 = 0, u1 = 0, u2 = 0, u3 = 0, u4 = 0, z0 = 0, z1 = 0, z2 = 0, zz = 0, zl = 0;
   const double start = static_cast<double>(k_lo) * h - 1.0;
   const double* p = x + k_lo * m;
-#define IMUTK_LAG1_BODY(HERE, NEXT, AFTER)             \
-  const double u = start + static_cast<double>(j) * h; \
-  const double z = p[NEXT] - p[HERE];                  \
-  const double following = p[AFTER] - p[NEXT];         \
-  const double uu = u * u;                             \
-  u0 += 1.0;                                           \
-  u1 += u;                                             \
-  u2 += uu;                                            \
-  u3 += uu * u;                                        \
-  u4 += uu * uu;                                       \
-  z0 += z;                                             \
-  z1 += u * z;                                         \
-  z2 += uu * z;                                        \
-  zz += z * z;                                         \
-  zl += z * following;
   if (m == 1) {
 #pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2, zz, zl)
     for (int j = 0; j < count; ++j) {
-      IMUTK_LAG1_BODY(j, j + 1, j + 2)
+      const double z = p[j + 1] - p[j];
+      TrendTerm{u0, u1, u2, u3, u4, z0, z1, z2}.add(start + static_cast<double>(j) * h, z);
+      zz += z * z;
+      zl += z * (p[j + 2] - p[j + 1]);
     }
   } else {
 #pragma omp simd reduction(+ : u0, u1, u2, u3, u4, z0, z1, z2, zz, zl)
     for (int j = 0; j < count; ++j) {
       const std::size_t i = static_cast<std::size_t>(j) * m;
-      IMUTK_LAG1_BODY(i, i + m, i + 2 * m)
+      const double z = p[i + m] - p[i];
+      TrendTerm{u0, u1, u2, u3, u4, z0, z1, z2}.add(start + static_cast<double>(j) * h, z);
+      zz += z * z;
+      zl += z * (p[i + 2 * m] - p[i + m]);
     }
   }
-#undef IMUTK_LAG1_BODY
   const double local[10] = {u0, u1, u2, u3, u4, z0, z1, z2, zz, zl};
   for (int i = 0; i < 10; ++i) acc[i] += local[i];
 }
@@ -76,20 +67,30 @@ OadevSweep oadev_sweep(std::span<const double> x, std::span<const long> factors,
       if (n >= std::max<Index>(min_intervals, 3)) intervals[j] = static_cast<std::size_t>(n);
     }
   }
-  for (Index begin = 0; begin < size; begin += block)
-    for (std::size_t j = 0; j < count; ++j) {
+  for (Index begin = 0; begin < size; begin += block) {
+    // Four factors at a time while the largest of them has the whole block (factors ascend), the rest one by one.
+    std::size_t j = 0;
+    for (; j + 4 <= count && factors[j] >= 1 && begin + block <= size - 2 * factors[j + 3]; j += 4) {
+      double four[4];
+      second_difference_energies(x.data() + begin, &factors[j], block, four);
+      for (std::size_t k = 0; k < 4; ++k) sums[j + k] += four[k];
+    }
+    for (; j < count; ++j) {
       const Index m = factors[j];
       const Index end = std::min(begin + block, size - 2 * m);
       if (m >= 1 && end > begin) sums[j] += second_difference_energy(x.data() + begin, m, end - begin);
+    }
+    for (j = 0; j < count; ++j) {
       if (intervals[j] == 0) continue;
       // The k with k m in this block, up to the last but one of the series (its successor is read too).
-      const auto step = static_cast<std::size_t>(m);
+      const auto step = static_cast<std::size_t>(factors[j]);
       const std::size_t k_lo = (static_cast<std::size_t>(begin) + step - 1) / step;
       const std::size_t k_hi = std::min((static_cast<std::size_t>(begin + block) + step - 1) / step, intervals[j] - 1);
       if (k_hi > k_lo)
         add_lag1_terms(x.data(), step, k_lo, static_cast<int>(k_hi - k_lo), 2.0 / static_cast<double>(intervals[j] - 1),
                        &acc[10 * j]);
     }
+  }
   out.variances.resize(count);
   for (std::size_t j = 0; j < count; ++j) {
     const Index n = size - 2 * factors[j];
