@@ -42,8 +42,8 @@ std::string parameter_label(const GmwmSelection& s, Term term, std::size_t param
 }  // namespace
 
 nlohmann::json to_json(const GmwmSelection& s) {
-  using nlohmann::json;
   using json_keys::keyed_sorted;
+  using nlohmann::json;
   namespace K = gmwm_keys;
   const auto term_name = [](Term term, int line) {
     return line >= 0 ? std::string(sinusoid_term_name) : std::string(to_string(term));

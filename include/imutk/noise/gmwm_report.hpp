@@ -8,9 +8,8 @@
 //                            "diagnostic": [{"term", "parameter", "relative_sigma", "coefficients", "trusted"}],
 //                            with the bootstrap "replicates", "failed", "seed",
 //                            "parameters": [{"term", "parameter", "asymptotic", "bootstrap", "replicates"}]}}
-#include <nlohmann/json.hpp>
-
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,8 +26,8 @@ using namespace std::string_view_literals;
 inline constexpr std::array gmwm{"criterion"sv, "levels"sv, "candidates"sv, "processes"sv, "uncertainty"sv};
 inline constexpr std::array level{"level"sv, "tau"sv, "variance"sv, "lo"sv, "hi"sv, "edf"sv, "fitted"sv};
 inline constexpr std::array candidate{"terms"sv, "wvic"sv, "objective"sv, "parameters"sv, "converged"sv};
-inline constexpr std::array uncertainty{"method"sv, "asymptotic_trusted"sv, "diagnostic"sv, "replicates"sv,
-                                        "failed"sv,  "seed"sv,               "parameters"sv};
+inline constexpr std::array uncertainty{"method"sv, "asymptotic_trusted"sv, "diagnostic"sv, "replicates"sv, "failed"sv,
+                                        "seed"sv,   "parameters"sv};
 inline constexpr std::array diagnostic{"term"sv, "parameter"sv, "relative_sigma"sv, "coefficients"sv, "trusted"sv};
 inline constexpr std::array parameter{"term"sv, "parameter"sv, "asymptotic"sv, "bootstrap"sv, "replicates"sv};
 }  // namespace gmwm_keys
