@@ -27,9 +27,13 @@
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/gmwm_selection.hpp"
 #include "sanitized_build.hpp"
+#include "study_support.hpp"
 
 namespace imutk::noise {
 namespace {
+
+using study_support::allan_fit;
+using study_support::median;
 
 constexpr int seeds = test::sanitized_build ? 3 : 50;
 
@@ -58,22 +62,6 @@ std::string name_of(Term term, std::size_t p) {
   std::string name(to_string(term));  // appended, not "a" + b: GCC 12's -Wrestrict misreads that
   if (p) name.append(" ").append(info(term).parameters[p].label);
   return name;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-NoiseModel allan_fit(const std::vector<double>& y, double rate, TermSet terms) {
-  const long max_m = allan::max_averaging_factor(allan::Deviation::oadev, y.size() + 1);
-  const std::vector<long> factors = allan::averaging_factors("octave", rate, max_m, y.size());
-  const allan::AllanCurve curve = allan::compute(y, rate, allan::DataType::rate, allan::Deviation::oadev, factors);
-  FitOptions options = FitOptions::real_sensor();
-  options.terms = terms;
-  options.eliminate = false;
-  return fit(curve, options).model;
 }
 
 void count_gmwm(Study& study, const GmwmSelection& s, const NoiseModel& truth) {

@@ -23,9 +23,13 @@
 #include "imutk/noise/fit.hpp"
 #include "imutk/noise/gmwm_selection.hpp"
 #include "sanitized_build.hpp"
+#include "study_support.hpp"
 
 namespace imutk::noise {
 namespace {
+
+using study_support::allan_fit;
+using study_support::median;
 
 constexpr int seeds = test::sanitized_build ? 4 : 50;
 constexpr std::size_t samples = 100'000;
@@ -59,22 +63,6 @@ TermSet terms_of(const NoiseModel& m) {
   TermSet s = TermSet::none();
   for (const auto& [term, values] : m.terms) s.insert(term);
   return s;
-}
-
-NoiseModel allan_fit(const std::vector<double>& y, double rate, TermSet terms) {
-  const long max_m = allan::max_averaging_factor(allan::Deviation::oadev, y.size() + 1);
-  const std::vector<long> factors = allan::averaging_factors("octave", rate, max_m, y.size());
-  const allan::AllanCurve curve = allan::compute(y, rate, allan::DataType::rate, allan::Deviation::oadev, factors);
-  FitOptions options = FitOptions::real_sensor();
-  options.terms = terms;
-  options.eliminate = false;
-  return fit(curve, options).model;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
 }
 
 void print(const char* title, const Tallies& gmwm, const Tallies& allan) {
