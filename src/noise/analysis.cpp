@@ -18,8 +18,7 @@ namespace {
 
 // A value on the limit of the fit's range is that limit, not value +- sigma: the table says so instead.
 std::string with_sigma(const Estimate& e) {
-  if (e.limit != RangeLimit::none)
-    return format_number(e.value, digits::measured) + " (" + to_string(e.limit) + " limit)";
+  if (e.limit != RangeLimit::none) return format_number(e.value, digits::measured) + limit_note(e.limit);
   return e.sigma > 0.0 ? format_number(e.value, digits::measured) + " +- " + format_number(e.sigma, digits::measured)
                        : format_number(e.value, digits::measured);
 }

@@ -27,7 +27,7 @@ std::vector<std::pair<Term, std::vector<double>>> processes(const GmwmSelection&
 // "value +- sigma units", or "value units (upper limit)" for a parameter on a limit of the fit's range.
 std::string with_sigma(const Estimate& e) {
   if (e.limit != RangeLimit::none)
-    return format_number(e.value, digits::measured) + " " + e.units + " (" + to_string(e.limit) + " limit)";
+    return format_number(e.value, digits::measured) + " " + e.units + limit_note(e.limit);
   return format_number(e.value, digits::measured) + " +- " + format_number(e.sigma, digits::measured) + " " + e.units;
 }
 

@@ -122,7 +122,7 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
       if (entry.role == FitRole::filter || parameters.size() != 1) continue;
       const Estimate& e = parameters[0];
       panel.notes.push_back(prefix + std::string(entry.name) + " = " + format_number(e.value, digits::measured) +
-                            (e.limit != RangeLimit::none ? " (" + std::string(to_string(e.limit)) + " limit)"
+                            (e.limit != RangeLimit::none ? limit_note(e.limit)
                              : e.sigma > 0.0             ? " \u00b1 " + format_number(e.sigma, digits::label)
                                                          : std::string()) +
                             " " + (curve.units.empty() ? "(units not given)" : native_units(term, curve.units)));
@@ -132,11 +132,9 @@ figure::Figure noise_figure(const std::vector<allan::AllanCurve>& curves, const 
       if (entry.role == FitRole::filter || parameters.size() == 1) continue;
       std::string note = prefix + std::string(entry.name);
       for (std::size_t p = 0; p < parameters.size(); ++p)
-        note +=
-            (p == 0 ? " " : ", ") + std::string(entry.parameters[p].label) + " = " +
-            format_number(parameters[p].value, digits::measured) + " " + native_units(term, curve.units, p) +
-            (parameters[p].limit != RangeLimit::none ? " (" + std::string(to_string(parameters[p].limit)) + " limit)"
-                                                     : std::string());
+        note += (p == 0 ? " " : ", ") + std::string(entry.parameters[p].label) + " = " +
+                format_number(parameters[p].value, digits::measured) + " " + native_units(term, curve.units, p) +
+                limit_note(parameters[p].limit);
       panel.notes.push_back(note);
     }
     for (const Sinusoid& line : noise.fit.model.sinusoids)

@@ -30,6 +30,11 @@ struct Estimate {
   return limit == RangeLimit::lower ? "lower" : limit == RangeLimit::upper ? "upper" : "";
 }
 
+// " (upper limit)" after a value that ended on a limit, "" otherwise: how the tables, legends and notes mark it.
+[[nodiscard]] inline std::string limit_note(RangeLimit limit) {
+  return limit == RangeLimit::none ? std::string() : std::string(" (") + to_string(limit) + " limit)";
+}
+
 // The limit a decreasing function of the parameter ends on (a bandwidth 1/(2 pi T) from its time constant T).
 [[nodiscard]] inline RangeLimit opposite(RangeLimit limit) {
   return limit == RangeLimit::lower ? RangeLimit::upper : limit == RangeLimit::upper ? RangeLimit::lower : limit;
