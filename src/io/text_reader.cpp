@@ -14,6 +14,7 @@
 #include <cstring>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <optional>
 
@@ -57,13 +58,29 @@ constexpr std::size_t max_preamble_bytes = std::size_t{64} << 20;
 // More columns than any logger writes; the limit keeps a runaway header from costing minutes.
 constexpr std::size_t max_columns = 100000;
 
-// The samples of `rows` appended to `column`, which grows by half again when its reservation (an estimate) is short.
-void append(std::vector<double>& column, std::span<const double> rows) {
-  const std::size_t needed = column.size() + rows.size();
-  if (needed > column.capacity())
-    detail::reserve_column(column, std::max(needed, column.capacity() + column.capacity() / 2));
-  column.insert(column.end(), rows.begin(), rows.end());
-}
+// A block of text: bytes that pread or the stream write, so they are neither zeroed first (std::vector<char>'s
+// resize did, 8 MiB) nor faulted in page by page (column_memory.hpp); grown keeping the first `kept` bytes.
+class Block {
+ public:
+  [[nodiscard]] char* data() noexcept { return bytes_.get(); }
+  [[nodiscard]] std::size_t size() const noexcept { return size_; }
+  void grow(std::size_t size, std::size_t kept) {
+    if (size <= size_) return;
+    std::unique_ptr<char[]> grown(new char[size]);  // NOLINT(cppcoreguidelines-avoid-c-arrays): uninitialised
+    detail::populate(grown.get(), grown.get() + size);
+    if (kept > 0) std::memcpy(grown.get(), bytes_.get(), kept);
+    bytes_ = std::move(grown);
+    size_ = size;
+  }
+  void release() {
+    bytes_.reset();
+    size_ = 0;
+  }
+
+ private:
+  std::unique_ptr<char[]> bytes_;
+  std::size_t size_ = 0;
+};
 
 // One chunk of a block, parsed and waiting to join the columns.
 struct Parsed {
@@ -85,7 +102,7 @@ class TextParser {
     choose_columns();
     read_rows();
     // The text's buffers go before the time column may be expanded (keep_time) and the columns are analysed.
-    for (auto& block : blocks_) std::vector<char>().swap(block);
+    for (auto& block : blocks_) block.release();
     std::vector<Parsed>().swap(parsed_);
     return detail::finish_log(std::move(decoded_), options_, [this](std::size_t row) { return line_of_row(row); });
   }
@@ -258,8 +275,8 @@ class TextParser {
   // order (commit_in_order). Errors are reported in text order: a bad row before a failure to read on. Kept whole:
   // the two buffers and the cut are the loop's state, shared by the reading and the parsing tasks.
   void read_rows() {
-    std::vector<char>* block = &blocks_[0];
-    std::vector<char>* next = &blocks_[1];
+    Block* block = &blocks_[0];
+    Block* next = &blocks_[1];
     std::size_t filled = filled_, begin = data_begin_;
     line_ = data_first_line_;
     (void)fill(*block, filled, std::max(block_bytes, filled));
@@ -292,8 +309,8 @@ class TextParser {
         if (i < readers) {
           try {
             const std::size_t size = std::max(block_bytes, next_filled);
-            if (next->size() < size) next->resize(size);
-            std::memmove(next->data(), block->data() + cut, next_filled);
+            next->grow(size, 0);
+            std::memcpy(next->data(), block->data() + cut, next_filled);
             (void)fill(*next, next_filled, size);
           } catch (...) {
             read_failure = std::current_exception();
@@ -351,7 +368,7 @@ class TextParser {
       return;
     }
     const detail::ChunkRows& rows = parsed.rows;
-    for (std::size_t k = 0; k < decoded_.channels.size(); ++k) append(decoded_.channels[k].samples, rows.channel(k));
+    for (std::size_t k = 0; k < decoded_.channels.size(); ++k) detail::append_to_column(decoded_.channels[k].samples, rows.channel(k));
     if (time_ != no_column) decoded_.time_s.append(parsed.times, rows.seconds());
     row_lines_.emplace_back(rows_, line_);
     for (const auto& [row, line] : rows.resumes()) row_lines_.emplace_back(rows_ + row, line_ + line);
@@ -360,8 +377,8 @@ class TextParser {
   }
 
   // Up to `length` bytes of the stream in `buffer` (holding `filled` already); fewer only at its end.
-  std::string_view fill(std::vector<char>& buffer, std::size_t& filled, std::size_t length) {
-    if (buffer.size() < length) buffer.resize(length);
+  std::string_view fill(Block& buffer, std::size_t& filled, std::size_t length) {
+    buffer.grow(length, filled);
     while (filled < length && !ended_) {
       const std::size_t got = stream_.read(buffer.data() + filled, length - filled);
       ended_ = got == 0;
@@ -372,11 +389,12 @@ class TextParser {
 
   // Rows to reserve for the whole text, from the first block's lines and the stated length of the text (a little
   // over, so that an accurate statement means no regrowth; room reserved and never written costs no memory);
-  // without one, the columns grow as needed.
-  std::size_t expected_rows(std::string_view first) const {
+  // without one, the columns grow as needed. Notes the first block's bytes per line in layout_.row_bytes.
+  std::size_t expected_rows(std::string_view first) {
     const std::size_t lines = count_newlines(first.data(), first.size()) -
                               count_empty_lines(first.data(), first.size()) +
                               (first.empty() || first.back() == '\n' ? 0 : 1);  // blank lines hold no row
+    layout_.row_bytes = first.size() / std::max<std::size_t>(lines, 1);
     const std::uint64_t stated = stream_.stated_size();
     if (ended_ || stated <= first.size()) return lines;
     const double bytes_per_line =
@@ -420,7 +438,7 @@ class TextParser {
   std::vector<std::size_t> selected_;
   detail::DecodedLog decoded_;
 
-  std::array<std::vector<char>, 2> blocks_;  // the block being parsed, the next one being read
+  std::array<Block, 2> blocks_;  // the block being parsed, the next one being read
   std::size_t filled_ = 0;                   // bytes of blocks_[0] read for the preamble
   bool ended_ = false;
   std::vector<std::pair<std::size_t, std::size_t>> chunks_;  // [begin, end) of the current block's chunks

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "column_memory.hpp"
 #include "parse_number.hpp"
 #include "text_tokens.hpp"
 
@@ -226,6 +227,17 @@ void ChunkRows::prepare(const RowLayout& layout, std::size_t bytes) {
     seconds_.reset(new double[capacity_]);
     raw_.reset(new std::int64_t[capacity_]);
     fields_.reset(new TimeField[capacity_]);
+    // The rows a chunk like the first block's holds (and a quarter more) are populated now rather than faulted in
+    // page by page (column_memory.hpp); the worst-case rest of the capacity stays untouched.
+    if (layout.row_bytes > 0) {
+      const std::size_t likely = std::min(capacity_, bytes / layout.row_bytes * 5 / 4 + 64);
+      for (auto& channel : channels_) populate(channel.get(), channel.get() + likely);
+      if (layout.time_field != no_column) {
+        populate(seconds_.get(), seconds_.get() + likely);
+        populate(raw_.get(), raw_.get() + likely);
+        populate(fields_.get(), fields_.get() + likely);
+      }
+    }
   }
   targets_.assign(layout.columns, nullptr);
   for (std::size_t field = 0; field < layout.columns; ++field)

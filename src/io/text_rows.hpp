@@ -25,6 +25,7 @@ struct RowLayout {
   std::size_t channels = 0;
   std::size_t time_field = no_column;
   TimeScale time;  // how the time field becomes seconds from the first row
+  std::size_t row_bytes = 0;  // bytes per data row in the first block (0: unknown), to populate a chunk's arrays
   const std::vector<std::string>* names = nullptr;
   std::string width_source;  // "the header" or "the first row", for ragged-row messages
 };

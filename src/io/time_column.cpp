@@ -122,13 +122,11 @@ void TimeColumn::append(const EncodedTimes& encoded, std::span<const double> sec
     }
     return;
   }
-  const std::size_t needed = values_.size() + seconds.size();
-  if (needed > values_.capacity())
-    reserve_column(values_, std::max({needed, expected_rows_, values_.capacity() + values_.capacity() / 2}));
+  if (values_.capacity() == 0) reserve_column(values_, expected_rows_);
   if (pieces_.empty() || pieces_.back().run || pieces_.back().offset + pieces_.back().count != values_.size())
     pieces_.push_back({size_, 0, false, {}, values_.size()});
   pieces_.back().count += seconds.size();
-  values_.insert(values_.end(), seconds.begin(), seconds.end());
+  append_to_column(values_, seconds);
   size_ += seconds.size();
 }
 

@@ -369,6 +369,23 @@ TEST(TextReader, ManyChunksParseInParallelInOrder) {
   EXPECT_EQ(error.column(), 1u);
 }
 
+// The reader's text buffers grow keeping what they hold: a header longer than the first read (64 KiB), and a data
+// line longer than a block (4 MiB) in the middle of the rows, whose number and the rows around it read whole.
+TEST(TextReader, LinesLongerThanTheBuffersReadWhole) {
+  const std::string wide_name(100000, 'g');
+  std::string text = "t," + wide_name + "\n";
+  for (int i = 0; i < 200000; ++i) text += std::to_string(i) + "," + std::to_string(i % 13) + ".25\n";
+  text += "200000," + std::string(5 << 20, '0') + "7.5\n";  // 7.5 behind five million leading zeros
+  for (int i = 200001; i < 300000; ++i) text += std::to_string(i) + "," + std::to_string(i % 13) + ".25\n";
+  const auto log = parse_text(text, "long.csv");
+  ASSERT_EQ(log.samples(), 300000u);
+  EXPECT_EQ(log.channels[0].name, wide_name);
+  EXPECT_EQ(log.channels[0].samples[199999], 199999 % 13 + 0.25);
+  EXPECT_EQ(log.channels[0].samples[200000], 7.5);
+  EXPECT_EQ(log.channels[0].samples[200001], 200001 % 13 + 0.25);
+  EXPECT_EQ(log.time_s[299999], 299999.0);
+}
+
 TEST(TextReader, DecimalsParseCorrectlyRounded) {
   // Plain decimals of every length up to 19 digits (the reader's exact fast path) and beyond, against strtod.
   std::mt19937_64 rng(5);
