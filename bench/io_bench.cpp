@@ -4,6 +4,8 @@
 // ReadFile12hNoTime reads as allan-variance does (the time column analysed, then dropped): its peak RSS is the
 // read phase's, and its bytes per second the whole reader's (parse, time column, timing analysis).
 #include <benchmark/benchmark.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +18,8 @@
 #include "imutk/core/parallel.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/writer.hpp"
+#include "column_memory.hpp"
+#include "parse_number.hpp"
 #include "text_rows.hpp"
 
 namespace {
@@ -156,5 +160,61 @@ void BM_ParseChunks12hOneCore(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * rows.size()));
 }
 BENCHMARK(BM_ParseChunks12hOneCore)->Iterations(5)->Unit(benchmark::kMillisecond);  // CPU time, one thread
+
+// The numbers alone on one core: parse_double on every field of the 12-hour file's rows, each field starting after
+// the previous number's end as in the row parser, values stored to a small ring; no row logic, no time column. The
+// floor under BM_ParseChunks12hOneCore (the row parser's own cost is the difference).
+void BM_NumbersAlone12hOneCore(benchmark::State& state) {
+  using imutk::io::detail::parse_double;
+  const char* path = std::getenv("IMUTK_IO_BENCH_FILE");
+  if (path == nullptr) return state.SkipWithError("set IMUTK_IO_BENCH_FILE to a generated log");
+  std::ifstream in(path, std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const char* begin = text.data() + text.find('\n') + 1;
+  const char* stop = text.data() + text.size();
+  std::vector<double> ring(4096);
+  std::size_t fields = 0;
+  for (auto _ : state) {
+    fields = 0;
+    for (const char* p = begin; p < stop; ++fields) {
+      const char* end = parse_double(p, stop, ring[fields % ring.size()]);
+      if (end == nullptr) return state.SkipWithError("not a number");
+      p = end + 1;  // the delimiter or the line break
+    }
+    benchmark::DoNotOptimize(ring.data());
+  }
+  state.counters["fields"] = static_cast<double>(fields);
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * (stop - begin));
+}
+BENCHMARK(BM_NumbersAlone12hOneCore)->Iterations(5)->Unit(benchmark::kMillisecond);  // CPU time, one thread
+
+// What a column's fresh pages cost (column_memory.hpp), CPU time per 415 MiB (the 12 h log's six columns), with the
+// process's system time as a counter: /0 as the reader reserves them (huge-page advice, then written), /1 ordinary
+// 4 KiB pages faulted in by the writes, /2 4 KiB pages populated by the kernel first (MADV_POPULATE_WRITE), then
+// written. Each iteration maps new memory; on a VM whose guest reports free memory to the host, the figures depend
+// on how long the memory had been free (run it after a pause and back to back).
+void BM_FreshColumnPages(benchmark::State& state) {
+  const std::size_t values = (std::size_t{415} << 20) / sizeof(double);
+  double system_s = 0;
+  for (auto _ : state) {
+    rusage before{}, after{};
+    ::getrusage(RUSAGE_SELF, &before);
+    std::vector<double> column;
+    if (state.range(0) == 0) {
+      imutk::io::detail::reserve_column(column, values);
+    } else {
+      column.reserve(values);
+      ::madvise(column.data(), values * sizeof(double), MADV_NOHUGEPAGE);  // whatever the system's THP default
+      if (state.range(0) == 2) imutk::io::detail::populate(column.data(), column.data() + values);
+    }
+    column.resize(values, 1.0);
+    benchmark::DoNotOptimize(column.data());
+    ::getrusage(RUSAGE_SELF, &after);
+    system_s += static_cast<double>(after.ru_stime.tv_sec - before.ru_stime.tv_sec) +
+                1e-6 * static_cast<double>(after.ru_stime.tv_usec - before.ru_stime.tv_usec);
+  }
+  state.counters["system_s"] = benchmark::Counter(system_s, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_FreshColumnPages)->DenseRange(0, 2)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
