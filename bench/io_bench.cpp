@@ -15,10 +15,10 @@
 #include <sstream>
 #include <streambuf>
 
+#include "column_memory.hpp"
 #include "imutk/core/parallel.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/writer.hpp"
-#include "column_memory.hpp"
 #include "parse_number.hpp"
 #include "text_rows.hpp"
 

@@ -368,7 +368,8 @@ class TextParser {
       return;
     }
     const detail::ChunkRows& rows = parsed.rows;
-    for (std::size_t k = 0; k < decoded_.channels.size(); ++k) detail::append_to_column(decoded_.channels[k].samples, rows.channel(k));
+    for (std::size_t k = 0; k < decoded_.channels.size(); ++k)
+      detail::append_to_column(decoded_.channels[k].samples, rows.channel(k));
     if (time_ != no_column) decoded_.time_s.append(parsed.times, rows.seconds());
     row_lines_.emplace_back(rows_, line_);
     for (const auto& [row, line] : rows.resumes()) row_lines_.emplace_back(rows_ + row, line_ + line);
@@ -438,7 +439,7 @@ class TextParser {
   std::vector<std::size_t> selected_;
   detail::DecodedLog decoded_;
 
-  std::array<Block, 2> blocks_;  // the block being parsed, the next one being read
+  std::array<Block, 2> blocks_;              // the block being parsed, the next one being read
   std::size_t filled_ = 0;                   // bytes of blocks_[0] read for the preamble
   bool ended_ = false;
   std::vector<std::pair<std::size_t, std::size_t>> chunks_;  // [begin, end) of the current block's chunks
