@@ -140,7 +140,7 @@ Request make_request(const Options& options) {
 // ---- computing ----
 
 struct Analysis {
-  io::ImuLog log;  // without --fit its channels' samples are gone after the deviations (integrated in place)
+  io::ImuLog log;  // its channels' samples are gone after the deviations (integrated in place)
   imutk::allan::CurveFileInput input;     // described before the samples go
   std::vector<allan::AllanCurve> curves;  // channel-major: every deviation of channel 1, then channel 2, ...
   std::vector<std::optional<imutk::noise::ChannelNoise>> noise;  // per curve, with --fit (adev/oadev curves)
@@ -176,14 +176,13 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   const auto on_progress = [&](double fraction, std::string_view stage) {
     imutk::report_progress(progress, 0.4 + 0.6 * fraction, stage);
   };
-  if (request.noise) {
-    analysis.curves = allan::compute_all(channels, batch, on_progress);
-    analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise, channels);  // reads the samples
-  } else {
-    std::vector<std::vector<double>> samples;  // read by nothing after the deviations: integrated in place (issue 25)
-    for (auto& channel : analysis.log.channels) samples.push_back(std::move(channel.samples));
-    analysis.curves = allan::compute_all(std::move(channels), std::move(samples), batch, on_progress);
-  }
+  // What the fit reads from the samples is taken first: then the deviations integrate them in place (issue 25).
+  std::vector<imutk::noise::SampleNoise> from_samples;
+  if (request.noise) from_samples = imutk::noise::channel_sample_noise(channels, *request.noise);
+  std::vector<std::vector<double>> samples;  // read by nothing after the deviations
+  for (auto& channel : analysis.log.channels) samples.push_back(std::move(channel.samples));
+  analysis.curves = allan::compute_all(std::move(channels), std::move(samples), batch, on_progress);
+  if (request.noise) analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise, from_samples);
   analysis.input.compute_s = seconds_since(start);
   return analysis;
 }

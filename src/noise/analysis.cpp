@@ -90,6 +90,14 @@ std::string model_average_lines(const ChannelNoise& noise) {
   return out.str();
 }
 
+// The spectrum's lines join the lines asked for (FitOptions::lines), for the Allan fit and the GMWM alike.
+std::vector<double> modelled_lines(const ChannelNoiseOptions& options, const std::optional<Spectrum>& spectrum) {
+  std::vector<double> lines = options.fit.lines;
+  if (spectrum && options.model_lines)
+    for (const SpectralLine& line : spectrum->lines) lines.push_back(line.frequency);
+  return lines;
+}
+
 }  // namespace
 
 FitMethod parse_fit_method(const std::string& name) {
@@ -98,25 +106,42 @@ FitMethod parse_fit_method(const std::string& name) {
   throw UsageError("unknown fit method '" + name + "' (expected allan or gmwm)");
 }
 
+SampleNoise analyse_samples(std::span<const double> samples, double rate_hz, allan::DataType type,
+                            const std::string& channel, const std::string& units, const ChannelNoiseOptions& options,
+                            std::span<const std::size_t> breaks) {
+  SampleNoise out;
+  out.channel = channel;
+  if (type == allan::DataType::rate && samples.size() >= minimum_spectrum_samples && rate_hz > 0.0)
+    out.spectrum = welch_spectrum(samples, rate_hz, units, options.spectrum);
+  if (options.method == FitMethod::gmwm) {
+    if (samples.empty() || !(rate_hz > 0.0) || type != allan::DataType::rate)
+      throw UsageError("the GMWM needs the rate samples of channel '" + channel + "'");
+    GmwmSelectionOptions gmwm = options.gmwm;
+    gmwm.estimate.lines = modelled_lines(options, out.spectrum);  // the spectrum's lines, as the Allan fit's
+    out.gmwm = gmwm_select(samples, rate_hz, channel, units, gmwm, {}, breaks);
+  }
+  return out;
+}
+
 ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options,
                      std::span<const double> samples, std::span<const std::size_t> breaks) {
+  return analyse(curve, options,
+                 analyse_samples(samples, curve.rate_hz, curve.data_type, curve.channel, curve.units, options, breaks));
+}
+
+ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options, SampleNoise from_samples) {
   ChannelNoise noise;
   noise.channel = curve.channel;
   noise.units = curve.units;
   noise.slope = slope_method(curve, options.slope);
-  if (curve.data_type == allan::DataType::rate && samples.size() >= minimum_spectrum_samples && curve.rate_hz > 0.0)
-    noise.spectrum = welch_spectrum(samples, curve.rate_hz, curve.units, options.spectrum);
-  FitOptions fit_options = options.fit;
-  if (noise.spectrum && options.model_lines)
-    for (const SpectralLine& line : noise.spectrum->lines) fit_options.lines.push_back(line.frequency);
+  noise.spectrum = std::move(from_samples.spectrum);
   if (options.method == FitMethod::gmwm) {
-    if (samples.empty() || !(curve.rate_hz > 0.0) || curve.data_type != allan::DataType::rate)
-      throw UsageError("the GMWM needs the rate samples of channel '" + curve.channel + "'");
-    GmwmSelectionOptions gmwm = options.gmwm;
-    gmwm.estimate.lines = fit_options.lines;  // the spectrum's lines, as the Allan fit's
-    noise.gmwm = gmwm_select(samples, curve.rate_hz, curve.channel, curve.units, gmwm, {}, breaks);
+    if (!from_samples.gmwm) throw UsageError("the GMWM needs the rate samples of channel '" + curve.channel + "'");
+    noise.gmwm = std::move(from_samples.gmwm);
     noise.fit = noise.gmwm->result;
   } else {
+    FitOptions fit_options = options.fit;
+    fit_options.lines = modelled_lines(options, noise.spectrum);
     noise.fit = fit(curve, fit_options);
   }
   noise.allan_minimum = allan_minimum(curve);

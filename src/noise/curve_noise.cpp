@@ -1,6 +1,8 @@
 #include "imutk/noise/curve_noise.hpp"
 
+#include <algorithm>
 #include <exception>
+#include <functional>
 
 #include "imutk/core/parallel.hpp"
 #include "imutk/figure/figure.hpp"
@@ -10,29 +12,65 @@
 
 namespace imutk::noise {
 
-std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
-                                                     const ChannelNoiseOptions& options,
-                                                     std::span<const allan::ChannelInput> channels) {
-  // The channels on all cores (the spectrum for line detection is most of a fit's time); a failure is reported as
-  // the sequential loop would, the first curve's in order.
-  std::vector<std::optional<ChannelNoise>> out(curves.size());
-  std::vector<std::exception_ptr> failures(curves.size());
-  parallel_for(curves.size(), [&](std::size_t i, std::size_t) {
-    const allan::AllanCurve& curve = curves[i];
-    if (curve.deviation != allan::Deviation::adev && curve.deviation != allan::Deviation::oadev) return;
-    std::span<const double> samples;
-    std::span<const std::size_t> breaks;
-    for (const allan::ChannelInput& channel : channels)
-      if (channel.name == curve.channel) samples = channel.samples, breaks = channel.breaks;
+namespace {
+
+// body(i) for i < count on all cores; a failure is reported as the sequential loop would, the first one in order.
+void parallel_in_order(std::size_t count, const std::function<void(std::size_t)>& body) {
+  std::vector<std::exception_ptr> failures(count);
+  parallel_for(count, [&](std::size_t i, std::size_t) {
     try {
-      out[i] = analyse(curve, options, samples, breaks);
+      body(i);
     } catch (...) {
       failures[i] = std::current_exception();
     }
   });
   for (const std::exception_ptr& failure : failures)
     if (failure) std::rethrow_exception(failure);
+}
+
+bool analysed(const allan::AllanCurve& curve) {
+  return curve.deviation == allan::Deviation::adev || curve.deviation == allan::Deviation::oadev;
+}
+
+}  // namespace
+
+std::vector<SampleNoise> channel_sample_noise(std::span<const allan::ChannelInput> channels,
+                                              const ChannelNoiseOptions& options) {
+  // The spectra are most of a fit's time; one channel per worker.
+  std::vector<SampleNoise> out(channels.size());
+  parallel_in_order(channels.size(), [&](std::size_t c) {
+    const allan::ChannelInput& channel = channels[c];
+    out[c] = analyse_samples(channel.samples, channel.rate_hz, channel.type, channel.name, channel.units.text(),
+                             options, channel.breaks);
+  });
   return out;
+}
+
+std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
+                                                     const ChannelNoiseOptions& options,
+                                                     std::span<const SampleNoise> from_samples) {
+  std::vector<std::optional<ChannelNoise>> out(curves.size());
+  parallel_in_order(curves.size(), [&](std::size_t i) {
+    const allan::AllanCurve& curve = curves[i];
+    if (!analysed(curve)) return;
+    SampleNoise mine;
+    for (const SampleNoise& channel : from_samples)
+      if (channel.channel == curve.channel) mine = channel;
+    out[i] = analyse(curve, options, std::move(mine));
+  });
+  return out;
+}
+
+std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
+                                                     const ChannelNoiseOptions& options,
+                                                     std::span<const allan::ChannelInput> channels) {
+  // Only the channels with an analysed curve are read (a channel of MDEV curves alone has no spectrum to take).
+  std::vector<allan::ChannelInput> read;
+  for (const allan::ChannelInput& channel : channels)
+    if (std::any_of(curves.begin(), curves.end(),
+                    [&](const allan::AllanCurve& c) { return analysed(c) && c.channel == channel.name; }))
+      read.push_back(channel);
+  return curve_noise(curves, options, channel_sample_noise(read, options));
 }
 
 std::string curve_noise_table(const std::vector<std::optional<ChannelNoise>>& analyses) {

@@ -38,6 +38,7 @@
 //   }
 #include <array>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
@@ -85,12 +86,32 @@ struct ChannelNoise {
   std::optional<GmwmSelection> gmwm;       // FitMethod::gmwm: its wavelet variance and candidates (fit is its model)
 };
 
-// Slope method and fit of one ADEV/OADEV curve; exceptions as fit() and slope_method(). With the curve's rate
-// samples (at least 64), also the channel's Welch spectrum, whose lines the fit then models (fit.hpp). With
-// FitMethod::gmwm the model is the GMWM's on the samples (UsageError without them; its lines are not modelled) with
-// the gaps `breaks` (io::ImuLog::breaks) segmenting its wavelet variance as they segment the Allan curve.
-ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {},
-                     std::span<const double> samples = {}, std::span<const std::size_t> breaks = {});
+// What the analysis of one channel reads from its samples: the Welch spectrum (rate samples, at least 64) and, with
+// FitMethod::gmwm, the GMWM. Taken apart from the curve's analysis so that a command can take it before the
+// deviations integrate the samples in place (issue 25), and then keep no copy of them.
+struct SampleNoise {
+  std::string channel;
+  std::optional<Spectrum> spectrum;
+  std::optional<GmwmSelection> gmwm;
+};
+
+// The sample stage of one channel (`units` the curve's, e.g. "deg/s"). With FitMethod::gmwm the GMWM on the samples
+// with the spectrum's lines, the gaps `breaks` (io::ImuLog::breaks) segmenting its wavelet variance as they segment
+// the Allan curve; UsageError when they are not rate samples. Exceptions as welch_spectrum and gmwm_select.
+[[nodiscard]] SampleNoise analyse_samples(std::span<const double> samples, double rate_hz, allan::DataType type,
+                                          const std::string& channel, const std::string& units,
+                                          const ChannelNoiseOptions& options = {},
+                                          std::span<const std::size_t> breaks = {});
+
+// Slope method and fit of one ADEV/OADEV curve with what analyse_samples took from the channel's samples: the
+// spectrum's lines are modelled by the fit (fit.hpp); with FitMethod::gmwm the model is the GMWM's (UsageError when
+// `from_samples` has none). Exceptions as fit() and slope_method().
+[[nodiscard]] ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options,
+                                   SampleNoise from_samples);
+
+// Both stages on the curve and the channel's samples (none: no spectrum, and no GMWM).
+[[nodiscard]] ChannelNoise analyse(const allan::AllanCurve& curve, const ChannelNoiseOptions& options = {},
+                                   std::span<const double> samples = {}, std::span<const std::size_t> breaks = {});
 
 // The keys of each object to_json(ChannelNoise) writes, one table per object (core/key_table.hpp): the writers
 // (analysis.cpp) build each object from its table and read_fit_file (fit_file.cpp) accepts exactly the table.

@@ -13,9 +13,20 @@
 
 namespace imutk::noise {
 
+// The sample stage (analyse_samples) of every channel, on all cores, in order. A command runs it before the
+// deviations consume the samples (allan::compute_all's consuming form), so that nothing keeps a copy of them for
+// the fit (issue 25). Exceptions as analyse_samples, the first channel's in order.
+[[nodiscard]] std::vector<SampleNoise> channel_sample_noise(std::span<const allan::ChannelInput> channels,
+                                                            const ChannelNoiseOptions& options);
+
 // One entry per curve, in order: the analysis of an adev/oadev curve, nullopt for the other deviations. A curve
-// whose channel is among `channels` (by name) gets its spectrum and lines from those samples. Exceptions as
-// analyse().
+// whose channel is among `from_samples` (by name) gets its spectrum and lines (and GMWM) from there. On all cores;
+// exceptions as analyse(), the first curve's in order.
+[[nodiscard]] std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
+                                                                   const ChannelNoiseOptions& options,
+                                                                   std::span<const SampleNoise> from_samples);
+
+// Both stages: the samples of `channels` (by name) are read for the curves of their channel.
 [[nodiscard]] std::vector<std::optional<ChannelNoise>> curve_noise(const std::vector<allan::AllanCurve>& curves,
                                                                    const ChannelNoiseOptions& options,
                                                                    std::span<const allan::ChannelInput> channels = {});
