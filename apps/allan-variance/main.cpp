@@ -176,12 +176,18 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   const auto on_progress = [&](double fraction, std::string_view stage) {
     imutk::report_progress(progress, 0.4 + 0.6 * fraction, stage);
   };
-  // What the fit reads from the samples is taken first: then the deviations integrate them in place (issue 25).
+  // What the fit reads from the samples is taken once they pass the deviations' checks and before the deviations
+  // integrate them in place (issue 25): no copy of them is kept.
   std::vector<imutk::noise::SampleNoise> from_samples;
-  if (request.noise) from_samples = imutk::noise::channel_sample_noise(channels, *request.noise);
-  std::vector<std::vector<double>> samples;  // read by nothing after the deviations
+  allan::BeforeConsuming take_from_samples;
+  if (request.noise)
+    take_from_samples = [&](const std::vector<allan::ChannelInput>& checked) {
+      from_samples = imutk::noise::channel_sample_noise(checked, *request.noise);
+    };
+  std::vector<std::vector<double>> samples;
   for (auto& channel : analysis.log.channels) samples.push_back(std::move(channel.samples));
-  analysis.curves = allan::compute_all(std::move(channels), std::move(samples), batch, on_progress);
+  analysis.curves =
+      allan::compute_all(std::move(channels), std::move(samples), batch, on_progress, take_from_samples);
   if (request.noise) analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise, from_samples);
   analysis.input.compute_s = seconds_since(start);
   return analysis;

@@ -146,13 +146,15 @@ std::vector<AllanCurve> compute_all(const std::vector<ChannelInput>& channels, c
 }
 
 std::vector<AllanCurve> compute_all(std::vector<ChannelInput> channels, std::vector<std::vector<double>>&& samples,
-                                    const BatchOptions& options, const ProgressCallback& progress) {
+                                    const BatchOptions& options, const ProgressCallback& progress,
+                                    const BeforeConsuming& before_consuming) {
   if (samples.size() != channels.size())
     throw UsageError("compute_all: " + std::to_string(samples.size()) + " sample buffers for " +
                      std::to_string(channels.size()) + " channels");
   for (std::size_t c = 0; c < channels.size(); ++c) channels[c].samples = samples[c];
   const std::vector<Job> jobs = plan_jobs(channels, options);
   check_magnitudes(channels, options.threads);
+  if (before_consuming) before_consuming(channels);
   const auto in_place = [&](std::size_t c) { return channels[c].type == DataType::rate && channels[c].breaks.empty(); };
   // One channel per worker at a time: the integrations are serial chains, the channels independent.
   parallel_for(

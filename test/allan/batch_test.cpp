@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -103,6 +104,30 @@ TEST(Batch, ConsumingFormEqualsTheConstFormBitForBit) {
 
   std::vector<std::vector<double>> too_few(data.begin(), data.begin() + 2);
   EXPECT_THROW((void)compute_all(channels, std::move(too_few), options), UsageError);
+}
+
+// The consuming form's hook (issue 25: allan-variance --fit takes its spectra there) sees every channel's own samples,
+// not yet integrated, once the checks have passed; a refused batch never calls it.
+TEST(Batch, BeforeConsumingSeesTheSamplesAfterTheChecks) {
+  const std::vector<std::vector<double>> data = {white(5000, 1.0, 8), white(5000, -2.0, 9)};
+  const std::vector<ChannelInput> channels = {{"gx", "deg/s", data[0], 100.0, DataType::rate},
+                                              {"gy", "deg/s", data[1], 100.0, DataType::rate}};
+  int calls = 0;
+  const BeforeConsuming check_samples = [&](const std::vector<ChannelInput>& seen) {
+    ++calls;
+    ASSERT_EQ(seen.size(), 2u);
+    for (std::size_t c = 0; c < seen.size(); ++c)
+      EXPECT_TRUE(std::equal(seen[c].samples.begin(), seen[c].samples.end(), data[c].begin(), data[c].end())) << c;
+  };
+  std::vector<std::vector<double>> samples(data);
+  (void)compute_all(channels, std::move(samples), {}, {}, check_samples);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(samples[1], rate_to_phase(data[1], 100.0));  // NOLINT(bugprone-use-after-move): documented contents
+
+  std::vector<std::vector<double>> refused(data);
+  refused[1][17] = 1e200;
+  EXPECT_THROW((void)compute_all(channels, std::move(refused), {}, {}, check_samples), InputError);
+  EXPECT_EQ(calls, 1);
 }
 
 TEST(Batch, ChecksEverythingBeforeWorking) {

@@ -8,6 +8,7 @@
 // so the phase and the deviations are the same to the bit; a command orders its work so that whatever reads the
 // samples (channel means, spectrum, wavelet variance) runs first.
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -50,13 +51,19 @@ struct BatchOptions {
                                                   const BatchOptions& options = {},
                                                   const ProgressCallback& progress = {});
 
+// Whatever else reads the samples (a fit's spectra), given the channels with their samples once every check of
+// compute_all has passed, before any sample is overwritten: its errors come after the checks' errors, as they would
+// after a compute_all that keeps the samples.
+using BeforeConsuming = std::function<void(const std::vector<ChannelInput>& channels)>;
+
 // The consuming form: samples[c] are channel c's samples (channels[c].samples is ignored), taken over by the call;
 // afterwards they hold the rate channels' phases (allan/phase.hpp's rate_to_phase_in_place), the others' samples.
 // Logs with gaps are integrated per worker as above. Same results and errors as the const form; UsageError when
-// the counts differ.
+// the counts differ. `before_consuming`, when given, runs after the checks and before the integration.
 [[nodiscard]] std::vector<AllanCurve> compute_all(std::vector<ChannelInput> channels,
                                                   std::vector<std::vector<double>>&& samples,
                                                   const BatchOptions& options = {},
-                                                  const ProgressCallback& progress = {});
+                                                  const ProgressCallback& progress = {},
+                                                  const BeforeConsuming& before_consuming = {});
 
 }  // namespace imutk::allan
