@@ -140,7 +140,7 @@ Request make_request(const Options& options) {
 // ---- computing ----
 
 struct Analysis {
-  io::ImuLog log;  // its channels' samples are gone after the deviations (integrated in place)
+  io::ImuLog log;                         // its channels' samples are gone after the deviations (integrated in place)
   imutk::allan::CurveFileInput input;     // described before the samples go
   std::vector<allan::AllanCurve> curves;  // channel-major: every deviation of channel 1, then channel 2, ...
   std::vector<std::optional<imutk::noise::ChannelNoise>> noise;  // per curve, with --fit (adev/oadev curves)
@@ -176,18 +176,14 @@ Analysis analyse(const Options& options, const Request& request, const imutk::Pr
   const auto on_progress = [&](double fraction, std::string_view stage) {
     imutk::report_progress(progress, 0.4 + 0.6 * fraction, stage);
   };
-  // What the fit reads from the samples is taken once they pass the deviations' checks and before the deviations
-  // integrate them in place (issue 25): no copy of them is kept.
+  // The fit's sample stage, once the samples pass the checks and before they are integrated in place (issue 25).
   std::vector<imutk::noise::SampleNoise> from_samples;
-  allan::BeforeConsuming take_from_samples;
-  if (request.noise)
-    take_from_samples = [&](const std::vector<allan::ChannelInput>& checked) {
-      from_samples = imutk::noise::channel_sample_noise(checked, *request.noise);
-    };
+  const auto take_from_samples = [&](const std::vector<allan::ChannelInput>& checked) {
+    if (request.noise) from_samples = imutk::noise::channel_sample_noise(checked, *request.noise);
+  };
   std::vector<std::vector<double>> samples;
   for (auto& channel : analysis.log.channels) samples.push_back(std::move(channel.samples));
-  analysis.curves =
-      allan::compute_all(std::move(channels), std::move(samples), batch, on_progress, take_from_samples);
+  analysis.curves = allan::compute_all(std::move(channels), std::move(samples), batch, on_progress, take_from_samples);
   if (request.noise) analysis.noise = imutk::noise::curve_noise(analysis.curves, *request.noise, from_samples);
   analysis.input.compute_s = seconds_since(start);
   return analysis;

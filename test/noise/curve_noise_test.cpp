@@ -133,9 +133,8 @@ TEST(CurveNoise, GmwmNeedsTheSampleStage) {
   allan::AllanCurve curve = white_curve(allan::Deviation::oadev, "gz", "deg/s");
   EXPECT_THROW((void)analyse(curve, options, SampleNoise{}), UsageError);
   const std::vector<double> y(1000, 1.0);
-  const std::vector<allan::ChannelInput> angles = {
-      {"rx", Unit("deg"), y, 100.0, allan::DataType::angle, {}},
-      {"ry", Unit("deg"), y, 100.0, allan::DataType::angle, {}}};
+  const std::vector<allan::ChannelInput> angles = {{"rx", Unit("deg"), y, 100.0, allan::DataType::angle, {}},
+                                                   {"ry", Unit("deg"), y, 100.0, allan::DataType::angle, {}}};
   try {
     (void)channel_sample_noise(angles, options);
     ADD_FAILURE() << "no error";
