@@ -6,7 +6,8 @@
 // channel without gaps is integrated in its own memory, so the batch adds nothing but the one more value per channel
 // (none where the reader's buffer has room for it). The integration is the same compensated serial sum either way,
 // so the phase and the deviations are the same to the bit; a command orders its work so that whatever reads the
-// samples (channel means, spectrum, wavelet variance) runs first.
+// samples (channel means, spectrum, wavelet variance) runs first, or in the consuming form's BeforeConsuming, after
+// the batch's checks (allan-variance --fit's spectra).
 #include <cstddef>
 #include <functional>
 #include <span>
