@@ -16,6 +16,18 @@ const Term ar1_names[] = {Term::GM, Term::GM2, Term::GM3};
 
 bool is_ar1(Term t) { return info(t).role == FitRole::correlated; }
 
+// The shares of a normal distribution within 1 and 2 sigma of its mean.
+constexpr double one_sigma_share = 0.682689492137086, two_sigma_share = 0.954499736103642;
+
+// The q-quantile of `v` (0 <= q <= 1), linear between order statistics.
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(at);
+  if (i + 1 >= v.size()) return v.back();
+  return v[i] + (at - static_cast<double>(i)) * (v[i + 1] - v[i]);
+}
+
 // The model's (term, parameter) pairs in its order: the layout of a replicate's draw.
 std::vector<std::pair<Term, std::size_t>> flatten(const NoiseModel& model) {
   std::vector<std::pair<Term, std::size_t>> out;
@@ -24,15 +36,25 @@ std::vector<std::pair<Term, std::size_t>> flatten(const NoiseModel& model) {
   return out;
 }
 
+// A replicate's estimate of one parameter and the limit of the fit's range it ended on (none inside it).
+struct Replicated {
+  double value = 0.0;
+  RangeLimit limit = RangeLimit::none;
+};
+
 // A replicate's estimate of each fitted parameter. A term the replicate left out vanished there: its amplitude
 // is 0, its correlation time (and LP's bandwidth) undetermined. AR(1) processes are matched by correlation time:
 // in order when the replicate has as many, else each fitted one takes the nearest free one (names shift when one
 // vanishes).
-std::vector<std::optional<double>> draw(const NoiseModel& fitted, const NoiseModel& replicate) {
-  std::vector<std::pair<double, double>> mine, theirs;  // (sigma, time) by ascending time
+std::vector<std::optional<Replicated>> draw(const NoiseModel& fitted, const NoiseModel& replicate) {
+  std::vector<std::pair<double, double>> mine;        // (sigma, time) by ascending time
+  std::vector<std::pair<Replicated, Replicated>> theirs;
   for (Term t : ar1_names) {
     if (fitted.has(t)) mine.emplace_back(fitted.get(t, 0)->value, fitted.get(t, 1)->value);
-    if (replicate.has(t)) theirs.emplace_back(replicate.get(t, 0)->value, replicate.get(t, 1)->value);
+    if (replicate.has(t)) {
+      const Estimate s = *replicate.get(t, 0), time = *replicate.get(t, 1);
+      theirs.push_back({{s.value, s.limit}, {time.value, time.limit}});
+    }
   }
   std::vector<std::optional<std::size_t>> match(mine.size());
   std::vector<bool> used(theirs.size(), false);
@@ -43,15 +65,17 @@ std::vector<std::optional<double>> draw(const NoiseModel& fitted, const NoiseMod
     }
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < theirs.size(); ++j) {
-      const double d = std::abs(std::log(theirs[j].second / mine[i].second));
+      const double d = std::abs(std::log(theirs[j].second.value / mine[i].second));
       if (!used[j] && d < nearest) nearest = d, match[i] = j;
     }
     if (match[i]) used[*match[i]] = true;
   }
-  std::vector<std::optional<double>> out;
+  std::vector<std::optional<Replicated>> out;
   for (std::size_t l = 0; l < fitted.sinusoids.size(); ++l)
-    out.emplace_back(l < replicate.sinusoids.size() ? std::optional<double>(replicate.sinusoids[l].amplitude.value)
-                                                    : std::nullopt);
+    if (l < replicate.sinusoids.size())
+      out.emplace_back(Replicated{replicate.sinusoids[l].amplitude.value, replicate.sinusoids[l].amplitude.limit});
+    else
+      out.emplace_back(std::nullopt);
   for (const auto& [term, p] : flatten(fitted)) {
     if (is_ar1(term)) {
       const auto i =
@@ -60,11 +84,11 @@ std::vector<std::optional<double>> draw(const NoiseModel& fitted, const NoiseMod
       if (j)
         out.emplace_back(p == 0 ? theirs[*j].first : theirs[*j].second);
       else
-        out.emplace_back(p == 0 ? std::optional<double>(0.0) : std::nullopt);
+        out.emplace_back(p == 0 ? std::optional<Replicated>(Replicated{}) : std::nullopt);
     } else if (const auto e = replicate.get(term, p)) {
-      out.emplace_back(e->value);
+      out.emplace_back(Replicated{e->value, e->limit});
     } else {
-      out.emplace_back(term == Term::LP ? std::nullopt : std::optional<double>(0.0));
+      out.emplace_back(term == Term::LP ? std::nullopt : std::optional<Replicated>(Replicated{}));
     }
   }
   return out;
@@ -81,7 +105,7 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
   const int first = wv.levels.front().level, last = wv.levels.back().level;
   GmwmOptions estimate = options;
   estimate.covariance = false;
-  std::vector<std::optional<std::vector<std::optional<double>>>> draws(replicates);
+  std::vector<std::optional<std::vector<std::optional<Replicated>>>> draws(replicates);
   parallel_for(
       replicates,
       [&](std::size_t r, std::size_t) {
@@ -113,19 +137,35 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
     const bool line = k < lines;
     const Estimate e = line ? fit.model.sinusoids[k].amplitude
                             : *fit.model.get(parameters[k - lines].first, parameters[k - lines].second);
-    GmwmParameterSigma s{line ? Term::N : parameters[k - lines].first,
-                         line ? 0 : parameters[k - lines].second,
-                         e.sigma,
-                         0.0,
-                         0,
-                         line ? static_cast<int>(k) : -1};
-    double sum = 0.0;
+    GmwmParameterSigma s;
+    s.term = line ? Term::N : parameters[k - lines].first;
+    s.parameter = line ? 0 : parameters[k - lines].second;
+    s.asymptotic = e.sigma;
+    s.line = line ? static_cast<int>(k) : -1;
+    std::vector<double> distance, values;
+    int upper = 0, lower = 0;
     for (const auto& d : draws)
       if (d && (*d)[k]) {
-        sum += (*(*d)[k] - e.value) * (*(*d)[k] - e.value);
-        ++s.replicates;
+        const Replicated& x = *(*d)[k];
+        distance.push_back(std::abs(x.value - e.value));
+        values.push_back(x.value);
+        upper += x.limit == RangeLimit::upper ? 1 : 0;
+        lower += x.limit == RangeLimit::lower ? 1 : 0;
       }
-    s.bootstrap = s.replicates > 0 ? inflation * std::sqrt(sum / s.replicates) : 0.0;
+    s.replicates = static_cast<int>(values.size());
+    s.at_limit = upper + lower;
+    if (s.replicates > 0) {
+      s.bootstrap = inflation * quantile(distance, one_sigma_share);
+      // More than the tail of a 2-sigma interval on one limit: that side of the interval is the limit itself.
+      const double tail = 0.5 * (1.0 - two_sigma_share) * s.replicates;
+      if (upper > tail && upper >= lower) {
+        s.one_sided = RangeLimit::upper;
+        s.bound = quantile(values, 0.5 * (1.0 - two_sigma_share));
+      } else if (lower > tail) {
+        s.one_sided = RangeLimit::lower;
+        s.bound = quantile(values, 0.5 * (1.0 + two_sigma_share));
+      }
+    }
     out.parameters.push_back(s);
   }
   return out;

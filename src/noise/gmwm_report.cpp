@@ -39,6 +39,12 @@ std::string parameter_label(const GmwmSelection& s, Term term, std::size_t param
          " Hz";
 }
 
+// Which limit the bootstrap's interval of a parameter reaches, null when it is two-sided.
+nlohmann::json one_sided(const GmwmParameterSigma& p) {
+  if (p.one_sided == RangeLimit::none) return nullptr;
+  return p.one_sided == RangeLimit::upper ? "upper" : "lower";
+}
+
 }  // namespace
 
 nlohmann::json to_json(const GmwmSelection& s) {
@@ -85,7 +91,12 @@ nlohmann::json to_json(const GmwmSelection& s) {
                                                        {"parameter", parameter_label(s, p.term, p.parameter, p.line)},
                                                        {"asymptotic", p.asymptotic},
                                                        {"bootstrap", p.bootstrap},
-                                                       {"replicates", p.replicates}}));
+                                                       {"replicates", p.replicates},
+                                                       {"at_limit", p.at_limit},
+                                                       {"one_sided", one_sided(p)},
+                                                       {"bound", p.one_sided == RangeLimit::none
+                                                                     ? nlohmann::json(nullptr)
+                                                                     : nlohmann::json(p.bound)}}));
     json_keys::set<K::uncertainty>(uncertainty, "replicates", s.bootstrap->replicates);
     json_keys::set<K::uncertainty>(uncertainty, "failed", s.bootstrap->failed);
     json_keys::set<K::uncertainty>(uncertainty, "seed", s.bootstrap->seed);
@@ -117,6 +128,12 @@ std::string gmwm_lines(const GmwmSelection& s) {
       out << " " << gmwm_parameter_name(s.selected.model, p.term, p.parameter, p.line) << " "
           << format_number(p.asymptotic, digits::measured);
     out << "\n";
+    for (const GmwmParameterSigma& p : s.bootstrap->parameters)
+      if (p.one_sided != RangeLimit::none)
+        out << "  GMWM one-sided: " << gmwm_parameter_name(s.selected.model, p.term, p.parameter, p.line)
+            << (p.one_sided == RangeLimit::upper ? " >= " : " <= ") << format_number(p.bound, digits::measured)
+            << " (2 sigma; " << p.at_limit << " of " << p.replicates << " replicates on its "
+            << (p.one_sided == RangeLimit::upper ? "upper" : "lower") << " limit)\n";
   } else {
     out << "  GMWM sigmas: asymptotic (D' V^-1 D)^-1\n";
   }

@@ -154,6 +154,17 @@ void bootstrap_sigmas(GmwmSelection& out, std::span<const std::size_t> breaks, c
   out.result = as_fit_result(out, options, options.terms);
   out.result.summary.tau_min = before.tau_min;
   out.result.summary.tau_min_reason = before.tau_min_reason;
+  for (const GmwmParameterSigma& p : out.bootstrap->parameters)
+    if (p.one_sided != RangeLimit::none) {
+      const bool upper = p.one_sided == RangeLimit::upper;
+      const std::string units =
+          p.line >= 0 ? out.selected.model.units : native_units(p.term, out.selected.model.units, p.parameter);
+      out.result.summary.warnings.push_back(
+          "GMWM: " + gmwm_parameter_name(out.selected.model, p.term, p.parameter, p.line) + " is bounded on one side only: " +
+          (upper ? ">= " : "<= ") + format_number(p.bound, digits::measured) + " " + units + " (2 sigma; " +
+          std::to_string(p.at_limit) + " of " + std::to_string(p.replicates) + " bootstrap replicates on its " +
+          (upper ? "upper" : "lower") + " limit), not the symmetric +- sigma");
+    }
 }
 
 // Levels outside the fit range left out.

@@ -17,15 +17,21 @@ GmwmTrust asymptotic_trust(const GmwmFit& fit, const GmwmTrustOptions& options) 
   GmwmTrust out;
   out.trusted = fit.covariance_ok;
   if (!fit.covariance_ok) out.reason = "the asymptotic covariance is singular";
+  const double nyquist = 0.5 / fit.model.sample_interval;
   const auto judge = [&](const Estimate& e, GmwmParameterTrust t) {
     if (e.limit != RangeLimit::none) return;
     t.relative_sigma = e.value > 0.0 ? e.sigma / e.value : 0.0;
+    const bool fast_filter = t.line < 0 && t.term == Term::LP && e.value > options.max_filter_nyquist * nyquist;
     t.trusted = fit.covariance_ok && t.coefficients >= options.min_coefficients &&
-                t.relative_sigma <= options.max_relative_sigma;
+                t.relative_sigma <= options.max_relative_sigma && !fast_filter;
     if (fit.covariance_ok && !t.trusted)
       out.reason += (out.reason.empty() ? "" : ", ") + gmwm_parameter_name(fit.model, t.term, t.parameter, t.line) +
-                    " (" + format_number(t.coefficients, digits::ratio) + " coefficients, sigma/value " +
-                    format_number(t.relative_sigma, digits::ratio) + ")";
+                    " (" +
+                    (fast_filter ? format_number(e.value / nyquist, digits::ratio) + " x Nyquist, above " +
+                                       format_number(options.max_filter_nyquist, digits::ratio)
+                                 : format_number(t.coefficients, digits::ratio) + " coefficients, sigma/value " +
+                                       format_number(t.relative_sigma, digits::ratio)) +
+                    ")";
     out.trusted = out.trusted && t.trusted;
     out.parameters.push_back(t);
   };

@@ -13,3 +13,7 @@ imutk_add_test(noise_gmwm_study_test SOURCES gmwm_study_test.cpp DEPENDS imutk::
 # Issue 20's coverage study of the GMWM's asymptotic and bootstrap sigmas on short logs (Release; a short variant
 # under the sanitizers).
 imutk_add_test(noise_gmwm_bootstrap_study_test SOURCES gmwm_bootstrap_study_test.cpp DEPENDS imutk::noise imutk::allan)
+# Issue 20's study of the low-pass near and above Nyquist and of flicker in the data (Release; short variants under
+# the sanitizers).
+imutk_add_test(noise_gmwm_lowpass_study_test SOURCES gmwm_lowpass_study_test.cpp DEPENDS imutk::noise imutk::allan)
+imutk_add_test(noise_gmwm_flicker_study_test SOURCES gmwm_flicker_study_test.cpp DEPENDS imutk::noise imutk::allan imutk::synth)

@@ -2,13 +2,21 @@
 // The parametric bootstrap of the GMWM's uncertainties (issue 20: "asymptotic, or parametric bootstrap when it is
 // not"; B. Efron and R. J. Tibshirani, "An Introduction to the Bootstrap", 1993, ch. 6): logs of the same length
 // and gaps are drawn from the fitted model (gmwm_simulate), each is estimated as the data were (the same terms,
-// levels and weights Omega, gmwm.hpp), and a parameter's sigma is the root-mean-square distance of the replicates'
-// estimates from the fitted value (so it holds the estimator's bias at this length as well as its spread), times
-// sqrt(max(1, reduced chi^2)) as the asymptotic sigma. Omega is kept fixed, not re-estimated per replicate: the
+// levels and weights Omega, gmwm.hpp), and a parameter's sigma is the 68.27 % quantile of the replicates' distances
+// |estimate - fitted value| (for a normal distribution about the fitted value, its sigma), times
+// sqrt(max(1, reduced chi^2)) as the asymptotic sigma. Distances from the fitted value rather than the replicates'
+// own spread (half the 16-84 % range) so that the sigma holds the estimator's bias at this length; a quantile rather
+// than their rms (issue 20) because a few replicates ending on a limit of the fit's range (a low-pass above Nyquist
+// that the data barely tell from none) dominated the rms.
+// One-sided intervals: where more than 2.28 % of the replicates (the tail of a 2-sigma interval) end on the same limit
+// of the fit's range, that side of the interval is the limit itself, and the parameter is only bounded from the other
+// side: the bound is the replicates' 2.28 % quantile (value >= bound, upper limit) or 97.72 % quantile (value <= bound);
+// the outputs say so instead of value +- sigma. The low-pass study (test/noise/gmwm_lowpass_study_test.cpp) measures it.
+// Omega is kept fixed, not re-estimated per replicate: the
 // second step of the efficient estimator changes the estimates far less than their spread and would double the cost.
 // Replicates are independent tasks on core/parallel with seeds seed + r, so the result does not depend on the thread
-// count. Where the asymptotic covariance is not honest: the coverage study (test/noise/gmwm_bootstrap_study_test.cpp)
-// measures both on short logs, and gmwm_selection.hpp uses the bootstrap below a sample count taken from it.
+// count. Where the asymptotic covariance is not honest: the coverage studies (test/noise/gmwm_bootstrap_study_test.cpp,
+// gmwm_lowpass_study_test.cpp) measure both, and gmwm_trust.hpp decides from them when the bootstrap is used.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -33,6 +41,10 @@ struct GmwmParameterSigma {
   double bootstrap = 0.0;
   int replicates = 0;  // replicates that estimated it (an AR(1) time is not estimated where its process vanished)
   int line = -1;       // >= 0: the amplitude of the model's sinusoid of this index (term and parameter unused)
+  int at_limit = 0;    // replicates whose estimate ended on a limit of the fit's range
+  // upper: the 2-sigma interval reaches the upper limit, and only value >= bound is known; lower: value <= bound.
+  RangeLimit one_sided = RangeLimit::none;
+  double bound = 0.0;
 };
 
 struct GmwmBootstrap {

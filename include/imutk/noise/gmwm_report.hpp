@@ -7,7 +7,10 @@
 //            "uncertainty": {"method": "asymptotic" | "bootstrap", "asymptotic_trusted",
 //                            "diagnostic": [{"term", "parameter", "relative_sigma", "coefficients", "trusted"}],
 //                            with the bootstrap "replicates", "failed", "seed",
-//                            "parameters": [{"term", "parameter", "asymptotic", "bootstrap", "replicates"}]}}
+//                            "parameters": [{"term", "parameter", "asymptotic", "bootstrap", "replicates",
+//                                            "at_limit", "one_sided", "bound"}]}}
+//   "at_limit": the replicates that ended on a limit of the fit's range; "one_sided" and "bound": null for a
+//   two-sided interval, else "upper" and value >= bound, or "lower" and value <= bound (gmwm_bootstrap.hpp).
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -29,7 +32,8 @@ inline constexpr std::array candidate{"terms"sv, "wvic"sv, "objective"sv, "param
 inline constexpr std::array uncertainty{"method"sv, "asymptotic_trusted"sv, "diagnostic"sv, "replicates"sv, "failed"sv,
                                         "seed"sv,   "parameters"sv};
 inline constexpr std::array diagnostic{"term"sv, "parameter"sv, "relative_sigma"sv, "coefficients"sv, "trusted"sv};
-inline constexpr std::array parameter{"term"sv, "parameter"sv, "asymptotic"sv, "bootstrap"sv, "replicates"sv};
+inline constexpr std::array parameter{"term"sv,       "parameter"sv, "asymptotic"sv, "bootstrap"sv,
+                                      "replicates"sv, "at_limit"sv,  "one_sided"sv,  "bound"sv};
 }  // namespace gmwm_keys
 
 [[nodiscard]] nlohmann::json to_json(const GmwmSelection& selection);

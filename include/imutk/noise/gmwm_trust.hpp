@@ -7,8 +7,13 @@
 // sigma is large. So a parameter's asymptotic sigma is trusted when
 //   coefficients >= min_coefficients  (GmwmFit::coefficients: eta of the levels, weighted by its information), and
 //   sigma / value <= max_relative_sigma,
-// and a fit's when every parameter reported as value +- sigma is (a parameter on a limit has none to judge) and its
-// covariance is regular. The thresholds are the coverage study's (test/noise/gmwm_bootstrap_study_test.cpp).
+// and, for the low-pass LP, its bandwidth f_c <= max_filter_nyquist x the Nyquist frequency 1/(2 tau0); and a fit's
+// when every parameter reported as value +- sigma is (a parameter on a limit has none to judge) and its covariance
+// is regular. The filter's rule is not local: the sampled filter is an AR(1) with phi = exp(-pi f_c / f_Nyquist),
+// whose trace in the wavelet variance fades exponentially as f_c grows, so the objective flattens towards "no filter"
+// (f_c at its upper limit) on one side only; a delta-method sigma of ln f_c cannot see that, however many coefficients
+// there are. The thresholds are the coverage studies' (test/noise/gmwm_bootstrap_study_test.cpp;
+// gmwm_lowpass_study_test.cpp for the filter, whose table is in the README).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -20,6 +25,7 @@ namespace imutk::noise {
 struct GmwmTrustOptions {
   double min_coefficients = 50.0;
   double max_relative_sigma = 0.2;
+  double max_filter_nyquist = 0.5;
 };
 
 struct GmwmParameterTrust {

@@ -1,0 +1,175 @@
+// Issue 20's study of the GMWM's low-pass LP near and above Nyquist: WN + GM + RW through a first-order low-pass at
+// cutoffs from 0.1 to 6 x Nyquist (the model's limit is 20 / (2 pi) x the rate = 6.37 x Nyquist), 100 Hz, estimated
+// with the true terms over seeds. Per cutoff and parameter: how many seeds report the parameter as value +- sigma,
+// how many on a limit of the fit's range, the median relative bias, the 2-sigma cover of the asymptotic sigma and of
+// the parametric bootstrap's (gmwm_bootstrap.hpp: robust spread, one-sided where its replicates reach a limit; a
+// one-sided interval covers when the truth lies on its side of the bound), how many bootstrap intervals are one-sided,
+// and the cover of what the automatic choice reports with gmwm_trust.hpp's rule (asymptotic where the fit is trusted,
+// else the bootstrap). 10^4 and 10^5 samples with the bootstrap (100 and 50 replicates); 10^6 samples asymptotic only
+// (100 replicates of 10^6 samples reach the automatic choice's budget, so there it keeps the asymptotic sigmas and
+// warns). The tables are printed for the README. 50 seeds in Release; 2 seeds and 3 cutoffs under the sanitizers,
+// where the study only runs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "composite_process.hpp"
+#include "imutk/noise/gmwm_selection.hpp"
+#include "sanitized_build.hpp"
+#include "study_support.hpp"
+
+namespace imutk::noise {
+namespace {
+
+using study_support::median;
+
+constexpr int seeds = test::sanitized_build ? 2 : 50;
+constexpr double rate = 100.0, nyquist = rate / 2.0;
+
+std::vector<double> cutoffs() {
+  if (test::sanitized_build) return {0.25, 0.9, 3.0};
+  return {0.1, 0.25, 0.4, 0.5, 0.7, 0.9, 1.2, 1.8, 3.0, 6.0};
+}
+
+struct Cover {
+  int present = 0, at_limit = 0, reported = 0;
+  int asymptotic = 0, bootstrap = 0, one_sided = 0, automatic = 0, trusted = 0;
+  std::vector<double> relative;
+};
+using Row = std::map<std::string, Cover>;  // per parameter
+
+std::string name_of(Term term, std::size_t p) {
+  std::string name(to_string(term));  // appended, not "a" + b: GCC 12's -Wrestrict misreads that
+  if (p) name.append(" ").append(info(term).parameters[p].label);
+  return name;
+}
+
+bool covers(const GmwmParameterSigma& p, double value, double truth) {
+  if (p.one_sided == RangeLimit::upper) return truth >= p.bound;
+  if (p.one_sided == RangeLimit::lower) return truth <= p.bound;
+  return std::abs(value - truth) <= 2.0 * p.bootstrap;
+}
+
+void count(Row& row, const GmwmSelection& s, const NoiseModel& truth, const NoiseModel& asymptotic) {
+  for (const auto& [term, values] : truth.terms)
+    for (std::size_t p = 0; p < values.size(); ++p) {
+      const auto e = asymptotic.get(term, p);
+      if (!e) continue;
+      Cover& c = row[name_of(term, p)];
+      ++c.present;
+      c.relative.push_back(e->value / values[p].value - 1.0);
+      if (e->limit != RangeLimit::none) {
+        ++c.at_limit;
+        continue;
+      }
+      ++c.reported;
+      const bool asymptotic_covers = std::abs(e->value - values[p].value) <= 2.0 * e->sigma;
+      c.asymptotic += asymptotic_covers;
+      c.trusted += s.trust.trusted;
+      if (!s.bootstrap) {
+        c.automatic += asymptotic_covers;
+        continue;
+      }
+      for (const GmwmParameterSigma& b : s.bootstrap->parameters)
+        if (b.line < 0 && b.term == term && b.parameter == p) {
+          const bool bootstrap_covers = covers(b, e->value, values[p].value);
+          c.bootstrap += bootstrap_covers;
+          c.one_sided += b.one_sided != RangeLimit::none;
+          c.automatic += s.trust.trusted ? asymptotic_covers : bootstrap_covers;
+        }
+    }
+}
+
+double percent(int part, int whole) { return whole ? 100.0 * part / whole : 0.0; }
+
+void print(std::size_t samples, bool with_bootstrap, const std::map<double, Row>& rows) {
+  std::printf("GMWM low-pass study, WN + GM + RW through LP, %d seeds of %zu samples at %.0f Hz\n"
+              "  %-6s %-10s %-22s %-8s %-34s %s\n",
+              seeds, samples, rate, "f_c/Ny", "parameter", "present / limit / +-s", "bias",
+              "2s cover: asymptotic / bootstrap", "one-sided, trusted, automatic cover");
+  for (const auto& [cutoff, row] : rows)
+    for (const auto& [name, c] : row) {
+      std::printf("  %-6.2f %-10s %3d / %3d / %3d        %+7.1f%%  %5.0f %% / ", cutoff, name.c_str(), c.present,
+                  c.at_limit, c.reported, 100.0 * median(c.relative), percent(c.asymptotic, c.reported));
+      if (with_bootstrap)
+        std::printf("%5.0f %%                 %3d, %3d, %5.0f %%\n", percent(c.bootstrap, c.reported), c.one_sided,
+                    c.trusted, percent(c.automatic, c.reported));
+      else
+        std::printf("    -                   -, %3d, %5.0f %%\n", c.trusted, percent(c.automatic, c.reported));
+    }
+}
+
+test::CompositeSpec spec_at(double cutoff) {
+  test::CompositeSpec s;
+  s.rate_hz = rate;
+  s.white = 0.005;
+  s.bandwidth_hz = cutoff * nyquist;
+  s.walk = 1e-4;
+  s.ar1 = {{0.003, 2.0}};
+  return s;
+}
+
+// Kept whole: the loop over cutoffs and seeds fits each log once and tallies every parameter.
+std::map<double, Row> run(std::size_t samples, int replicates) {
+  GmwmSelectionOptions options;
+  options.select = false;
+  options.terms = parse_terms("N,K,GM,LP");
+  options.uncertainty = replicates > 0 ? GmwmUncertainty::bootstrap : GmwmUncertainty::asymptotic;
+  options.bootstrap.replicates = test::sanitized_build ? 10 : replicates;
+  std::map<double, Row> rows;
+  for (double cutoff : cutoffs()) {
+    const test::CompositeSpec spec = spec_at(cutoff);
+    for (int seed = 1; seed <= seeds; ++seed) {
+      const std::vector<double> y = test::simulate(spec, samples, 7000 + static_cast<std::uint64_t>(seed));
+      const GmwmSelection s = gmwm_select(y, rate, "g", "deg/s", options);
+      // The asymptotic sigmas are the bootstrap's "asymptotic" entries; the model itself carries the bootstrap's.
+      NoiseModel asymptotic = s.selected.model;
+      if (s.bootstrap)
+        for (const GmwmParameterSigma& b : s.bootstrap->parameters)
+          if (b.line < 0 && asymptotic.has(b.term)) asymptotic.terms[b.term][b.parameter].sigma = b.asymptotic;
+      count(rows[cutoff], s, spec.model(), asymptotic);
+    }
+  }
+  print(samples, replicates > 0, rows);
+  return rows;
+}
+
+// What the automatic choice reports for LP covers the truth on at least 86 % of the seeds reporting it (95 % less 2.5
+// binomial standard deviations of 50 seeds) at every cutoff, and so do N and GM; and the rule is needed: without it
+// (the asymptotic sigma everywhere) LP is covered less often above the rule's cutoff than below it.
+void check(const std::map<double, Row>& rows) {
+  if (test::sanitized_build) return;
+  const double rule = GmwmTrustOptions{}.max_filter_nyquist;
+  int below = 0, below_covered = 0, above = 0, above_covered = 0;
+  for (const auto& [cutoff, row] : rows)
+    for (const auto& [name, c] : row) {
+      if (2 * c.reported < seeds) continue;
+      EXPECT_GE(100 * c.automatic, 86 * c.reported) << cutoff << " x Nyquist, " << name;
+      if (name != "LP") continue;
+      (cutoff > rule ? above : below) += c.reported;
+      (cutoff > rule ? above_covered : below_covered) += c.asymptotic;
+    }
+  EXPECT_LT(percent(above_covered, above), percent(below_covered, below));
+}
+
+TEST(GmwmLowPassStudy, TenThousandSamples) { check(run(10'000, 100)); }
+
+TEST(GmwmLowPassStudy, AHundredThousandSamples) { check(run(100'000, 50)); }
+
+// Asymptotic only: printed for the README; the rule's trusted fits are asserted.
+TEST(GmwmLowPassStudy, AMillionSamplesAsymptotic) {
+  const std::map<double, Row> rows = run(1'000'000, 0);
+  if (test::sanitized_build) return;
+  for (const auto& [cutoff, row] : rows)
+    for (const auto& [name, c] : row)
+      if (2 * c.trusted >= seeds) {
+        EXPECT_GE(100 * c.asymptotic, 86 * c.reported) << cutoff << " x Nyquist, " << name;
+      }
+}
+
+}  // namespace
+}  // namespace imutk::noise
