@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "composite_process.hpp"
 #include "imutk/core/error.hpp"
 #include "imutk/noise/gmwm_process.hpp"
+#include "imutk/noise/gmwm_report.hpp"
 #include "imutk/noise/gmwm_selection.hpp"
 
 namespace imutk::noise {
@@ -178,6 +180,46 @@ TEST(GmwmBootstrap, ReproducibleOnAnyThreadCountAndChosenByLength) {
   EXPECT_TRUE(gmwm_select(x, spec.rate_hz, "g", "deg/s", options).bootstrap);
   EXPECT_EQ(parse_gmwm_uncertainty("asymptotic"), GmwmUncertainty::asymptotic);
   EXPECT_THROW((void)parse_gmwm_uncertainty("jackknife"), UsageError);
+}
+
+// A low-pass far above Nyquist (3 x: phi = exp(-3 pi) = 8e-5, all but white) on a short log: the diagnostic does not
+// trust LP (gmwm_trust.hpp's filter rule, however small its sigma), the bootstrap's replicates reach LP's upper limit
+// (the "no filter" end), and the interval is reported as one-sided, in the bootstrap's entry, the warnings, the
+// table's lines and the JSON. A filter at a quarter of Nyquist on a long log keeps its asymptotic sigma.
+TEST(GmwmBootstrap, AFilterAboveNyquistIsBoundedOnOneSide) {
+  test::CompositeSpec spec;
+  spec.white = 0.005;
+  spec.bandwidth_hz = 150.0;
+  GmwmSelectionOptions options;
+  options.select = false;
+  options.terms = parse_terms("N,LP");
+  options.bootstrap.replicates = 40;
+  const GmwmSelection s = gmwm_select(test::simulate(spec, 10'000, 3), spec.rate_hz, "g", "deg/s", options);
+  ASSERT_TRUE(s.bootstrap);
+  ASSERT_FALSE(s.trust.trusted);
+  EXPECT_NE(s.trust.reason.find("x Nyquist, above 0.5"), std::string::npos) << s.trust.reason;
+  const GmwmParameterSigma& lp = s.bootstrap->parameters.back();
+  ASSERT_EQ(lp.term, Term::LP);
+  ASSERT_EQ(s.selected.model.get(Term::LP)->limit, RangeLimit::none);
+  EXPECT_GT(100 * lp.at_limit, 228 * lp.replicates / 100);
+  EXPECT_EQ(lp.one_sided, RangeLimit::upper);
+  EXPECT_GT(lp.bound, 0.0);
+  EXPECT_LT(lp.bound, s.selected.model.get(Term::LP)->value);
+  const auto& warnings = s.result.summary.warnings;
+  EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.find("LP is bounded on one side only: >= ") != std::string::npos;
+  }));
+  EXPECT_NE(gmwm_lines(s).find("GMWM one-sided: LP >= "), std::string::npos);
+  const nlohmann::json entry = to_json(s)["uncertainty"]["parameters"].back();
+  EXPECT_EQ(entry["one_sided"], "upper");
+  EXPECT_EQ(entry["bound"].get<double>(), lp.bound);
+  EXPECT_EQ(entry["at_limit"].get<int>(), lp.at_limit);
+  EXPECT_TRUE(to_json(s)["uncertainty"]["parameters"].front()["one_sided"].is_null());
+
+  spec.bandwidth_hz = 12.5;
+  options.uncertainty = GmwmUncertainty::asymptotic;
+  const GmwmSelection slow = gmwm_select(test::simulate(spec, 100'000, 3), spec.rate_hz, "g", "deg/s", options);
+  EXPECT_TRUE(slow.trust.trusted) << slow.trust.reason;
 }
 
 // --fit-range: only the levels within it, a given first level kept even when the fit is poor; a range with fewer
