@@ -37,7 +37,8 @@ std::vector<double> cutoffs() {
 
 struct Cover {
   int present = 0, at_limit = 0, reported = 0;
-  int asymptotic = 0, bootstrap = 0, one_sided = 0, automatic = 0, trusted = 0;
+  int asymptotic = 0, bootstrap = 0, one_sided = 0, automatic = 0;
+  int trusted = 0, trusted_covered = 0;  // the parameter's own asymptotic sigma trusted by the diagnostic
   std::vector<double> relative;
 };
 using Row = std::map<std::string, Cover>;  // per parameter
@@ -69,7 +70,11 @@ void count(Row& row, const GmwmSelection& s, const NoiseModel& truth, const Nois
       ++c.reported;
       const bool asymptotic_covers = std::abs(e->value - values[p].value) <= 2.0 * e->sigma;
       c.asymptotic += asymptotic_covers;
-      c.trusted += s.trust.trusted;
+      for (const GmwmParameterTrust& t : s.trust.parameters)
+        if (t.line < 0 && t.term == term && t.parameter == p && t.trusted) {
+          ++c.trusted;
+          c.trusted_covered += asymptotic_covers;
+        }
       if (!s.bootstrap) {
         c.automatic += asymptotic_covers;
         continue;
@@ -90,16 +95,17 @@ void print(std::size_t samples, bool with_bootstrap, const std::map<double, Row>
   std::printf("GMWM low-pass study, WN + GM + RW through LP, %d seeds of %zu samples at %.0f Hz\n"
               "  %-6s %-10s %-22s %-8s %-34s %s\n",
               seeds, samples, rate, "f_c/Ny", "parameter", "present / limit / +-s", "bias",
-              "2s cover: asymptotic / bootstrap", "one-sided, trusted, automatic cover");
+              "2s cover: asymptotic / bootstrap", "one-sided; trusted (cover); automatic cover");
   for (const auto& [cutoff, row] : rows)
     for (const auto& [name, c] : row) {
       std::printf("  %-6.2f %-10s %3d / %3d / %3d        %+7.1f%%  %5.0f %% / ", cutoff, name.c_str(), c.present,
                   c.at_limit, c.reported, 100.0 * median(c.relative), percent(c.asymptotic, c.reported));
       if (with_bootstrap)
-        std::printf("%5.0f %%                 %3d, %3d, %5.0f %%\n", percent(c.bootstrap, c.reported), c.one_sided,
-                    c.trusted, percent(c.automatic, c.reported));
+        std::printf("%5.0f %%                 %3d; ", percent(c.bootstrap, c.reported), c.one_sided);
       else
-        std::printf("    -                   -, %3d, %5.0f %%\n", c.trusted, percent(c.automatic, c.reported));
+        std::printf("    -                     -; ");
+      std::printf("%3d (%3.0f %%); %5.0f %%\n", c.trusted, percent(c.trusted_covered, c.trusted),
+                  percent(c.automatic, c.reported));
     }
 }
 
@@ -138,38 +144,38 @@ std::map<double, Row> run(std::size_t samples, int replicates) {
   return rows;
 }
 
-// What the automatic choice reports for LP covers the truth on at least 86 % of the seeds reporting it (95 % less 2.5
-// binomial standard deviations of 50 seeds) at every cutoff, and so do N and GM; and the rule is needed: without it
-// (the asymptotic sigma everywhere) LP is covered less often above the rule's cutoff than below it.
-void check(const std::map<double, Row>& rows) {
+// The rule is needed and enough: LP's asymptotic sigma, pooled over the cutoffs at or below the rule
+// (GmwmTrustOptions::max_filter_nyquist), covers the truth on at least 86 % of the seeds reporting it (95 % less 2.5
+// binomial standard deviations of 50 seeds), and pooled over those above it on fewer than 86 %. With the bootstrap,
+// what the automatic choice reports covers at least 86 % at every cutoff, for every parameter reported as value +-
+// sigma on at least half the seeds, and the parameters the diagnostic trusts are covered by their asymptotic sigma as
+// often.
+void check(const std::map<double, Row>& rows, bool with_bootstrap) {
   if (test::sanitized_build) return;
   const double rule = GmwmTrustOptions{}.max_filter_nyquist;
-  int below = 0, below_covered = 0, above = 0, above_covered = 0;
+  int below = 0, below_covered = 0, above = 0, above_covered = 0, trusted = 0, trusted_covered = 0;
   for (const auto& [cutoff, row] : rows)
     for (const auto& [name, c] : row) {
-      if (2 * c.reported < seeds) continue;
-      EXPECT_GE(100 * c.automatic, 86 * c.reported) << cutoff << " x Nyquist, " << name;
-      if (name != "LP") continue;
-      (cutoff > rule ? above : below) += c.reported;
-      (cutoff > rule ? above_covered : below_covered) += c.asymptotic;
-    }
-  EXPECT_LT(percent(above_covered, above), percent(below_covered, below));
-}
-
-TEST(GmwmLowPassStudy, TenThousandSamples) { check(run(10'000, 100)); }
-
-TEST(GmwmLowPassStudy, AHundredThousandSamples) { check(run(100'000, 50)); }
-
-// Asymptotic only: printed for the README; the rule's trusted fits are asserted.
-TEST(GmwmLowPassStudy, AMillionSamplesAsymptotic) {
-  const std::map<double, Row> rows = run(1'000'000, 0);
-  if (test::sanitized_build) return;
-  for (const auto& [cutoff, row] : rows)
-    for (const auto& [name, c] : row)
-      if (2 * c.trusted >= seeds) {
-        EXPECT_GE(100 * c.asymptotic, 86 * c.reported) << cutoff << " x Nyquist, " << name;
+      trusted += c.trusted;
+      trusted_covered += c.trusted_covered;
+      if (name == "LP") {
+        (cutoff > rule ? above : below) += c.reported;
+        (cutoff > rule ? above_covered : below_covered) += c.asymptotic;
       }
+      if (with_bootstrap && 2 * c.reported >= seeds) {
+        EXPECT_GE(100 * c.automatic, 86 * c.reported) << cutoff << " x Nyquist, " << name;
+      }
+    }
+  EXPECT_GE(100 * below_covered, 86 * below);
+  EXPECT_LT(100 * above_covered, 86 * above);
+  EXPECT_GE(100 * trusted_covered, 86 * trusted);
 }
+
+TEST(GmwmLowPassStudy, TenThousandSamples) { check(run(10'000, 100), true); }
+
+TEST(GmwmLowPassStudy, AHundredThousandSamples) { check(run(100'000, 50), true); }
+
+TEST(GmwmLowPassStudy, AMillionSamplesAsymptotic) { check(run(1'000'000, 0), false); }
 
 }  // namespace
 }  // namespace imutk::noise

@@ -197,7 +197,7 @@ TEST(GmwmBootstrap, AFilterAboveNyquistIsBoundedOnOneSide) {
   const GmwmSelection s = gmwm_select(test::simulate(spec, 10'000, 3), spec.rate_hz, "g", "deg/s", options);
   ASSERT_TRUE(s.bootstrap);
   ASSERT_FALSE(s.trust.trusted);
-  EXPECT_NE(s.trust.reason.find("x Nyquist, above 0.5"), std::string::npos) << s.trust.reason;
+  EXPECT_NE(s.trust.reason.find("x Nyquist, above 1)"), std::string::npos) << s.trust.reason;
   const GmwmParameterSigma& lp = s.bootstrap->parameters.back();
   ASSERT_EQ(lp.term, Term::LP);
   ASSERT_EQ(s.selected.model.get(Term::LP)->limit, RangeLimit::none);

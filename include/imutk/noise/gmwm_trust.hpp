@@ -25,7 +25,7 @@ namespace imutk::noise {
 struct GmwmTrustOptions {
   double min_coefficients = 50.0;
   double max_relative_sigma = 0.2;
-  double max_filter_nyquist = 0.5;
+  double max_filter_nyquist = 1.0;  // a filter above Nyquist: the low-pass study's breakdown is at 1.2-3 x
 };
 
 struct GmwmParameterTrust {
