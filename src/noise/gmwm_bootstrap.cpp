@@ -16,8 +16,8 @@ const Term ar1_names[] = {Term::GM, Term::GM2, Term::GM3};
 
 bool is_ar1(Term t) { return info(t).role == FitRole::correlated; }
 
-// The shares of a normal distribution within 1 and 2 sigma of its mean.
-constexpr double one_sigma_share = 0.682689492137086, two_sigma_share = 0.954499736103642;
+// The share of a normal distribution within 2 sigma of its mean.
+constexpr double two_sigma_share = 0.954499736103642;
 
 // The q-quantile of `v` (0 <= q <= 1), linear between order statistics.
 double quantile(std::vector<double> v, double q) {
@@ -155,7 +155,7 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
     s.replicates = static_cast<int>(values.size());
     s.at_limit = upper + lower;
     if (s.replicates > 0) {
-      s.bootstrap = inflation * quantile(distance, one_sigma_share);
+      s.bootstrap = inflation * 0.5 * quantile(distance, two_sigma_share);
       // More than the tail of a 2-sigma interval on one limit: that side of the interval is the limit itself.
       const double tail = 0.5 * (1.0 - two_sigma_share) * s.replicates;
       if (upper > tail && upper >= lower) {

@@ -4,8 +4,8 @@
 // its terms, automatic uncertainty) and the Allan fit with the true terms (study_support.hpp; N, B, K, GM, none
 // eliminated). Per parameter: median relative bias and 2-sigma cover, counted over all seeds (a term the GMWM did not
 // select, or reports on a limit, is not covered); and the GMWM's selected models with their counts. The table is
-// printed for the README, which decides the default method from it. 50 seeds in Release; 2 seeds of a tenth of
-// the length under the sanitizers, where the study only runs.
+// printed for the README, which decides the default method from it. 50 seeds in Release (2.5-3 minutes each at load
+// 6); 2 seeds of a tenth of the length and a bootstrap of 10 replicates under the sanitizers, where the study only runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,12 +76,14 @@ Study run(const char* title, const test::CompositeSpec& spec, double bias_instab
   truth.set(Term::B, {{bias_instability, 0.0, ""}});
   TermSet allan_terms = parse_terms("N,B,K");
   if (spec.ar1.size() == 1) allan_terms.insert(Term::GM);
+  GmwmSelectionOptions options;  // the command's defaults
+  if (test::sanitized_build) options.bootstrap.replicates = 10;
   Study study;
   for (int seed = 1; seed <= seeds; ++seed) {
     std::vector<double> y = test::simulate(spec, samples, 11000 + static_cast<std::uint64_t>(seed));
     synth::add_flicker(y, rate, bias_instability, 12000 + static_cast<std::uint64_t>(seed),
                        synth::default_flicker_band(rate, samples));
-    const GmwmSelection s = gmwm_select(y, rate, "g", "deg/s");
+    const GmwmSelection s = gmwm_select(y, rate, "g", "deg/s", options);
     count(study.gmwm, s.result.model, truth);
     ++study.selected[to_string(s.candidates.front().terms)];
     count(study.allan, allan_fit(y, rate, allan_terms), truth);

@@ -7,10 +7,11 @@
 // and the cover of what the automatic choice reports with gmwm_trust.hpp's rule (asymptotic where the fit is trusted,
 // else the bootstrap). 10^4 and 10^5 samples with the bootstrap (100 and 50 replicates); 10^6 samples asymptotic only
 // (100 replicates of 10^6 samples reach the automatic choice's budget, so there it keeps the asymptotic sigmas and
-// warns). The tables are printed for the README. 50 seeds in Release; 2 seeds and 3 cutoffs under the sanitizers,
-// where the study only runs.
+// warns). The tables are printed for the README. 50 seeds in Release (about 4, 6 and 3 minutes at load 6); under the
+// sanitizers 2 seeds, 3 cutoffs, 10 replicates and at most 2 x 10^4 samples, where the study only runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -121,6 +122,7 @@ test::CompositeSpec spec_at(double cutoff) {
 
 // Kept whole: the loop over cutoffs and seeds fits each log once and tallies every parameter.
 std::map<double, Row> run(std::size_t samples, int replicates) {
+  if (test::sanitized_build) samples = std::min<std::size_t>(samples, 20'000);
   GmwmSelectionOptions options;
   options.select = false;
   options.terms = parse_terms("N,K,GM,LP");

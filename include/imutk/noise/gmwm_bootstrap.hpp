@@ -2,12 +2,16 @@
 // The parametric bootstrap of the GMWM's uncertainties (issue 20: "asymptotic, or parametric bootstrap when it is
 // not"; B. Efron and R. J. Tibshirani, "An Introduction to the Bootstrap", 1993, ch. 6): logs of the same length
 // and gaps are drawn from the fitted model (gmwm_simulate), each is estimated as the data were (the same terms,
-// levels and weights Omega, gmwm.hpp), and a parameter's sigma is the 68.27 % quantile of the replicates' distances
-// |estimate - fitted value| (for a normal distribution about the fitted value, its sigma), times
-// sqrt(max(1, reduced chi^2)) as the asymptotic sigma. Distances from the fitted value rather than the replicates'
-// own spread (half the 16-84 % range) so that the sigma holds the estimator's bias at this length; a quantile rather
-// than their rms (issue 20) because a few replicates ending on a limit of the fit's range (a low-pass above Nyquist
-// that the data barely tell from none) dominated the rms.
+// levels and weights Omega, gmwm.hpp), and a parameter's sigma is half the 95.45 % quantile of the replicates'
+// distances |estimate - fitted value| (so that value +- 2 sigma holds that share of the replicates; for a normal
+// distribution about the fitted value, its sigma), times sqrt(max(1, reduced chi^2)) as the asymptotic sigma.
+// Distances from the fitted value rather than the replicates' own spread so that the sigma holds the estimator's bias
+// at this length. A quantile rather than their rms (issue 20) because a few replicates ending on a limit of the fit's
+// range (a low-pass above Nyquist that the data barely tell from none) dominated the rms: on EPFL 2 of 100 made it 5x
+// the others' spread. The 2-sigma quantile rather than the 1-sigma one (68.27 %, or half the 16-84 % range) because the
+// intervals are used at 2 sigma and the estimates of weak terms on short logs are skewed: with the 1-sigma quantile K
+// at 10^4 samples (bias +480 %) was covered on 81 % of the seeds (gmwm_bootstrap_study_test), with this one as with
+// the rms.
 // One-sided intervals: where more than 2.28 % of the replicates (the tail of a 2-sigma interval) end on the same limit
 // of the fit's range, that side of the interval is the limit itself, and the parameter is only bounded from the other
 // side: the bound is the replicates' 2.28 % quantile (value >= bound, upper limit) or 97.72 % quantile (value <= bound);
