@@ -94,6 +94,38 @@ std::vector<std::optional<Replicated>> draw(const NoiseModel& fitted, const Nois
   return out;
 }
 
+using Draws = std::vector<std::optional<std::vector<std::optional<Replicated>>>>;
+
+// Entry k of the replicates' draws against the fitted estimate e: the robust sigma, the replicates on a limit and,
+// where more than the tail of a 2-sigma interval end on one limit, the one-sided bound (the header's rules).
+GmwmParameterSigma summarize(const Draws& draws, std::size_t k, const Estimate& e, double inflation) {
+  GmwmParameterSigma s;
+  s.asymptotic = e.sigma;
+  std::vector<double> distance, values;
+  int upper = 0, lower = 0;
+  for (const auto& d : draws)
+    if (d && (*d)[k]) {
+      const Replicated& x = *(*d)[k];
+      distance.push_back(std::abs(x.value - e.value));
+      values.push_back(x.value);
+      upper += x.limit == RangeLimit::upper ? 1 : 0;
+      lower += x.limit == RangeLimit::lower ? 1 : 0;
+    }
+  s.replicates = static_cast<int>(values.size());
+  s.at_limit = upper + lower;
+  if (s.replicates == 0) return s;
+  s.bootstrap = inflation * 0.5 * quantile(distance, two_sigma_share);
+  const double tail = 0.5 * (1.0 - two_sigma_share) * s.replicates;
+  if (upper > tail && upper >= lower) {
+    s.one_sided = RangeLimit::upper;
+    s.bound = quantile(values, 0.5 * (1.0 - two_sigma_share));
+  } else if (lower > tail) {
+    s.one_sided = RangeLimit::lower;
+    s.bound = quantile(values, 0.5 * (1.0 + two_sigma_share));
+  }
+  return s;
+}
+
 }  // namespace
 
 GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const std::size_t> breaks, const GmwmFit& fit,
@@ -105,7 +137,7 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
   const int first = wv.levels.front().level, last = wv.levels.back().level;
   GmwmOptions estimate = options;
   estimate.covariance = false;
-  std::vector<std::optional<std::vector<std::optional<Replicated>>>> draws(replicates);
+  Draws draws(replicates);
   parallel_for(
       replicates,
       [&](std::size_t r, std::size_t) {
@@ -137,35 +169,10 @@ GmwmBootstrap gmwm_bootstrap(const allan::WaveletVariance& wv, std::span<const s
     const bool line = k < lines;
     const Estimate e = line ? fit.model.sinusoids[k].amplitude
                             : *fit.model.get(parameters[k - lines].first, parameters[k - lines].second);
-    GmwmParameterSigma s;
+    GmwmParameterSigma s = summarize(draws, k, e, inflation);
     s.term = line ? Term::N : parameters[k - lines].first;
     s.parameter = line ? 0 : parameters[k - lines].second;
-    s.asymptotic = e.sigma;
     s.line = line ? static_cast<int>(k) : -1;
-    std::vector<double> distance, values;
-    int upper = 0, lower = 0;
-    for (const auto& d : draws)
-      if (d && (*d)[k]) {
-        const Replicated& x = *(*d)[k];
-        distance.push_back(std::abs(x.value - e.value));
-        values.push_back(x.value);
-        upper += x.limit == RangeLimit::upper ? 1 : 0;
-        lower += x.limit == RangeLimit::lower ? 1 : 0;
-      }
-    s.replicates = static_cast<int>(values.size());
-    s.at_limit = upper + lower;
-    if (s.replicates > 0) {
-      s.bootstrap = inflation * 0.5 * quantile(distance, two_sigma_share);
-      // More than the tail of a 2-sigma interval on one limit: that side of the interval is the limit itself.
-      const double tail = 0.5 * (1.0 - two_sigma_share) * s.replicates;
-      if (upper > tail && upper >= lower) {
-        s.one_sided = RangeLimit::upper;
-        s.bound = quantile(values, 0.5 * (1.0 - two_sigma_share));
-      } else if (lower > tail) {
-        s.one_sided = RangeLimit::lower;
-        s.bound = quantile(values, 0.5 * (1.0 + two_sigma_share));
-      }
-    }
     out.parameters.push_back(s);
   }
   return out;

@@ -45,15 +45,33 @@ nlohmann::json one_sided(const GmwmParameterSigma& p) {
   return p.one_sided == RangeLimit::upper ? "upper" : "lower";
 }
 
+// The JSON's "term" of a parameter: the term's name, or SIN for a line's amplitude.
+std::string term_name(Term term, int line) {
+  return line >= 0 ? std::string(sinusoid_term_name) : std::string(to_string(term));
+}
+
+// The bootstrap's entry of each parameter ("parameters" of "uncertainty").
+nlohmann::json bootstrap_parameters(const GmwmSelection& s) {
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const GmwmParameterSigma& p : s.bootstrap->parameters)
+    parameters.push_back(json_keys::keyed_sorted<gmwm_keys::parameter>(
+        {{"term", term_name(p.term, p.line)},
+         {"parameter", parameter_label(s, p.term, p.parameter, p.line)},
+         {"asymptotic", p.asymptotic},
+         {"bootstrap", p.bootstrap},
+         {"replicates", p.replicates},
+         {"at_limit", p.at_limit},
+         {"one_sided", one_sided(p)},
+         {"bound", p.one_sided == RangeLimit::none ? nlohmann::json(nullptr) : nlohmann::json(p.bound)}}));
+  return parameters;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const GmwmSelection& s) {
   using json_keys::keyed_sorted;
   using nlohmann::json;
   namespace K = gmwm_keys;
-  const auto term_name = [](Term term, int line) {
-    return line >= 0 ? std::string(sinusoid_term_name) : std::string(to_string(term));
-  };
   json levels = json::array();
   for (std::size_t j = 0; j < s.wavelet.levels.size(); ++j) {
     const allan::WaveletLevel& l = s.wavelet.levels[j];
@@ -85,22 +103,10 @@ nlohmann::json to_json(const GmwmSelection& s) {
                                                    {"asymptotic_trusted", s.trust.trusted},
                                                    {"diagnostic", diagnostic}});
   if (s.bootstrap) {
-    json parameters = json::array();
-    for (const GmwmParameterSigma& p : s.bootstrap->parameters)
-      parameters.push_back(keyed_sorted<K::parameter>({{"term", term_name(p.term, p.line)},
-                                                       {"parameter", parameter_label(s, p.term, p.parameter, p.line)},
-                                                       {"asymptotic", p.asymptotic},
-                                                       {"bootstrap", p.bootstrap},
-                                                       {"replicates", p.replicates},
-                                                       {"at_limit", p.at_limit},
-                                                       {"one_sided", one_sided(p)},
-                                                       {"bound", p.one_sided == RangeLimit::none
-                                                                     ? nlohmann::json(nullptr)
-                                                                     : nlohmann::json(p.bound)}}));
     json_keys::set<K::uncertainty>(uncertainty, "replicates", s.bootstrap->replicates);
     json_keys::set<K::uncertainty>(uncertainty, "failed", s.bootstrap->failed);
     json_keys::set<K::uncertainty>(uncertainty, "seed", s.bootstrap->seed);
-    json_keys::set<K::uncertainty>(uncertainty, "parameters", parameters);
+    json_keys::set<K::uncertainty>(uncertainty, "parameters", bootstrap_parameters(s));
   }
   return keyed_sorted<K::gmwm>({{"criterion", "WVIC"},
                                 {"levels", levels},
