@@ -47,7 +47,7 @@ struct Replicated {
 // in order when the replicate has as many, else each fitted one takes the nearest free one (names shift when one
 // vanishes).
 std::vector<std::optional<Replicated>> draw(const NoiseModel& fitted, const NoiseModel& replicate) {
-  std::vector<std::pair<double, double>> mine;        // (sigma, time) by ascending time
+  std::vector<std::pair<double, double>> mine;  // (sigma, time) by ascending time
   std::vector<std::pair<Replicated, Replicated>> theirs;
   for (Term t : ar1_names) {
     if (fitted.has(t)) mine.emplace_back(fitted.get(t, 0)->value, fitted.get(t, 1)->value);

@@ -160,10 +160,10 @@ void bootstrap_sigmas(GmwmSelection& out, std::span<const std::size_t> breaks, c
       const std::string units =
           p.line >= 0 ? out.selected.model.units : native_units(p.term, out.selected.model.units, p.parameter);
       out.result.summary.warnings.push_back(
-          "GMWM: " + gmwm_parameter_name(out.selected.model, p.term, p.parameter, p.line) + " is bounded on one side only: " +
-          (upper ? ">= " : "<= ") + format_number(p.bound, digits::measured) + " " + units + " (2 sigma; " +
-          std::to_string(p.at_limit) + " of " + std::to_string(p.replicates) + " bootstrap replicates on its " +
-          (upper ? "upper" : "lower") + " limit), not the symmetric +- sigma");
+          "GMWM: " + gmwm_parameter_name(out.selected.model, p.term, p.parameter, p.line) +
+          " is bounded on one side only: " + (upper ? ">= " : "<= ") + format_number(p.bound, digits::measured) + " " +
+          units + " (2 sigma; " + std::to_string(p.at_limit) + " of " + std::to_string(p.replicates) +
+          " bootstrap replicates on its " + (upper ? "upper" : "lower") + " limit), not the symmetric +- sigma");
     }
 }
 

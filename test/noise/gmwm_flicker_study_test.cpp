@@ -5,7 +5,8 @@
 // eliminated). Per parameter: median relative bias and 2-sigma cover, counted over all seeds (a term the GMWM did not
 // select, or reports on a limit, is not covered); and the GMWM's selected models with their counts. The table is
 // printed for the README, which decides the default method from it. 50 seeds in Release (2.5-3 minutes each at load
-// 6); 2 seeds of a tenth of the length and a bootstrap of 10 replicates under the sanitizers, where the study only runs.
+// 6); 2 seeds of a tenth of the length and a bootstrap of 10 replicates under the sanitizers, where the study only
+// runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -115,7 +116,9 @@ void check(const Study& study) {
   EXPECT_GT(study.allan.at("K").covered, study.gmwm.at("K").covered);
 }
 
-TEST(GmwmFlickerStudy, WhiteFlickerWalkAHundredThousand) { check(run("WN + B + RW", white_and_walk(), flicker, 100'000)); }
+TEST(GmwmFlickerStudy, WhiteFlickerWalkAHundredThousand) {
+  check(run("WN + B + RW", white_and_walk(), flicker, 100'000));
+}
 
 TEST(GmwmFlickerStudy, WhiteFlickerWalkAMillion) { check(run("WN + B + RW", white_and_walk(), flicker, 1'000'000)); }
 

@@ -93,10 +93,11 @@ void count(Row& row, const GmwmSelection& s, const NoiseModel& truth, const Nois
 double percent(int part, int whole) { return whole ? 100.0 * part / whole : 0.0; }
 
 void print(std::size_t samples, bool with_bootstrap, const std::map<double, Row>& rows) {
-  std::printf("GMWM low-pass study, WN + GM + RW through LP, %d seeds of %zu samples at %.0f Hz\n"
-              "  %-6s %-10s %-22s %-8s %-34s %s\n",
-              seeds, samples, rate, "f_c/Ny", "parameter", "present / limit / +-s", "bias",
-              "2s cover: asymptotic / bootstrap", "one-sided; trusted (cover); automatic cover");
+  std::printf(
+      "GMWM low-pass study, WN + GM + RW through LP, %d seeds of %zu samples at %.0f Hz\n"
+      "  %-6s %-10s %-22s %-8s %-34s %s\n",
+      seeds, samples, rate, "f_c/Ny", "parameter", "present / limit / +-s", "bias", "2s cover: asymptotic / bootstrap",
+      "one-sided; trusted (cover); automatic cover");
   for (const auto& [cutoff, row] : rows)
     for (const auto& [name, c] : row) {
       std::printf("  %-6.2f %-10s %3d / %3d / %3d        %+7.1f%%  %5.0f %% / ", cutoff, name.c_str(), c.present,

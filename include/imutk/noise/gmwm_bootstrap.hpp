@@ -14,13 +14,13 @@
 // the rms.
 // One-sided intervals: where more than 2.28 % of the replicates (the tail of a 2-sigma interval) end on the same limit
 // of the fit's range, that side of the interval is the limit itself, and the parameter is only bounded from the other
-// side: the bound is the replicates' 2.28 % quantile (value >= bound, upper limit) or 97.72 % quantile (value <= bound);
-// the outputs say so instead of value +- sigma. The low-pass study (test/noise/gmwm_lowpass_study_test.cpp) measures it.
-// Omega is kept fixed, not re-estimated per replicate: the
-// second step of the efficient estimator changes the estimates far less than their spread and would double the cost.
-// Replicates are independent tasks on core/parallel with seeds seed + r, so the result does not depend on the thread
-// count. Where the asymptotic covariance is not honest: the coverage studies (test/noise/gmwm_bootstrap_study_test.cpp,
-// gmwm_lowpass_study_test.cpp) measure both, and gmwm_trust.hpp decides from them when the bootstrap is used.
+// side: the bound is the replicates' 2.28 % quantile (value >= bound, upper limit) or 97.72 % quantile (value <=
+// bound); the outputs say so instead of value +- sigma. The low-pass study (test/noise/gmwm_lowpass_study_test.cpp)
+// measures it. Omega is kept fixed, not re-estimated per replicate: the second step of the efficient estimator changes
+// the estimates far less than their spread and would double the cost. Replicates are independent tasks on core/parallel
+// with seeds seed + r, so the result does not depend on the thread count. Where the asymptotic covariance is not
+// honest: the coverage studies (test/noise/gmwm_bootstrap_study_test.cpp, gmwm_lowpass_study_test.cpp) measure both,
+// and gmwm_trust.hpp decides from them when the bootstrap is used.
 #include <cstddef>
 #include <cstdint>
 #include <span>
