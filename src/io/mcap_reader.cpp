@@ -3,8 +3,10 @@
 // and its Statistics record, when there is one, sizes the columns before the first message.
 // Work is shared by two tasks of core/parallel: the scanning task reads the file in order, checks every record length
 // against the bytes that remain and hands on blocks (a chunk as stored, or about 1 MiB of top-level records);
-// preparing a chunk (zstd or lz4 decompression, CRC) is done by whichever task is free, the earliest chunk first;
-// the decoding task decodes the blocks in file order. At most `pool_size` blocks are in memory.
+// preparing a chunk (zstd or lz4 decompression, then one walk over its records that decodes each message's CDR
+// ahead and computes the CRC span by span, while the bytes are still in the CPU cache) is done by whichever task is
+// free, the earliest chunk first; the decoding task hands the blocks' messages to the columns in file order. At most
+// `pool_size` blocks are in memory.
 #include "mcap_reader.hpp"
 
 #include <libdeflate.h>
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <condition_variable>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 #include <map>
 #include <memory>
@@ -96,9 +99,24 @@ std::map<std::uint16_t, std::uint64_t> summary_message_counts(detail::FileWindow
   return counts;
 }
 
+// Byte offsets in a message record's content: channel id u16, sequence u32, log time u64, publish time u64, data.
+constexpr std::size_t message_log_time_at = 6;
+constexpr std::size_t message_data_at = 22;
+
 // A run of records as they are laid out in the file (opcode, length, content): a chunk's records, or top-level
 // records copied from the file.
 struct Block {
+  // A schema, channel or message record of a chunk, found by the preparing task; a message is decoded there too
+  // when its bytes allow (whether its channel is an IMU one is known only in file order, to the decoding task).
+  struct Entry {
+    std::size_t at = 0;  // offset of the record in `view`
+    std::uint8_t opcode = 0;
+    bool decoded = false;
+    std::uint16_t channel = 0;
+    std::int64_t log_time = 0;
+    detail::ImuMessage imu;
+  };
+
   enum class State { raw, preparing, ready };
   State state = State::ready;
   std::vector<char> raw;           // a chunk record's content as read from the file
@@ -110,10 +128,14 @@ struct Block {
   std::uint64_t end = 0;           // file offset reached, for progress
   std::exception_ptr error;        // reading or preparing failed here; rethrown in order by the decoder
   bool last = false;
+  std::vector<Entry> entries;      // a chunk's records found ahead, in order; cleared, never shrunk
+  std::size_t walked = 0;          // the bytes of `view` they cover (all, unless a record's length is wrong)
 
   void reset() {
     state = State::ready;
     records.clear();
+    entries.clear();
+    walked = 0;
     view = {};
     chunk.clear();
     base = end = 0;
@@ -131,6 +153,44 @@ bool zstd_size_fits(std::string_view frame, std::uint64_t size) {
   return stated == size;
 }
 
+// Walks a chunk's records as the decoder will, noting the ones it reads and decoding each message ahead, and
+// returns the CRC-32 of the bytes (0 unless `crc_wanted`), summed span by span behind the walk so that each span is
+// still in the cache: one pass over the decompressed bytes instead of two. Stops at a record whose length does
+// not fit, which the decoder then reports.
+std::uint32_t read_ahead(std::string_view records, bool crc_wanted, std::vector<Block::Entry>& entries,
+                         std::size_t& walked) {
+  constexpr std::size_t crc_span = std::size_t{64} << 10;
+  std::uint32_t crc = 0;
+  std::size_t position = 0, summed = 0;
+  const auto sum_to = [&](std::size_t end) {
+    if (crc_wanted) crc = libdeflate_crc32(crc, records.data() + summed, end - summed);
+    summed = end;
+  };
+  while (records.size() - position >= record_header_size) {
+    const auto opcode = static_cast<std::uint8_t>(records[position]);
+    std::uint64_t length = 0;
+    std::memcpy(&length, records.data() + position + 1, sizeof length);
+    if (length > records.size() - position - record_header_size) break;
+    if (opcode == schema || opcode == channel || opcode == message) {
+      const std::string_view content = records.substr(position + record_header_size, static_cast<std::size_t>(length));
+      Block::Entry& entry = entries.emplace_back();
+      entry.at = position;
+      entry.opcode = opcode;
+      entry.decoded = opcode == message && content.size() >= message_data_at &&
+                      detail::try_decode_ros2_imu(content.substr(message_data_at), entry.imu);
+      if (entry.decoded) {
+        std::memcpy(&entry.channel, content.data(), sizeof entry.channel);
+        std::memcpy(&entry.log_time, content.data() + message_log_time_at, sizeof entry.log_time);
+      }
+    }
+    position += record_header_size + static_cast<std::size_t>(length);
+    if (position - summed >= crc_span) sum_to(position);
+  }
+  walked = position;
+  sum_to(records.size());
+  return crc;
+}
+
 // Decompresses and checks chunks; one per task, so that its decompression contexts are reused.
 class ChunkPreparer {
  public:
@@ -144,7 +204,7 @@ class ChunkPreparer {
   void prepare(Block& block, const std::string& source) noexcept {
     try {
       ByteCursor record(std::string_view(block.raw.data(), block.raw.size()), source, block.chunk, block.base);
-      block.view = records_of(record, block.decompressed);
+      block.view = records_of(record, block);
     } catch (...) {
       block.error = std::current_exception();
     }
@@ -154,8 +214,10 @@ class ChunkPreparer {
   std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> zstd_;
   std::unique_ptr<LZ4F_dctx, decltype(&LZ4F_freeDecompressionContext)> lz4_;
 
-  // The chunk's records: a view into the record itself when uncompressed, else decompressed into `out`.
-  std::string_view records_of(ByteCursor& record, std::vector<char>& out) {
+  // The chunk's records: a view into the record itself when uncompressed, else decompressed into the block's
+  // buffer; its records found and decoded ahead into the block.
+  std::string_view records_of(ByteCursor& record, Block& block) {
+    std::vector<char>& out = block.decompressed;
     record.skip(16, "chunk message start and end times");
     const auto uncompressed_size = record.number<std::uint64_t>("chunk uncompressed size");
     const auto uncompressed_crc = record.number<std::uint32_t>("chunk uncompressed CRC");
@@ -183,8 +245,10 @@ class ChunkPreparer {
     } else if (!compression.empty()) {
       record.fail("unsupported chunk compression '" + std::string(compression) + "'");
     }
-    // CRC-32 (the zlib/IEEE polynomial) through libdeflate, whose carry-less-multiply version is about 3x zlib's.
-    if (uncompressed_crc != 0 && libdeflate_crc32(0, records.data(), records.size()) != uncompressed_crc)
+    // CRC-32 (the zlib/IEEE polynomial) through libdeflate, whose carry-less-multiply version is 2.4x Debian's
+    // zlib crc32_z here (0.57 against 1.34 s for the 3.07 GB of the 12 h bench file).
+    if (read_ahead(records, uncompressed_crc != 0, block.entries, block.walked) != uncompressed_crc &&
+        uncompressed_crc != 0)
       record.fail("chunk CRC mismatch (corrupt chunk)");
     return records;
   }
@@ -443,12 +507,27 @@ class McapFile {
   std::vector<const ChannelInfo*> by_id_ = std::vector<const ChannelInfo*>(1 << 16);  // the same, by id, for
                                                                                       // the per-message lookup
 
+  // The messages decoded ahead go straight to their columns; definitions, and any message the walk could not
+  // decode (the bytes after a bad record length included), take the records' own path, which names the problem.
   void decode(const Block& block) {
+    for (const Block::Entry& entry : block.entries) {
+      const ChannelInfo* channel = entry.decoded ? by_id_[entry.channel] : nullptr;
+      if (channel == nullptr)
+        decode_records(block, entry.at, 1);
+      else if (channel->series)
+        channel->series->add(entry.imu.stamp_ns, entry.log_time, entry.imu.values);
+    }
+    decode_records(block, block.walked, block.view.size());
+  }
+
+  // At most `count` records of the block from byte `from` of its view.
+  void decode_records(const Block& block, std::size_t from, std::size_t count) {
     const std::string inside = block.chunk + ", inside the chunk";
     const std::string record_at_chunk = block.chunk + ", record at chunk byte ";
     ByteCursor records(block.view, source_, block.chunk.empty() ? "records" : inside,
                        block.chunk.empty() ? block.base : 0);
-    while (!records.done()) {
+    records.skip(from, "records");
+    for (; count > 0 && !records.done(); --count) {
       const std::size_t start = records.offset();
       const auto opcode = records.number<std::uint8_t>("opcode");
       const auto length = records.number<std::uint64_t>("record length");

@@ -27,7 +27,39 @@ T read(ByteCursor& cursor, bool big_endian, const char* what) {
   return value;
 }
 
+template <typename T>
+T load(const char* at, bool big_endian) noexcept {
+  T value;
+  std::memcpy(&value, at, sizeof(T));
+  if (big_endian) {
+    auto* bytes = reinterpret_cast<unsigned char*>(&value);
+    std::reverse(bytes, bytes + sizeof(T));
+  }
+  return value;
+}
+
 }  // namespace
+
+bool try_decode_ros2_imu(std::string_view bytes, ImuMessage& out) noexcept {
+  // The layout decode_ros2_imu walks: header, sec and nanosec at 4 and 8, the frame_id length at 12, its bytes,
+  // padding to 8 (counted from byte 4), then the 37 float64 fields.
+  constexpr std::size_t fixed = encapsulation_size + 12;
+  if (bytes.size() < fixed || bytes[0] != 0 || (bytes[1] != 0 && bytes[1] != 1)) return false;
+  const bool big_endian = bytes[1] == 0;
+  const char* data = bytes.data();
+  const auto frame_id_length = load<std::uint32_t>(data + 12, big_endian);
+  if (frame_id_length > bytes.size() - fixed) return false;
+  const std::size_t after_frame_id = fixed + frame_id_length;
+  const std::size_t fields = after_frame_id + (8 - (after_frame_id - encapsulation_size) % 8) % 8;
+  if (fields > bytes.size() || bytes.size() - fields < 37 * sizeof(double)) return false;
+  out.stamp_ns = static_cast<std::int64_t>(load<std::int32_t>(data + 4, big_endian)) * 1'000'000'000 +
+                 load<std::uint32_t>(data + 8, big_endian);
+  for (std::size_t k = 0; k < 3; ++k) {
+    out.values[k] = load<double>(data + fields + (13 + k) * sizeof(double), big_endian);
+    out.values[3 + k] = load<double>(data + fields + (25 + k) * sizeof(double), big_endian);
+  }
+  return true;
+}
 
 ImuMessage decode_ros2_imu(ByteCursor& cursor) {
   const std::string_view header = cursor.take(encapsulation_size, "CDR encapsulation header");

@@ -20,4 +20,9 @@ struct ImuMessage {
 // Throws InputError through `cursor` when the bytes are short or the encapsulation is not CDR.
 [[nodiscard]] ImuMessage decode_ros2_imu(ByteCursor& cursor);
 
+// The same message without exceptions, for decoding ahead of time on a worker: true and `out` filled exactly
+// when decode_ros2_imu would succeed on `bytes` with these values; false where it would throw (the caller then
+// decodes through decode_ros2_imu for the error message).
+[[nodiscard]] bool try_decode_ros2_imu(std::string_view bytes, ImuMessage& out) noexcept;
+
 }  // namespace imutk::io::detail
