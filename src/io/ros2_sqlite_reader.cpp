@@ -229,11 +229,15 @@ class SqliteBag {
   Database db_;
   detail::ImuCollector& collector_;
 
-  // Read only, without SQLite's per-call mutexes (the connection stays on this thread), through the read-ahead VFS.
+  // Read only, without SQLite's per-call mutexes (the connection stays on this thread), through the read-ahead VFS,
+  // whose blocks SQLite reads its pages from in place.
   static sqlite3* open(const std::string& path) {
     sqlite3* db = nullptr;
     const int status = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX,
                                        detail::sqlite_read_ahead_vfs());
+    // Any positive size turns SQLite's in-place page access on (the VFS caps what it holds at four blocks). The
+    // page cache's size (cache_size -500, -2000 default, -16000 KiB) measured no different: leaf pages are read once.
+    if (status == SQLITE_OK) sqlite3_exec(db, "PRAGMA mmap_size = 1048576", nullptr, nullptr, nullptr);
     if (status != SQLITE_OK) {
       const std::string why = db ? sqlite3_errmsg(db) : sqlite3_errstr(status);
       sqlite3_close(db);

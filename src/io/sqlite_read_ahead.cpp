@@ -3,6 +3,8 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <mutex>
 #include <new>
@@ -12,15 +14,27 @@ namespace imutk::io::detail {
 namespace {
 
 constexpr const char* vfs_name = "imutk-read-ahead";
-constexpr sqlite3_int64 block_size = 256 << 10;
+// A multiple of the largest page size (64 KiB), so that blocks start on page boundaries and no page straddles two.
+constexpr sqlite3_int64 block_size = sqlite3_int64{256} << 10;
+// Enough for the leaf pages being scanned and the interior pages above them, which lie elsewhere in the file.
+constexpr std::size_t block_count = 4;
+
+// A block-aligned run of the file read in one call; `fetched`: pages SQLite holds in place from it (it is kept).
+struct Block {
+  std::vector<char> bytes;
+  sqlite3_int64 start = -1, length = 0;  // length 0: empty
+  int fetched = 0;
+  std::uint64_t used = 0;  // for least-recently-used replacement
+};
 
 // The file as SQLite holds it: our fields, then (at real_offset) the default VFS's own file object.
 struct File {
   sqlite3_file base;  // first, so that SQLite's sqlite3_file* is a File*
   sqlite3_file* real = nullptr;
-  bool read_ahead = false;
-  std::vector<char> block;
-  sqlite3_int64 start = 0, length = 0;  // the file bytes held in `block`
+  bool read_ahead = false;  // the main database, opened read-only
+  sqlite3_int64 size = -1;  // its size when last asked (-1: ask again; the lock changed, it may have changed)
+  std::array<Block, block_count> blocks;
+  std::uint64_t uses = 0;
 };
 constexpr int real_offset = static_cast<int>((sizeof(File) + 15) / 16 * 16);
 
@@ -28,35 +42,84 @@ File& own(sqlite3_file* file) { return *reinterpret_cast<File*>(file); }
 sqlite3_file* real(sqlite3_file* file) { return own(file).real; }
 const sqlite3_io_methods& methods_of(sqlite3_file* file) { return *real(file)->pMethods; }
 sqlite3_vfs* real(sqlite3_vfs* vfs) { return static_cast<sqlite3_vfs*>(vfs->pAppData); }
-void drop_block(sqlite3_file* file) { own(file).length = 0; }
 
-int read(sqlite3_file* file, void* out, int amount, sqlite3_int64 offset) {
+// The lock changed (another process may have written in between): the blocks SQLite holds no page of are
+// dropped, and the size is asked again.
+void lock_changed(sqlite3_file* file) {
   File& f = own(file);
-  if (f.read_ahead && amount < block_size) {
-    if (offset < f.start || offset + amount > f.start + f.length) {
-      sqlite3_int64 size = 0;
-      f.length = 0;
-      if (methods_of(file).xFileSize(f.real, &size) == SQLITE_OK && offset + amount <= size) {
-        const sqlite3_int64 length = std::min(block_size, size - offset);
-        f.block.resize(static_cast<std::size_t>(block_size));
-        if (methods_of(file).xRead(f.real, f.block.data(), static_cast<int>(length), offset) == SQLITE_OK) {
-          f.start = offset;
-          f.length = length;
-        }
-      }
+  f.size = -1;
+  for (Block& block : f.blocks)
+    if (block.fetched == 0) block.length = 0;
+}
+
+// The block holding bytes [offset, offset + amount), read now if need be into the least recently used block
+// that SQLite holds no page of; null when the bytes are not all in the file or cross a block boundary, or every
+// block is held, or the read fails: the caller then reads through the default VFS.
+Block* block_for(sqlite3_file* file, sqlite3_int64 offset, int amount) {
+  File& f = own(file);
+  const sqlite3_int64 start = offset / block_size * block_size;
+  if (!f.read_ahead || offset < 0 || offset + amount > start + block_size) return nullptr;
+  for (Block& block : f.blocks)
+    if (block.length > 0 && block.start == start && offset + amount <= start + block.length) {
+      block.used = ++f.uses;
+      return &block;
     }
-    if (offset >= f.start && offset + amount <= f.start + f.length) {
-      std::memcpy(out, f.block.data() + (offset - f.start), static_cast<std::size_t>(amount));
-      return SQLITE_OK;
-    }
+  if (f.size < 0 && methods_of(file).xFileSize(f.real, &f.size) != SQLITE_OK) f.size = -1;
+  if (offset + amount > f.size) return nullptr;
+  Block* free = nullptr;
+  for (Block& block : f.blocks)
+    if (block.fetched == 0 && (!free || block.used < free->used)) free = &block;
+  if (!free) return nullptr;
+  free->length = 0;
+  const sqlite3_int64 length = std::min(block_size, f.size - start);
+  free->bytes.resize(static_cast<std::size_t>(block_size));
+  if (methods_of(file).xRead(f.real, free->bytes.data(), static_cast<int>(length), start) != SQLITE_OK)
+    return nullptr;
+  free->start = start;
+  free->length = length;
+  free->used = ++f.uses;
+  return free;
+}
+
+// A page copied from its block: a system call per block instead of one per page (SQLite asks for one page at a
+// time). Used for page 1 and whenever SQLite does not fetch.
+int read(sqlite3_file* file, void* out, int amount, sqlite3_int64 offset) {
+  if (const Block* block = block_for(file, offset, amount)) {
+    std::memcpy(out, block->bytes.data() + (offset - block->start), static_cast<std::size_t>(amount));
+    return SQLITE_OK;
   }
-  return methods_of(file).xRead(f.real, out, amount, offset);  // short reads and errors as SQLite expects them
+  return methods_of(file).xRead(real(file), out, amount, offset);  // short reads and errors as SQLite expects them
+}
+
+// A page read in place from its block, without the copy (SQLite's memory-mapped I/O interface, I/O methods v3:
+// used once PRAGMA mmap_size is above 0, though nothing is mapped); SQLite hands it back through unfetch().
+int fetch(sqlite3_file* file, sqlite3_int64 offset, int amount, void** pointer) {
+  *pointer = nullptr;  // "not available": SQLite then reads
+  if (Block* block = block_for(file, offset, amount)) {
+    ++block->fetched;
+    *pointer = block->bytes.data() + (offset - block->start);
+  }
+  return SQLITE_OK;
+}
+
+int unfetch(sqlite3_file* file, sqlite3_int64 offset, void* pointer) {
+  File& f = own(file);
+  for (Block& block : f.blocks)
+    if (pointer == nullptr) {
+      if (block.fetched == 0) block.length = 0;  // SQLite drops every mapping (it holds none then)
+    } else if (block.length > 0 && offset >= block.start && offset < block.start + block.length &&
+               pointer == block.bytes.data() + (offset - block.start)) {  // the page fetch() handed out
+      --block.fetched;
+      break;
+    }
+  return SQLITE_OK;
 }
 
 int close(sqlite3_file* file) {
+  File& f = own(file);
   sqlite3_file* inner = real(file);
   const int status = inner->pMethods ? inner->pMethods->xClose(inner) : SQLITE_OK;
-  own(file).~File();
+  f.~File();
   return status;
 }
 
@@ -65,21 +128,21 @@ const sqlite3_io_methods io_methods = {
     close,
     read,
     [](sqlite3_file* f, const void* data, int amount, sqlite3_int64 offset) {
-      drop_block(f);
+      lock_changed(f);
       return methods_of(f).xWrite(real(f), data, amount, offset);
     },
     [](sqlite3_file* f, sqlite3_int64 size) {
-      drop_block(f);
+      lock_changed(f);
       return methods_of(f).xTruncate(real(f), size);
     },
     [](sqlite3_file* f, int flags) { return methods_of(f).xSync(real(f), flags); },
     [](sqlite3_file* f, sqlite3_int64* size) { return methods_of(f).xFileSize(real(f), size); },
     [](sqlite3_file* f, int lock) {
-      drop_block(f);
+      lock_changed(f);
       return methods_of(f).xLock(real(f), lock);
     },
     [](sqlite3_file* f, int lock) {
-      drop_block(f);
+      lock_changed(f);
       return methods_of(f).xUnlock(real(f), lock);
     },
     [](sqlite3_file* f, int* reserved) { return methods_of(f).xCheckReservedLock(real(f), reserved); },
@@ -99,22 +162,17 @@ const sqlite3_io_methods io_methods = {
     [](sqlite3_file* f, int remove) {
       return methods_of(f).iVersion >= 2 ? methods_of(f).xShmUnmap(real(f), remove) : SQLITE_OK;
     },
-    [](sqlite3_file* f, sqlite3_int64 offset, int amount, void** pointer) {
-      if (methods_of(f).iVersion >= 3) return methods_of(f).xFetch(real(f), offset, amount, pointer);
-      *pointer = nullptr;  // "no mapping": SQLite then reads
-      return SQLITE_OK;
-    },
-    [](sqlite3_file* f, sqlite3_int64 offset, void* pointer) {
-      return methods_of(f).iVersion >= 3 ? methods_of(f).xUnfetch(real(f), offset, pointer) : SQLITE_OK;
-    },
+    fetch,
+    unfetch,
 };
 
 int open(sqlite3_vfs* vfs, sqlite3_filename name, sqlite3_file* file, int flags, int* out_flags) {
   File* f = new (file) File;
   f->real = reinterpret_cast<sqlite3_file*>(reinterpret_cast<char*>(file) + real_offset);
   f->real->pMethods = nullptr;
-  f->read_ahead = (flags & SQLITE_OPEN_MAIN_DB) != 0;
   const int status = real(vfs)->xOpen(real(vfs), name, f->real, flags, out_flags);
+  // Only when nothing is written through this connection: the blocks serve reads alone.
+  f->read_ahead = (flags & SQLITE_OPEN_MAIN_DB) && (flags & SQLITE_OPEN_READONLY);
   // SQLite calls xClose exactly when pMethods is set, also after a failed open.
   if (f->real->pMethods) {
     f->base.pMethods = &io_methods;
