@@ -9,7 +9,6 @@
 // `pool_size` blocks are in memory.
 #include "mcap_reader.hpp"
 
-#include <libdeflate.h>
 #include <lz4frame.h>
 #include <zstd.h>
 
@@ -26,6 +25,7 @@
 #include <vector>
 
 #include "byte_cursor.hpp"
+#include "crc32.hpp"
 #include "file_window.hpp"
 #include "imutk/core/parallel.hpp"
 #include "ros2_imu.hpp"
@@ -163,7 +163,7 @@ std::uint32_t read_ahead(std::string_view records, bool crc_wanted, std::vector<
   std::uint32_t crc = 0;
   std::size_t position = 0, summed = 0;
   const auto sum_to = [&](std::size_t end) {
-    if (crc_wanted) crc = libdeflate_crc32(crc, records.data() + summed, end - summed);
+    if (crc_wanted) crc = detail::crc32(crc, records.data() + summed, end - summed);
     summed = end;
   };
   while (records.size() - position >= record_header_size) {
@@ -245,8 +245,8 @@ class ChunkPreparer {
     } else if (!compression.empty()) {
       record.fail("unsupported chunk compression '" + std::string(compression) + "'");
     }
-    // CRC-32 (the zlib/IEEE polynomial) through libdeflate, whose carry-less-multiply version is 2.4x Debian's
-    // zlib crc32_z here (0.57 against 1.34 s for the 3.07 GB of the 12 h bench file).
+    // The CRC is detail::crc32: folded on 512-bit registers it took 0.067 s of CPU for the 3.07 GB of the 12 h
+    // bench file's chunks, libdeflate's 0.22 s, Debian's zlib crc32_z 0.67 s (in cache, one core, load 5-6).
     if (read_ahead(records, uncompressed_crc != 0, block.entries, block.walked) != uncompressed_crc &&
         uncompressed_crc != 0)
       record.fail("chunk CRC mismatch (corrupt chunk)");

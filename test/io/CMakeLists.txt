@@ -1,8 +1,8 @@
 imutk_add_test(io_test
   SOURCES column_names_test.cpp parse_number_test.cpp option_text_test.cpp text_source_test.cpp timing_test.cpp time_column_test.cpp finish_test.cpp text_reader_test.cpp
           compressed_text_test.cpp input_stream_test.cpp spool_test.cpp mat_reader_test.cpp reader_test.cpp log_formats_test.cpp writer_test.cpp ros1_bag_check_test.cpp
-          read_options_json_test.cpp ros2_imu_test.cpp
-  DEPENDS imutk::io PkgConfig::MATIO PkgConfig::ZLIB PkgConfig::ZSTD BZip2::BZip2 ${ROS_roslz4_LIBRARY})
+          read_options_json_test.cpp ros2_imu_test.cpp crc32_test.cpp
+  DEPENDS imutk::io PkgConfig::MATIO PkgConfig::ZLIB PkgConfig::ZSTD PkgConfig::LIBDEFLATE BZip2::BZip2 ${ROS_roslz4_LIBRARY})
 target_include_directories(io_test PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
 # Recorded-message logs (ROS bags, MCAP, ULog, compressed CSV), written by the real writers before the tests run.
