@@ -8,6 +8,7 @@ foreach(source ${bench_sources})
 endforeach()
 # The recorded-log benchmark writes its own MCAP and sqlite3 files.
 target_link_libraries(recorded_bench PRIVATE PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::ZLIB)
+target_include_directories(recorded_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/io)  # the reader's sqlite3 VFS
 # The GMWM bench shares the generated composite logs of the tests.
 target_include_directories(gmwm_bench PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
 # The io bench times the text reader's row parser alone (src/io/text_rows.hpp).

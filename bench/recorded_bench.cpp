@@ -6,23 +6,31 @@
 // chunks, with and without zstd, and a summary with the Statistics record that the reference writers add;
 // rosbag2's sqlite3 schema), enough for timing; the reader's correctness is tested on files from the reference
 // writers (test/io/recorded).
+// The BM_Bound* benchmarks time what the readers cannot avoid, on the same files, on 1 or 2 threads: every zstd
+// chunk decompressed into a reused buffer (the compressed chunks in memory first), and the sqlite3 bag's rows
+// stepped with their timestamp and data fetched, one read-only connection per thread over its share of the rowids.
 #include <benchmark/benchmark.h>
 #include <sqlite3.h>
 #include <zlib.h>
 #include <zstd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "imutk/core/parallel.hpp"
 #include "imutk/io/reader.hpp"
 #include "imutk/io/writer.hpp"
+#include "sqlite_read_ahead.hpp"
 
 namespace {
 
@@ -259,11 +267,93 @@ void BM_ReadCsvZstd(benchmark::State& state) { read(state, files().csv_zst); }
 void BM_ReadMcap(benchmark::State& state) { read(state, files().mcap); }
 void BM_ReadMcapZstd(benchmark::State& state) { read(state, files().mcap_zstd); }
 void BM_ReadRos2Sqlite(benchmark::State& state) { read(state, files().db3); }
+// The zstd MCAP file's chunks: compressed bytes and uncompressed size (the bench writer's layout: header record,
+// chunks, data end, summary, footer).
+struct Chunk {
+  std::string compressed;
+  std::size_t size;
+};
+std::vector<Chunk> zstd_chunks() {
+  std::ifstream in(files().mcap_zstd, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<Chunk> chunks;
+  for (std::size_t at = 8; at + 9 <= bytes.size();) {
+    std::uint64_t length = 0;
+    std::memcpy(&length, bytes.data() + at + 1, 8);
+    if (bytes[at] == 2) break;  // footer
+    if (bytes[at] == 6) {  // chunk: times (16), size u64, CRC u32, compression (u32 + text), records (u64 + bytes)
+      const char* content = bytes.data() + at + 9;
+      std::uint64_t size = 0, records = 0;
+      std::uint32_t name = 0;
+      std::memcpy(&size, content + 16, 8);
+      std::memcpy(&name, content + 28, 4);
+      std::memcpy(&records, content + 32 + name, 8);
+      chunks.push_back({std::string(content + 40 + name, records), static_cast<std::size_t>(size)});
+    }
+    at += 9 + length;
+  }
+  return chunks;
+}
+
+void BM_BoundZstdChunks(benchmark::State& state) {
+  const std::vector<Chunk> chunks = zstd_chunks();
+  const auto threads = static_cast<std::size_t>(state.range(0));
+  std::size_t bytes = 0;
+  for (const Chunk& chunk : chunks) bytes += chunk.size;
+  std::atomic<bool> failed = false;
+  for (auto _ : state)
+    imutk::parallel_for(
+        threads,
+        [&](std::size_t worker, std::size_t) {
+          ZSTD_DCtx* context = ZSTD_createDCtx();
+          std::unique_ptr<char[]> out(new char[std::size_t{4} << 20]);  // the reader's reused buffer, not zeroed
+          for (std::size_t c = worker; c < chunks.size(); c += threads)
+            if (ZSTD_decompressDCtx(context, out.get(), std::size_t{4} << 20, chunks[c].compressed.data(),
+                                    chunks[c].compressed.size()) != chunks[c].size)
+              failed = true;
+          ZSTD_freeDCtx(context);
+        },
+        threads);
+  if (failed) state.SkipWithError("a chunk does not decompress");
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+}
+
+void BM_BoundSqliteRows(benchmark::State& state) {
+  const auto threads = static_cast<std::size_t>(state.range(0));
+  const auto rows = static_cast<sqlite3_int64>(samples());
+  for (auto _ : state)
+    imutk::parallel_for(
+        threads,
+        [&](std::size_t worker, std::size_t) {
+          sqlite3* db = nullptr;
+          // As the reader opens it: its read-ahead VFS, pages taken in place from its blocks.
+          sqlite3_open_v2(files().db3.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX,
+                          imutk::io::detail::sqlite_read_ahead_vfs());
+          sqlite3_exec(db, "PRAGMA mmap_size = 1048576", nullptr, nullptr, nullptr);
+          sqlite3_stmt* step = nullptr;
+          sqlite3_prepare_v2(db, "SELECT timestamp, data FROM messages WHERE id BETWEEN ? AND ?", -1, &step, nullptr);
+          const auto w = static_cast<sqlite3_int64>(worker), n = static_cast<sqlite3_int64>(threads);
+          sqlite3_bind_int64(step, 1, 1 + w * rows / n);
+          sqlite3_bind_int64(step, 2, (w + 1) * rows / n);
+          std::int64_t sum = 0;
+          while (sqlite3_step(step) == SQLITE_ROW)
+            sum += sqlite3_column_int64(step, 0) + sqlite3_column_bytes(step, 1) +
+                   static_cast<const char*>(sqlite3_column_blob(step, 1))[0];
+          benchmark::DoNotOptimize(sum);
+          sqlite3_finalize(step);
+          sqlite3_close(db);
+        },
+        threads);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * rows);
+}
+
 BENCHMARK(BM_ReadCsv)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadCsvGzip)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadCsvZstd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadMcap)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadMcapZstd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_ReadRos2Sqlite)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_BoundZstdChunks)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_BoundSqliteRows)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
