@@ -281,7 +281,7 @@ std::vector<Chunk> zstd_chunks() {
     std::uint64_t length = 0;
     std::memcpy(&length, bytes.data() + at + 1, 8);
     if (bytes[at] == 2) break;  // footer
-    if (bytes[at] == 6) {  // chunk: times (16), size u64, CRC u32, compression (u32 + text), records (u64 + bytes)
+    if (bytes[at] == 6) {       // chunk: times (16), size u64, CRC u32, compression (u32 + text), records (u64 + bytes)
       const char* content = bytes.data() + at + 9;
       std::uint64_t size = 0, records = 0;
       std::uint32_t name = 0;

@@ -40,9 +40,8 @@ constexpr Fold fold_by(unsigned bits) {
 }
 
 __attribute__((target("avx512f,vpclmulqdq"))) __m512i fold_constant(Fold k) {
-  return _mm512_set_epi64(static_cast<long long>(k.high), static_cast<long long>(k.low),
-                          static_cast<long long>(k.high), static_cast<long long>(k.low),
-                          static_cast<long long>(k.high), static_cast<long long>(k.low),
+  return _mm512_set_epi64(static_cast<long long>(k.high), static_cast<long long>(k.low), static_cast<long long>(k.high),
+                          static_cast<long long>(k.low), static_cast<long long>(k.high), static_cast<long long>(k.low),
                           static_cast<long long>(k.high), static_cast<long long>(k.low));
 }
 
@@ -53,20 +52,20 @@ __attribute__((target("avx512f,vpclmulqdq"))) __m512i fold(__m512i value, __m512
 }
 
 __attribute__((target("pclmul,sse4.1"))) __m128i fold(__m128i value, __m128i k, __m128i data) {
-  return _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(value, k, 0x00), _mm_clmulepi64_si128(value, k, 0x11)),
-                       data);
+  return _mm_xor_si128(_mm_xor_si128(_mm_clmulepi64_si128(value, k, 0x00), _mm_clmulepi64_si128(value, k, 0x11)), data);
 }
 
 // Kept whole: one pass of folding, from four 64-byte accumulators down to one 16-byte lane, each step a line or
 // two. At least 256 bytes. What is left (that lane and the last < 16 bytes) has the CRC of the whole message, the
 // first 4 bytes having been inverted as the CRC's initial value requires; libdeflate finishes it.
-__attribute__((target("avx512f,avx512dq,vpclmulqdq,pclmul,sse4.1"))) std::uint32_t crc32_folded(
-    std::uint32_t crc, const char* data, std::size_t size) {
+__attribute__((target("avx512f,avx512dq,vpclmulqdq,pclmul,sse4.1"))) std::uint32_t crc32_folded(std::uint32_t crc,
+                                                                                                const char* data,
+                                                                                                std::size_t size) {
   const __m512i by_2048 = fold_constant(fold_by(2048)), by_512 = fold_constant(fold_by(512));
   __m512i acc[4];
   for (int i = 0; i < 4; ++i) acc[i] = _mm512_loadu_si512(data + 64 * i);
-  acc[0] = _mm512_xor_si512(acc[0], _mm512_set_epi32(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                                     static_cast<int>(~crc)));
+  acc[0] =
+      _mm512_xor_si512(acc[0], _mm512_set_epi32(0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, static_cast<int>(~crc)));
   std::size_t at = 256;
   for (; size - at >= 256; at += 256)
     for (int i = 0; i < 4; ++i) acc[i] = fold(acc[i], by_2048, _mm512_loadu_si512(data + at + 64 * i));
@@ -78,9 +77,9 @@ __attribute__((target("avx512f,avx512dq,vpclmulqdq,pclmul,sse4.1"))) std::uint32
                                            static_cast<long long>(k256.high), static_cast<long long>(k256.low),
                                            static_cast<long long>(k384.high), static_cast<long long>(k384.low));
   const __m512i moved = fold(folded, to_last, _mm512_setzero_si512());
-  __m128i lane = _mm_xor_si128(
-      _mm_xor_si128(_mm512_extracti64x2_epi64(moved, 0), _mm512_extracti64x2_epi64(moved, 1)),
-      _mm_xor_si128(_mm512_extracti64x2_epi64(moved, 2), _mm512_extracti64x2_epi64(folded, 3)));
+  __m128i lane =
+      _mm_xor_si128(_mm_xor_si128(_mm512_extracti64x2_epi64(moved, 0), _mm512_extracti64x2_epi64(moved, 1)),
+                    _mm_xor_si128(_mm512_extracti64x2_epi64(moved, 2), _mm512_extracti64x2_epi64(folded, 3)));
   const __m128i by_128 = _mm_set_epi64x(static_cast<long long>(k128.high), static_cast<long long>(k128.low));
   for (; size - at >= 16; at += 16)
     lane = fold(lane, by_128, _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + at)));

@@ -128,8 +128,8 @@ struct Block {
   std::uint64_t end = 0;           // file offset reached, for progress
   std::exception_ptr error;        // reading or preparing failed here; rethrown in order by the decoder
   bool last = false;
-  std::vector<Entry> entries;      // a chunk's records found ahead, in order; cleared, never shrunk
-  std::size_t walked = 0;          // the bytes of `view` they cover (all, unless a record's length is wrong)
+  std::vector<Entry> entries;  // a chunk's records found ahead, in order; cleared, never shrunk
+  std::size_t walked = 0;      // the bytes of `view` they cover (all, unless a record's length is wrong)
 
   void reset() {
     state = State::ready;

@@ -73,8 +73,7 @@ Block* block_for(sqlite3_file* file, sqlite3_int64 offset, int amount) {
   free->length = 0;
   const sqlite3_int64 length = std::min(block_size, f.size - start);
   free->bytes.resize(static_cast<std::size_t>(block_size));
-  if (methods_of(file).xRead(f.real, free->bytes.data(), static_cast<int>(length), start) != SQLITE_OK)
-    return nullptr;
+  if (methods_of(file).xRead(f.real, free->bytes.data(), static_cast<int>(length), start) != SQLITE_OK) return nullptr;
   free->start = start;
   free->length = length;
   free->used = ++f.uses;
