@@ -110,7 +110,6 @@ struct Block {
   // when its bytes allow (whether its channel is an IMU one is known only in file order, to the decoding task).
   struct Entry {
     std::size_t at = 0;  // offset of the record in `view`
-    std::uint8_t opcode = 0;
     bool decoded = false;
     std::uint16_t channel = 0;
     std::int64_t log_time = 0;
@@ -175,7 +174,6 @@ std::uint32_t read_ahead(std::string_view records, bool crc_wanted, std::vector<
       const std::string_view content = records.substr(position + record_header_size, static_cast<std::size_t>(length));
       Block::Entry& entry = entries.emplace_back();
       entry.at = position;
-      entry.opcode = opcode;
       entry.decoded = opcode == message && content.size() >= message_data_at &&
                       detail::try_decode_ros2_imu(content.substr(message_data_at), entry.imu);
       if (entry.decoded) {
