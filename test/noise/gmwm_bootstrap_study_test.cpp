@@ -34,17 +34,16 @@ namespace {
 
 using study_support::allan_fit;
 using study_support::median;
+using study_support::parameter_name;
+using study_support::tally;
 
 constexpr int seeds = test::sanitized_build ? 3 : 50;
 
-struct Cover {
-  int present = 0, at_limit = 0, reported = 0;  // reported: as value +- sigma
+struct Cover : study_support::Tally {
   int asymptotic = 0, bootstrap = 0, automatic = 0, trusted = 0, trusted_covered = 0;
-  std::vector<double> relative;  // estimate / truth - 1, value +- sigma and limits alike
 };
-struct AllanCover {
-  int present = 0, at_limit = 0, reported = 0, covered = 0;
-  std::vector<double> relative;
+struct AllanCover : study_support::Tally {
+  int covered = 0;
 };
 struct Study {
   std::map<std::string, Cover> gmwm;
@@ -58,12 +57,6 @@ TermSet terms_of(const NoiseModel& m) {
   return s;
 }
 
-std::string name_of(Term term, std::size_t p) {
-  std::string name(to_string(term));  // appended, not "a" + b: GCC 12's -Wrestrict misreads that
-  if (p) name.append(" ").append(info(term).parameters[p].label);
-  return name;
-}
-
 void count_gmwm(Study& study, const GmwmSelection& s, const NoiseModel& truth) {
   const bool automatic_asymptotic = s.trust.trusted;
   study.automatic_bootstraps += automatic_asymptotic ? 0 : 1;
@@ -71,16 +64,12 @@ void count_gmwm(Study& study, const GmwmSelection& s, const NoiseModel& truth) {
     const auto t = truth.get(p.term, p.parameter);
     if (!t || p.line >= 0) continue;
     const Estimate e = *s.selected.model.get(p.term, p.parameter);
-    EXPECT_TRUE(std::isfinite(p.bootstrap) && p.bootstrap >= 0.0) << name_of(p.term, p.parameter);
-    Cover& c = study.gmwm[name_of(p.term, p.parameter)];
-    ++c.present;
-    c.relative.push_back(e.value / t->value - 1.0);
-    if (e.limit != RangeLimit::none) {
-      ++c.at_limit;
+    EXPECT_TRUE(std::isfinite(p.bootstrap) && p.bootstrap >= 0.0) << parameter_name(p.term, p.parameter);
+    Cover& c = study.gmwm[parameter_name(p.term, p.parameter)];
+    if (!tally(c, e, t->value)) {
       EXPECT_EQ(e.sigma, 0.0);
       continue;
     }
-    ++c.reported;
     const double error = std::abs(e.value - t->value);
     c.asymptotic += error <= 2.0 * p.asymptotic;
     c.bootstrap += error <= 2.0 * p.bootstrap;
@@ -99,14 +88,8 @@ void count_allan(Study& study, const NoiseModel& model, const NoiseModel& truth,
     for (std::size_t p = 0; p < values.size(); ++p) {
       const auto e = model.get(term, p);
       if (!e) continue;
-      AllanCover& c = study.allan[name_of(term, p)];
-      ++c.present;
-      c.relative.push_back(e->value / values[p].value - 1.0);
-      if (e->limit != RangeLimit::none) {
-        ++c.at_limit;
-        continue;
-      }
-      ++c.reported;
+      AllanCover& c = study.allan[parameter_name(term, p)];
+      if (!tally(c, *e, values[p].value)) continue;
       c.covered += std::abs(e->value - values[p].value) <= 2.0 * e->sigma;
     }
   }

@@ -26,30 +26,26 @@ namespace {
 
 using study_support::allan_fit;
 using study_support::median;
+using study_support::parameter_name;
+using study_support::tally;
 
 constexpr int seeds = test::sanitized_build ? 2 : 50;
 constexpr double rate = 100.0, flicker = 5e-4;  // B [u]: an Allan floor of 0.664 B = 3.3e-4, below N's and K's cross
 
-struct Tally {
-  int reported = 0, covered = 0;  // of all seeds
-  std::vector<double> relative;   // of the seeds that have the term
+struct Cover : study_support::Tally {
+  int covered = 0;  // of all seeds
 };
 struct Study {
-  std::map<std::string, Tally> gmwm, allan;
+  std::map<std::string, Cover> gmwm, allan;
   std::map<std::string, int> selected;  // the GMWM's selected term sets
 };
 
-void count(std::map<std::string, Tally>& tallies, const NoiseModel& model, const NoiseModel& truth) {
+void count(std::map<std::string, Cover>& tallies, const NoiseModel& model, const NoiseModel& truth) {
   for (const auto& [term, values] : truth.terms)
     for (std::size_t p = 0; p < values.size(); ++p) {
-      std::string name(to_string(term));  // appended, not "a" + b: GCC 12's -Wrestrict misreads that
-      if (p) name.append(" ").append(info(term).parameters[p].label);
-      Tally& t = tallies[name];
+      Cover& t = tallies[parameter_name(term, p)];  // named even when absent: the table lists every true parameter
       const auto e = model.get(term, p);
-      if (!e) continue;
-      t.relative.push_back(e->value / values[p].value - 1.0);
-      if (e->limit != RangeLimit::none) continue;
-      ++t.reported;
+      if (!e || !tally(t, *e, values[p].value)) continue;
       t.covered += std::abs(e->value - values[p].value) <= 2.0 * e->sigma;
     }
 }

@@ -27,6 +27,8 @@ namespace imutk::noise {
 namespace {
 
 using study_support::median;
+using study_support::parameter_name;
+using study_support::tally;
 
 constexpr int seeds = test::sanitized_build ? 2 : 50;
 constexpr double rate = 100.0, nyquist = rate / 2.0;
@@ -36,19 +38,11 @@ std::vector<double> cutoffs() {
   return {0.1, 0.25, 0.4, 0.5, 0.7, 0.9, 1.2, 1.8, 3.0, 6.0};
 }
 
-struct Cover {
-  int present = 0, at_limit = 0, reported = 0;
+struct Cover : study_support::Tally {
   int asymptotic = 0, bootstrap = 0, one_sided = 0, automatic = 0;
   int trusted = 0, trusted_covered = 0;  // the parameter's own asymptotic sigma trusted by the diagnostic
-  std::vector<double> relative;
 };
 using Row = std::map<std::string, Cover>;  // per parameter
-
-std::string name_of(Term term, std::size_t p) {
-  std::string name(to_string(term));  // appended, not "a" + b: GCC 12's -Wrestrict misreads that
-  if (p) name.append(" ").append(info(term).parameters[p].label);
-  return name;
-}
 
 bool covers(const GmwmParameterSigma& p, double value, double truth) {
   if (p.one_sided == RangeLimit::upper) return truth >= p.bound;
@@ -61,14 +55,8 @@ void count(Row& row, const GmwmSelection& s, const NoiseModel& truth, const Nois
     for (std::size_t p = 0; p < values.size(); ++p) {
       const auto e = asymptotic.get(term, p);
       if (!e) continue;
-      Cover& c = row[name_of(term, p)];
-      ++c.present;
-      c.relative.push_back(e->value / values[p].value - 1.0);
-      if (e->limit != RangeLimit::none) {
-        ++c.at_limit;
-        continue;
-      }
-      ++c.reported;
+      Cover& c = row[parameter_name(term, p)];
+      if (!tally(c, *e, values[p].value)) continue;
       const bool asymptotic_covers = std::abs(e->value - values[p].value) <= 2.0 * e->sigma;
       c.asymptotic += asymptotic_covers;
       for (const GmwmParameterTrust& t : s.trust.parameters)
