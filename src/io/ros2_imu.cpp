@@ -14,19 +14,7 @@ void align(ByteCursor& cursor, std::size_t size) {
   if (misaligned != 0) cursor.skip(size - misaligned, "alignment padding");
 }
 
-template <typename T>
-T read(ByteCursor& cursor, bool big_endian, const char* what) {
-  align(cursor, sizeof(T));
-  T value = cursor.number<T>(what);
-  if (big_endian) {
-    std::array<unsigned char, sizeof(T)> bytes;
-    std::memcpy(bytes.data(), &value, sizeof(T));
-    std::reverse(bytes.begin(), bytes.end());
-    std::memcpy(&value, bytes.data(), sizeof(T));
-  }
-  return value;
-}
-
+// A primitive at `at` in the message's byte order (the project builds for little-endian hosts).
 template <typename T>
 T load(const char* at, bool big_endian) noexcept {
   T value;
@@ -36,6 +24,21 @@ T load(const char* at, bool big_endian) noexcept {
     std::reverse(bytes, bytes + sizeof(T));
   }
   return value;
+}
+
+template <typename T>
+T read(ByteCursor& cursor, bool big_endian, const char* what) {
+  align(cursor, sizeof(T));
+  return load<T>(cursor.take(sizeof(T), what).data(), big_endian);
+}
+
+// The 37 float64 after the header: orientation (4), its covariance (9), angular velocity (3), its covariance (9),
+// acceleration (3), its covariance (9); only the two vectors are kept.
+void load_vectors(const char* fields, bool big_endian, std::array<double, 6>& values) noexcept {
+  for (std::size_t k = 0; k < 3; ++k) {
+    values[k] = load<double>(fields + (13 + k) * sizeof(double), big_endian);
+    values[3 + k] = load<double>(fields + (25 + k) * sizeof(double), big_endian);
+  }
 }
 
 }  // namespace
@@ -54,10 +57,7 @@ bool try_decode_ros2_imu(std::string_view bytes, ImuMessage& out) noexcept {
   if (fields > bytes.size() || bytes.size() - fields < 37 * sizeof(double)) return false;
   out.stamp_ns = static_cast<std::int64_t>(load<std::int32_t>(data + 4, big_endian)) * 1'000'000'000 +
                  load<std::uint32_t>(data + 8, big_endian);
-  for (std::size_t k = 0; k < 3; ++k) {
-    out.values[k] = load<double>(data + fields + (13 + k) * sizeof(double), big_endian);
-    out.values[3 + k] = load<double>(data + fields + (25 + k) * sizeof(double), big_endian);
-  }
+  load_vectors(data + fields, big_endian, out.values);
   return true;
 }
 
@@ -75,17 +75,9 @@ ImuMessage decode_ros2_imu(ByteCursor& cursor) {
   message.stamp_ns = static_cast<std::int64_t>(sec) * 1'000'000'000 + nanosec;
   const auto frame_id_length = read<std::uint32_t>(cursor, big_endian, "header.frame_id length");
   cursor.skip(frame_id_length, "header.frame_id");
-  // orientation (4), its covariance (9), angular velocity (3), its covariance (9), acceleration (3), covariance (9):
-  // 37 float64 in a row after one alignment, of which only the two vectors are read.
-  align(cursor, 8);
+  align(cursor, 8);  // the 37 float64 follow in a row after one alignment
   const char* fields = cursor.take(37 * sizeof(double), "Imu fields").data();
-  std::memcpy(message.values.data(), fields + 13 * sizeof(double), 3 * sizeof(double));
-  std::memcpy(message.values.data() + 3, fields + 25 * sizeof(double), 3 * sizeof(double));
-  if (big_endian)
-    for (double& value : message.values) {
-      auto* bytes = reinterpret_cast<unsigned char*>(&value);
-      std::reverse(bytes, bytes + sizeof value);
-    }
+  load_vectors(fields, big_endian, message.values);
   return message;
 }
 
