@@ -7,6 +7,7 @@
 
 #include "imutk/core/error.hpp"
 #include "imutk/core/parallel.hpp"
+#include "imutk/core/quantile.hpp"
 #include "imutk/noise/gmwm_process.hpp"
 
 namespace imutk::noise {
@@ -18,15 +19,6 @@ bool is_ar1(Term t) { return info(t).role == FitRole::correlated; }
 
 // The share of a normal distribution within 2 sigma of its mean.
 constexpr double two_sigma_share = 0.954499736103642;
-
-// The q-quantile of `v` (0 <= q <= 1), linear between order statistics.
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(at);
-  if (i + 1 >= v.size()) return v.back();
-  return v[i] + (at - static_cast<double>(i)) * (v[i + 1] - v[i]);
-}
 
 // The model's (term, parameter) pairs in its order: the layout of a replicate's draw.
 std::vector<std::pair<Term, std::size_t>> flatten(const NoiseModel& model) {
@@ -114,14 +106,16 @@ GmwmParameterSigma summarize(const Draws& draws, std::size_t k, const Estimate& 
   s.replicates = static_cast<int>(values.size());
   s.at_limit = upper + lower;
   if (s.replicates == 0) return s;
-  s.bootstrap = inflation * 0.5 * quantile(distance, two_sigma_share);
+  std::sort(distance.begin(), distance.end());
+  std::sort(values.begin(), values.end());
+  s.bootstrap = inflation * 0.5 * quantile_sorted(distance, two_sigma_share);
   const double tail = 0.5 * (1.0 - two_sigma_share) * s.replicates;
   if (upper > tail && upper >= lower) {
     s.one_sided = RangeLimit::upper;
-    s.bound = quantile(values, 0.5 * (1.0 - two_sigma_share));
+    s.bound = quantile_sorted(values, 0.5 * (1.0 - two_sigma_share));
   } else if (lower > tail) {
     s.one_sided = RangeLimit::lower;
-    s.bound = quantile(values, 0.5 * (1.0 + two_sigma_share));
+    s.bound = quantile_sorted(values, 0.5 * (1.0 + two_sigma_share));
   }
   return s;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "imutk/core/error.hpp"
+#include "imutk/core/quantile.hpp"
 
 namespace imutk::stats {
 std::size_t resample_index(std::mt19937_64& engine, std::size_t n) {
@@ -15,13 +16,6 @@ std::size_t resample_index(std::mt19937_64& engine, std::size_t n) {
   do draw = engine();
   while (draw >= limit);
   return static_cast<std::size_t>(draw % range);
-}
-
-double quantile_sorted(const std::vector<double>& sorted, double q) {
-  const double h = (static_cast<double>(sorted.size()) - 1.0) * q;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
 Interval bootstrap_interval(std::size_t count,

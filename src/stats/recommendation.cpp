@@ -6,6 +6,7 @@
 
 #include "imutk/core/error.hpp"
 #include "imutk/core/number_format.hpp"
+#include "imutk/core/quantile.hpp"
 
 namespace imutk::stats {
 namespace {

@@ -21,9 +21,6 @@ struct BootstrapOptions {
 // reproducible on every platform (std::uniform_int_distribution is not).
 std::size_t resample_index(std::mt19937_64& engine, std::size_t n);
 
-// Type-7 quantile (linear between order statistics, R's default) of sorted values; q in [0, 1].
-double quantile_sorted(const std::vector<double>& sorted, double q);
-
 // Percentile interval of `statistic` over resamples of the indices 0..count-1 drawn with replacement.
 // Deterministic for a seed on every platform (mt19937_64 with rejection sampling, not std distributions).
 // Throws UsageError for count < 2, zero resamples or a confidence outside (0, 1).
